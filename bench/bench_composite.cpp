@@ -12,9 +12,9 @@
 // 3. floor: in this process, for each frame, OpenEXR reads every channel of the file (same thread count as
 //    composite) and the beauty is written as an 8-bit sRGB PNG with the same PNG writer, one frame after the
 //    other; best of R runs.
-#include "io/exr_channels.h"
-#include "io/exr_writer.h"
-#include "io/png.h"
+#include "offline/io/exr_channels.h"
+#include "offline/io/exr_writer.h"
+#include "offline/io/png.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>

@@ -8,12 +8,12 @@
 // alternate between the two passes so drift in machine load affects both alike. Prints medians and the ratio.
 #include "charcoal/charcoal.h"
 #include "core/barriers.h"
-#include "core/headless_device.h"
+#include "offline/device/headless_device.h"
 #include "core/pipeline.h"
 #include "core/vk_check.h"
-#include "gbuffer/camera.h"
-#include "gbuffer/mesh.h"
-#include "gbuffer/raster_pass.h"
+#include "offline/raster/camera.h"
+#include "offline/raster/mesh.h"
+#include "offline/raster/raster_pass.h"
 
 #include "shaders/fullscreen.vert.h"
 #include "shaders/trivial_pass.frag.h"
@@ -38,7 +38,7 @@ struct TrivialPass {
     VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
-TrivialPass createTrivialPass(const core::Device& d, const gbuffer::GBuffer& g, VkFormat outputFormat) {
+TrivialPass createTrivialPass(const core::Device& d, const raster::GBuffer& g, VkFormat outputFormat) {
     TrivialPass t;
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     CHARCOAL_VK_CHECK(d.vk.vkCreateSampler(d.device, &samplerInfo, nullptr, &t.sampler));
@@ -96,7 +96,7 @@ void destroyTrivialPass(const core::Device& d, TrivialPass& t) {
 }
 
 void recordTrivialPass(const core::Device& d, VkCommandBuffer cmd, const TrivialPass& t,
-                       const gbuffer::GBuffer& g, const core::Image& output) {
+                       const raster::GBuffer& g, const core::Image& output) {
     VkImageMemoryBarrier2 before[] = {
         core::imageBarrier(g.normalCoverage.image, imageStates::fragmentShaderSampled,
                            imageStates::fragmentShaderSampled),
@@ -125,9 +125,9 @@ void recordTrivialPass(const core::Device& d, VkCommandBuffer cmd, const Trivial
     core::pipelineBarrier(d, cmd, {&after, 1});
 }
 
-double timeMs(core::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record) {
+double timeMs(offline::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record) {
     auto start = std::chrono::steady_clock::now();
-    core::submitAndWait(device, record);
+    offline::submitAndWait(device, record);
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -145,17 +145,17 @@ int main(int argc, char** argv) {
             throw Error(std::string("expected WIDTHxHEIGHT, got '") + argv[1] + "'");
         int iterations = argc > 2 ? std::max(3, std::atoi(argv[2])) : 30;
 
-        core::HeadlessDevice device = core::createHeadlessDevice({});
+        offline::HeadlessDevice device = offline::createHeadlessDevice({});
         const core::Device& d = device.device;
-        gbuffer::Mesh mesh = gbuffer::loadMesh("/usr/share/glmark2/models/bunny.obj");
-        gbuffer::GBuffer g = gbuffer::createGBuffer(d, extent);
-        gbuffer::RasterPass raster = gbuffer::createRasterPass(d);
-        gbuffer::MeshBuffers buffers = gbuffer::createMeshBuffers(d, mesh);
-        gbuffer::Camera camera = gbuffer::frameCamera(mesh.boundsCenter, mesh.boundsRadius, {},
+        raster::Mesh mesh = raster::loadMesh("/usr/share/glmark2/models/bunny.obj");
+        raster::GBuffer g = raster::createGBuffer(d, extent);
+        raster::RasterPass raster = raster::createRasterPass(d);
+        raster::MeshBuffers buffers = raster::createMeshBuffers(d, mesh);
+        raster::Camera camera = raster::frameCamera(mesh.boundsCenter, mesh.boundsRadius, {},
                                                       float(extent.width) / float(extent.height));
         Params params;
-        core::submitAndWait(device, [&](VkCommandBuffer cmd) {
-            gbuffer::recordRasterPass(d, cmd, raster, buffers, g, camera.projection * camera.view,
+        offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
+            raster::recordRasterPass(d, cmd, raster, buffers, g, camera.projection * camera.view,
                                       glm::vec3(params.light.x, params.light.y, params.light.z));
             VkImageMemoryBarrier2 toSampled[] = {
                 core::imageBarrier(g.normalCoverage.image, imageStates::colorAttachmentWritten,
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
         core::Image output = core::createImage(d, outputDesc);
         TrivialPass trivial = createTrivialPass(d, g, kOutput);
 
-        ContextCreateInfo info = core::borrowedContextInfo(device);
+        ContextCreateInfo info = offline::borrowedContextInfo(device);
         info.maxExtent = extent;
         info.outputFormat = kOutput;
         info.framesInFlight = 1;
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
         frame.gbuffer.imageCount = 2;
         auto input = [](const core::Image& image) {
             InputImage in{image.image, image.view, image.format,
-                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | gbuffer::kGBufferUsage};
+                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | raster::kGBufferUsage};
             in.before = imageStates::fragmentShaderSampled;
             return in;
         };
@@ -217,13 +217,13 @@ int main(int argc, char** argv) {
         d.vk.vkDeviceWaitIdle(d.device);
         destroyTrivialPass(d, trivial);
         core::destroyImage(d, output);
-        gbuffer::destroyMeshBuffers(d, buffers);
-        gbuffer::destroyRasterPass(d, raster);
-        gbuffer::destroyGBuffer(d, g);
+        raster::destroyMeshBuffers(d, buffers);
+        raster::destroyRasterPass(d, raster);
+        raster::destroyGBuffer(d, g);
         {
             Context released = std::move(context); // destroyed before the device
         }
-        core::destroyHeadlessDevice(device);
+        offline::destroyHeadlessDevice(device);
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "charcoal_bench_pass: error: %s\n", e.what());

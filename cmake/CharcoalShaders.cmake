@@ -5,10 +5,14 @@
 # '.' replaced by '_', e.g. charcoal_frag_spirv). Included headers are tracked through glslang's depfile,
 # so editing shaders/shared/*.h rebuilds the shaders that include it. Nothing is looked up at run time.
 find_program(CHARCOAL_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# shaders/shared/*.h, whichever directory calls the function.
+set(CHARCOAL_SHADER_INCLUDE_DIR "${CMAKE_CURRENT_LIST_DIR}/../shaders")
 
 function(charcoal_embed_shaders target)
     set(outputDir "${CMAKE_CURRENT_BINARY_DIR}/generated")
     set(outputs)
+    # glslangValidator does not create the folder; Ninja does so for any output, Make does not.
+    file(MAKE_DIRECTORY "${outputDir}/shaders")
     foreach(shader IN LISTS ARGN)
         get_filename_component(source "${shader}" ABSOLUTE)
         get_filename_component(name "${shader}" NAME)
@@ -17,7 +21,7 @@ function(charcoal_embed_shaders target)
         add_custom_command(
             OUTPUT "${output}"
             COMMAND "${CHARCOAL_GLSLANG_VALIDATOR}" --quiet --target-env vulkan1.3
-                    "-I${CMAKE_CURRENT_SOURCE_DIR}/shaders" --vn "${identifier}_spirv"
+                    "-I${CHARCOAL_SHADER_INCLUDE_DIR}" --vn "${identifier}_spirv"
                     --depfile "${output}.d" -o "${output}" "${source}"
             DEPENDS "${source}"
             DEPFILE "${output}.d"

@@ -1,6 +1,6 @@
 #include "core/device.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 
 #include <string>
 

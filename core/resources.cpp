@@ -1,6 +1,6 @@
 #include "core/resources.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "core/vk_check.h"
 
 #include <string>

@@ -1,6 +1,6 @@
 #include "core/vk_functions.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 
 namespace charcoal::core {
 

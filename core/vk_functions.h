@@ -109,7 +109,7 @@ namespace charcoal::core {
     X(vkCmdCopyImageToBuffer)
 
 // Optional device-level functions: null unless the caller enabled the extension (VK_KHR_swapchain: the
-// viewer's windowed device, core/window_device.h).
+// viewer's windowed device, offline/device/window_device.h).
 #define CHARCOAL_OPTIONAL_DEVICE_FUNCTIONS(X)                                                                \
     X(vkCmdPushDescriptorSetKHR)                                                                             \
     X(vkCreateSwapchainKHR)                                                                                  \

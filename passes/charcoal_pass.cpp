@@ -6,7 +6,7 @@
 #include "core/pipeline.h"
 #include "core/vk_check.h"
 #include "passes/input_formats.h"
-#include "passes/texture_set.h"
+#include "textures/texture_set.h"
 
 #include "shaders/charcoal.frag.h"
 #include "shaders/fullscreen.vert.h"
@@ -112,7 +112,7 @@ struct Context::Impl {
     std::vector<VkDescriptorSet> sets;      // one per frame in flight, without push descriptors
     VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    passes::TextureSet textures;
+    textures::TextureSet textures;
 
     explicit Impl(const ContextCreateInfo& info);
     ~Impl();
@@ -173,7 +173,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         desc.layout = pipelineLayout;
         desc.colorFormats = {outputFormat};
         pipeline = core::createGraphicsPipeline(device, desc);
-        textures = passes::createTextureSet(device, framesInFlight);
+        textures = textures::createTextureSet(device, framesInFlight);
     } catch (...) {
         destroy();
         throw;
@@ -228,7 +228,7 @@ Context::Impl::~Impl() {
 void Context::Impl::destroy() {
     if (!device.device) return;
     const core::DeviceFunctions& vk = device.vk;
-    passes::destroyTextureSet(device, textures);
+    textures::destroyTextureSet(device, textures);
     if (pipeline) vk.vkDestroyPipeline(device.device, pipeline, device.allocator);
     if (pipelineLayout) vk.vkDestroyPipelineLayout(device.device, pipelineLayout, device.allocator);
     if (pool) vk.vkDestroyDescriptorPool(device.device, pool, device.allocator); // frees the sets
@@ -339,7 +339,7 @@ void Context::record(const FrameInfo& frame) {
     VkCommandBuffer cmd = frame.commandBuffer;
     uint32_t slot = frame.frameIndex % s.framesInFlight;
 
-    passes::updateTextures(s.device, s.textures, cmd, slot, frame.params.seed, frame.params.alpha);
+    textures::updateTextures(s.device, s.textures, cmd, slot, frame.params.seed, frame.params.alpha);
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};

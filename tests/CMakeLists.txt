@@ -31,7 +31,7 @@ add_executable(charcoal_composite_tests
     test_exr_inputs.cpp
     test_exr_profiles.cpp
     test_frame_sequence.cpp)
-target_link_libraries(charcoal_composite_tests PRIVATE charcoal_composite GTest::gtest GTest::gtest_main)
+target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gtest GTest::gtest_main)
 # tests/data holds files written by other programs (tests/data/blender: a Cycles multilayer render).
 target_compile_definitions(charcoal_composite_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -84,9 +84,9 @@ add_subdirectory(integration)
 # --- charcoal_viewer (docs/viewer.md) ---------------------------------------------------------------------
 if(CHARCOAL_BUILD_VIEWER)
     # The key and mouse mapping, without a window.
-    add_executable(charcoal_viewer_tests test_viewer_controls.cpp ${PROJECT_SOURCE_DIR}/samples/viewer/controls.cpp)
-    target_include_directories(charcoal_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/samples/viewer)
-    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_gbuffer glfw GTest::gtest GTest::gtest_main)
+    add_executable(charcoal_viewer_tests test_viewer_controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp)
+    target_include_directories(charcoal_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/viewer)
+    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_raster glfw GTest::gtest GTest::gtest_main)
     gtest_discover_tests(charcoal_viewer_tests TEST_PREFIX viewer_controls. DISCOVERY_TIMEOUT 60)
 
     # The viewer in a window under validation (xvfb-run, tests/window_command.cmake), its last frame read back

@@ -18,7 +18,7 @@ VkImageAspectFlags viewAspect(VkFormat format) {
 
 } // namespace
 
-EngineImage createEngineImage(core::HeadlessDevice& device, VkFormat format, VkExtent2D extent,
+EngineImage createEngineImage(offline::HeadlessDevice& device, VkFormat format, VkExtent2D extent,
                               VkImageUsageFlags usage) {
     core::ImageDesc desc;
     desc.extent = extent;
@@ -28,18 +28,18 @@ EngineImage createEngineImage(core::HeadlessDevice& device, VkFormat format, VkE
     return {core::createImage(device.device, desc), usage};
 }
 
-void destroyEngineImage(core::HeadlessDevice& device, EngineImage& image) {
+void destroyEngineImage(offline::HeadlessDevice& device, EngineImage& image) {
     core::destroyImage(device.device, image.image);
 }
 
-void uploadTexels(core::HeadlessDevice& device, const EngineImage& image,
+void uploadTexels(offline::HeadlessDevice& device, const EngineImage& image,
                   const std::vector<uint8_t>& texels) {
     const core::Device& d = device.device;
     core::Buffer staging =
         core::createBuffer(d, texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, core::MemoryUse::Upload);
     std::memcpy(staging.mapped, texels.data(), texels.size());
     core::flushBuffer(d, staging);
-    core::submitAndWait(device, [&](VkCommandBuffer cmd) {
+    offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
         VkImageAspectFlags aspects = passes::barrierAspects(image.image.format);
         VkImageMemoryBarrier2 toCopy = core::imageBarrier(image.image.image, imageStates::discard,
                                                           imageStates::copyDestination, aspects);
@@ -50,13 +50,13 @@ void uploadTexels(core::HeadlessDevice& device, const EngineImage& image,
     core::destroyBuffer(d, staging);
 }
 
-std::vector<uint8_t> readTexels(core::HeadlessDevice& device, const EngineImage& image,
+std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineImage& image,
                                 size_t bytesPerTexel) {
     const core::Device& d = device.device;
     size_t bytes = size_t(image.image.extent.width) * image.image.extent.height * bytesPerTexel;
     core::Buffer readback =
         core::createBuffer(d, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, core::MemoryUse::Readback);
-    core::submitAndWait(device, [&](VkCommandBuffer cmd) {
+    offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
         core::copyImageToHostBuffer(d, cmd, image.image.image, image.image.extent, readback.buffer);
     });
     core::invalidateBuffer(d, readback);
@@ -76,8 +76,8 @@ InputImage asInput(const EngineImage& image, const ImageState& before) {
     return input;
 }
 
-ContextCreateInfo contextInfoFor(core::HeadlessDevice& device, VkExtent2D maxExtent, VkFormat outputFormat) {
-    ContextCreateInfo info = core::borrowedContextInfo(device);
+ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent, VkFormat outputFormat) {
+    ContextCreateInfo info = offline::borrowedContextInfo(device);
     info.maxExtent = maxExtent;
     info.outputFormat = outputFormat;
     info.pushDescriptors = device.pushDescriptors;

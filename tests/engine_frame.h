@@ -3,7 +3,7 @@
 #pragma once
 
 #include "charcoal/charcoal.h"
-#include "core/headless_device.h"
+#include "offline/device/headless_device.h"
 #include "core/resources.h"
 
 #include <vector>
@@ -15,18 +15,18 @@ struct EngineImage {
     VkImageUsageFlags usage = 0;
 };
 
-EngineImage createEngineImage(core::HeadlessDevice& device, VkFormat format, VkExtent2D extent,
+EngineImage createEngineImage(offline::HeadlessDevice& device, VkFormat format, VkExtent2D extent,
                               VkImageUsageFlags usage);
-void destroyEngineImage(core::HeadlessDevice& device, EngineImage& image);
+void destroyEngineImage(offline::HeadlessDevice& device, EngineImage& image);
 
 // Copies tightly packed texels into the image; it ends in the copyDestination state.
-void uploadTexels(core::HeadlessDevice& device, const EngineImage& image, const std::vector<uint8_t>& texels);
+void uploadTexels(offline::HeadlessDevice& device, const EngineImage& image, const std::vector<uint8_t>& texels);
 
 // Copies an image in the copySource state back to the host.
-std::vector<uint8_t> readTexels(core::HeadlessDevice& device, const EngineImage& image, size_t bytesPerTexel);
+std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineImage& image, size_t bytesPerTexel);
 
 InputImage asInput(const EngineImage& image, const ImageState& before);
 
-ContextCreateInfo contextInfoFor(core::HeadlessDevice& device, VkExtent2D maxExtent, VkFormat outputFormat);
+ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent, VkFormat outputFormat);
 
 } // namespace charcoal::testing

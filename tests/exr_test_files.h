@@ -3,7 +3,7 @@
 // float files decode to the same numbers.
 #pragma once
 
-#include "render/offline_renderer.h"
+#include "offline/render/offline_renderer.h"
 
 #include <ImfCompression.h>
 #include <ImfHeader.h>

@@ -2,7 +2,7 @@
 // Khronos validation layers with synchronization validation, and every test fails if they said anything.
 #pragma once
 
-#include "core/headless_device.h"
+#include "offline/device/headless_device.h"
 
 #include <gtest/gtest.h>
 
@@ -13,13 +13,13 @@ namespace charcoal::testing {
 class GpuTest : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        core::HeadlessDeviceOptions options;
+        offline::HeadlessDeviceOptions options;
         options.validation = true;
-        device_ = std::make_unique<core::HeadlessDevice>(core::createHeadlessDevice(options));
+        device_ = std::make_unique<offline::HeadlessDevice>(offline::createHeadlessDevice(options));
     }
 
     static void TearDownTestSuite() {
-        core::destroyHeadlessDevice(*device_);
+        offline::destroyHeadlessDevice(*device_);
         EXPECT_EQ(device_->validationLog->count(), 0u) << "validation messages at device teardown";
         device_.reset();
     }
@@ -35,10 +35,10 @@ protected:
             ADD_FAILURE() << message;
     }
 
-    static core::HeadlessDevice& device() { return *device_; }
+    static offline::HeadlessDevice& device() { return *device_; }
 
 private:
-    static inline std::unique_ptr<core::HeadlessDevice> device_;
+    static inline std::unique_ptr<offline::HeadlessDevice> device_;
 };
 
 } // namespace charcoal::testing

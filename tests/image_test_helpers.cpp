@@ -1,6 +1,6 @@
 #include "image_test_helpers.h"
 
-#include "io/png.h"
+#include "offline/io/png.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>

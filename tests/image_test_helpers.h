@@ -1,7 +1,7 @@
 // Small images with known contents for the charcoal diff, FLIP and heat-map tests, in memory and on disk.
 #pragma once
 
-#include "imagediff/image.h"
+#include "offline/imagediff/image.h"
 
 #include <array>
 #include <cstdint>

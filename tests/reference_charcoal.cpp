@@ -1,6 +1,6 @@
 #include "reference_charcoal.h"
 
-#include "passes/random.h"
+#include "textures/random.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,7 +108,7 @@ render::HostGBuffer syntheticGBuffer(uint32_t size, const Params& params, bool h
     g.hasIntensity = hasIntensity;
     g.normalCoverage.resize(size * size * 4);
     g.intensityUv.resize(size * size * 4);
-    Pcg32 rng(seed, 99);
+    textures::Pcg32 rng(seed, 99);
     const float coverages[] = {1.0f, 1.0f, 1.0f, 0.5f, 0.0f};
     for (uint32_t by = 0; by < size; by += 2) {
         for (uint32_t bx = 0; bx < size; bx += 2) {

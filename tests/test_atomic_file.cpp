@@ -1,6 +1,6 @@
-#include "io/atomic_file.h"
+#include "offline/io/atomic_file.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>

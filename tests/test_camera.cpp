@@ -1,6 +1,6 @@
-#include "gbuffer/camera.h"
+#include "offline/raster/camera.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace charcoal::gbuffer {
+namespace charcoal::raster {
 namespace {
 
 // Vulkan's clip-to-NDC step: x, y in [-1, 1] (y down), depth z in [0, 1].
@@ -130,4 +130,4 @@ TEST(Camera, InvalidSettingsAreRefusedWithTheValue) {
 }
 
 } // namespace
-} // namespace charcoal::gbuffer
+} // namespace charcoal::raster

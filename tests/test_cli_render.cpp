@@ -1,7 +1,7 @@
 // `charcoal render` and `charcoal textures` as a user runs them: good runs produce the file, bad input gets
 // one clear message, a non-zero exit code, and leaves no file behind (nor changes an existing one).
 #include "cli_runner.h"
-#include "io/png.h"
+#include "offline/io/png.h"
 
 #include <gtest/gtest.h>
 

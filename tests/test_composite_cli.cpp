@@ -2,11 +2,11 @@
 // --validate, asserting exit codes, messages and the files that do (and do not) appear.
 #include "charcoal/params.h"
 #include "cli_runner.h"
-#include "composite/channel_profiles.h"
-#include "composite/gbuffer_from_exr.h"
+#include "offline/exr/channel_profiles.h"
+#include "offline/exr/gbuffer_from_exr.h"
 #include "exr_test_files.h"
-#include "io/exr_channels.h"
-#include "io/png.h"
+#include "offline/io/exr_channels.h"
+#include "offline/io/png.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -461,30 +461,30 @@ TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {
     const std::filesystem::path input = blenderFixture();
     ASSERT_TRUE(std::filesystem::exists(input)) << input;
     io::ExrFile file(input, 1);
-    composite::ChannelMapping mapping = composite::mapChannels(file, {});
-    EXPECT_EQ(mapping.profile, composite::Profile::Blender);
+    exr::ChannelMapping mapping = exr::mapChannels(file, {});
+    EXPECT_EQ(mapping.profile, exr::Profile::Blender);
     EXPECT_EQ(mapping.layer, "ViewLayer");
-    auto names = [&](composite::Role role) {
+    auto names = [&](exr::Role role) {
         std::string out;
         for (const io::ExrChannel* c : mapping[role])
             out += (out.empty() ? "" : " ") + c->name;
         return out;
     };
-    EXPECT_EQ(names(composite::Role::Normal), "ViewLayer.Normal.X ViewLayer.Normal.Y ViewLayer.Normal.Z");
-    EXPECT_EQ(names(composite::Role::Uv), "ViewLayer.UV.U ViewLayer.UV.V"); // not the pass's third, UV.A
-    EXPECT_EQ(names(composite::Role::Beauty),
+    EXPECT_EQ(names(exr::Role::Normal), "ViewLayer.Normal.X ViewLayer.Normal.Y ViewLayer.Normal.Z");
+    EXPECT_EQ(names(exr::Role::Uv), "ViewLayer.UV.U ViewLayer.UV.V"); // not the pass's third, UV.A
+    EXPECT_EQ(names(exr::Role::Beauty),
               "ViewLayer.Combined.R ViewLayer.Combined.G ViewLayer.Combined.B");
-    EXPECT_EQ(names(composite::Role::Coverage), "ViewLayer.Combined.A");
-    EXPECT_EQ(names(composite::Role::Depth), "ViewLayer.Depth.Z");
-    EXPECT_FALSE(mapping.has(composite::Role::Intensity));
+    EXPECT_EQ(names(exr::Role::Coverage), "ViewLayer.Combined.A");
+    EXPECT_EQ(names(exr::Role::Depth), "ViewLayer.Depth.Z");
+    EXPECT_FALSE(mapping.has(exr::Role::Intensity));
 
     // Without alpha, coverage comes from depth: Cycles writes exactly 1e10 where no sample hit a surface.
     // Fully covered pixels are covered by depth too, background stays background (edge pixels may differ:
     // Cycles leaves 1e10 in some partly covered ones).
     const std::vector<float> alpha = sourceAlpha(file);
-    composite::ChannelMapping depthOnly = mapping;
-    depthOnly.roles[size_t(composite::Role::Coverage)].clear();
-    composite::DecodedGBuffer decoded = composite::decodeGBuffer(file, depthOnly, {});
+    exr::ChannelMapping depthOnly = mapping;
+    depthOnly.roles[size_t(exr::Role::Coverage)].clear();
+    exr::DecodedGBuffer decoded = exr::decodeGBuffer(file, depthOnly, {});
     size_t covered = 0, wrong = 0;
     for (size_t p = 0; p < alpha.size(); ++p) {
         const float coverage = decoded.gbuffer.normalCoverage[p * 4 + 3];

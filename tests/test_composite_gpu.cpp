@@ -1,12 +1,12 @@
 // The compositor's GPU step under the validation layers: an EXR G-buffer draws exactly what the same G-buffer
 // handed to the renderer from memory draws.
-#include "composite/charcoal_profile.h"
-#include "composite/compositor.h"
+#include "offline/exr/charcoal_profile.h"
+#include "offline/frames/compositor.h"
 
 #include "cli_runner.h"
 #include "exr_test_files.h"
 #include "gpu_test.h"
-#include "io/png.h"
+#include "offline/io/png.h"
 
 namespace charcoal::testing {
 namespace {
@@ -17,27 +17,27 @@ protected:
 
     // A charcoal-profile file of the synthetic scene, as `charcoal gbuffer` writes it.
     std::filesystem::path sceneFile(io::SampleType type) {
-        gbuffer::Camera camera{glm::mat4(1.0f), glm::mat4(1.0f), glm::vec3(0)};
-        composite::GBufferExrOptions options;
+        raster::Camera camera{glm::mat4(1.0f), glm::mat4(1.0f), glm::vec3(0)};
+        exr::GBufferExrOptions options;
         options.sampleType = type;
         std::filesystem::path path = dir / "scene.exr";
-        composite::writeGBufferExr(path, sceneGBuffer(), camera, sceneLight(), options);
+        exr::writeGBufferExr(path, sceneGBuffer(), camera, sceneLight(), options);
         return path;
     }
 };
 
 TEST_F(CompositeGpu, OwnProfileDrawsLikeTheHostGBuffer) {
     for (io::SampleType type : {io::SampleType::Half, io::SampleType::Float}) {
-        for (composite::OutputFormat format :
-             {composite::OutputFormat::Png8, composite::OutputFormat::ExrHalf}) {
-            composite::CompositeSettings settings;
+        for (frames::OutputFormat format :
+             {frames::OutputFormat::Png8, frames::OutputFormat::ExrHalf}) {
+            frames::CompositeSettings settings;
             settings.format = format;
-            composite::DecodedFrame decoded = composite::decodeFrame(sceneFile(type), settings);
-            composite::FrameRenderer renderer(device(), format);
-            composite::RenderedFrame drawn = renderer.render(decoded, settings.params);
+            frames::DecodedFrame decoded = frames::decodeFrame(sceneFile(type), settings);
+            frames::FrameRenderer renderer(device(), format);
+            frames::RenderedFrame drawn = renderer.render(decoded, settings.params);
 
             render::OfflineRenderer reference(device(), {kExrWidth, kExrHeight},
-                                              format == composite::OutputFormat::Png8
+                                              format == frames::OutputFormat::Png8
                                                   ? render::OutputEncoding::Srgb8
                                                   : render::OutputEncoding::LinearHalf);
             render::RenderedImage expected = reference.renderGBuffer(sceneGBuffer(), settings.params);
@@ -49,10 +49,10 @@ TEST_F(CompositeGpu, OwnProfileDrawsLikeTheHostGBuffer) {
 
 TEST_F(CompositeGpu, BlenderFileDrawsTheSphereOnPaper) {
     writeTestExr(dir / "b.exr", {blenderPart({"ViewLayer"}, true)});
-    composite::CompositeSettings settings;
-    composite::DecodedFrame decoded = composite::decodeFrame(dir / "b.exr", settings);
-    composite::FrameRenderer renderer(device(), settings.format);
-    composite::RenderedFrame drawn = renderer.render(decoded, settings.params);
+    frames::CompositeSettings settings;
+    frames::DecodedFrame decoded = frames::decodeFrame(dir / "b.exr", settings);
+    frames::FrameRenderer renderer(device(), settings.format);
+    frames::RenderedFrame drawn = renderer.render(decoded, settings.params);
     ASSERT_EQ(drawn.image.width, uint32_t(kExrWidth));
     double sphere = 0, paper = 0;
     int sphereCount = 0, paperCount = 0;

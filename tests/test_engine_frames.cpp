@@ -33,7 +33,7 @@ constexpr VkImageUsageFlags kOutputUsage =
 // output per frame in flight, its own command buffers and fences.
 class Engine {
 public:
-    Engine(core::HeadlessDevice& device, BarrierMode mode) : device_(device), mode_(mode) {
+    Engine(offline::HeadlessDevice& device, BarrierMode mode) : device_(device), mode_(mode) {
         const core::Device& d = device.device;
         Params params;
         render::HostGBuffer g = syntheticGBuffer(kMaxExtent.width, params, true, 3);
@@ -146,7 +146,7 @@ public:
     std::vector<uint8_t> finish() {
         const core::Device& d = device_.device;
         d.vk.vkDeviceWaitIdle(d.device);
-        core::submitAndWait(device_, [&](VkCommandBuffer cmd) {
+        offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
             VkImageMemoryBarrier2 check[2 + kFramesInFlight];
             for (int i = 0; i < 2; ++i)
                 check[i] =
@@ -163,7 +163,7 @@ private:
     // Where the engine wants its G-buffer after the pass: a layout other than the pass's own, to see it kept.
     static constexpr ImageState kGBufferAfter{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                                               VK_IMAGE_LAYOUT_GENERAL};
-    core::HeadlessDevice& device_;
+    offline::HeadlessDevice& device_;
     BarrierMode mode_;
     std::unique_ptr<Context> context_;
     EngineImage gbuffer_[2];
@@ -197,9 +197,9 @@ TEST_F(EngineFrames, HundredFramesInBothBarrierModesWithChangingExtents) {
 }
 
 TEST_F(EngineFrames, ContextsOnTwoDevicesInterleavedDrawWhatEachDrawsAlone) {
-    core::HeadlessDeviceOptions options;
+    offline::HeadlessDeviceOptions options;
     options.validation = true;
-    core::HeadlessDevice second = core::createHeadlessDevice(options);
+    offline::HeadlessDevice second = offline::createHeadlessDevice(options);
     Params a, b;
     b.seed = 9, b.ratio = 0.3f, b.alpha = 3.0f;
     std::vector<uint8_t> alone[2], interleaved[2];
@@ -223,18 +223,18 @@ TEST_F(EngineFrames, ContextsOnTwoDevicesInterleavedDrawWhatEachDrawsAlone) {
     EXPECT_EQ(interleaved[0], alone[0]);
     EXPECT_EQ(interleaved[1], alone[1]);
     EXPECT_NE(alone[0], alone[1]);
-    core::destroyHeadlessDevice(second);
+    offline::destroyHeadlessDevice(second);
     for (const std::string& message : second.validationLog->messages())
         ADD_FAILURE() << message;
 }
 
 // Records a frame that is wrong in one way and returns the error's message ("" when nothing was thrown).
-std::string refusal(core::HeadlessDevice& device, const std::function<void(FrameInfo&)>& spoil) {
+std::string refusal(offline::HeadlessDevice& device, const std::function<void(FrameInfo&)>& spoil) {
     EngineImage normal = createEngineImage(device, VK_FORMAT_R16G16B16A16_SFLOAT, kMaxExtent, kInputUsage);
     EngineImage output = createEngineImage(device, VK_FORMAT_R8G8B8A8_UNORM, kMaxExtent, kOutputUsage);
     Context context(contextInfoFor(device, kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM));
     std::string message;
-    core::submitAndWait(device, [&](VkCommandBuffer cmd) {
+    offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
         FrameInfo frame;
         frame.commandBuffer = cmd;
         frame.gbuffer.imageCount = 2;
@@ -337,7 +337,7 @@ TEST_F(EngineFrames, RefusalsNameTheImageAndWhatIsMissing) {
 }
 
 // What the Context constructor refuses, each with the field and the value in the message.
-std::string createRefusal(core::HeadlessDevice& device,
+std::string createRefusal(offline::HeadlessDevice& device,
                           const std::function<void(ContextCreateInfo&)>& spoil) {
     ContextCreateInfo info = contextInfoFor(device, {64, 48}, VK_FORMAT_R8G8B8A8_UNORM);
     spoil(info);
@@ -394,7 +394,7 @@ TEST_F(EngineFrames, ThePassNeedsNoQueueFenceOrCommandPoolEntryPoint) {
     EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, {64, 48}, kOutputUsage);
     {
         Context context(info);
-        core::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
             FrameInfo frame;
             frame.commandBuffer = cmd;
             frame.gbuffer.images[0] = frame.gbuffer.images[1] = asInput(normal, imageStates::discard);
@@ -455,7 +455,7 @@ TEST_F(EngineFrames, ThousandCreateRecordDestroyCyclesLeakNothing) {
         info.allocator = &callbacks;
         {
             Context context(info);
-            core::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
                 FrameInfo frame;
                 frame.commandBuffer = cmd;
                 frame.gbuffer.images[0] = frame.gbuffer.images[1] = asInput(

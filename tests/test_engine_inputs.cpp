@@ -143,7 +143,7 @@ glm::mat4 worldToView() {
     return glm::lookAt(glm::vec3(2, 1, 3), glm::vec3(0), glm::vec3(0, 1, 0));
 }
 
-EngineGBuffer buildGBuffer(core::HeadlessDevice& device, const Layout& layout, const render::HostGBuffer& g) {
+EngineGBuffer buildGBuffer(offline::HeadlessDevice& device, const Layout& layout, const render::HostGBuffer& g) {
     bool octahedral = layout.encoding == NormalEncoding::SignedOctahedral ||
                       layout.encoding == NormalEncoding::UnormOctahedral;
     bool unormEncoding =
@@ -240,7 +240,7 @@ EngineGBuffer buildGBuffer(core::HeadlessDevice& device, const Layout& layout, c
     return e;
 }
 
-void destroyGBuffer(core::HeadlessDevice& device, EngineGBuffer& e) {
+void destroyGBuffer(offline::HeadlessDevice& device, EngineGBuffer& e) {
     for (EngineImage& image : e.images)
         destroyEngineImage(device, image);
     if (e.depth.image.image) destroyEngineImage(device, e.depth);
@@ -301,7 +301,7 @@ protected:
         EngineGBuffer g = buildGBuffer(device(), layout, canonical);
         EngineImage output = createEngineImage(device(), outputFormat, {kSize, kSize}, kOutputUsage);
         Context context(contextInfoFor(device(), {kSize, kSize}, outputFormat));
-        core::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
             FrameInfo frame;
             frame.commandBuffer = cmd;
             frame.gbuffer = g.input;

@@ -1,8 +1,8 @@
 // Files that are not what they claim: each is refused with a message naming the file and the problem.
-#include "io/exr_channels.h"
+#include "offline/io/exr_channels.h"
 
 #include "cli_runner.h"
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "exr_test_files.h"
 
 #include <ImfChannelList.h>

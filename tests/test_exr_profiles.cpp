@@ -1,10 +1,10 @@
 // Every channel profile and file layout decodes to the same G-buffer: files written here with the OpenEXR API
 // in Blender's, Nuke's, Arnold's and our own naming, scanline and tiled, single- and multi-part, half and
 // float, with data windows inside and beyond the display window.
-#include "composite/compositor.h"
+#include "offline/frames/compositor.h"
 
 #include "cli_runner.h"
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "error_message.h"
 #include "exr_test_files.h"
 
@@ -20,17 +20,17 @@
 namespace charcoal::testing {
 namespace {
 
-using composite::Role;
+using exr::Role;
 
-composite::DecodedGBuffer decode(const std::filesystem::path& path,
-                                 const composite::ProfileRequest& request = {},
-                                 const composite::Interpretation& how = {}) {
+exr::DecodedGBuffer decode(const std::filesystem::path& path,
+                                 const exr::ProfileRequest& request = {},
+                                 const exr::Interpretation& how = {}) {
     io::ExrFile file(path, 1);
-    return composite::decodeGBuffer(file, composite::mapChannels(file, request), how);
+    return exr::decodeGBuffer(file, exr::mapChannels(file, request), how);
 }
 
 // Normal, coverage and UV exactly as the scene; intensity within `tolerance` of `intensity(pixel)`.
-void expectScene(const composite::DecodedGBuffer& decoded, float tolerance = 0,
+void expectScene(const exr::DecodedGBuffer& decoded, float tolerance = 0,
                  std::function<float(const ScenePixel&)> intensity = {}) {
     const render::HostGBuffer expected = sceneGBuffer();
     const render::HostGBuffer& g = decoded.gbuffer;
@@ -86,16 +86,16 @@ protected:
 TEST_F(ExrProfiles, BlenderOneViewLayerWithComposite) {
     writeTestExr(dir / "b.exr", {blenderPart({"ViewLayer"}, true)});
     io::ExrFile file(dir / "b.exr", 1);
-    composite::ChannelMapping mapping = composite::mapChannels(file, {});
-    EXPECT_EQ(mapping.profile, composite::Profile::Blender);
+    exr::ChannelMapping mapping = exr::mapChannels(file, {});
+    EXPECT_EQ(mapping.profile, exr::Profile::Blender);
     EXPECT_EQ(mapping.layer, "ViewLayer");
     EXPECT_EQ(mapping[Role::Normal][0]->name, "ViewLayer.Normal.X");
     EXPECT_EQ(mapping[Role::Uv][1]->name, "ViewLayer.UV.V");
     EXPECT_EQ(mapping[Role::Coverage][0]->name, "ViewLayer.Combined.A");
     EXPECT_EQ(mapping[Role::Depth][0]->name, "ViewLayer.Depth.Z");
     // Alpha is 1 everywhere (film not transparent): the zero normals mark the background.
-    composite::DecodedGBuffer decoded = composite::decodeGBuffer(file, mapping, {});
-    EXPECT_EQ(decoded.intensity, composite::IntensitySource::Beauty);
+    exr::DecodedGBuffer decoded = exr::decodeGBuffer(file, mapping, {});
+    EXPECT_EQ(decoded.intensity, exr::IntensitySource::Beauty);
     expectScene(decoded, 1e-6f, beautyLuminance);
 }
 
@@ -105,12 +105,12 @@ TEST_F(ExrProfiles, BlenderTwoViewLayersNeedLayer) {
     EXPECT_NE(message.find("several view layers"), std::string::npos) << message;
     EXPECT_NE(message.find("'ViewLayer', 'ViewLayer.001'"), std::string::npos) << message;
     EXPECT_NE(message.find("--layer"), std::string::npos) << message;
-    composite::ProfileRequest request;
+    exr::ProfileRequest request;
     request.layer = "ViewLayer.001"; // a dotted layer name: the pass and channel are the last two fields
     io::ExrFile file(dir / "b.exr", 1);
-    composite::ChannelMapping mapping = composite::mapChannels(file, request);
+    exr::ChannelMapping mapping = exr::mapChannels(file, request);
     EXPECT_EQ(mapping[Role::Normal][2]->name, "ViewLayer.001.Normal.Z");
-    expectScene(composite::decodeGBuffer(file, mapping, {}), 1e-6f, beautyLuminance);
+    expectScene(exr::decodeGBuffer(file, mapping, {}), 1e-6f, beautyLuminance);
     request.layer = "Nope";
     message = errorOf([&] { decode(dir / "b.exr", request); });
     EXPECT_NE(message.find("no view layer 'Nope'"), std::string::npos) << message;
@@ -121,12 +121,12 @@ TEST_F(ExrProfiles, BlenderOldAndNewDiffuseColourNames) {
         SCOPED_TRACE(pass);
         writeTestExr(dir / "b.exr", {blenderPart({"RenderLayer"}, false, pass)});
         io::ExrFile file(dir / "b.exr", 1);
-        composite::ChannelMapping mapping = composite::mapChannels(file, {});
+        exr::ChannelMapping mapping = exr::mapChannels(file, {});
         ASSERT_TRUE(mapping.has(Role::Albedo));
         EXPECT_EQ(mapping[Role::Albedo][0]->name, "RenderLayer." + pass + ".R");
-        composite::Interpretation how;
-        how.intensity = composite::IntensitySource::Lighting; // beauty / albedo: the shading alone
-        expectScene(composite::decodeGBuffer(file, mapping, how), 2e-3f,
+        exr::Interpretation how;
+        how.intensity = exr::IntensitySource::Lighting; // beauty / albedo: the shading alone
+        expectScene(exr::decodeGBuffer(file, mapping, how), 2e-3f,
                     [](const ScenePixel& p) { return p.intensity; });
     }
 }
@@ -135,11 +135,11 @@ TEST_F(ExrProfiles, NukeNamingHalfAndFloat) {
     for (Imf::PixelType type : {Imf::HALF, Imf::FLOAT}) {
         writeTestExr(dir / "n.exr", {{"", nukeChannels(type, {"red", "green", "blue"})}});
         io::ExrFile file(dir / "n.exr", 1);
-        composite::ChannelMapping mapping = composite::mapChannels(file, {});
-        EXPECT_EQ(mapping.profile, composite::Profile::Nuke);
+        exr::ChannelMapping mapping = exr::mapChannels(file, {});
+        EXPECT_EQ(mapping.profile, exr::Profile::Nuke);
         EXPECT_EQ(mapping[Role::Normal][0]->name, "N.red");
         EXPECT_EQ(mapping[Role::Beauty][1]->name, "G");
-        expectScene(composite::decodeGBuffer(file, mapping, {}), 1e-6f, beautyLuminance);
+        expectScene(exr::decodeGBuffer(file, mapping, {}), 1e-6f, beautyLuminance);
     }
 }
 
@@ -148,11 +148,11 @@ TEST_F(ExrProfiles, ArnoldNamingWithLambertAndChannelOverride) {
                                          normalChannel("N.B", 2), uvChannel("st.x", 0),
                                          uvChannel("st.y", 1),    depthChannel("Z")};
     writeTestExr(dir / "a.exr", {{"", channels}});
-    composite::ProfileRequest request;
-    request.overrides.push_back(composite::parseChannelOverride("uv=st.x,st.y"));
+    exr::ProfileRequest request;
+    request.overrides.push_back(exr::parseChannelOverride("uv=st.x,st.y"));
     // No alpha: coverage from the finite depth; no beauty: Lambert from the normals and the default light.
-    composite::DecodedGBuffer decoded = decode(dir / "a.exr", request);
-    EXPECT_EQ(decoded.intensity, composite::IntensitySource::Lambert);
+    exr::DecodedGBuffer decoded = decode(dir / "a.exr", request);
+    EXPECT_EQ(decoded.intensity, exr::IntensitySource::Lambert);
     expectScene(decoded, 1e-3f, [](const ScenePixel& p) { return p.intensity; });
 }
 
@@ -168,8 +168,8 @@ TEST_F(ExrProfiles, MultiPartChoosesPartsByName) {
     // "A" is in two parts: which one is meant cannot be guessed.
     std::string message = errorOf([&] { decode(dir / "m.exr"); });
     EXPECT_NE(message.find("channel 'A' is in parts 'rgba', 'uv'"), std::string::npos) << message;
-    composite::ProfileRequest request;
-    request.overrides.push_back(composite::parseChannelOverride("coverage=A"));
+    exr::ProfileRequest request;
+    request.overrides.push_back(exr::parseChannelOverride("coverage=A"));
     request.part = "nothere";
     message = errorOf([&] { decode(dir / "m.exr", request); });
     EXPECT_NE(message.find("no part named 'nothere'; its parts are 'rgba', 'N', 'uv'"), std::string::npos)
@@ -199,7 +199,7 @@ TEST_F(ExrProfiles, DataWindowInsideAndBeyondTheDisplayWindow) {
             io::ExrFile file(dir / "d.exr", 1);
             EXPECT_EQ(file.width(), kExrWidth);
             EXPECT_EQ(file.height(), kExrHeight);
-            composite::DecodedGBuffer decoded = decode(dir / "d.exr");
+            exr::DecodedGBuffer decoded = decode(dir / "d.exr");
             // Outside the data window is background; the sphere (13.5..49.5 x 5.5..41.5) is intact.
             expectScene(decoded, 1e-6f, beautyLuminance);
         }
@@ -220,10 +220,10 @@ TEST_F(ExrProfiles, CameraSpaceNormalsUseWorldToCamera) {
         };
     part.attributes = [worldToCamera](Imf::Header& header) { Imf::addWorldToCamera(header, worldToCamera); };
     writeTestExr(dir / "c.exr", {part});
-    composite::Interpretation how;
-    how.normalSpace = composite::NormalSpace::Camera;
-    how.intensity = composite::IntensitySource::Lambert;
-    composite::DecodedGBuffer decoded = decode(dir / "c.exr", {}, how);
+    exr::Interpretation how;
+    how.normalSpace = exr::NormalSpace::Camera;
+    how.intensity = exr::IntensitySource::Lambert;
+    exr::DecodedGBuffer decoded = decode(dir / "c.exr", {}, how);
     const render::HostGBuffer expected = sceneGBuffer();
     for (size_t i = 0; i < expected.normalCoverage.size(); ++i)
         ASSERT_NEAR(decoded.gbuffer.normalCoverage[i], expected.normalCoverage[i], 2e-3f) << "sample " << i;
@@ -256,7 +256,7 @@ TEST_F(ExrProfiles, MissingRolesListFoundMissingAndChannels) {
     writeTestExr(dir / "parts.exr",
                  {{"rgba", {beautyChannel("R", 0), coverageChannel("A")}},
                   {"aovs", {normalChannel("N.X", 0), normalChannel("N.Y", 1), normalChannel("N.Z", 2)}}});
-    composite::ProfileRequest aovs;
+    exr::ProfileRequest aovs;
     aovs.part = "aovs";
     message = errorOf([&] { decode(dir / "parts.exr", aovs); });
     EXPECT_NE(message.find("the channels of part 'aovs' are N.X, N.Y, N.Z."), std::string::npos) << message;
@@ -271,7 +271,7 @@ TEST_F(ExrProfiles, NonFiniteValuesBecomeBackgroundAndAreCounted) {
         return p.coverage > 0 && p.uv[1] > 0.6f ? std::numeric_limits<float>::infinity() : p.normal[1];
     };
     writeTestExr(dir / "nan.exr", {part});
-    composite::DecodedGBuffer decoded = decode(dir / "nan.exr");
+    exr::DecodedGBuffer decoded = decode(dir / "nan.exr");
     EXPECT_GT(decoded.nonFinitePixels, 100u);
     size_t bad = 0;
     for (int y = 0; y < kExrHeight; ++y)
@@ -298,8 +298,8 @@ TEST_F(ExrProfiles, CharcoalProfileIsDetectedByItsAttribute) {
         header.insert("charcoal.light", Imf::V3fAttribute(Imath::V3f(1, 2, 3)));
     };
     writeTestExr(dir / "g.exr", {part});
-    composite::DecodedGBuffer decoded = decode(dir / "g.exr");
-    EXPECT_EQ(decoded.intensity, composite::IntensitySource::Channel);
+    exr::DecodedGBuffer decoded = decode(dir / "g.exr");
+    EXPECT_EQ(decoded.intensity, exr::IntensitySource::Channel);
     EXPECT_EQ(decoded.light, (Vec3{1, 2, 3}));
     expectScene(decoded);
 }

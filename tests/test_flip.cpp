@@ -5,7 +5,7 @@
 // recomputed here in double precision), the extremes of the scale, symmetry and the filters' support.
 #include "image_test_helpers.h"
 
-#include "imagediff/flip.h"
+#include "offline/imagediff/flip.h"
 
 #include <gtest/gtest.h>
 

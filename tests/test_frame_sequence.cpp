@@ -1,13 +1,13 @@
 // Frame patterns and frame lists: what farms and compositors write must parse, anything else must be refused.
-#include "io/frame_sequence.h"
+#include "offline/frames/frame_sequence.h"
 
 #include "cli_runner.h"
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>
 
-namespace charcoal::io {
+namespace charcoal::frames {
 namespace {
 
 TEST(FrameSequence, HashesPadOneDigitEach) {
@@ -93,4 +93,4 @@ TEST(FrameSequence, FindFramesListsTheDirectory) {
 }
 
 } // namespace
-} // namespace charcoal::io
+} // namespace charcoal::frames

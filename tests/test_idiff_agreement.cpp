@@ -4,8 +4,8 @@
 #include "cli_runner.h"
 #include "image_test_helpers.h"
 
-#include "io/exr_image.h"
-#include "io/png.h"
+#include "offline/io/exr_image.h"
+#include "offline/io/png.h"
 
 #include <gtest/gtest.h>
 

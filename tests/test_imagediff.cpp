@@ -2,12 +2,12 @@
 #include "cli_runner.h"
 #include "image_test_helpers.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "error_message.h"
-#include "imagediff/diff.h"
-#include "imagediff/heatmap.h"
-#include "imagediff/metrics.h"
-#include "io/png.h"
+#include "offline/imagediff/diff.h"
+#include "offline/imagediff/heatmap.h"
+#include "offline/imagediff/metrics.h"
+#include "offline/io/png.h"
 
 #include <gtest/gtest.h>
 

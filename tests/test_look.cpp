@@ -1,6 +1,6 @@
 // The seed article's look, asserted as properties of rendered images of the Stanford bunny.
 #include "gpu_test.h"
-#include "render/offline_renderer.h"
+#include "offline/render/offline_renderer.h"
 
 #include <cmath>
 #include <numeric>
@@ -78,7 +78,7 @@ class Look : public GpuTest {
 protected:
     static void SetUpTestSuite() {
         GpuTest::SetUpTestSuite();
-        mesh_ = std::make_unique<gbuffer::Mesh>(gbuffer::loadMesh(kBunny));
+        mesh_ = std::make_unique<raster::Mesh>(raster::loadMesh(kBunny));
     }
     static void TearDownTestSuite() {
         mesh_.reset();
@@ -95,7 +95,7 @@ protected:
     }
 
 private:
-    static inline std::unique_ptr<gbuffer::Mesh> mesh_;
+    static inline std::unique_ptr<raster::Mesh> mesh_;
 };
 
 TEST_F(Look, BackgroundIsTheBarePaper) {

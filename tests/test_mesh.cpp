@@ -1,6 +1,6 @@
-#include "gbuffer/mesh.h"
+#include "offline/raster/mesh.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-namespace charcoal::gbuffer {
+namespace charcoal::raster {
 namespace {
 
 const std::filesystem::path modelDirectory = "/usr/share/glmark2/models";
@@ -262,4 +262,4 @@ TEST(BoundingSphere, ContainsEveryPointAndHandlesNone) {
 }
 
 } // namespace
-} // namespace charcoal::gbuffer
+} // namespace charcoal::raster

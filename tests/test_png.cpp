@@ -1,6 +1,6 @@
-#include "io/png.h"
+#include "offline/io/png.h"
 
-#include "core/error.h"
+#include "charcoal/error.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>

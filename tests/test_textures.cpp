@@ -1,6 +1,6 @@
 // tests/test_textures.cpp — properties of the generated random, contrast-enhanced and paper textures.
-#include "passes/noise_textures.h"
-#include "passes/random.h"
+#include "textures/noise_textures.h"
+#include "textures/random.h"
 
 #include <gtest/gtest.h>
 
@@ -78,7 +78,7 @@ const std::vector<std::function<TextureImage(uint32_t)>>& generators() {
 } // namespace
 
 TEST(Textures, RngIsDeterministicAndFloatInUnitInterval) {
-    charcoal::Pcg32 a(42, 7), b(42, 7), c(43, 7), d(42, 8);
+    charcoal::textures::Pcg32 a(42, 7), b(42, 7), c(43, 7), d(42, 8);
     bool differsSeed = false, differsStream = false;
     for (int i = 0; i < 1000; ++i) {
         const uint32_t va = a.nextU32();

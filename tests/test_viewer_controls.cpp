@@ -1,4 +1,4 @@
-// What charcoal_viewer's mouse and keys do (samples/viewer/controls.h): no window, only the event -> view
+// What charcoal_viewer's mouse and keys do (tools/viewer/controls.h): no window, only the event -> view
 // mapping the frame loop applies once per frame.
 #include "controls.h"
 
@@ -53,7 +53,7 @@ TEST(ViewerControls, WheelZoomStartsFromTheFittedDistanceAndStaysOutsideTheModel
     InputEvents wheel;
     wheel.scroll = 1;
     apply(wheel, view);
-    EXPECT_NEAR(view.camera.distance, gbuffer::fitDistance(view.camera.fovYDegrees, kAspect) * 0.9f, 1e-3f);
+    EXPECT_NEAR(view.camera.distance, raster::fitDistance(view.camera.fovYDegrees, kAspect) * 0.9f, 1e-3f);
     wheel.scroll = 100;
     apply(wheel, view);
     EXPECT_FLOAT_EQ(view.camera.distance, 1.05f);

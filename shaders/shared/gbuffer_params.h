@@ -1,5 +1,5 @@
 // The raster G-buffer pass's push constants and attachment locations, shared by GLSL and C++ (see
-// gbuffer/raster_pass.cpp). The attachment encodings are the G-buffer contract of docs/gbuffer.md.
+// offline/raster/raster_pass.cpp). The attachment encodings are the G-buffer contract of docs/gbuffer.md.
 #ifndef CHARCOAL_SHADERS_SHARED_GBUFFER_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_GBUFFER_PARAMS_H
 

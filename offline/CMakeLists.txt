@@ -1,0 +1,46 @@
+# The offline layer: what the command line, the viewer, the benchmarks and the tests share, and what an
+# engine never links. It owns Vulkan devices (device/), rasterizes meshes into the G-buffer (raster/),
+# reads and writes PNG and EXR files (io/), gives EXR channels their G-buffer meaning (exr/), runs frame
+# sequences through decode -> GPU -> encode (frames/), drives the public charcoal::Context on a device it
+# owns (render/) and compares images (imagediff/). Not installed; its targets reach the library's
+# internals through the source root.
+add_library(charcoal_internal INTERFACE)
+target_include_directories(charcoal_internal INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(charcoal_internal INTERFACE charcoal charcoal_settings glm::glm)
+
+# Devices the tools own: the headless one, and (for the viewer alone) one that presents to a window.
+add_library(charcoal_device STATIC device/headless_device.cpp)
+target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_DL_LIBS})
+
+add_library(charcoal_raster STATIC raster/camera.cpp raster/mesh.cpp raster/raster_pass.cpp)
+charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag)
+target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE assimp::assimp)
+
+add_library(charcoal_io STATIC io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp io/exr_writer.cpp)
+target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE PNG::PNG)
+
+add_library(charcoal_render STATIC render/offline_renderer.cpp)
+target_link_libraries(charcoal_render PUBLIC charcoal_device charcoal_raster charcoal_io)
+
+# EXR channels as G-buffer roles: the profile table, Blender's names, our own profile, the decoding.
+add_library(charcoal_exr STATIC
+    exr/blender_names.cpp
+    exr/channel_profiles.cpp
+    exr/charcoal_profile.cpp
+    exr/gbuffer_from_exr.cpp
+    )
+target_link_libraries(charcoal_exr PUBLIC charcoal_render)
+
+# Frame sequences: patterns and lists, the bounded decode/GPU/encode pipeline, compositing one frame.
+add_library(charcoal_frames STATIC frames/compositor.cpp frames/frame_sequence.cpp)
+target_link_libraries(charcoal_frames PUBLIC charcoal_exr Threads::Threads)
+
+# Image comparison for `charcoal diff` and the golden-image tests: numeric metrics, FLIP, heat maps.
+add_library(charcoal_imagediff STATIC
+    imagediff/diff.cpp
+    imagediff/flip.cpp
+    imagediff/heatmap.cpp
+    imagediff/image.cpp
+    imagediff/metrics.cpp
+    imagediff/report.cpp)
+target_link_libraries(charcoal_imagediff PUBLIC charcoal_internal charcoal_io PRIVATE PNG::PNG)

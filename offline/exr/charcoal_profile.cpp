@@ -1,0 +1,80 @@
+#include "offline/exr/charcoal_profile.h"
+
+#include "charcoal/error.h"
+#include "charcoal/version.h"
+#include "offline/raster/raster_pass.h"
+
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
+#include <ImfVecAttribute.h>
+
+namespace charcoal::exr {
+namespace {
+
+// Half samples are exact only while the raster G-buffer is half: revisit the default if it ever widens.
+static_assert(raster::kNormalCoverageFormat == VK_FORMAT_R16G16B16A16_SFLOAT &&
+                  raster::kIntensityUvFormat == VK_FORMAT_R16G16B16A16_SFLOAT,
+              "the charcoal profile's half samples assume an RGBA16F raster G-buffer");
+
+// glm and Imath agree on memory order here: glm's m[column][row] of the column-vector matrix is Imath's
+// m[row][column] of the row-vector one.
+Imath::M44f toImath(const glm::mat4& m) {
+    Imath::M44f out;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            out[i][j] = m[i][j];
+    return out;
+}
+
+} // namespace
+
+const char* charcoalVersion() {
+    return versionString();
+}
+
+Imath::M44f exrWorldToCamera(const raster::Camera& camera) {
+    // Our view space is right-handed looking down -z; OpenEXR's camera space looks down +z.
+    glm::mat4 flipZ(1.0f);
+    flipZ[2][2] = -1.0f;
+    return toImath(flipZ * camera.view);
+}
+
+Imath::M44f exrWorldToNDC(const raster::Camera& camera) {
+    // Vulkan clip space has x right and y down in [-1, 1] (the projection flips y); OpenEXR's NDC is [0, 1].
+    glm::mat4 toUnit(1.0f);
+    toUnit[0][0] = 0.5f;
+    toUnit[1][1] = 0.5f;
+    toUnit[3][0] = 0.5f;
+    toUnit[3][1] = 0.5f;
+    return toImath(toUnit * camera.projection * camera.view);
+}
+
+void writeGBufferExr(const std::filesystem::path& path, const render::HostGBuffer& gbuffer,
+                     const raster::Camera& camera, Vec3 light, const GBufferExrOptions& options) {
+    Imf::Header header = io::outputHeader(int(gbuffer.width), int(gbuffer.height), options.compression);
+    header.insert(kProfileAttribute, Imf::StringAttribute(kProfileVersion));
+    header.insert(kVersionAttribute, Imf::StringAttribute(charcoalVersion()));
+    header.insert(kLightAttribute, Imf::V3fAttribute(Imath::V3f(light.x, light.y, light.z)));
+    header.insert(kNormalSpaceAttribute, Imf::StringAttribute("world"));
+    Imf::addWorldToCamera(header, exrWorldToCamera(camera));
+    Imf::addWorldToNDC(header, exrWorldToNDC(camera));
+
+    const size_t xStride = 4 * sizeof(float), yStride = xStride * gbuffer.width;
+    auto channel = [&](const char* name, const std::vector<float>& image, int component) {
+        return io::OutputChannel{name,
+                                 options.sampleType,
+                                 io::SampleType::Float,
+                                 reinterpret_cast<const char*>(image.data() + component),
+                                 xStride,
+                                 yStride};
+    };
+    const io::OutputChannel channels[] = {
+        channel("N.X", gbuffer.normalCoverage, 0),    channel("N.Y", gbuffer.normalCoverage, 1),
+        channel("N.Z", gbuffer.normalCoverage, 2),    channel("A", gbuffer.normalCoverage, 3),
+        channel("intensity", gbuffer.intensityUv, 0), channel("uv.U", gbuffer.intensityUv, 1),
+        channel("uv.V", gbuffer.intensityUv, 2),
+    };
+    io::writeExr(path, header, channels, options.threads);
+}
+
+} // namespace charcoal::exr

@@ -1,0 +1,245 @@
+#include "offline/exr/gbuffer_from_exr.h"
+
+#include "offline/exr/charcoal_profile.h"
+#include "charcoal/error.h"
+
+#include <ImfStandardAttributes.h>
+#include <ImfVecAttribute.h>
+
+#include <cmath>
+#include <limits>
+
+namespace charcoal::exr {
+namespace {
+
+// Depth at or beyond this is "no surface": Blender initialises its depth pass to 10e10, and Cycles writes
+// exactly 1e10 where no sample hit (tests/data/blender/cycles_multilayer.exr).
+constexpr float kBackgroundDepth = 1e10f;
+
+struct Scratch {
+    std::vector<float> beauty; // RGB
+    std::vector<float> albedo; // RGB
+    std::vector<float> depth;
+};
+
+bool finite3(const float* v) {
+    return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+float luminance(const float* rgb) {
+    return 0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2];
+}
+
+float saturate(float v) {
+    return v < 0 ? 0 : v > 1 ? 1 : v;
+}
+
+Vec3 normalized(Vec3 v) {
+    float length = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    return length > 0 ? Vec3{v.x / length, v.y / length, v.z / length} : v;
+}
+
+// n_world = M3 * n_camera (column form) undoes p_camera = p_world * M for normals, scale included.
+void cameraToWorld(const Matrix44& m, float* n) {
+    float x = n[0], y = n[1], z = n[2];
+    float wx = m[0] * x + m[1] * y + m[2] * z;
+    float wy = m[4] * x + m[5] * y + m[6] * z;
+    float wz = m[8] * x + m[9] * y + m[10] * z;
+    float length = std::sqrt(wx * wx + wy * wy + wz * wz);
+    if (length > 0) wx /= length, wy /= length, wz /= length;
+    n[0] = wx, n[1] = wy, n[2] = wz;
+}
+
+Matrix44 cameraMatrix(const io::ExrFile& file, int part, const Interpretation& how) {
+    if (how.worldToCamera) return *how.worldToCamera;
+    const Imf::Header& header = file.header(part);
+    if (!Imf::hasWorldToCamera(header))
+        throw Error(
+            "input '" + file.path().string() +
+            "': --normal-space camera needs the camera: the file has no worldToCamera attribute, give "
+            "its 16 values with --camera M00,M01,...,M33");
+    const Imath::M44f& m = Imf::worldToCamera(header);
+    Matrix44 out;
+    for (int row = 0; row < 4; ++row)
+        for (int column = 0; column < 4; ++column)
+            out[size_t(row * 4 + column)] = m[row][column];
+    return out;
+}
+
+// Adds targets that scatter a role's components into interleaved floats.
+void addTargets(std::vector<io::ChannelTarget>& targets, const std::vector<const io::ExrChannel*>& channels,
+                float* base, size_t components, size_t width, double fill) {
+    for (size_t i = 0; i < channels.size(); ++i)
+        targets.push_back({channels[i], io::SampleType::Float, reinterpret_cast<char*>(base + i),
+                           components * sizeof(float), components * sizeof(float) * width, fill});
+}
+
+} // namespace
+
+const char* intensitySourceName(IntensitySource source) {
+    switch (source) {
+    case IntensitySource::Auto:
+        return "auto";
+    case IntensitySource::Channel:
+        return "channel";
+    case IntensitySource::Beauty:
+        return "beauty";
+    case IntensitySource::Lighting:
+        return "lighting";
+    case IntensitySource::Lambert:
+        return "lambert";
+    }
+    return "?";
+}
+
+IntensitySource parseIntensitySource(const std::string& name) {
+    for (IntensitySource s : {IntensitySource::Auto, IntensitySource::Channel, IntensitySource::Beauty,
+                              IntensitySource::Lighting, IntensitySource::Lambert})
+        if (name == intensitySourceName(s)) return s;
+    throw Error("--intensity '" + name + "': expected auto, channel, beauty, lighting or lambert");
+}
+
+NormalSpace parseNormalSpace(const std::string& name) {
+    if (name == "world") return NormalSpace::World;
+    if (name == "camera") return NormalSpace::Camera;
+    throw Error("--normal-space '" + name + "': expected world or camera");
+}
+
+IntensitySource resolveIntensity(const ChannelMapping& mapping, IntensitySource requested) {
+    if (requested != IntensitySource::Auto) return requested;
+    if (mapping.has(Role::Intensity)) return IntensitySource::Channel;
+    if (mapping.has(Role::Beauty)) return IntensitySource::Beauty;
+    return IntensitySource::Lambert;
+}
+
+std::vector<Role> requiredRoles(const ChannelMapping& mapping, const Interpretation& how) {
+    std::vector<Role> roles = {Role::Uv};
+    // Coverage comes from alpha, else from depth: ask for alpha only when neither is there.
+    if (!mapping.has(Role::Depth)) roles.push_back(Role::Coverage);
+    switch (resolveIntensity(mapping, how.intensity)) {
+    case IntensitySource::Channel:
+        roles.push_back(Role::Intensity);
+        break;
+    case IntensitySource::Beauty:
+        roles.push_back(Role::Beauty);
+        break;
+    case IntensitySource::Lighting:
+        roles.insert(roles.end(), {Role::Beauty, Role::Albedo});
+        break;
+    default:
+        roles.push_back(Role::Normal);
+        break;
+    }
+    return roles;
+}
+
+std::optional<Vec3> fileLight(const io::ExrFile& file) {
+    const auto* light = file.header(0).findTypedAttribute<Imf::V3fAttribute>(kLightAttribute);
+    if (!light) return std::nullopt;
+    return Vec3{light->value().x, light->value().y, light->value().z};
+}
+
+DecodedGBuffer decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
+                             const Interpretation& how, io::BufferPool* pool) {
+    std::vector<Role> required = requiredRoles(mapping, how);
+    requireRoles(file, mapping, required, "roles the charcoal pass needs");
+    DecodedGBuffer out;
+    out.intensity = resolveIntensity(mapping, how.intensity);
+    out.light = how.light ? *how.light : fileLight(file).value_or(Params{}.light);
+    const size_t width = size_t(file.width()), height = size_t(file.height()), pixels = width * height;
+    io::BufferPool local(0);
+    io::BufferPool& buffers = pool ? *pool : local;
+    render::HostGBuffer& g = out.gbuffer;
+    g.width = uint32_t(width);
+    g.height = uint32_t(height);
+    // Recycled buffers hold the previous frame: every sample is written below, by the read or the loop.
+    g.normalCoverage = buffers.take(pixels * 4);
+    g.intensityUv = buffers.take(pixels * 4);
+    g.hasIntensity = true;
+
+    const bool useBeauty =
+        out.intensity == IntensitySource::Beauty || out.intensity == IntensitySource::Lighting;
+    const bool useAlbedo = out.intensity == IntensitySource::Lighting;
+    const bool useDepth = !mapping.has(Role::Coverage);
+    const bool useNormal = mapping.has(Role::Normal);
+    const bool useUv = mapping.has(Role::Uv);
+    Scratch scratch;
+    std::vector<io::ChannelTarget> targets;
+    addTargets(targets, mapping[Role::Normal], g.normalCoverage.data(), 4, width, 0);
+    addTargets(targets, mapping[Role::Coverage], g.normalCoverage.data() + 3, 4, width, 0);
+    addTargets(targets, mapping[Role::Uv], g.intensityUv.data() + 1, 4, width, 0);
+    if (out.intensity == IntensitySource::Channel)
+        addTargets(targets, mapping[Role::Intensity], g.intensityUv.data(), 4, width, 0);
+    if (useBeauty) {
+        scratch.beauty = buffers.take(pixels * 3);
+        addTargets(targets, mapping[Role::Beauty], scratch.beauty.data(), 3, width, 0);
+    }
+    if (useAlbedo) {
+        scratch.albedo = buffers.take(pixels * 3);
+        addTargets(targets, mapping[Role::Albedo], scratch.albedo.data(), 3, width, 0);
+    }
+    if (useDepth) {
+        scratch.depth = buffers.take(pixels);
+        addTargets(targets, mapping[Role::Depth], scratch.depth.data(), 1, width,
+                   std::numeric_limits<float>::infinity());
+    }
+    file.read(targets);
+
+    const bool camera = how.normalSpace == NormalSpace::Camera && useNormal;
+    const Matrix44 worldToCamera =
+        camera ? cameraMatrix(file, mapping[Role::Normal].front()->part, how) : Matrix44{};
+    const Vec3 light = normalized(out.light);
+    const float exposure = std::exp2(how.exposure);
+    for (size_t p = 0; p < pixels; ++p) {
+        float* nc = &g.normalCoverage[p * 4];
+        float* iuv = &g.intensityUv[p * 4];
+        if (!useNormal) nc[0] = nc[1] = nc[2] = 0;
+        if (!useUv) iuv[1] = iuv[2] = 0;
+        iuv[3] = 0;
+        if (out.intensity != IntensitySource::Channel) iuv[0] = 0;
+        bool finite = finite3(nc) && std::isfinite(nc[3]) && std::isfinite(iuv[0]) && std::isfinite(iuv[1]) &&
+                      std::isfinite(iuv[2]);
+        if (useDepth) {
+            const float depth = scratch.depth[p];
+            finite = finite && !std::isnan(depth);
+            nc[3] = (std::isfinite(depth) && depth > 0 && depth < kBackgroundDepth) ? 1.0f : 0.0f;
+        }
+        const float* beauty = useBeauty ? &scratch.beauty[p * 3] : nullptr;
+        const float* albedo = useAlbedo ? &scratch.albedo[p * 3] : nullptr;
+        if (beauty) finite = finite && finite3(beauty);
+        if (albedo) finite = finite && finite3(albedo);
+        if (!finite) ++out.nonFinitePixels;
+        if (!finite || (useNormal && nc[0] == 0 && nc[1] == 0 && nc[2] == 0)) {
+            std::fill(nc, nc + 4, 0.0f);
+            std::fill(iuv, iuv + 4, 0.0f);
+            continue;
+        }
+        if (camera) cameraToWorld(worldToCamera, nc);
+        switch (out.intensity) {
+        case IntensitySource::Channel:
+            break;
+        case IntensitySource::Beauty: {
+            float y = luminance(beauty) * exposure;
+            if (mapping.has(Role::Coverage) && nc[3] > 0) y /= nc[3];
+            iuv[0] = saturate(y);
+            break;
+        }
+        case IntensitySource::Lighting: {
+            float a = luminance(albedo);
+            iuv[0] = saturate(luminance(beauty) * exposure / (a > 1e-6f ? a : 1.0f));
+            break;
+        }
+        default: {
+            Vec3 n = normalized({nc[0], nc[1], nc[2]});
+            iuv[0] = saturate(n.x * light.x + n.y * light.y + n.z * light.z);
+            break;
+        }
+        }
+    }
+    buffers.give(std::move(scratch.beauty));
+    buffers.give(std::move(scratch.albedo));
+    buffers.give(std::move(scratch.depth));
+    return out;
+}
+
+} // namespace charcoal::exr

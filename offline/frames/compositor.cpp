@@ -1,0 +1,176 @@
+#include "offline/frames/compositor.h"
+
+#include "offline/exr/charcoal_profile.h"
+#include "charcoal/error.h"
+#include "offline/io/atomic_file.h"
+#include "offline/io/png.h"
+
+#include <ImfStringAttribute.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace charcoal::frames {
+namespace {
+
+constexpr const char* kDrawingChannels[] = {"R", "G", "B", "A"};
+
+uint16_t linearToSrgb16(float linear) {
+    float v = linear <= 0 ? 0 : linear >= 1 ? 1 : linear;
+    float srgb = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+    return uint16_t(std::lround(srgb * 65535.0f));
+}
+
+// Every channel of the input, under a name unique in the output: the drawing's R G B A keep theirs.
+std::vector<PassthroughPlane> readPassthrough(const io::ExrFile& file) {
+    std::map<std::string, int> uses;
+    for (const io::ExrChannel& channel : file.channels())
+        ++uses[channel.name];
+    std::set<std::string> taken(std::begin(kDrawingChannels), std::end(kDrawingChannels));
+    std::vector<PassthroughPlane> planes;
+    std::vector<io::ChannelTarget> targets;
+    const size_t pixels = size_t(file.width()) * size_t(file.height());
+    planes.reserve(file.channels().size());
+    for (const io::ExrChannel& channel : file.channels()) {
+        std::string name = channel.name;
+        if (uses[name] > 1)
+            name = (file.partName(channel.part).empty() ? "part" + std::to_string(channel.part)
+                                                        : file.partName(channel.part)) +
+                   "." + name;
+        while (taken.count(name))
+            name = "source." + name;
+        taken.insert(name);
+        const size_t bytes = io::sampleBytes(channel.type);
+        planes.push_back({name, channel.type, std::vector<char>(pixels * bytes)});
+        targets.push_back(
+            {&channel, channel.type, planes.back().samples.data(), bytes, bytes * size_t(file.width()), 0});
+    }
+    file.read(targets);
+    return planes;
+}
+
+std::string describe(const exr::ChannelMapping& mapping, exr::IntensitySource intensity) {
+    std::string text = std::string(exr::profileName(mapping.profile)) + " profile";
+    if (!mapping.layer.empty()) text += ", view layer '" + mapping.layer + "'";
+    return text + ", intensity from " + exr::intensitySourceName(intensity);
+}
+
+} // namespace
+
+OutputFormat outputFormat(const std::filesystem::path& output, int bitDepth, io::SampleType exrType) {
+    std::string extension = output.extension().string();
+    for (char& c : extension)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (extension == ".png") {
+        if (bitDepth != 8 && bitDepth != 16)
+            throw Error("--bit-depth " + std::to_string(bitDepth) + ": PNG outputs are 8 or 16 bits");
+        return bitDepth == 8 ? OutputFormat::Png8 : OutputFormat::Png16;
+    }
+    if (extension == ".exr")
+        return exrType == io::SampleType::Float ? OutputFormat::ExrFloat : OutputFormat::ExrHalf;
+    throw Error(
+        "output '" + output.string() + "' has " +
+        (extension.empty() ? std::string("no extension") : "the unknown extension '" + extension + "'") +
+        ": expected .png (sRGB) or .exr (linear)");
+}
+
+bool isExr(OutputFormat format) {
+    return format == OutputFormat::ExrHalf || format == OutputFormat::ExrFloat;
+}
+
+std::string checkInput(const std::filesystem::path& input, const CompositeSettings& settings) {
+    io::ExrFile file(input, settings.threads);
+    exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
+                 "roles the charcoal pass needs");
+    return describe(mapping, exr::resolveIntensity(mapping, settings.interpretation.intensity));
+}
+
+DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSettings& settings,
+                         io::BufferPool* pool) {
+    io::ExrFile file(input, settings.threads);
+    exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    DecodedFrame frame;
+    frame.gbuffer = exr::decodeGBuffer(file, mapping, settings.interpretation, pool);
+    if (isExr(settings.format)) {
+        frame.header = file.header(mapping.primaryPart());
+        if (settings.passthrough) frame.passthrough = readPassthrough(file);
+    }
+    return frame;
+}
+
+FrameRenderer::FrameRenderer(offline::HeadlessDevice& device, OutputFormat format)
+    : device_(device), format_(format) {
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+RenderedFrame FrameRenderer::render(DecodedFrame& frame, const Params& params, io::BufferPool* pool) {
+    const render::HostGBuffer& g = frame.gbuffer.gbuffer;
+    const uint32_t limit = device_.device.limits.maxImageDimension2D;
+    if (g.width > limit || g.height > limit)
+        throw Error("frame of " + std::to_string(g.width) + "x" + std::to_string(g.height) +
+                    " exceeds the device's limit of " + std::to_string(limit) + " pixels per side");
+    if (!renderer_ || g.width > maxExtent_.width || g.height > maxExtent_.height) {
+        renderer_.reset();
+        maxExtent_ = {std::max(maxExtent_.width, g.width), std::max(maxExtent_.height, g.height)};
+        auto encoding = format_ == OutputFormat::Png8 ? render::OutputEncoding::Srgb8
+                                                      : render::OutputEncoding::LinearHalf;
+        renderer_ = std::make_unique<render::OfflineRenderer>(device_, maxExtent_, encoding);
+    }
+    Params withLight = params;
+    withLight.light = frame.gbuffer.light;
+    RenderedFrame out;
+    out.image = renderer_->renderGBuffer(g, withLight);
+    if (pool) {
+        pool->give(std::move(frame.gbuffer.gbuffer.normalCoverage));
+        pool->give(std::move(frame.gbuffer.gbuffer.intensityUv));
+    }
+    out.header = std::move(frame.header);
+    out.passthrough = std::move(frame.passthrough);
+    return out;
+}
+
+void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
+                 const CompositeSettings& settings) {
+    render::RenderedImage& image = frame.image;
+    const size_t pixels = size_t(image.width) * image.height;
+    io::writeAtomically(output, [&](const std::filesystem::path& temp) {
+        switch (settings.format) {
+        case OutputFormat::Png8:
+            io::writePng(temp, {image.width, image.height, std::move(image.rgba8)});
+            break;
+        case OutputFormat::Png16: {
+            io::ImageRgba16 png{image.width, image.height, std::vector<uint16_t>(pixels * 4)};
+            for (size_t i = 0; i < pixels * 4; ++i)
+                png.pixels[i] = i % 4 == 3 ? uint16_t(65535) : linearToSrgb16(image.rgbaLinear[i]);
+            io::writePng16(temp, png);
+            break;
+        }
+        default: {
+            // The input's own identity as a G-buffer does not describe a drawing.
+            const std::string drop[] = {exr::kProfileAttribute, exr::kLightAttribute, exr::kNormalSpaceAttribute};
+            Imf::Header header = io::outputHeader(int(image.width), int(image.height), settings.compression,
+                                                  frame.header ? &*frame.header : nullptr, drop);
+            header.insert(exr::kVersionAttribute, Imf::StringAttribute(exr::charcoalVersion()));
+            const io::SampleType type =
+                settings.format == OutputFormat::ExrFloat ? io::SampleType::Float : io::SampleType::Half;
+            std::vector<io::OutputChannel> channels;
+            for (int c = 0; c < 4; ++c)
+                channels.push_back({kDrawingChannels[c], type, io::SampleType::Float,
+                                    reinterpret_cast<const char*>(image.rgbaLinear.data() + c),
+                                    4 * sizeof(float), 4 * sizeof(float) * image.width});
+            for (const PassthroughPlane& plane : frame.passthrough) {
+                const size_t bytes = io::sampleBytes(plane.type);
+                channels.push_back(
+                    {plane.name, plane.type, plane.type, plane.samples.data(), bytes, bytes * image.width});
+            }
+            io::writeExr(temp, header, channels, settings.threads);
+            break;
+        }
+        }
+    });
+}
+
+} // namespace charcoal::frames

@@ -1,0 +1,96 @@
+// offline/frames/compositor.h — the three steps of compositing one frame, as the pipeline runs them:
+//   decodeFrame   (decode threads)  EXR file -> host G-buffer, plus what an EXR output keeps of the input
+//   FrameRenderer (GPU thread)      host G-buffer -> drawing, on an OfflineRenderer it owns
+//   encodeFrame   (encode threads)  drawing -> PNG or EXR, written atomically
+// Each step depends only on its frame's input and the settings, so any subset of frames run in any process
+// gives the same bytes per frame.
+#pragma once
+
+#include "charcoal/params.h"
+#include "offline/exr/channel_profiles.h"
+#include "offline/exr/gbuffer_from_exr.h"
+#include "offline/device/headless_device.h"
+#include "offline/io/exr_writer.h"
+#include "offline/render/offline_renderer.h"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace charcoal::frames {
+
+enum class OutputFormat {
+    Png8,     // 8-bit sRGB PNG: the pass's RGBA8 sRGB output as it is
+    Png16,    // 16-bit sRGB PNG, encoded from the pass's half-float linear output
+    ExrHalf,  // linear half EXR: the pass's RGBA16F output as it is
+    ExrFloat, // linear float EXR: the same values widened (no extra precision)
+};
+
+// From the output's extension (.png, .exr) and the bit depth / EXR sample type asked for. Throws
+// charcoal::Error naming the path for any other extension, or bitDepth other than 8 / 16.
+OutputFormat outputFormat(const std::filesystem::path& output, int bitDepth, io::SampleType exrType);
+bool isExr(OutputFormat format);
+
+struct CompositeSettings {
+    exr::ProfileRequest profile;
+    exr::Interpretation interpretation;
+    Params params; // light replaced per frame by the one decoding chose (see Interpretation)
+    OutputFormat format = OutputFormat::Png8;
+    Imf::Compression compression = Imf::ZIP_COMPRESSION; // EXR outputs
+    bool passthrough = false; // EXR outputs: copy every input channel next to the drawing
+    int threads = 1;          // OpenEXR threads per file
+};
+
+// One input channel copied to the output as it is (its own sample type), one sample per display pixel.
+struct PassthroughPlane {
+    std::string name; // the output name: the input's, or "source.<name>" when it clashes with the drawing
+    io::SampleType type = io::SampleType::Half;
+    std::vector<char> samples;
+};
+
+struct DecodedFrame {
+    exr::DecodedGBuffer gbuffer;
+    std::optional<Imf::Header> header; // EXR outputs: the input part whose attributes are kept
+    std::vector<PassthroughPlane> passthrough;
+};
+
+struct RenderedFrame {
+    render::RenderedImage image;
+    std::optional<Imf::Header> header;
+    std::vector<PassthroughPlane> passthrough;
+};
+
+// Throws charcoal::Error naming the file for anything wrong with it (see ExrFile, mapChannels,
+// decodeGBuffer). Buffers come from `pool` when given; FrameRenderer::render hands them back.
+DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSettings& settings,
+                         io::BufferPool* pool = nullptr);
+
+// Maps the input's channels and checks the roles without decoding pixels: the early check a command makes
+// before starting the GPU. Returns the mapping's one-line description, e.g. "blender profile, view layer
+// 'ViewLayer', intensity from beauty".
+std::string checkInput(const std::filesystem::path& input, const CompositeSettings& settings);
+
+// Owns the OfflineRenderer; recreates it when a frame is larger than any before (sequences rarely change
+// size, and a fixed maximum would waste memory on small shots).
+class FrameRenderer {
+public:
+    FrameRenderer(offline::HeadlessDevice& device, OutputFormat format);
+    ~FrameRenderer();
+    // Throws charcoal::Error when the frame exceeds the device's image size limit. The frame's G-buffer
+    // goes back to `pool` (when given) once uploaded.
+    RenderedFrame render(DecodedFrame& frame, const Params& params, io::BufferPool* pool = nullptr);
+
+private:
+    offline::HeadlessDevice& device_;
+    OutputFormat format_;
+    VkExtent2D maxExtent_{0, 0};
+    std::unique_ptr<render::OfflineRenderer> renderer_;
+};
+
+// Writes the output atomically (temporary file, then rename). Throws charcoal::Error naming the file.
+void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
+                 const CompositeSettings& settings);
+
+} // namespace charcoal::frames

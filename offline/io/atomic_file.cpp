@@ -1,0 +1,183 @@
+#include "offline/io/atomic_file.h"
+
+#include "charcoal/error.h"
+
+#include <atomic>
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <system_error>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+namespace charcoal::io {
+namespace {
+
+std::string quoted(const std::filesystem::path& path) {
+    return "'" + path.string() + "'";
+}
+
+std::filesystem::path directoryOf(const std::filesystem::path& path) {
+    const std::filesystem::path parent = path.parent_path();
+    return parent.empty() ? std::filesystem::path(".") : parent;
+}
+
+void requireFileName(const std::filesystem::path& path) {
+    const std::filesystem::path name = path.filename();
+    if (name.empty() || name == "." || name == "..")
+        throw Error("cannot write " + quoted(path) + ": it names a directory, expected a file path");
+}
+
+// Creates the temporary file exclusively, so two writers (or a stale file left by a crashed process whose
+// pid was reused) never share one; on a clash the next number is tried.
+std::filesystem::path reserveTemporary(const std::filesystem::path& path) {
+    // Process-wide on purpose: uniqueness must hold across every caller in the process, and an atomic
+    // counter is the smallest state that guarantees it.
+    static std::atomic<uint64_t> counter{0};
+    // Stay under the 255-byte file-name limit however long the output's name is.
+    const std::string name = path.filename().string().substr(0, 200);
+    const std::filesystem::path directory = directoryOf(path);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const std::filesystem::path temporary =
+            directory / ("." + name + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+        const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            ::close(fd);
+            return temporary;
+        }
+        if (errno != EEXIST)
+            throw Error("cannot write " + quoted(path) + ": cannot create a temporary file in directory " +
+                        quoted(directory) + ": " + std::strerror(errno));
+    }
+    throw Error("cannot write " + quoted(path) + ": no free temporary file name in directory " +
+                quoted(directory));
+}
+
+// Without this a crash right after the rename could leave the new name pointing at unwritten blocks.
+void syncFile(const std::filesystem::path& path, const std::filesystem::path& temporary) {
+    const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        throw Error("cannot write " + quoted(path) + ": the temporary file " + quoted(temporary) +
+                    " is gone: " + std::strerror(errno));
+    const int result = ::fsync(fd);
+    const int error = errno;
+    ::close(fd);
+    if (result != 0) throw Error("cannot write " + quoted(path) + ": fsync failed: " + std::strerror(error));
+}
+
+// Makes the rename itself durable. Best effort: some file systems refuse fsync on directories, and the
+// output is already complete and in place.
+void syncDirectory(const std::filesystem::path& directory) {
+    const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
+}
+
+// The temporary files being written, for the signal handler of removeTemporariesOnSignal(): a handler can
+// reach no other state, so this is the one process-wide table in the project. Fixed slots of fixed-size
+// paths claimed with atomics: the handler only reads them and calls unlink(), which is async-signal-safe.
+// Zero-initialised at load time, so it exists before any handler can run.
+struct PendingTemporaries {
+    static constexpr size_t kSlots = 64;
+    static constexpr size_t kPathBytes = 4096;
+    enum : int { kFree = 0, kClaimed = 1, kReady = 2 };
+    std::atomic<int> state[kSlots];
+    char path[kSlots][kPathBytes];
+};
+PendingTemporaries pendingTemporaries;
+
+// Registers a temporary file for the lifetime of the object. Best effort: a path too long for a slot, or
+// more concurrent writes than slots, just goes unregistered (a signal would then leave that file).
+class PendingTemporary {
+public:
+    explicit PendingTemporary(const std::filesystem::path& path) {
+        const std::string& text = path.native();
+        if (text.size() >= PendingTemporaries::kPathBytes) return;
+        for (size_t i = 0; i < PendingTemporaries::kSlots; ++i) {
+            int expected = PendingTemporaries::kFree;
+            if (!pendingTemporaries.state[i].compare_exchange_strong(expected, PendingTemporaries::kClaimed))
+                continue;
+            std::memcpy(pendingTemporaries.path[i], text.c_str(), text.size() + 1);
+            pendingTemporaries.state[i].store(PendingTemporaries::kReady, std::memory_order_release);
+            slot_ = int(i);
+            return;
+        }
+    }
+    ~PendingTemporary() {
+        if (slot_ >= 0) pendingTemporaries.state[slot_].store(PendingTemporaries::kFree);
+    }
+    PendingTemporary(const PendingTemporary&) = delete;
+    PendingTemporary& operator=(const PendingTemporary&) = delete;
+
+private:
+    int slot_ = -1;
+};
+
+extern "C" void removeTemporariesAndDie(int signal) {
+    for (size_t i = 0; i < PendingTemporaries::kSlots; ++i)
+        if (pendingTemporaries.state[i].load(std::memory_order_acquire) == PendingTemporaries::kReady)
+            ::unlink(pendingTemporaries.path[i]);
+    // Die of the signal itself, so the parent (a shell, a farm scheduler) sees how the run ended.
+    ::signal(signal, SIG_DFL);
+    ::raise(signal);
+}
+
+} // namespace
+
+void removeTemporariesOnSignal() {
+    for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction current {};
+        // A signal the parent chose to ignore (nohup's SIGHUP) stays ignored.
+        if (::sigaction(signal, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
+        struct sigaction action {};
+        action.sa_handler = removeTemporariesAndDie;
+        sigemptyset(&action.sa_mask);
+        ::sigaction(signal, &action, nullptr);
+    }
+}
+
+void writeAtomically(const std::filesystem::path& path,
+                     const std::function<void(const std::filesystem::path& tempPath)>& write) {
+    requireFileName(path);
+    const std::filesystem::path temporary = reserveTemporary(path);
+    PendingTemporary pending(temporary);
+    try {
+        write(temporary);
+        syncFile(path, temporary);
+        if (std::rename(temporary.c_str(), path.c_str()) != 0)
+            throw Error("cannot write " + quoted(path) +
+                        ": renaming the temporary file over it failed: " + std::strerror(errno));
+    } catch (...) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        throw;
+    }
+    syncDirectory(directoryOf(path));
+}
+
+void checkOutputWritable(const std::filesystem::path& path) {
+    requireFileName(path);
+    const std::filesystem::path directory = directoryOf(path);
+    std::error_code error;
+    const auto status = std::filesystem::status(directory, error);
+    if (status.type() == std::filesystem::file_type::not_found)
+        throw Error("cannot write " + quoted(path) + ": directory " + quoted(directory) + " does not exist");
+    if (error)
+        throw Error("cannot write " + quoted(path) + ": directory " + quoted(directory) +
+                    " cannot be examined: " + error.message());
+    if (!std::filesystem::is_directory(status))
+        throw Error("cannot write " + quoted(path) + ": " + quoted(directory) +
+                    " is not a directory, expected the output's directory");
+    if (::access(directory.c_str(), W_OK | X_OK) != 0)
+        throw Error("cannot write " + quoted(path) + ": directory " + quoted(directory) +
+                    " is not writable: " + std::strerror(errno));
+    if (std::filesystem::is_directory(path, error))
+        throw Error("cannot write " + quoted(path) + ": it is an existing directory, expected a file path");
+}
+
+} // namespace charcoal::io

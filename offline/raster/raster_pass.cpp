@@ -1,0 +1,186 @@
+#include "offline/raster/raster_pass.h"
+
+#include "core/barriers.h"
+#include "core/pipeline.h"
+#include "core/vk_check.h"
+
+#include "shaders/gbuffer.frag.h"
+#include "shaders/gbuffer.vert.h"
+#include "shaders/shared/gbuffer_params.h"
+
+#include <glm/geometric.hpp>
+
+#include <cstddef>
+#include <cstring>
+
+namespace charcoal::raster {
+
+namespace {
+
+using shader::GBufferPushConstants;
+static_assert(sizeof(GBufferPushConstants) == 80);
+static_assert(offsetof(GBufferPushConstants, light) == 64);
+
+core::Image createAttachment(const core::Device& device, VkExtent2D extent, VkFormat format,
+                             VkImageUsageFlags attachmentUsage, VkImageAspectFlags aspect) {
+    core::ImageDesc desc;
+    desc.extent = extent;
+    desc.format = format;
+    desc.usage = attachmentUsage | kGBufferUsage;
+    desc.aspect = aspect;
+    return core::createImage(device, desc);
+}
+
+core::Buffer createFilledBuffer(const core::Device& device, const void* data, size_t bytes,
+                                VkBufferUsageFlags usage) {
+    core::Buffer buffer = core::createBuffer(device, bytes, usage, core::MemoryUse::Upload);
+    std::memcpy(buffer.mapped, data, bytes);
+    core::flushBuffer(device, buffer);
+    return buffer;
+}
+
+} // namespace
+
+GBuffer createGBuffer(const core::Device& device, VkExtent2D extent) {
+    GBuffer g;
+    g.extent = extent;
+    try {
+        g.normalCoverage = createAttachment(device, extent, kNormalCoverageFormat,
+                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+        g.intensityUv = createAttachment(device, extent, kIntensityUvFormat,
+                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+        g.depth = createAttachment(device, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                   VK_IMAGE_ASPECT_DEPTH_BIT);
+    } catch (...) {
+        destroyGBuffer(device, g);
+        throw;
+    }
+    return g;
+}
+
+void destroyGBuffer(const core::Device& device, GBuffer& g) {
+    core::destroyImage(device, g.normalCoverage);
+    core::destroyImage(device, g.intensityUv);
+    core::destroyImage(device, g.depth);
+    g = {};
+}
+
+MeshBuffers createMeshBuffers(const core::Device& device, const Mesh& mesh) {
+    MeshBuffers buffers;
+    try {
+        buffers.vertices =
+            createFilledBuffer(device, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vertex),
+                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        buffers.indices =
+            createFilledBuffer(device, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t),
+                               VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    } catch (...) {
+        destroyMeshBuffers(device, buffers);
+        throw;
+    }
+    buffers.indexCount = uint32_t(mesh.indices.size());
+    return buffers;
+}
+
+void destroyMeshBuffers(const core::Device& device, MeshBuffers& buffers) {
+    core::destroyBuffer(device, buffers.vertices);
+    core::destroyBuffer(device, buffers.indices);
+    buffers = {};
+}
+
+RasterPass createRasterPass(const core::Device& device) {
+    RasterPass pass;
+    VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                              sizeof(GBufferPushConstants)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &range;
+    CHARCOAL_VK_CHECK(
+        device.vk.vkCreatePipelineLayout(device.device, &layoutInfo, device.allocator, &pass.layout));
+
+    core::GraphicsPipelineDesc desc;
+    desc.vertexSpirv = gbuffer_vert_spirv;
+    desc.fragmentSpirv = gbuffer_frag_spirv;
+    desc.layout = pass.layout;
+    desc.colorFormats = {kNormalCoverageFormat, kIntensityUvFormat};
+    desc.depthFormat = kDepthFormat;
+    desc.vertexBindings = {{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    desc.vertexAttributes = {
+        {shader::kVertexLocationPosition, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+        {shader::kVertexLocationNormal, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+        {shader::kVertexLocationUv, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+    };
+    desc.depthTest = true;
+    desc.depthWrite = true;
+    try {
+        pass.pipeline = core::createGraphicsPipeline(device, desc);
+    } catch (...) {
+        destroyRasterPass(device, pass);
+        throw;
+    }
+    return pass;
+}
+
+void destroyRasterPass(const core::Device& device, RasterPass& pass) {
+    if (pass.pipeline) device.vk.vkDestroyPipeline(device.device, pass.pipeline, device.allocator);
+    if (pass.layout) device.vk.vkDestroyPipelineLayout(device.device, pass.layout, device.allocator);
+    pass = {};
+}
+
+void recordRasterPass(const core::Device& device, VkCommandBuffer cmd, const RasterPass& pass,
+                      const MeshBuffers& mesh, const GBuffer& g, const glm::mat4& viewProjection,
+                      glm::vec3 lightDirection) {
+    const core::DeviceFunctions& vk = device.vk;
+    // Every pixel is cleared, so earlier contents are discarded; a previous frame's sampling of these
+    // images is ordered before our writes by the same barrier.
+    VkImageMemoryBarrier2 toAttachment[] = {
+        core::imageBarrier(g.normalCoverage.image, imageStates::fragmentShaderSampled,
+                           imageStates::colorAttachmentWritten),
+        core::imageBarrier(g.intensityUv.image, imageStates::fragmentShaderSampled,
+                           imageStates::colorAttachmentWritten),
+        core::imageBarrier(g.depth.image, imageStates::depthAttachmentWritten,
+                           imageStates::depthAttachmentWritten, VK_IMAGE_ASPECT_DEPTH_BIT),
+    };
+    for (VkImageMemoryBarrier2& barrier : toAttachment)
+        barrier.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    core::pipelineBarrier(device, cmd, toAttachment);
+
+    VkRenderingAttachmentInfo colors[2]{};
+    for (int i = 0; i < 2; ++i) {
+        colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+        colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        colors[i].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        colors[i].clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+    }
+    colors[shader::kGBufferLocationNormalCoverage].imageView = g.normalCoverage.view;
+    colors[shader::kGBufferLocationIntensityUv].imageView = g.intensityUv.view;
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = g.depth.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, g.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 2;
+    rendering.pColorAttachments = colors;
+    rendering.pDepthAttachment = &depth;
+    vk.vkCmdBeginRendering(cmd, &rendering);
+    core::setViewportAndScissor(device, cmd, g.extent);
+    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.pipeline);
+    GBufferPushConstants pc{};
+    pc.viewProjection = viewProjection;
+    pc.light = glm::vec4(glm::normalize(lightDirection), 0.0f);
+    vk.vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                          sizeof(pc), &pc);
+    VkDeviceSize offset = 0;
+    vk.vkCmdBindVertexBuffers(cmd, 0, 1, &mesh.vertices.buffer, &offset);
+    vk.vkCmdBindIndexBuffer(cmd, mesh.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vk.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
+    vk.vkCmdEndRendering(cmd);
+}
+
+} // namespace charcoal::raster

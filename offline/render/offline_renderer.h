@@ -1,0 +1,87 @@
+// Offline rendering on a headless device: mesh or host G-buffer in, pixels out. The command line and the
+// tests drive the public charcoal::Context through this, exactly as an engine would: the renderer owns
+// its device, G-buffer and output image, and the pass only records into its command buffers.
+#pragma once
+
+#include "charcoal/charcoal.h"
+#include "offline/device/headless_device.h"
+#include "offline/raster/camera.h"
+#include "offline/raster/mesh.h"
+#include "offline/raster/raster_pass.h"
+
+#include <vector>
+
+namespace charcoal::render {
+
+enum class OutputEncoding {
+    Srgb8,      // RGBA8 sRGB: the PNG bytes
+    LinearHalf, // RGBA16F linear: the EXR values
+};
+
+// A G-buffer held in host memory, in the contract's encodings (docs/gbuffer.md): what an EXR file or a
+// test provides. RGBA float per pixel, rows top-down.
+struct HostGBuffer {
+    uint32_t width = 0, height = 0;
+    std::vector<float> normalCoverage; // xyz normal, w coverage
+    std::vector<float> intensityUv;    // x intensity, yz UV, w unused
+    bool hasIntensity = true;
+};
+
+struct RenderedImage {
+    uint32_t width = 0, height = 0;
+    std::vector<uint8_t> rgba8;    // Srgb8: sRGB-encoded bytes
+    std::vector<float> rgbaLinear; // LinearHalf: linear values widened to float
+};
+
+// Wall-clock milliseconds of each GPU step, each submitted and waited for on its own.
+struct RenderTimings {
+    double gbufferMs = 0;
+    double charcoalMs = 0;
+    double readbackMs = 0;
+};
+
+class OfflineRenderer {
+public:
+    // maxExtent bounds every later render; the output encoding fixes the pass's output format.
+    OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent, OutputEncoding encoding);
+    ~OfflineRenderer();
+    OfflineRenderer(const OfflineRenderer&) = delete;
+    OfflineRenderer& operator=(const OfflineRenderer&) = delete;
+
+    // Uploads the mesh that renderMesh draws (replacing any earlier one).
+    void setMesh(const raster::Mesh& mesh);
+
+    // Rasterizes the mesh into the G-buffer (light: params.light) and runs the charcoal pass over it.
+    RenderedImage renderMesh(VkExtent2D extent, const raster::CameraSettings& camera, const Params& params,
+                             RenderTimings* timings = nullptr);
+
+    // Reads back the G-buffer the last renderMesh produced, in the HostGBuffer encodings.
+    HostGBuffer readGBuffer();
+
+    // Runs the charcoal pass over a G-buffer uploaded from host memory.
+    RenderedImage renderGBuffer(const HostGBuffer& gbuffer, const Params& params,
+                                RenderTimings* timings = nullptr);
+
+private:
+    offline::HeadlessDevice& device_;
+    VkExtent2D maxExtent_;
+    OutputEncoding encoding_;
+    Context context_;
+    raster::RasterPass rasterPass_;
+    raster::BoundingSphere meshBounds_;
+    raster::MeshBuffers meshBuffers_;
+    raster::GBuffer gbuffer_;   // the raster pass's, recreated when the extent changes
+    core::Image uploadedNormal_; // host G-buffers as RGBA32F, recreated when the extent changes
+    core::Image uploadedSurface_;
+    core::Buffer uploadStaging_; // reused by every renderGBuffer: a sequence re-allocates nothing
+    core::Image output_;
+    core::Buffer readback_;
+    uint32_t frameIndex_ = 0;
+
+    void ensureOutput(VkExtent2D extent);
+    RenderedImage runCharcoal(const GBufferInput& inputs, VkExtent2D extent, const Params& params,
+                              RenderTimings* timings);
+    RenderedImage readOutput(VkExtent2D extent, RenderTimings* timings);
+};
+
+} // namespace charcoal::render

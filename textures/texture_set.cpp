@@ -1,0 +1,147 @@
+#include "textures/texture_set.h"
+
+#include "core/barriers.h"
+#include "core/vk_check.h"
+#include "textures/noise_textures.h"
+
+#include <cstring>
+
+namespace charcoal::textures {
+
+namespace {
+
+constexpr VkFormat kTextureFormat = VK_FORMAT_R8G8B8A8_UNORM;
+
+uint32_t mipCount(uint32_t size) {
+    uint32_t levels = 1;
+    while (size > 1)
+        size >>= 1, ++levels;
+    return levels;
+}
+
+VkDeviceSize chainBytes(uint32_t size) {
+    VkDeviceSize bytes = 0;
+    for (uint32_t s = size; s >= 1; s >>= 1)
+        bytes += VkDeviceSize(s) * s * 4;
+    return bytes;
+}
+
+core::Image createTexture(const core::Device& device, uint32_t size) {
+    core::ImageDesc desc;
+    desc.extent = {size, size};
+    desc.format = kTextureFormat;
+    desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+    desc.mipLevels = mipCount(size);
+    return core::createImage(device, desc);
+}
+
+VkSampler createSampler(const core::Device& device, VkSamplerAddressMode u, VkSamplerAddressMode v) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = VK_FILTER_LINEAR;
+    info.minFilter = VK_FILTER_LINEAR;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    info.addressModeU = u;
+    info.addressModeV = v;
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    info.maxLod = VK_LOD_CLAMP_NONE;
+    VkSampler sampler = VK_NULL_HANDLE;
+    CHARCOAL_VK_CHECK(device.vk.vkCreateSampler(device.device, &info, device.allocator, &sampler));
+    return sampler;
+}
+
+// Copies the chain into the staging buffer at `offset` and appends one copy region per mip level.
+void stage(const textures::TextureImage& texture, const core::Buffer& staging, VkDeviceSize& offset,
+           std::vector<VkBufferImageCopy>& regions) {
+    for (uint32_t level = 0; level < texture.levels.size(); ++level) {
+        const textures::MipLevel& mip = texture.levels[level];
+        std::memcpy(static_cast<uint8_t*>(staging.mapped) + offset, mip.rgba.data(), mip.rgba.size());
+        VkBufferImageCopy region{};
+        region.bufferOffset = offset;
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+        region.imageExtent = {mip.width, mip.height, 1};
+        regions.push_back(region);
+        offset += mip.rgba.size();
+    }
+}
+
+} // namespace
+
+TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight) {
+    TextureSet set;
+    try {
+        set.randomNoise = createTexture(device, textures::kRandomNoiseSize);
+        set.contrastNoise = createTexture(device, textures::kContrastNoiseSize);
+        set.paperNormals = createTexture(device, textures::kPaperSize);
+        set.repeatSampler =
+            createSampler(device, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+        // v is the enhanced intensity plus a small offset, so fully lit pixels look past the end of the
+        // texture: there the page is blank (a white border), rather than the last row of spots repeated
+        // (clamp) or the dense other end (wrap). Bright areas stay clean, as the article's figures show.
+        set.contrastSampler =
+            createSampler(device, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER);
+        VkDeviceSize bytes = chainBytes(textures::kRandomNoiseSize) +
+                             chainBytes(textures::kContrastNoiseSize) + chainBytes(textures::kPaperSize);
+        for (uint32_t i = 0; i < framesInFlight; ++i)
+            set.staging.push_back(
+                core::createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, core::MemoryUse::Upload));
+    } catch (...) {
+        destroyTextureSet(device, set);
+        throw;
+    }
+    return set;
+}
+
+void destroyTextureSet(const core::Device& device, TextureSet& set) {
+    for (core::Buffer& buffer : set.staging)
+        core::destroyBuffer(device, buffer);
+    core::destroyImage(device, set.randomNoise);
+    core::destroyImage(device, set.contrastNoise);
+    core::destroyImage(device, set.paperNormals);
+    if (set.repeatSampler) device.vk.vkDestroySampler(device.device, set.repeatSampler, device.allocator);
+    if (set.contrastSampler) device.vk.vkDestroySampler(device.device, set.contrastSampler, device.allocator);
+    set = {};
+}
+
+void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
+                    uint32_t seed, float alpha) {
+    bool seedStale = set.seed != seed;
+    bool alphaStale = seedStale || set.alpha != alpha;
+    if (!alphaStale) return;
+
+    struct Upload {
+        const core::Image* image;
+        textures::TextureImage texels;
+    };
+    std::vector<Upload> uploads;
+    if (seedStale) {
+        uploads.push_back({&set.randomNoise, textures::makeRandomNoise(seed)});
+        uploads.push_back({&set.paperNormals, textures::makePaperNormalMap(seed)});
+    }
+    uploads.push_back({&set.contrastNoise, textures::makeContrastEnhancedNoise(seed, alpha)});
+
+    // Earlier frames may still be sampling these images: the barrier orders their reads before our writes.
+    ImageState previous = set.seed ? imageStates::fragmentShaderSampled : imageStates::discard;
+    std::vector<VkImageMemoryBarrier2> toCopy, toSampled;
+    for (const Upload& upload : uploads) {
+        toCopy.push_back(core::imageBarrier(upload.image->image, previous, imageStates::copyDestination));
+        toSampled.push_back(core::imageBarrier(upload.image->image, imageStates::copyDestination,
+                                               imageStates::fragmentShaderSampled));
+    }
+    core::pipelineBarrier(device, cmd, toCopy);
+    const core::Buffer& staging = set.staging[slot];
+    VkDeviceSize offset = 0;
+    for (const Upload& upload : uploads) {
+        std::vector<VkBufferImageCopy> regions;
+        stage(upload.texels, staging, offset, regions);
+        device.vk.vkCmdCopyBufferToImage(cmd, staging.buffer, upload.image->image,
+                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
+                                         regions.data());
+    }
+    core::flushBuffer(device, staging);
+    core::pipelineBarrier(device, cmd, toSampled);
+    set.seed = seed;
+    set.alpha = alpha;
+}
+
+} // namespace charcoal::textures

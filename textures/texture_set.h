@@ -1,0 +1,34 @@
+// The pass's three generated textures on the GPU, kept current for the (seed, alpha) each frame asks for.
+//
+// Generation happens on the CPU (bit-exact on every machine) into the frame slot's staging buffer; the
+// upload is recorded into the caller's command buffer, so nothing is submitted behind the caller's back.
+#pragma once
+
+#include "core/resources.h"
+
+#include <optional>
+#include <vector>
+
+namespace charcoal::textures {
+
+struct TextureSet {
+    core::Image randomNoise;   // RGBA8 UNORM, repeat
+    core::Image contrastNoise; // RGBA8 UNORM (gray), repeat in u, white border past the ends of v
+    core::Image paperNormals;  // RGBA8 UNORM (normal * 0.5 + 0.5, height), repeat
+    VkSampler repeatSampler = VK_NULL_HANDLE;
+    VkSampler contrastSampler = VK_NULL_HANDLE;
+    std::vector<core::Buffer> staging; // one per frame in flight, each large enough for all three textures
+    // What the images hold now; empty before the first upload.
+    std::optional<uint32_t> seed;
+    std::optional<float> alpha;
+};
+
+TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight);
+void destroyTextureSet(const core::Device& device, TextureSet& set);
+
+// Regenerates and records the upload of whichever textures are stale for (seed, alpha), using the staging
+// buffer of `slot`; records nothing when all are current. The images end in the fragment-sampled state.
+void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
+                    uint32_t seed, float alpha);
+
+} // namespace charcoal::textures

@@ -1,0 +1,45 @@
+# The tools: the `charcoal` command line (tools/charcoal) and the interactive viewer (tools/viewer).
+# What every command-line front end shares: exit codes, the Params, device and camera flags.
+add_library(charcoal_cli_common STATIC charcoal/cli_common.cpp charcoal/camera_options.cpp)
+target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster CLI11::CLI11)
+
+add_executable(charcoal_cli
+    charcoal/main.cpp
+    charcoal/command_composite.cpp
+    charcoal/command_devices.cpp
+    charcoal/command_diff.cpp
+    charcoal/command_render.cpp
+    charcoal/command_gbuffer.cpp
+    charcoal/command_textures.cpp
+    charcoal/progress.cpp
+    charcoal/sequence_options.cpp)
+target_link_libraries(charcoal_cli PRIVATE charcoal_cli_common charcoal_render charcoal_frames charcoal_imagediff
+    Threads::Threads)
+set_target_properties(charcoal_cli PROPERTIES OUTPUT_NAME charcoal RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# charcoal::cli names the executable in this tree and in the installed package alike
+# (charcoal_add_image_test runs it).
+set_target_properties(charcoal_cli PROPERTIES EXPORT_NAME cli)
+add_executable(charcoal::cli ALIAS charcoal_cli)
+if(CHARCOAL_INSTALL)
+    install(TARGETS charcoal_cli EXPORT charcoalTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# --- charcoal_viewer: a model as a charcoal drawing in a window, Params tuned live (docs/viewer.md) ---------
+# Default ON when GLFW is there; the windowed device (offline/device/window_device.cpp) is compiled into it
+# alone.
+option(CHARCOAL_BUILD_VIEWER "Build charcoal_viewer, the interactive GLFW viewer (needs GLFW 3.3)" ${glfw3_FOUND})
+if(CHARCOAL_BUILD_VIEWER)
+    if(NOT glfw3_FOUND)
+        message(FATAL_ERROR "CHARCOAL_BUILD_VIEWER needs GLFW 3.3 (Debian: libglfw3-dev)")
+    endif()
+    add_executable(charcoal_viewer
+        ${PROJECT_SOURCE_DIR}/offline/device/window_device.cpp
+        viewer/controls.cpp
+        viewer/frame_loop.cpp
+        viewer/main.cpp
+        viewer/screenshot.cpp
+        viewer/swapchain.cpp
+        viewer/window.cpp)
+    target_link_libraries(charcoal_viewer PRIVATE charcoal_cli_common charcoal_raster charcoal_io glfw)
+    set_target_properties(charcoal_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

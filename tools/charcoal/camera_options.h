@@ -1,0 +1,25 @@
+// tools/charcoal/camera_options.h — the model, size and orbit-camera flags of commands that rasterize a mesh
+// (`charcoal render`, `charcoal gbuffer`, the viewer): one set of names and defaults for all of them.
+#pragma once
+
+#include "offline/raster/camera.h"
+#include "offline/raster/mesh.h"
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace charcoal::tools {
+
+struct CameraOptions {
+    std::string size = "1024x768";
+    std::string up = "y";
+    raster::CameraSettings camera;
+};
+
+// --size, --up, --yaw, --pitch, --distance, --fov.
+void addCameraOptions(CLI::App& app, CameraOptions& options);
+
+raster::UpAxis upAxis(const CameraOptions& options);
+
+} // namespace charcoal::tools

@@ -1,0 +1,358 @@
+// charcoal composite INPUT -o OUTPUT: EXR G-buffers (Blender, Nuke, Arnold, our own) to charcoal drawings,
+// one file or a frame sequence, on a workstation or split over a render farm.
+#include "tools/charcoal/cli_common.h"
+
+#include "offline/frames/compositor.h"
+#include "offline/frames/frame_pipeline.h"
+#include "charcoal/error.h"
+#include "tools/charcoal/sequence_options.h"
+
+#include <ImfThreading.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+namespace charcoal::tools {
+
+namespace {
+
+struct CompositeOptions {
+    std::string input, output;
+    SequenceOptions sequence;
+    std::string profile = "auto", layer, part;
+    std::vector<std::string> channels;
+    std::string normalSpace = "world", camera, intensity = "auto";
+    float exposure = 0;
+    int bitDepth = 8;
+    std::string exrType = "half", compression = "zip";
+    bool passthrough = false;
+    bool timings = false;
+    Params params;
+    DeviceOptions device;
+    CLI::App* app = nullptr;
+};
+
+// Time spent in each pipeline stage, summed over frames (stages overlap, so the sum exceeds the wall time).
+struct StageTimes {
+    double decode = 0, render = 0, encode = 0;
+    std::mutex mutex;
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+
+    double sinceStart() const {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    struct Scope {
+        StageTimes& times;
+        double& total;
+        std::chrono::steady_clock::time_point begin = std::chrono::steady_clock::now();
+        Scope(StageTimes& t, double& stage) : times(t), total(stage) {}
+        ~Scope() {
+            std::lock_guard lock(times.mutex);
+            total +=
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+        }
+    };
+};
+
+exr::Matrix44 parseCamera(const std::string& text) {
+    std::vector<float> values = parseNumbers("camera", text, 16); // M00,M01,...,M33, OpenEXR's row vectors
+    exr::Matrix44 m{};
+    std::copy(values.begin(), values.end(), m.begin());
+    return m;
+}
+
+frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
+    frames::CompositeSettings s;
+    s.profile.profile = exr::parseProfile(o.profile);
+    s.profile.layer = o.layer;
+    s.profile.part = o.part;
+    for (const std::string& text : o.channels)
+        s.profile.overrides.push_back(exr::parseChannelOverride(text));
+    s.interpretation.normalSpace = exr::parseNormalSpace(o.normalSpace);
+    if (!o.camera.empty()) s.interpretation.worldToCamera = parseCamera(o.camera);
+    s.interpretation.intensity = exr::parseIntensitySource(o.intensity);
+    s.interpretation.exposure = o.exposure;
+    if (o.app->get_option("--light")->count() > 0) s.interpretation.light = o.params.light;
+    if (std::string problem = validateParams(o.params); !problem.empty()) throw Error("--" + problem);
+    s.params = o.params;
+    if (o.exrType != "half" && o.exrType != "float")
+        throw Error("--exr-type '" + o.exrType + "': expected half or float");
+    s.format = frames::outputFormat(o.output, o.bitDepth,
+                                       o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
+    s.compression = io::parseCompression(o.compression);
+    if (o.passthrough && !frames::isExr(s.format))
+        throw Error("--passthrough copies channels into an EXR output; '" + o.output + "' is not .exr");
+    s.passthrough = o.passthrough;
+    s.threads = threads;
+    return s;
+}
+
+// Flags that mean nothing for this output or this setting: said once, so a user who thought they changed
+// the result learns that they did not (--passthrough with PNG is an error instead: it would drop data).
+void warnAboutIgnoredFlags(const CompositeOptions& o, const frames::CompositeSettings& s) {
+    auto given = [&](const char* flag) { return o.app->get_option(flag)->count() > 0; };
+    auto warn = [](const std::string& text) {
+        std::fprintf(stderr, "charcoal composite: warning: %s\n", text.c_str());
+    };
+    const bool exr = frames::isExr(s.format);
+    if (exr && given("--bit-depth")) warn("--bit-depth applies to PNG outputs; '" + o.output + "' is EXR");
+    if (!exr && given("--exr-type")) warn("--exr-type applies to EXR outputs; '" + o.output + "' is PNG");
+    if (!exr && given("--compression"))
+        warn("--compression applies to EXR outputs; '" + o.output + "' is PNG");
+    if (given("--camera") && o.normalSpace != "camera")
+        warn("--camera is used only with --normal-space camera");
+}
+
+// Frames found on disk with gaps between them are usually a render that has not finished or a frame that
+// failed: said once, since without --frames nothing else would tell.
+void warnAboutHoles(const frames::FramePattern& input, const std::vector<int>& found) {
+    std::string list;
+    long long holes = 0; // counted, not listed: a gap can be a million frames wide
+    for (size_t i = 1; i < found.size(); ++i)
+        for (long long f = found[i - 1] + 1LL; f < found[i]; ++f) {
+            if (++holes <= 10)
+                list += (holes > 1 ? ", " : "") + std::to_string(f);
+            else {
+                holes += found[i] - f - 1;
+                break;
+            }
+        }
+    if (holes == 0) return;
+    if (holes > 10) list += " and " + std::to_string(holes - 10) + " more";
+    std::fprintf(stderr,
+                 "charcoal composite: warning: '%s' has frames %d-%d on disk but not %s; compositing the %zu "
+                 "found (give --frames to require a range)\n",
+                 input.text().c_str(), found.front(), found.back(), list.c_str(), found.size());
+}
+
+std::vector<int> inputFrames(const frames::FramePattern& input, const std::string& frames) {
+    if (!input.hasPlaceholder()) {
+        if (!frames.empty())
+            throw Error("--frames given but input '" + input.text() +
+                        "' has no frame placeholder (####, %04d, @)");
+        return {0};
+    }
+    std::vector<int> list = frames.empty() ? frames::findFrames(input) : frames::parseFrameList(frames);
+    if (list.empty()) throw Error("no file matches the input pattern '" + input.text() + "'; give --frames");
+    if (frames.empty()) warnAboutHoles(input, list);
+    return list;
+}
+
+// Fails before any GPU work when frames are missing, unless --keep-going lets them fail one by one.
+void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan, bool keepGoing) {
+    std::vector<std::string> missing;
+    for (const PlannedFrame& p : plan) {
+        std::error_code error;
+        if (!p.skip && !std::filesystem::exists(input.path(p.frame), error))
+            missing.push_back("frame " + std::to_string(p.frame) + " ('" + input.path(p.frame).string() +
+                              "')");
+    }
+    if (missing.empty() || keepGoing) return;
+    if (!input.hasPlaceholder()) throw Error("input '" + input.text() + "' does not exist");
+    std::string list = missing.front();
+    for (size_t i = 1; i < missing.size() && i < 10; ++i)
+        list += ", " + missing[i];
+    if (missing.size() > 10) list += " and " + std::to_string(missing.size() - 10) + " more";
+    throw Error("input " + list + (missing.size() == 1 ? " is" : " are") +
+                " missing; nothing was written (--keep-going renders the others)");
+}
+
+// The same file however it is spelled: relative or absolute, through symlinks or hard links.
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+    std::error_code error, errorA, errorB;
+    if (std::filesystem::equivalent(a, b, error)) return true; // both exist
+    std::filesystem::path canonicalA = std::filesystem::weakly_canonical(a, errorA);
+    std::filesystem::path canonicalB = std::filesystem::weakly_canonical(b, errorB);
+    return !errorA && !errorB && canonicalA == canonicalB;
+}
+
+int runComposite(const CompositeOptions& options) {
+    const int threads = threadCount(options.sequence.threads);
+    frames::CompositeSettings settings = settingsFrom(options, threads);
+    warnAboutIgnoredFlags(options, settings);
+    frames::FramePattern input(options.input), output(options.output);
+    if (!input.hasPlaceholder() && output.hasPlaceholder())
+        throw Error("input '" + options.input + "' is one file but the output '" + options.output +
+                    "' has a frame placeholder");
+    std::vector<PlannedFrame> plan =
+        planOutputs(inputFrames(input, options.sequence.frames), output, options.sequence.skipExisting);
+    for (const PlannedFrame& p : plan)
+        if (sameFile(input.path(p.frame), p.output))
+            throw Error("output '" + p.output.string() + "' would overwrite its own input '" +
+                        input.path(p.frame).string() + "'");
+    checkInputsExist(input, plan, options.sequence.keepGoing);
+    Imf::setGlobalThreadCount(threads);
+
+    SequenceRun run("charcoal composite", plan, options.sequence, input.hasPlaceholder());
+    const std::vector<PlannedFrame>& todo = run.todo();
+    std::string description;
+    if (!todo.empty() && !options.sequence.keepGoing)
+        description = frames::checkInput(input.path(todo.front().frame), settings);
+
+    offline::HeadlessDevice device = openDevice(options.device);
+    struct DeviceGuard {
+        offline::HeadlessDevice& device;
+        ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
+    } guard{device};
+    if (!options.sequence.quiet)
+        std::printf("compositing %zu frame(s) of '%s'%s on %s\n", plan.size(), options.input.c_str(),
+                    description.empty() ? "" : (" (" + description + ")").c_str(), device.info.name.c_str());
+
+    frames::FrameRenderer renderer(device, settings.format);
+    // Enough for every frame the pipeline holds: two G-buffer images and up to three scratch planes each.
+    io::BufferPool pool(8);
+    frames::PipelineStages<frames::DecodedFrame, frames::RenderedFrame> stages;
+    StageTimes times;
+    stages.decode = [&](size_t i) {
+        StageTimes::Scope scope(times, times.decode);
+        return frames::decodeFrame(input.path(todo[i].frame), settings, &pool);
+    };
+    stages.render = [&](size_t i, frames::DecodedFrame& frame) {
+        if (uint64_t bad = frame.gbuffer.nonFinitePixels)
+            run.warning(
+                i, "'" + input.path(todo[i].frame).string() + "': " + std::to_string(bad) +
+                       " pixel(s) with NaN or infinite values in the channels used were made background");
+        StageTimes::Scope scope(times, times.render);
+        return renderer.render(frame, settings.params, &pool);
+    };
+    stages.encode = [&](size_t i, frames::RenderedFrame& frame) {
+        {
+            StageTimes::Scope scope(times, times.encode);
+            frames::encodeFrame(todo[i].output, frame, settings);
+        }
+        run.done(i);
+    };
+    stages.failed = [&](size_t i, std::exception_ptr error) {
+        return run.failed(i, error, input.path(todo[i].frame).string());
+    };
+    frames::PipelineOptions pipeline;
+    pipeline.decodeThreads = std::min(threads, 2);
+    pipeline.encodeThreads = std::max(1, std::min(threads, 4) / 2 + 1);
+    frames::runPipeline(todo.size(), stages, pipeline);
+    int exitCode = run.finish();
+    if (options.timings)
+        std::printf("timings (ms, summed over frames): decode %.0f, GPU %.0f, encode %.0f; wall %.0f\n",
+                    times.decode, times.render, times.encode, times.sinceStart());
+    checkValidation(device);
+    return exitCode;
+}
+
+} // namespace
+
+Command addCompositeCommand(CLI::App& root) {
+    auto options = std::make_shared<CompositeOptions>();
+    CLI::App* app =
+        root.add_subcommand("composite", "EXR G-buffers (Blender, Nuke, Arnold, ours) to charcoal drawings");
+    options->app = app;
+    app->description(
+        "Reads normal, UV, coverage and intensity (or beauty) passes from EXR files and draws them in "
+        "charcoal.\n"
+        "INPUT and OUTPUT may hold a frame placeholder: #### (one # per digit), %04d, or @. Without "
+        "--frames,\n"
+        "the frames are those found on disk. Any EXR OpenEXR reads works: scanline or tiled, single- or "
+        "multi-\n"
+        "part, multi-layer, half or float, any compression, data window inside or beyond the display window\n"
+        "(the output has the display window's size; pixels outside the data window are paper).\n"
+        "\n"
+        "Profiles (detected; --profile overrides):\n"
+        "  blender   <ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .DiffCol.R/G/B (Blender "
+        "4:\n"
+        "            'Diffuse Color'); --layer picks the view layer when several have passes\n"
+        "  nuke      Nuke, Arnold, generic: N.X/Y/Z or N.R/G/B or N.red/..., uv.U/V or UV.*, R G B A, Z\n"
+        "  charcoal  what 'charcoal gbuffer' writes: N.X/Y/Z, A, intensity, uv.U/V (+ its light and camera)\n"
+        "Roles: normal, uv, intensity, coverage (alpha; else finite depth), beauty, depth, albedo.\n"
+        "Intensity: the intensity channel, else the beauty's Rec. 709 luminance, else Lambert from normals "
+        "and\n"
+        "--light. NaN/Inf pixels become paper, with one warning per frame. Outputs are written atomically;\n"
+        "any subset of frames in any process gives the same bytes. Details: docs/gbuffer.md, "
+        "docs/composite.md.");
+    app->add_option("input", options->input, "input EXR file or frame pattern, e.g. 'renders/shot.####.exr'")
+        ->required()
+        ->option_text("INPUT");
+    app->add_option("-o,--output", options->output,
+                    "output .png or .exr, or a pattern such as 'out/shot.####.png'")
+        ->required()
+        ->option_text("OUTPUT");
+    addSequenceOptions(*app, options->sequence);
+    const char* channels = "Channels";
+    app->add_option("--profile", options->profile, "auto, blender, nuke or charcoal [default auto]")
+        ->option_text("NAME")
+        ->group(channels);
+    app->add_option("--layer", options->layer, "Blender view layer to use, e.g. ViewLayer")
+        ->option_text("NAME")
+        ->group(channels);
+    app->add_option("--part", options->part, "use only the channels of the multi-part file's part NAME")
+        ->option_text("NAME")
+        ->group(channels);
+    app->add_option(
+           "--channel", options->channels,
+           "map a role by hand: normal=N, uv=st, uv=s,t, depth=depth.Z, coverage=mask.A (repeatable)")
+        ->option_text("ROLE=NAME")
+        ->group(channels);
+    const char* meaning = "Meaning";
+    app->add_option("--normal-space", options->normalSpace,
+                    "world, or camera (converted with the file's worldToCamera, or --camera) [default world]")
+        ->option_text("SPACE")
+        ->group(meaning);
+    app->add_option(
+           "--camera", options->camera,
+           "worldToCamera for camera-space normals, 16 numbers row by row (OpenEXR's row vectors); wins "
+           "over the file's attribute")
+        ->option_text("M00,...,M33")
+        ->group(meaning);
+    app->add_option(
+           "--intensity", options->intensity,
+           "auto (channel, else beauty, else lambert), channel, beauty (Rec. 709 luminance), lighting "
+           "(beauty / albedo), lambert (normals and --light) [default auto]")
+        ->option_text("SOURCE")
+        ->group(meaning);
+    app->add_option("--exposure", options->exposure,
+                    "stops added to the beauty before its luminance, -64..64 [default 0]")
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                float stops = std::strtof(text.c_str(), nullptr);
+                return std::isfinite(stops) && stops >= -64 && stops <= 64
+                           ? std::string()
+                           : "--exposure " + text + " is out of range, expected -64..64 stops";
+            },
+            "STOPS"))
+        ->option_text("STOPS")
+        ->group(meaning);
+    const char* outputGroup = "Output";
+    app->add_option("--bit-depth", options->bitDepth, "PNG bits per sample, 8 or 16 (sRGB) [default 8]")
+        ->option_text("BITS")
+        ->group(outputGroup);
+    app->add_option("--exr-type", options->exrType, "EXR sample type, half or float (linear) [default half]")
+        ->option_text("TYPE")
+        ->group(outputGroup);
+    app->add_option("--compression", options->compression,
+                    "EXR compression: none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab [default zip]")
+        ->option_text("NAME")
+        ->group(outputGroup);
+    app->add_flag("--passthrough", options->passthrough,
+                  "EXR output: copy every input channel next to the drawing's R G B A (clashing names get "
+                  "'source.')")
+        ->group(outputGroup);
+    app->add_flag(
+        "--timings", options->timings,
+        "print the time spent decoding, on the GPU and encoding, summed over frames, and the wall time");
+    addParamOptions(*app, options->params);
+    addDeviceOptions(*app, options->device);
+    app->footer(
+        "Examples:\n"
+        "  charcoal composite 'renders/shot.####.exr' --frames 1-240 -o 'out/shot.####.png'\n"
+        "  charcoal composite beauty_and_aovs.exr -o drawing.exr --profile nuke --normal-space camera\n"
+        "  charcoal composite 'gb/bunny.####.exr' -o 'out/bunny.####.png' --frames 1-48x4 --keep-going\n"
+        "Farms: split --frames into chunks (one process each); --skip-existing resumes a partial run.\n"
+        "Progress lines: 'progress: 37% (89/240) frame 89 done out/shot.0089.png'.\n"
+        "Exit status: 0 every frame written or skipped, 1 any frame failed (or bad input), 2 no Vulkan\n"
+        "device, 64 usage error.");
+    return {app, [options] { return runComposite(*options); }};
+}
+
+} // namespace charcoal::tools

@@ -1,0 +1,165 @@
+// charcoal gbuffer MODEL -o PATTERN: our raster G-buffer written to EXR files in the charcoal profile, to
+// composite later or elsewhere; `charcoal composite` of those files draws exactly what `charcoal render`
+// does.
+#include "tools/charcoal/cli_common.h"
+
+#include "offline/exr/charcoal_profile.h"
+#include "offline/frames/frame_pipeline.h"
+#include "charcoal/error.h"
+#include "offline/io/atomic_file.h"
+#include "offline/render/offline_renderer.h"
+#include "tools/charcoal/camera_options.h"
+#include "tools/charcoal/sequence_options.h"
+
+#include <ImfThreading.h>
+
+#include <cstdio>
+#include <memory>
+
+namespace charcoal::tools {
+
+namespace {
+
+struct GBufferOptions {
+    std::string model, output;
+    CameraOptions camera;
+    SequenceOptions sequence;
+    bool turntable = false;
+    int turntablePeriod = 0;            // frames per revolution; 0: the number of frames listed
+    std::optional<int> turntableOrigin; // the frame at --yaw; unset: the first frame listed
+    std::string pixelType = "half", compression = "zip";
+    Params params;
+    DeviceOptions device;
+};
+
+struct GBufferFrame {
+    render::HostGBuffer gbuffer;
+    raster::Camera camera;
+};
+
+int runGBuffer(const GBufferOptions& options) {
+    const int threads = threadCount(options.sequence.threads);
+    frames::FramePattern output(options.output);
+    if (output.hasPlaceholder() && options.sequence.frames.empty())
+        throw Error("output '" + options.output + "' has a frame placeholder: give the frames with --frames");
+    std::vector<int> frames =
+        options.sequence.frames.empty() ? std::vector<int>{1} : frames::parseFrameList(options.sequence.frames);
+    std::vector<PlannedFrame> plan = planOutputs(frames, output, options.sequence.skipExisting);
+    std::string extension = std::filesystem::path(options.output).extension().string();
+    if (extension != ".exr" && extension != ".EXR")
+        throw Error("output '" + options.output + "' must be an .exr file (the charcoal G-buffer profile)");
+    if (options.pixelType != "half" && options.pixelType != "float")
+        throw Error("--pixel-type '" + options.pixelType + "': expected half or float");
+    exr::GBufferExrOptions exr;
+    exr.sampleType = options.pixelType == "float" ? io::SampleType::Float : io::SampleType::Half;
+    exr.compression = io::parseCompression(options.compression);
+    exr.threads = threads;
+    VkExtent2D extent = parseSize("size", options.camera.size);
+    if (std::string problem = validateParams(options.params); !problem.empty()) throw Error("--" + problem);
+    const int period = options.turntablePeriod ? options.turntablePeriod : int(frames.size());
+    const int origin = options.turntableOrigin.value_or(frames.front());
+    if (options.turntable && period <= 0)
+        throw Error("--turntable-period " + std::to_string(period) + " must be at least 1");
+    Imf::setGlobalThreadCount(threads);
+
+    raster::Mesh mesh = raster::loadMesh(options.model, upAxis(options.camera));
+    offline::HeadlessDevice device = openDevice(options.device);
+    struct DeviceGuard {
+        offline::HeadlessDevice& device;
+        ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
+    } guard{device};
+    if (extent.width > device.device.limits.maxImageDimension2D ||
+        extent.height > device.device.limits.maxImageDimension2D)
+        throw Error("--size " + options.camera.size + " exceeds the device's limit of " +
+                    std::to_string(device.device.limits.maxImageDimension2D) + " pixels per side");
+    render::OfflineRenderer renderer(device, extent, render::OutputEncoding::Srgb8);
+    renderer.setMesh(mesh);
+
+    SequenceRun run("charcoal gbuffer", plan, options.sequence, output.hasPlaceholder());
+    const std::vector<PlannedFrame>& todo = run.todo();
+    frames::PipelineStages<raster::CameraSettings, GBufferFrame> stages;
+    stages.decode = [&](size_t i) {
+        raster::CameraSettings camera = options.camera.camera;
+        // A function of the frame number alone, so farm chunks agree on every frame's angle.
+        if (options.turntable) camera.yawDegrees += 360.0f * float(todo[i].frame - origin) / float(period);
+        return camera;
+    };
+    stages.render = [&](size_t, raster::CameraSettings& camera) {
+        renderer.renderMesh(extent, camera, options.params);
+        float aspect = float(extent.width) / float(extent.height);
+        return GBufferFrame{renderer.readGBuffer(),
+                            raster::frameCamera(mesh.boundsCenter, mesh.boundsRadius, camera, aspect)};
+    };
+    stages.encode = [&](size_t i, GBufferFrame& frame) {
+        io::writeAtomically(todo[i].output, [&](const std::filesystem::path& temp) {
+            exr::writeGBufferExr(temp, frame.gbuffer, frame.camera, options.params.light, exr);
+        });
+        run.done(i);
+    };
+    stages.failed = [&](size_t i, std::exception_ptr error) {
+        return run.failed(i, error, todo[i].output.string());
+    };
+    frames::PipelineOptions pipeline;
+    pipeline.encodeThreads = std::max(1, std::min(threads, 4) / 2);
+    frames::runPipeline(todo.size(), stages, pipeline);
+    int exitCode = run.finish();
+    checkValidation(device);
+    return exitCode;
+}
+
+} // namespace
+
+Command addGBufferCommand(CLI::App& root) {
+    auto options = std::make_shared<GBufferOptions>();
+    CLI::App* app =
+        root.add_subcommand("gbuffer", "write a mesh's G-buffer to EXR files (the charcoal profile)");
+    app->description(
+        "Rasterizes MODEL with the same G-buffer pass as 'charcoal render' and writes it to EXR in the "
+        "charcoal\n"
+        "profile: N.X N.Y N.Z (world normal), A (coverage), intensity (Lambert with --light), uv.U uv.V, "
+        "with\n"
+        "the light, worldToCamera and worldToNDC in the header (docs/gbuffer.md, 'EXR files'). 'charcoal\n"
+        "composite' of these files, with the same parameters, gives the same image as 'charcoal render'.\n"
+        "--turntable turns the camera once around the model over the frames: yaw + 360 * (frame - origin) /\n"
+        "period; farm chunks must pass the whole shot's --turntable-origin and --turntable-period.\n"
+        "Only --light changes the G-buffer; the other parameter flags are accepted for symmetry with "
+        "render.");
+    app->add_option("model", options->model,
+                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads)")
+        ->required()
+        ->option_text("MODEL");
+    app->add_option("-o,--output", options->output, "output .exr, or a pattern such as 'gb/bunny.####.exr'")
+        ->required()
+        ->option_text("OUTPUT");
+    addCameraOptions(*app, options->camera);
+    app->add_flag("--turntable", options->turntable, "one full turn of the camera over the frames")
+        ->group("Camera");
+    app->add_option("--turntable-period", options->turntablePeriod,
+                    "frames per turn [default: the number of frames in --frames]")
+        ->option_text("FRAMES")
+        ->group("Camera");
+    app->add_option("--turntable-origin", options->turntableOrigin,
+                    "the frame seen at --yaw [default: the first frame in --frames]")
+        ->option_text("FRAME")
+        ->group("Camera");
+    addSequenceOptions(*app, options->sequence);
+    app->add_option("--pixel-type", options->pixelType,
+                    "half (exact for our RGBA16F G-buffer, half the size) or float [default half]")
+        ->option_text("TYPE")
+        ->group("Output");
+    app->add_option(
+           "--compression", options->compression,
+           "none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab (lossy ones lose the exact round "
+           "trip) [default zip]")
+        ->option_text("NAME")
+        ->group("Output");
+    addParamOptions(*app, options->params);
+    addDeviceOptions(*app, options->device);
+    app->footer("Examples:\n"
+                "  charcoal gbuffer bunny.obj -o bunny.exr --size 1920x1080\n"
+                "  charcoal gbuffer bunny.obj --frames 1-48 --turntable -o 'gb/bunny.####.exr'\n"
+                "  charcoal composite 'gb/bunny.####.exr' --frames 1-48 -o 'out/bunny.####.png'");
+    return {app, [options] { return runGBuffer(*options); }};
+}
+
+} // namespace charcoal::tools

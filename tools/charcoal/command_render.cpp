@@ -1,0 +1,135 @@
+// charcoal render MODEL -o OUT: a mesh drawn in charcoal, to PNG or EXR.
+#include "tools/charcoal/camera_options.h"
+#include "tools/charcoal/cli_common.h"
+
+#include "charcoal/error.h"
+#include "offline/io/atomic_file.h"
+#include "offline/io/exr_image.h"
+#include "offline/io/png.h"
+#include "offline/render/offline_renderer.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace charcoal::tools {
+
+namespace {
+
+struct RenderOptions {
+    std::string model;
+    std::string output;
+    CameraOptions camera; // --size, --up and the orbit, as `charcoal gbuffer` and the viewer have them
+    Params params;
+    DeviceOptions device;
+    bool timings = false;
+    bool quiet = false;
+};
+
+enum class OutputType { Png, Exr };
+
+OutputType outputType(const std::filesystem::path& path) {
+    std::string extension = path.extension().string();
+    for (char& c : extension)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (extension == ".png") return OutputType::Png;
+    if (extension == ".exr") return OutputType::Exr;
+    throw Error(
+        "output '" + path.string() + "' has " +
+        (extension.empty() ? std::string("no extension") : "the unknown extension '" + extension + "'") +
+        ": expected .png (8-bit sRGB) or .exr (half-float linear)");
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+int runRender(const RenderOptions& options) {
+    auto start = std::chrono::steady_clock::now();
+    // Everything that can be checked without the GPU is checked first, so a typo costs nothing.
+    std::filesystem::path output = options.output;
+    OutputType type = outputType(output);
+    io::checkOutputWritable(output);
+    VkExtent2D extent = parseSize("size", options.camera.size);
+    if (std::string problem = validateParams(options.params); !problem.empty()) throw Error("--" + problem);
+
+    raster::Mesh mesh = raster::loadMesh(options.model, upAxis(options.camera));
+    double loadMs = millisecondsSince(start);
+
+    auto deviceStart = std::chrono::steady_clock::now();
+    offline::HeadlessDevice device = openDevice(options.device);
+    struct DeviceGuard {
+        offline::HeadlessDevice& device;
+        ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
+    } guard{device};
+    if (extent.width > device.device.limits.maxImageDimension2D ||
+        extent.height > device.device.limits.maxImageDimension2D)
+        throw Error("--size " + options.camera.size + " exceeds the device's limit of " +
+                    std::to_string(device.device.limits.maxImageDimension2D) + " pixels per side");
+    auto encoding =
+        type == OutputType::Png ? render::OutputEncoding::Srgb8 : render::OutputEncoding::LinearHalf;
+    auto renderer = std::make_unique<render::OfflineRenderer>(device, extent, encoding);
+    renderer->setMesh(mesh);
+    double startupMs = millisecondsSince(deviceStart);
+
+    render::RenderTimings timings;
+    render::RenderedImage image = renderer->renderMesh(extent, options.camera.camera, options.params, &timings);
+    renderer.reset();
+
+    auto writeStart = std::chrono::steady_clock::now();
+    io::writeAtomically(output, [&](const std::filesystem::path& temp) {
+        if (type == OutputType::Png)
+            io::writePng(temp, {image.width, image.height, std::move(image.rgba8)});
+        else
+            io::writeExrRgba(temp, {image.width, image.height, std::move(image.rgbaLinear)});
+    });
+    double writeMs = millisecondsSince(writeStart);
+    checkValidation(device);
+
+    if (options.timings) {
+        std::printf("timings (ms): load %.1f, start-up %.1f, G-buffer pass %.1f, charcoal pass %.1f, "
+                    "readback %.1f, %s write %.1f, total %.1f\n",
+                    loadMs, startupMs, timings.gbufferMs, timings.charcoalMs, timings.readbackMs,
+                    type == OutputType::Png ? "PNG" : "EXR", writeMs, millisecondsSince(start));
+    }
+    if (!options.quiet)
+        std::printf("wrote %s (%ux%u) on %s\n", output.string().c_str(), extent.width, extent.height,
+                    device.info.name.c_str());
+    return kExitOk;
+}
+
+} // namespace
+
+Command addRenderCommand(CLI::App& root) {
+    auto options = std::make_shared<RenderOptions>();
+    CLI::App* app = root.add_subcommand("render", "render a mesh as a charcoal drawing on paper");
+    app->description(
+        "Rasterizes MODEL into a G-buffer (world-space normals, Lambert intensity, surface UV, coverage) and "
+        "runs\n"
+        "the charcoal pass over it: contrast enhancement, noise indexing, smudge and the screen-space paper\n"
+        "bump of Majumder & Gopi (NPAR 2002). The camera orbits the model's bounding sphere; the light is\n"
+        "fixed in world space. Output type follows the extension: .png is 8-bit sRGB, .exr is half-float\n"
+        "linear RGBA. Outputs are written atomically: a failed run leaves no file and never touches an\n"
+        "existing one.");
+    app->add_option("model", options->model,
+                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads)")
+        ->required()
+        ->option_text("MODEL");
+    app->add_option("-o,--output", options->output, "output image, .png or .exr")
+        ->required()
+        ->option_text("FILE");
+    addCameraOptions(*app, options->camera);
+    addParamOptions(*app, options->params);
+    addDeviceOptions(*app, options->device);
+    app->add_flag("--timings", options->timings,
+                  "print the time of each step (load, start-up, passes, write)");
+    app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+    app->footer("Examples:\n"
+                "  charcoal render /usr/share/glmark2/models/bunny.obj -o bunny.png\n"
+                "  charcoal render horse.3ds -o horse.exr --size 1920x1080 --yaw 120 --ratio 0.4\n"
+                "  charcoal render bunny.obj -o dark.png --alpha 4.5 --light -1,1,0.5 --validate\n");
+    return {app, [options] { return runRender(*options); }};
+}
+
+} // namespace charcoal::tools

@@ -1,0 +1,83 @@
+// charcoal textures -o DIR: the three generated textures of the pass, as PNG files to look at.
+#include "tools/charcoal/cli_common.h"
+
+#include "charcoal/error.h"
+#include "offline/io/atomic_file.h"
+#include "offline/io/png.h"
+#include "textures/noise_textures.h"
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace charcoal::tools {
+
+namespace {
+
+struct TexturesOptions {
+    float alpha = Params{}.alpha;
+    uint32_t seed = Params{}.seed;
+    std::string directory;
+    bool quiet = false;
+};
+
+int runTextures(const TexturesOptions& options) {
+    std::filesystem::path directory = options.directory;
+    if (!std::filesystem::exists(directory)) {
+        // Create the leaf only: a missing parent is more likely a typo than a wish.
+        std::error_code error;
+        if (!std::filesystem::create_directory(directory, error))
+            throw Error("cannot create output directory '" + directory.string() + "': " + error.message());
+    } else if (!std::filesystem::is_directory(directory)) {
+        throw Error("output '" + directory.string() + "' exists and is not a directory");
+    }
+    struct Named {
+        const char* file;
+        textures::TextureImage image;
+    };
+    std::vector<Named> outputs;
+    try {
+        outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
+        outputs.push_back(
+            {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
+        outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
+    } catch (const std::invalid_argument& e) {
+        throw Error(std::string("--") + e.what());
+    }
+    for (Named& named : outputs) {
+        std::filesystem::path path = directory / named.file;
+        io::checkOutputWritable(path);
+        textures::MipLevel& top = named.image.levels.front();
+        io::writeAtomically(path, [&](const std::filesystem::path& temp) {
+            io::writePng(temp, {top.width, top.height, top.rgba});
+        });
+        if (!options.quiet) std::printf("wrote %s (%ux%u)\n", path.string().c_str(), top.width, top.height);
+    }
+    return kExitOk;
+}
+
+} // namespace
+
+Command addTexturesCommand(CLI::App& root) {
+    auto options = std::make_shared<TexturesOptions>();
+    CLI::App* app = root.add_subcommand("textures", "write the generated noise and paper textures as PNG");
+    app->description(
+        "Writes the three textures the charcoal pass generates from a seed, at full resolution:\n"
+        "  random_noise.png    RGBA noise, an independent random value in each channel (256x256)\n"
+        "  contrast_noise.png  black spots on white, their y mapped by y = x^alpha: alpha < 1 leaves the "
+        "top\n"
+        "                      whiter, alpha > 1 the bottom (256x256)\n"
+        "  paper_normals.png   tileable paper: RGB = normal * 0.5 + 0.5, A = fibre/grain height (512x512)\n"
+        "The same seed and alpha give the same bytes on every machine.");
+    app->add_option("--alpha", options->alpha, "contrast-enhancement exponent, 0.1..8 [default 1.5]")
+        ->option_text("A");
+    app->add_option("--seed", options->seed, "texture seed [default 1]")->option_text("N");
+    app->add_option("-o,--output", options->directory, "output directory (created if its parent exists)")
+        ->required()
+        ->option_text("DIR");
+    app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+    app->footer("Example:\n  charcoal textures --alpha 4.5 --seed 7 -o textures/\n");
+    return {app, [options] { return runTextures(*options); }};
+}
+
+} // namespace charcoal::tools

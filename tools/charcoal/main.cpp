@@ -1,0 +1,98 @@
+// charcoal: the command line. Each subcommand lives in its own tools/command_*.cpp and is a client of the
+// same public API an engine uses.
+#include "offline/io/atomic_file.h"
+#include "tools/charcoal/cli_common.h"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+// The root --help lists each command by a one-line synopsis; its whole description opens the command's
+// own --help, as a man page's NAME line and its DESCRIPTION section.
+class CommandListFormatter : public CLI::Formatter {
+public:
+    std::string make_subcommand(const CLI::App* sub) const override {
+        std::stringstream out;
+        CLI::detail::format_help(out, sub->get_display_name(true), synopsis(*sub), get_column_width());
+        return out.str();
+    }
+
+private:
+    static std::string synopsis(const CLI::App& sub) {
+        static constexpr std::pair<const char*, const char*> kSynopses[] = {
+            {"render", "draw a mesh (OBJ, 3DS, PLY, glTF...) in charcoal, to PNG or EXR"},
+            {"composite",
+             "draw EXR G-buffers (Blender, Nuke, Arnold, our own) in charcoal, a frame or a sequence"},
+            {"gbuffer", "write a mesh's G-buffer to EXR, a frame or a turntable sequence"},
+            {"diff", "compare two images (numeric metrics or FLIP) with CI thresholds and a heat map"},
+            {"textures", "write the generated noise and paper textures as PNG"},
+            {"devices", "list the Vulkan devices and the one used by default"},
+        };
+        for (const auto& [name, text] : kSynopses)
+            if (sub.get_name() == name) return text;
+        return sub.get_description();
+    }
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using namespace charcoal::tools;
+    // A run killed mid-write (Ctrl-C, a farm scheduler's SIGTERM) leaves no temporary file behind.
+    charcoal::io::removeTemporariesOnSignal();
+    CLI::App root("charcoal: G-buffers to charcoal drawings on Vulkan (after Majumder & Gopi, NPAR 2002)",
+                  "charcoal");
+    root.require_subcommand(1);
+    root.formatter(std::make_shared<CommandListFormatter>());
+    root.set_version_flag("--version", "charcoal 0.1.0");
+    root.footer(
+        "Exit status:\n"
+        "  0   success\n"
+        "  1   bad input (model, size, parameter, output path) or a Vulkan error; no output was written\n"
+        "  2   no Vulkan driver or no device that can run charcoal (install mesa-vulkan-drivers)\n"
+        "  64  usage error: unknown flag, missing or malformed argument\n"
+        "  'charcoal diff' has its own: 0 pass, 1 warning, 2 failure, 3 and up errors (see its --help)\n"
+        "\n"
+        "Environment:\n"
+        "  CHARCOAL_DEVICE  device index to use when --device is not given (see 'charcoal devices')\n"
+        "\n"
+        "Run 'charcoal COMMAND --help' for the flags of each command.\n");
+    std::vector<Command> commands = {addRenderCommand(root),   addCompositeCommand(root),
+                                     addGBufferCommand(root),  addDiffCommand(root),
+                                     addTexturesCommand(root), addDevicesCommand(root)};
+    for (Command& command : commands)
+        command.app->get_formatter()->column_width(34);
+    // The command whose flags were being parsed when parsing failed: its exit codes apply.
+    auto parsing = [&]() -> const Command* {
+        for (const Command& command : commands)
+            if (command.app->parsed()) return &command;
+        return nullptr;
+    };
+
+    try {
+        root.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return root.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return root.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return root.exit(e);
+    } catch (const CLI::ParseError& e) {
+        root.exit(e);
+        const Command* command = parsing();
+        return command ? command->usageExitCode : kExitUsage;
+    } catch (const std::exception& e) {
+        // A malformed flag value (--light 1,2) is thrown by our own parsers during parsing.
+        std::cerr << "charcoal: error: " << e.what() << "\n";
+        const Command* command = parsing();
+        return command ? command->badValueExitCode : kExitFailure;
+    }
+    for (Command& command : commands)
+        if (command.app->parsed()) return runGuarded(command.app->get_name(), command.run);
+    return kExitUsage;
+}

@@ -1,0 +1,81 @@
+// tools/charcoal/sequence_options.h — what `charcoal composite` and `charcoal gbuffer` share about frame sequences:
+// the --frames / --skip-existing / --keep-going / --progress / --threads flags, planning which frames to
+// write, and running them with the farm-friendly exit status.
+#pragma once
+
+#include "offline/frames/frame_sequence.h"
+#include "tools/charcoal/progress.h"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace charcoal::tools {
+
+struct SequenceOptions {
+    std::string frames; // --frames LIST; empty: the command's default
+    bool skipExisting = false;
+    bool keepGoing = false;
+    std::string progress = "auto";
+    int threads = 0; // 0: the machine's hardware threads
+    bool quiet = false;
+};
+
+void addSequenceOptions(CLI::App& app, SequenceOptions& options);
+
+// Hardware threads when `requested` is 0; throws charcoal::Error when negative or above 256.
+int threadCount(int requested);
+
+struct PlannedFrame {
+    int frame = 0;
+    std::filesystem::path output;
+    bool skip = false; // --skip-existing and the output exists
+};
+
+// The outputs of `frames` under the output pattern. Throws charcoal::Error when several frames would share
+// one output (no placeholder), or an output's directory does not exist or is not writable.
+std::vector<PlannedFrame> planOutputs(const std::vector<int>& frames, const frames::FramePattern& output,
+                                      bool skipExisting);
+
+// How a sequence ended: the exit code is kExitOk only when every frame was written or skipped.
+struct SequenceResult {
+    size_t done = 0, skipped = 0, failed = 0, notStarted = 0;
+    int exitCode() const;
+    std::string summary() const; // "240 frames: 238 done, 1 skipped, 1 failed"
+};
+
+// The bookkeeping of one run over planned frames: progress, counts, error messages. Thread-safe: the
+// pipeline's stages report from their own threads.
+class SequenceRun {
+public:
+    // Reports the skipped frames at once. `command` prefixes messages: "charcoal composite". Messages name
+    // the frame ("frame 7: ...") when `numbered`, i.e. for sequences rather than single files.
+    SequenceRun(std::string command, const std::vector<PlannedFrame>& plan, const SequenceOptions& options,
+                bool numbered);
+
+    const std::vector<PlannedFrame>& todo() const { return todo_; } // the frames not skipped
+    void done(size_t index);                                        // todo()[index] was written
+    // todo()[index] failed: prints "COMMAND: error: frame N: what" and returns whether to go on.
+    bool failed(size_t index, std::exception_ptr error, const std::string& path);
+    void warning(size_t index, const std::string& text);
+    // Ends the progress, prints the summary (unless quiet) and returns the exit code.
+    int finish();
+
+private:
+    std::string command_;
+    std::vector<PlannedFrame> todo_;
+    bool keepGoing_, quiet_, numbered_;
+    size_t total_;
+    Progress progress_;
+    SequenceResult result_;
+    std::mutex mutex_;
+
+    std::string framePrefix(size_t index) const;
+};
+
+} // namespace charcoal::tools
