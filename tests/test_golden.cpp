@@ -49,7 +49,10 @@ TEST(GoldenDeterminism, TwoRendersAreBitIdenticalAndPassTheGolden) {
     ASSERT_EQ(render(dir / "second.png").exitCode, 0);
     EXPECT_EQ(readFile(dir / "first.png"), readFile(dir / "second.png")) << "same driver, same parameters";
     CliResult vsGolden = diffWithGoldenTolerance(dir / "first.png");
-    EXPECT_EQ(vsGolden.exitCode, 0) << "the render no longer matches " << CHARCOAL_GOLDEN << " (see "
+    // 0 or 1: within the golden's tolerance. A warning (1) is any difference at all: the golden may have
+    // been made on another CPU, whose llvmpipe code differs by an 8-bit step here and there
+    // (docs/determinism.md); 2 is a failure.
+    EXPECT_LE(vsGolden.exitCode, 1) << "the render no longer matches " << CHARCOAL_GOLDEN << " (see "
                                     << "docs/image-tests.md to update it on purpose)\n"
                                     << vsGolden.out;
     std::printf("two runs: identical bytes; against the golden: %s\n", figures(vsGolden.out).c_str());

@@ -7,5 +7,7 @@ enable_testing()
 
 find_package(charcoal CONFIG REQUIRED)
 
+# The tolerance a team sharing goldens between machines needs (docs/determinism.md): lavapipe compiles
+# for the host CPU, so another CPU may move pixels by an 8-bit step; a real change moves many by more.
 charcoal_add_image_test(NAME bunny_default COMMAND charcoal render bunny.obj -o ${OUT} --size 256x256
-                        GOLDEN goldens/bunny.png)
+                        GOLDEN goldens/bunny.png FAIL 0.006 FAIL_PERCENT 1)

@@ -58,7 +58,10 @@ expect_in("${test_file}" "${prefix}/bin/charcoal") # the installed executable, t
 run("the golden passes" 0 ${ctest})
 expect_in("${output}" "Passed")
 file(READ "${test_dir}/log.txt" log)
-expect_in("${log}" "charcoal diff: PASS")
+# PASS, or WARNING when this CPU's llvmpipe moved pixels within the tolerance (docs/determinism.md).
+if(NOT log MATCHES "charcoal diff: (PASS|WARNING)")
+    message(FATAL_ERROR "expected 'charcoal diff: PASS' or 'WARNING' in ${test_dir}/log.txt:\n${log}")
+endif()
 expect_in("${log}" "driver ")
 
 # A perturbed golden: the same bunny with more smudge.
