@@ -25,10 +25,12 @@ target_link_libraries(charcoal_render PUBLIC charcoal_device charcoal_raster cha
 # EXR channels as G-buffer roles: the profile table, Blender's names, our own profile, the decoding.
 add_library(charcoal_exr STATIC
     exr/blender_names.cpp
+    exr/channel_index.cpp
     exr/channel_profiles.cpp
     exr/charcoal_profile.cpp
     exr/gbuffer_from_exr.cpp
-    )
+    exr/profile_table.cpp
+    exr/roles.cpp)
 target_link_libraries(charcoal_exr PUBLIC charcoal_render)
 
 # Frame sequences: patterns and lists, the bounded decode/GPU/encode pipeline, compositing one frame.

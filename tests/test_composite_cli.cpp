@@ -462,7 +462,7 @@ TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {
     ASSERT_TRUE(std::filesystem::exists(input)) << input;
     io::ExrFile file(input, 1);
     exr::ChannelMapping mapping = exr::mapChannels(file, {});
-    EXPECT_EQ(mapping.profile, exr::Profile::Blender);
+    EXPECT_EQ(mapping.profile->name, "blender");
     EXPECT_EQ(mapping.layer, "ViewLayer");
     auto names = [&](exr::Role role) {
         std::string out;

@@ -87,7 +87,7 @@ TEST_F(ExrProfiles, BlenderOneViewLayerWithComposite) {
     writeTestExr(dir / "b.exr", {blenderPart({"ViewLayer"}, true)});
     io::ExrFile file(dir / "b.exr", 1);
     exr::ChannelMapping mapping = exr::mapChannels(file, {});
-    EXPECT_EQ(mapping.profile, exr::Profile::Blender);
+    EXPECT_EQ(mapping.profile->name, "blender");
     EXPECT_EQ(mapping.layer, "ViewLayer");
     EXPECT_EQ(mapping[Role::Normal][0]->name, "ViewLayer.Normal.X");
     EXPECT_EQ(mapping[Role::Uv][1]->name, "ViewLayer.UV.V");
@@ -136,7 +136,7 @@ TEST_F(ExrProfiles, NukeNamingHalfAndFloat) {
         writeTestExr(dir / "n.exr", {{"", nukeChannels(type, {"red", "green", "blue"})}});
         io::ExrFile file(dir / "n.exr", 1);
         exr::ChannelMapping mapping = exr::mapChannels(file, {});
-        EXPECT_EQ(mapping.profile, exr::Profile::Nuke);
+        EXPECT_EQ(mapping.profile->name, "nuke");
         EXPECT_EQ(mapping[Role::Normal][0]->name, "N.red");
         EXPECT_EQ(mapping[Role::Beauty][1]->name, "G");
         expectScene(exr::decodeGBuffer(file, mapping, {}), 1e-6f, beautyLuminance);

@@ -3,7 +3,7 @@
 // the conventions behind them: docs/gbuffer.md, "EXR files".
 #pragma once
 
-#include "offline/exr/channel_profiles.h"
+#include "offline/exr/roles.h"
 
 #include <string>
 #include <vector>

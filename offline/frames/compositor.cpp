@@ -51,7 +51,7 @@ std::vector<PassthroughPlane> readPassthrough(const io::ExrFile& file) {
 }
 
 std::string describe(const exr::ChannelMapping& mapping, exr::IntensitySource intensity) {
-    std::string text = std::string(exr::profileName(mapping.profile)) + " profile";
+    std::string text = mapping.profile->name + " profile";
     if (!mapping.layer.empty()) text += ", view layer '" + mapping.layer + "'";
     return text + ", intensity from " + exr::intensitySourceName(intensity);
 }

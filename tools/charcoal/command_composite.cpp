@@ -68,7 +68,8 @@ exr::Matrix44 parseCamera(const std::string& text) {
 
 frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     frames::CompositeSettings s;
-    s.profile.profile = exr::parseProfile(o.profile);
+    if (o.profile != "auto") exr::findProfile(exr::builtinProfiles(), o.profile); // refuse a bad name early
+    s.profile.profile = o.profile;
     s.profile.layer = o.layer;
     s.profile.part = o.part;
     for (const std::string& text : o.channels)
@@ -259,12 +260,8 @@ Command addCompositeCommand(CLI::App& root) {
         "part, multi-layer, half or float, any compression, data window inside or beyond the display window\n"
         "(the output has the display window's size; pixels outside the data window are paper).\n"
         "\n"
-        "Profiles (detected; --profile overrides):\n"
-        "  blender   <ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .DiffCol.R/G/B (Blender "
-        "4:\n"
-        "            'Diffuse Color'); --layer picks the view layer when several have passes\n"
-        "  nuke      Nuke, Arnold, generic: N.X/Y/Z or N.R/G/B or N.red/..., uv.U/V or UV.*, R G B A, Z\n"
-        "  charcoal  what 'charcoal gbuffer' writes: N.X/Y/Z, A, intensity, uv.U/V (+ its light and camera)\n"
+        "Profiles (detected; --profile overrides):\n" +
+        exr::profileHelp(exr::builtinProfiles()) +
         "Roles: normal, uv, intensity, coverage (alpha; else finite depth), beauty, depth, albedo.\n"
         "Intensity: the intensity channel, else the beauty's Rec. 709 luminance, else Lambert from normals "
         "and\n"
@@ -280,7 +277,7 @@ Command addCompositeCommand(CLI::App& root) {
         ->option_text("OUTPUT");
     addSequenceOptions(*app, options->sequence);
     const char* channels = "Channels";
-    app->add_option("--profile", options->profile, "auto, blender, nuke or charcoal [default auto]")
+    app->add_option("--profile", options->profile, exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
         ->option_text("NAME")
         ->group(channels);
     app->add_option("--layer", options->layer, "Blender view layer to use, e.g. ViewLayer")
