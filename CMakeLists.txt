@@ -49,10 +49,10 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/charcoal/v
 add_library(charcoal STATIC
     core/barriers.cpp
     core/device.cpp
-    #core/fullscreen_pass.cpp
+    core/fullscreen_pass.cpp
     core/pipeline.cpp
     core/resources.cpp
-    #core/samplers.cpp
+    core/samplers.cpp
     core/transfer.cpp
     core/vk_check.cpp
     core/vk_functions.cpp

@@ -5,6 +5,8 @@
 #include "charcoal/sync.h"
 #include "core/device.h"
 
+#include <array>
+#include <cstddef>
 #include <span>
 
 namespace charcoal::core {
@@ -20,5 +22,27 @@ VkBufferMemoryBarrier2 bufferBarrier(VkBuffer buffer, VkPipelineStageFlags2 from
 // One vkCmdPipelineBarrier2 for all the given barriers; records nothing when both lists are empty.
 void pipelineBarrier(const Device& device, VkCommandBuffer cmd, std::span<const VkImageMemoryBarrier2> images,
                      std::span<const VkBufferMemoryBarrier2> buffers = {});
+
+} // namespace charcoal::core
+
+namespace charcoal::core {
+
+// Image barriers gathered for one vkCmdPipelineBarrier2, in fixed storage (nothing allocated per frame).
+// An image added twice (one image in several roles) keeps its first barrier: it is transitioned once.
+template <size_t Capacity> class ImageBarrierBatch {
+public:
+    void add(const VkImageMemoryBarrier2& barrier) {
+        for (size_t i = 0; i < count_; ++i)
+            if (barriers_[i].image == barrier.image) return;
+        if (count_ < Capacity) barriers_[count_++] = barrier;
+    }
+    void record(const Device& device, VkCommandBuffer cmd) const {
+        pipelineBarrier(device, cmd, std::span(barriers_.data(), count_));
+    }
+
+private:
+    std::array<VkImageMemoryBarrier2, Capacity> barriers_{};
+    size_t count_ = 0;
+};
 
 } // namespace charcoal::core

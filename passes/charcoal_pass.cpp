@@ -3,13 +3,13 @@
 
 #include "core/barriers.h"
 #include "core/device.h"
-#include "core/pipeline.h"
+#include "core/fullscreen_pass.h"
+#include "core/samplers.h"
 #include "core/vk_check.h"
 #include "passes/input_formats.h"
 #include "textures/texture_set.h"
 
 #include "shaders/charcoal.frag.h"
-#include "shaders/fullscreen.vert.h"
 #include "shaders/shared/charcoal_params.h"
 
 #include <glm/geometric.hpp>
@@ -105,21 +105,16 @@ struct Context::Impl {
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
     uint32_t framesInFlight = 0;
     BarrierMode barrierMode = BarrierMode::Library;
-    bool pushDescriptors = false;
     VkSampler gbufferSampler = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkDescriptorPool pool = VK_NULL_HANDLE; // none with push descriptors
-    std::vector<VkDescriptorSet> sets;      // one per frame in flight, without push descriptors
-    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
+    core::FullscreenPass pass;
     VkPipeline pipeline = VK_NULL_HANDLE;
     textures::TextureSet textures;
 
     explicit Impl(const ContextCreateInfo& info);
     ~Impl();
-    void createDescriptors();
     void destroy();
     void checkFrame(const FrameInfo& frame) const;
-    void bindDescriptors(VkCommandBuffer cmd, uint32_t slot, const GBufferInput& gbuffer);
+    std::array<VkDescriptorImageInfo, shader::kBindingCount> descriptors(const GBufferInput& gbuffer) const;
     void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const;
 };
 
@@ -155,70 +150,17 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     outputFormat = info.outputFormat;
     framesInFlight = info.framesInFlight;
     barrierMode = info.barrierMode;
-    pushDescriptors = info.pushDescriptors;
 
     try {
-        createDescriptors();
-        VkPushConstantRange pushRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(CharcoalPushConstants)};
-        VkPipelineLayoutCreateInfo pipelineLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-        pipelineLayoutInfo.setLayoutCount = 1;
-        pipelineLayoutInfo.pSetLayouts = &setLayout;
-        pipelineLayoutInfo.pushConstantRangeCount = 1;
-        pipelineLayoutInfo.pPushConstantRanges = &pushRange;
-        CHARCOAL_VK_CHECK(device.vk.vkCreatePipelineLayout(device.device, &pipelineLayoutInfo,
-                                                           device.allocator, &pipelineLayout));
-        core::GraphicsPipelineDesc desc;
-        desc.vertexSpirv = fullscreen_vert_spirv;
-        desc.fragmentSpirv = charcoal_frag_spirv;
-        desc.layout = pipelineLayout;
-        desc.colorFormats = {outputFormat};
-        pipeline = core::createGraphicsPipeline(device, desc);
+        gbufferSampler = core::createSampler(device, core::kPointClampSampler);
+        pass = core::createFullscreenPass(
+            device, {shader::kBindingCount, sizeof(CharcoalPushConstants), framesInFlight, info.pushDescriptors});
+        pipeline = core::createFullscreenPipeline(device, pass, charcoal_frag_spirv, outputFormat);
         textures = textures::createTextureSet(device, framesInFlight);
     } catch (...) {
         destroy();
         throw;
     }
-}
-
-void Context::Impl::createDescriptors() {
-    const core::DeviceFunctions& vk = device.vk;
-    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    samplerInfo.magFilter = samplerInfo.minFilter = VK_FILTER_NEAREST;
-    samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW =
-        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    CHARCOAL_VK_CHECK(vk.vkCreateSampler(device.device, &samplerInfo, device.allocator, &gbufferSampler));
-
-    std::array<VkDescriptorSetLayoutBinding, shader::kBindingCount> bindings{};
-    for (uint32_t i = 0; i < bindings.size(); ++i) {
-        bindings[i].binding = i;
-        bindings[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        bindings[i].descriptorCount = 1;
-        bindings[i].stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
-    }
-    VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    layoutInfo.flags = pushDescriptors ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
-    layoutInfo.bindingCount = uint32_t(bindings.size());
-    layoutInfo.pBindings = bindings.data();
-    CHARCOAL_VK_CHECK(
-        vk.vkCreateDescriptorSetLayout(device.device, &layoutInfo, device.allocator, &setLayout));
-    if (pushDescriptors) return;
-
-    // Without push descriptors: one set per frame in flight, rewritten when its slot comes round, so the
-    // descriptor use is bounded by framesInFlight whatever the number of frames.
-    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                  shader::kBindingCount * framesInFlight};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = framesInFlight;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    CHARCOAL_VK_CHECK(vk.vkCreateDescriptorPool(device.device, &poolInfo, device.allocator, &pool));
-    std::vector<VkDescriptorSetLayout> layouts(framesInFlight, setLayout);
-    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = pool;
-    allocInfo.descriptorSetCount = framesInFlight;
-    allocInfo.pSetLayouts = layouts.data();
-    sets.resize(framesInFlight);
-    CHARCOAL_VK_CHECK(vk.vkAllocateDescriptorSets(device.device, &allocInfo, sets.data()));
 }
 
 Context::Impl::~Impl() {
@@ -230,16 +172,10 @@ void Context::Impl::destroy() {
     const core::DeviceFunctions& vk = device.vk;
     textures::destroyTextureSet(device, textures);
     if (pipeline) vk.vkDestroyPipeline(device.device, pipeline, device.allocator);
-    if (pipelineLayout) vk.vkDestroyPipelineLayout(device.device, pipelineLayout, device.allocator);
-    if (pool) vk.vkDestroyDescriptorPool(device.device, pool, device.allocator); // frees the sets
-    if (setLayout) vk.vkDestroyDescriptorSetLayout(device.device, setLayout, device.allocator);
+    core::destroyFullscreenPass(device, pass);
     if (gbufferSampler) vk.vkDestroySampler(device.device, gbufferSampler, device.allocator);
     pipeline = VK_NULL_HANDLE;
-    pipelineLayout = VK_NULL_HANDLE;
-    pool = VK_NULL_HANDLE;
-    setLayout = VK_NULL_HANDLE;
     gbufferSampler = VK_NULL_HANDLE;
-    sets.clear();
 }
 
 void Context::Impl::checkFrame(const FrameInfo& frame) const {
@@ -255,7 +191,7 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
         throw Error("FrameInfo::params: " + problem);
 }
 
-void Context::Impl::bindDescriptors(VkCommandBuffer cmd, uint32_t slot, const GBufferInput& g) {
+std::array<VkDescriptorImageInfo, shader::kBindingCount> Context::Impl::descriptors(const GBufferInput& g) const {
     std::array<VkDescriptorImageInfo, shader::kBindingCount> images{};
     // Unused G-buffer bindings repeat image 0: every binding must hold a valid view, and the shader only
     // reads the ones the channel references name.
@@ -273,49 +209,28 @@ void Context::Impl::bindDescriptors(VkCommandBuffer cmd, uint32_t slot, const GB
                                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     images[shader::kBindingPaper] = {textures.repeatSampler, textures.paperNormals.view,
                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    std::array<VkWriteDescriptorSet, shader::kBindingCount> writes{};
-    VkDescriptorSet set = pushDescriptors ? VK_NULL_HANDLE : sets[slot];
-    for (uint32_t i = 0; i < writes.size(); ++i) {
-        writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        writes[i].dstSet = set;
-        writes[i].dstBinding = i;
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        writes[i].pImageInfo = &images[i];
-    }
-    if (pushDescriptors) {
-        device.vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0,
-                                            uint32_t(writes.size()), writes.data());
-    } else {
-        device.vk.vkUpdateDescriptorSets(device.device, uint32_t(writes.size()), writes.data(), 0, nullptr);
-        device.vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout, 0, 1, &set, 0,
-                                          nullptr);
-    }
+    return images;
 }
 
 // Library mode: from the caller's declared states into the pass's (before) and back out (after). An image
 // that appears in several roles is transitioned once.
 // Fixed storage: record() allocates nothing per frame.
 void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const {
-    std::array<VkImageMemoryBarrier2, kMaxGBufferImages + 2> storage; // G-buffer images, depth, output
-    size_t count = 0;
-    auto push = [&](const VkImageMemoryBarrier2& barrier) { storage[count++] = barrier; };
-    auto add = [&](const InputImage& image, const ImageState& working, VkImageAspectFlags aspects) {
-        for (size_t i = 0; i < count; ++i)
-            if (storage[i].image == image.image) return;
-        push(before ? core::imageBarrier(image.image, image.before, working, aspects, 1)
-                    : core::imageBarrier(image.image, working, image.after, aspects, 1));
+    core::ImageBarrierBatch<kMaxGBufferImages + 2> batch; // G-buffer images, depth, output
+    auto add = [&](VkImage image, const ImageState& theirs, const ImageState& ours, VkImageAspectFlags aspects) {
+        batch.add(before ? core::imageBarrier(image, theirs, ours, aspects, 1)
+                         : core::imageBarrier(image, ours, theirs, aspects, 1));
     };
     const GBufferInput& g = frame.gbuffer;
     for (uint32_t i = 0; i < g.imageCount; ++i)
-        add(g.images[i], imageStates::fragmentShaderSampled, VK_IMAGE_ASPECT_COLOR_BIT);
-    if (usesDepth(g)) add(g.depth, kDepthSampled, passes::barrierAspects(g.depth.format));
+        add(g.images[i].image, before ? g.images[i].before : g.images[i].after,
+            imageStates::fragmentShaderSampled, VK_IMAGE_ASPECT_COLOR_BIT);
+    if (usesDepth(g))
+        add(g.depth.image, before ? g.depth.before : g.depth.after, kDepthSampled,
+            passes::barrierAspects(g.depth.format));
     const OutputImage& out = frame.output;
-    push(before ? core::imageBarrier(out.image, out.before, imageStates::colorAttachmentWritten,
-                                     VK_IMAGE_ASPECT_COLOR_BIT, 1)
-                : core::imageBarrier(out.image, imageStates::colorAttachmentWritten, out.after,
-                                     VK_IMAGE_ASPECT_COLOR_BIT, 1));
-    core::pipelineBarrier(device, cmd, std::span(storage.data(), count));
+    add(out.image, before ? out.before : out.after, imageStates::colorAttachmentWritten, VK_IMAGE_ASPECT_COLOR_BIT);
+    batch.record(device, cmd);
 }
 
 Context::Context(const ContextCreateInfo& info) : impl_(std::make_unique<Impl>(info)) {
@@ -335,31 +250,15 @@ std::span<const VkFormat> Context::supportedOutputFormats() {
 void Context::record(const FrameInfo& frame) {
     Impl& s = *impl_;
     s.checkFrame(frame);
-    const core::DeviceFunctions& vk = s.device.vk;
     VkCommandBuffer cmd = frame.commandBuffer;
     uint32_t slot = frame.frameIndex % s.framesInFlight;
 
     textures::updateTextures(s.device, s.textures, cmd, slot, frame.params.seed, frame.params.alpha);
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = frame.output.view;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the fullscreen triangle writes every pixel
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, frame.extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    vk.vkCmdBeginRendering(cmd, &rendering);
-    core::setViewportAndScissor(s.device, cmd, frame.extent);
-    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, s.pipeline);
-    s.bindDescriptors(cmd, slot, frame.gbuffer);
-    CharcoalPushConstants pc = packPushConstants(frame, passes::outputIsLinear(s.outputFormat));
-    vk.vkCmdPushConstants(cmd, s.pipelineLayout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(pc), &pc);
-    vk.vkCmdDraw(cmd, 3, 1, 0, 0);
-    vk.vkCmdEndRendering(cmd);
+    const std::array<VkDescriptorImageInfo, shader::kBindingCount> images = s.descriptors(frame.gbuffer);
+    const CharcoalPushConstants pc = packPushConstants(frame, passes::outputIsLinear(s.outputFormat));
+    core::recordFullscreenDraw(s.device, cmd, s.pass, {s.pipeline, frame.output.view, frame.extent, images, &pc, slot});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
 }

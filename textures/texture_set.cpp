@@ -1,6 +1,7 @@
 #include "textures/texture_set.h"
 
 #include "core/barriers.h"
+#include "core/samplers.h"
 #include "core/vk_check.h"
 #include "textures/noise_textures.h"
 
@@ -35,21 +36,6 @@ core::Image createTexture(const core::Device& device, uint32_t size) {
     return core::createImage(device, desc);
 }
 
-VkSampler createSampler(const core::Device& device, VkSamplerAddressMode u, VkSamplerAddressMode v) {
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = VK_FILTER_LINEAR;
-    info.minFilter = VK_FILTER_LINEAR;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-    info.addressModeU = u;
-    info.addressModeV = v;
-    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
-    info.maxLod = VK_LOD_CLAMP_NONE;
-    VkSampler sampler = VK_NULL_HANDLE;
-    CHARCOAL_VK_CHECK(device.vk.vkCreateSampler(device.device, &info, device.allocator, &sampler));
-    return sampler;
-}
-
 // Copies the chain into the staging buffer at `offset` and appends one copy region per mip level.
 void stage(const textures::TextureImage& texture, const core::Buffer& staging, VkDeviceSize& offset,
            std::vector<VkBufferImageCopy>& regions) {
@@ -73,13 +59,13 @@ TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight)
         set.randomNoise = createTexture(device, textures::kRandomNoiseSize);
         set.contrastNoise = createTexture(device, textures::kContrastNoiseSize);
         set.paperNormals = createTexture(device, textures::kPaperSize);
-        set.repeatSampler =
-            createSampler(device, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+        set.repeatSampler = core::createSampler(device, {});
         // v is the enhanced intensity plus a small offset, so fully lit pixels look past the end of the
         // texture: there the page is blank (a white border), rather than the last row of spots repeated
         // (clamp) or the dense other end (wrap). Bright areas stay clean, as the article's figures show.
-        set.contrastSampler =
-            createSampler(device, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER);
+        core::SamplerDesc contrast;
+        contrast.addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+        set.contrastSampler = core::createSampler(device, contrast);
         VkDeviceSize bytes = chainBytes(textures::kRandomNoiseSize) +
                              chainBytes(textures::kContrastNoiseSize) + chainBytes(textures::kPaperSize);
         for (uint32_t i = 0; i < framesInFlight; ++i)

@@ -1,0 +1,132 @@
+#include "core/fullscreen_pass.h"
+
+#include "charcoal/error.h"
+#include "core/pipeline.h"
+#include "core/vk_check.h"
+
+#include "shaders/fullscreen.vert.h"
+
+#include <array>
+#include <string>
+
+namespace charcoal::core {
+
+FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDesc& desc) {
+    if (desc.bindingCount > kMaxFullscreenBindings)
+        throw Error("a fullscreen pass has at most " + std::to_string(kMaxFullscreenBindings) +
+                    " bindings, not " + std::to_string(desc.bindingCount));
+    const DeviceFunctions& vk = device.vk;
+    FullscreenPass pass;
+    pass.desc = desc;
+    try {
+        std::array<VkDescriptorSetLayoutBinding, kMaxFullscreenBindings> bindings{};
+        for (uint32_t i = 0; i < desc.bindingCount; ++i)
+            bindings[i] = {i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+        VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        layoutInfo.flags = desc.pushDescriptors ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
+        layoutInfo.bindingCount = desc.bindingCount;
+        layoutInfo.pBindings = bindings.data();
+        CHARCOAL_VK_CHECK(vk.vkCreateDescriptorSetLayout(device.device, &layoutInfo, device.allocator,
+                                                         &pass.setLayout));
+
+        VkPushConstantRange pushRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, desc.pushConstantBytes};
+        VkPipelineLayoutCreateInfo pipelineLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        pipelineLayoutInfo.setLayoutCount = 1;
+        pipelineLayoutInfo.pSetLayouts = &pass.setLayout;
+        pipelineLayoutInfo.pushConstantRangeCount = desc.pushConstantBytes ? 1 : 0;
+        pipelineLayoutInfo.pPushConstantRanges = &pushRange;
+        CHARCOAL_VK_CHECK(
+            vk.vkCreatePipelineLayout(device.device, &pipelineLayoutInfo, device.allocator, &pass.layout));
+        if (desc.pushDescriptors || desc.bindingCount == 0) return pass;
+
+        // Without push descriptors: one set per frame in flight, rewritten when its slot comes round, so the
+        // descriptor use is bounded by framesInFlight whatever the number of frames.
+        VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                      desc.bindingCount * desc.framesInFlight};
+        VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        poolInfo.maxSets = desc.framesInFlight;
+        poolInfo.poolSizeCount = 1;
+        poolInfo.pPoolSizes = &poolSize;
+        CHARCOAL_VK_CHECK(vk.vkCreateDescriptorPool(device.device, &poolInfo, device.allocator, &pass.pool));
+        std::vector<VkDescriptorSetLayout> layouts(desc.framesInFlight, pass.setLayout);
+        VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        allocInfo.descriptorPool = pass.pool;
+        allocInfo.descriptorSetCount = desc.framesInFlight;
+        allocInfo.pSetLayouts = layouts.data();
+        pass.sets.resize(desc.framesInFlight);
+        CHARCOAL_VK_CHECK(vk.vkAllocateDescriptorSets(device.device, &allocInfo, pass.sets.data()));
+    } catch (...) {
+        destroyFullscreenPass(device, pass);
+        throw;
+    }
+    return pass;
+}
+
+void destroyFullscreenPass(const Device& device, FullscreenPass& pass) {
+    const DeviceFunctions& vk = device.vk;
+    if (pass.pool) vk.vkDestroyDescriptorPool(device.device, pass.pool, device.allocator); // frees the sets
+    if (pass.layout) vk.vkDestroyPipelineLayout(device.device, pass.layout, device.allocator);
+    if (pass.setLayout) vk.vkDestroyDescriptorSetLayout(device.device, pass.setLayout, device.allocator);
+    pass = {};
+}
+
+VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
+                                    std::span<const uint32_t> fragmentSpirv, VkFormat colorFormat,
+                                    const VkSpecializationInfo* specialization) {
+    GraphicsPipelineDesc desc;
+    desc.vertexSpirv = fullscreen_vert_spirv;
+    desc.fragmentSpirv = fragmentSpirv;
+    desc.layout = pass.layout;
+    desc.colorFormats = {colorFormat};
+    desc.fragmentSpecialization = specialization;
+    return createGraphicsPipeline(device, desc);
+}
+
+void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const FullscreenPass& pass,
+                          const FullscreenDraw& draw) {
+    const DeviceFunctions& vk = device.vk;
+    if (draw.images.size() != pass.desc.bindingCount)
+        throw Error("recordFullscreenDraw: " + std::to_string(draw.images.size()) + " images for " +
+                    std::to_string(pass.desc.bindingCount) + " bindings");
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = draw.target;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the triangle writes every pixel
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, draw.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    vk.vkCmdBeginRendering(cmd, &rendering);
+    setViewportAndScissor(device, cmd, draw.extent);
+    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
+
+    if (pass.desc.bindingCount > 0) {
+        std::array<VkWriteDescriptorSet, kMaxFullscreenBindings> writes{};
+        const VkDescriptorSet set = pass.desc.pushDescriptors ? VK_NULL_HANDLE : pass.sets[draw.slot];
+        for (uint32_t i = 0; i < pass.desc.bindingCount; ++i) {
+            writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+            writes[i].dstSet = set;
+            writes[i].dstBinding = i;
+            writes[i].descriptorCount = 1;
+            writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            writes[i].pImageInfo = &draw.images[i];
+        }
+        if (pass.desc.pushDescriptors) {
+            vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0,
+                                         pass.desc.bindingCount, writes.data());
+        } else {
+            vk.vkUpdateDescriptorSets(device.device, pass.desc.bindingCount, writes.data(), 0, nullptr);
+            vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 1, &set, 0,
+                                       nullptr);
+        }
+    }
+    if (pass.desc.pushConstantBytes)
+        vk.vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, pass.desc.pushConstantBytes,
+                              draw.pushConstants);
+    vk.vkCmdDraw(cmd, 3, 1, 0, 0);
+    vk.vkCmdEndRendering(cmd);
+}
+
+} // namespace charcoal::core

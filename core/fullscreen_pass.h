@@ -1,0 +1,58 @@
+// A fullscreen pass: one generated triangle (shaders/fullscreen.vert), a fragment shader that reads
+// combined image samplers at bindings 0..n-1 and a push-constant block, one colour target.
+//
+// What every such pass would otherwise repeat lives here: the descriptor set layout, one descriptor set per
+// frame in flight (rewritten when its slot comes round) or push descriptors, the pipeline layout, pipelines
+// per fragment shader and specialization, and the dynamic-rendering draw. A new pass is its shader, its
+// binding numbers and push block (shaders/shared/), and a few lines that fill a FullscreenDraw.
+#pragma once
+
+#include "core/device.h"
+
+#include <span>
+#include <vector>
+
+namespace charcoal::core {
+
+inline constexpr uint32_t kMaxFullscreenBindings = 16;
+
+struct FullscreenPassDesc {
+    uint32_t bindingCount = 0;      // combined image samplers at bindings 0..bindingCount-1 (at most 16)
+    uint32_t pushConstantBytes = 0; // fragment stage, offset 0; 0 for none
+    uint32_t framesInFlight = 1;    // descriptor sets to rotate through; none are made with push descriptors
+    bool pushDescriptors = false;   // VK_KHR_push_descriptor: descriptors go into the command buffer
+};
+
+struct FullscreenPass {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkDescriptorPool pool = VK_NULL_HANDLE; // none with push descriptors
+    std::vector<VkDescriptorSet> sets;      // one per frame in flight, without push descriptors
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    FullscreenPassDesc desc;
+};
+
+FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDesc& desc);
+// Accepts a partly created or empty pass; leaves it empty.
+void destroyFullscreenPass(const Device& device, FullscreenPass& pass);
+
+// A pipeline for `pass` running `fragmentSpirv` (specialized by `specialization` when given) into a colour
+// target of `colorFormat`. The caller destroys it.
+VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
+                                    std::span<const uint32_t> fragmentSpirv, VkFormat colorFormat,
+                                    const VkSpecializationInfo* specialization = nullptr);
+
+struct FullscreenDraw {
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkImageView target = VK_NULL_HANDLE; // in COLOR_ATTACHMENT_OPTIMAL; every pixel of `extent` is written
+    VkExtent2D extent{0, 0};             // from (0, 0)
+    std::span<const VkDescriptorImageInfo> images; // bindings 0..n-1, exactly desc.bindingCount of them
+    const void* pushConstants = nullptr;           // desc.pushConstantBytes bytes
+    uint32_t slot = 0;                             // frame slot: which descriptor set (ignored when pushed)
+};
+
+// Begins rendering into the target, binds the pipeline and descriptors, pushes the constants, draws the
+// triangle and ends rendering. The caller has put the target and the images in their states.
+void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const FullscreenPass& pass,
+                          const FullscreenDraw& draw);
+
+} // namespace charcoal::core
