@@ -484,7 +484,7 @@ TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {
     const std::vector<float> alpha = sourceAlpha(file);
     exr::ChannelMapping depthOnly = mapping;
     depthOnly.roles[size_t(exr::Role::Coverage)].clear();
-    exr::DecodedGBuffer decoded = exr::decodeGBuffer(file, depthOnly, {});
+    exr::DecodedExr decoded = exr::decodeGBuffer(file, depthOnly, {});
     size_t covered = 0, wrong = 0;
     for (size_t p = 0; p < alpha.size(); ++p) {
         const float coverage = decoded.gbuffer.normalCoverage[p * 4 + 3];

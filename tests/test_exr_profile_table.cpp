@@ -75,7 +75,7 @@ TEST_F(ProfileTable, ANewRowIsDetectedAndMapsEveryRoleItNames) {
     EXPECT_EQ(mapping[Role::Beauty][0]->name, "R");
 
     // And the file decodes to the scene the channels were written from.
-    exr::DecodedGBuffer decoded = exr::decodeGBuffer(file, mapping, {});
+    exr::DecodedExr decoded = exr::decodeGBuffer(file, mapping, {});
     const render::HostGBuffer expected = sceneGBuffer();
     EXPECT_EQ(decoded.gbuffer.normalCoverage, expected.normalCoverage);
 }

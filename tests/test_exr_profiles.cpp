@@ -22,7 +22,7 @@ namespace {
 
 using exr::Role;
 
-exr::DecodedGBuffer decode(const std::filesystem::path& path,
+exr::DecodedExr decode(const std::filesystem::path& path,
                                  const exr::ProfileRequest& request = {},
                                  const exr::Interpretation& how = {}) {
     io::ExrFile file(path, 1);
@@ -30,18 +30,22 @@ exr::DecodedGBuffer decode(const std::filesystem::path& path,
 }
 
 // Normal, coverage and UV exactly as the scene; intensity within `tolerance` of `intensity(pixel)`.
-void expectScene(const exr::DecodedGBuffer& decoded, float tolerance = 0,
+void expectScene(const exr::DecodedExr& decoded, float tolerance = 0,
                  std::function<float(const ScenePixel&)> intensity = {}) {
     const render::HostGBuffer expected = sceneGBuffer();
     const render::HostGBuffer& g = decoded.gbuffer;
     ASSERT_EQ(g.width, expected.width);
     ASSERT_EQ(g.height, expected.height);
-    EXPECT_TRUE(g.hasIntensity);
+    // Lambert is left to the pass: the G-buffer then carries no intensity, as an engine's without lighting.
+    const bool lambert = decoded.intensity == exr::IntensitySource::Lambert;
+    EXPECT_EQ(g.hasIntensity, !lambert);
     EXPECT_EQ(decoded.nonFinitePixels, 0u);
     int mismatches = 0;
     for (size_t p = 0; p < size_t(g.width) * g.height && mismatches < 5; ++p) {
         ScenePixel pixel = scenePixel(int(p % g.width), int(p / g.width));
-        float want = pixel.coverage > 0 && intensity ? intensity(pixel) : expected.intensityUv[p * 4];
+        float want = lambert ? 0.0f
+                     : pixel.coverage > 0 && intensity ? intensity(pixel)
+                                                        : expected.intensityUv[p * 4];
         bool same = std::abs(g.intensityUv[p * 4] - want) <= tolerance;
         for (int c = 0; c < 4; ++c)
             same = same && g.normalCoverage[p * 4 + c] == expected.normalCoverage[p * 4 + c];
@@ -94,7 +98,7 @@ TEST_F(ExrProfiles, BlenderOneViewLayerWithComposite) {
     EXPECT_EQ(mapping[Role::Coverage][0]->name, "ViewLayer.Combined.A");
     EXPECT_EQ(mapping[Role::Depth][0]->name, "ViewLayer.Depth.Z");
     // Alpha is 1 everywhere (film not transparent): the zero normals mark the background.
-    exr::DecodedGBuffer decoded = exr::decodeGBuffer(file, mapping, {});
+    exr::DecodedExr decoded = exr::decodeGBuffer(file, mapping, {});
     EXPECT_EQ(decoded.intensity, exr::IntensitySource::Beauty);
     expectScene(decoded, 1e-6f, beautyLuminance);
 }
@@ -151,9 +155,10 @@ TEST_F(ExrProfiles, ArnoldNamingWithLambertAndChannelOverride) {
     exr::ProfileRequest request;
     request.overrides.push_back(exr::parseChannelOverride("uv=st.x,st.y"));
     // No alpha: coverage from the finite depth; no beauty: Lambert from the normals and the default light.
-    exr::DecodedGBuffer decoded = decode(dir / "a.exr", request);
+    exr::DecodedExr decoded = decode(dir / "a.exr", request);
     EXPECT_EQ(decoded.intensity, exr::IntensitySource::Lambert);
-    expectScene(decoded, 1e-3f, [](const ScenePixel& p) { return p.intensity; });
+    EXPECT_EQ(decoded.light, Params{}.light);
+    expectScene(decoded);
 }
 
 TEST_F(ExrProfiles, MultiPartChoosesPartsByName) {
@@ -199,16 +204,17 @@ TEST_F(ExrProfiles, DataWindowInsideAndBeyondTheDisplayWindow) {
             io::ExrFile file(dir / "d.exr", 1);
             EXPECT_EQ(file.width(), kExrWidth);
             EXPECT_EQ(file.height(), kExrHeight);
-            exr::DecodedGBuffer decoded = decode(dir / "d.exr");
+            exr::DecodedExr decoded = decode(dir / "d.exr");
             // Outside the data window is background; the sphere (13.5..49.5 x 5.5..41.5) is intact.
             expectScene(decoded, 1e-6f, beautyLuminance);
         }
     }
 }
 
-TEST_F(ExrProfiles, CameraSpaceNormalsUseWorldToCamera) {
-    // A camera turned 90 degrees about +Y: world +X is camera +Z. Camera-space normals = world normals
-    // rotated into that camera; the decoder must rotate them back.
+TEST_F(ExrProfiles, CameraSpaceNormalsGoToThePassWithWorldToCamera) {
+    // A camera turned 90 degrees about +Y: world +X is camera +Z. The normals stay in camera space, as an
+    // engine's view-space G-buffer, and the pass gets the matrix to turn its light into that space
+    // (CompositeGpu.CameraSpaceNormalsDrawLikeWorldSpace draws both).
     Imath::M44f worldToCamera;
     worldToCamera.setEulerAngles(Imath::V3f(0, std::numbers::pi_v<float> / 2, 0));
     TestPart part{"", nukeChannels(Imf::FLOAT, {"X", "Y", "Z"})};
@@ -221,12 +227,19 @@ TEST_F(ExrProfiles, CameraSpaceNormalsUseWorldToCamera) {
     part.attributes = [worldToCamera](Imf::Header& header) { Imf::addWorldToCamera(header, worldToCamera); };
     writeTestExr(dir / "c.exr", {part});
     exr::Interpretation how;
-    how.normalSpace = exr::NormalSpace::Camera;
+    how.normalSpace = NormalSpace::View;
     how.intensity = exr::IntensitySource::Lambert;
-    exr::DecodedGBuffer decoded = decode(dir / "c.exr", {}, how);
-    const render::HostGBuffer expected = sceneGBuffer();
-    for (size_t i = 0; i < expected.normalCoverage.size(); ++i)
-        ASSERT_NEAR(decoded.gbuffer.normalCoverage[i], expected.normalCoverage[i], 2e-3f) << "sample " << i;
+    exr::DecodedExr decoded = decode(dir / "c.exr", {}, how);
+    EXPECT_EQ(decoded.gbuffer.normalSpace, NormalSpace::View);
+    EXPECT_FALSE(decoded.gbuffer.hasIntensity);
+    for (int i = 0; i < 16; ++i) // OpenEXR's row-vector matrix row by row: the column-vector one, column-major
+        EXPECT_EQ(decoded.gbuffer.worldToView[size_t(i)], worldToCamera[i / 4][i % 4]) << "element " << i;
+    const size_t centre = (24 * kExrWidth + 40) * 4;
+    ScenePixel pixel = scenePixel(40, 24);
+    Imath::V3f stored;
+    worldToCamera.multDirMatrix(Imath::V3f(pixel.normal[0], pixel.normal[1], pixel.normal[2]), stored);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(decoded.gbuffer.normalCoverage[centre + size_t(c)], stored[c]) << "component " << c;
     // Without the attribute, --camera is required and says so.
     part.attributes = {};
     writeTestExr(dir / "c.exr", {part});
@@ -237,8 +250,7 @@ TEST_F(ExrProfiles, CameraSpaceNormalsUseWorldToCamera) {
     for (int i = 0; i < 16; ++i)
         how.worldToCamera->at(size_t(i)) = worldToCamera[i / 4][i % 4];
     decoded = decode(dir / "c.exr", {}, how);
-    EXPECT_NEAR(decoded.gbuffer.normalCoverage[(24 * kExrWidth + 40) * 4],
-                expected.normalCoverage[(24 * kExrWidth + 40) * 4], 2e-3f);
+    EXPECT_EQ(decoded.gbuffer.worldToView, *how.worldToCamera);
 }
 
 TEST_F(ExrProfiles, MissingRolesListFoundMissingAndChannels) {
@@ -271,7 +283,7 @@ TEST_F(ExrProfiles, NonFiniteValuesBecomeBackgroundAndAreCounted) {
         return p.coverage > 0 && p.uv[1] > 0.6f ? std::numeric_limits<float>::infinity() : p.normal[1];
     };
     writeTestExr(dir / "nan.exr", {part});
-    exr::DecodedGBuffer decoded = decode(dir / "nan.exr");
+    exr::DecodedExr decoded = decode(dir / "nan.exr");
     EXPECT_GT(decoded.nonFinitePixels, 100u);
     size_t bad = 0;
     for (int y = 0; y < kExrHeight; ++y)
@@ -298,7 +310,7 @@ TEST_F(ExrProfiles, CharcoalProfileIsDetectedByItsAttribute) {
         header.insert("charcoal.light", Imf::V3fAttribute(Imath::V3f(1, 2, 3)));
     };
     writeTestExr(dir / "g.exr", {part});
-    exr::DecodedGBuffer decoded = decode(dir / "g.exr");
+    exr::DecodedExr decoded = decode(dir / "g.exr");
     EXPECT_EQ(decoded.intensity, exr::IntensitySource::Channel);
     EXPECT_EQ(decoded.light, (Vec3{1, 2, 3}));
     expectScene(decoded);

@@ -34,22 +34,6 @@ float saturate(float v) {
     return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
-Vec3 normalized(Vec3 v) {
-    float length = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-    return length > 0 ? Vec3{v.x / length, v.y / length, v.z / length} : v;
-}
-
-// n_world = M3 * n_camera (column form) undoes p_camera = p_world * M for normals, scale included.
-void cameraToWorld(const Matrix44& m, float* n) {
-    float x = n[0], y = n[1], z = n[2];
-    float wx = m[0] * x + m[1] * y + m[2] * z;
-    float wy = m[4] * x + m[5] * y + m[6] * z;
-    float wz = m[8] * x + m[9] * y + m[10] * z;
-    float length = std::sqrt(wx * wx + wy * wy + wz * wz);
-    if (length > 0) wx /= length, wy /= length, wz /= length;
-    n[0] = wx, n[1] = wy, n[2] = wz;
-}
-
 Matrix44 cameraMatrix(const io::ExrFile& file, int part, const Interpretation& how) {
     if (how.worldToCamera) return *how.worldToCamera;
     const Imf::Header& header = file.header(part);
@@ -101,7 +85,7 @@ IntensitySource parseIntensitySource(const std::string& name) {
 
 NormalSpace parseNormalSpace(const std::string& name) {
     if (name == "world") return NormalSpace::World;
-    if (name == "camera") return NormalSpace::Camera;
+    if (name == "camera") return NormalSpace::View;
     throw Error("--normal-space '" + name + "': expected world or camera");
 }
 
@@ -139,11 +123,11 @@ std::optional<Vec3> fileLight(const io::ExrFile& file) {
     return Vec3{light->value().x, light->value().y, light->value().z};
 }
 
-DecodedGBuffer decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
+DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
                              const Interpretation& how, io::BufferPool* pool) {
     std::vector<Role> required = requiredRoles(mapping, how);
     requireRoles(file, mapping, required, "roles the charcoal pass needs");
-    DecodedGBuffer out;
+    DecodedExr out;
     out.intensity = resolveIntensity(mapping, how.intensity);
     out.light = how.light ? *how.light : fileLight(file).value_or(Params{}.light);
     const size_t width = size_t(file.width()), height = size_t(file.height()), pixels = width * height;
@@ -155,7 +139,8 @@ DecodedGBuffer decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapp
     // Recycled buffers hold the previous frame: every sample is written below, by the read or the loop.
     g.normalCoverage = buffers.take(pixels * 4);
     g.intensityUv = buffers.take(pixels * 4);
-    g.hasIntensity = true;
+    // Lambert is the pass's own (from the normals and the light), as an engine's G-buffer without lighting.
+    g.hasIntensity = out.intensity != IntensitySource::Lambert;
 
     const bool useBeauty =
         out.intensity == IntensitySource::Beauty || out.intensity == IntensitySource::Lighting;
@@ -185,10 +170,13 @@ DecodedGBuffer decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapp
     }
     file.read(targets);
 
-    const bool camera = how.normalSpace == NormalSpace::Camera && useNormal;
-    const Matrix44 worldToCamera =
-        camera ? cameraMatrix(file, mapping[Role::Normal].front()->part, how) : Matrix44{};
-    const Vec3 light = normalized(out.light);
+    // Camera-space normals stay as they are: the pass lights them with the light turned into camera space.
+    // OpenEXR's row-vector worldToCamera, read row by row, is the column-major matrix of the column-vector
+    // map the pass takes (charcoal::GBufferInput::worldToView).
+    if (how.normalSpace == NormalSpace::View && useNormal) {
+        g.normalSpace = NormalSpace::View;
+        g.worldToView = cameraMatrix(file, mapping[Role::Normal].front()->part, how);
+    }
     const float exposure = std::exp2(how.exposure);
     for (size_t p = 0; p < pixels; ++p) {
         float* nc = &g.normalCoverage[p * 4];
@@ -214,7 +202,6 @@ DecodedGBuffer decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapp
             std::fill(iuv, iuv + 4, 0.0f);
             continue;
         }
-        if (camera) cameraToWorld(worldToCamera, nc);
         switch (out.intensity) {
         case IntensitySource::Channel:
             break;
@@ -229,11 +216,8 @@ DecodedGBuffer decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapp
             iuv[0] = saturate(luminance(beauty) * exposure / (a > 1e-6f ? a : 1.0f));
             break;
         }
-        default: {
-            Vec3 n = normalized({nc[0], nc[1], nc[2]});
-            iuv[0] = saturate(n.x * light.x + n.y * light.y + n.z * light.z);
+        default: // Lambert: the pass's
             break;
-        }
         }
     }
     buffers.give(std::move(scratch.beauty));

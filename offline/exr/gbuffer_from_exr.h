@@ -1,14 +1,15 @@
 // offline/exr/gbuffer_from_exr.h — turning an EXR file's channels into the charcoal pass's G-buffer.
 //
 // What each role means (docs/gbuffer.md, "EXR files"):
-//   normal     world space, or camera space converted to world with the inverse of worldToCamera: the file's
-//              worldToCamera attribute, or --camera when given (it wins, so a wrong attribute can be fixed).
+//   normal     world space, or camera space (NormalSpace::View) with the file's worldToCamera attribute, or
+//              --camera when given (it wins, so a wrong attribute can be fixed), handed to the pass as
+//              worldToView: the pass turns the light into camera space, as it does for an engine.
 //              A zero normal marks background (Blender writes zero normals where no surface was hit).
 //   coverage   alpha; without alpha, depth: covered where it is finite, > 0 and below 1e10 (Blender fills
 //              uncovered depth with 1e10 or more, Nuke's 1/z depth is 0 there, Arnold's is infinite).
 //   intensity  from the intensity channel; else the beauty's Rec. 709 luminance 0.2126 R + 0.7152 G +
-//              0.0722 B, times 2^exposure, divided by alpha (beauty is premultiplied); else Lambert
-//              saturate(dot(normalize(N), normalize(light))) on the CPU. "lighting" divides the beauty's
+//              0.0722 B, times 2^exposure, divided by alpha (beauty is premultiplied); else none, and the
+//              pass computes Lambert from the normals and the light, as for an engine. "lighting" divides the beauty's
 //              luminance by the albedo's, leaving the light and shadow without the surface colour.
 //              Computed intensities are clamped to [0, 1]; an intensity channel is passed on as it is (the
 //              pass clamps it), so our own files reproduce `charcoal render` bit for bit.
@@ -16,7 +17,7 @@
 // background; the pixels are counted so the caller can warn once per frame.
 #pragma once
 
-#include "charcoal/params.h"
+#include "charcoal/charcoal.h"
 #include "offline/io/buffer_pool.h"
 #include "offline/exr/channel_profiles.h"
 #include "offline/render/offline_renderer.h"
@@ -28,13 +29,12 @@
 
 namespace charcoal::exr {
 
-enum class NormalSpace { World, Camera };
 enum class IntensitySource { Auto, Channel, Beauty, Lighting, Lambert };
 
 const char* intensitySourceName(IntensitySource source); // "auto", "channel", "beauty", "lighting", "lambert"
 // Throws charcoal::Error listing the names when `name` is none of them.
 IntensitySource parseIntensitySource(const std::string& name);
-NormalSpace parseNormalSpace(const std::string& name); // "world" or "camera"; throws charcoal::Error
+NormalSpace parseNormalSpace(const std::string& name); // "world", or "camera" (View); throws charcoal::Error
 
 // A 4x4 matrix as OpenEXR stores it: row-major, row vectors (p' = p * M).
 using Matrix44 = std::array<float, 16>;
@@ -53,8 +53,8 @@ struct Interpretation {
 IntensitySource resolveIntensity(const ChannelMapping& mapping, IntensitySource requested);
 std::vector<Role> requiredRoles(const ChannelMapping& mapping, const Interpretation& how);
 
-struct DecodedGBuffer {
-    render::HostGBuffer gbuffer;  // hasIntensity is always true: the intensity is resolved here
+struct DecodedExr {
+    render::HostGBuffer gbuffer; // without intensity (hasIntensity false) when it is Lambert: the pass lights it
     uint64_t nonFinitePixels = 0; // pixels made background because a used channel was NaN or infinite
     IntensitySource intensity = IntensitySource::Lambert; // the source used
     Vec3 light = Params{}.light; // the light used for Lambert, and the one the pass should get
@@ -63,7 +63,7 @@ struct DecodedGBuffer {
 // Reads and converts one file, taking its buffers from `pool` when given (and handing the scratch ones back).
 // Throws charcoal::Error naming the file when a required role is missing, camera-space normals have no
 // worldToCamera (attribute or --camera), or the pixel data cannot be read.
-DecodedGBuffer decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
+DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
                              const Interpretation& how, io::BufferPool* pool = nullptr);
 
 // The charcoal.light attribute of part 0, when present.

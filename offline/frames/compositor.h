@@ -51,7 +51,7 @@ struct PassthroughPlane {
 };
 
 struct DecodedFrame {
-    exr::DecodedGBuffer gbuffer;
+    exr::DecodedExr gbuffer;
     std::optional<Imf::Header> header; // EXR outputs: the input part whose attributes are kept
     std::vector<PassthroughPlane> passthrough;
 };

@@ -222,6 +222,8 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
     inputs.images[0] = inputImage(uploadedNormal_, kUploadUsage, imageStates::copyDestination);
     inputs.images[1] = inputImage(uploadedSurface_, kUploadUsage, imageStates::copyDestination);
     inputs.hasIntensity = host.hasIntensity;
+    inputs.normalSpace = host.normalSpace;
+    std::copy(host.worldToView.begin(), host.worldToView.end(), inputs.worldToView);
     return runCharcoal(inputs, extent, params, timings);
 }
 

@@ -9,6 +9,7 @@
 #include "offline/raster/mesh.h"
 #include "offline/raster/raster_pass.h"
 
+#include <array>
 #include <vector>
 
 namespace charcoal::render {
@@ -24,7 +25,9 @@ struct HostGBuffer {
     uint32_t width = 0, height = 0;
     std::vector<float> normalCoverage; // xyz normal, w coverage
     std::vector<float> intensityUv;    // x intensity, yz UV, w unused
-    bool hasIntensity = true;
+    bool hasIntensity = true;          // false: the pass lights the normals with Params::light
+    NormalSpace normalSpace = NormalSpace::World;
+    std::array<float, 16> worldToView{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
 };
 
 struct RenderedImage {
