@@ -38,7 +38,7 @@ struct TrivialPass {
     VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
-TrivialPass createTrivialPass(const core::Device& d, const raster::GBuffer& g, VkFormat outputFormat) {
+TrivialPass createTrivialPass(const core::Device& d, const raster::RasterTargets& g, VkFormat outputFormat) {
     TrivialPass t;
     VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     CHARCOAL_VK_CHECK(d.vk.vkCreateSampler(d.device, &samplerInfo, nullptr, &t.sampler));
@@ -96,7 +96,7 @@ void destroyTrivialPass(const core::Device& d, TrivialPass& t) {
 }
 
 void recordTrivialPass(const core::Device& d, VkCommandBuffer cmd, const TrivialPass& t,
-                       const raster::GBuffer& g, const core::Image& output) {
+                       const raster::RasterTargets& g, const core::Image& output) {
     VkImageMemoryBarrier2 before[] = {
         core::imageBarrier(g.normalCoverage.image, imageStates::fragmentShaderSampled,
                            imageStates::fragmentShaderSampled),
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
         offline::HeadlessDevice device = offline::createHeadlessDevice({});
         const core::Device& d = device.device;
         raster::Mesh mesh = raster::loadMesh("/usr/share/glmark2/models/bunny.obj");
-        raster::GBuffer g = raster::createGBuffer(d, extent);
+        raster::RasterTargets g = raster::createRasterTargets(d, extent);
         raster::RasterPass raster = raster::createRasterPass(d);
         raster::MeshBuffers buffers = raster::createMeshBuffers(d, mesh);
         raster::Camera camera = raster::frameCamera(mesh.boundsCenter, mesh.boundsRadius, {},
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
         core::destroyImage(d, output);
         raster::destroyMeshBuffers(d, buffers);
         raster::destroyRasterPass(d, raster);
-        raster::destroyGBuffer(d, g);
+        raster::destroyRasterTargets(d, g);
         {
             Context released = std::move(context); // destroyed before the device
         }

@@ -26,6 +26,7 @@ gtest_discover_tests(charcoal_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 add_executable(charcoal_composite_tests
     cli_runner.cpp
     exr_test_files.cpp
+    test_composite_blender.cpp
     test_composite_cli.cpp
     test_composite_gpu.cpp
     test_exr_inputs.cpp
@@ -115,3 +116,20 @@ add_test(NAME readme_library_example_compiles
     COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DINCLUDE=${PROJECT_SOURCE_DIR}/include
             -DCXX=${CMAKE_CXX_COMPILER} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme-snippet
             -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippet.cmake)
+
+# --- the library's boundary (docs/architecture.md) ---------------------------------------------------------
+# An engine linking charcoal::charcoal alone gets no loader, no dlopen, no environment reads.
+add_executable(charcoal_boundary_probe library_boundary_probe.cpp)
+target_link_libraries(charcoal_boundary_probe PRIVATE charcoal::charcoal)
+find_program(CHARCOAL_NM nm REQUIRED)
+find_program(CHARCOAL_LDD ldd REQUIRED)
+add_test(NAME library_boundary
+    COMMAND ${CMAKE_COMMAND} -DNM=${CHARCOAL_NM} -DLDD=${CHARCOAL_LDD} -DARCHIVE=$<TARGET_FILE:charcoal>
+            -DPROBE=$<TARGET_FILE:charcoal_boundary_probe> -P ${CMAKE_CURRENT_SOURCE_DIR}/library_boundary.cmake)
+
+# The plain recipe, `cmake -S . -B b && cmake --build b`, with the default generator (Make): the library
+# alone, configured and built from scratch in a scratch directory.
+add_test(NAME default_generator_build
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/default-generator
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/default_generator_build.cmake)
+set_tests_properties(default_generator_build PROPERTIES TIMEOUT 600)

@@ -2,8 +2,8 @@
 //
 // The pass follows Majumder & Gopi, "Hardware Accelerated Real-Time Charcoal Rendering" (NPAR 2002), as
 // described by Nuebel. Per covered pixel:
-//   I   = saturate((ambient + lambert) * oversaturation)     lambert from the G-buffer, or saturate(dot(N,
-//   light)) E   = pow(I, alpha)                                       the contrast-enhancement operator OP
+//   I   = saturate((ambient + lambert) * oversaturation)     lambert: the G-buffer's, or saturate(dot(N, L))
+//   E   = pow(I, alpha)                                       the contrast-enhancement operator OP
 //   rnd = randomNoise(uv * grainScale)                        uv: the surface UV stored in the G-buffer
 //   cen = contrastNoise(rnd.x * uScale, E + rnd.y * vScale)   the noise texture built with the same OP
 //   c   = mix(E, cen, ratio)                                  the smudge

@@ -23,8 +23,8 @@ public:
 };
 
 struct PhysicalDeviceInfo {
-    uint32_t index =
-        0; // position in vkEnumeratePhysicalDevices order: what --device and CHARCOAL_DEVICE take
+    // Position in vkEnumeratePhysicalDevices order: what --device and CHARCOAL_DEVICE take.
+    uint32_t index = 0;
     std::string name;
     VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
     uint32_t apiVersion = 0;
@@ -67,8 +67,8 @@ struct HeadlessDevice {
     core::Device device; // device.device is owned here
     PhysicalDeviceInfo info;
     bool pushDescriptors = false;
-    std::unique_ptr<ValidationLog>
-        validationLog; // non-null when validation is on; stable address for the callback
+    // Non-null when validation is on; a stable address for the callback.
+    std::unique_ptr<ValidationLog> validationLog;
     std::unique_ptr<std::pair<ValidationLog*, bool>> validationSink; // the callback's user data: log, echo
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
 };

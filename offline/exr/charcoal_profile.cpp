@@ -28,10 +28,6 @@ Imath::M44f toImath(const glm::mat4& m) {
 
 } // namespace
 
-const char* charcoalVersion() {
-    return versionString();
-}
-
 Imath::M44f exrWorldToCamera(const raster::Camera& camera) {
     // Our view space is right-handed looking down -z; OpenEXR's camera space looks down +z.
     glm::mat4 flipZ(1.0f);
@@ -53,7 +49,7 @@ void writeGBufferExr(const std::filesystem::path& path, const render::HostGBuffe
                      const raster::Camera& camera, Vec3 light, const GBufferExrOptions& options) {
     Imf::Header header = io::outputHeader(int(gbuffer.width), int(gbuffer.height), options.compression);
     header.insert(kProfileAttribute, Imf::StringAttribute(kProfileVersion));
-    header.insert(kVersionAttribute, Imf::StringAttribute(charcoalVersion()));
+    header.insert(kVersionAttribute, Imf::StringAttribute(versionString()));
     header.insert(kLightAttribute, Imf::V3fAttribute(Imath::V3f(light.x, light.y, light.z)));
     header.insert(kNormalSpaceAttribute, Imf::StringAttribute("world"));
     Imf::addWorldToCamera(header, exrWorldToCamera(camera));

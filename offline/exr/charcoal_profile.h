@@ -11,6 +11,7 @@
 // (0,0) top-left to (1,1) bottom-right of the display window).
 #pragma once
 
+#include "charcoal/version.h"
 #include "charcoal/params.h"
 #include "offline/raster/camera.h"
 #include "offline/io/exr_writer.h"
@@ -27,9 +28,6 @@ inline constexpr const char* kProfileVersion = "1";
 inline constexpr const char* kVersionAttribute = "charcoal.version";
 inline constexpr const char* kLightAttribute = "charcoal.light";
 inline constexpr const char* kNormalSpaceAttribute = "charcoal.normalSpace";
-
-// The charcoal version, as recorded in every file we write.
-const char* charcoalVersion();
 
 struct GBufferExrOptions {
     io::SampleType sampleType = io::SampleType::Half; // Half or Float

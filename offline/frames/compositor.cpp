@@ -153,7 +153,7 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
             const std::string drop[] = {exr::kProfileAttribute, exr::kLightAttribute, exr::kNormalSpaceAttribute};
             Imf::Header header = io::outputHeader(int(image.width), int(image.height), settings.compression,
                                                   frame.header ? &*frame.header : nullptr, drop);
-            header.insert(exr::kVersionAttribute, Imf::StringAttribute(exr::charcoalVersion()));
+            header.insert(exr::kVersionAttribute, Imf::StringAttribute(versionString()));
             const io::SampleType type =
                 settings.format == OutputFormat::ExrFloat ? io::SampleType::Float : io::SampleType::Half;
             std::vector<io::OutputChannel> channels;

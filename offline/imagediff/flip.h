@@ -30,8 +30,8 @@ double defaultPixelsPerDegree();
 struct FlipResult {
     std::vector<float> errors; // one FLIP value per pixel, rows top-down
     double mean = 0;
-    double percentile99 =
-        0; // nearest-rank: the smallest value that at least 99 % of the pixels do not exceed
+    // Nearest-rank: the smallest value that at least 99 % of the pixels do not exceed.
+    double percentile99 = 0;
     double max = 0;
     uint32_t maxX = 0, maxY = 0;
 };

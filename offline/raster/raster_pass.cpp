@@ -41,8 +41,8 @@ core::Buffer createFilledBuffer(const core::Device& device, const void* data, si
 
 } // namespace
 
-GBuffer createGBuffer(const core::Device& device, VkExtent2D extent) {
-    GBuffer g;
+RasterTargets createRasterTargets(const core::Device& device, VkExtent2D extent) {
+    RasterTargets g;
     g.extent = extent;
     try {
         g.normalCoverage = createAttachment(device, extent, kNormalCoverageFormat,
@@ -52,13 +52,13 @@ GBuffer createGBuffer(const core::Device& device, VkExtent2D extent) {
         g.depth = createAttachment(device, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                                    VK_IMAGE_ASPECT_DEPTH_BIT);
     } catch (...) {
-        destroyGBuffer(device, g);
+        destroyRasterTargets(device, g);
         throw;
     }
     return g;
 }
 
-void destroyGBuffer(const core::Device& device, GBuffer& g) {
+void destroyRasterTargets(const core::Device& device, RasterTargets& g) {
     core::destroyImage(device, g.normalCoverage);
     core::destroyImage(device, g.intensityUv);
     core::destroyImage(device, g.depth);
@@ -128,7 +128,7 @@ void destroyRasterPass(const core::Device& device, RasterPass& pass) {
 }
 
 void recordRasterPass(const core::Device& device, VkCommandBuffer cmd, const RasterPass& pass,
-                      const MeshBuffers& mesh, const GBuffer& g, const glm::mat4& viewProjection,
+                      const MeshBuffers& mesh, const RasterTargets& g, const glm::mat4& viewProjection,
                       glm::vec3 lightDirection) {
     const core::DeviceFunctions& vk = device.vk;
     // Every pixel is cleared, so earlier contents are discarded; a previous frame's sampling of these

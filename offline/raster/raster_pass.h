@@ -17,7 +17,7 @@ inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 inline constexpr VkImageUsageFlags kGBufferUsage =
     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
-struct GBuffer {
+struct RasterTargets {
     core::Image normalCoverage; // xyz world normal, w coverage
     core::Image intensityUv;    // x Lambert intensity, yz surface UV
     core::Image depth;          // D32, standard Z (1 = far), cleared to 1
@@ -26,8 +26,8 @@ struct GBuffer {
 
 // The images have SAMPLED and TRANSFER_SRC usage besides the attachment usage, so they can be read back
 // (the EXR writer) or sampled (the charcoal pass).
-GBuffer createGBuffer(const core::Device& device, VkExtent2D extent);
-void destroyGBuffer(const core::Device& device, GBuffer& gbuffer);
+RasterTargets createRasterTargets(const core::Device& device, VkExtent2D extent);
+void destroyRasterTargets(const core::Device& device, RasterTargets& targets);
 
 // A mesh in host-visible buffers the vertex stage reads directly: uploads are a memcpy, which suits a tool
 // that draws each mesh a few times.
@@ -51,7 +51,7 @@ void destroyRasterPass(const core::Device& device, RasterPass& pass);
 // Records the G-buffer pass: clears to background (coverage 0, normal 0, UV 0, depth 1), draws the mesh.
 // The colour images end in the colorAttachmentWritten state, the depth image in depthAttachmentWritten.
 void recordRasterPass(const core::Device& device, VkCommandBuffer cmd, const RasterPass& pass,
-                      const MeshBuffers& mesh, const GBuffer& gbuffer, const glm::mat4& viewProjection,
+                      const MeshBuffers& mesh, const RasterTargets& targets, const glm::mat4& viewProjection,
                       glm::vec3 lightDirection);
 
 } // namespace charcoal::raster

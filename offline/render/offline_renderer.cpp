@@ -87,7 +87,7 @@ OfflineRenderer::~OfflineRenderer() {
     d.vk.vkDeviceWaitIdle(d.device);
     raster::destroyRasterPass(d, rasterPass_);
     raster::destroyMeshBuffers(d, meshBuffers_);
-    raster::destroyGBuffer(d, gbuffer_);
+    raster::destroyRasterTargets(d, gbuffer_);
     core::destroyImage(d, uploadedNormal_);
     core::destroyImage(d, uploadedSurface_);
     core::destroyBuffer(d, uploadStaging_);
@@ -125,8 +125,8 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
     ensureOutput(extent);
     const core::Device& d = device_.device;
     if (!sameExtent(gbuffer_.extent, extent)) {
-        raster::destroyGBuffer(d, gbuffer_);
-        gbuffer_ = raster::createGBuffer(d, extent);
+        raster::destroyRasterTargets(d, gbuffer_);
+        gbuffer_ = raster::createRasterTargets(d, extent);
     }
     raster::Camera view = raster::frameCamera(meshBounds_.center, meshBounds_.radius, camera,
                                                 float(extent.width) / extent.height);

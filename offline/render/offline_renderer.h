@@ -73,7 +73,7 @@ private:
     raster::RasterPass rasterPass_;
     raster::BoundingSphere meshBounds_;
     raster::MeshBuffers meshBuffers_;
-    raster::GBuffer gbuffer_;   // the raster pass's, recreated when the extent changes
+    raster::RasterTargets gbuffer_;   // the raster pass's, recreated when the extent changes
     core::Image uploadedNormal_; // host G-buffers as RGBA32F, recreated when the extent changes
     core::Image uploadedSurface_;
     core::Buffer uploadStaging_; // reused by every renderGBuffer: a sequence re-allocates nothing

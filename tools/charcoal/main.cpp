@@ -1,6 +1,7 @@
 // charcoal: the command line. Each subcommand lives in its own tools/command_*.cpp and is a client of the
 // same public API an engine uses.
 #include "offline/io/atomic_file.h"
+#include "charcoal/version.h"
 #include "tools/charcoal/cli_common.h"
 
 #include <cstdio>
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
                   "charcoal");
     root.require_subcommand(1);
     root.formatter(std::make_shared<CommandListFormatter>());
-    root.set_version_flag("--version", "charcoal 0.1.0");
+    root.set_version_flag("--version", std::string("charcoal ") + charcoal::versionString());
     root.footer(
         "Exit status:\n"
         "  0   success\n"

@@ -111,7 +111,7 @@ void FrameLoop::release() {
         slot = {};
     }
     destroySwapchain(d_, swapchain_);
-    raster::destroyGBuffer(d_, gbuffer_);
+    raster::destroyRasterTargets(d_, gbuffer_);
     raster::destroyMeshBuffers(d_, mesh_);
     raster::destroyRasterPass(d_, raster_);
 }
@@ -183,8 +183,8 @@ void FrameLoop::recreateSwapchain(VkExtent2D framebuffer) {
     swapchainFor_ = framebuffer;
     swapchainStale_ = !swapchain_.swapchain;
     if (swapchain_.swapchain && !sameExtent(gbuffer_.extent, swapchain_.extent)) {
-        raster::destroyGBuffer(d_, gbuffer_);
-        gbuffer_ = raster::createGBuffer(d_, swapchain_.extent);
+        raster::destroyRasterTargets(d_, gbuffer_);
+        gbuffer_ = raster::createRasterTargets(d_, swapchain_.extent);
     }
 }
 

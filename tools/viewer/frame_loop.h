@@ -79,7 +79,7 @@ private:
     Swapchain swapchain_;
     VkExtent2D swapchainFor_{0, 0}; // the framebuffer size the swapchain was made for
     bool swapchainStale_ = true;
-    raster::GBuffer gbuffer_;
+    raster::RasterTargets gbuffer_;
     raster::RasterPass raster_;
     raster::MeshBuffers mesh_;
     raster::BoundingSphere bounds_;

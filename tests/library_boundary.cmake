@@ -1,0 +1,50 @@
+cmake_policy(SET CMP0057 NEW) # if(... IN_LIST ...)
+# The drop-in library borrows the caller's device: it must not carry a Vulkan loader, dlopen or environment
+# reads into an engine (docs/architecture.md). Checked on the archive and on an executable that links it alone:
+#   cmake -DNM=... -DLDD=... -DARCHIVE=libcharcoal.a -DPROBE=charcoal_boundary_probe -P library_boundary.cmake
+set(forbidden dlopen dlsym dlclose dlerror getenv secure_getenv setenv vkGetInstanceProcAddr vkCreateInstance
+    vkGetDeviceProcAddr)
+
+function(undefined_symbols out file)
+    execute_process(COMMAND ${NM} -u --format=posix ${ARGN} "${file}" OUTPUT_VARIABLE listing RESULT_VARIABLE status)
+    if(NOT status EQUAL 0)
+        message(FATAL_ERROR "nm -u ${file} failed (${status})")
+    endif()
+    string(REGEX REPLACE "\n" ";" lines "${listing}")
+    set(symbols)
+    foreach(line IN LISTS lines)
+        # posix format: "<name> U" (archives also print "<member>[<object>]:" headers)
+        if(line MATCHES "^([^ :]+)(@[^ ]*)? [Uw]")
+            list(APPEND symbols "${CMAKE_MATCH_1}")
+        endif()
+    endforeach()
+    set(${out} "${symbols}" PARENT_SCOPE)
+endfunction()
+
+foreach(file "${ARCHIVE}" "${PROBE}")
+    undefined_symbols(symbols "${file}")
+    list(LENGTH symbols count)
+    if(count EQUAL 0)
+        message(FATAL_ERROR "nm found no undefined symbols in ${file}: the check would pass on anything")
+    endif()
+    foreach(name IN LISTS forbidden)
+        if(name IN_LIST symbols)
+            message(FATAL_ERROR "${file} needs '${name}': the drop-in library must not load Vulkan, call dlopen "
+                                "or read the environment (those belong to offline/device)")
+        endif()
+    endforeach()
+    message(STATUS "${file}: ${count} undefined symbols, none of: ${forbidden}")
+endforeach()
+
+# The executable's shared libraries: the C++ runtime and libc, no Vulkan loader, no libdl.
+execute_process(COMMAND ${LDD} "${PROBE}" OUTPUT_VARIABLE libraries RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+    message(FATAL_ERROR "ldd ${PROBE} failed (${status})")
+endif()
+foreach(library libvulkan libdl.so)
+    string(FIND "${libraries}" "${library}" at)
+    if(NOT at EQUAL -1)
+        message(FATAL_ERROR "an executable linking only charcoal::charcoal depends on ${library}:\n${libraries}")
+    endif()
+endforeach()
+message(STATUS "ldd ${PROBE}:\n${libraries}")
