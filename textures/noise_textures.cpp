@@ -1,8 +1,9 @@
 // textures/noise_textures.cpp — generation of the random, contrast-enhanced and paper textures.
 //
-// Everything below is integer or fixed-point arithmetic. Floating-point code is reproducible in principle,
-// but compilers may contract a * b + c into an FMA on some targets (GCC does by default on AArch64) and
-// libm's pow/exp/sqrt are not correctly rounded everywhere; integers give the same bytes on any platform.
+// Everything below is integer or fixed-point arithmetic (fastIsqrt corrects a hardware estimate to the exact
+// integer root). Floating-point code is reproducible in principle, but compilers may contract a * b + c into
+// an FMA on some targets (GCC does by default on AArch64) and libm's pow/exp/sqrt are not correctly rounded
+// everywhere; integers give the same bytes on any platform.
 #include "textures/noise_textures.h"
 
 #include "textures/random.h"
@@ -67,6 +68,19 @@ constexpr uint64_t isqrt(uint64_t x) {
         bit >>= 2;
     }
     return result;
+}
+
+// The same floor(sqrt(x)) for the per-texel work, from the hardware square root: a double holds x to within
+// a few units for x < 2^62 and IEEE sqrt is correctly rounded, so the estimate is off by at most one and
+// the two corrections make it exact. The result is the integer square root whatever the platform's sqrt
+// does in its last bit, hence still bit-identical everywhere, and ~10x faster than the bit loop.
+uint64_t fastIsqrt(uint64_t x) {
+    uint64_t r = static_cast<uint64_t>(std::sqrt(static_cast<double>(x)));
+    while (r > 0 && r * r > x)
+        --r;
+    while ((r + 1) * (r + 1) <= x)
+        ++r;
+    return r;
 }
 
 // Fractional bits of the fixed-point logarithms used by fixedPow.
@@ -287,7 +301,7 @@ TextureImage makePaperNormalMap(uint32_t seed, uint32_t size) {
             dy = rng.nextRange(-256, 256);
             length2 = dx * dx + dy * dy;
         } while (length2 < 64 * 64 || length2 > 256 * 256);
-        const auto length = int64_t(isqrt(uint64_t(length2)));
+        const auto length = int64_t(fastIsqrt(uint64_t(length2)));
         const auto stepX = int32_t(dx * (kSubTexel / 2) / length),
                    stepY = int32_t(dy * (kSubTexel / 2) / length);
         const int32_t steps = rng.nextRange(6, 32); // 3 to 16 texels long
@@ -318,7 +332,7 @@ TextureImage makePaperNormalMap(uint32_t seed, uint32_t size) {
             const int64_t gy = int64_t(height[size_t(up) * size + x]) - height[size_t(down) * size + x];
             // n = (-dh/dx, -dh/dy, 1) scaled by 2 * kUnitsPerTexel to stay in integers.
             const int64_t nx = -gx, ny = -gy, nz = 2 * kUnitsPerTexel;
-            const auto len = int64_t(isqrt(uint64_t(nx * nx + ny * ny + nz * nz)));
+            const auto len = int64_t(fastIsqrt(uint64_t(nx * nx + ny * ny + nz * nz)));
             const size_t i = (size_t(y) * size + x) * 4;
             rgba[i + 0] = encodeUnit(nx, len);
             rgba[i + 1] = encodeUnit(ny, len);
