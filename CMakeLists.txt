@@ -56,14 +56,19 @@ add_library(charcoal STATIC
     core/transfer.cpp
     core/vk_check.cpp
     core/vk_functions.cpp
+    passes/charcoal_descriptors.cpp
     passes/charcoal_pass.cpp
     passes/input_formats.cpp
+    passes/paper_bake.cpp
     passes/params.cpp
+    passes/pipeline_variants.cpp
+    passes/push_constants.cpp
     passes/version.cpp
     textures/noise_textures.cpp
+    textures/texel_cache.cpp
     textures/texture_set.cpp)
 add_library(charcoal::charcoal ALIAS charcoal)
-charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag)
+charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag shaders/paper_bake.frag)
 target_include_directories(charcoal
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -8,6 +8,33 @@ find_program(CHARCOAL_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # shaders/shared/*.h, whichever directory calls the function.
 set(CHARCOAL_SHADER_INCLUDE_DIR "${CMAKE_CURRENT_LIST_DIR}/../shaders")
 
+# charcoal_embed_shader_variant(<target> <shader> <name> DEFINES <NAME>...): the same, for one shader
+# compiled with the given preprocessor macros defined, embedded as "shaders/<name>.h" / <name>_spirv
+# (benchmark ablations).
+function(charcoal_embed_shader_variant target shader name)
+    cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "DEFINES")
+    set(outputDir "${CMAKE_CURRENT_BINARY_DIR}/generated")
+    file(MAKE_DIRECTORY "${outputDir}/shaders")
+    get_filename_component(source "${shader}" ABSOLUTE)
+    string(MAKE_C_IDENTIFIER "${name}" identifier)
+    set(output "${outputDir}/shaders/${name}.h")
+    set(defines)
+    foreach(define IN LISTS arg_DEFINES)
+        list(APPEND defines "-D${define}")
+    endforeach()
+    add_custom_command(
+        OUTPUT "${output}"
+        COMMAND "${CHARCOAL_GLSLANG_VALIDATOR}" --quiet --target-env vulkan1.3 ${defines}
+                "-I${CHARCOAL_SHADER_INCLUDE_DIR}" --vn "${identifier}_spirv"
+                --depfile "${output}.d" -o "${output}" "${source}"
+        DEPENDS "${source}"
+        DEPFILE "${output}.d"
+        COMMENT "Compiling shader variant ${name}"
+        VERBATIM)
+    target_sources(${target} PRIVATE "${output}")
+    target_include_directories(${target} PRIVATE "${outputDir}")
+endfunction()
+
 function(charcoal_embed_shaders target)
     set(outputDir "${CMAKE_CURRENT_BINARY_DIR}/generated")
     set(outputs)

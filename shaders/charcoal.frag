@@ -1,6 +1,7 @@
 #version 460
 // The charcoal pass of Majumder & Gopi (NPAR 2002), one fullscreen pass over a G-buffer. The formulas are
-// written out in include/charcoal/params.h; the parameter block is shaders/shared/charcoal_params.h.
+// written out in include/charcoal/params.h; the parameter block, bindings and specialization constants are
+// shaders/shared/charcoal_params.h.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/charcoal_params.h"
 
@@ -11,7 +12,18 @@ layout(set = 0, binding = kBindingGBuffer0 + 3) uniform sampler2D gbuffer3;
 layout(set = 0, binding = kBindingDepth) uniform sampler2D gbufferDepth;
 layout(set = 0, binding = kBindingRandomNoise) uniform sampler2D randomNoise;
 layout(set = 0, binding = kBindingContrastNoise) uniform sampler2D contrastNoise;
-layout(set = 0, binding = kBindingPaper) uniform sampler2D paperNormals;
+layout(set = 0, binding = kBindingPaperShade) uniform sampler2D paperShade;
+
+// The G-buffer layout and output encoding (ContextCreateInfo / GBufferLayout): every branch on them below
+// is decided when the pipeline is specialized.
+layout(constant_id = kSpecNormalRef) const uint kNormalRef = 0u;
+layout(constant_id = kSpecNormalEncoding) const uint kNormalEncoding = kNormalSignedXyz;
+layout(constant_id = kSpecHasIntensity) const uint kHasIntensity = 1u;
+layout(constant_id = kSpecIntensityRef) const uint kIntensityRef = 4u;
+layout(constant_id = kSpecUvRef) const uint kUvRef = 5u;
+layout(constant_id = kSpecCoverageSource) const uint kCoverageSource = kCoverageChannel;
+layout(constant_id = kSpecCoverageRef) const uint kCoverageRef = 3u;
+layout(constant_id = kSpecLinearOutput) const uint kLinearOutput = 0u;
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 
@@ -22,7 +34,7 @@ vec3 srgbToLinear(vec3 c) {
 }
 
 // The G-buffer images are separate bindings (not an array) so no descriptor-indexing feature is needed;
-// the image index comes from push constants, hence is uniform.
+// the image index is a specialization constant, so only one case survives compilation.
 vec4 fetchImage(uint image, ivec2 pixel) {
     switch (image) {
     case 0u: return texelFetch(gbuffer0, pixel, 0);
@@ -46,10 +58,9 @@ vec3 decodeOctahedral(vec2 e) {
 }
 
 vec3 decodeNormal(ivec2 pixel) {
-    uint encoding = pc.frame.w;
-    bool octahedral = encoding == kNormalSignedOctahedral || encoding == kNormalUnormOctahedral;
-    vec3 stored = fetchChannels(pc.channels.x, octahedral ? 2u : 3u, pixel);
-    if (encoding == kNormalUnormXyz || encoding == kNormalUnormOctahedral) stored = stored * 2.0 - 1.0;
+    const bool octahedral = kNormalEncoding == kNormalSignedOctahedral || kNormalEncoding == kNormalUnormOctahedral;
+    vec3 stored = fetchChannels(kNormalRef, octahedral ? 2u : 3u, pixel);
+    if (kNormalEncoding == kNormalUnormXyz || kNormalEncoding == kNormalUnormOctahedral) stored = stored * 2.0 - 1.0;
     vec3 n = octahedral ? decodeOctahedral(stored.xy) : stored;
     // A zero normal (a cleared background texel) lights to 0 instead of becoming NaN.
     float len = length(n);
@@ -57,48 +68,61 @@ vec3 decodeNormal(ivec2 pixel) {
 }
 
 float decodeCoverage(ivec2 pixel) {
-    if ((pc.frame.x & kFlagCoverageFromDepth) == 0u) return clamp(fetchChannels(pc.channels.w, 1u, pixel).x, 0.0, 1.0);
+    if (kCoverageSource == kCoverageChannel) return clamp(fetchChannels(kCoverageRef, 1u, pixel).x, 0.0, 1.0);
     float depth = texelFetch(gbufferDepth, pixel, 0).r;
-    return ((pc.frame.x & kFlagDepthReversed) != 0u ? depth > 0.0 : depth < 1.0) ? 1.0 : 0.0;
+    return (kCoverageSource == kCoverageDepthReversed ? depth > 0.0 : depth < 1.0) ? 1.0 : 0.0;
 }
+
+// CHARCOAL_BENCH_WITHOUT_* (defined only in bench/bench_pass.cpp's ablation variants, never in the library)
+// replace one stage by a cheap stand-in, so the benchmark can tell what each stage costs.
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec2 extent = vec2(pc.frame.yz);
+#ifdef CHARCOAL_BENCH_WITHOUT_GBUFFER
+    float coverage = 1.0;
+    vec2 surfaceUv = gl_FragCoord.xy * 0.01;
+    float lambert = fract(gl_FragCoord.x * 0.001);
+#else
     float coverage = decodeCoverage(pixel);
-    vec2 surfaceUv = fetchChannels(pc.channels.z, 2u, pixel).xy;
+    vec2 surfaceUv = fetchChannels(kUvRef, 2u, pixel).xy;
 
     // 1. Intensity: ambient plus Lambert, oversaturated to whiten the lit side (closure).
-    float lambert = (pc.frame.x & kFlagIntensityFromGBuffer) != 0u
-                        ? clamp(fetchChannels(pc.channels.y, 1u, pixel).x, 0.0, 1.0)
-                        : clamp(dot(decodeNormal(pixel), pc.lightAmbient.xyz), 0.0, 1.0);
+    float lambert = kHasIntensity != 0u ? clamp(fetchChannels(kIntensityRef, 1u, pixel).x, 0.0, 1.0)
+                                        : clamp(dot(decodeNormal(pixel), pc.lightAmbient.xyz), 0.0, 1.0);
+#endif
     float intensity = clamp((pc.lightAmbient.w + lambert) * pc.tone.x, 0.0, 1.0);
     // 2. Contrast enhancement y = x^alpha.
     float enhanced = pow(intensity, pc.tone.y);
     // 3. Random values at the surface UV. White noise needs no prefilter: any subsampling of it is still
     // white noise, while mip averaging would collapse it to 0.5 and let the structure of the enhanced
     // noise show as contours of the intensity, the artefact the random offsets exist to prevent.
+#ifdef CHARCOAL_BENCH_WITHOUT_RANDOM_NOISE
+    vec4 rnd = vec4(fract(surfaceUv * 7.0), 0.5, 0.5);
+#else
     vec4 rnd = textureLod(randomNoise, surfaceUv * pc.noise.z, 0.0);
+#endif
     // 4. The enhanced noise, indexed by the enhanced intensity plus the random offsets. Its footprint is
     // the intensity's screen gradient only: the random offsets decorrelate neighbours, they are not a
     // footprint, and letting them pick the mip level would blur the grain away.
     vec2 lookup = vec2(rnd.x * pc.noise.x, enhanced + rnd.y * pc.noise.y);
+#ifdef CHARCOAL_BENCH_WITHOUT_CONTRAST_NOISE
+    float grain = fract(lookup.x + lookup.y);
+#else
     float grain = textureGrad(contrastNoise, lookup, vec2(0.0, dFdx(enhanced)), vec2(0.0, dFdy(enhanced))).r;
+#endif
     // 5. Smudge between the sharp enhanced intensity and the grain.
     float smudged = mix(enhanced, grain, pc.tone.z);
-    // 6. Paper in screen space: square tiles, paperScale of them over the image height, so the grain keeps
-    // its size relative to the picture at any resolution. Bumping in screen space (not tangent space) keeps
-    // the paper continuous across silhouettes: the model is drawn on the paper, not wrapped in it.
-    vec2 screenUv = (vec2(pixel) + 0.5) / extent;
-    vec2 paperUv = vec2(screenUv.x * extent.x / extent.y, screenUv.y) * pc.noise.w;
-    vec3 paperNormal = texture(paperNormals, paperUv).xyz * 2.0 - 1.0;
-    paperNormal = normalize(vec3(paperNormal.xy * pc.paperLight.w, max(paperNormal.z, 1e-3)));
-    float paper = clamp(dot(pc.paperLight.xyz, paperNormal), 0.0, 1.0);
+    // 6. Paper: the screen-space bump, baked per extent and paper setting (shaders/paper_bake.frag).
+#ifdef CHARCOAL_BENCH_WITHOUT_PAPER
+    float paper = 1.0;
+#else
+    float paper = texelFetch(paperShade, pixel, 0).r;
+#endif
 
     // A select, not only the mix: garbage (even NaN) under zero coverage must not reach the picture.
     float tone = (coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0) * paper;
     vec3 color = mix(pc.inkColor.rgb, pc.paperColor.rgb, tone);
     // The tone is display-referred; a linear target gets its decode so it displays the same.
-    if ((pc.frame.x & kFlagLinearOutput) != 0u) color = srgbToLinear(color);
+    if (kLinearOutput != 0u) color = srgbToLinear(color);
     outColor = vec4(color, 1.0);
 }

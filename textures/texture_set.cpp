@@ -5,7 +5,9 @@
 #include "core/vk_check.h"
 #include "textures/noise_textures.h"
 
+#include <array>
 #include <cstring>
+#include <span>
 
 namespace charcoal::textures {
 
@@ -90,21 +92,24 @@ void destroyTextureSet(const core::Device& device, TextureSet& set) {
 }
 
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
-                    uint32_t seed, float alpha) {
+                    TexelCache& cache, uint32_t seed, float alpha) {
     bool seedStale = set.seed != seed;
     bool alphaStale = seedStale || set.alpha != alpha;
     if (!alphaStale) return;
 
+    const Texels texels = cache.get(seed, alpha);
     struct Upload {
         const core::Image* image;
-        textures::TextureImage texels;
+        const TextureImage* texels;
     };
-    std::vector<Upload> uploads;
+    std::array<Upload, 3> storage;
+    size_t count = 0;
     if (seedStale) {
-        uploads.push_back({&set.randomNoise, textures::makeRandomNoise(seed)});
-        uploads.push_back({&set.paperNormals, textures::makePaperNormalMap(seed)});
+        storage[count++] = {&set.randomNoise, texels.randomNoise.get()};
+        storage[count++] = {&set.paperNormals, texels.paperNormals.get()};
     }
-    uploads.push_back({&set.contrastNoise, textures::makeContrastEnhancedNoise(seed, alpha)});
+    storage[count++] = {&set.contrastNoise, texels.contrastNoise.get()};
+    const std::span<const Upload> uploads(storage.data(), count);
 
     // Earlier frames may still be sampling these images: the barrier orders their reads before our writes.
     ImageState previous = set.seed ? imageStates::fragmentShaderSampled : imageStates::discard;
@@ -119,7 +124,7 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
     VkDeviceSize offset = 0;
     for (const Upload& upload : uploads) {
         std::vector<VkBufferImageCopy> regions;
-        stage(upload.texels, staging, offset, regions);
+        stage(*upload.texels, staging, offset, regions);
         device.vk.vkCmdCopyBufferToImage(cmd, staging.buffer, upload.image->image,
                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
                                          regions.data());

@@ -1,10 +1,12 @@
 // The pass's three generated textures on the GPU, kept current for the (seed, alpha) each frame asks for.
 //
-// Generation happens on the CPU (bit-exact on every machine) into the frame slot's staging buffer; the
-// upload is recorded into the caller's command buffer, so nothing is submitted behind the caller's back.
+// Generation happens on the CPU (bit-exact on every machine, textures/texel_cache.h); record() copies the
+// texels into the frame slot's staging buffer and records the upload into the caller's command buffer, so
+// nothing is submitted behind the caller's back.
 #pragma once
 
 #include "core/resources.h"
+#include "textures/texel_cache.h"
 
 #include <optional>
 #include <vector>
@@ -26,9 +28,10 @@ struct TextureSet {
 TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight);
 void destroyTextureSet(const core::Device& device, TextureSet& set);
 
-// Regenerates and records the upload of whichever textures are stale for (seed, alpha), using the staging
-// buffer of `slot`; records nothing when all are current. The images end in the fragment-sampled state.
+// Records the upload of whichever textures are stale for (seed, alpha), through the staging buffer of
+// `slot`, taking their texels from `cache` (which generates them when not prepared); records nothing when
+// all are current. The images end in the fragment-sampled state.
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
-                    uint32_t seed, float alpha);
+                    TexelCache& cache, uint32_t seed, float alpha);
 
 } // namespace charcoal::textures

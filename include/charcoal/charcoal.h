@@ -21,8 +21,8 @@
 //     own textures when the seed or alpha changes, one draw;
 //   * never creates devices or queues, never submits, never waits, never touches images you did not pass;
 //   * owns a few small resources (pipeline, samplers, descriptor sets unless push descriptors are used,
-//     three noise textures, one staging buffer per frame in flight), all created by the constructor and
-//     freed by the destructor; nothing is allocated per frame.
+//     three noise textures, the baked paper term at maxExtent, one staging buffer per frame in flight), all
+//     created by the constructor and freed by the destructor; nothing is allocated per frame.
 //
 // Frames in flight: record() uses resources of slot frameIndex % framesInFlight. The caller guarantees the
 // GPU has finished the command buffer previously recorded with the same slot (the usual fence per frame),
@@ -54,24 +54,6 @@ enum class BarrierMode {
     // Context::requirements() lists before record() and takes them from there. The pass still orders
     // its own textures' uploads.
     Caller,
-};
-
-struct ContextCreateInfo {
-    VkInstance instance = VK_NULL_HANDLE;                    // borrowed, outlives the Context
-    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;        // borrowed
-    VkDevice device = VK_NULL_HANDLE;                        // borrowed, Vulkan 1.3
-    uint32_t queueFamilyIndex = 0;                           // the family whose command buffers record() gets
-    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr; // required: all entry points come from it
-    PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;     // optional: default from getInstanceProcAddr
-    VkPipelineCache pipelineCache = VK_NULL_HANDLE;          // optional
-    const VkAllocationCallbacks* allocator = nullptr;        // optional, used for every object created
-    VkExtent2D maxExtent{0, 0};                              // largest render extent record() will be given
-    VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB;         // see supportedOutputFormats()
-    uint32_t framesInFlight = 2; // 1..8: how many recorded frames may be pending on the GPU at once
-    BarrierMode barrierMode = BarrierMode::Library;
-    // Set when the device was created with VK_KHR_push_descriptor: descriptors are then pushed into the
-    // command buffer and the pass allocates no descriptor sets at all.
-    bool pushDescriptors = false;
 };
 
 // One image the pass reads or writes, as you created it.
@@ -107,25 +89,35 @@ enum class CoverageSource {
 struct ChannelRef {
     uint32_t image = 0;
     uint32_t channel = 0;
+
+    friend bool operator==(const ChannelRef&, const ChannelRef&) = default;
 };
 
 inline constexpr uint32_t kMaxGBufferImages = 4;
 
-// The G-buffer as your renderer wrote it (docs/gbuffer.md): up to four colour images, plus a depth image
-// when coverage comes from depth, and where each value lives in them.
-struct GBufferInput {
-    InputImage images[kMaxGBufferImages]{};
-    uint32_t imageCount = 2;
-    InputImage depth{}; // D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, D16_UNORM
+// Where each value of the G-buffer is and how it is encoded: fixed for a renderer, so the pass compiles a
+// pipeline for it (specialization constants: no per-pixel branch on the layout). Declare the layouts you
+// will use in ContextCreateInfo::layouts to compile them up front.
+struct GBufferLayout {
     ChannelRef normal{0, 0};
     NormalEncoding normalEncoding = NormalEncoding::SignedXyz;
-    NormalSpace normalSpace = NormalSpace::World;
-    float worldToView[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
     bool hasIntensity = true;   // false: Lambert from the normal and Params::light
     ChannelRef intensity{1, 0}; // Lambert intensity in [0, 1]
     ChannelRef uv{1, 1};        // surface UV, two channels
     CoverageSource coverageSource = CoverageSource::Channel;
     ChannelRef coverage{0, 3};
+
+    friend bool operator==(const GBufferLayout&, const GBufferLayout&) = default;
+};
+
+// The G-buffer as your renderer wrote it (docs/gbuffer.md): its layout, up to four colour images, plus a
+// depth image when coverage comes from depth.
+struct GBufferInput : GBufferLayout {
+    InputImage images[kMaxGBufferImages]{};
+    uint32_t imageCount = 2;
+    InputImage depth{}; // D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, D16_UNORM
+    NormalSpace normalSpace = NormalSpace::World;
+    float worldToView[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
 };
 
 struct OutputImage {
@@ -135,6 +127,32 @@ struct OutputImage {
     VkImageUsageFlags usage = 0;              // must include COLOR_ATTACHMENT
     ImageState before = imageStates::discard; // every pixel is overwritten, so old contents may go
     ImageState after = imageStates::fragmentShaderSampled;
+};
+
+struct ContextCreateInfo {
+    VkInstance instance = VK_NULL_HANDLE;                    // borrowed, outlives the Context
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;        // borrowed
+    VkDevice device = VK_NULL_HANDLE;                        // borrowed, Vulkan 1.3
+    uint32_t queueFamilyIndex = 0;                           // the family whose command buffers record() gets
+    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr; // required: all entry points come from it
+    PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;     // optional: default from getInstanceProcAddr
+    VkPipelineCache pipelineCache = VK_NULL_HANDLE;          // optional
+    const VkAllocationCallbacks* allocator = nullptr;        // optional, used for every object created
+    VkExtent2D maxExtent{0, 0};                              // largest render extent record() will be given
+    VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB;         // see supportedOutputFormats()
+    uint32_t framesInFlight = 2; // 1..8: how many recorded frames may be pending on the GPU at once
+    BarrierMode barrierMode = BarrierMode::Library;
+    // Set when the device was created with VK_KHR_push_descriptor: descriptors are then pushed into the
+    // command buffer and the pass allocates no descriptor sets at all.
+    bool pushDescriptors = false;
+    // The G-buffer layouts record() will be given, each compiled into a pipeline by the constructor (only
+    // read during construction). Empty: the default GBufferLayout{}. A frame with a layout not declared
+    // here still draws: its pipeline is compiled inside that record(), once (tens of milliseconds on a CPU
+    // driver), and kept.
+    std::span<const GBufferLayout> layouts;
+    // The Params the first frames will use: the constructor generates their textures, so the first
+    // record() only uploads them (see Context::prepare for later changes).
+    Params params;
 };
 
 struct FrameInfo {
@@ -170,6 +188,14 @@ public:
     // fit its role (the output's: not the Context's outputFormat) or its usage lacks what the pass needs;
     // the message names the image and the problem.
     void record(const FrameInfo& frame);
+
+    // Generates, on the calling thread, the textures `params` needs (they depend on seed and alpha; ~20 ms
+    // of CPU), so that a later record() with those Params only uploads them (well under a millisecond).
+    // Call it from a loading or worker thread ahead of a look change; record() with Params that were not
+    // prepared generates them itself, on the render thread. Thread-safe: it may run while record() runs
+    // on another thread, but not concurrently with the Context's destruction or move. The few most recent
+    // (seed, alpha) pairs are kept. Throws Error when the Params are out of range.
+    void prepare(const Params& params);
 
     // The image states the pass works in (for BarrierMode::Caller; library mode transitions to them).
     static PassRequirements requirements();

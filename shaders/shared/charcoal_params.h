@@ -1,7 +1,7 @@
-// The charcoal pass's parameter block and binding numbers: the one definition, compiled both as GLSL
-// (included by shaders/charcoal.frag) and as C++ (included by passes/charcoal_pass.cpp, which
-// static_asserts the layout). Everything here is plain vec4/uvec4 so std430 push-constant layout and
-// the C++ layout agree without padding rules to remember.
+// The charcoal pass's parameter block, binding numbers and specialization constants: the one definition,
+// compiled both as GLSL (included by shaders/charcoal.frag) and as C++ (included by passes/, which
+// static_asserts the layout). Everything here is plain vec4/uvec4 so std430 push-constant layout and the
+// C++ layout agree without padding rules to remember.
 #ifndef CHARCOAL_SHADERS_SHARED_CHARCOAL_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_CHARCOAL_PARAMS_H
 
@@ -22,33 +22,43 @@ CHARCOAL_SHARED_CONST kMaxGBufferImages = 4;
 CHARCOAL_SHARED_CONST kBindingDepth = 4;         // G-buffer depth, when coverage comes from depth (texelFetch)
 CHARCOAL_SHARED_CONST kBindingRandomNoise = 5;   // random RGBA noise, repeat, level 0
 CHARCOAL_SHARED_CONST kBindingContrastNoise = 6; // contrast-enhanced noise, u repeat / white border in v
-CHARCOAL_SHARED_CONST kBindingPaper = 7;         // paper normal map, repeat, trilinear
+CHARCOAL_SHARED_CONST kBindingPaperShade = 7;    // the baked paper term, one texel per pixel (texelFetch)
 CHARCOAL_SHARED_CONST kBindingCount = 8;
 
-// Bits of CharcoalPushConstants::frame.x.
-CHARCOAL_SHARED_CONST kFlagIntensityFromGBuffer = 1u; // else Lambert from the normal and the light
-CHARCOAL_SHARED_CONST kFlagLinearOutput = 2u;         // target stores linear values (SRGB or float formats)
-CHARCOAL_SHARED_CONST kFlagCoverageFromDepth = 4u;    // else coverage is a channel
-CHARCOAL_SHARED_CONST kFlagDepthReversed = 8u;        // reversed Z: background is depth 0
+// Specialization constants: the G-buffer layout and the output encoding, fixed per pipeline so the shader
+// has no per-pixel branch on them (a CPU rasterizer runs every side of a branch under masks). One pipeline
+// per layout (passes/pipeline_variants.h).
+CHARCOAL_SHARED_CONST kSpecNormalRef = 0;      // where the normal is: image * 4 + first channel
+CHARCOAL_SHARED_CONST kSpecNormalEncoding = 1; // kNormal* below
+CHARCOAL_SHARED_CONST kSpecHasIntensity = 2;   // 1: intensity from the G-buffer; 0: Lambert from the normal
+CHARCOAL_SHARED_CONST kSpecIntensityRef = 3;
+CHARCOAL_SHARED_CONST kSpecUvRef = 4;
+CHARCOAL_SHARED_CONST kSpecCoverageSource = 5; // kCoverage* below
+CHARCOAL_SHARED_CONST kSpecCoverageRef = 6;
+CHARCOAL_SHARED_CONST kSpecLinearOutput = 7;   // 1: the target stores linear values (SRGB or float formats)
+CHARCOAL_SHARED_CONST kSpecCount = 8;
 
-// Values of CharcoalPushConstants::frame.w, the normal encoding (charcoal::NormalEncoding order).
+// Values of kSpecNormalEncoding (charcoal::NormalEncoding order).
 CHARCOAL_SHARED_CONST kNormalSignedXyz = 0u;
 CHARCOAL_SHARED_CONST kNormalUnormXyz = 1u;
 CHARCOAL_SHARED_CONST kNormalSignedOctahedral = 2u;
 CHARCOAL_SHARED_CONST kNormalUnormOctahedral = 3u;
 
-// A channel reference in CharcoalPushConstants::channels: image * 4 + first channel.
+// Values of kSpecCoverageSource (charcoal::CoverageSource order).
+CHARCOAL_SHARED_CONST kCoverageChannel = 0u;
+CHARCOAL_SHARED_CONST kCoverageDepth = 1u;         // standard Z: covered where depth < 1
+CHARCOAL_SHARED_CONST kCoverageDepthReversed = 2u; // reversed Z: covered where depth > 0
+
+// A channel reference: image * 4 + first channel.
 CHARCOAL_SHARED_CONST kChannelsPerImage = 4u;
 
 struct CharcoalPushConstants {
     vec4 lightAmbient; // xyz: unit direction towards the light, in the normals' space; w: ambient
     vec4 tone;         // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: unused
-    vec4 noise;        // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: paper tiles per height
-    vec4 paperLight;   // xyz: unit direction towards the light in paper space (z out of the page); w: relief
+    vec4 noise;        // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: unused
     vec4 inkColor;     // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
     vec4 paperColor;   // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
-    uvec4 frame;       // x: flags, y: render width, z: render height, w: normal encoding
-    uvec4 channels;    // where the values are: x normal, y intensity, z uv, w coverage (image * 4 + channel)
+    uvec4 frame;       // x: unused, y: render width, z: render height, w: unused
 };
 
 #ifdef __cplusplus

@@ -1,0 +1,25 @@
+#include "passes/charcoal_descriptors.h"
+
+namespace charcoal::passes {
+
+bool usesDepth(const GBufferLayout& layout) {
+    return layout.coverageSource != CoverageSource::Channel;
+}
+
+CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSampler,
+                                        const textures::TextureSet& textures, const PaperBake& paper) {
+    constexpr VkImageLayout kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    CharcoalDescriptors images{};
+    // Unused G-buffer bindings repeat image 0: every binding must hold a valid view, and the shader only
+    // reads the ones its specialization names.
+    for (uint32_t i = 0; i < shader::kMaxGBufferImages; ++i)
+        images[shader::kBindingGBuffer0 + i] = {pointSampler, g.images[i < g.imageCount ? i : 0].view, kRead};
+    images[shader::kBindingDepth] = usesDepth(g) ? VkDescriptorImageInfo{pointSampler, g.depth.view, kDepthReadLayout}
+                                                 : images[shader::kBindingGBuffer0];
+    images[shader::kBindingRandomNoise] = {textures.repeatSampler, textures.randomNoise.view, kRead};
+    images[shader::kBindingContrastNoise] = {textures.contrastSampler, textures.contrastNoise.view, kRead};
+    images[shader::kBindingPaperShade] = {pointSampler, paper.image.view, kRead};
+    return images;
+}
+
+} // namespace charcoal::passes

@@ -1,0 +1,27 @@
+// What the charcoal pass's descriptor set holds for a frame (shaders/shared/charcoal_params.h bindings):
+// the G-buffer images, depth when coverage comes from it, the noise textures and the baked paper.
+#pragma once
+
+#include "charcoal/charcoal.h"
+#include "passes/paper_bake.h"
+#include "textures/texture_set.h"
+
+#include "shaders/shared/charcoal_params.h"
+
+#include <array>
+
+namespace charcoal::passes {
+
+using CharcoalDescriptors = std::array<VkDescriptorImageInfo, shader::kBindingCount>;
+
+// Depth is sampled in SHADER_READ_ONLY_OPTIMAL like the colour images: unlike the depth-stencil read-only
+// layouts it asks nothing of the image but SAMPLED usage.
+inline constexpr VkImageLayout kDepthReadLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
+bool usesDepth(const GBufferLayout& layout);
+
+// `pointSampler` reads the frame-sized images (G-buffer, depth, baked paper) texel by texel.
+CharcoalDescriptors charcoalDescriptors(const GBufferInput& gbuffer, VkSampler pointSampler,
+                                        const textures::TextureSet& textures, const PaperBake& paper);
+
+} // namespace charcoal::passes

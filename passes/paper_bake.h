@@ -1,0 +1,49 @@
+// The paper term of the charcoal pass, baked: the screen-space paper bump depends only on the pixel and the
+// paper parameters, so shaders/paper_bake.frag computes it into one R32F texel per output pixel, and the
+// charcoal pass reads that texel instead of filtering the paper normal map every frame. Rebaked inside
+// record()'s command buffer when the extent or a paper parameter changes. R32F so the charcoal pass sees
+// the very float it would have computed itself.
+#pragma once
+
+#include "charcoal/params.h"
+#include "core/fullscreen_pass.h"
+#include "core/resources.h"
+
+#include <optional>
+
+namespace charcoal::passes {
+
+// What the baked image depends on.
+struct PaperBakeKey {
+    VkExtent2D extent{0, 0};
+    float scale = 0;
+    Vec3 light{0, 0, 0};
+    float relief = 0;
+    uint32_t seed = 0; // of the paper normal map
+
+    friend bool operator==(const PaperBakeKey& a, const PaperBakeKey& b) {
+        return a.extent.width == b.extent.width && a.extent.height == b.extent.height && a.scale == b.scale &&
+               a.light == b.light && a.relief == b.relief && a.seed == b.seed;
+    }
+};
+
+PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent);
+
+struct PaperBake {
+    core::Image image; // R32_SFLOAT, the Context's maxExtent
+    core::FullscreenPass pass;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    std::optional<PaperBakeKey> baked; // what the image holds; empty before the first bake
+};
+
+PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint32_t framesInFlight,
+                          bool pushDescriptors);
+void destroyPaperBake(const core::Device& device, PaperBake& bake);
+
+// Records the bake when `key` is not what the image holds (reading the paper normal map through `sampler`
+// in slot `slot`'s descriptors), after a barrier that waits for earlier frames' reads of the image; records
+// nothing otherwise. The image is left in the fragment-sampled state.
+void updatePaperBake(const core::Device& device, PaperBake& bake, VkCommandBuffer cmd, uint32_t slot,
+                     const PaperBakeKey& key, VkImageView paperNormals, VkSampler sampler);
+
+} // namespace charcoal::passes

@@ -1,0 +1,62 @@
+#include "passes/pipeline_variants.h"
+
+#include "shaders/charcoal.frag.h"
+#include "shaders/shared/charcoal_params.h"
+
+#include <array>
+
+namespace charcoal::passes {
+namespace {
+
+static_assert(uint32_t(NormalEncoding::SignedXyz) == shader::kNormalSignedXyz &&
+              uint32_t(NormalEncoding::UnormXyz) == shader::kNormalUnormXyz &&
+              uint32_t(NormalEncoding::SignedOctahedral) == shader::kNormalSignedOctahedral &&
+              uint32_t(NormalEncoding::UnormOctahedral) == shader::kNormalUnormOctahedral);
+static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
+              uint32_t(CoverageSource::Depth) == shader::kCoverageDepth &&
+              uint32_t(CoverageSource::DepthReversed) == shader::kCoverageDepthReversed);
+
+uint32_t channelRef(ChannelRef ref) {
+    return ref.image * shader::kChannelsPerImage + ref.channel;
+}
+
+VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass, const PipelineVariants& variants,
+                   const GBufferLayout& layout) {
+    // One 32-bit value per constant, at its ID's position.
+    std::array<uint32_t, shader::kSpecCount> values{};
+    values[shader::kSpecNormalRef] = channelRef(layout.normal);
+    values[shader::kSpecNormalEncoding] = uint32_t(layout.normalEncoding);
+    values[shader::kSpecHasIntensity] = layout.hasIntensity ? 1u : 0u;
+    values[shader::kSpecIntensityRef] = channelRef(layout.intensity);
+    values[shader::kSpecUvRef] = channelRef(layout.uv);
+    values[shader::kSpecCoverageSource] = uint32_t(layout.coverageSource);
+    values[shader::kSpecCoverageRef] = channelRef(layout.coverage);
+    values[shader::kSpecLinearOutput] = variants.linearOutput ? 1u : 0u;
+    std::array<VkSpecializationMapEntry, shader::kSpecCount> entries{};
+    for (uint32_t id = 0; id < shader::kSpecCount; ++id)
+        entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
+    VkSpecializationInfo specialization{shader::kSpecCount, entries.data(), sizeof(values), values.data()};
+    std::span<const uint32_t> spirv = variants.fragmentSpirv.empty() ? std::span<const uint32_t>(charcoal_frag_spirv)
+                                                                    : variants.fragmentSpirv;
+    return core::createFullscreenPipeline(device, pass, spirv, variants.outputFormat, &specialization);
+}
+
+} // namespace
+
+VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass, PipelineVariants& variants,
+                       const GBufferLayout& layout) {
+    for (const PipelineVariant& variant : variants.variants)
+        if (variant.layout == layout) return variant.pipeline;
+    variants.variants.reserve(variants.variants.size() + 1); // so the push_back below cannot throw
+    VkPipeline pipeline = compile(device, pass, variants, layout);
+    variants.variants.push_back({layout, pipeline});
+    return pipeline;
+}
+
+void destroyPipelineVariants(const core::Device& device, PipelineVariants& variants) {
+    for (PipelineVariant& variant : variants.variants)
+        device.vk.vkDestroyPipeline(device.device, variant.pipeline, device.allocator);
+    variants.variants.clear();
+}
+
+} // namespace charcoal::passes

@@ -1,0 +1,31 @@
+// The charcoal pass's pipelines, one per G-buffer layout: the layout and the output encoding are the
+// shader's specialization constants (shaders/shared/charcoal_params.h), so nothing per pixel branches on
+// them. The Context compiles the layouts it was told of at creation and any other on first use.
+#pragma once
+
+#include "charcoal/charcoal.h"
+#include "core/fullscreen_pass.h"
+
+#include <span>
+#include <vector>
+
+namespace charcoal::passes {
+
+struct PipelineVariant {
+    GBufferLayout layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+struct PipelineVariants {
+    std::span<const uint32_t> fragmentSpirv; // empty: shaders/charcoal.frag (the benchmark's ablations differ)
+    bool linearOutput = false;               // the output format stores linear values (SRGB, float)
+    VkFormat outputFormat = VK_FORMAT_UNDEFINED;
+    std::vector<PipelineVariant> variants;
+};
+
+// The pipeline for `layout`, compiled and kept when it is not there yet.
+VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass, PipelineVariants& variants,
+                       const GBufferLayout& layout);
+void destroyPipelineVariants(const core::Device& device, PipelineVariants& variants);
+
+} // namespace charcoal::passes

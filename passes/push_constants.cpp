@@ -1,0 +1,51 @@
+#include "passes/push_constants.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <cstring>
+
+namespace charcoal::passes {
+namespace {
+
+using shader::CharcoalPushConstants;
+
+// The C++ view of the GLSL block must match std430 exactly: 16-byte rows, no padding, and within the 128
+// bytes every Vulkan device guarantees for push constants.
+static_assert(sizeof(CharcoalPushConstants) == 96 && sizeof(CharcoalPushConstants) <= 128);
+static_assert(offsetof(CharcoalPushConstants, lightAmbient) == 0);
+static_assert(offsetof(CharcoalPushConstants, tone) == 16);
+static_assert(offsetof(CharcoalPushConstants, noise) == 32);
+static_assert(offsetof(CharcoalPushConstants, inkColor) == 48);
+static_assert(offsetof(CharcoalPushConstants, paperColor) == 64);
+static_assert(offsetof(CharcoalPushConstants, frame) == 80);
+
+glm::vec3 toVec3(const Vec3& v) {
+    return glm::vec3(v.x, v.y, v.z);
+}
+
+} // namespace
+
+CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
+    const Params& p = frame.params;
+    const GBufferInput& g = frame.gbuffer;
+    glm::vec3 light = glm::normalize(toVec3(p.light));
+    if (g.normalSpace == NormalSpace::View) {
+        glm::mat4 worldToView;
+        std::memcpy(&worldToView[0][0], g.worldToView, sizeof(g.worldToView));
+        light = glm::normalize(glm::mat3(worldToView) * light);
+    }
+    CharcoalPushConstants pc{};
+    pc.lightAmbient = glm::vec4(light, p.ambient);
+    pc.tone = glm::vec4(p.oversaturation, p.alpha, p.ratio, 0.0f);
+    pc.noise = glm::vec4(p.uScale, p.vScale, p.grainScale, 0.0f);
+    pc.inkColor = glm::vec4(toVec3(p.inkColor), 0.0f);
+    pc.paperColor = glm::vec4(toVec3(p.paperColor), 0.0f);
+    pc.frame = glm::uvec4(0u, frame.extent.width, frame.extent.height, 0u);
+    return pc;
+}
+
+} // namespace charcoal::passes

@@ -1,0 +1,29 @@
+// The paper pass's parameter block and bindings (shaders/paper_bake.frag, passes/paper_bake.cpp): the paper
+// term of the charcoal pass depends only on the pixel and the paper parameters, so it is computed once per
+// extent and paper setting into an image the charcoal pass reads one texel of per pixel.
+#ifndef CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
+#define CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/vec4.hpp>
+namespace charcoal::shader {
+using vec4 = glm::vec4;
+#define CHARCOAL_SHARED_CONST constexpr uint32_t
+#else
+#define CHARCOAL_SHARED_CONST const uint
+#endif
+
+CHARCOAL_SHARED_CONST kPaperBindingNormals = 0; // paper normal map (xyz: normal * 0.5 + 0.5), repeat, trilinear
+CHARCOAL_SHARED_CONST kPaperBindingCount = 1;
+
+struct PaperPushConstants {
+    vec4 light;  // xyz: unit direction towards the light in paper space (z out of the page); w: relief
+    vec4 frame; // x: paper tiles over the image height, y: render width, z: render height, w: unused
+};
+
+#ifdef __cplusplus
+} // namespace charcoal::shader
+#endif
+#undef CHARCOAL_SHARED_CONST
+#endif

@@ -1,0 +1,45 @@
+// The generated textures' texels on the CPU, by what they depend on: the random noise and the paper by the
+// seed, the contrast-enhanced noise by seed and alpha. Generation takes ~20 ms of CPU; Context::prepare()
+// fills this cache from any thread so that record() only copies texels into its staging buffer.
+#pragma once
+
+#include "textures/noise_textures.h"
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+
+namespace charcoal::textures {
+
+struct Texels {
+    std::shared_ptr<const TextureImage> randomNoise, paperNormals, contrastNoise;
+};
+
+class TexelCache {
+public:
+    // The texels for (seed, alpha), generated on the calling thread when not cached. Thread-safe: two
+    // threads asking for the same missing key may both generate it (the same bytes); nothing blocks for
+    // longer than a lookup.
+    Texels get(uint32_t seed, float alpha);
+    // Whether get(seed, alpha) would generate nothing.
+    bool has(uint32_t seed, float alpha) const;
+
+private:
+    struct BySeed {
+        uint32_t seed;
+        std::shared_ptr<const TextureImage> randomNoise, paperNormals;
+    };
+    struct ByAlpha {
+        uint32_t seed;
+        float alpha;
+        std::shared_ptr<const TextureImage> contrastNoise;
+    };
+    // The few most recent keys: an engine alternating between two looks keeps both, memory stays bounded.
+    static constexpr size_t kKeep = 4;
+    mutable std::mutex mutex_;
+    std::deque<BySeed> bySeed_;
+    std::deque<ByAlpha> byAlpha_;
+};
+
+} // namespace charcoal::textures
