@@ -1,8 +1,17 @@
 # Benchmarks: built, never run by ctest (docs/performance.md says how to run them and what they print).
 
-# The charcoal pass against a trivial fullscreen pass over the same G-buffer.
-add_executable(charcoal_bench_pass bench_pass.cpp)
-charcoal_embed_shaders(charcoal_bench_pass trivial_pass.frag ${PROJECT_SOURCE_DIR}/shaders/fullscreen.vert)
+# The charcoal pass against a trivial fullscreen pass over the same G-buffer, its stages ablated, and the
+# CPU time of record().
+add_executable(charcoal_bench_pass ablation.cpp bench_pass.cpp bench_scene.cpp record_timings.cpp)
+charcoal_embed_shaders(charcoal_bench_pass trivial_pass.frag)
+# The pass with one stage replaced at a time (CHARCOAL_BENCH_WITHOUT_* in shaders/charcoal.frag).
+foreach(stage GBUFFER RANDOM_NOISE CONTRAST_NOISE PAPER)
+    string(TOLOWER "${stage}" name)
+    charcoal_embed_shader_variant(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag
+        charcoal_without_${name} DEFINES CHARCOAL_BENCH_WITHOUT_${stage})
+endforeach()
+# The library's own charcoal.frag.h (the whole pass, for the ablation table's first row).
+charcoal_embed_shaders(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag)
 target_link_libraries(charcoal_bench_pass PRIVATE charcoal_raster charcoal_device)
 set_target_properties(charcoal_bench_pass PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -1,26 +1,16 @@
-// charcoal_bench_pass: the charcoal pass's cost at a given size, side by side with a trivial fullscreen
-// pass that reads the same G-buffer and writes the same output, measured in the same run.
-//
-//   charcoal_bench_pass [WIDTHxHEIGHT] [ITERATIONS]      defaults: 1920x1080, 30
-//
-// Both passes read the raster pass's G-buffer of the Stanford bunny and are recorded with the same
-// barriers; each iteration is one submitted command buffer, timed from submit to fence. Iterations
-// alternate between the two passes so drift in machine load affects both alike. Prints medians and the ratio.
-#include "charcoal/charcoal.h"
-#include "core/barriers.h"
-#include "offline/device/headless_device.h"
-#include "core/pipeline.h"
-#include "core/vk_check.h"
-#include "offline/raster/camera.h"
-#include "offline/raster/mesh.h"
-#include "offline/raster/raster_pass.h"
+// charcoal_bench_pass: what the charcoal pass costs, always as a ratio against a trivial fullscreen pass
+// over the same G-buffer and output measured in the same run (bench/bench_scene.h), at three sizes; what
+// each of its stages costs (bench/ablation.h); and what record() costs the render thread
+// (bench/record_timings.h). docs/performance.md records the figures.
+#include "bench/ablation.h"
+#include "bench/bench_scene.h"
+#include "bench/record_timings.h"
 
-#include "shaders/fullscreen.vert.h"
-#include "shaders/trivial_pass.frag.h"
+#include "charcoal/error.h"
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -28,201 +18,133 @@ using namespace charcoal;
 
 namespace {
 
-// The floor: one pipeline, one descriptor set of the two G-buffer images, the same barriers as the pass.
-struct TrivialPass {
-    VkSampler sampler = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+const char* const kUsage =
+    "usage: charcoal_bench_pass [--sizes WxH[,WxH...]] [--iterations N] [--ablation-size WxH]\n"
+    "\n"
+    "Times the charcoal pass against a trivial fullscreen pass over the same G-buffer (the Stanford bunny)\n"
+    "and output, alternating them in one loop so machine load affects both alike, and prints median\n"
+    "submit-to-fence times and their ratio; then the pass without each of its stages; then the CPU time of\n"
+    "record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160 --iterations 20\n"
+    "--ablation-size 1920x1080.\n";
+
+struct Options {
+    std::vector<VkExtent2D> sizes{{1280, 720}, {1920, 1080}, {3840, 2160}};
+    VkExtent2D ablationSize{1920, 1080};
+    int iterations = 20;
 };
 
-TrivialPass createTrivialPass(const core::Device& d, const raster::RasterTargets& g, VkFormat outputFormat) {
-    TrivialPass t;
-    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    CHARCOAL_VK_CHECK(d.vk.vkCreateSampler(d.device, &samplerInfo, nullptr, &t.sampler));
-    VkDescriptorSetLayoutBinding bindings[2]{};
-    for (uint32_t i = 0; i < 2; ++i)
-        bindings[i] = {i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-                       nullptr};
-    VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    layoutInfo.bindingCount = 2;
-    layoutInfo.pBindings = bindings;
-    CHARCOAL_VK_CHECK(d.vk.vkCreateDescriptorSetLayout(d.device, &layoutInfo, nullptr, &t.setLayout));
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    CHARCOAL_VK_CHECK(d.vk.vkCreateDescriptorPool(d.device, &poolInfo, nullptr, &t.pool));
-    VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    allocInfo.descriptorPool = t.pool;
-    allocInfo.descriptorSetCount = 1;
-    allocInfo.pSetLayouts = &t.setLayout;
-    CHARCOAL_VK_CHECK(d.vk.vkAllocateDescriptorSets(d.device, &allocInfo, &t.set));
-    VkDescriptorImageInfo images[2] = {
-        {t.sampler, g.normalCoverage.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
-        {t.sampler, g.intensityUv.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
-    VkWriteDescriptorSet writes[2]{};
-    for (uint32_t i = 0; i < 2; ++i) {
-        writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        writes[i].dstSet = t.set;
-        writes[i].dstBinding = i;
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        writes[i].pImageInfo = &images[i];
+VkExtent2D parseSize(const std::string& text) {
+    VkExtent2D extent{};
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%ux%u%c", &extent.width, &extent.height, &tail) != 2 || !extent.width ||
+        !extent.height)
+        throw Error("expected a size WIDTHxHEIGHT, got '" + text + "'");
+    return extent;
+}
+
+Options parseOptions(int argc, char** argv) {
+    Options options;
+    for (int i = 1; i < argc; ++i) {
+        std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw Error(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "-h" || arg == "--help") {
+            std::fputs(kUsage, stdout);
+            std::exit(0);
+        } else if (arg == "--sizes") {
+            options.sizes.clear();
+            std::string list = value();
+            for (size_t start = 0, comma; start <= list.size(); start = comma + 1) {
+                comma = list.find(',', start);
+                if (comma == std::string::npos) comma = list.size();
+                options.sizes.push_back(parseSize(list.substr(start, comma - start)));
+            }
+        } else if (arg == "--iterations") {
+            options.iterations = std::atoi(value().c_str());
+            if (options.iterations < 3) throw Error("--iterations must be at least 3");
+        } else if (arg == "--ablation-size") {
+            options.ablationSize = parseSize(value());
+        } else {
+            throw Error("unknown argument '" + arg + "'\n" + kUsage);
+        }
     }
-    d.vk.vkUpdateDescriptorSets(d.device, 2, writes, 0, nullptr);
-    VkPipelineLayoutCreateInfo pipelineLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    pipelineLayoutInfo.setLayoutCount = 1;
-    pipelineLayoutInfo.pSetLayouts = &t.setLayout;
-    CHARCOAL_VK_CHECK(d.vk.vkCreatePipelineLayout(d.device, &pipelineLayoutInfo, nullptr, &t.layout));
-    core::GraphicsPipelineDesc desc;
-    desc.vertexSpirv = fullscreen_vert_spirv;
-    desc.fragmentSpirv = trivial_pass_frag_spirv;
-    desc.layout = t.layout;
-    desc.colorFormats = {outputFormat};
-    t.pipeline = core::createGraphicsPipeline(d, desc);
-    return t;
+    return options;
 }
 
-void destroyTrivialPass(const core::Device& d, TrivialPass& t) {
-    d.vk.vkDestroyPipeline(d.device, t.pipeline, nullptr);
-    d.vk.vkDestroyPipelineLayout(d.device, t.layout, nullptr);
-    d.vk.vkDestroyDescriptorPool(d.device, t.pool, nullptr);
-    d.vk.vkDestroyDescriptorSetLayout(d.device, t.setLayout, nullptr);
-    d.vk.vkDestroySampler(d.device, t.sampler, nullptr);
+// The pass through the public API, as an engine records it.
+std::function<void(VkCommandBuffer)> contextPass(Context& context, FrameInfo& frame, uint32_t& frameIndex) {
+    return [&](VkCommandBuffer cmd) {
+        frame.commandBuffer = cmd;
+        frame.frameIndex = frameIndex++;
+        context.record(frame);
+    };
 }
 
-void recordTrivialPass(const core::Device& d, VkCommandBuffer cmd, const TrivialPass& t,
-                       const raster::RasterTargets& g, const core::Image& output) {
-    VkImageMemoryBarrier2 before[] = {
-        core::imageBarrier(g.normalCoverage.image, imageStates::fragmentShaderSampled,
-                           imageStates::fragmentShaderSampled),
-        core::imageBarrier(g.intensityUv.image, imageStates::fragmentShaderSampled,
-                           imageStates::fragmentShaderSampled),
-        core::imageBarrier(output.image, imageStates::discard, imageStates::colorAttachmentWritten)};
-    core::pipelineBarrier(d, cmd, before);
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = output.view;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, output.extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    d.vk.vkCmdBeginRendering(cmd, &rendering);
-    core::setViewportAndScissor(d, cmd, output.extent);
-    d.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.pipeline);
-    d.vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, t.layout, 0, 1, &t.set, 0, nullptr);
-    d.vk.vkCmdDraw(cmd, 3, 1, 0, 0);
-    d.vk.vkCmdEndRendering(cmd);
-    VkImageMemoryBarrier2 after = core::imageBarrier(output.image, imageStates::colorAttachmentWritten,
-                                                     imageStates::fragmentShaderSampled);
-    core::pipelineBarrier(d, cmd, {&after, 1});
+void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
+    std::printf("\nThe pass against the trivial pass (median submit-to-fence of %d alternating iterations):\n",
+                options.iterations);
+    std::printf("  %-11s %12s %14s %7s\n", "size", "trivial ms", "charcoal ms", "ratio");
+    for (VkExtent2D extent : options.sizes) {
+        bench::BenchScene scene(device, mesh, extent);
+        ContextCreateInfo info = offline::borrowedContextInfo(device);
+        info.maxExtent = extent;
+        info.outputFormat = bench::kOutputFormat;
+        info.framesInFlight = 1;
+        info.pushDescriptors = device.pushDescriptors;
+        Context context(info);
+        FrameInfo frame = scene.frame();
+        uint32_t frameIndex = 0;
+        std::vector<double> ms = bench::interleavedMedians(
+            device, {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }, contextPass(context, frame, frameIndex)},
+            options.iterations);
+        std::printf("  %5ux%-5u %12.2f %14.2f %7.2f\n", extent.width, extent.height, ms[0], ms[1], ms[1] / ms[0]);
+        device.device.vk.vkDeviceWaitIdle(device.device.device);
+    }
 }
 
-double timeMs(offline::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record) {
-    auto start = std::chrono::steady_clock::now();
-    offline::submitAndWait(device, record);
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+void ablationTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
+    const VkExtent2D extent = options.ablationSize;
+    bench::BenchScene scene(device, mesh, extent);
+    bench::AblatedPass ablated(device, extent);
+    FrameInfo frame = scene.frame();
+    std::vector<std::function<void(VkCommandBuffer)>> passes{[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }};
+    for (size_t v = 0; v < bench::ablationVariants().size(); ++v)
+        passes.push_back([&, v](VkCommandBuffer cmd) { ablated.record(cmd, frame, v); });
+    std::vector<double> ms = bench::interleavedMedians(device, passes, options.iterations);
+    std::printf("\nWhat each stage costs, at %ux%u (the pass with one stage replaced by a constant):\n", extent.width,
+                extent.height);
+    std::printf("  %-40s %8s %14s %14s\n", "variant", "ms", "x trivial", "stage costs");
+    std::printf("  %-40s %8.2f %14.2f %14s\n", "trivial pass (floor)", ms[0], 1.0, "");
+    const double whole = ms[1];
+    for (size_t v = 0; v < bench::ablationVariants().size(); ++v) {
+        char cost[32] = "";
+        if (v > 0) std::snprintf(cost, sizeof cost, "%.2f ms", whole - ms[v + 1]);
+        std::printf("  %-40s %8.2f %14.2f %14s\n", bench::ablationVariants()[v].name, ms[v + 1], ms[v + 1] / ms[0],
+                    cost);
+    }
 }
 
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    return values[values.size() / 2];
+void recordTable(offline::HeadlessDevice& device, const raster::Mesh& mesh) {
+    bench::BenchScene scene(device, mesh, {1920, 1080});
+    std::printf("\nCPU time of record() on the render thread (1920x1080, two frames in flight):\n");
+    for (const bench::RecordTiming& timing : bench::measureRecordTimings(device, scene))
+        std::printf("  %-72s %8.2f ms\n", timing.what.c_str(), timing.ms);
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     try {
-        VkExtent2D extent{1920, 1080};
-        if (argc > 1 && std::sscanf(argv[1], "%ux%u", &extent.width, &extent.height) != 2)
-            throw Error(std::string("expected WIDTHxHEIGHT, got '") + argv[1] + "'");
-        int iterations = argc > 2 ? std::max(3, std::atoi(argv[2])) : 30;
-
+        Options options = parseOptions(argc, argv);
         offline::HeadlessDevice device = offline::createHeadlessDevice({});
-        const core::Device& d = device.device;
-        raster::Mesh mesh = raster::loadMesh("/usr/share/glmark2/models/bunny.obj");
-        raster::RasterTargets g = raster::createRasterTargets(d, extent);
-        raster::RasterPass raster = raster::createRasterPass(d);
-        raster::MeshBuffers buffers = raster::createMeshBuffers(d, mesh);
-        raster::Camera camera = raster::frameCamera(mesh.boundsCenter, mesh.boundsRadius, {},
-                                                      float(extent.width) / float(extent.height));
-        Params params;
-        offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
-            raster::recordRasterPass(d, cmd, raster, buffers, g, camera.projection * camera.view,
-                                      glm::vec3(params.light.x, params.light.y, params.light.z));
-            VkImageMemoryBarrier2 toSampled[] = {
-                core::imageBarrier(g.normalCoverage.image, imageStates::colorAttachmentWritten,
-                                   imageStates::fragmentShaderSampled),
-                core::imageBarrier(g.intensityUv.image, imageStates::colorAttachmentWritten,
-                                   imageStates::fragmentShaderSampled)};
-            core::pipelineBarrier(d, cmd, toSampled);
-        });
-
-        constexpr VkFormat kOutput = VK_FORMAT_R8G8B8A8_SRGB;
-        core::ImageDesc outputDesc{extent, kOutput,
-                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT};
-        core::Image output = core::createImage(d, outputDesc);
-        TrivialPass trivial = createTrivialPass(d, g, kOutput);
-
-        ContextCreateInfo info = offline::borrowedContextInfo(device);
-        info.maxExtent = extent;
-        info.outputFormat = kOutput;
-        info.framesInFlight = 1;
-        info.pushDescriptors = device.pushDescriptors;
-        Context context(info);
-        FrameInfo frame;
-        frame.gbuffer.imageCount = 2;
-        auto input = [](const core::Image& image) {
-            InputImage in{image.image, image.view, image.format,
-                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | raster::kGBufferUsage};
-            in.before = imageStates::fragmentShaderSampled;
-            return in;
-        };
-        frame.gbuffer.images[0] = input(g.normalCoverage);
-        frame.gbuffer.images[1] = input(g.intensityUv);
-        frame.output = {output.image, output.view, output.format, outputDesc.usage};
-        frame.extent = extent;
-        frame.params = params;
-        uint32_t frameIndex = 0;
-        auto charcoalFrame = [&](VkCommandBuffer cmd) {
-            frame.commandBuffer = cmd;
-            frame.frameIndex = frameIndex++;
-            context.record(frame);
-        };
-        auto trivialFrame = [&](VkCommandBuffer cmd) { recordTrivialPass(d, cmd, trivial, g, output); };
-
-        timeMs(device, charcoalFrame); // first use uploads the textures: not part of the per-frame cost
-        timeMs(device, trivialFrame);
-        std::vector<double> charcoalTimes, trivialTimes;
-        for (int i = 0; i < iterations; ++i) {
-            charcoalTimes.push_back(timeMs(device, charcoalFrame));
-            trivialTimes.push_back(timeMs(device, trivialFrame));
-        }
-        double charcoalMs = median(charcoalTimes), trivialMs = median(trivialTimes);
         std::printf("device: %s (%s %s)\n", device.info.name.c_str(), device.info.driverName.c_str(),
                     device.info.driverInfo.c_str());
-        std::printf("%ux%u, %d iterations each, median submit-to-fence time:\n", extent.width, extent.height,
-                    iterations);
-        std::printf("  trivial fullscreen pass (floor): %8.2f ms\n", trivialMs);
-        std::printf("  charcoal pass:                   %8.2f ms\n", charcoalMs);
-        std::printf("  ratio charcoal / floor:          %8.2f\n", charcoalMs / trivialMs);
-
-        d.vk.vkDeviceWaitIdle(d.device);
-        destroyTrivialPass(d, trivial);
-        core::destroyImage(d, output);
-        raster::destroyMeshBuffers(d, buffers);
-        raster::destroyRasterPass(d, raster);
-        raster::destroyRasterTargets(d, g);
-        {
-            Context released = std::move(context); // destroyed before the device
-        }
+        raster::Mesh mesh = raster::loadMesh("/usr/share/glmark2/models/bunny.obj");
+        passCostTable(device, mesh, options);
+        ablationTable(device, mesh, options);
+        recordTable(device, mesh);
         offline::destroyHeadlessDevice(device);
         return 0;
     } catch (const std::exception& e) {

@@ -1,0 +1,76 @@
+#include "bench/ablation.h"
+
+#include "bench/bench_scene.h"
+#include "core/barriers.h"
+#include "core/samplers.h"
+#include "passes/charcoal_descriptors.h"
+#include "passes/push_constants.h"
+
+#include "shaders/charcoal.frag.h"
+#include "shaders/charcoal_without_contrast_noise.h"
+#include "shaders/charcoal_without_gbuffer.h"
+#include "shaders/charcoal_without_paper.h"
+#include "shaders/charcoal_without_random_noise.h"
+
+namespace charcoal::bench {
+
+std::span<const AblationVariant> ablationVariants() {
+    static const AblationVariant variants[] = {
+        {"whole pass", charcoal_frag_spirv},
+        {"without the G-buffer fetch and decode", charcoal_without_gbuffer_spirv},
+        {"without the random-noise lookup", charcoal_without_random_noise_spirv},
+        {"without the contrast-noise lookup", charcoal_without_contrast_noise_spirv},
+        {"without the baked-paper fetch", charcoal_without_paper_spirv},
+    };
+    return variants;
+}
+
+AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) : device_(device) {
+    const core::Device& d = device.device;
+    pointSampler_ = core::createSampler(d, core::kPointClampSampler);
+    pass_ = core::createFullscreenPass(d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false});
+    for (const AblationVariant& variant : ablationVariants()) {
+        passes::PipelineVariants pipelines;
+        pipelines.fragmentSpirv = variant.spirv;
+        pipelines.outputFormat = kOutputFormat;
+        pipelines.linearOutput = true;
+        pipelines_.push_back(pipelines);
+    }
+    textures_ = textures::createTextureSet(d, 1);
+    paper_ = passes::createPaperBake(d, maxExtent, 1, false);
+}
+
+AblatedPass::~AblatedPass() {
+    const core::Device& d = device_.device;
+    d.vk.vkDeviceWaitIdle(d.device);
+    passes::destroyPaperBake(d, paper_);
+    textures::destroyTextureSet(d, textures_);
+    for (passes::PipelineVariants& pipelines : pipelines_)
+        passes::destroyPipelineVariants(d, pipelines);
+    core::destroyFullscreenPass(d, pass_);
+    d.vk.vkDestroySampler(d.device, pointSampler_, d.allocator);
+}
+
+void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& frame, size_t variant) {
+    const core::Device& d = device_.device;
+    textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
+    passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent),
+                            textures_.paperNormals.view, textures_.repeatSampler);
+    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant], frame.gbuffer);
+    core::ImageBarrierBatch<3> before, after;
+    for (uint32_t i = 0; i < frame.gbuffer.imageCount; ++i) {
+        const InputImage& image = frame.gbuffer.images[i];
+        before.add(core::imageBarrier(image.image, image.before, imageStates::fragmentShaderSampled));
+        after.add(core::imageBarrier(image.image, imageStates::fragmentShaderSampled, image.after));
+    }
+    before.add(core::imageBarrier(frame.output.image, frame.output.before, imageStates::colorAttachmentWritten));
+    after.add(core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
+    const passes::CharcoalDescriptors images =
+        passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_);
+    const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);
+    before.record(d, cmd);
+    core::recordFullscreenDraw(d, cmd, pass_, {pipeline, frame.output.view, frame.extent, images, &pc, 0});
+    after.record(d, cmd);
+}
+
+} // namespace charcoal::bench

@@ -1,0 +1,52 @@
+// What charcoal_bench_pass measures on: a headless device, the Stanford bunny rasterized into our G-buffer
+// at one extent, an RGBA8 sRGB output, and the floor every figure is a ratio against — a trivial fullscreen
+// pass that reads the same two G-buffer texels per pixel and writes the same output.
+#pragma once
+
+#include "charcoal/charcoal.h"
+#include "core/fullscreen_pass.h"
+#include "offline/device/headless_device.h"
+#include "offline/raster/mesh.h"
+#include "offline/raster/raster_pass.h"
+
+#include <functional>
+#include <vector>
+
+namespace charcoal::bench {
+
+inline constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
+
+class BenchScene {
+public:
+    BenchScene(offline::HeadlessDevice& device, const raster::Mesh& mesh, VkExtent2D extent);
+    ~BenchScene();
+    BenchScene(const BenchScene&) = delete;
+    BenchScene& operator=(const BenchScene&) = delete;
+
+    VkExtent2D extent() const { return extent_; }
+    // The G-buffer and output as the pass's FrameInfo takes them (commandBuffer, frameIndex and Params to fill).
+    FrameInfo frame() const;
+    // Records the trivial pass with the same barriers the charcoal pass records in library mode.
+    void recordTrivial(VkCommandBuffer cmd) const;
+
+private:
+    offline::HeadlessDevice& device_;
+    VkExtent2D extent_;
+    raster::RasterTargets gbuffer_;
+    core::Image output_;
+    VkSampler sampler_ = VK_NULL_HANDLE;
+    core::FullscreenPass trivialPass_;
+    VkPipeline trivialPipeline_ = VK_NULL_HANDLE;
+};
+
+// Wall-clock milliseconds of one submission of `record`, from submit to fence.
+double submitMs(offline::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record);
+double median(std::vector<double> values);
+
+// Median submit-to-fence times of several passes measured in one loop, one submission of each per
+// iteration, so drift in machine load affects all of them alike. Each pass runs once untimed first.
+std::vector<double> interleavedMedians(offline::HeadlessDevice& device,
+                                       const std::vector<std::function<void(VkCommandBuffer)>>& passes,
+                                       int iterations);
+
+} // namespace charcoal::bench
