@@ -106,7 +106,10 @@ namespace charcoal::core {
     X(vkCmdBindIndexBuffer)                                                                                  \
     X(vkCmdDrawIndexed)                                                                                      \
     X(vkCmdCopyBuffer)                                                                                       \
-    X(vkCmdCopyImageToBuffer)
+    X(vkCmdCopyImageToBuffer)                                                                                \
+    X(vkCreatePipelineCache)                                                                                 \
+    X(vkDestroyPipelineCache)                                                                                \
+    X(vkGetPipelineCacheData)
 
 // Optional device-level functions: null unless the caller enabled the extension (VK_KHR_swapchain: the
 // viewer's windowed device, offline/device/window_device.h).

@@ -9,7 +9,7 @@ target_include_directories(charcoal_internal INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(charcoal_internal INTERFACE charcoal charcoal_settings glm::glm)
 
 # Devices the tools own: the headless one, and (for the viewer alone) one that presents to a window.
-add_library(charcoal_device STATIC device/headless_device.cpp)
+add_library(charcoal_device STATIC device/headless_device.cpp device/pipeline_cache_file.cpp)
 target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_DL_LIBS})
 
 add_library(charcoal_raster STATIC raster/camera.cpp raster/mesh.cpp raster/raster_pass.cpp)

@@ -1,5 +1,7 @@
 #include "offline/device/headless_device.h"
 
+#include "offline/device/pipeline_cache_file.h"
+
 #include "core/vk_check.h"
 
 #include <dlfcn.h>
@@ -391,7 +393,35 @@ void createHeadlessLogicalDevice(HeadlessDevice& hd, const HeadlessDeviceOptions
     CHARCOAL_VK_CHECK(vk.vkCreateCommandPool(device, &poolInfo, nullptr, &hd.commandPool));
     VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     CHARCOAL_VK_CHECK(vk.vkCreateFence(device, &fenceInfo, nullptr, &hd.fence));
+
+    VkPhysicalDeviceProperties properties;
+    vki.vkGetPhysicalDeviceProperties(gpu, &properties);
+    if (options.persistentPipelineCache) hd.pipelineCacheFile = pipelineCachePath(properties);
+    const std::vector<char> saved =
+        hd.pipelineCacheFile ? readPipelineCache(*hd.pipelineCacheFile, properties) : std::vector<char>{};
+    VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    cacheInfo.initialDataSize = saved.size();
+    cacheInfo.pInitialData = saved.empty() ? nullptr : saved.data();
+    CHARCOAL_VK_CHECK(vk.vkCreatePipelineCache(device, &cacheInfo, nullptr, &hd.device.pipelineCache));
 }
+
+namespace {
+
+// Best effort, like reading it: a cache that cannot be written costs the next run time, nothing else.
+void savePipelineCache(const HeadlessDevice& hd) {
+    const core::DeviceFunctions& vk = hd.device.vk;
+    size_t size = 0;
+    if (vk.vkGetPipelineCacheData(hd.device.device, hd.device.pipelineCache, &size, nullptr) != VK_SUCCESS ||
+        size == 0 || size > kMaxPipelineCacheBytes)
+        return;
+    std::vector<char> data(size);
+    if (vk.vkGetPipelineCacheData(hd.device.device, hd.device.pipelineCache, &size, data.data()) != VK_SUCCESS)
+        return;
+    data.resize(size);
+    writePipelineCache(*hd.pipelineCacheFile, data);
+}
+
+} // namespace
 
 HeadlessDevice createHeadlessDevice(const HeadlessDeviceOptions& options) {
     HeadlessDevice hd;
@@ -409,6 +439,10 @@ void destroyHeadlessDevice(HeadlessDevice& hd) {
     if (hd.device.device) {
         const core::DeviceFunctions& vk = hd.device.vk;
         vk.vkDeviceWaitIdle(hd.device.device);
+        if (hd.device.pipelineCache) {
+            if (hd.pipelineCacheFile) savePipelineCache(hd);
+            vk.vkDestroyPipelineCache(hd.device.device, hd.device.pipelineCache, nullptr);
+        }
         if (hd.fence) vk.vkDestroyFence(hd.device.device, hd.fence, nullptr);
         if (hd.commandPool) vk.vkDestroyCommandPool(hd.device.device, hd.commandPool, nullptr);
         vk.vkDestroyDevice(hd.device.device, nullptr);
@@ -463,6 +497,7 @@ ContextCreateInfo borrowedContextInfo(const HeadlessDevice& device) {
     info.device = device.device.device;
     info.queueFamilyIndex = device.device.queueFamily;
     info.getInstanceProcAddr = device.getInstanceProcAddr;
+    info.pipelineCache = device.device.pipelineCache;
     return info;
 }
 

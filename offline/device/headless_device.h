@@ -6,6 +6,7 @@
 #include "core/device.h"
 #include "charcoal/error.h"
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -56,6 +57,9 @@ struct HeadlessDeviceOptions {
     // Index into the enumeration order. Unset: $CHARCOAL_DEVICE if set, else the first discrete GPU, then
     // integrated, virtual, CPU.
     std::optional<uint32_t> deviceIndex;
+    // Keep a VkPipelineCache on disk between runs (offline/device/pipeline_cache_file.h): read when the
+    // device is created, written back when it is destroyed.
+    bool persistentPipelineCache = false;
 };
 
 struct HeadlessDevice {
@@ -71,6 +75,8 @@ struct HeadlessDevice {
     std::unique_ptr<ValidationLog> validationLog;
     std::unique_ptr<std::pair<ValidationLog*, bool>> validationSink; // the callback's user data: log, echo
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+    // With HeadlessDeviceOptions::persistentPipelineCache: where device.pipelineCache is saved.
+    std::optional<std::filesystem::path> pipelineCacheFile;
 };
 
 // Opens the Vulkan loader (libvulkan.so.1) and returns its vkGetInstanceProcAddr, the one every device here

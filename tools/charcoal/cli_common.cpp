@@ -59,6 +59,7 @@ offline::HeadlessDevice openDevice(const DeviceOptions& options) {
     offline::HeadlessDeviceOptions deviceOptions;
     deviceOptions.validation = options.validate;
     deviceOptions.deviceIndex = options.index;
+    deviceOptions.persistentPipelineCache = true; // a second run skips compilation (CHARCOAL_PIPELINE_CACHE)
     return offline::createHeadlessDevice(deviceOptions);
 }
 
