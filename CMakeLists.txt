@@ -47,6 +47,7 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/charcoal/v
 # It borrows the caller's device and never owns one: no loader, no dlopen, no environment, no files
 # (tests/library_boundary.cmake checks the archive's symbols).
 add_library(charcoal STATIC
+    core/baked_image.cpp
     core/barriers.cpp
     core/device.cpp
     core/fullscreen_pass.cpp
@@ -63,12 +64,14 @@ add_library(charcoal STATIC
     passes/params.cpp
     passes/pipeline_variants.cpp
     passes/push_constants.cpp
+    passes/tone_curve.cpp
     passes/version.cpp
+    textures/grain_noise.cpp
     textures/noise_textures.cpp
     textures/texel_cache.cpp
     textures/texture_set.cpp)
 add_library(charcoal::charcoal ALIAS charcoal)
-charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag shaders/paper_bake.frag)
+charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag shaders/paper_bake.frag shaders/tone_curve.frag)
 target_include_directories(charcoal
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -21,3 +21,10 @@ target_link_libraries(charcoal_bench_composite PRIVATE charcoal_frames charcoal_
 target_compile_definitions(charcoal_bench_composite PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
 add_dependencies(charcoal_bench_composite charcoal_cli)
 set_target_properties(charcoal_bench_composite PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The grain's coherence under camera motion, tone change and distance, both grain models side by side.
+add_executable(charcoal_bench_coherence bench_coherence.cpp)
+target_link_libraries(charcoal_bench_coherence PRIVATE charcoal_render charcoal_imagediff)
+target_compile_definitions(charcoal_bench_coherence PRIVATE
+    CHARCOAL_TEST_MESHES="${PROJECT_SOURCE_DIR}/tests/data/meshes")
+set_target_properties(charcoal_bench_coherence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -38,11 +38,13 @@ AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) 
     }
     textures_ = textures::createTextureSet(d, 1);
     paper_ = passes::createPaperBake(d, maxExtent, 1, false);
+    toneCurve_ = passes::createToneCurve(d, 1);
 }
 
 AblatedPass::~AblatedPass() {
     const core::Device& d = device_.device;
     d.vk.vkDeviceWaitIdle(d.device);
+    passes::destroyToneCurve(d, toneCurve_);
     passes::destroyPaperBake(d, paper_);
     textures::destroyTextureSet(d, textures_);
     for (passes::PipelineVariants& pipelines : pipelines_)
@@ -56,7 +58,8 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& frame, size_t var
     textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
     passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent),
                             textures_.paperNormals.view, textures_.repeatSampler);
-    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant], frame.gbuffer);
+    passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);
+    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant], {frame.gbuffer, frame.params.grain});
     core::ImageBarrierBatch<3> before, after;
     for (uint32_t i = 0; i < frame.gbuffer.imageCount; ++i) {
         const InputImage& image = frame.gbuffer.images[i];
@@ -66,7 +69,7 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& frame, size_t var
     before.add(core::imageBarrier(frame.output.image, frame.output.before, imageStates::colorAttachmentWritten));
     after.add(core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
     const passes::CharcoalDescriptors images =
-        passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_);
+        passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_);
     const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);
     before.record(d, cmd);
     core::recordFullscreenDraw(d, cmd, pass_, {pipeline, frame.output.view, frame.extent, images, &pc, 0});

@@ -8,6 +8,7 @@
 #include "offline/device/headless_device.h"
 #include "passes/paper_bake.h"
 #include "passes/pipeline_variants.h"
+#include "passes/tone_curve.h"
 #include "textures/texel_cache.h"
 #include "textures/texture_set.h"
 
@@ -42,6 +43,7 @@ private:
     textures::TextureSet textures_;
     textures::TexelCache texels_;
     passes::PaperBake paper_;
+    passes::ToneCurve toneCurve_;
 };
 
 } // namespace charcoal::bench

@@ -41,6 +41,7 @@ target_link_libraries(charcoal_frames PUBLIC charcoal_exr Threads::Threads)
 add_library(charcoal_imagediff STATIC
     imagediff/diff.cpp
     imagediff/flip.cpp
+    imagediff/grain_metrics.cpp
     imagediff/heatmap.cpp
     imagediff/image.cpp
     imagediff/metrics.cpp

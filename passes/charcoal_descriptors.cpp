@@ -7,7 +7,8 @@ bool usesDepth(const GBufferLayout& layout) {
 }
 
 CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSampler,
-                                        const textures::TextureSet& textures, const PaperBake& paper) {
+                                        const textures::TextureSet& textures, const PaperBake& paper,
+                                        const ToneCurve& toneCurve) {
     constexpr VkImageLayout kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     CharcoalDescriptors images{};
     // Unused G-buffer bindings repeat image 0: every binding must hold a valid view, and the shader only
@@ -18,7 +19,10 @@ CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSa
                                                  : images[shader::kBindingGBuffer0];
     images[shader::kBindingRandomNoise] = {textures.repeatSampler, textures.randomNoise.view, kRead};
     images[shader::kBindingContrastNoise] = {textures.contrastSampler, textures.contrastNoise.view, kRead};
-    images[shader::kBindingPaperShade] = {pointSampler, paper.image.view, kRead};
+    images[shader::kBindingPaperShade] = {pointSampler, paper.bake.image.view, kRead};
+    images[shader::kBindingGrainNoise] = {textures.grainSampler, textures.grainNoise.view, kRead};
+    // The strip's texels are found by coordinate: the grain sampler filters, and clamps nothing it needs.
+    images[shader::kBindingToneCurve] = {textures.curveSampler, toneCurve.bake.image.view, kRead};
     return images;
 }
 

@@ -1,9 +1,10 @@
 // What the charcoal pass's descriptor set holds for a frame (shaders/shared/charcoal_params.h bindings):
-// the G-buffer images, depth when coverage comes from it, the noise textures and the baked paper.
+// the G-buffer images, depth when coverage comes from it, the noise textures, the baked paper and tone curve.
 #pragma once
 
 #include "charcoal/charcoal.h"
 #include "passes/paper_bake.h"
+#include "passes/tone_curve.h"
 #include "textures/texture_set.h"
 
 #include "shaders/shared/charcoal_params.h"
@@ -22,6 +23,7 @@ bool usesDepth(const GBufferLayout& layout);
 
 // `pointSampler` reads the frame-sized images (G-buffer, depth, baked paper) texel by texel.
 CharcoalDescriptors charcoalDescriptors(const GBufferInput& gbuffer, VkSampler pointSampler,
-                                        const textures::TextureSet& textures, const PaperBake& paper);
+                                        const textures::TextureSet& textures, const PaperBake& paper,
+                                        const ToneCurve& toneCurve);
 
 } // namespace charcoal::passes

@@ -50,6 +50,7 @@ struct Context::Impl {
     core::FullscreenPass pass;
     passes::PipelineVariants pipelines;
     passes::PaperBake paper;
+    passes::ToneCurve toneCurve;
     textures::TextureSet textures;
     textures::TexelCache texels; // prepare() fills it from any thread; record() uploads from it
 
@@ -103,8 +104,9 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         pipelines.linearOutput = passes::outputIsLinear(outputFormat);
         const GBufferLayout defaultLayout;
         for (const GBufferLayout& layout : info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts)
-            passes::pipelineFor(device, pass, pipelines, layout);
+            passes::pipelineFor(device, pass, pipelines, {layout, info.params.grain});
         paper = passes::createPaperBake(device, maxExtent, framesInFlight, info.pushDescriptors);
+        toneCurve = passes::createToneCurve(device, framesInFlight);
         textures = textures::createTextureSet(device, framesInFlight);
         texels.get(info.params.seed, info.params.alpha);
     } catch (...) {
@@ -121,6 +123,7 @@ void Context::Impl::destroy() {
     if (!device.device) return;
     const core::DeviceFunctions& vk = device.vk;
     textures::destroyTextureSet(device, textures);
+    passes::destroyToneCurve(device, toneCurve);
     passes::destroyPaperBake(device, paper);
     passes::destroyPipelineVariants(device, pipelines);
     core::destroyFullscreenPass(device, pass);
@@ -192,11 +195,12 @@ void Context::record(const FrameInfo& frame) {
     textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha);
     passes::updatePaperBake(s.device, s.paper, cmd, slot, passes::paperBakeKey(frame.params, frame.extent),
                             s.textures.paperNormals.view, s.textures.repeatSampler);
-    VkPipeline pipeline = passes::pipelineFor(s.device, s.pass, s.pipelines, frame.gbuffer);
+    passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
+    VkPipeline pipeline = passes::pipelineFor(s.device, s.pass, s.pipelines, {frame.gbuffer, frame.params.grain});
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
     const passes::CharcoalDescriptors images =
-        passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper);
+        passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve);
     const CharcoalPushConstants pc = passes::packPushConstants(frame);
     core::recordFullscreenDraw(s.device, cmd, s.pass, {pipeline, frame.output.view, frame.extent, images, &pc, slot});
 

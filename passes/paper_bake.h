@@ -6,8 +6,7 @@
 #pragma once
 
 #include "charcoal/params.h"
-#include "core/fullscreen_pass.h"
-#include "core/resources.h"
+#include "core/baked_image.h"
 
 #include <optional>
 
@@ -30,9 +29,7 @@ struct PaperBakeKey {
 PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent);
 
 struct PaperBake {
-    core::Image image; // R32_SFLOAT, the Context's maxExtent
-    core::FullscreenPass pass;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    core::BakedImage bake;             // R32_SFLOAT, the Context's maxExtent
     std::optional<PaperBakeKey> baked; // what the image holds; empty before the first bake
 };
 

@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 13> kFields{{
+const std::array<ParamField, 14> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -26,12 +26,14 @@ const std::array<ParamField, 13> kFields{{
      [](Params& p) { return &p.alpha; }},
     {"ratio", "smudge: 0 sharp enhanced intensity, 1 only the noise texture", 1, 0.0f, 1.0f, 0.05f,
      [](Params& p) { return &p.ratio; }},
-    {"u-scale", "scale of the random u offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
-     [](Params& p) { return &p.uScale; }},
-    {"v-scale", "scale of the random v offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
-     [](Params& p) { return &p.vScale; }},
-    {"grain-scale", "random-noise repeats per unit of surface UV (surface grain size)", 1, 0.01f, 1024.0f,
-     0.5f, [](Params& p) { return &p.grainScale; }},
+    {"u-scale", "classic: scale of the random u offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
+     [](Params& p) { return &p.uScale; }, kAffectsClassic},
+    {"v-scale", "classic: scale of the random v offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
+     [](Params& p) { return &p.vScale; }, kAffectsClassic},
+    {"grain-scale", "noise repeats per unit of surface UV (classic: the grain's size on the surface)", 1, 0.01f,
+     1024.0f, 0.5f, [](Params& p) { return &p.grainScale; }},
+    {"grain-size", "coherent: grain wavelength on screen, in pixels of a 1080-line image", 1, 0.5f, 16.0f, 0.5f,
+     [](Params& p) { return &p.grainSize; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light", "direction towards the light in paper space (x right, y up, z out of the page)", 3, -1e3f,
@@ -44,6 +46,14 @@ const std::array<ParamField, 13> kFields{{
      [](Params& p) { return &p.paperColor.x; }},
 }};
 
+constexpr const char* kGrainModels[] = {"coherent", "classic"};
+
+const std::array<ParamChoice, 1> kChoices{{
+    {"grain", "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
+     kGrainModels, [](const Params& p) { return uint32_t(p.grain); },
+     [](Params& p, uint32_t value) { p.grain = GrainModel(value); }},
+}};
+
 float length(const Vec3& v) {
     return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
 }
@@ -52,6 +62,10 @@ float length(const Vec3& v) {
 
 std::span<const ParamField> paramFields() {
     return kFields;
+}
+
+std::span<const ParamChoice> paramChoices() {
+    return kChoices;
 }
 
 std::string validateParams(const Params& params) {
@@ -68,6 +82,10 @@ std::string validateParams(const Params& params) {
             }
         }
     }
+    for (const ParamChoice& choice : kChoices)
+        if (choice.get(params) >= choice.values.size())
+            return std::string(choice.name) + " = " + std::to_string(choice.get(params)) + " is not one of its " +
+                   std::to_string(choice.values.size()) + " values";
     if (length(params.light) < 1e-6f) return "light = 0,0,0 has no direction: give a non-zero vector";
     if (params.paperLight.z <= 0.0f)
         return "paper-light.z = " + formatNumber(params.paperLight.z) +

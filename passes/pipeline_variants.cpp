@@ -12,6 +12,8 @@ static_assert(uint32_t(NormalEncoding::SignedXyz) == shader::kNormalSignedXyz &&
               uint32_t(NormalEncoding::UnormXyz) == shader::kNormalUnormXyz &&
               uint32_t(NormalEncoding::SignedOctahedral) == shader::kNormalSignedOctahedral &&
               uint32_t(NormalEncoding::UnormOctahedral) == shader::kNormalUnormOctahedral);
+static_assert(uint32_t(GrainModel::Coherent) == shader::kGrainCoherent &&
+              uint32_t(GrainModel::Classic) == shader::kGrainClassic);
 static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
               uint32_t(CoverageSource::Depth) == shader::kCoverageDepth &&
               uint32_t(CoverageSource::DepthReversed) == shader::kCoverageDepthReversed);
@@ -21,7 +23,8 @@ uint32_t channelRef(ChannelRef ref) {
 }
 
 VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass, const PipelineVariants& variants,
-                   const GBufferLayout& layout) {
+                   const PipelineKey& key) {
+    const GBufferLayout& layout = key.layout;
     // One 32-bit value per constant, at its ID's position.
     std::array<uint32_t, shader::kSpecCount> values{};
     values[shader::kSpecNormalRef] = channelRef(layout.normal);
@@ -32,6 +35,7 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     values[shader::kSpecCoverageSource] = uint32_t(layout.coverageSource);
     values[shader::kSpecCoverageRef] = channelRef(layout.coverage);
     values[shader::kSpecLinearOutput] = variants.linearOutput ? 1u : 0u;
+    values[shader::kSpecGrainModel] = uint32_t(key.grain);
     std::array<VkSpecializationMapEntry, shader::kSpecCount> entries{};
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
@@ -44,12 +48,12 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
 } // namespace
 
 VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass, PipelineVariants& variants,
-                       const GBufferLayout& layout) {
+                       const PipelineKey& key) {
     for (const PipelineVariant& variant : variants.variants)
-        if (variant.layout == layout) return variant.pipeline;
+        if (variant.key == key) return variant.pipeline;
     variants.variants.reserve(variants.variants.size() + 1); // so the push_back below cannot throw
-    VkPipeline pipeline = compile(device, pass, variants, layout);
-    variants.variants.push_back({layout, pipeline});
+    VkPipeline pipeline = compile(device, pass, variants, key);
+    variants.variants.push_back({key, pipeline});
     return pipeline;
 }
 

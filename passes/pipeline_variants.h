@@ -1,5 +1,5 @@
-// The charcoal pass's pipelines, one per G-buffer layout: the layout and the output encoding are the
-// shader's specialization constants (shaders/shared/charcoal_params.h), so nothing per pixel branches on
+// The charcoal pass's pipelines, one per G-buffer layout and grain model: they and the output encoding are
+// the shader's specialization constants (shaders/shared/charcoal_params.h), so nothing per pixel branches on
 // them. The Context compiles the layouts it was told of at creation and any other on first use.
 #pragma once
 
@@ -11,8 +11,15 @@
 
 namespace charcoal::passes {
 
-struct PipelineVariant {
+// What a pipeline is specialized for: everything the shader branches on that does not change per pixel.
+struct PipelineKey {
     GBufferLayout layout;
+    GrainModel grain = GrainModel::Coherent;
+    friend bool operator==(const PipelineKey&, const PipelineKey&) = default;
+};
+
+struct PipelineVariant {
+    PipelineKey key;
     VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
@@ -23,9 +30,9 @@ struct PipelineVariants {
     std::vector<PipelineVariant> variants;
 };
 
-// The pipeline for `layout`, compiled and kept when it is not there yet.
+// The pipeline for `key`, compiled and kept when it is not there yet.
 VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass, PipelineVariants& variants,
-                       const GBufferLayout& layout);
+                       const PipelineKey& key);
 void destroyPipelineVariants(const core::Device& device, PipelineVariants& variants);
 
 } // namespace charcoal::passes

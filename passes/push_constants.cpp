@@ -1,5 +1,7 @@
 #include "passes/push_constants.h"
 
+#include "textures/grain_noise.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -15,13 +17,21 @@ using shader::CharcoalPushConstants;
 
 // The C++ view of the GLSL block must match std430 exactly: 16-byte rows, no padding, and within the 128
 // bytes every Vulkan device guarantees for push constants.
-static_assert(sizeof(CharcoalPushConstants) == 96 && sizeof(CharcoalPushConstants) <= 128);
+static_assert(sizeof(CharcoalPushConstants) == 112 && sizeof(CharcoalPushConstants) <= 128);
 static_assert(offsetof(CharcoalPushConstants, lightAmbient) == 0);
 static_assert(offsetof(CharcoalPushConstants, tone) == 16);
 static_assert(offsetof(CharcoalPushConstants, noise) == 32);
-static_assert(offsetof(CharcoalPushConstants, inkColor) == 48);
-static_assert(offsetof(CharcoalPushConstants, paperColor) == 64);
-static_assert(offsetof(CharcoalPushConstants, frame) == 80);
+static_assert(offsetof(CharcoalPushConstants, grain) == 48);
+static_assert(offsetof(CharcoalPushConstants, inkColor) == 64);
+static_assert(offsetof(CharcoalPushConstants, paperColor) == 80);
+static_assert(offsetof(CharcoalPushConstants, frame) == 96);
+
+// The thresholded field's dominant wavelength, in texels of its octave at the wanted screen size: measured
+// with charcoal_bench_coherence (the spectral centroid of the evenly lit quad), so that grainSize is the
+// grain's wavelength on screen.
+constexpr float kGrainTexels = 8.8f;
+// The coherent grain's octaves are kept within 2^12 of the surface's own scale either way.
+constexpr float kMaxOctave = 12.0f;
 
 glm::vec3 toVec3(const Vec3& v) {
     return glm::vec3(v.x, v.y, v.z);
@@ -42,6 +52,11 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     pc.lightAmbient = glm::vec4(light, p.ambient);
     pc.tone = glm::vec4(p.oversaturation, p.alpha, p.ratio, 0.0f);
     pc.noise = glm::vec4(p.uScale, p.vScale, p.grainScale, 0.0f);
+    // grainSize is in pixels of a 1080-line image: it scales with the output, as the paper does.
+    const float grainPixels = p.grainSize * float(frame.extent.height) / 1080.0f;
+    const float texelPixels = grainPixels / kGrainTexels;
+    pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels, kMaxOctave,
+                         1.0f / float(textures::kGrainNoiseSize));
     pc.inkColor = glm::vec4(toVec3(p.inkColor), 0.0f);
     pc.paperColor = glm::vec4(toVec3(p.paperColor), 0.0f);
     pc.frame = glm::uvec4(0u, frame.extent.width, frame.extent.height, 0u);

@@ -13,6 +13,8 @@ layout(set = 0, binding = kBindingDepth) uniform sampler2D gbufferDepth;
 layout(set = 0, binding = kBindingRandomNoise) uniform sampler2D randomNoise;
 layout(set = 0, binding = kBindingContrastNoise) uniform sampler2D contrastNoise;
 layout(set = 0, binding = kBindingPaperShade) uniform sampler2D paperShade;
+layout(set = 0, binding = kBindingGrainNoise) uniform sampler2D grainNoise;
+layout(set = 0, binding = kBindingToneCurve) uniform sampler2D toneCurve;
 
 // The G-buffer layout and output encoding (ContextCreateInfo / GBufferLayout): every branch on them below
 // is decided when the pipeline is specialized.
@@ -24,10 +26,14 @@ layout(constant_id = kSpecUvRef) const uint kUvRef = 5u;
 layout(constant_id = kSpecCoverageSource) const uint kCoverageSource = kCoverageChannel;
 layout(constant_id = kSpecCoverageRef) const uint kCoverageRef = 3u;
 layout(constant_id = kSpecLinearOutput) const uint kLinearOutput = 0u;
+layout(constant_id = kSpecGrainModel) const uint kGrainModel = kGrainCoherent;
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 
 layout(location = 0) out vec4 outColor;
+
+#include "grain_classic.glsl"
+#include "grain_coherent.glsl"
 
 vec3 srgbToLinear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
@@ -93,23 +99,9 @@ void main() {
     float intensity = clamp((pc.lightAmbient.w + lambert) * pc.tone.x, 0.0, 1.0);
     // 2. Contrast enhancement y = x^alpha.
     float enhanced = pow(intensity, pc.tone.y);
-    // 3. Random values at the surface UV. White noise needs no prefilter: any subsampling of it is still
-    // white noise, while mip averaging would collapse it to 0.5 and let the structure of the enhanced
-    // noise show as contours of the intensity, the artefact the random offsets exist to prevent.
-#ifdef CHARCOAL_BENCH_WITHOUT_RANDOM_NOISE
-    vec4 rnd = vec4(fract(surfaceUv * 7.0), 0.5, 0.5);
-#else
-    vec4 rnd = textureLod(randomNoise, surfaceUv * pc.noise.z, 0.0);
-#endif
-    // 4. The enhanced noise, indexed by the enhanced intensity plus the random offsets. Its footprint is
-    // the intensity's screen gradient only: the random offsets decorrelate neighbours, they are not a
-    // footprint, and letting them pick the mip level would blur the grain away.
-    vec2 lookup = vec2(rnd.x * pc.noise.x, enhanced + rnd.y * pc.noise.y);
-#ifdef CHARCOAL_BENCH_WITHOUT_CONTRAST_NOISE
-    float grain = fract(lookup.x + lookup.y);
-#else
-    float grain = textureGrad(contrastNoise, lookup, vec2(0.0, dFdx(enhanced)), vec2(0.0, dFdy(enhanced))).r;
-#endif
+    // 3-4. The grain tone at the enhanced intensity (grain_classic.glsl, grain_coherent.glsl).
+    float grain = kGrainModel == kGrainClassic ? classicGrain(surfaceUv, enhanced)
+                                               : coherentGrain(surfaceUv, enhanced, coverage);
     // 5. Smudge between the sharp enhanced intensity and the grain.
     float smudged = mix(enhanced, grain, pc.tone.z);
     // 6. Paper: the screen-space bump, baked per extent and paper setting (shaders/paper_bake.frag).

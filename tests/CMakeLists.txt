@@ -47,9 +47,15 @@ gtest_discover_tests(charcoal_composite_tests DISCOVERY_TIMEOUT 60)
 include(CharcoalImageTest)
 set(CHARCOAL_GOLDEN_FAIL 0.006)
 set(CHARCOAL_GOLDEN_FAIL_PERCENT 1)
+# The classic grain against the golden made before the coherent grain existed (bit for bit on one machine),
+# and the coherent default against its own.
 charcoal_add_image_test(NAME golden_bunny_256
-    COMMAND charcoal render /usr/share/glmark2/models/bunny.obj -o ${OUT} --size 256x256 --validate
+    COMMAND charcoal render /usr/share/glmark2/models/bunny.obj -o ${OUT} --size 256x256 --grain classic --validate
     GOLDEN goldens/bunny_256.png
+    FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
+charcoal_add_image_test(NAME golden_bunny_256_coherent
+    COMMAND charcoal render /usr/share/glmark2/models/bunny.obj -o ${OUT} --size 256x256 --validate
+    GOLDEN goldens/bunny_256_coherent.png
     FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
 
 # Known-answer pairs, FLIP, the CLI's exit codes; two runs agree, every one-step Params change fails the
@@ -66,7 +72,8 @@ target_link_libraries(charcoal_imagediff_tests PRIVATE charcoal_imagediff OpenEX
     GTest::gtest_main)
 target_compile_definitions(charcoal_imagediff_tests PRIVATE
     CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
-    CHARCOAL_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/goldens/bunny_256.png"
+    CHARCOAL_GOLDEN_CLASSIC="${CMAKE_CURRENT_SOURCE_DIR}/goldens/bunny_256.png"
+    CHARCOAL_GOLDEN_COHERENT="${CMAKE_CURRENT_SOURCE_DIR}/goldens/bunny_256_coherent.png"
     CHARCOAL_GOLDEN_FAIL="${CHARCOAL_GOLDEN_FAIL}"
     CHARCOAL_GOLDEN_FAIL_PERCENT="${CHARCOAL_GOLDEN_FAIL_PERCENT}")
 add_dependencies(charcoal_imagediff_tests charcoal_cli)
@@ -75,7 +82,7 @@ gtest_discover_tests(charcoal_imagediff_tests DISCOVERY_TIMEOUT 60)
 # charcoal_add_image_test from the installed package, in a project of its own (tests/consumer).
 add_test(NAME consumer_package
     COMMAND ${CMAKE_COMMAND} -DMAIN_BUILD=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-            -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/goldens/bunny_256.png -DMODEL=/usr/share/glmark2/models/bunny.obj
+            -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/goldens/bunny_256_coherent.png -DMODEL=/usr/share/glmark2/models/bunny.obj
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-package "-DGENERATOR=${CMAKE_GENERATOR}"
             -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)

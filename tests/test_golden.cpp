@@ -1,6 +1,7 @@
-// The golden's tolerance, measured: two renders on one machine pass it (they are bit-identical), and a
-// one-step change of any Params field (charcoal::paramFields(), each Vec3 component on its own) or of the
-// seed fails it. The tolerance is the one golden_bunny_256 uses (tests/CMakeLists.txt).
+// The goldens' tolerance, measured for each grain model against its own golden: two renders on one machine
+// pass it (they are bit-identical), and a one-step change of any Params field that changes that model's
+// picture (charcoal::paramFields() with ParamField::models, each Vec3 component on its own) or of the seed
+// fails it. The tolerance is the one golden_bunny_256 and golden_bunny_256_coherent use (tests/CMakeLists.txt).
 #include "cli_runner.h"
 
 #include "charcoal/params.h"
@@ -16,15 +17,24 @@ namespace {
 
 const char* const kBunny = "/usr/share/glmark2/models/bunny.obj";
 
+const char* modelName(GrainModel model) {
+    return model == GrainModel::Classic ? "classic" : "coherent";
+}
+
+const char* goldenOf(GrainModel model) {
+    return model == GrainModel::Classic ? CHARCOAL_GOLDEN_CLASSIC : CHARCOAL_GOLDEN_COHERENT;
+}
+
 // The same arguments as the golden test's COMMAND (less --validate, which does not change a pixel).
-CliResult render(const std::filesystem::path& out, const std::vector<std::string>& extra = {}) {
+CliResult render(GrainModel model, const std::filesystem::path& out, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> args{"render", kBunny, "-o", out.string(), "--size", "256x256", "-q"};
+    if (model == GrainModel::Classic) args.insert(args.end(), {"--grain", "classic"});
     args.insert(args.end(), extra.begin(), extra.end());
     return runCli(args);
 }
 
-CliResult diffWithGoldenTolerance(const std::filesystem::path& actual) {
-    return runCli({"diff", actual.string(), CHARCOAL_GOLDEN, "--fail", CHARCOAL_GOLDEN_FAIL, "--fail-percent",
+CliResult diffWithGoldenTolerance(GrainModel model, const std::filesystem::path& actual) {
+    return runCli({"diff", actual.string(), goldenOf(model), "--fail", CHARCOAL_GOLDEN_FAIL, "--fail-percent",
                    CHARCOAL_GOLDEN_FAIL_PERCENT, "--json"});
 }
 
@@ -43,23 +53,31 @@ std::string figures(const std::string& json) {
     return text;
 }
 
-TEST(GoldenDeterminism, TwoRendersAreBitIdenticalAndPassTheGolden) {
+class GoldenDeterminism : public ::testing::TestWithParam<GrainModel> {};
+
+TEST_P(GoldenDeterminism, TwoRendersAreBitIdenticalAndPassTheGolden) {
     TempDir dir;
-    ASSERT_EQ(render(dir / "first.png", {"--validate"}).exitCode, 0);
-    ASSERT_EQ(render(dir / "second.png").exitCode, 0);
+    const GrainModel model = GetParam();
+    ASSERT_EQ(render(model, dir / "first.png", {"--validate"}).exitCode, 0);
+    ASSERT_EQ(render(model, dir / "second.png").exitCode, 0);
     EXPECT_EQ(readFile(dir / "first.png"), readFile(dir / "second.png")) << "same driver, same parameters";
-    CliResult vsGolden = diffWithGoldenTolerance(dir / "first.png");
+    CliResult vsGolden = diffWithGoldenTolerance(model, dir / "first.png");
     // 0 or 1: within the golden's tolerance. A warning (1) is any difference at all: the golden may have
     // been made on another CPU, whose llvmpipe code differs by an 8-bit step here and there
     // (docs/determinism.md); 2 is a failure.
-    EXPECT_LE(vsGolden.exitCode, 1) << "the render no longer matches " << CHARCOAL_GOLDEN << " (see "
+    EXPECT_LE(vsGolden.exitCode, 1) << "the render no longer matches " << goldenOf(model) << " (see "
                                     << "docs/image-tests.md to update it on purpose)\n"
                                     << vsGolden.out;
-    std::printf("two runs: identical bytes; against the golden: %s\n", figures(vsGolden.out).c_str());
+    std::printf("%s: two runs: identical bytes; against the golden: %s\n", modelName(model),
+                figures(vsGolden.out).c_str());
 }
 
+INSTANTIATE_TEST_SUITE_P(GrainModels, GoldenDeterminism, ::testing::Values(GrainModel::Coherent, GrainModel::Classic),
+                         [](const ::testing::TestParamInfo<GrainModel>& m) { return modelName(m.param); });
+
 struct Nudge {
-    std::string label;             // test name: "ambient", "light_x", "seed"
+    GrainModel model;              // whose golden it is compared with
+    std::string label;             // test name: "classic_ambient", "coherent_light_x", "classic_seed"
     std::vector<std::string> args; // the flag and its value
 };
 
@@ -70,21 +88,27 @@ std::string joined(const float* values, int components) {
     return out.str();
 }
 
-// Every field by its step (down when up leaves the range), each component of a Vec3 on its own.
+// For each grain model, every field that changes its picture, by its step (down when up leaves the range),
+// each component of a Vec3 on its own, and the seed.
 std::vector<Nudge> nudges() {
     std::vector<Nudge> all;
-    for (const ParamField& field : paramFields())
-        for (int c = 0; c < field.components; ++c) {
-            Params params;
-            float* values = field.get(params);
-            values[c] += values[c] + field.step <= field.max ? field.step : -field.step;
-            std::string label = field.name;
-            if (field.components == 3) label += std::string("_") + "xyz"[c];
-            for (char& ch : label)
-                ch = ch == '-' ? '_' : ch;
-            all.push_back({label, {std::string("--") + field.name, joined(values, field.components)}});
+    for (GrainModel model : {GrainModel::Coherent, GrainModel::Classic}) {
+        const std::string prefix = std::string(modelName(model)) + "_";
+        for (const ParamField& field : paramFields()) {
+            if (!(field.models & (1u << uint32_t(model)))) continue;
+            for (int c = 0; c < field.components; ++c) {
+                Params params;
+                float* values = field.get(params);
+                values[c] += values[c] + field.step <= field.max ? field.step : -field.step;
+                std::string label = prefix + field.name;
+                if (field.components == 3) label += std::string("_") + "xyz"[c];
+                for (char& ch : label)
+                    ch = ch == '-' ? '_' : ch;
+                all.push_back({model, label, {std::string("--") + field.name, joined(values, field.components)}});
+            }
         }
-    all.push_back({"seed", {"--seed", std::to_string(Params{}.seed + 1)}});
+        all.push_back({model, prefix + "seed", {"--seed", std::to_string(Params{}.seed + 1)}});
+    }
     return all;
 }
 
@@ -98,12 +122,12 @@ class GoldenSensitivity : public ::testing::TestWithParam<Nudge> {};
 TEST_P(GoldenSensitivity, OneStepFailsTheGolden) {
     TempDir dir;
     const Nudge& nudge = GetParam();
-    CliResult rendered = render(dir / "nudged.png", nudge.args);
+    CliResult rendered = render(nudge.model, dir / "nudged.png", nudge.args);
     ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
-    CliResult result = diffWithGoldenTolerance(dir / "nudged.png");
+    CliResult result = diffWithGoldenTolerance(nudge.model, dir / "nudged.png");
     EXPECT_EQ(result.exitCode, 2) << nudge.args[0] << " " << nudge.args[1] << " passed the golden:\n"
                                   << result.out;
-    std::printf("%-16s %-22s %s\n", nudge.args[0].c_str(), nudge.args[1].c_str(),
+    std::printf("%-9s %-16s %-22s %s\n", modelName(nudge.model), nudge.args[0].c_str(), nudge.args[1].c_str(),
                 figures(result.out).c_str());
 }
 

@@ -1,8 +1,11 @@
-// The seed article's look, asserted as properties of rendered images of the Stanford bunny.
+// The seed article's look, asserted as properties of rendered images of the Stanford bunny, for both grain
+// models: the coherent default must keep every property the article's technique is for.
 #include "gpu_test.h"
 #include "offline/render/offline_renderer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace charcoal::testing {
@@ -74,7 +77,7 @@ std::vector<size_t> interiorPixels(const render::HostGBuffer& g, float low, floa
     return pixels;
 }
 
-class Look : public GpuTest {
+class Look : public GpuTest, public ::testing::WithParamInterface<GrainModel> {
 protected:
     static void SetUpTestSuite() {
         GpuTest::SetUpTestSuite();
@@ -85,7 +88,15 @@ protected:
         GpuTest::TearDownTestSuite();
     }
 
-    Frame render(const Params& params) {
+    // The Params under test: the defaults with the grain model of this instantiation.
+    static Params base() {
+        Params params;
+        params.grain = GetParam();
+        return params;
+    }
+
+    Frame render(Params params) {
+        params.grain = GetParam();
         render::OfflineRenderer renderer(device(), {kSize, kSize}, render::OutputEncoding::Srgb8);
         renderer.setMesh(*mesh_);
         Frame frame;
@@ -94,12 +105,23 @@ protected:
         return frame;
     }
 
+    // The bare paper the pass draws where nothing is covered, for the same size and Params.
+    render::RenderedImage barePaper(Params params) {
+        params.grain = GetParam();
+        render::OfflineRenderer renderer(device(), {kSize, kSize}, render::OutputEncoding::Srgb8);
+        render::HostGBuffer empty;
+        empty.width = empty.height = kSize;
+        empty.normalCoverage.assign(size_t(kSize) * kSize * 4, 0.0f);
+        empty.intensityUv.assign(size_t(kSize) * kSize * 4, 0.0f);
+        return renderer.renderGBuffer(empty, params);
+    }
+
 private:
     static inline std::unique_ptr<raster::Mesh> mesh_;
 };
 
-TEST_F(Look, BackgroundIsTheBarePaper) {
-    Params params;
+TEST_P(Look, BackgroundIsTheBarePaper) {
+    Params params = base();
     params.paperRelief = 0.0f; // a flat page: every background pixel is exactly the lit paper tone
     Frame frame = render(params);
     const Vec3& l = params.paperLight;
@@ -114,8 +136,8 @@ TEST_F(Look, BackgroundIsTheBarePaper) {
     EXPECT_GT(background, size_t(kSize) * kSize / 3);
 }
 
-TEST_F(Look, PaperGrainShowsInTheBackground) {
-    Frame frame = render(Params{});
+TEST_P(Look, PaperGrainShowsInTheBackground) {
+    Frame frame = render(base());
     std::vector<size_t> background;
     for (size_t p = 0; p < size_t(kSize) * kSize; ++p)
         if (frame.gbuffer.normalCoverage[p * 4 + 3] == 0.0f) background.push_back(p);
@@ -123,8 +145,8 @@ TEST_F(Look, PaperGrainShowsInTheBackground) {
     EXPECT_GT(meanLocalStdDev(frame.image, background), 0.01f) << "paper should have visible grain";
 }
 
-TEST_F(Look, LitRegionsAreLighterThanUnlitOnes) {
-    Frame frame = render(Params{});
+TEST_P(Look, LitRegionsAreLighterThanUnlitOnes) {
+    Frame frame = render(base());
     std::vector<size_t> lit = interiorPixels(frame.gbuffer, 0.7f, 1.0f);
     std::vector<size_t> unlit = interiorPixels(frame.gbuffer, 0.0f, 0.15f);
     ASSERT_GT(lit.size(), 200u);
@@ -132,8 +154,8 @@ TEST_F(Look, LitRegionsAreLighterThanUnlitOnes) {
     EXPECT_GT(meanGray(frame.image, lit), meanGray(frame.image, unlit) + 0.3f);
 }
 
-TEST_F(Look, GrainIsStrongerInDarkRegionsThanInBrightOnes) {
-    Frame frame = render(Params{});
+TEST_P(Look, GrainIsStrongerInDarkRegionsThanInBrightOnes) {
+    Frame frame = render(base());
     std::vector<size_t> bright = interiorPixels(frame.gbuffer, 0.75f, 1.0f);
     std::vector<size_t> dark = interiorPixels(frame.gbuffer, 0.05f, 0.35f);
     ASSERT_GT(bright.size(), 200u);
@@ -142,14 +164,14 @@ TEST_F(Look, GrainIsStrongerInDarkRegionsThanInBrightOnes) {
     EXPECT_GT(darkGrain, brightGrain * 1.5f) << "dark " << darkGrain << " bright " << brightGrain;
 }
 
-TEST_F(Look, RatioMovesBetweenSharpAndSmudged) {
+TEST_P(Look, RatioMovesBetweenSharpAndSmudged) {
     // ratio 0 is the enhanced intensity alone (sharp), ratio 1 the noise texture alone (smudged): each step
     // towards 1 adds pixel-scale grain and takes the picture further from the sharp one.
     std::vector<float> grain, fromSharp;
     std::vector<size_t> surface;
     render::RenderedImage sharp;
     for (float ratio : {0.0f, 0.3f, 0.6f, 1.0f}) {
-        Params params;
+        Params params = base();
         params.ratio = ratio;
         params.paperRelief = 0.0f; // isolate the smudge from the paper's grain
         Frame frame = render(params);
@@ -167,14 +189,72 @@ TEST_F(Look, RatioMovesBetweenSharpAndSmudged) {
     EXPECT_GT(grain.back(), grain.front() * 2.0f) << "ratio 1 should be far grainier than ratio 0";
 }
 
-TEST_F(Look, SameSeedSameBytesAndSeedChangesTheGrain) {
-    Params params;
+// Issue 9's form of the article's "grain strongest in the darks": the covered interior's pixels ranked by
+// G-buffer intensity, the darkest third's grain at least twice the brightest third's. The grain is what the
+// smudge adds to the sharp picture (the render minus the ratio-0 render, on a flat page), so neither the
+// shading's own gradients nor the paper count; its strength is the 5x5 local deviation.
+TEST_P(Look, DarkestThirdHasTwiceTheGrainOfTheBrightestThird) {
+    Params params = base();
+    params.paperRelief = 0.0f;
+    Frame frame = render(params);
+    params.ratio = 0.0f;
+    Frame sharp = render(params);
+    render::RenderedImage grain = frame.image;
+    for (size_t i = 0; i < grain.rgba8.size(); i += 4) // 128 + the smudge's contribution
+        grain.rgba8[i] = uint8_t(std::clamp(128 + int(frame.image.rgba8[i]) - int(sharp.image.rgba8[i]), 0, 255));
+    std::vector<size_t> interior = interiorPixels(frame.gbuffer, 0.0f, 1.0f);
+    ASSERT_GT(interior.size(), 3000u);
+    std::sort(interior.begin(), interior.end(), [&](size_t a, size_t b) {
+        return frame.gbuffer.intensityUv[a * 4] < frame.gbuffer.intensityUv[b * 4];
+    });
+    const size_t third = interior.size() / 3;
+    std::vector<size_t> darkest(interior.begin(), interior.begin() + ptrdiff_t(third));
+    std::vector<size_t> brightest(interior.end() - ptrdiff_t(third), interior.end());
+    float dark = meanLocalStdDev(grain, darkest), bright = meanLocalStdDev(grain, brightest);
+    EXPECT_GE(dark, 2.0f * bright) << "darkest third " << dark << ", brightest third " << bright;
+    std::printf("grain (local deviation of the smudge's contribution): darkest third %.4f, brightest %.4f\n",
+                dark, bright);
+}
+
+// Closure: where the oversaturated intensity reaches 1 the surface is the bare paper, exactly.
+TEST_P(Look, SaturatedIntensityIsTheBarePaper) {
+    Params params = base();
+    Frame frame = render(params);
+    render::RenderedImage paper = barePaper(params);
+    // (ambient + lambert) * oversaturation >= 1 with a margin, and the whole 3x3 neighbourhood saturated:
+    // the pass's screen derivatives see only saturated pixels there.
+    const float saturating = 1.0f / params.oversaturation - params.ambient + 0.02f;
+    size_t checked = 0;
+    for (uint32_t y = 1; y + 1 < kSize; ++y)
+        for (uint32_t x = 1; x + 1 < kSize; ++x) {
+            bool saturated = true;
+            for (int dy = -1; dy <= 1 && saturated; ++dy)
+                for (int dx = -1; dx <= 1 && saturated; ++dx) {
+                    const size_t q = size_t(y + dy) * kSize + (x + dx);
+                    saturated = frame.gbuffer.normalCoverage[q * 4 + 3] > 0.99f &&
+                                frame.gbuffer.intensityUv[q * 4] >= saturating;
+                }
+            if (!saturated) continue;
+            const size_t p = size_t(y) * kSize + x;
+            ASSERT_EQ(int(frame.image.rgba8[p * 4]), int(paper.rgba8[p * 4])) << "pixel " << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 500u) << "too few saturated pixels to test closure";
+}
+
+TEST_P(Look, SameSeedSameBytesAndSeedChangesTheGrain) {
+    Params params = base();
     Frame a = render(params), b = render(params);
     EXPECT_EQ(a.image.rgba8, b.image.rgba8);
     params.seed = 2;
     Frame c = render(params);
     EXPECT_NE(a.image.rgba8, c.image.rgba8);
 }
+
+INSTANTIATE_TEST_SUITE_P(GrainModels, Look, ::testing::Values(GrainModel::Coherent, GrainModel::Classic),
+                         [](const ::testing::TestParamInfo<GrainModel>& model) {
+                             return model.param == GrainModel::Classic ? "Classic" : "Coherent";
+                         });
 
 } // namespace
 } // namespace charcoal::testing

@@ -1,6 +1,7 @@
 // The GPU pass over a synthetic G-buffer (see syntheticGBuffer) against the plain C++ evaluation in
-// reference_charcoal.cpp. The paper scale maps one paper texel to one pixel; everything else (every
-// formula, every parameter) is free to vary.
+// reference_charcoal.cpp, for the article's grain (GrainModel::Classic; the coherent grain's properties are
+// tests/test_coherent_grain.cpp's). The paper scale maps one paper texel to one pixel; everything else
+// (every formula, every parameter) is free to vary.
 #include "gpu_test.h"
 #include "reference_charcoal.h"
 
@@ -20,6 +21,7 @@ struct Case {
 std::vector<Case> cases() {
     std::vector<Case> all;
     Params base;
+    base.grain = GrainModel::Classic;
     base.paperScale = float(kSize) / 512.0f; // one paper texel per pixel: level 0, texel centres
     all.push_back({"defaults", base, true});
     all.push_back({"lambert from normals", base, false});

@@ -1,5 +1,7 @@
 #include "textures/texel_cache.h"
 
+#include "textures/grain_noise.h"
+
 #include <algorithm>
 
 namespace charcoal::textures {
@@ -28,7 +30,8 @@ Texels TexelCache::get(uint32_t seed, float alpha) {
     {
         std::lock_guard lock(mutex_);
         if (const BySeed* hit = find(bySeed_, [&](const BySeed& e) { return e.seed == seed; }))
-            texels.randomNoise = hit->randomNoise, texels.paperNormals = hit->paperNormals;
+            texels.randomNoise = hit->randomNoise, texels.paperNormals = hit->paperNormals,
+            texels.grainNoise = hit->grainNoise;
         if (const ByAlpha* hit = find(byAlpha_, [&](const ByAlpha& e) { return e.seed == seed && e.alpha == alpha; }))
             texels.contrastNoise = hit->contrastNoise;
     }
@@ -36,8 +39,9 @@ Texels TexelCache::get(uint32_t seed, float alpha) {
     if (!texels.randomNoise) {
         texels.randomNoise = std::make_shared<const TextureImage>(makeRandomNoise(seed));
         texels.paperNormals = std::make_shared<const TextureImage>(makePaperNormalMap(seed));
+        texels.grainNoise = std::make_shared<const TextureImage>(makeGrainNoise(seed));
         std::lock_guard lock(mutex_);
-        keepRecent(bySeed_, BySeed{seed, texels.randomNoise, texels.paperNormals}, kKeep);
+        keepRecent(bySeed_, BySeed{seed, texels.randomNoise, texels.paperNormals, texels.grainNoise}, kKeep);
     }
     if (!texels.contrastNoise) {
         texels.contrastNoise = std::make_shared<const TextureImage>(makeContrastEnhancedNoise(seed, alpha));

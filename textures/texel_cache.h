@@ -1,6 +1,7 @@
-// The generated textures' texels on the CPU, by what they depend on: the random noise and the paper by the
-// seed, the contrast-enhanced noise by seed and alpha. Generation takes ~20 ms of CPU; Context::prepare()
-// fills this cache from any thread so that record() only copies texels into its staging buffer.
+// The generated textures' texels on the CPU, by what they depend on: the random noise, the paper and the
+// grain noise by the seed, the contrast-enhanced noise by seed and alpha. Generation takes ~20 ms of CPU;
+// Context::prepare() fills this cache from any thread so that record() only copies texels into its staging
+// buffer.
 #pragma once
 
 #include "textures/noise_textures.h"
@@ -13,7 +14,7 @@
 namespace charcoal::textures {
 
 struct Texels {
-    std::shared_ptr<const TextureImage> randomNoise, paperNormals, contrastNoise;
+    std::shared_ptr<const TextureImage> randomNoise, paperNormals, grainNoise, contrastNoise;
 };
 
 class TexelCache {
@@ -28,7 +29,7 @@ public:
 private:
     struct BySeed {
         uint32_t seed;
-        std::shared_ptr<const TextureImage> randomNoise, paperNormals;
+        std::shared_ptr<const TextureImage> randomNoise, paperNormals, grainNoise;
     };
     struct ByAlpha {
         uint32_t seed;

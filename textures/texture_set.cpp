@@ -3,6 +3,7 @@
 #include "core/barriers.h"
 #include "core/samplers.h"
 #include "core/vk_check.h"
+#include "textures/grain_noise.h"
 #include "textures/noise_textures.h"
 
 #include <array>
@@ -29,12 +30,12 @@ VkDeviceSize chainBytes(uint32_t size) {
     return bytes;
 }
 
-core::Image createTexture(const core::Device& device, uint32_t size) {
+core::Image createTexture(const core::Device& device, uint32_t size, bool mipmapped = true) {
     core::ImageDesc desc;
     desc.extent = {size, size};
     desc.format = kTextureFormat;
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    desc.mipLevels = mipCount(size);
+    desc.mipLevels = mipmapped ? mipCount(size) : 1;
     return core::createImage(device, desc);
 }
 
@@ -61,15 +62,24 @@ TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight)
         set.randomNoise = createTexture(device, textures::kRandomNoiseSize);
         set.contrastNoise = createTexture(device, textures::kContrastNoiseSize);
         set.paperNormals = createTexture(device, textures::kPaperSize);
+        set.grainNoise = createTexture(device, textures::kGrainNoiseSize, false);
         set.repeatSampler = core::createSampler(device, {});
+        // The coherent grain picks its octave so the noise is never minified: bilinear, no mips.
+        core::SamplerDesc grain;
+        grain.maxLod = 0.0f;
+        set.grainSampler = core::createSampler(device, grain);
+        core::SamplerDesc curve = grain;
+        curve.addressU = curve.addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        set.curveSampler = core::createSampler(device, curve);
         // v is the enhanced intensity plus a small offset, so fully lit pixels look past the end of the
         // texture: there the page is blank (a white border), rather than the last row of spots repeated
         // (clamp) or the dense other end (wrap). Bright areas stay clean, as the article's figures show.
         core::SamplerDesc contrast;
         contrast.addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
         set.contrastSampler = core::createSampler(device, contrast);
-        VkDeviceSize bytes = chainBytes(textures::kRandomNoiseSize) +
-                             chainBytes(textures::kContrastNoiseSize) + chainBytes(textures::kPaperSize);
+        VkDeviceSize bytes = chainBytes(textures::kRandomNoiseSize) + chainBytes(textures::kContrastNoiseSize) +
+                             chainBytes(textures::kPaperSize) +
+                             VkDeviceSize(textures::kGrainNoiseSize) * textures::kGrainNoiseSize * 4;
         for (uint32_t i = 0; i < framesInFlight; ++i)
             set.staging.push_back(
                 core::createBuffer(device, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, core::MemoryUse::Upload));
@@ -86,6 +96,9 @@ void destroyTextureSet(const core::Device& device, TextureSet& set) {
     core::destroyImage(device, set.randomNoise);
     core::destroyImage(device, set.contrastNoise);
     core::destroyImage(device, set.paperNormals);
+    core::destroyImage(device, set.grainNoise);
+    if (set.grainSampler) device.vk.vkDestroySampler(device.device, set.grainSampler, device.allocator);
+    if (set.curveSampler) device.vk.vkDestroySampler(device.device, set.curveSampler, device.allocator);
     if (set.repeatSampler) device.vk.vkDestroySampler(device.device, set.repeatSampler, device.allocator);
     if (set.contrastSampler) device.vk.vkDestroySampler(device.device, set.contrastSampler, device.allocator);
     set = {};
@@ -102,11 +115,12 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
         const core::Image* image;
         const TextureImage* texels;
     };
-    std::array<Upload, 3> storage;
+    std::array<Upload, 4> storage;
     size_t count = 0;
     if (seedStale) {
         storage[count++] = {&set.randomNoise, texels.randomNoise.get()};
         storage[count++] = {&set.paperNormals, texels.paperNormals.get()};
+        storage[count++] = {&set.grainNoise, texels.grainNoise.get()};
     }
     storage[count++] = {&set.contrastNoise, texels.contrastNoise.get()};
     const std::span<const Upload> uploads(storage.data(), count);

@@ -1,4 +1,4 @@
-// The pass's three generated textures on the GPU, kept current for the (seed, alpha) each frame asks for.
+// The pass's four generated textures on the GPU, kept current for the (seed, alpha) each frame asks for.
 //
 // Generation happens on the CPU (bit-exact on every machine, textures/texel_cache.h); record() copies the
 // texels into the frame slot's staging buffer and records the upload into the caller's command buffer, so
@@ -17,8 +17,11 @@ struct TextureSet {
     core::Image randomNoise;   // RGBA8 UNORM, repeat
     core::Image contrastNoise; // RGBA8 UNORM (gray), repeat in u, white border past the ends of v
     core::Image paperNormals;  // RGBA8 UNORM (normal * 0.5 + 0.5, height), repeat
+    core::Image grainNoise;    // RGBA8 UNORM, two Gaussian fields (textures/grain_noise.h), one level, repeat
     VkSampler repeatSampler = VK_NULL_HANDLE;
     VkSampler contrastSampler = VK_NULL_HANDLE;
+    VkSampler grainSampler = VK_NULL_HANDLE; // bilinear, repeat, level 0
+    VkSampler curveSampler = VK_NULL_HANDLE; // bilinear, clamp to edge, level 0: lookup tables
     std::vector<core::Buffer> staging; // one per frame in flight, each large enough for all three textures
     // What the images hold now; empty before the first upload.
     std::optional<uint32_t> seed;

@@ -4,11 +4,19 @@
 // described by Nuebel. Per covered pixel:
 //   I   = saturate((ambient + lambert) * oversaturation)     lambert: the G-buffer's, or saturate(dot(N, L))
 //   E   = pow(I, alpha)                                       the contrast-enhancement operator OP
-//   rnd = randomNoise(uv * grainScale)                        uv: the surface UV stored in the G-buffer
-//   cen = contrastNoise(rnd.x * uScale, E + rnd.y * vScale)   the noise texture built with the same OP
-//   c   = mix(E, cen, ratio)                                  the smudge
+//   g   = grain(E)                                            the grain tone, by GrainModel (below)
+//   c   = mix(E, g, ratio)                                    the smudge
 //   c  *= saturate(dot(paperLight, paperNormal(screenUV)))    the screen-space paper bump (relief-scaled)
 // and uncovered pixels are the bare, bumped paper. The tone c is mapped to colour as mix(ink, paper, c).
+//
+// grain(E), GrainModel::Classic (the article's, step by step):
+//   rnd = randomNoise(uv * grainScale)                        uv: the surface UV stored in the G-buffer
+//   g   = contrastNoise(rnd.x * uScale, E + rnd.y * vScale)   the noise texture built with the same OP
+// grain(E), GrainModel::Coherent (the default; docs/grain.md):
+//   u   = Phi(noise octaves at the surface UV, blended by the UV's screen footprint)   uniform in [0, 1]
+//   g   = smoothstep(ink(E) - s, ink(E) + s, u)               ink(E): the classic grain's mean ink at E
+// so the grain stays on the surface, keeps grainSize on screen at any distance, and a darker tone only adds
+// grains to the lighter tone's (nested, as tonal art maps are).
 #pragma once
 
 #include <cstdint>
@@ -20,6 +28,12 @@ namespace charcoal {
 struct Vec3 {
     float x, y, z;
     friend bool operator==(const Vec3&, const Vec3&) = default;
+};
+
+// How the grain is made (the formulas above).
+enum class GrainModel : uint32_t {
+    Coherent, // on the surface, constant size on screen, nested by tone: holds still under motion and light
+    Classic,  // the article's exactly: random offsets into the rows of the contrast-enhanced noise
 };
 
 struct Params {
@@ -38,12 +52,19 @@ struct Params {
     // article's figures use 0.6 and 0.4.
     float ratio = 0.6f;
     // Scales of the random offsets into the contrast-enhanced noise texture (the article's 0.05): small
-    // values keep neighbouring lookups close so mipmapping does not band. Range [0, 1] each.
+    // values keep neighbouring lookups close so mipmapping does not band. Range [0, 1] each. Classic only:
+    // the coherent grain fades to bare paper over the last 0.05 of tone, as the classic lookups with the
+    // default vScale run past the white end of the texture.
     float uScale = 0.05f;
     float vScale = 0.05f;
-    // How many times the random-noise texture repeats per unit of surface UV: the size of the grain on the
-    // surface. Range [0.01, 1024].
+    // How many times the noise repeats per unit of surface UV. Classic: the size of the grain on the surface.
+    // Coherent: only which grains (the size on screen is grainSize). Range [0.01, 1024].
     float grainScale = 1.0f;
+    // The grain model; Classic reproduces the article's figures and the project's first goldens.
+    GrainModel grain = GrainModel::Coherent;
+    // Coherent: the grain's wavelength on screen (its dominant spacing), in pixels of a 1080-line image; it
+    // scales with the output's height, as the paper does. Range [0.5, 16].
+    float grainSize = 3.5f;
     // How many times the paper texture repeats over the image height (square tiles): the size of the paper
     // grain relative to the picture, independent of the output resolution. Range [0.05, 64].
     float paperScale = 1.5f;
@@ -64,6 +85,11 @@ struct Params {
     friend bool operator==(const Params&, const Params&) = default;
 };
 
+// Which grain models a field changes the picture of (ParamField::models).
+inline constexpr uint32_t kAffectsClassic = 1u << uint32_t(GrainModel::Classic);
+inline constexpr uint32_t kAffectsCoherent = 1u << uint32_t(GrainModel::Coherent);
+inline constexpr uint32_t kAffectsAll = kAffectsClassic | kAffectsCoherent;
+
 // Describes one adjustable field of Params, for command lines, tools and tests that treat them uniformly.
 struct ParamField {
     const char* name;        // flag-style name: "oversaturation", "u-scale", "paper-light"
@@ -72,10 +98,22 @@ struct ParamField {
     float min, max;          // valid range of each component
     float step;              // a small change that must visibly change the image (sensitivity tests)
     float* (*get)(Params&);  // address of the first component
+    uint32_t models = kAffectsAll; // the grain models whose picture it changes
 };
 
-// The float and Vec3 fields of Params (everything but the seed), in declaration order.
+// The float and Vec3 fields of Params (all but the choices and the seed), in declaration order.
 std::span<const ParamField> paramFields();
+
+// One field of Params that takes one of a few named values (the grain model).
+struct ParamChoice {
+    const char* name;                // flag-style name: "grain"
+    const char* description;         // one line
+    std::span<const char* const> values; // the names, in the enum's order; the first is the default
+    uint32_t (*get)(const Params&);
+    void (*set)(Params&, uint32_t);
+};
+
+std::span<const ParamChoice> paramChoices();
 
 // Empty when every field is in range; else one message naming the first bad field, its value and its
 // range, e.g. "ratio = 1.2 is out of range [0, 1]".

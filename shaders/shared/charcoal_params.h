@@ -23,7 +23,9 @@ CHARCOAL_SHARED_CONST kBindingDepth = 4;         // G-buffer depth, when coverag
 CHARCOAL_SHARED_CONST kBindingRandomNoise = 5;   // random RGBA noise, repeat, level 0
 CHARCOAL_SHARED_CONST kBindingContrastNoise = 6; // contrast-enhanced noise, u repeat / white border in v
 CHARCOAL_SHARED_CONST kBindingPaperShade = 7;    // the baked paper term, one texel per pixel (texelFetch)
-CHARCOAL_SHARED_CONST kBindingCount = 8;
+CHARCOAL_SHARED_CONST kBindingGrainNoise = 8;    // the coherent grain's Gaussian fields, repeat, bilinear, level 0
+CHARCOAL_SHARED_CONST kBindingToneCurve = 9;     // the coherent grain's thresholds and depths by tone, bilinear
+CHARCOAL_SHARED_CONST kBindingCount = 10;
 
 // Specialization constants: the G-buffer layout and the output encoding, fixed per pipeline so the shader
 // has no per-pixel branch on them (a CPU rasterizer runs every side of a branch under masks). One pipeline
@@ -36,7 +38,12 @@ CHARCOAL_SHARED_CONST kSpecUvRef = 4;
 CHARCOAL_SHARED_CONST kSpecCoverageSource = 5; // kCoverage* below
 CHARCOAL_SHARED_CONST kSpecCoverageRef = 6;
 CHARCOAL_SHARED_CONST kSpecLinearOutput = 7;   // 1: the target stores linear values (SRGB or float formats)
-CHARCOAL_SHARED_CONST kSpecCount = 8;
+CHARCOAL_SHARED_CONST kSpecGrainModel = 8;     // kGrain* below (charcoal::GrainModel order)
+CHARCOAL_SHARED_CONST kSpecCount = 9;
+
+// Values of kSpecGrainModel.
+CHARCOAL_SHARED_CONST kGrainCoherent = 0u;
+CHARCOAL_SHARED_CONST kGrainClassic = 1u;
 
 // Values of kSpecNormalEncoding (charcoal::NormalEncoding order).
 CHARCOAL_SHARED_CONST kNormalSignedXyz = 0u;
@@ -49,6 +56,10 @@ CHARCOAL_SHARED_CONST kCoverageChannel = 0u;
 CHARCOAL_SHARED_CONST kCoverageDepth = 1u;         // standard Z: covered where depth < 1
 CHARCOAL_SHARED_CONST kCoverageDepthReversed = 2u; // reversed Z: covered where depth > 0
 
+// The coherent grain's noise encoding (textures/grain_noise.h): value = (byte - zero) / steps per sigma.
+CHARCOAL_SHARED_CONST kGrainNoiseZero = 128u;
+CHARCOAL_SHARED_CONST kGrainNoiseStepsPerSigma = 32u;
+
 // A channel reference: image * 4 + first channel.
 CHARCOAL_SHARED_CONST kChannelsPerImage = 4u;
 
@@ -56,6 +67,8 @@ struct CharcoalPushConstants {
     vec4 lightAmbient; // xyz: unit direction towards the light, in the normals' space; w: ambient
     vec4 tone;         // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: unused
     vec4 noise;        // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: unused
+    vec4 grain;        // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
+                       // texel, z the octaves' limit either way, w 1 / the grain noise's size
     vec4 inkColor;     // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
     vec4 paperColor;   // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
     uvec4 frame;       // x: unused, y: render width, z: render height, w: unused

@@ -47,18 +47,26 @@ if(NOT DEFINED CHARCOAL_GOLDEN_FAIL)
     set(CHARCOAL_GOLDEN_FAIL_PERCENT 1)
 endif()
 set(sample_run ${sample} --size 256x256 --frames 3 --validate --output)
-charcoal_add_image_test(NAME engine_sample_golden COMMAND ${sample_run} ${OUT}
+# The classic grain against the goldens made before the coherent one existed (bit for bit on one machine).
+set(classic --grain classic)
+charcoal_add_image_test(NAME engine_sample_golden COMMAND ${sample_run} ${OUT} ${classic}
     GOLDEN ../goldens/engine_sample_256.png FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
-charcoal_add_image_test(NAME engine_sample_caller_barriers COMMAND ${sample_run} ${OUT} --caller-barriers
+charcoal_add_image_test(NAME engine_sample_caller_barriers COMMAND ${sample_run} ${OUT} --caller-barriers ${classic}
     GOLDEN ../goldens/engine_sample_256.png FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
-charcoal_add_image_test(NAME engine_sample_descriptor_sets COMMAND ${sample_run} ${OUT} --no-push-descriptors
+charcoal_add_image_test(NAME engine_sample_descriptor_sets COMMAND ${sample_run} ${OUT} --no-push-descriptors ${classic}
     GOLDEN ../goldens/engine_sample_256.png FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
 # charcoal lighting the view-space octahedral normals itself, through worldToView.
-charcoal_add_image_test(NAME engine_sample_pass_lighting COMMAND ${sample_run} ${OUT} --pass-lighting
+charcoal_add_image_test(NAME engine_sample_pass_lighting COMMAND ${sample_run} ${OUT} --pass-lighting ${classic}
     GOLDEN ../goldens/engine_sample_pass_lighting_256.png
     FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
+# The default, coherent grain, in both barrier modes against one golden.
+charcoal_add_image_test(NAME engine_sample_coherent COMMAND ${sample_run} ${OUT}
+    GOLDEN ../goldens/engine_sample_coherent_256.png FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
+charcoal_add_image_test(NAME engine_sample_coherent_caller_barriers COMMAND ${sample_run} ${OUT} --caller-barriers
+    GOLDEN ../goldens/engine_sample_coherent_256.png FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
 set_tests_properties(engine_sample_golden engine_sample_caller_barriers engine_sample_descriptor_sets
-    engine_sample_pass_lighting PROPERTIES FIXTURES_REQUIRED engine_sample)
+    engine_sample_pass_lighting engine_sample_coherent engine_sample_coherent_caller_barriers
+    PROPERTIES FIXTURES_REQUIRED engine_sample)
 
 # The swapchain path under a virtual X server: exit status 0, frames presented, no validation message.
 add_test(NAME engine_sample_window
@@ -69,7 +77,8 @@ set_tests_properties(engine_sample_window PROPERTIES FIXTURES_REQUIRED engine_sa
 
 set_tests_properties(integration_install integration_sample_build integration_find_package
     integration_add_subdirectory engine_sample_golden engine_sample_caller_barriers engine_sample_descriptor_sets
-    engine_sample_pass_lighting engine_sample_window PROPERTIES LABELS integration TIMEOUT 300)
+    engine_sample_pass_lighting engine_sample_coherent engine_sample_coherent_caller_barriers engine_sample_window
+    PROPERTIES LABELS integration TIMEOUT 300)
 if(CHARCOAL_PKG_CONFIG)
     set_tests_properties(integration_pkg_config PROPERTIES LABELS integration TIMEOUT 300)
 endif()

@@ -91,6 +91,24 @@ void addParamOptions(CLI::App& app, Params& params) {
         option->option_text(field.components == 3 ? "X,Y,Z" : "VALUE");
         option->group("Charcoal parameters");
     }
+    for (const ParamChoice& choice : paramChoices()) {
+        std::string names;
+        for (const char* value : choice.values) { // appended: GCC 12 warns falsely (-Wrestrict) about "|" + string
+            if (!names.empty()) names += '|';
+            names += value;
+        }
+        std::string flag = choice.name;
+        app.add_option_function<std::string>(
+               "--" + flag,
+               [&params, &choice, flag, names](const std::string& text) {
+                   for (uint32_t i = 0; i < choice.values.size(); ++i)
+                       if (text == choice.values[i]) return choice.set(params, i);
+                   throw Error("--" + flag + " '" + text + "': expected one of " + names);
+               },
+               std::string(choice.description) + " [default " + choice.values[0] + "]")
+            ->option_text(names)
+            ->group("Charcoal parameters");
+    }
     app.add_option("--seed", params.seed, "seed of the noise and paper textures [default 1]")
         ->option_text("N")
         ->group("Charcoal parameters");

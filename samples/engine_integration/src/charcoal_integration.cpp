@@ -40,8 +40,9 @@ charcoal::GBufferInput describeGBuffer(const GBuffer& g, const Camera& camera, b
     return input;
 }
 
-charcoal::Params drawingParams() {
+charcoal::Params drawingParams(charcoal::GrainModel grain) {
     charcoal::Params params; // the article's look
+    params.grain = grain;
     // World space, like every Params direction; with NormalSpace::View charcoal turns it into view space
     // with worldToView. Only read when the pass does the lighting (--pass-lighting).
     glm::vec3 light = keyLightDirection();
@@ -92,7 +93,7 @@ void recordCharcoalPass(charcoal::Context& context, const CharcoalSettings& sett
     frame.output = {target.image, target.view, target.format, target.usage, target.before, target.after};
     frame.extent = gbuffer.normals.extent;
     frame.frameIndex = frameIndex; // charcoal's slot is frameIndex % kFramesInFlight, like ours
-    frame.params = drawingParams();
+    frame.params = drawingParams(settings.grain);
     if (settings.barrierMode == charcoal::BarrierMode::Library) {
         context.record(frame); // barriers from each image's `before` into the pass, and out to its `after`
         return;

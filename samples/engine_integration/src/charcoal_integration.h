@@ -27,6 +27,7 @@ struct CharcoalSettings {
     // charcoal lights the G-buffer's view-space normals itself (Params::light through worldToView) instead
     // of reading the engine's lighting from the G-buffer.
     bool passLighting = false;
+    charcoal::GrainModel grain = charcoal::GrainModel::Coherent; // Classic: the article's grain, exactly
 };
 
 // Borrows the engine's instance, device and queue family. Throws charcoal::Error on a bad description.

@@ -30,7 +30,8 @@ constexpr const char* kUsage =
     "  --caller-barriers      BarrierMode::Caller: the engine records the barriers from requirements()\n"
     "  --no-push-descriptors  do not enable VK_KHR_push_descriptor, so charcoal uses descriptor sets\n"
     "  --pass-lighting        charcoal lights the view-space normals instead of reading the engine's "
-    "lighting\n";
+    "lighting\n"
+    "  --grain MODEL          coherent (default) or classic, the article's grain exactly\n";
 
 std::optional<VkExtent2D> parseSize(const char* text) {
     unsigned width = 0, height = 0;
@@ -93,6 +94,12 @@ std::optional<CommandLine> parse(int argc, char** argv) {
             line.run.pushDescriptors = false;
         } else if (arg == "--pass-lighting") {
             line.run.charcoal.passLighting = true;
+        } else if (arg == "--grain") {
+            if (!needsValue()) return std::nullopt;
+            if (std::string(value) == "classic")
+                line.run.charcoal.grain = charcoal::GrainModel::Classic;
+            else if (std::string(value) != "coherent")
+                return std::cerr << "--grain '" << value << "': expected coherent or classic\n", std::nullopt;
         } else {
             std::cerr << "unknown option '" << arg << "'\n" << kUsage;
             return std::nullopt;

@@ -1,0 +1,222 @@
+// charcoal_bench_coherence: does the grain hold still? For each grain model, side by side in one run, on a
+// UV-mapped quad seen face on, a floor seen at a grazing angle and the Stanford bunny:
+//   * the % of figure pixels (eroded 3 px from the silhouette) that change by more than 32/255 when the
+//     camera yaws by 0.05 degrees (sub-pixel motion), and when the light turns so that the tone of the
+//     flat surfaces moves by 1/255;
+//   * the grain's dominant wavelength in pixels on the evenly lit quad at a distance and at five times it
+//     (the spectral centroid of the high-passed interior), and their ratio.
+// docs/grain.md explains the figures; the goals are <= 3 % on the floor, <= 2 % under the tone change and
+// a near/far ratio within 0.8-1.25 for the coherent grain.
+#include "charcoal/error.h"
+#include "offline/device/headless_device.h"
+#include "offline/imagediff/grain_metrics.h"
+#include "offline/render/offline_renderer.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace charcoal;
+
+namespace {
+
+const char* const kUsage =
+    "usage: charcoal_bench_coherence [--size N] [--data DIR]\n"
+    "\n"
+    "Renders the coherence scenes with both grain models and prints how many figure pixels change under a\n"
+    "0.05 degree camera yaw and under a light change of 1/255 in tone, and the grain's wavelength near and\n"
+    "five times as far. --size: the square frames' side (default 512); --data: the folder holding quad.obj\n"
+    "and floor.obj (default: the source tree's tests/data/meshes).\n";
+
+constexpr float kPi = 3.14159265f;
+constexpr float kTargetTone = 0.35f; // the flat surfaces' enhanced tone: well inside the grain's range
+
+struct Scene {
+    std::string name;
+    std::string mesh;
+    raster::CameraSettings camera;
+    glm::vec3 normal; // of the flat surface the light is set against; zero: the default light (the bunny)
+};
+
+imagediff::GrayImage grayOf(const render::RenderedImage& image) {
+    imagediff::GrayImage gray{image.width, image.height, {}};
+    gray.values.resize(size_t(image.width) * image.height);
+    for (size_t i = 0; i < gray.values.size(); ++i)
+        gray.values[i] = image.rgba8[i * 4];
+    return gray;
+}
+
+imagediff::Mask figureMask(const render::HostGBuffer& g) {
+    imagediff::Mask mask(size_t(g.width) * g.height);
+    for (size_t i = 0; i < mask.size(); ++i)
+        mask[i] = g.normalCoverage[i * 4 + 3] > 0.5f;
+    return imagediff::erode(mask, g.width, g.height, 3);
+}
+
+imagediff::Mask both(const imagediff::Mask& a, const imagediff::Mask& b) {
+    imagediff::Mask out(a.size());
+    for (size_t i = 0; i < a.size(); ++i)
+        out[i] = a[i] && b[i];
+    return out;
+}
+
+// The angle from the surface normal that lights a flat surface to the target enhanced tone, and the turn
+// of the light that moves that tone by 1/255 (from E = ((ambient + cos angle) * oversaturation)^alpha).
+void lightAngles(const Params& p, float& angle, float& turn) {
+    const float intensity = std::pow(kTargetTone, 1.0f / p.alpha);
+    const float lambert = intensity / p.oversaturation - p.ambient;
+    angle = std::acos(lambert);
+    const float dToneDLambert = p.alpha * p.oversaturation * std::pow(intensity, p.alpha - 1.0f);
+    turn = (1.0f / 255.0f) / dToneDLambert / std::sin(angle);
+}
+
+// A light at `angle` from `normal`, tilted towards +X (or +Z for a normal along X).
+Vec3 lightAt(glm::vec3 normal, float angle) {
+    glm::vec3 side = std::abs(normal.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    side = glm::normalize(side - normal * glm::dot(side, normal));
+    glm::vec3 l = normal * std::cos(angle) + side * std::sin(angle);
+    return {l.x, l.y, l.z};
+}
+
+struct Coherence {
+    double yawChanged = 0, toneChanged = 0;
+    double motionPixels = 0; // the yaw's screen motion of the surface: 90th percentile over the figure
+};
+
+// How far the surface moved on screen at each figure pixel: the change of its UV over the UV's change per
+// pixel (from the neighbours in x and y), the 90th percentile.
+double motionPixels(const render::HostGBuffer& a, const render::HostGBuffer& b, const imagediff::Mask& mask) {
+    std::vector<double> moves;
+    const uint32_t w = a.width;
+    auto uv = [](const render::HostGBuffer& g, size_t i) { return glm::vec2(g.intensityUv[i * 4 + 1], g.intensityUv[i * 4 + 2]); };
+    for (uint32_t y = 1; y + 1 < a.height; ++y)
+        for (uint32_t x = 1; x + 1 < w; ++x) {
+            const size_t i = size_t(y) * w + x;
+            if (!mask[i]) continue;
+            const glm::vec2 dx = uv(a, i + 1) - uv(a, i), dy = uv(a, i + w) - uv(a, i), d = uv(b, i) - uv(a, i);
+            const float det = dx.x * dy.y - dx.y * dy.x;
+            if (std::abs(det) < 1e-20f) continue;
+            // d = px * dx + py * dy, solved for the pixel offset (px, py)
+            const float px = (d.x * dy.y - d.y * dy.x) / det, py = (dx.x * d.y - dx.y * d.x) / det;
+            moves.push_back(std::hypot(px, py));
+        }
+    if (moves.empty()) return 0;
+    std::nth_element(moves.begin(), moves.begin() + ptrdiff_t(moves.size() * 9 / 10), moves.end());
+    return moves[moves.size() * 9 / 10];
+}
+
+Coherence measure(render::OfflineRenderer& renderer, const Scene& scene, Params params, VkExtent2D extent) {
+    float angle = 0, turn = 0;
+    lightAngles(params, angle, turn);
+    // A flat surface gets the light that gives it the target tone; a model keeps the default light, and
+    // both then turn it by the angle that moves the flat surfaces' tone by 1/255.
+    const bool flat = glm::length(scene.normal) > 0;
+    const glm::vec3 axis = flat ? scene.normal : glm::normalize(glm::vec3(params.light.x, params.light.y, params.light.z));
+    const float from = flat ? angle : 0.0f;
+    params.light = lightAt(axis, from);
+    render::RenderedImage base = renderer.renderMesh(extent, scene.camera, params);
+    render::HostGBuffer baseBuffer = renderer.readGBuffer();
+    imagediff::Mask baseMask = figureMask(baseBuffer);
+
+    raster::CameraSettings yawed = scene.camera;
+    yawed.yawDegrees += 0.05f;
+    render::RenderedImage moved = renderer.renderMesh(extent, yawed, params);
+    render::HostGBuffer movedBuffer = renderer.readGBuffer();
+    imagediff::Mask movedMask = figureMask(movedBuffer);
+
+    Params relit = params;
+    relit.light = lightAt(axis, flat ? from - turn : turn); // a flat surface's light nearer its normal: lighter
+    render::RenderedImage lit = renderer.renderMesh(extent, scene.camera, relit);
+
+    Coherence c;
+    c.yawChanged = imagediff::changedFraction(grayOf(base), grayOf(moved), both(baseMask, movedMask), 32);
+    c.toneChanged = imagediff::changedFraction(grayOf(base), grayOf(lit), baseMask, 32);
+    c.motionPixels = motionPixels(baseBuffer, movedBuffer, both(baseMask, movedMask));
+    return c;
+}
+
+double wavelength(render::OfflineRenderer& renderer, const Scene& quad, Params params, float distance,
+                  VkExtent2D extent) {
+    float angle = 0, turn = 0;
+    lightAngles(params, angle, turn);
+    params.light = lightAt(quad.normal, angle);
+    params.paperRelief = 0; // the grain alone: the paper is a texture of the screen, not of the surface
+    raster::CameraSettings camera = quad.camera;
+    camera.distance = distance;
+    render::RenderedImage image = renderer.renderMesh(extent, camera, params);
+    return imagediff::grainWavelength(grayOf(image), figureMask(renderer.readGBuffer()), 128);
+}
+
+const char* modelName(GrainModel model) {
+    return model == GrainModel::Classic ? "classic" : "coherent";
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        uint32_t size = 512;
+        std::string data = CHARCOAL_TEST_MESHES;
+        for (int i = 1; i < argc; ++i) {
+            std::string arg = argv[i];
+            if (arg == "-h" || arg == "--help") {
+                std::fputs(kUsage, stdout);
+                return 0;
+            } else if (arg == "--size" && i + 1 < argc) {
+                size = uint32_t(std::atoi(argv[++i]));
+                if (size < 128 || size > 4096) throw Error("--size must be 128 to 4096");
+            } else if (arg == "--data" && i + 1 < argc) {
+                data = argv[++i];
+            } else {
+                throw Error("unknown argument '" + arg + "'\n" + kUsage);
+            }
+        }
+        const VkExtent2D extent{size, size};
+        const std::vector<Scene> scenes = {
+            {"quad, face on, 1.6 radii", data + "/quad.obj", {0, 0, 1.6f, 30}, {0, 0, 1}},
+            {"quad as a floor, pitch 75", data + "/quad.obj", {0, 75, 0, 30}, {0, 0, 1}},
+            {"floor, 8 deg, near: 1.1 radii", data + "/floor.obj", {0, 8, 1.1f, 40}, {0, 1, 0}},
+            {"bunny", "/usr/share/glmark2/models/bunny.obj", {30, 15, 0, 30}, glm::vec3(0)},
+        };
+        offline::HeadlessDevice device = offline::createHeadlessDevice({});
+        std::printf("device: %s (%s %s), %ux%u frames\n", device.info.name.c_str(), device.info.driverName.c_str(),
+                    device.info.driverInfo.c_str(), size, size);
+        {
+            render::OfflineRenderer renderer(device, {2 * size, 2 * size}, render::OutputEncoding::Srgb8);
+            std::printf("\n%% of figure pixels (eroded 3 px) changing by more than 32/255:\n");
+            std::printf("  %-30s %-9s %16s %13s %14s\n", "scene", "grain", "camera yaw 0.05", "its motion", "tone +1/255");
+            for (const Scene& scene : scenes) {
+                renderer.setMesh(raster::loadMesh(scene.mesh));
+                for (GrainModel model : {GrainModel::Classic, GrainModel::Coherent}) {
+                    Params params;
+                    params.grain = model;
+                    Coherence c = measure(renderer, scene, params, extent);
+                    std::printf("  %-30s %-9s %15.2f%% %10.2f px %13.2f%%\n", scene.name.c_str(), modelName(model),
+                                100 * c.yawChanged, c.motionPixels, 100 * c.toneChanged);
+                }
+            }
+            std::printf("\nGrain wavelength on the evenly lit quad (px, %ux%u):\n", 2 * size, 2 * size);
+            std::printf("  %-9s %12s %14s %12s\n", "grain", "1.6 radii", "8 radii (5x)", "near / far");
+            renderer.setMesh(raster::loadMesh(scenes[0].mesh));
+            for (GrainModel model : {GrainModel::Classic, GrainModel::Coherent}) {
+                Params params;
+                params.grain = model;
+                const VkExtent2D large{2 * size, 2 * size};
+                double near = wavelength(renderer, scenes[0], params, 1.6f, large);
+                double far = wavelength(renderer, scenes[0], params, 8.0f, large);
+                std::printf("  %-9s %12.2f %14.2f %12.2f\n", modelName(model), near, far, far > 0 ? near / far : 0.0);
+            }
+        }
+        offline::destroyHeadlessDevice(device);
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "charcoal_bench_coherence: error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,30 @@
+// An image a pass computes for itself with a fullscreen draw and then samples: the charcoal pass's paper
+// term (one texel per output pixel) and its tone curve (a 256-texel strip). The image, the pass and
+// pipeline that write it, and the record that rewrites it while earlier frames may still be reading it.
+#pragma once
+
+#include "core/fullscreen_pass.h"
+#include "core/resources.h"
+
+#include <span>
+
+namespace charcoal::core {
+
+struct BakedImage {
+    Image image; // COLOR_ATTACHMENT | SAMPLED, one level
+    FullscreenPass pass;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    bool written = false; // false until the first bake: nothing to wait for, nothing to keep
+};
+
+BakedImage createBakedImage(const Device& device, VkExtent2D size, VkFormat format,
+                            std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc);
+void destroyBakedImage(const Device& device, BakedImage& bake);
+
+// Records the draw into the image's top-left `extent`: a barrier that waits for earlier frames' fragment
+// reads of it (the queue's earlier submissions included), the draw, and a barrier to the fragment-sampled
+// state the reading pass expects.
+void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
+                std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot);
+
+} // namespace charcoal::core

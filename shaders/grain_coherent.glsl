@@ -1,0 +1,70 @@
+// The coherent grain (GrainModel::Coherent, docs/grain.md): the grain of the article made to hold still.
+// Included by charcoal.frag, which declares grainNoise, toneCurve and the push constants.
+//
+//  * On the surface: a noise field anchored on the surface UV, so it moves with the surface.
+//  * Its size on screen kept: of the octaves p, p/2, p/4... of the field, the two whose texels are nearest
+//    the wanted screen size are blended by the log2 of the UV's screen footprint (Benard et al. 2009's
+//    infinite zoom), so the grain neither magnifies into swirls close up nor minifies into static far away;
+//    the noise is never minified, so it never aliases and needs no mips.
+//  * The field stays grain: Gaussian fields blended with weights renormalised to unit variance are Gaussian
+//    again (Heitz and Neyret's variance-preserving blend), so the mix of two octaves has the contrast of
+//    one.
+//  * Nested by tone: ink lands where the field is below the tone's threshold, so a darker tone only adds
+//    grains (tonal art maps' nesting, Praun et al. 2001) and a small tone change flips only the few pixels
+//    at the threshold. The thresholds and the ink's depth per tone are the tone curve
+//    (shaders/tone_curve.frag): their mean is the classic grain's, so both models draw the same tones.
+
+// A standard-normal value of field `channel` (0: R, 1: G) at texel coordinates q (level 0: the octave
+// choice keeps it magnified, so no derivatives or mip selection are needed).
+float gaussianField(vec2 q, float channel) {
+    vec2 texel = textureLod(grainNoise, q * pc.grain.w, 0.0).rg;
+    float stored = channel < 0.5 ? texel.r : texel.g;
+    return (stored * 255.0 - float(kGrainNoiseZero)) * (1.0 / float(kGrainNoiseStepsPerSigma));
+}
+
+// The squared texels of the field per screen pixel: the larger of the two axes (a floor at a grazing angle
+// blurs along the compressed axis rather than alias), from the axes whose 2x2-quad neighbour is on the
+// surface too (across a silhouette the UV jumps to the background's).
+float squaredFootprint(vec2 p, float coverage) {
+    vec2 dx = dFdxFine(p), dy = dFdyFine(p);
+    float fx = dot(dx, dx), fy = dot(dy, dy);
+    bool xAcross = dFdxFine(coverage) != 0.0, yAcross = dFdyFine(coverage) != 0.0;
+    if (xAcross && yAcross) return min(fx, fy);
+    if (xAcross) return fy;
+    if (yAcross) return fx;
+    return max(fx, fy);
+}
+
+// 2^-k for a whole k in [-126, 126], from the float's exponent bits: no exp2 per pixel.
+float exp2Negative(float k) {
+    return uintBitsToFloat(uint(127 - int(k)) << 23);
+}
+
+// Paper (1) or ink (1 - depth) of the grain at this pixel, for the enhanced tone.
+float coherentGrain(vec2 surfaceUv, float enhanced, float coverage) {
+#ifdef CHARCOAL_BENCH_WITHOUT_GRAIN_NOISE
+    float g = fract(surfaceUv.x * 61.0 + surfaceUv.y * 37.0) * 4.0 - 2.0;
+#else
+    vec2 p = surfaceUv * pc.grain.x; // grain-noise texels
+    // The octave whose texels measure pc.grain.y screen pixels: scale 2^-k with 2^k = footprint * size.
+    float k = clamp(0.5 * log2(max(squaredFootprint(p, coverage) * pc.grain.y, 1e-30)), -pc.grain.z, pc.grain.z);
+    float k0 = floor(k), t = k - k0;
+    // Each octave has its own field (alternating channels) and offset, so neighbours are independent; the
+    // offsets depend on the octave only, so an octave keeps its grains as the blend moves between octaves.
+    float c0 = mod(k0, 2.0), c1 = 1.0 - c0;
+    float s0 = exp2Negative(k0);
+    vec2 q0 = p * s0 + fract(vec2(0.7548776662, 0.5698402910) * k0) * 256.0;
+    vec2 q1 = p * (0.5 * s0) + fract(vec2(0.7548776662, 0.5698402910) * (k0 + 1.0)) * 256.0;
+    float w0 = 1.0 - t, w1 = t;
+    float g = (w0 * gaussianField(q0, c0) + w1 * gaussianField(q1, c1)) * inversesqrt(w0 * w0 + w1 * w1);
+#endif
+#ifdef CHARCOAL_BENCH_WITHOUT_TONE_CURVE
+    vec2 curve = vec2(enhanced * 4.0 - 2.0, 1.0 - enhanced);
+#else
+    vec2 curve = textureLod(toneCurve, vec2((enhanced * 255.0 + 0.5) * (1.0 / 256.0), 0.5), 0.0).rg;
+#endif
+    // A soft threshold: at least a pixel's worth of the field's change wide, so grain edges antialias and
+    // move smoothly under sub-pixel motion.
+    float softness = max(0.15, 0.75 * fwidth(g));
+    return 1.0 - curve.y * (1.0 - smoothstep(curve.x - softness, curve.x + softness, g));
+}

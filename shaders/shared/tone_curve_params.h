@@ -1,0 +1,28 @@
+// The coherent grain's tone curve (shaders/tone_curve.frag, passes/tone_curve.cpp): for each enhanced tone
+// E = i / (size - 1), the grain's threshold in the Gaussian field and the depth of its ink. It depends on
+// alpha only, so it is baked into a 256-texel strip when alpha changes and the charcoal pass reads one
+// texel of it instead of evaluating the curve per pixel.
+#ifndef CHARCOAL_SHADERS_SHARED_TONE_CURVE_PARAMS_H
+#define CHARCOAL_SHADERS_SHARED_TONE_CURVE_PARAMS_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/vec4.hpp>
+namespace charcoal::shader {
+using vec4 = glm::vec4;
+#define CHARCOAL_SHARED_CONST constexpr uint32_t
+#else
+#define CHARCOAL_SHARED_CONST const uint
+#endif
+
+CHARCOAL_SHARED_CONST kToneCurveSize = 256;
+
+struct ToneCurvePushConstants {
+    vec4 tone; // x: alpha (the contrast exponent), yzw: unused
+};
+
+#ifdef __cplusplus
+} // namespace charcoal::shader
+#endif
+#undef CHARCOAL_SHARED_CONST
+#endif
