@@ -5,7 +5,7 @@
 add_executable(charcoal_bench_pass ablation.cpp bench_pass.cpp bench_scene.cpp record_timings.cpp)
 charcoal_embed_shaders(charcoal_bench_pass trivial_pass.frag)
 # The pass with one stage replaced at a time (CHARCOAL_BENCH_WITHOUT_* in shaders/charcoal.frag).
-foreach(stage GBUFFER RANDOM_NOISE CONTRAST_NOISE PAPER)
+foreach(stage GBUFFER RANDOM_NOISE CONTRAST_NOISE GRAIN_NOISE TONE_CURVE PAPER OUTPUT_DECODE)
     string(TOLOWER "${stage}" name)
     charcoal_embed_shader_variant(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag
         charcoal_without_${name} DEFINES CHARCOAL_BENCH_WITHOUT_${stage})

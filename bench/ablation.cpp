@@ -9,18 +9,29 @@
 #include "shaders/charcoal.frag.h"
 #include "shaders/charcoal_without_contrast_noise.h"
 #include "shaders/charcoal_without_gbuffer.h"
+#include "shaders/charcoal_without_grain_noise.h"
+#include "shaders/charcoal_without_output_decode.h"
 #include "shaders/charcoal_without_paper.h"
 #include "shaders/charcoal_without_random_noise.h"
+#include "shaders/charcoal_without_tone_curve.h"
 
 namespace charcoal::bench {
 
 std::span<const AblationVariant> ablationVariants() {
+    constexpr GrainModel coherent = GrainModel::Coherent, classic = GrainModel::Classic;
     static const AblationVariant variants[] = {
-        {"whole pass", charcoal_frag_spirv},
-        {"without the G-buffer fetch and decode", charcoal_without_gbuffer_spirv},
-        {"without the random-noise lookup", charcoal_without_random_noise_spirv},
-        {"without the contrast-noise lookup", charcoal_without_contrast_noise_spirv},
-        {"without the baked-paper fetch", charcoal_without_paper_spirv},
+        {"coherent: whole pass", coherent, charcoal_frag_spirv},
+        {"  without the G-buffer fetch and decode", coherent, charcoal_without_gbuffer_spirv},
+        {"  without the grain-noise octaves", coherent, charcoal_without_grain_noise_spirv},
+        {"  without the tone-curve lookup", coherent, charcoal_without_tone_curve_spirv},
+        {"  without the baked-paper fetch", coherent, charcoal_without_paper_spirv},
+        {"  without the sRGB-to-linear output decode", coherent, charcoal_without_output_decode_spirv},
+        {"classic: whole pass", classic, charcoal_frag_spirv},
+        {"  without the G-buffer fetch and decode", classic, charcoal_without_gbuffer_spirv},
+        {"  without the random-noise lookup", classic, charcoal_without_random_noise_spirv},
+        {"  without the contrast-noise lookup", classic, charcoal_without_contrast_noise_spirv},
+        {"  without the baked-paper fetch", classic, charcoal_without_paper_spirv},
+        {"  without the sRGB-to-linear output decode", classic, charcoal_without_output_decode_spirv},
     };
     return variants;
 }
@@ -53,8 +64,10 @@ AblatedPass::~AblatedPass() {
     d.vk.vkDestroySampler(d.device, pointSampler_, d.allocator);
 }
 
-void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& frame, size_t variant) {
+void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t variant) {
     const core::Device& d = device_.device;
+    FrameInfo frame = given;
+    frame.params.grain = ablationVariants()[variant].grain;
     textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
     passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent),
                             textures_.paperNormals.view, textures_.repeatSampler);

@@ -19,10 +19,11 @@ namespace charcoal::bench {
 
 struct AblationVariant {
     const char* name; // the row of the table
+    GrainModel grain;
     std::span<const uint32_t> spirv;
 };
 
-// The whole pass first, then the pass without each stage.
+// For each grain model, the whole pass first, then the pass without each of its stages.
 std::span<const AblationVariant> ablationVariants();
 
 class AblatedPass {

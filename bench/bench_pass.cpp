@@ -85,7 +85,8 @@ std::function<void(VkCommandBuffer)> contextPass(Context& context, FrameInfo& fr
 void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
     std::printf("\nThe pass against the trivial pass (median submit-to-fence of %d alternating iterations):\n",
                 options.iterations);
-    std::printf("  %-11s %12s %14s %7s\n", "size", "trivial ms", "charcoal ms", "ratio");
+    std::printf("  %-11s %12s %14s %7s %14s %7s\n", "size", "trivial ms", "coherent ms", "ratio", "classic ms",
+                "ratio");
     for (VkExtent2D extent : options.sizes) {
         bench::BenchScene scene(device, mesh, extent);
         ContextCreateInfo info = offline::borrowedContextInfo(device);
@@ -94,12 +95,16 @@ void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
         info.framesInFlight = 1;
         info.pushDescriptors = device.pushDescriptors;
         Context context(info);
-        FrameInfo frame = scene.frame();
+        FrameInfo coherent = scene.frame(), classic = scene.frame();
+        classic.params.grain = GrainModel::Classic;
         uint32_t frameIndex = 0;
         std::vector<double> ms = bench::interleavedMedians(
-            device, {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }, contextPass(context, frame, frameIndex)},
+            device,
+            {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }, contextPass(context, coherent, frameIndex),
+             contextPass(context, classic, frameIndex)},
             options.iterations);
-        std::printf("  %5ux%-5u %12.2f %14.2f %7.2f\n", extent.width, extent.height, ms[0], ms[1], ms[1] / ms[0]);
+        std::printf("  %5ux%-5u %12.2f %14.2f %7.2f %14.2f %7.2f\n", extent.width, extent.height, ms[0], ms[1],
+                    ms[1] / ms[0], ms[2], ms[2] / ms[0]);
         device.device.vk.vkDeviceWaitIdle(device.device.device);
     }
 }
@@ -117,12 +122,16 @@ void ablationTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
                 extent.height);
     std::printf("  %-40s %8s %14s %14s\n", "variant", "ms", "x trivial", "stage costs");
     std::printf("  %-40s %8.2f %14.2f %14s\n", "trivial pass (floor)", ms[0], 1.0, "");
-    const double whole = ms[1];
+    double whole = 0;
     for (size_t v = 0; v < bench::ablationVariants().size(); ++v) {
+        const bench::AblationVariant& variant = bench::ablationVariants()[v];
+        const double variantMs = ms[v + 1];
         char cost[32] = "";
-        if (v > 0) std::snprintf(cost, sizeof cost, "%.2f ms", whole - ms[v + 1]);
-        std::printf("  %-40s %8.2f %14.2f %14s\n", bench::ablationVariants()[v].name, ms[v + 1], ms[v + 1] / ms[0],
-                    cost);
+        if (variant.name[0] != ' ') // a whole pass: the rows below are without one of its stages
+            whole = variantMs;
+        else
+            std::snprintf(cost, sizeof cost, "%.2f ms", whole - variantMs);
+        std::printf("  %-40s %8.2f %14.2f %14s\n", variant.name, variantMs, variantMs / ms[0], cost);
     }
 }
 

@@ -210,7 +210,16 @@ void checkGBuffer(const GBufferInput& g) {
                     ", which stores " + (signedStorage ? "signed" : "unsigned") +
                     " values: use the matching NormalEncoding");
     if (g.hasIntensity) requireChannels(g, "intensity", g.intensity, 1);
-    requireChannels(g, "uv", g.uv, 2);
+    if (g.anchor == GrainAnchor::Uv) {
+        requireChannels(g, "uv", g.uv, 2);
+    } else {
+        requireChannels(g, "position", g.position, 3);
+        if (describeFormat(g.images[g.position.image].format).kind != FormatKind::Float)
+            throw Error("gbuffer.position is in " + imageName(g.position.image) + " of format " +
+                        formatName(g.images[g.position.image].format) +
+                        ", expected a float format (R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT): positions are "
+                        "not in [0, 1]");
+    }
     if (g.coverageSource == CoverageSource::Channel) {
         requireChannels(g, "coverage", g.coverage, 1);
     } else {

@@ -14,6 +14,8 @@ static_assert(uint32_t(NormalEncoding::SignedXyz) == shader::kNormalSignedXyz &&
               uint32_t(NormalEncoding::UnormOctahedral) == shader::kNormalUnormOctahedral);
 static_assert(uint32_t(GrainModel::Coherent) == shader::kGrainCoherent &&
               uint32_t(GrainModel::Classic) == shader::kGrainClassic);
+static_assert(uint32_t(GrainAnchor::Uv) == shader::kAnchorUv &&
+              uint32_t(GrainAnchor::Position) == shader::kAnchorPosition);
 static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
               uint32_t(CoverageSource::Depth) == shader::kCoverageDepth &&
               uint32_t(CoverageSource::DepthReversed) == shader::kCoverageDepthReversed);
@@ -36,6 +38,8 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     values[shader::kSpecCoverageRef] = channelRef(layout.coverage);
     values[shader::kSpecLinearOutput] = variants.linearOutput ? 1u : 0u;
     values[shader::kSpecGrainModel] = uint32_t(key.grain);
+    values[shader::kSpecAnchor] = uint32_t(layout.anchor);
+    values[shader::kSpecPositionRef] = channelRef(layout.position);
     std::array<VkSpecializationMapEntry, shader::kSpecCount> entries{};
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};

@@ -27,6 +27,8 @@ layout(constant_id = kSpecCoverageSource) const uint kCoverageSource = kCoverage
 layout(constant_id = kSpecCoverageRef) const uint kCoverageRef = 3u;
 layout(constant_id = kSpecLinearOutput) const uint kLinearOutput = 0u;
 layout(constant_id = kSpecGrainModel) const uint kGrainModel = kGrainCoherent;
+layout(constant_id = kSpecAnchor) const uint kAnchor = kAnchorUv;
+layout(constant_id = kSpecPositionRef) const uint kPositionRef = 8u;
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 
@@ -88,9 +90,12 @@ void main() {
     float coverage = 1.0;
     vec2 surfaceUv = gl_FragCoord.xy * 0.01;
     float lambert = fract(gl_FragCoord.x * 0.001);
+    vec3 surfacePosition = vec3(surfaceUv, 0.0);
 #else
     float coverage = decodeCoverage(pixel);
-    vec2 surfaceUv = fetchChannels(kUvRef, 2u, pixel).xy;
+    // The grain's anchor: the UV, or a position (whose x and y are the classic grain's UV).
+    vec3 surfacePosition = kAnchor == kAnchorPosition ? fetchChannels(kPositionRef, 3u, pixel) : vec3(0.0);
+    vec2 surfaceUv = kAnchor == kAnchorUv ? fetchChannels(kUvRef, 2u, pixel).xy : surfacePosition.xy;
 
     // 1. Intensity: ambient plus Lambert, oversaturated to whiten the lit side (closure).
     float lambert = kHasIntensity != 0u ? clamp(fetchChannels(kIntensityRef, 1u, pixel).x, 0.0, 1.0)
@@ -100,7 +105,8 @@ void main() {
     // 2. Contrast enhancement y = x^alpha.
     float enhanced = pow(intensity, pc.tone.y);
     // 3-4. The grain tone at the enhanced intensity (grain_classic.glsl, grain_coherent.glsl).
-    float grain = kGrainModel == kGrainClassic ? classicGrain(surfaceUv, enhanced)
+    float grain = kGrainModel == kGrainClassic  ? classicGrain(surfaceUv, enhanced)
+                  : kAnchor == kAnchorPosition ? coherentGrainOnPosition(surfacePosition, enhanced, coverage)
                                                : coherentGrain(surfaceUv, enhanced, coverage);
     // 5. Smudge between the sharp enhanced intensity and the grain.
     float smudged = mix(enhanced, grain, pc.tone.z);
@@ -115,6 +121,8 @@ void main() {
     float tone = (coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0) * paper;
     vec3 color = mix(pc.inkColor.rgb, pc.paperColor.rgb, tone);
     // The tone is display-referred; a linear target gets its decode so it displays the same.
+#ifndef CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE
     if (kLinearOutput != 0u) color = srgbToLinear(color);
+#endif
     outColor = vec4(color, 1.0);
 }

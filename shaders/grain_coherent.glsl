@@ -24,10 +24,8 @@ float gaussianField(vec2 q, float channel) {
 
 // The squared texels of the field per screen pixel: the larger of the two axes (a floor at a grazing angle
 // blurs along the compressed axis rather than alias), from the axes whose 2x2-quad neighbour is on the
-// surface too (across a silhouette the UV jumps to the background's).
-float squaredFootprint(vec2 p, float coverage) {
-    vec2 dx = dFdxFine(p), dy = dFdyFine(p);
-    float fx = dot(dx, dx), fy = dot(dy, dy);
+// surface too (across a silhouette the anchor jumps to the background's).
+float squaredFootprint(float fx, float fy, float coverage) {
     bool xAcross = dFdxFine(coverage) != 0.0, yAcross = dFdyFine(coverage) != 0.0;
     if (xAcross && yAcross) return min(fx, fy);
     if (xAcross) return fy;
@@ -40,24 +38,34 @@ float exp2Negative(float k) {
     return uintBitsToFloat(uint(127 - int(k)) << 23);
 }
 
-// Paper (1) or ink (1 - depth) of the grain at this pixel, for the enhanced tone.
-float coherentGrain(vec2 surfaceUv, float enhanced, float coverage) {
-#ifdef CHARCOAL_BENCH_WITHOUT_GRAIN_NOISE
-    float g = fract(surfaceUv.x * 61.0 + surfaceUv.y * 37.0) * 4.0 - 2.0;
-#else
-    vec2 p = surfaceUv * pc.grain.x; // grain-noise texels
-    // The octave whose texels measure pc.grain.y screen pixels: scale 2^-k with 2^k = footprint * size.
-    float k = clamp(0.5 * log2(max(squaredFootprint(p, coverage) * pc.grain.y, 1e-30)), -pc.grain.z, pc.grain.z);
-    float k0 = floor(k), t = k - k0;
-    // Each octave has its own field (alternating channels) and offset, so neighbours are independent; the
-    // offsets depend on the octave only, so an octave keeps its grains as the blend moves between octaves.
-    float c0 = mod(k0, 2.0), c1 = 1.0 - c0;
-    float s0 = exp2Negative(k0);
-    vec2 q0 = p * s0 + fract(vec2(0.7548776662, 0.5698402910) * k0) * 256.0;
-    vec2 q1 = p * (0.5 * s0) + fract(vec2(0.7548776662, 0.5698402910) * (k0 + 1.0)) * 256.0;
-    float w0 = 1.0 - t, w1 = t;
-    float g = (w0 * gaussianField(q0, c0) + w1 * gaussianField(q1, c1)) * inversesqrt(w0 * w0 + w1 * w1);
-#endif
+// The octave whose texels measure the wanted screen size: scale 2^-k with 2^k = footprint * size, split into
+// the whole octave k0 (its scale s0 = 2^-k0) and the blend t towards the next.
+struct Octaves {
+    float k0, t, s0;
+};
+
+Octaves octavesFor(float footprint2) {
+    float k = clamp(0.5 * log2(max(footprint2 * pc.grain.y, 1e-30)), -pc.grain.z, pc.grain.z);
+    Octaves o;
+    o.k0 = floor(k);
+    o.t = k - o.k0;
+    o.s0 = exp2Negative(o.k0);
+    return o;
+}
+
+// The field at texel coordinates p: the two octaves blended, renormalised to unit variance. Each octave has
+// its own field (alternating channels) and offset, so neighbours are independent; the offsets depend on
+// the octave only, so an octave keeps its grains as the blend moves between octaves.
+float octaveField(vec2 p, Octaves o) {
+    float c0 = mod(o.k0, 2.0), c1 = 1.0 - c0;
+    vec2 q0 = p * o.s0 + fract(vec2(0.7548776662, 0.5698402910) * o.k0) * 256.0;
+    vec2 q1 = p * (0.5 * o.s0) + fract(vec2(0.7548776662, 0.5698402910) * (o.k0 + 1.0)) * 256.0;
+    float w0 = 1.0 - o.t, w1 = o.t;
+    return (w0 * gaussianField(q0, c0) + w1 * gaussianField(q1, c1)) * inversesqrt(w0 * w0 + w1 * w1);
+}
+
+// Paper (1) or ink (1 - depth) for the field's value g at the enhanced tone.
+float grainOfField(float g, float enhanced) {
 #ifdef CHARCOAL_BENCH_WITHOUT_TONE_CURVE
     vec2 curve = vec2(enhanced * 4.0 - 2.0, 1.0 - enhanced);
 #else
@@ -67,4 +75,37 @@ float coherentGrain(vec2 surfaceUv, float enhanced, float coverage) {
     // move smoothly under sub-pixel motion.
     float softness = max(0.15, 0.75 * fwidth(g));
     return 1.0 - curve.y * (1.0 - smoothstep(curve.x - softness, curve.x + softness, g));
+}
+
+// The grain anchored on the surface UV.
+float coherentGrain(vec2 surfaceUv, float enhanced, float coverage) {
+#ifdef CHARCOAL_BENCH_WITHOUT_GRAIN_NOISE
+    float g = fract(surfaceUv.x * 61.0 + surfaceUv.y * 37.0) * 4.0 - 2.0;
+#else
+    vec2 p = surfaceUv * pc.grain.x; // grain-noise texels
+    vec2 dx = dFdxFine(p), dy = dFdyFine(p);
+    float g = octaveField(p, octavesFor(squaredFootprint(dot(dx, dx), dot(dy, dy), coverage)));
+#endif
+    return grainOfField(g, enhanced);
+}
+
+// The grain anchored on a surface position, triplanar: the field on the three axis planes, weighted by the
+// position's own geometric normal (so no normal, and no space for it, is needed), blended with the weights
+// renormalised to unit variance as the octaves are. Planes of negligible weight are not sampled.
+float coherentGrainOnPosition(vec3 position, float enhanced, float coverage) {
+    vec3 p = position * pc.grain.x; // grain-noise texels
+    vec3 dx = dFdxFine(p), dy = dFdyFine(p);
+    Octaves o = octavesFor(squaredFootprint(dot(dx, dx), dot(dy, dy), coverage));
+    bool across = dFdxFine(coverage) != 0.0 || dFdyFine(coverage) != 0.0;
+    vec3 n = across ? vec3(1.0) : abs(cross(dx, dy));
+    vec3 w = n / max(max(n.x, n.y), max(n.z, 1e-30));
+    w = w * w;
+    w = w * w; // sharp: one plane over most of a surface, a short blend where the dominant axis changes
+    w /= w.x + w.y + w.z;
+    float g = 0.0;
+    if (w.x > 0.01) g += w.x * octaveField(p.yz, o);
+    if (w.y > 0.01) g += w.y * octaveField(p.zx, o);
+    if (w.z > 0.01) g += w.z * octaveField(p.xy, o);
+    g *= inversesqrt(dot(w, w));
+    return grainOfField(g, enhanced);
 }

@@ -6,6 +6,7 @@ add_executable(charcoal_tests
     cli_runner.cpp
     engine_frame.cpp
     test_camera.cpp
+    test_coherent_grain.cpp
     test_determinism.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp
@@ -16,9 +17,10 @@ add_executable(charcoal_tests
     test_pass_math.cpp
     reference_charcoal.cpp
     test_textures.cpp)
-target_link_libraries(charcoal_tests PRIVATE charcoal_render GTest::gtest GTest::gtest_main)
+target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff GTest::gtest GTest::gtest_main)
 # CLI tests run the real executable, built before the tests.
-target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
+target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
+    CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(charcoal_tests charcoal_cli)
 gtest_discover_tests(charcoal_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "CHARCOAL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 

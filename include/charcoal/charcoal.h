@@ -84,6 +84,14 @@ enum class CoverageSource {
     DepthReversed // reversed Z: covered where depth > 0 (cleared to 0)
 };
 
+// What the coherent grain is anchored on, so it moves with the surface (docs/grain.md).
+enum class GrainAnchor {
+    Uv,       // the surface UV (GBufferLayout::uv): the grain follows the artist's mapping
+    Position, // a surface position (GBufferLayout::position), mapped triplanar by the position's own
+              // geometric normal: for G-buffers without UV. World space holds still under camera motion;
+              // view space (reconstructed from depth, say) follows the camera.
+};
+
 // A value in the G-buffer: which of GBufferInput::images, and its first channel (0 = R ... 3 = A).
 // Multi-channel values (normal, UV) occupy consecutive channels from there.
 struct ChannelRef {
@@ -103,9 +111,13 @@ struct GBufferLayout {
     NormalEncoding normalEncoding = NormalEncoding::SignedXyz;
     bool hasIntensity = true;   // false: Lambert from the normal and Params::light
     ChannelRef intensity{1, 0}; // Lambert intensity in [0, 1]
-    ChannelRef uv{1, 1};        // surface UV, two channels
+    ChannelRef uv{1, 1};        // surface UV, two channels (read with GrainAnchor::Uv)
     CoverageSource coverageSource = CoverageSource::Channel;
     ChannelRef coverage{0, 3};
+    GrainAnchor anchor = GrainAnchor::Uv;
+    // Surface position, three channels of a float image (read with GrainAnchor::Position). The classic
+    // grain has no triplanar mapping: with a position anchor it takes the position's x and y as its UV.
+    ChannelRef position{2, 0};
 
     friend bool operator==(const GBufferLayout&, const GBufferLayout&) = default;
 };

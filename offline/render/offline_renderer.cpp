@@ -90,6 +90,7 @@ OfflineRenderer::~OfflineRenderer() {
     raster::destroyRasterTargets(d, gbuffer_);
     core::destroyImage(d, uploadedNormal_);
     core::destroyImage(d, uploadedSurface_);
+    core::destroyImage(d, uploadedPosition_);
     core::destroyBuffer(d, uploadStaging_);
     core::destroyImage(d, output_);
     core::destroyBuffer(d, readback_);
@@ -179,51 +180,51 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
                                              RenderTimings* timings) {
     VkExtent2D extent{host.width, host.height};
     size_t count = size_t(host.width) * host.height * 4;
-    if (host.normalCoverage.size() != count || host.intensityUv.size() != count)
+    if (host.normalCoverage.size() != count || host.intensityUv.size() != count ||
+        (!host.position.empty() && host.position.size() != count))
         throw Error("host G-buffer of " + std::to_string(host.width) + "x" + std::to_string(host.height) +
                     " needs " + std::to_string(count) + " floats per image");
     if (std::string problem = validateParams(params); !problem.empty()) throw Error(problem);
     ensureOutput(extent);
     const core::Device& d = device_.device;
-    if (!sameExtent(uploadedNormal_.extent, extent)) {
-        core::destroyImage(d, uploadedNormal_);
-        core::destroyImage(d, uploadedSurface_);
-        core::ImageDesc desc;
-        desc.extent = extent;
-        desc.format = kUploadFormat;
-        desc.usage = kUploadUsage;
-        uploadedNormal_ = core::createImage(d, desc);
-        uploadedSurface_ = core::createImage(d, desc);
+    const bool withPosition = !host.position.empty();
+    core::Image* images[] = {&uploadedNormal_, &uploadedSurface_, &uploadedPosition_};
+    const std::vector<float>* planes[] = {&host.normalCoverage, &host.intensityUv, &host.position};
+    const size_t imageCount = withPosition ? 3 : 2;
+    for (size_t i = 0; i < imageCount; ++i) {
+        if (sameExtent(images[i]->extent, extent)) continue;
+        core::destroyImage(d, *images[i]);
+        *images[i] = core::createImage(d, {extent, kUploadFormat, kUploadUsage});
     }
-    VkDeviceSize imageBytes = count * sizeof(float);
-    if (uploadStaging_.size < imageBytes * 2) {
+    const VkDeviceSize imageBytes = count * sizeof(float);
+    if (uploadStaging_.size < imageBytes * imageCount) {
         core::destroyBuffer(d, uploadStaging_);
-        uploadStaging_ =
-            core::createBuffer(d, imageBytes * 2, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, core::MemoryUse::Upload);
+        uploadStaging_ = core::createBuffer(d, imageBytes * imageCount, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                            core::MemoryUse::Upload);
     }
-    core::Buffer& staging = uploadStaging_;
-    {
-        std::memcpy(staging.mapped, host.normalCoverage.data(), imageBytes);
-        std::memcpy(static_cast<uint8_t*>(staging.mapped) + imageBytes, host.intensityUv.data(), imageBytes);
-        core::flushBuffer(d, staging);
-        offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
-            const core::Image* images[] = {&uploadedNormal_, &uploadedSurface_};
-            VkImageMemoryBarrier2 toCopy[2];
-            for (int i = 0; i < 2; ++i)
-                toCopy[i] =
-                    core::imageBarrier(images[i]->image, imageStates::discard, imageStates::copyDestination);
-            core::pipelineBarrier(d, cmd, toCopy);
-            for (int i = 0; i < 2; ++i)
-                core::copyBufferToImage(d, cmd, staging.buffer, imageBytes * i, images[i]->image, extent);
-        });
-    }
+    for (size_t i = 0; i < imageCount; ++i)
+        std::memcpy(static_cast<uint8_t*>(uploadStaging_.mapped) + imageBytes * i, planes[i]->data(), imageBytes);
+    core::flushBuffer(d, uploadStaging_);
+    offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
+        VkImageMemoryBarrier2 toCopy[3];
+        for (size_t i = 0; i < imageCount; ++i)
+            toCopy[i] = core::imageBarrier(images[i]->image, imageStates::discard, imageStates::copyDestination);
+        core::pipelineBarrier(d, cmd, std::span(toCopy, imageCount));
+        for (size_t i = 0; i < imageCount; ++i)
+            core::copyBufferToImage(d, cmd, uploadStaging_.buffer, imageBytes * i, images[i]->image, extent);
+    });
 
     GBufferInput inputs;
-    inputs.images[0] = inputImage(uploadedNormal_, kUploadUsage, imageStates::copyDestination);
-    inputs.images[1] = inputImage(uploadedSurface_, kUploadUsage, imageStates::copyDestination);
+    inputs.imageCount = uint32_t(imageCount);
+    for (size_t i = 0; i < imageCount; ++i)
+        inputs.images[i] = inputImage(*images[i], kUploadUsage, imageStates::copyDestination);
     inputs.hasIntensity = host.hasIntensity;
     inputs.normalSpace = host.normalSpace;
     std::copy(host.worldToView.begin(), host.worldToView.end(), inputs.worldToView);
+    if (withPosition) {
+        inputs.anchor = GrainAnchor::Position;
+        inputs.position = {2, 0};
+    }
     return runCharcoal(inputs, extent, params, timings);
 }
 

@@ -28,6 +28,9 @@ struct HostGBuffer {
     bool hasIntensity = true;          // false: the pass lights the normals with Params::light
     NormalSpace normalSpace = NormalSpace::World;
     std::array<float, 16> worldToView{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
+    // xyz surface position, w unused; empty: none. With a position the grain is anchored on it
+    // (GrainAnchor::Position) and the UV is not read: G-buffers without UV.
+    std::vector<float> position;
 };
 
 struct RenderedImage {
@@ -76,6 +79,7 @@ private:
     raster::RasterTargets gbuffer_;   // the raster pass's, recreated when the extent changes
     core::Image uploadedNormal_; // host G-buffers as RGBA32F, recreated when the extent changes
     core::Image uploadedSurface_;
+    core::Image uploadedPosition_; // only for host G-buffers with a position
     core::Buffer uploadStaging_; // reused by every renderGBuffer: a sequence re-allocates nothing
     core::Image output_;
     core::Buffer readback_;

@@ -39,7 +39,13 @@ CHARCOAL_SHARED_CONST kSpecCoverageSource = 5; // kCoverage* below
 CHARCOAL_SHARED_CONST kSpecCoverageRef = 6;
 CHARCOAL_SHARED_CONST kSpecLinearOutput = 7;   // 1: the target stores linear values (SRGB or float formats)
 CHARCOAL_SHARED_CONST kSpecGrainModel = 8;     // kGrain* below (charcoal::GrainModel order)
-CHARCOAL_SHARED_CONST kSpecCount = 9;
+CHARCOAL_SHARED_CONST kSpecAnchor = 9;         // kAnchor* below (charcoal::GrainAnchor order)
+CHARCOAL_SHARED_CONST kSpecPositionRef = 10;
+CHARCOAL_SHARED_CONST kSpecCount = 11;
+
+// Values of kSpecAnchor.
+CHARCOAL_SHARED_CONST kAnchorUv = 0u;
+CHARCOAL_SHARED_CONST kAnchorPosition = 1u;
 
 // Values of kSpecGrainModel.
 CHARCOAL_SHARED_CONST kGrainCoherent = 0u;
