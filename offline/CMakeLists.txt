@@ -30,6 +30,7 @@ add_library(charcoal_exr STATIC
     exr/charcoal_profile.cpp
     exr/gbuffer_from_exr.cpp
     exr/profile_table.cpp
+    exr/surface_position.cpp
     exr/roles.cpp)
 target_link_libraries(charcoal_exr PUBLIC charcoal_render)
 

@@ -1,12 +1,48 @@
 // `charcoal composite` on a real Blender 3.4 Cycles multilayer EXR (tests/data/blender): detected with no
-// flags, its view layer's passes mapped, the same drawing under every way of asking for it.
+// flags, its view layer's passes mapped, the same drawing under every way of asking for it, and drawn
+// without its UV pass too.
 #include "composite_cli_fixture.h"
+
+#include <cmath>
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/gbuffer_from_exr.h"
 #include "offline/io/png.h"
 
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+
 namespace charcoal::testing {
 namespace {
+
+// A copy of the fixture without the channels whose names contain `drop` (all samples widened to float).
+void writeWithout(const std::filesystem::path& from, const std::filesystem::path& to, const std::string& drop) {
+    Imf::InputFile in(from.string().c_str());
+    const Imath::Box2i window = in.header().dataWindow();
+    const size_t width = size_t(window.max.x - window.min.x + 1), height = size_t(window.max.y - window.min.y + 1);
+    Imf::Header header = in.header();
+    Imf::ChannelList kept;
+    std::vector<std::string> names;
+    for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
+        if (std::string(it.name()).find(drop) == std::string::npos) {
+            kept.insert(it.name(), Imf::Channel(Imf::FLOAT));
+            names.push_back(it.name());
+        }
+    header.channels() = kept;
+    std::vector<std::vector<float>> planes(names.size(), std::vector<float>(width * height));
+    Imf::FrameBuffer buffer;
+    for (size_t c = 0; c < names.size(); ++c) {
+        char* base = reinterpret_cast<char*>(planes[c].data()) -
+                     (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * ptrdiff_t(width)) * ptrdiff_t(sizeof(float));
+        buffer.insert(names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
+    }
+    in.setFrameBuffer(buffer);
+    in.readPixels(window.min.y, window.max.y);
+    Imf::OutputFile out(to.string().c_str(), header);
+    out.setFrameBuffer(buffer);
+    out.writePixels(int(height));
+}
 
 TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
     // Issue 3: a multilayer EXR written by Blender itself, not by our imitation of it, with no flags at all.
@@ -55,6 +91,46 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
     for (size_t p = 0; p < alpha.size(); ++p)
         if (alpha[p] == 0 && std::abs(int(flat.pixels[p * 4]) - expected) > 1) ++wrong;
     EXPECT_EQ(wrong, 0u) << "background pixels that are not the paper tone " << expected;
+}
+
+// Issue 9: Blender's UV pass is off by default (and EEVEE writes none). Without it the grain is anchored on
+// positions reconstructed from the depth pass through Blender's default lens, with one warning that says so,
+// and the file composites with no flags, drawing grain on the same surfaces.
+TEST_F(CompositeCli, RealBlenderFileWithoutItsUvPassCompositesWithNoFlags) {
+    writeWithout(blenderFixture(), dir / "no_uv.exr", ".UV.");
+    {
+        io::ExrFile file(dir / "no_uv.exr", 1);
+        for (const io::ExrChannel& channel : file.channels())
+            ASSERT_EQ(channel.name.find(".UV."), std::string::npos) << channel.name;
+    }
+    CliResult r = runCli({"composite", (dir / "no_uv.exr").string(), "-o", (dir / "no_uv.png").string(), "--validate"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "grain on depth+fov")) << r.out;
+    size_t warnings = 0;
+    for (size_t at = r.err.find("warning:"); at != std::string::npos; at = r.err.find("warning:", at + 1))
+        ++warnings;
+    EXPECT_EQ(warnings, 1u) << r.err;
+    EXPECT_TRUE(contains(r.err, "no UV or position pass and no camera matrices")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--fov")) << r.err;
+
+    // The same surfaces drawn, with grain: the covered pixels are dark and vary as much as the UV drawing's.
+    CliResult withUv = runCli({"composite", blenderFixture().string(), "-o", (dir / "uv.png").string()});
+    ASSERT_EQ(withUv.exitCode, 0) << withUv.err;
+    io::ExrFile file(blenderFixture(), 1);
+    const std::vector<float> alpha = sourceAlpha(file);
+    io::ImageRgba8 a = io::readPng(dir / "no_uv.png"), b = io::readPng(dir / "uv.png");
+    double meanA = 0, meanB = 0, varA = 0, varB = 0;
+    size_t n = 0;
+    for (size_t p = 0; p < alpha.size(); ++p)
+        if (alpha[p] == 1) meanA += a.pixels[p * 4], meanB += b.pixels[p * 4], ++n;
+    ASSERT_GT(n, alpha.size() / 10);
+    meanA /= double(n), meanB /= double(n);
+    for (size_t p = 0; p < alpha.size(); ++p)
+        if (alpha[p] == 1)
+            varA += std::pow(a.pixels[p * 4] - meanA, 2), varB += std::pow(b.pixels[p * 4] - meanB, 2);
+    EXPECT_NEAR(meanA, meanB, 8.0) << "the same tones";
+    EXPECT_GT(varA, 0.5 * varB) << "grain as strong as on the UV";
+    EXPECT_NE(a.pixels, b.pixels) << "another anchor, other grains";
 }
 
 TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {

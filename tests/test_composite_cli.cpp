@@ -136,7 +136,7 @@ TEST_F(CompositeCli, BadInputsAreRefusedWithoutTouchingTheOutput) {
     writeTestExr(dir / "roles.exr",
                  {{"", {normalChannel("N.X", 0), normalChannel("N.Y", 1), normalChannel("N.Z", 2)}}});
     expectRefused("roles.exr",
-                  "missing uv (uv.U/V), coverage (A, or finite depth in Z); found normal (N.X, N.Y, N.Z)");
+                  "missing uv (uv.U/V, or a position in P.X/Y/Z, or depth in Z), coverage (A, or finite depth in Z); found normal (N.X, N.Y, N.Z)");
     writeTestExr(dir / "empty.exr", {plain});
     makeDataWindowEmpty(dir / "empty.exr");
     expectRefused("empty.exr", "the data window must hold at least one pixel");

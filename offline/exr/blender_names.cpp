@@ -3,13 +3,15 @@
 namespace charcoal::exr {
 
 const std::vector<BlenderPass>& blenderPasses() {
-    // chan_id per pass: Combined "RGBA", Depth "Z", Normal "XYZ", UV "UVA", DiffCol / Diffuse Color "RGB".
+    // chan_id per pass: Combined "RGBA", Depth "Z", Normal "XYZ", UV "UVA", Position "XYZ" (world space,
+    // Cycles 3.0 and later), DiffCol / Diffuse Color "RGB".
     static const std::vector<BlenderPass> passes = {
         {"Normal", Role::Normal, {"X", "Y", "Z"}},
         {"UV", Role::Uv, {"U", "V"}},
         {"Combined", Role::Beauty, {"R", "G", "B"}},
         {"Combined", Role::Coverage, {"A"}},
         {"Depth", Role::Depth, {"Z"}},
+        {"Position", Role::Position, {"X", "Y", "Z"}},
         {"DiffCol", Role::Albedo, {"R", "G", "B"}},
         {"Diffuse Color", Role::Albedo, {"R", "G", "B"}},
     };

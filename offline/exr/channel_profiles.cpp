@@ -156,6 +156,10 @@ void requireRoles(const io::ExrFile& file, const ChannelMapping& mapping, std::s
                               (role == Role::Coverage
                                    ? ", or finite depth in " + expectedNames(mapping, Role::Depth, table)
                                    : std::string()) +
+                              // The grain's anchor may also be a position, or depth to reconstruct one.
+                              (role == Role::Uv ? ", or a position in " + expectedNames(mapping, Role::Position, table) +
+                                                      ", or depth in " + expectedNames(mapping, Role::Depth, table)
+                                                : std::string()) +
                               ")");
     if (missing.empty()) return;
     for (size_t i = 0; i < kRoleCount; ++i) {

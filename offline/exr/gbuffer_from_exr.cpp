@@ -1,6 +1,7 @@
 #include "offline/exr/gbuffer_from_exr.h"
 
 #include "offline/exr/charcoal_profile.h"
+#include "offline/exr/surface_position.h"
 #include "charcoal/error.h"
 
 #include <ImfStandardAttributes.h>
@@ -97,7 +98,10 @@ IntensitySource resolveIntensity(const ChannelMapping& mapping, IntensitySource 
 }
 
 std::vector<Role> requiredRoles(const ChannelMapping& mapping, const Interpretation& how) {
-    std::vector<Role> roles = {Role::Uv};
+    std::vector<Role> roles;
+    // The grain's anchor: the UV, else a position, else depth to reconstruct one (surface_position.h).
+    if (!mapping.has(Role::Uv) && !mapping.has(Role::Position) && !mapping.has(Role::Depth))
+        roles.push_back(Role::Uv);
     // Coverage comes from alpha, else from depth: ask for alpha only when neither is there.
     if (!mapping.has(Role::Depth)) roles.push_back(Role::Coverage);
     switch (resolveIntensity(mapping, how.intensity)) {
@@ -129,6 +133,8 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
     requireRoles(file, mapping, required, "roles the charcoal pass needs");
     DecodedExr out;
     out.intensity = resolveIntensity(mapping, how.intensity);
+    const int anchorPart = mapping.primaryPart();
+    out.anchor = resolveAnchor(file, mapping, anchorPart);
     out.light = how.light ? *how.light : fileLight(file).value_or(Params{}.light);
     const size_t width = size_t(file.width()), height = size_t(file.height()), pixels = width * height;
     io::BufferPool local(0);
@@ -145,14 +151,19 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
     const bool useBeauty =
         out.intensity == IntensitySource::Beauty || out.intensity == IntensitySource::Lighting;
     const bool useAlbedo = out.intensity == IntensitySource::Lighting;
-    const bool useDepth = !mapping.has(Role::Coverage);
+    const bool depthAnchor = out.anchor == AnchorSource::DepthAndCamera || out.anchor == AnchorSource::DepthAndFov;
+    const bool coverageFromDepth = !mapping.has(Role::Coverage);
+    const bool useDepth = coverageFromDepth || depthAnchor;
     const bool useNormal = mapping.has(Role::Normal);
     const bool useUv = mapping.has(Role::Uv);
+    const bool usePosition = out.anchor == AnchorSource::Position;
+    if (usePosition) g.position = buffers.take(pixels * 4);
     Scratch scratch;
     std::vector<io::ChannelTarget> targets;
     addTargets(targets, mapping[Role::Normal], g.normalCoverage.data(), 4, width, 0);
     addTargets(targets, mapping[Role::Coverage], g.normalCoverage.data() + 3, 4, width, 0);
     addTargets(targets, mapping[Role::Uv], g.intensityUv.data() + 1, 4, width, 0);
+    if (usePosition) addTargets(targets, mapping[Role::Position], g.position.data(), 4, width, 0);
     if (out.intensity == IntensitySource::Channel)
         addTargets(targets, mapping[Role::Intensity], g.intensityUv.data(), 4, width, 0);
     if (useBeauty) {
@@ -184,13 +195,16 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         if (!useNormal) nc[0] = nc[1] = nc[2] = 0;
         if (!useUv) iuv[1] = iuv[2] = 0;
         iuv[3] = 0;
+        float* position = usePosition ? &g.position[p * 4] : nullptr;
+        if (position) position[3] = 0;
         if (out.intensity != IntensitySource::Channel) iuv[0] = 0;
         bool finite = finite3(nc) && std::isfinite(nc[3]) && std::isfinite(iuv[0]) && std::isfinite(iuv[1]) &&
                       std::isfinite(iuv[2]);
+        if (position) finite = finite && finite3(position);
         if (useDepth) {
             const float depth = scratch.depth[p];
             finite = finite && !std::isnan(depth);
-            nc[3] = (std::isfinite(depth) && depth > 0 && depth < kBackgroundDepth) ? 1.0f : 0.0f;
+            if (coverageFromDepth) nc[3] = (std::isfinite(depth) && depth > 0 && depth < kBackgroundDepth) ? 1.0f : 0.0f;
         }
         const float* beauty = useBeauty ? &scratch.beauty[p * 3] : nullptr;
         const float* albedo = useAlbedo ? &scratch.albedo[p * 3] : nullptr;
@@ -200,6 +214,8 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         if (!finite || (useNormal && nc[0] == 0 && nc[1] == 0 && nc[2] == 0)) {
             std::fill(nc, nc + 4, 0.0f);
             std::fill(iuv, iuv + 4, 0.0f);
+            if (position) std::fill(position, position + 4, 0.0f);
+            if (useDepth) scratch.depth[p] = 0; // no position is reconstructed for it either
             continue;
         }
         switch (out.intensity) {
@@ -219,6 +235,15 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         default: // Lambert: the pass's
             break;
         }
+    }
+    if (depthAnchor) {
+        std::optional<Matrix44> worldToCamera, worldToNdc;
+        if (out.anchor == AnchorSource::DepthAndCamera) {
+            worldToCamera = headerMatrix(file, anchorPart, "worldToCamera");
+            worldToNdc = headerMatrix(file, anchorPart, "worldToNDC");
+        }
+        g.position = positionsFromDepth(scratch.depth, int(width), int(height), worldToCamera, worldToNdc,
+                                        how.fovDegrees);
     }
     buffers.give(std::move(scratch.beauty));
     buffers.give(std::move(scratch.albedo));

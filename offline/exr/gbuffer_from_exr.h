@@ -20,6 +20,7 @@
 #include "charcoal/charcoal.h"
 #include "offline/io/buffer_pool.h"
 #include "offline/exr/channel_profiles.h"
+#include "offline/exr/surface_position.h"
 #include "offline/render/offline_renderer.h"
 
 #include <array>
@@ -46,6 +47,9 @@ struct Interpretation {
     float exposure = 0; // stops applied to the beauty before its luminance is taken
     // Direction towards the light for Lambert. Unset: the file's charcoal.light attribute, else Params{}.
     std::optional<Vec3> light;
+    // The horizontal field of view assumed to reconstruct positions from depth when a file has neither UV,
+    // position nor camera matrices (surface_position.h): Blender's default camera.
+    float fovDegrees = kBlenderDefaultFovDegrees;
 };
 
 // The intensity source `requested` resolves to for this mapping (Auto: channel, beauty, Lambert in that
@@ -57,6 +61,7 @@ struct DecodedExr {
     render::HostGBuffer gbuffer; // without intensity (hasIntensity false) when it is Lambert: the pass lights it
     uint64_t nonFinitePixels = 0; // pixels made background because a used channel was NaN or infinite
     IntensitySource intensity = IntensitySource::Lambert; // the source used
+    AnchorSource anchor = AnchorSource::Uv;               // what the grain is anchored on
     Vec3 light = Params{}.light; // the light used for Lambert, and the one the pass should get
 };
 

@@ -76,13 +76,14 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
     charcoal.roles[size_t(Role::Intensity)].channels = {{"intensity"}};
     charcoal.roles[size_t(Role::Coverage)].channels = {{"A"}};
     charcoal.roles[size_t(Role::Depth)].channels = {{"Z"}};
-    charcoal.fallback = "nuke"; // beauty and albedo, when a user adds them
+    charcoal.fallback = "nuke"; // beauty, albedo and position, when a user adds them
     table.push_back(std::move(charcoal));
 
     ProfileSpec blender;
     blender.name = "blender";
-    blender.description = "<ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .DiffCol.R/G/B "
-                          "(Blender 4: 'Diffuse Color'); --layer picks the view layer when several have passes";
+    blender.description = "<ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .Position.X/Y/Z, "
+                          ".DiffCol.R/G/B (Blender 4: 'Diffuse Color'); --layer picks the view layer when several "
+                          "have passes";
     blender.claims = [](const ChannelIndex& index) {
         const Imf::Header& header = index.file().header(0);
         return header.find("BlenderMultiChannel") != header.end() || hasBlenderPassName(index);
@@ -93,7 +94,7 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
 
     ProfileSpec nuke;
     nuke.name = "nuke";
-    nuke.description = "Nuke, Arnold, generic: N.X/Y/Z or N.R/G/B or N.red/..., uv.U/V or UV.*, R G B A, Z";
+    nuke.description = "Nuke, Arnold, generic: N.X/Y/Z or N.R/G/B or N.red/..., uv.U/V or UV.*, R G B A, Z, P.X/Y/Z";
     nuke.claims = [](const ChannelIndex&) { return true; };
     nuke.roles[size_t(Role::Normal)].layers = {"N", "Normal", "normal", "normals", "Normals"};
     nuke.roles[size_t(Role::Uv)].layers = {"uv", "UV", "st", "UVs"};
@@ -102,6 +103,7 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
     nuke.roles[size_t(Role::Beauty)] = {{"rgba", "beauty", "RGBA"}, {{"R", "G", "B"}, {"r", "g", "b"}}};
     nuke.roles[size_t(Role::Depth)].channels = {{"Z"}, {"depth.Z"}, {"Depth.Z"}, {"depth"}, {"z"}, {"Z.Z"}};
     nuke.roles[size_t(Role::Albedo)].layers = {"albedo", "Albedo", "diffuse_albedo", "DiffCol", "diffuse_color"};
+    nuke.roles[size_t(Role::Position)].layers = {"P", "Pworld", "P_world", "position", "Position"};
     table.push_back(std::move(nuke));
     return table;
 }

@@ -11,7 +11,8 @@ struct RoleInfo {
 };
 
 constexpr RoleInfo kRoles[kRoleCount] = {
-    {"normal", 3}, {"uv", 2}, {"intensity", 1}, {"coverage", 1}, {"beauty", 3}, {"depth", 1}, {"albedo", 3},
+    {"normal", 3}, {"uv", 2},     {"intensity", 1}, {"coverage", 1},
+    {"beauty", 3}, {"depth", 1},  {"albedo", 3},    {"position", 3},
 };
 
 using Suffixes = std::vector<std::vector<std::string>>;
@@ -45,6 +46,7 @@ Role parseRole(const std::string& name) {
 const std::vector<std::vector<std::string>>& roleSuffixes(Role role) {
     switch (role) {
     case Role::Normal:
+    case Role::Position:
         return kVectorSuffixes;
     case Role::Uv:
         return kUvSuffixes;

@@ -2,6 +2,7 @@
 //
 //   normal (3: x y z)  uv (2: u v)  intensity (1)  coverage (1: alpha)  beauty (3: r g b)  depth (1)
 //   albedo (3: r g b, the diffuse colour; only used by --intensity lighting)
+//   position (3: x y z, the surface's position: anchors the grain when there is no UV)
 #pragma once
 
 #include <cstddef>
@@ -10,8 +11,8 @@
 
 namespace charcoal::exr {
 
-enum class Role { Normal, Uv, Intensity, Coverage, Beauty, Depth, Albedo };
-inline constexpr size_t kRoleCount = 7;
+enum class Role { Normal, Uv, Intensity, Coverage, Beauty, Depth, Albedo, Position };
+inline constexpr size_t kRoleCount = 8;
 
 const char* roleName(Role role);
 int roleComponents(Role role);

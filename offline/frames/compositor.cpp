@@ -50,10 +50,12 @@ std::vector<PassthroughPlane> readPassthrough(const io::ExrFile& file) {
     return planes;
 }
 
-std::string describe(const exr::ChannelMapping& mapping, exr::IntensitySource intensity) {
+std::string describe(const exr::ChannelMapping& mapping, exr::IntensitySource intensity, exr::AnchorSource anchor) {
     std::string text = mapping.profile->name + " profile";
     if (!mapping.layer.empty()) text += ", view layer '" + mapping.layer + "'";
-    return text + ", intensity from " + exr::intensitySourceName(intensity);
+    text += ", intensity from " + std::string(exr::intensitySourceName(intensity));
+    if (anchor != exr::AnchorSource::Uv) text += ", grain on " + std::string(exr::anchorSourceName(anchor));
+    return text;
 }
 
 } // namespace
@@ -84,7 +86,8 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
     exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
                  "roles the charcoal pass needs");
-    return describe(mapping, exr::resolveIntensity(mapping, settings.interpretation.intensity));
+    return describe(mapping, exr::resolveIntensity(mapping, settings.interpretation.intensity),
+                    exr::resolveAnchor(file, mapping, mapping.primaryPart()));
 }
 
 DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSettings& settings,
@@ -126,6 +129,7 @@ RenderedFrame FrameRenderer::render(DecodedFrame& frame, const Params& params, i
     if (pool) {
         pool->give(std::move(frame.gbuffer.gbuffer.normalCoverage));
         pool->give(std::move(frame.gbuffer.gbuffer.intensityUv));
+        pool->give(std::move(frame.gbuffer.gbuffer.position));
     }
     out.header = std::move(frame.header);
     out.passthrough = std::move(frame.passthrough);

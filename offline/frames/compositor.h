@@ -69,7 +69,7 @@ DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSett
 
 // Maps the input's channels and checks the roles without decoding pixels: the early check a command makes
 // before starting the GPU. Returns the mapping's one-line description, e.g. "blender profile, view layer
-// 'ViewLayer', intensity from beauty".
+// 'ViewLayer', intensity from beauty" (and ", grain on depth+fov" when the grain is not on the UV).
 std::string checkInput(const std::filesystem::path& input, const CompositeSettings& settings);
 
 // Owns the OfflineRenderer; recreates it when a frame is larger than any before (sequences rarely change

@@ -9,6 +9,7 @@
 
 #include <ImfThreading.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,7 @@ struct CompositeOptions {
     std::vector<std::string> channels;
     std::string normalSpace = "world", camera, intensity = "auto";
     float exposure = 0;
+    float fov = exr::kBlenderDefaultFovDegrees;
     int bitDepth = 8;
     std::string exrType = "half", compression = "zip";
     bool passthrough = false;
@@ -79,6 +81,7 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     s.interpretation.intensity = exr::parseIntensitySource(o.intensity);
     s.interpretation.exposure = o.exposure;
     if (o.app->get_option("--light")->count() > 0) s.interpretation.light = o.params.light;
+    s.interpretation.fovDegrees = o.fov;
     if (std::string problem = validateParams(o.params); !problem.empty()) throw Error("--" + problem);
     s.params = o.params;
     if (o.exrType != "half" && o.exrType != "float")
@@ -213,7 +216,16 @@ int runComposite(const CompositeOptions& options) {
         StageTimes::Scope scope(times, times.decode);
         return frames::decodeFrame(input.path(todo[i].frame), settings, &pool);
     };
+    std::atomic<bool> toldAboutAnchor{false};
     stages.render = [&](size_t i, frames::DecodedFrame& frame) {
+        if (frame.gbuffer.anchor == exr::AnchorSource::DepthAndFov && !toldAboutAnchor.exchange(true)) {
+            char fov[32];
+            std::snprintf(fov, sizeof fov, "%.1f", double(settings.interpretation.fovDegrees));
+            run.warning(i, "'" + input.path(todo[i].frame).string() +
+                               "' has no UV or position pass and no camera matrices: the grain is anchored on "
+                               "positions from its depth seen through an assumed " + fov +
+                               " degree lens (--fov; Blender's default camera), so it follows the camera");
+        }
         if (uint64_t bad = frame.gbuffer.nonFinitePixels)
             run.warning(
                 i, "'" + input.path(todo[i].frame).string() + "': " + std::to_string(bad) +
@@ -307,6 +319,12 @@ Command addCompositeCommand(CLI::App& root) {
            "auto (channel, else beauty, else lambert), channel, beauty (Rec. 709 luminance), lighting "
            "(beauty / albedo), lambert (normals and --light) [default auto]")
         ->option_text("SOURCE")
+        ->group(meaning);
+    app->add_option("--fov", options->fov,
+                    "without UV, position and camera matrices: the horizontal field of view, in degrees, to "
+                    "reconstruct positions from depth for the grain [default 39.6, Blender's 50 mm lens]")
+        ->check(CLI::Range(1.0f, 179.0f))
+        ->option_text("DEGREES")
         ->group(meaning);
     app->add_option("--exposure", options->exposure,
                     "stops added to the beauty before its luminance, -64..64 [default 0]")
