@@ -83,6 +83,7 @@ if(CHARCOAL_BUILD_TOOLS)
     # Found here, not in the subdirectories, so their imported targets are visible to tests and benchmarks.
     find_package(assimp REQUIRED)
     find_package(PNG REQUIRED)
+    find_package(ZLIB REQUIRED)
     find_package(OpenEXR REQUIRED)
     find_package(Threads REQUIRED)
     find_package(CLI11 REQUIRED)

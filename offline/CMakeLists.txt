@@ -16,8 +16,9 @@ add_library(charcoal_raster STATIC raster/camera.cpp raster/mesh.cpp raster/rast
 charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag)
 target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE assimp::assimp)
 
-add_library(charcoal_io STATIC io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp io/exr_writer.cpp)
-target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE PNG::PNG)
+add_library(charcoal_io STATIC io/apng.cpp io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp
+    io/exr_writer.cpp)
+target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE PNG::PNG ZLIB::ZLIB)
 
 add_library(charcoal_render STATIC render/offline_renderer.cpp)
 target_link_libraries(charcoal_render PUBLIC charcoal_device charcoal_raster charcoal_io)

@@ -9,7 +9,7 @@ packages=(
     # Vulkan: headers and loader, Mesa's lavapipe software driver, validation layers, glslang, tools
     libvulkan-dev libvulkan1 mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools vulkan-tools
     # libraries
-    libglm-dev libglfw3-dev libopenexr-dev libimath-dev libassimp-dev libcli11-dev libpng-dev libgtest-dev
+    libglm-dev libglfw3-dev libopenexr-dev libimath-dev libassimp-dev libcli11-dev libpng-dev zlib1g-dev libgtest-dev
     # test and demo assets and helpers: the Stanford bunny and friends, a display server, idiff, ImageMagick
     glmark2-data xvfb xauth openimageio-tools
 )

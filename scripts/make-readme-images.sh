@@ -13,13 +13,39 @@ $charcoal render $models/bunny.obj -o $out/bunny_sepia.png --size 400x300 --alph
     --ink-color 0.17,0.1,0.06 --paper-color 0.97,0.93,0.84 -q
 $charcoal textures --alpha 4.5 -o $out/textures -q
 $charcoal render $models/horse.3ds -o $out/horse.png --size 400x300 --yaw 60 -q
+$charcoal render $models/bunny.obj -o $out/bunny_classic.png --size 400x300 --grain classic -q
+# The grain (docs/grain.md): the bunny turning in front of the camera and the light (the camera and the light
+# orbit together), with the article's grain and the coherent one; then a quad close up and five times as far.
+turn=$(mktemp -d)
+for i in $(seq 0 23); do
+    yaw=$((i * 15))
+    light=$(awk -v t="$yaw" 'BEGIN { a = t * 3.14159265 / 180; printf "%.5f,0.6,%.5f", -cos(a) + 0.6 * sin(a), sin(a) + 0.6 * cos(a) }')
+    for grain in classic coherent; do
+        $charcoal render $models/bunny.obj -o "$turn/$grain.$(printf %04d "$i").png" --size 256x192 --yaw "$yaw" \
+            --light "$light" --grain $grain -q
+    done
+done
+for grain in classic coherent; do
+    $charcoal animate "$turn/$grain.####.png" --frames 0-23 --fps 12 -o $out/turntable_$grain.png -q
+done
+rm -rf "$turn"
+# The quad fills a 1024x1024 frame at 1.6 radii and a fifth of it at 8: the middle 256x256 of each, 1:1.
+quad=$(mktemp -d)
+for grain in classic coherent; do
+    for distance in 1.6 8; do
+        $charcoal render tests/data/meshes/quad.obj -o "$quad/frame.png" --size 1024x1024 --yaw 0 --pitch 0 \
+            --distance $distance --light 0.956,0,0.294 --paper-relief 0 --grain $grain -q
+        oiiotool "$quad/frame.png" --cut 256x256+384+384 -o $out/quad_${grain}_$distance.png
+    done
+done
+rm -rf "$quad"
 # The heat-map legend: the golden bunny against a render whose light moved a little.
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 $charcoal render $models/bunny.obj -o "$tmp/moved_light.png" --size 256x256 --light -1,0.62,0.6 -q
-$charcoal diff "$tmp/moved_light.png" tests/goldens/bunny_256.png --warn 0.004 --fail 0.02 --fail-percent 1 \
+$charcoal diff "$tmp/moved_light.png" tests/goldens/bunny_256_coherent.png --warn 0.004 --fail 0.02 --fail-percent 1 \
     --diff $out/diff_heatmap.png > /dev/null || true
-cp tests/goldens/bunny_256.png $out/golden_bunny_256.png
+cp tests/goldens/bunny_256_coherent.png $out/golden_bunny_256.png
 cp "$tmp/moved_light.png" $out/moved_light_256.png
 # A real Blender Cycles multilayer EXR (tests/data/blender), its beauty and its drawing with no flags.
 blender_exr=tests/data/blender/cycles_multilayer.exr

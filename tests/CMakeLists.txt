@@ -13,11 +13,12 @@ add_executable(charcoal_tests
     test_cli_render.cpp
     test_mesh.cpp
     test_png.cpp
+    test_apng.cpp
     test_look.cpp
     test_pass_math.cpp
     reference_charcoal.cpp
     test_textures.cpp)
-target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff GTest::gtest GTest::gtest_main)
+target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 # CLI tests run the real executable, built before the tests.
 target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -5,6 +5,7 @@ target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster
 
 add_executable(charcoal_cli
     charcoal/main.cpp
+    charcoal/command_animate.cpp
     charcoal/command_composite.cpp
     charcoal/command_devices.cpp
     charcoal/command_diff.cpp

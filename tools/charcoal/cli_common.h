@@ -39,6 +39,7 @@ Command addDevicesCommand(CLI::App& root);
 Command addCompositeCommand(CLI::App& root);
 Command addGBufferCommand(CLI::App& root);
 Command addDiffCommand(CLI::App& root);
+Command addAnimateCommand(CLI::App& root);
 
 struct DeviceOptions {
     std::optional<uint32_t> index;

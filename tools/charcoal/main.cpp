@@ -33,6 +33,7 @@ private:
             {"diff", "compare two images (numeric metrics or FLIP) with CI thresholds and a heat map"},
             {"textures", "write the generated noise and paper textures as PNG"},
             {"devices", "list the Vulkan devices and the one used by default"},
+            {"animate", "turn a PNG frame sequence into one animated PNG"},
         };
         for (const auto& [name, text] : kSynopses)
             if (sub.get_name() == name) return text;
@@ -65,7 +66,8 @@ int main(int argc, char** argv) {
         "Run 'charcoal COMMAND --help' for the flags of each command.\n");
     std::vector<Command> commands = {addRenderCommand(root),   addCompositeCommand(root),
                                      addGBufferCommand(root),  addDiffCommand(root),
-                                     addTexturesCommand(root), addDevicesCommand(root)};
+                                     addTexturesCommand(root), addDevicesCommand(root),
+                                     addAnimateCommand(root)};
     for (Command& command : commands)
         command.app->get_formatter()->column_width(34);
     // The command whose flags were being parsed when parsing failed: its exit codes apply.
