@@ -4,13 +4,17 @@
 
 namespace charcoal::core {
 
-BakedImage createBakedImage(const Device& device, VkExtent2D size, VkFormat format,
+BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<const VkFormat> formats,
                             std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc) {
     BakedImage bake;
     try {
-        bake.image = createImage(device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
+        for (VkFormat format : formats) {
+            bake.images.push_back(
+                createImage(device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT}));
+            bake.views.push_back(bake.images.back().view);
+        }
         bake.pass = createFullscreenPass(device, desc);
-        bake.pipeline = createFullscreenPipeline(device, bake.pass, fragmentSpirv, format);
+        bake.pipeline = createFullscreenPipeline(device, bake.pass, fragmentSpirv, formats);
     } catch (...) {
         destroyBakedImage(device, bake);
         throw;
@@ -21,19 +25,22 @@ BakedImage createBakedImage(const Device& device, VkExtent2D size, VkFormat form
 void destroyBakedImage(const Device& device, BakedImage& bake) {
     if (bake.pipeline) device.vk.vkDestroyPipeline(device.device, bake.pipeline, device.allocator);
     destroyFullscreenPass(device, bake.pass);
-    destroyImage(device, bake.image);
+    for (Image& image : bake.images)
+        destroyImage(device, image);
     bake = {};
 }
 
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
                 std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot) {
     const ImageState previous = bake.written ? imageStates::fragmentShaderSampled : imageStates::discard;
-    VkImageMemoryBarrier2 toWrite = imageBarrier(bake.image.image, previous, imageStates::colorAttachmentWritten);
-    pipelineBarrier(device, cmd, {&toWrite, 1});
-    recordFullscreenDraw(device, cmd, bake.pass, {bake.pipeline, bake.image.view, extent, images, pushConstants, slot});
-    VkImageMemoryBarrier2 toRead =
-        imageBarrier(bake.image.image, imageStates::colorAttachmentWritten, imageStates::fragmentShaderSampled);
-    pipelineBarrier(device, cmd, {&toRead, 1});
+    ImageBarrierBatch<kMaxFullscreenTargets> toWrite, toRead;
+    for (const Image& image : bake.images) {
+        toWrite.add(imageBarrier(image.image, previous, imageStates::colorAttachmentWritten));
+        toRead.add(imageBarrier(image.image, imageStates::colorAttachmentWritten, imageStates::fragmentShaderSampled));
+    }
+    toWrite.record(device, cmd);
+    recordFullscreenDraw(device, cmd, bake.pass, {bake.pipeline, bake.views, extent, images, pushConstants, slot});
+    toRead.record(device, cmd);
     bake.written = true;
 }
 

@@ -7,22 +7,24 @@
 #include "core/resources.h"
 
 #include <span>
+#include <vector>
 
 namespace charcoal::core {
 
 struct BakedImage {
-    Image image; // COLOR_ATTACHMENT | SAMPLED, one level
+    std::vector<Image> images; // COLOR_ATTACHMENT | SAMPLED, one level: the pass's outputs 0, 1...
+    std::vector<VkImageView> views;
     FullscreenPass pass;
     VkPipeline pipeline = VK_NULL_HANDLE;
     bool written = false; // false until the first bake: nothing to wait for, nothing to keep
 };
 
-BakedImage createBakedImage(const Device& device, VkExtent2D size, VkFormat format,
+BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<const VkFormat> formats,
                             std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc);
 void destroyBakedImage(const Device& device, BakedImage& bake);
 
-// Records the draw into the image's top-left `extent`: a barrier that waits for earlier frames' fragment
-// reads of it (the queue's earlier submissions included), the draw, and a barrier to the fragment-sampled
+// Records the draw into the images' top-left `extent`: a barrier that waits for earlier frames' fragment
+// reads of them (the queue's earlier submissions included), the draw, and a barrier to the fragment-sampled
 // state the reading pass expects.
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
                 std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot);

@@ -71,13 +71,13 @@ void destroyFullscreenPass(const Device& device, FullscreenPass& pass) {
 }
 
 VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
-                                    std::span<const uint32_t> fragmentSpirv, VkFormat colorFormat,
+                                    std::span<const uint32_t> fragmentSpirv, std::span<const VkFormat> colorFormats,
                                     const VkSpecializationInfo* specialization) {
     GraphicsPipelineDesc desc;
     desc.vertexSpirv = fullscreen_vert_spirv;
     desc.fragmentSpirv = fragmentSpirv;
     desc.layout = pass.layout;
-    desc.colorFormats = {colorFormat};
+    desc.colorFormats.assign(colorFormats.begin(), colorFormats.end());
     desc.fragmentSpecialization = specialization;
     return createGraphicsPipeline(device, desc);
 }
@@ -88,16 +88,22 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
     if (draw.images.size() != pass.desc.bindingCount)
         throw Error("recordFullscreenDraw: " + std::to_string(draw.images.size()) + " images for " +
                     std::to_string(pass.desc.bindingCount) + " bindings");
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = draw.target;
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the triangle writes every pixel
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    if (draw.targets.empty() || draw.targets.size() > kMaxFullscreenTargets)
+        throw Error("recordFullscreenDraw: " + std::to_string(draw.targets.size()) + " targets, expected 1 to " +
+                    std::to_string(kMaxFullscreenTargets));
+    std::array<VkRenderingAttachmentInfo, kMaxFullscreenTargets> colors{};
+    for (size_t i = 0; i < draw.targets.size(); ++i) {
+        colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
+        colors[i].imageView = draw.targets[i];
+        colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        colors[i].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE; // the triangle writes every pixel
+        colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    }
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {{0, 0}, draw.extent};
     rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
+    rendering.colorAttachmentCount = uint32_t(draw.targets.size());
+    rendering.pColorAttachments = colors.data();
     vk.vkCmdBeginRendering(cmd, &rendering);
     setViewportAndScissor(device, cmd, draw.extent);
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);

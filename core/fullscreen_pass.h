@@ -1,5 +1,5 @@
 // A fullscreen pass: one generated triangle (shaders/fullscreen.vert), a fragment shader that reads
-// combined image samplers at bindings 0..n-1 and a push-constant block, one colour target.
+// combined image samplers at bindings 0..n-1 and a push-constant block, one or a few colour targets.
 //
 // What every such pass would otherwise repeat lives here: the descriptor set layout, one descriptor set per
 // frame in flight (rewritten when its slot comes round) or push descriptors, the pipeline layout, pipelines
@@ -15,6 +15,7 @@
 namespace charcoal::core {
 
 inline constexpr uint32_t kMaxFullscreenBindings = 16;
+inline constexpr uint32_t kMaxFullscreenTargets = 4;
 
 struct FullscreenPassDesc {
     uint32_t bindingCount = 0;      // combined image samplers at bindings 0..bindingCount-1 (at most 16)
@@ -35,23 +36,29 @@ FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDe
 // Accepts a partly created or empty pass; leaves it empty.
 void destroyFullscreenPass(const Device& device, FullscreenPass& pass);
 
-// A pipeline for `pass` running `fragmentSpirv` (specialized by `specialization` when given) into a colour
-// target of `colorFormat`. The caller destroys it.
+// A pipeline for `pass` running `fragmentSpirv` (specialized by `specialization` when given) into colour
+// targets of `colorFormats` (fragment outputs 0, 1...). The caller destroys it.
 VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
-                                    std::span<const uint32_t> fragmentSpirv, VkFormat colorFormat,
+                                    std::span<const uint32_t> fragmentSpirv, std::span<const VkFormat> colorFormats,
                                     const VkSpecializationInfo* specialization = nullptr);
+inline VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
+                                           std::span<const uint32_t> fragmentSpirv, VkFormat colorFormat,
+                                           const VkSpecializationInfo* specialization = nullptr) {
+    return createFullscreenPipeline(device, pass, fragmentSpirv, std::span(&colorFormat, 1), specialization);
+}
 
 struct FullscreenDraw {
     VkPipeline pipeline = VK_NULL_HANDLE;
-    VkImageView target = VK_NULL_HANDLE; // in COLOR_ATTACHMENT_OPTIMAL; every pixel of `extent` is written
+    // In COLOR_ATTACHMENT_OPTIMAL, the pipeline's colour formats in order; every pixel of `extent` is written.
+    std::span<const VkImageView> targets;
     VkExtent2D extent{0, 0};             // from (0, 0)
     std::span<const VkDescriptorImageInfo> images; // bindings 0..n-1, exactly desc.bindingCount of them
     const void* pushConstants = nullptr;           // desc.pushConstantBytes bytes
     uint32_t slot = 0;                             // frame slot: which descriptor set (ignored when pushed)
 };
 
-// Begins rendering into the target, binds the pipeline and descriptors, pushes the constants, draws the
-// triangle and ends rendering. The caller has put the target and the images in their states.
+// Begins rendering into the targets, binds the pipeline and descriptors, pushes the constants, draws the
+// triangle and ends rendering. The caller has put the targets and the images in their states.
 void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const FullscreenPass& pass,
                           const FullscreenDraw& draw);
 

@@ -19,10 +19,11 @@ CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSa
                                                  : images[shader::kBindingGBuffer0];
     images[shader::kBindingRandomNoise] = {textures.repeatSampler, textures.randomNoise.view, kRead};
     images[shader::kBindingContrastNoise] = {textures.contrastSampler, textures.contrastNoise.view, kRead};
-    images[shader::kBindingPaperShade] = {pointSampler, paper.bake.image.view, kRead};
+    images[shader::kBindingPaperShade] = {pointSampler, paper.bake.views[0], kRead};
+    images[shader::kBindingPaperHeight] = {pointSampler, paper.bake.views[1], kRead};
     images[shader::kBindingGrainNoise] = {textures.grainSampler, textures.grainNoise.view, kRead};
     // The strip's texels are found by coordinate: the grain sampler filters, and clamps nothing it needs.
-    images[shader::kBindingToneCurve] = {textures.curveSampler, toneCurve.bake.image.view, kRead};
+    images[shader::kBindingToneCurve] = {textures.curveSampler, toneCurve.bake.views[0], kRead};
     return images;
 }
 

@@ -104,7 +104,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         pipelines.linearOutput = passes::outputIsLinear(outputFormat);
         const GBufferLayout defaultLayout;
         for (const GBufferLayout& layout : info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts)
-            passes::pipelineFor(device, pass, pipelines, {layout, info.params.grain});
+            passes::pipelineFor(device, pass, pipelines, {layout, info.params.grain, info.params.debugView});
         paper = passes::createPaperBake(device, maxExtent, framesInFlight, info.pushDescriptors);
         toneCurve = passes::createToneCurve(device, framesInFlight);
         textures = textures::createTextureSet(device, framesInFlight);
@@ -194,15 +194,15 @@ void Context::record(const FrameInfo& frame) {
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
     textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha);
     passes::updatePaperBake(s.device, s.paper, cmd, slot, passes::paperBakeKey(frame.params, frame.extent),
-                            s.textures.paperNormals.view, s.textures.repeatSampler);
+                            s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
-    VkPipeline pipeline = passes::pipelineFor(s.device, s.pass, s.pipelines, {frame.gbuffer, frame.params.grain});
+    VkPipeline pipeline = passes::pipelineFor(s.device, s.pass, s.pipelines, {frame.gbuffer, frame.params.grain, frame.params.debugView});
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve);
     const CharcoalPushConstants pc = passes::packPushConstants(frame);
-    core::recordFullscreenDraw(s.device, cmd, s.pass, {pipeline, frame.output.view, frame.extent, images, &pc, slot});
+    core::recordFullscreenDraw(s.device, cmd, s.pass, {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
 }

@@ -10,9 +10,11 @@ namespace charcoal::passes {
 namespace {
 
 using shader::PaperPushConstants;
-static_assert(sizeof(PaperPushConstants) == 32);
+static_assert(sizeof(PaperPushConstants) == 48);
 
-constexpr VkFormat kPaperFormat = VK_FORMAT_R32_SFLOAT;
+// The shade in R32F, so the charcoal pass sees the very float it would have computed itself; the height in
+// R16F, plenty for a threshold.
+constexpr VkFormat kPaperFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R16_SFLOAT};
 
 } // namespace
 
@@ -24,7 +26,7 @@ PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint
                           bool pushDescriptors) {
     PaperBake paper;
     paper.bake = core::createBakedImage(
-        device, maxExtent, kPaperFormat, paper_bake_frag_spirv,
+        device, maxExtent, kPaperFormats, paper_bake_frag_spirv,
         {shader::kPaperBindingCount, sizeof(PaperPushConstants), framesInFlight, pushDescriptors});
     return paper;
 }
@@ -35,13 +37,15 @@ void destroyPaperBake(const core::Device& device, PaperBake& paper) {
 }
 
 void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuffer cmd, uint32_t slot,
-                     const PaperBakeKey& key, VkImageView paperNormals, VkSampler sampler) {
+                     const PaperBakeKey& key, const textures::TextureSet& textures) {
     if (paper.baked == key) return;
     const glm::vec3 light = glm::normalize(glm::vec3(key.light.x, key.light.y, key.light.z));
     PaperPushConstants pc{};
     pc.light = glm::vec4(light, key.relief);
     pc.frame = glm::vec4(key.scale, float(key.extent.width), float(key.extent.height), 0.0f);
-    const VkDescriptorImageInfo normals{sampler, paperNormals, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, 0.0f, 0.0f);
+    const VkDescriptorImageInfo normals{textures.repeatSampler, textures.paperNormals.view,
+                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     core::recordBake(device, paper.bake, cmd, key.extent, {&normals, 1}, &pc, slot);
     paper.baked = key;
 }

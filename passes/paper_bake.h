@@ -7,6 +7,7 @@
 
 #include "charcoal/params.h"
 #include "core/baked_image.h"
+#include "textures/texture_set.h"
 
 #include <optional>
 
@@ -29,7 +30,7 @@ struct PaperBakeKey {
 PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent);
 
 struct PaperBake {
-    core::BakedImage bake;             // R32_SFLOAT, the Context's maxExtent
+    core::BakedImage bake;             // the shade (R32_SFLOAT) and the height (R16_SFLOAT), maxExtent
     std::optional<PaperBakeKey> baked; // what the image holds; empty before the first bake
 };
 
@@ -37,10 +38,10 @@ PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint
                           bool pushDescriptors);
 void destroyPaperBake(const core::Device& device, PaperBake& bake);
 
-// Records the bake when `key` is not what the image holds (reading the paper normal map through `sampler`
-// in slot `slot`'s descriptors), after a barrier that waits for earlier frames' reads of the image; records
-// nothing otherwise. The image is left in the fragment-sampled state.
+// Records the bake when `key` is not what the images hold (reading the textures' paper normal map and its
+// height statistics, in slot `slot`'s descriptors), after a barrier that waits for earlier frames' reads of
+// the images; records nothing otherwise. The images are left in the fragment-sampled state.
 void updatePaperBake(const core::Device& device, PaperBake& bake, VkCommandBuffer cmd, uint32_t slot,
-                     const PaperBakeKey& key, VkImageView paperNormals, VkSampler sampler);
+                     const PaperBakeKey& key, const textures::TextureSet& textures);
 
 } // namespace charcoal::passes

@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 14> kFields{{
+const std::array<ParamField, 15> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -34,6 +34,8 @@ const std::array<ParamField, 14> kFields{{
      1024.0f, 0.5f, [](Params& p) { return &p.grainScale; }},
     {"grain-size", "coherent: grain wavelength on screen, in pixels of a 1080-line image", 1, 0.5f, 16.0f, 0.5f,
      [](Params& p) { return &p.grainSize; }, kAffectsCoherent},
+    {"tooth", "coherent: how much the paper's tooth decides where the ink lands, 0 to 1", 1, 0.0f, 1.0f, 0.1f,
+     [](Params& p) { return &p.tooth; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light", "direction towards the light in paper space (x right, y up, z out of the page)", 3, -1e3f,
@@ -47,11 +49,17 @@ const std::array<ParamField, 14> kFields{{
 }};
 
 constexpr const char* kGrainModels[] = {"coherent", "classic"};
+constexpr const char* kDebugViews[] = {"none",     "intensity", "enhanced", "grain",  "smudged",
+                                       "paper",    "paper-height", "coverage", "normal", "anchor"};
 
-const std::array<ParamChoice, 1> kChoices{{
+const std::array<ParamChoice, 2> kChoices{{
     {"grain", "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
      kGrainModels, [](const Params& p) { return uint32_t(p.grain); },
      [](Params& p, uint32_t value) { p.grain = GrainModel(value); }},
+    {"debug-view", "draw one stage instead of the drawing (docs/figures.md): intensity, enhanced, grain, smudged, "
+                   "paper, paper-height, coverage, normal, anchor",
+     kDebugViews, [](const Params& p) { return uint32_t(p.debugView); },
+     [](Params& p, uint32_t value) { p.debugView = DebugView(value); }},
 }};
 
 float length(const Vec3& v) {

@@ -14,6 +14,8 @@ static_assert(uint32_t(NormalEncoding::SignedXyz) == shader::kNormalSignedXyz &&
               uint32_t(NormalEncoding::UnormOctahedral) == shader::kNormalUnormOctahedral);
 static_assert(uint32_t(GrainModel::Coherent) == shader::kGrainCoherent &&
               uint32_t(GrainModel::Classic) == shader::kGrainClassic);
+static_assert(uint32_t(DebugView::None) == shader::kDebugNone && uint32_t(DebugView::Anchor) == shader::kDebugAnchor &&
+              uint32_t(DebugView::PaperHeight) == shader::kDebugPaperHeight);
 static_assert(uint32_t(GrainAnchor::Uv) == shader::kAnchorUv &&
               uint32_t(GrainAnchor::Position) == shader::kAnchorPosition);
 static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
@@ -40,6 +42,7 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     values[shader::kSpecGrainModel] = uint32_t(key.grain);
     values[shader::kSpecAnchor] = uint32_t(layout.anchor);
     values[shader::kSpecPositionRef] = channelRef(layout.position);
+    values[shader::kSpecDebugView] = uint32_t(key.debugView);
     std::array<VkSpecializationMapEntry, shader::kSpecCount> entries{};
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};

@@ -15,6 +15,7 @@ namespace charcoal::passes {
 struct PipelineKey {
     GBufferLayout layout;
     GrainModel grain = GrainModel::Coherent;
+    DebugView debugView = DebugView::None;
     friend bool operator==(const PipelineKey&, const PipelineKey&) = default;
 };
 

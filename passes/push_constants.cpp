@@ -50,8 +50,10 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     }
     CharcoalPushConstants pc{};
     pc.lightAmbient = glm::vec4(light, p.ambient);
-    pc.tone = glm::vec4(p.oversaturation, p.alpha, p.ratio, 0.0f);
-    pc.noise = glm::vec4(p.uScale, p.vScale, p.grainScale, 0.0f);
+    pc.tone = glm::vec4(p.oversaturation, p.alpha, p.ratio, p.tooth);
+    // The flat page's shade is the paper light's z: its inverse makes bare flat paper the paper colour.
+    const float flatShade = glm::normalize(toVec3(p.paperLight)).z;
+    pc.noise = glm::vec4(p.uScale, p.vScale, p.grainScale, 1.0f / flatShade);
     // grainSize is in pixels of a 1080-line image: it scales with the output, as the paper does.
     const float grainPixels = p.grainSize * float(frame.extent.height) / 1080.0f;
     const float texelPixels = grainPixels / kGrainTexels;

@@ -10,7 +10,8 @@ static_assert(sizeof(ToneCurvePushConstants) == 16);
 
 ToneCurve createToneCurve(const core::Device& device, uint32_t framesInFlight) {
     ToneCurve curve;
-    curve.bake = core::createBakedImage(device, {shader::kToneCurveSize, 1}, VK_FORMAT_R16G16_SFLOAT,
+    const VkFormat format = VK_FORMAT_R16G16_SFLOAT;
+    curve.bake = core::createBakedImage(device, {shader::kToneCurveSize, 1}, {&format, 1},
                                         tone_curve_frag_spirv,
                                         {0, sizeof(ToneCurvePushConstants), framesInFlight, false});
     return curve;

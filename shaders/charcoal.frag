@@ -15,6 +15,7 @@ layout(set = 0, binding = kBindingContrastNoise) uniform sampler2D contrastNoise
 layout(set = 0, binding = kBindingPaperShade) uniform sampler2D paperShade;
 layout(set = 0, binding = kBindingGrainNoise) uniform sampler2D grainNoise;
 layout(set = 0, binding = kBindingToneCurve) uniform sampler2D toneCurve;
+layout(set = 0, binding = kBindingPaperHeight) uniform sampler2D paperHeight;
 
 // The G-buffer layout and output encoding (ContextCreateInfo / GBufferLayout): every branch on them below
 // is decided when the pipeline is specialized.
@@ -29,6 +30,7 @@ layout(constant_id = kSpecLinearOutput) const uint kLinearOutput = 0u;
 layout(constant_id = kSpecGrainModel) const uint kGrainModel = kGrainCoherent;
 layout(constant_id = kSpecAnchor) const uint kAnchor = kAnchorUv;
 layout(constant_id = kSpecPositionRef) const uint kPositionRef = 8u;
+layout(constant_id = kSpecDebugView) const uint kDebugView = kDebugNone;
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 
@@ -81,6 +83,24 @@ float decodeCoverage(ivec2 pixel) {
     return (kCoverageSource == kCoverageDepthReversed ? depth > 0.0 : depth < 1.0) ? 1.0 : 0.0;
 }
 
+// One stage of the drawing, as grey (or the normal and the anchor in colour), for docs/figures.md and for
+// checking a G-buffer's inputs. The tone stages are white where nothing is covered, as on the page.
+vec3 debugColor(float coverage, float intensity, float enhanced, float grain, float smudged, float paper,
+                ivec2 pixel, vec2 surfaceUv) {
+    bool covered = coverage > 0.0;
+    switch (kDebugView) {
+    case kDebugIntensity: return vec3(covered ? mix(1.0, intensity, coverage) : 1.0);
+    case kDebugEnhanced: return vec3(covered ? mix(1.0, enhanced, coverage) : 1.0);
+    case kDebugGrain: return vec3(covered ? mix(1.0, grain, coverage) : 1.0);
+    case kDebugSmudged: return vec3(covered ? mix(1.0, smudged, coverage) : 1.0);
+    case kDebugPaper: return vec3(paper);
+    case kDebugPaperHeight: return vec3(clamp(0.5 + texelFetch(paperHeight, pixel, 0).r / 6.0, 0.0, 1.0));
+    case kDebugCoverage: return vec3(coverage);
+    case kDebugNormal: return covered ? decodeNormal(pixel) * 0.5 + 0.5 : vec3(0.0);
+    default: return covered ? vec3(fract(surfaceUv), 0.0) : vec3(0.0);
+    }
+}
+
 // CHARCOAL_BENCH_WITHOUT_* (defined only in bench/bench_pass.cpp's ablation variants, never in the library)
 // replace one stage by a cheap stand-in, so the benchmark can tell what each stage costs.
 
@@ -106,8 +126,8 @@ void main() {
     float enhanced = pow(intensity, pc.tone.y);
     // 3-4. The grain tone at the enhanced intensity (grain_classic.glsl, grain_coherent.glsl).
     float grain = kGrainModel == kGrainClassic  ? classicGrain(surfaceUv, enhanced)
-                  : kAnchor == kAnchorPosition ? coherentGrainOnPosition(surfacePosition, enhanced, coverage)
-                                               : coherentGrain(surfaceUv, enhanced, coverage);
+                  : kAnchor == kAnchorPosition ? coherentGrainOnPosition(surfacePosition, enhanced, coverage, pixel)
+                                               : coherentGrain(surfaceUv, enhanced, coverage, pixel);
     // 5. Smudge between the sharp enhanced intensity and the grain.
     float smudged = mix(enhanced, grain, pc.tone.z);
     // 6. Paper: the screen-space bump, baked per extent and paper setting (shaders/paper_bake.frag).
@@ -116,10 +136,15 @@ void main() {
 #else
     float paper = texelFetch(paperShade, pixel, 0).r;
 #endif
+    // The coherent model draws bare flat paper in exactly the paper colour, the relief around it (the
+    // article's bump leaves even a flat page at the light's z, 243/255 by default).
+    if (kGrainModel == kGrainCoherent) paper *= pc.noise.w;
 
     // A select, not only the mix: garbage (even NaN) under zero coverage must not reach the picture.
     float tone = (coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0) * paper;
-    vec3 color = mix(pc.inkColor.rgb, pc.paperColor.rgb, tone);
+    vec3 color = kDebugView == kDebugNone ? mix(pc.inkColor.rgb, pc.paperColor.rgb, tone)
+                                          : debugColor(coverage, intensity, enhanced, grain, smudged, paper, pixel,
+                                                       surfaceUv);
     // The tone is display-referred; a linear target gets its decode so it displays the same.
 #ifndef CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE
     if (kLinearOutput != 0u) color = srgbToLinear(color);

@@ -64,8 +64,17 @@ float octaveField(vec2 p, Octaves o) {
     return (w0 * gaussianField(q0, c0) + w1 * gaussianField(q1, c1)) * inversesqrt(w0 * w0 + w1 * w1);
 }
 
-// Paper (1) or ink (1 - depth) for the field's value g at the enhanced tone.
-float grainOfField(float g, float enhanced) {
+// Paper (1) or ink (1 - depth) for the field's value g at the enhanced tone. The paper's tooth takes part
+// in where the ink lands: charcoal catches on the ridges of the page first and fills its valleys as the
+// tone darkens (Sousa and Buchanan's graphite on paper; Curtis's paper height), so the threshold field is
+// the surface's grain and the page's height (in standard deviations, ridges lower so they ink first)
+// blended variance-preserving by the tooth.
+float grainOfField(float g, float enhanced, ivec2 pixel) {
+    float tooth = pc.tone.w;
+    if (tooth > 0.0) {
+        float ridge = texelFetch(paperHeight, pixel, 0).r;
+        g = ((1.0 - tooth) * g - tooth * ridge) * inversesqrt((1.0 - tooth) * (1.0 - tooth) + tooth * tooth);
+    }
 #ifdef CHARCOAL_BENCH_WITHOUT_TONE_CURVE
     vec2 curve = vec2(enhanced * 4.0 - 2.0, 1.0 - enhanced);
 #else
@@ -78,7 +87,7 @@ float grainOfField(float g, float enhanced) {
 }
 
 // The grain anchored on the surface UV.
-float coherentGrain(vec2 surfaceUv, float enhanced, float coverage) {
+float coherentGrain(vec2 surfaceUv, float enhanced, float coverage, ivec2 pixel) {
 #ifdef CHARCOAL_BENCH_WITHOUT_GRAIN_NOISE
     float g = fract(surfaceUv.x * 61.0 + surfaceUv.y * 37.0) * 4.0 - 2.0;
 #else
@@ -86,13 +95,13 @@ float coherentGrain(vec2 surfaceUv, float enhanced, float coverage) {
     vec2 dx = dFdxFine(p), dy = dFdyFine(p);
     float g = octaveField(p, octavesFor(squaredFootprint(dot(dx, dx), dot(dy, dy), coverage)));
 #endif
-    return grainOfField(g, enhanced);
+    return grainOfField(g, enhanced, pixel);
 }
 
 // The grain anchored on a surface position, triplanar: the field on the three axis planes, weighted by the
 // position's own geometric normal (so no normal, and no space for it, is needed), blended with the weights
 // renormalised to unit variance as the octaves are. Planes of negligible weight are not sampled.
-float coherentGrainOnPosition(vec3 position, float enhanced, float coverage) {
+float coherentGrainOnPosition(vec3 position, float enhanced, float coverage, ivec2 pixel) {
     vec3 p = position * pc.grain.x; // grain-noise texels
     vec3 dx = dFdxFine(p), dy = dFdyFine(p);
     Octaves o = octavesFor(squaredFootprint(dot(dx, dx), dot(dy, dy), coverage));
@@ -107,5 +116,5 @@ float coherentGrainOnPosition(vec3 position, float enhanced, float coverage) {
     if (w.y > 0.01) g += w.y * octaveField(p.zx, o);
     if (w.z > 0.01) g += w.z * octaveField(p.xy, o);
     g *= inversesqrt(dot(w, w));
-    return grainOfField(g, enhanced);
+    return grainOfField(g, enhanced, pixel);
 }

@@ -9,6 +9,7 @@ layout(set = 0, binding = kPaperBindingNormals) uniform sampler2D paperNormals;
 layout(push_constant) uniform Push { PaperPushConstants pc; };
 
 layout(location = 0) out float outPaper;
+layout(location = 1) out float outHeight;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -18,7 +19,10 @@ void main() {
     // across silhouettes: the model is drawn on the paper, not wrapped in it.
     vec2 screenUv = (vec2(pixel) + 0.5) / extent;
     vec2 paperUv = vec2(screenUv.x * extent.x / extent.y, screenUv.y) * pc.frame.x;
-    vec3 paperNormal = texture(paperNormals, paperUv).xyz * 2.0 - 1.0;
+    vec4 texel = texture(paperNormals, paperUv);
+    vec3 paperNormal = texel.xyz * 2.0 - 1.0;
     paperNormal = normalize(vec3(paperNormal.xy * pc.light.w, max(paperNormal.z, 1e-3)));
     outPaper = clamp(dot(pc.light.xyz, paperNormal), 0.0, 1.0);
+    // The paper's tooth for the coherent grain: its height in standard deviations around its mean.
+    outHeight = (texel.a - pc.height.x) * pc.height.y;
 }

@@ -344,6 +344,18 @@ TextureImage makePaperNormalMap(uint32_t seed, uint32_t size) {
     return image;
 }
 
+HeightStatistics paperHeightStatistics(const TextureImage& paper) {
+    // Integer sums: the same statistics on every platform, whatever the order of the float maths.
+    const std::vector<uint8_t>& rgba = paper.levels.at(0).rgba;
+    uint64_t sum = 0, squares = 0;
+    const uint64_t count = rgba.size() / 4;
+    for (size_t i = 3; i < rgba.size(); i += 4)
+        sum += rgba[i], squares += uint64_t(rgba[i]) * rgba[i];
+    const double mean = double(sum) / double(count);
+    const double variance = double(squares) / double(count) - mean * mean;
+    return {float(mean / 255.0), float(std::sqrt(std::max(variance, 1.0)) / 255.0)};
+}
+
 void buildMipChain(TextureImage& image) {
     if (image.levels.empty()) throw std::invalid_argument("buildMipChain: image has no level 0");
     const MipLevel& base = image.levels[0];

@@ -55,6 +55,13 @@ TextureImage makeContrastEnhancedNoise(uint32_t seed, float alpha, uint32_t size
 // from near the viewer is near-white with visible grain. size: power of two in [4, 4096].
 TextureImage makePaperNormalMap(uint32_t seed, uint32_t size = kPaperSize);
 
+// The mean and standard deviation of the height (alpha, in [0, 1]) of a paper map's full-resolution level.
+struct HeightStatistics {
+    float mean = 0.5f;
+    float deviation = 0.1f;
+};
+HeightStatistics paperHeightStatistics(const TextureImage& paper);
+
 // Fills levels[1..] from levels[0] by 2x2 box filtering with rounding ((a + b + c + d + 2) / 4), down to
 // 1x1; a side that already reached 1 stays 1 and the filter becomes 2x1. Replaces any existing levels[1..].
 // levels[0] must exist with power-of-two width and height and width * height * 4 bytes, else throws

@@ -145,6 +145,7 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
     }
     core::flushBuffer(device, staging);
     core::pipelineBarrier(device, cmd, toSampled);
+    if (seedStale) set.paperHeight = paperHeightStatistics(*texels.paperNormals);
     set.seed = seed;
     set.alpha = alpha;
 }

@@ -36,6 +36,21 @@ enum class GrainModel : uint32_t {
     Classic,  // the article's exactly: random offsets into the rows of the contrast-enhanced noise
 };
 
+// The picture record() draws: the drawing, or one of its stages (docs/figures.md). The stages show what the
+// article's figures show, and let an integrator check the G-buffer it hands over.
+enum class DebugView : uint32_t {
+    None,        // the charcoal drawing
+    Intensity,   // (ambient + Lambert) * oversaturation, saturated: the article's figure 2.10.1
+    Enhanced,    // the contrast-enhanced intensity: figure 2.10.2
+    Grain,       // the grain tone alone: figure 2.10.5, "index-textured"
+    Smudged,     // the smudge of intensity and grain, before the paper: figure 2.10.7
+    Paper,       // the paper's shade
+    PaperHeight, // the paper's height, where the coherent grain's ink catches first
+    Coverage,    // the G-buffer's coverage
+    Normal,      // the decoded unit normal, n * 0.5 + 0.5
+    Anchor,      // the grain's anchor: fract of the UV (of the position's x and y)
+};
+
 struct Params {
     // Direction towards the light, in the space of the G-buffer's normals (world space for our raster pass).
     // Any non-zero length; normalized by the pass. Used when the G-buffer carries no intensity.
@@ -65,6 +80,11 @@ struct Params {
     // Coherent: the grain's wavelength on screen (its dominant spacing), in pixels of a 1080-line image; it
     // scales with the output's height, as the paper does. Range [0.5, 16].
     float grainSize = 3.5f;
+    // Coherent: how much the paper's tooth decides where the ink lands, 0 (the surface's grain alone) to 1
+    // (the page's height alone): charcoal catches on the ridges first. Range [0, 1].
+    float tooth = 0.45f;
+    // What to draw: the drawing, or one of its stages.
+    DebugView debugView = DebugView::None;
     // How many times the paper texture repeats over the image height (square tiles): the size of the paper
     // grain relative to the picture, independent of the output resolution. Range [0.05, 64].
     float paperScale = 1.5f;

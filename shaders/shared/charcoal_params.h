@@ -25,7 +25,8 @@ CHARCOAL_SHARED_CONST kBindingContrastNoise = 6; // contrast-enhanced noise, u r
 CHARCOAL_SHARED_CONST kBindingPaperShade = 7;    // the baked paper term, one texel per pixel (texelFetch)
 CHARCOAL_SHARED_CONST kBindingGrainNoise = 8;    // the coherent grain's Gaussian fields, repeat, bilinear, level 0
 CHARCOAL_SHARED_CONST kBindingToneCurve = 9;     // the coherent grain's thresholds and depths by tone, bilinear
-CHARCOAL_SHARED_CONST kBindingCount = 10;
+CHARCOAL_SHARED_CONST kBindingPaperHeight = 10;  // the baked paper height, in standard deviations (texelFetch)
+CHARCOAL_SHARED_CONST kBindingCount = 11;
 
 // Specialization constants: the G-buffer layout and the output encoding, fixed per pipeline so the shader
 // has no per-pixel branch on them (a CPU rasterizer runs every side of a branch under masks). One pipeline
@@ -41,7 +42,20 @@ CHARCOAL_SHARED_CONST kSpecLinearOutput = 7;   // 1: the target stores linear va
 CHARCOAL_SHARED_CONST kSpecGrainModel = 8;     // kGrain* below (charcoal::GrainModel order)
 CHARCOAL_SHARED_CONST kSpecAnchor = 9;         // kAnchor* below (charcoal::GrainAnchor order)
 CHARCOAL_SHARED_CONST kSpecPositionRef = 10;
-CHARCOAL_SHARED_CONST kSpecCount = 11;
+CHARCOAL_SHARED_CONST kSpecDebugView = 11;     // kDebug* below (charcoal::DebugView order)
+CHARCOAL_SHARED_CONST kSpecCount = 12;
+
+// Values of kSpecDebugView: the drawing, or one of its intermediate stages as grey (docs/figures.md).
+CHARCOAL_SHARED_CONST kDebugNone = 0u;
+CHARCOAL_SHARED_CONST kDebugIntensity = 1u;   // (ambient + Lambert) * oversaturation, saturated
+CHARCOAL_SHARED_CONST kDebugEnhanced = 2u;    // its contrast enhancement x^alpha
+CHARCOAL_SHARED_CONST kDebugGrain = 3u;       // the grain tone alone
+CHARCOAL_SHARED_CONST kDebugSmudged = 4u;     // the smudge of the two, before the paper
+CHARCOAL_SHARED_CONST kDebugPaper = 5u;       // the paper's shade
+CHARCOAL_SHARED_CONST kDebugPaperHeight = 6u; // the paper's height: 0.5 + height / 6 standard deviations
+CHARCOAL_SHARED_CONST kDebugCoverage = 7u;
+CHARCOAL_SHARED_CONST kDebugNormal = 8u;      // the decoded unit normal, n * 0.5 + 0.5
+CHARCOAL_SHARED_CONST kDebugAnchor = 9u;      // the grain's anchor: fract of the UV (or the position's x, y)
 
 // Values of kSpecAnchor.
 CHARCOAL_SHARED_CONST kAnchorUv = 0u;
@@ -71,8 +85,9 @@ CHARCOAL_SHARED_CONST kChannelsPerImage = 4u;
 
 struct CharcoalPushConstants {
     vec4 lightAmbient; // xyz: unit direction towards the light, in the normals' space; w: ambient
-    vec4 tone;         // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: unused
-    vec4 noise;        // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: unused
+    vec4 tone;         // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: tooth (coherent)
+    vec4 noise;        // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: 1 / the flat paper's
+                       // shade (coherent: bare flat paper is exactly the paper colour)
     vec4 grain;        // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
                        // texel, z the octaves' limit either way, w 1 / the grain noise's size
     vec4 inkColor;     // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused

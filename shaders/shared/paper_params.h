@@ -1,6 +1,7 @@
 // The paper pass's parameter block and bindings (shaders/paper_bake.frag, passes/paper_bake.cpp): the paper
 // term of the charcoal pass depends only on the pixel and the paper parameters, so it is computed once per
-// extent and paper setting into an image the charcoal pass reads one texel of per pixel.
+// extent and paper setting into images the charcoal pass reads one texel of per pixel: the shade (R32F) and
+// the paper's height there in standard deviations (R16F), where the coherent grain's ink catches first.
 #ifndef CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
 
@@ -19,7 +20,8 @@ CHARCOAL_SHARED_CONST kPaperBindingCount = 1;
 
 struct PaperPushConstants {
     vec4 light;  // xyz: unit direction towards the light in paper space (z out of the page); w: relief
-    vec4 frame; // x: paper tiles over the image height, y: render width, z: render height, w: unused
+    vec4 frame;  // x: paper tiles over the image height, y: render width, z: render height, w: unused
+    vec4 height; // the paper's height (alpha) in the normal map: x its mean, y 1 / its standard deviation
 };
 
 #ifdef __cplusplus
