@@ -39,7 +39,7 @@ const std::array<ParamField, 15> kFields{{
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light", "direction towards the light in paper space (x right, y up, z out of the page)", 3, -1e3f,
-     1e3f, 0.15f, [](Params& p) { return &p.paperLight.x; }},
+     1e3f, 0.4f, [](Params& p) { return &p.paperLight.x; }},
     {"paper-relief", "height of the paper's relief: 0 flat page, 1 as generated", 1, 0.0f, 4.0f, 0.2f,
      [](Params& p) { return &p.paperRelief; }},
     {"ink-color", "display-referred sRGB colour of full charcoal", 3, 0.0f, 1.0f, 0.05f,

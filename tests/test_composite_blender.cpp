@@ -85,8 +85,7 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
     r = composite({input.string(), "-o", (dir / "flat.png").string(), "--paper-relief", "0"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     io::ImageRgba8 flat = io::readPng(dir / "flat.png");
-    const Vec3 l = Params{}.paperLight;
-    const int expected = int(std::lround(l.z / std::sqrt(l.x * l.x + l.y * l.y + l.z * l.z) * 255.0f));
+    const int expected = 255; // the coherent default draws bare flat paper in the paper colour
     size_t wrong = 0;
     for (size_t p = 0; p < alpha.size(); ++p)
         if (alpha[p] == 0 && std::abs(int(flat.pixels[p * 4]) - expected) > 1) ++wrong;

@@ -124,9 +124,11 @@ TEST_P(Look, BackgroundIsTheBarePaper) {
     Params params = base();
     params.paperRelief = 0.0f; // a flat page: every background pixel is exactly the lit paper tone
     Frame frame = render(params);
+    // The article's bump leaves a flat page at the paper light's z; the coherent model draws it in the paper
+    // colour itself (white).
     const Vec3& l = params.paperLight;
     float lz = l.z / std::sqrt(l.x * l.x + l.y * l.y + l.z * l.z);
-    int expected = int(std::lround(lz * 255.0f));
+    int expected = GetParam() == GrainModel::Classic ? int(std::lround(lz * 255.0f)) : 255;
     size_t background = 0;
     for (size_t p = 0; p < size_t(kSize) * kSize; ++p) {
         if (frame.gbuffer.normalCoverage[p * 4 + 3] > 0.0f) continue;
