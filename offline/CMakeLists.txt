@@ -12,7 +12,8 @@ target_link_libraries(charcoal_internal INTERFACE charcoal charcoal_settings glm
 add_library(charcoal_device STATIC device/headless_device.cpp)
 target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_DL_LIBS})
 
-add_library(charcoal_raster STATIC raster/camera.cpp raster/mesh.cpp raster/raster_pass.cpp)
+add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp raster/mesh.cpp raster/mesh_stream.cpp
+    raster/raster_pass.cpp raster/scene_import.cpp raster/smooth_normals.cpp)
 charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag)
 target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE assimp::assimp)
 

@@ -10,6 +10,7 @@ add_executable(charcoal_tests
     test_engine_frames.cpp
     test_engine_inputs.cpp
     test_cli_render.cpp
+    test_isolated_import.cpp
     test_mesh.cpp
     test_png.cpp
     test_look.cpp

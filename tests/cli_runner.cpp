@@ -2,17 +2,20 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace charcoal::testing {
 
-CliResult runCli(const std::vector<std::string>& args) {
+CliResult runCli(const std::vector<std::string>& args, const CliLimits& limits) {
     int outPipe[2], errPipe[2];
     if (pipe(outPipe) != 0 || pipe(errPipe) != 0) throw std::runtime_error("pipe failed");
     pid_t pid = fork();
@@ -23,6 +26,11 @@ CliResult runCli(const std::vector<std::string>& args) {
         dup2(outPipe[1], 1);
         dup2(errPipe[1], 2);
         close(outPipe[0]), close(errPipe[0]), close(outPipe[1]), close(errPipe[1]);
+        if (limits.maxFileBytes >= 0) {
+            signal(SIGXFSZ, SIG_IGN);
+            rlimit size{rlim_t(limits.maxFileBytes), rlim_t(limits.maxFileBytes)};
+            setrlimit(RLIMIT_FSIZE, &size);
+        }
         std::vector<char*> argv;
         std::string program = CHARCOAL_CLI_PATH;
         argv.push_back(program.data());
@@ -55,7 +63,11 @@ CliResult runCli(const std::vector<std::string>& args) {
         }
     }
     int status = 0;
-    waitpid(pid, &status, 0);
+    rusage usage{};
+    // wait4 gives this child's own peak, not the test process's or its other children's.
+    while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+    }
+    result.peakRssKb = usage.ru_maxrss;
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     return result;
 }

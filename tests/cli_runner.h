@@ -8,13 +8,20 @@
 namespace charcoal::testing {
 
 struct CliResult {
-    int exitCode = -1;
-    std::string out; // standard output
-    std::string err; // standard error
+    int exitCode = -1; // 128 + the signal when it was killed
+    std::string out;   // standard output
+    std::string err;   // standard error
+    long peakRssKb = 0; // the child's peak resident memory (getrusage ru_maxrss, KiB)
+};
+
+// Limits set in the child before it runs `charcoal`.
+struct CliLimits {
+    // RLIMIT_FSIZE with SIGXFSZ ignored: writes past it fail with EFBIG, as a full disk fails with ENOSPC.
+    long long maxFileBytes = -1;
 };
 
 // Runs `charcoal args...` (CHARCOAL_CLI_PATH, set by CMake) with an empty standard input.
-CliResult runCli(const std::vector<std::string>& args);
+CliResult runCli(const std::vector<std::string>& args, const CliLimits& limits = {});
 
 // A fresh empty directory under the system temp directory, removed by the destructor.
 class TempDir {

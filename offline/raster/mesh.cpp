@@ -1,11 +1,8 @@
 #include "offline/raster/mesh.h"
 
 #include "charcoal/error.h"
-
-#include <assimp/Importer.hpp>
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
+#include "offline/raster/isolated_import.h"
+#include "offline/raster/scene_import.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +10,6 @@
 #include <limits>
 #include <string>
 #include <system_error>
-
-#include <glm/gtc/matrix_inverse.hpp>
 
 namespace charcoal::raster {
 namespace {
@@ -37,133 +32,6 @@ void checkReadable(const std::filesystem::path& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) fail(path, "the file cannot be opened (permission denied?)");
     if (std::filesystem::file_size(path, error) == 0 && !error) fail(path, "the file is empty");
-}
-
-std::string assimpMessage(const Assimp::Importer& importer) {
-    const std::string message = importer.GetErrorString();
-    return message.empty() ? "no further detail" : message;
-}
-
-void checkFinitePositions(const std::filesystem::path& path, const aiScene& scene) {
-    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
-        const aiMesh& mesh = *scene.mMeshes[m];
-        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-            const aiVector3D& p = mesh.mVertices[v];
-            if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) continue;
-            fail(path, "vertex " + std::to_string(v) + " of mesh " + std::to_string(m) + " ('" +
-                           mesh.mName.C_Str() + "') has a non-finite position, expected finite coordinates");
-        }
-    }
-}
-
-const aiScene* importScene(Assimp::Importer& importer, const std::filesystem::path& path) {
-    // Points and lines are dropped: an OBJ with vertices and no faces would otherwise arrive as a huge point
-    // cloud, which a triangle rasterizer cannot draw.
-    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    // A file holding only a skeleton must report "no triangles", not render assimp's stand-in bone mesh.
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
-    // Collapsed triangles are removed (they have no normal), but tiny well-formed ones are kept: the area
-    // check would delete whole small-scale models.
-    importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
-    importer.SetPropertyBool(AI_CONFIG_PP_FD_CHECKAREA, false);
-    // Smooth across gentle curvature, keep the creases of boxy models.
-    importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
-    // Attributes we never use would otherwise keep identical vertices apart.
-    importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_COLORS |
-                                                            aiComponent_TANGENTS_AND_BITANGENTS |
-                                                            aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                                            aiComponent_LIGHTS | aiComponent_CAMERAS);
-    // Reading and post-processing are separate so the message can tell a file assimp cannot parse from one
-    // it parsed but that holds nothing a triangle rasterizer can draw.
-    const aiScene* scene = nullptr;
-    try {
-        scene = importer.ReadFile(path.string(), 0);
-    } catch (const std::exception& exception) {
-        fail(path, std::string("assimp failed: ") + exception.what());
-    }
-    if (!scene) fail(path, "corrupt or unsupported file (assimp: " + assimpMessage(importer) + ")");
-    // Checked before post-processing, which would silently delete a mesh with NaN positions.
-    checkFinitePositions(path, *scene);
-    const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType |
-                           aiProcess_FindDegenerates | aiProcess_FindInvalidData | aiProcess_RemoveComponent |
-                           aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices;
-    try {
-        scene = importer.ApplyPostProcessing(flags);
-    } catch (const std::exception& exception) {
-        fail(path, std::string("assimp failed: ") + exception.what());
-    }
-    if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode)
-        fail(path, "the file holds no usable triangles, expected a triangle mesh (assimp: " +
-                       assimpMessage(importer) + ")");
-    return scene;
-}
-
-bool everyMeshHasUvs(const aiScene& scene) {
-    bool any = false;
-    for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
-        const aiMesh& mesh = *scene.mMeshes[i];
-        if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-        if (!mesh.HasTextureCoords(0)) return false;
-        any = true;
-    }
-    return any;
-}
-
-glm::mat4 toGlm(const aiMatrix4x4& m) {
-    // aiMatrix4x4 is row-major (a1..a4 is the first row); glm is column-major.
-    return glm::mat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4, m.c4,
-                     m.d4);
-}
-
-// Appends one instance of an aiMesh, transformed, keeping only the vertices its triangles use.
-void appendMesh(const std::filesystem::path& path, const aiMesh& source, const glm::mat4& transform,
-                bool keepUvs, Mesh& mesh) {
-    constexpr uint32_t unused = std::numeric_limits<uint32_t>::max();
-    std::vector<uint32_t> remap(source.mNumVertices, unused);
-    const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(transform));
-    // A mirroring transform turns counter-clockwise triangles clockwise; swapping two corners restores it.
-    const bool mirrored = glm::determinant(glm::mat3(transform)) < 0;
-    for (unsigned f = 0; f < source.mNumFaces; ++f) {
-        const aiFace& face = source.mFaces[f];
-        if (face.mNumIndices != 3) continue;
-        uint32_t corners[3];
-        for (unsigned c = 0; c < 3; ++c) {
-            const unsigned index = face.mIndices[c];
-            if (remap[index] == unused) {
-                if (mesh.vertices.size() >= unused) fail(path, "more than 2^32 - 1 vertices");
-                const aiVector3D& p = source.mVertices[index];
-                Vertex vertex{};
-                vertex.position = glm::vec3(transform * glm::vec4(p.x, p.y, p.z, 1.0f));
-                if (!std::isfinite(vertex.position.x) || !std::isfinite(vertex.position.y) ||
-                    !std::isfinite(vertex.position.z))
-                    fail(path,
-                         "a vertex of mesh '" + std::string(source.mName.C_Str()) +
-                             "' leaves float range under its node transform, expected finite coordinates");
-                if (source.HasNormals()) {
-                    const aiVector3D& n = source.mNormals[index];
-                    vertex.normal = normalMatrix * glm::vec3(n.x, n.y, n.z);
-                }
-                if (keepUvs) {
-                    const aiVector3D& t = source.mTextureCoords[0][index];
-                    vertex.uv = glm::vec2(t.x, 1.0f - t.y); // OpenGL's bottom-up v to Vulkan's top-down
-                }
-                remap[index] = static_cast<uint32_t>(mesh.vertices.size());
-                mesh.vertices.push_back(vertex);
-            }
-            corners[c] = remap[index];
-        }
-        if (mirrored) std::swap(corners[1], corners[2]);
-        mesh.indices.insert(mesh.indices.end(), corners, corners + 3);
-    }
-}
-
-void appendNode(const std::filesystem::path& path, const aiScene& scene, const aiNode& node,
-                const glm::mat4& parent, bool keepUvs, Mesh& mesh) {
-    const glm::mat4 transform = parent * toGlm(node.mTransformation);
-    for (unsigned i = 0; i < node.mNumMeshes; ++i)
-        appendMesh(path, *scene.mMeshes[node.mMeshes[i]], transform, keepUvs, mesh);
-    for (unsigned i = 0; i < node.mNumChildren; ++i)
-        appendNode(path, scene, *node.mChildren[i], transform, keepUvs, mesh);
 }
 
 // Normals the file got wrong (zero, NaN, or lost to a singular transform) fall back to the area-weighted
@@ -262,18 +130,9 @@ void generateUvs(Mesh& mesh) {
     mesh.hasArtistUvs = false;
 }
 
-Mesh loadMesh(const std::filesystem::path& path, UpAxis up) {
+Mesh loadMesh(const std::filesystem::path& path, UpAxis up, const ImportLimits& limits) {
     checkReadable(path);
-    // (x, y, z) -> (x, z, -y): Z-up becomes Y-up, handedness kept, applied as the root node's parent.
-    const glm::mat4 root = up == UpAxis::Z ? glm::mat4(glm::vec4(1, 0, 0, 0), glm::vec4(0, 0, -1, 0),
-                                                       glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 0, 1))
-                                           : glm::mat4(1.0f);
-    Assimp::Importer importer;
-    const aiScene* scene = importScene(importer, path);
-
-    Mesh mesh;
-    mesh.hasArtistUvs = everyMeshHasUvs(*scene);
-    appendNode(path, *scene, *scene->mRootNode, root, mesh.hasArtistUvs, mesh);
+    Mesh mesh = importIsolated(path, [&] { return importScene(path, up); }, limits);
     if (mesh.indices.empty()) fail(path, "the file holds no triangles, expected a triangle mesh");
 
     repairNormals(mesh);

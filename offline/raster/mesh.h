@@ -4,6 +4,10 @@
 // transforms, and merges every mesh of the scene into one. Points and lines are dropped; normals the file
 // lacks are generated smooth (creases kept above 80 degrees); identical vertices are joined.
 //
+// Untrusted files: assimp runs in a child process with a time and a memory limit (isolated_import.h), so
+// a file that crashes or hangs the importer becomes an error naming the file, never a crash or a hang of
+// the tool; every step of the import is linear in the file's size (scene_import.h, smooth_normals.h).
+//
 // Texture coordinates. When every triangle mesh of the file has texture coordinates in channel 0 they are
 // kept and hasArtistUvs is true. Assimp hands them over in the OpenGL convention (v = 0 at the bottom of the
 // picture); we flip them, v' = 1 - v, so v = 0 is the top row of a texture uploaded top-down, as Vulkan
@@ -21,6 +25,7 @@
 // price of having no seam. The UV feeds a repeating noise texture, so values outside [0, 1] are intended.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -55,9 +60,16 @@ struct BoundingSphere {
 // Z-up (CAD, some FBX and PLY exports) are turned -90 degrees about X on load.
 enum class UpAxis { Y, Z };
 
+// The limits of one import (docs/robustness.md): past them the import is abandoned with an error.
+struct ImportLimits {
+    std::chrono::milliseconds timeout{10000}; // wall clock, and CPU time in the importer
+    uint64_t memoryBytes = 0; // the importer's address space; 0: 2 GiB + 16 bytes per byte of the file
+};
+
 // Reads the file at `path`. Throws charcoal::Error naming the file when it is missing, unreadable, corrupt
-// or of an unsupported format (with assimp's message), holds no triangle, or has a non-finite position.
-Mesh loadMesh(const std::filesystem::path& path, UpAxis up = UpAxis::Y);
+// or of an unsupported format (with assimp's message), holds no triangle, or has a non-finite position;
+// and when the importer crashed, did not finish within limits.timeout or ran out of memory.
+Mesh loadMesh(const std::filesystem::path& path, UpAxis up = UpAxis::Y, const ImportLimits& limits = {});
 
 // Overwrites every vertex's uv with the generated parameterisation above (boundsCenter and boundsRadius must
 // be set) and clears hasArtistUvs.
