@@ -115,3 +115,10 @@ add_test(NAME readme_library_example_compiles
     COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DINCLUDE=${PROJECT_SOURCE_DIR}/include
             -DCXX=${CMAKE_CXX_COMPILER} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme-snippet
             -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippet.cmake)
+
+# --- hostile inputs: crashes, hangs and memory from tiny files (docs/robustness.md) -------------------------
+add_test(NAME mesh_reproducers
+    COMMAND ${CMAKE_COMMAND} -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+            -DREPRODUCERS=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/reproducers
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesh-reproducers -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reproducers.cmake)
+set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
