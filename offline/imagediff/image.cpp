@@ -1,6 +1,7 @@
 #include "offline/imagediff/image.h"
 
 #include "charcoal/error.h"
+#include "offline/io/exr_channels.h"
 #include "offline/io/png.h"
 
 #include <ImfChannelList.h>
@@ -9,6 +10,7 @@
 #include <ImfInputFile.h>
 #include <png.h>
 
+#include <algorithm>
 #include <array>
 #include <csetjmp>
 #include <cstdio>
@@ -129,30 +131,69 @@ const char* pixelTypeName(Imf::PixelType type) {
     }
 }
 
-Image loadExr(const std::filesystem::path& path) {
+// R,G,B(,A) where present, else Y(,A), else every channel in file order.
+std::vector<std::string> defaultChannels(const std::vector<std::string>& names) {
+    auto has = [&](const char* name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+    std::vector<std::string> chosen;
+    if (has("R") && has("G") && has("B"))
+        chosen = {"R", "G", "B"};
+    else if (has("Y"))
+        chosen = {"Y"};
+    else
+        return names;
+    if (has("A")) chosen.push_back("A");
+    return chosen;
+}
+
+// Reads only the channels compared, and only after the header has been checked against the limits and the
+// chunk table found complete: a few kilobytes of header must not cost gigabytes.
+Image loadExr(const std::filesystem::path& path, const std::vector<std::string>& wanted) {
     try {
         Imf::InputFile file(path.c_str());
         const Imf::Header& header = file.header();
-        Imath::Box2i window = header.dataWindow();
+        const Imath::Box2i window = header.dataWindow();
+        const int64_t width = int64_t(window.max.x) - window.min.x + 1;
+        const int64_t height = int64_t(window.max.y) - window.min.y + 1;
+        if (width > io::kMaxExrSide || height > io::kMaxExrSide)
+            throw Error("EXR " + quoted(path) + ": data window " + std::to_string(width) + "x" +
+                        std::to_string(height) + " exceeds the limit of " + std::to_string(io::kMaxExrSide) +
+                        " pixels per side");
+        if (width <= 0 || height <= 0) throw Error(quoted(path) + " has no pixels");
+        if (!file.isComplete())
+            throw Error("cannot read EXR " + quoted(path) +
+                        ": pixel data is missing (a truncated file or an unfinished render)");
         Image image;
-        image.width = uint32_t(window.max.x - window.min.x + 1);
-        image.height = uint32_t(window.max.y - window.min.y + 1);
+        image.width = uint32_t(width);
+        image.height = uint32_t(height);
         image.encoding = Encoding::Linear;
+        std::vector<std::string> all;
         std::string types;
         for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
-            if (it.channel().xSampling != 1 || it.channel().ySampling != 1)
-                throw Error("EXR " + quoted(path) + ": channel " + it.name() +
-                            " is subsampled, which charcoal diff does not compare");
-            image.channels.push_back(it.name());
+            all.push_back(it.name());
             std::string type = pixelTypeName(it.channel().type);
             if (types.find(type) == std::string::npos) types += (types.empty() ? "" : "/") + type;
         }
         image.format = types + " EXR";
-        size_t count = image.channels.size();
-        image.pixels.assign(size_t(image.width) * image.height * count, 0.0f);
+        image.channels = wanted.empty() ? defaultChannels(all) : wanted;
+        for (const std::string& name : image.channels) {
+            const Imf::Channel* channel = header.channels().findChannel(name);
+            if (!channel)
+                throw Error(quoted(path) + " has no channel '" + name + "' (it has " + joined(all) + ")");
+            if (channel->xSampling != 1 || channel->ySampling != 1)
+                throw Error("EXR " + quoted(path) + ": channel " + name +
+                            " is subsampled, which charcoal diff does not compare");
+        }
+        const size_t count = image.channels.size();
+        const uint64_t bytes = uint64_t(width) * uint64_t(height) * count * sizeof(float);
+        if (bytes > kMaxImageBytes)
+            throw Error("EXR " + quoted(path) + ": comparing " + std::to_string(count) + " channels of " +
+                        std::to_string(width) + "x" + std::to_string(height) + " needs " +
+                        std::to_string(bytes >> 20) + " MiB, over the limit of " +
+                        std::to_string(kMaxImageBytes >> 20) + " MiB per image (choose fewer with --channels)");
+        image.pixels.assign(size_t(width) * size_t(height) * count, 0.0f);
         Imf::FrameBuffer frameBuffer;
-        size_t xStride = sizeof(float) * count;
-        size_t yStride = xStride * image.width;
+        const size_t xStride = sizeof(float) * count;
+        const size_t yStride = xStride * image.width;
         // The slice base points at pixel (0, 0) of the data window's coordinate system.
         char* base = reinterpret_cast<char*>(image.pixels.data()) - window.min.x * long(xStride) -
                      window.min.y * long(yStride);
@@ -167,19 +208,6 @@ Image loadExr(const std::filesystem::path& path) {
     } catch (const std::exception& e) {
         throw Error("cannot read EXR " + quoted(path) + ": " + e.what());
     }
-}
-
-std::vector<std::string> defaultChannels(const Image& image) {
-    std::vector<std::string> chosen;
-    bool rgb = image.channelIndex("R") >= 0 && image.channelIndex("G") >= 0 && image.channelIndex("B") >= 0;
-    if (rgb)
-        chosen = {"R", "G", "B"};
-    else if (image.channelIndex("Y") >= 0)
-        chosen = {"Y"};
-    else
-        return image.channels;
-    if (image.channelIndex("A") >= 0) chosen.push_back("A");
-    return chosen;
 }
 
 Image selectChannels(const Image& image, const std::vector<std::string>& names,
@@ -197,7 +225,11 @@ Image selectChannels(const Image& image, const std::vector<std::string>& names,
             same = same && sources[c] == int(c);
         if (same) return image;
     }
-    Image selected = image;
+    Image selected; // not a copy of `image`: its pixels would double the peak
+    selected.width = image.width;
+    selected.height = image.height;
+    selected.encoding = image.encoding;
+    selected.format = image.format;
     selected.channels = names;
     size_t pixelCount = size_t(image.width) * image.height;
     selected.pixels.resize(pixelCount * names.size());
@@ -220,9 +252,10 @@ Image loadImage(const std::filesystem::path& path, const std::vector<std::string
     FileType type = sniff(path);
     if (type == FileType::Unknown)
         throw Error("cannot read " + quoted(path) + ": it is neither a PNG nor an OpenEXR file");
-    Image image = type == FileType::Png ? loadPng(path) : loadExr(path);
+    if (type == FileType::Exr) return loadExr(path, channels);
+    Image image = loadPng(path);
     if (image.width == 0 || image.height == 0) throw Error(quoted(path) + " has no pixels");
-    return selectChannels(image, channels.empty() ? defaultChannels(image) : channels, path);
+    return selectChannels(image, channels.empty() ? defaultChannels(image.channels) : channels, path);
 }
 
 std::string sizeText(const Image& image) {

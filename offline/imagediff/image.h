@@ -35,11 +35,17 @@ struct Image {
     }
 };
 
+// The most one image may take once decoded (4 bytes per compared channel and pixel): 16384x16384 RGBA.
+// EXR sides are limited to io::kMaxExrSide, as in composite; PNGs to 2^28 pixels (io/png.h).
+inline constexpr uint64_t kMaxImageBytes = uint64_t(4) << 30;
+
 // Loads a .png or .exr (chosen by content, not extension). `channels` selects and orders channels by
 // name (EXR: any names, e.g. "ViewLayer.Combined.R"; PNG: R, G, B, A, or Y for gray). Empty: R, G, B, A
 // where present (else every channel of an EXR, in file order; gray PNGs give Y and A).
 // Throws charcoal::Error naming the file when it cannot be read, is neither PNG nor EXR, or lacks a
-// requested channel (listing the channels it has).
+// requested channel (listing the channels it has). An EXR is refused before its pixels are allocated when
+// its data window or the compared channels exceed the limits above, or its chunk table is incomplete; only
+// the compared channels are read.
 Image loadImage(const std::filesystem::path& path, const std::vector<std::string>& channels = {});
 
 // "1920x1080" and "R,G,B,A": how messages name an image's shape.

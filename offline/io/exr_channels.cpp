@@ -127,6 +127,11 @@ ExrFile::ExrFile(const std::filesystem::path& path, int threads) : path_(path) {
             throw Error("input " + quoted(path) + ": part " + std::to_string(part) + " data window " +
                         describeBox(data) + " exceeds the limit of " + std::to_string(kMaxExrDataSide) +
                         " pixels per side");
+        // Before anyone allocates for the pixels: a 131 KB header claiming 16384x16384 would otherwise
+        // cost gigabytes before the read finds nothing behind it.
+        if (!file_->partComplete(part))
+            throw Error("cannot read EXR " + quoted(path) + ", part " + std::to_string(part) +
+                        ": pixel data is missing (a truncated file or an unfinished render)");
         for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
             if (it.channel().xSampling != 1 || it.channel().ySampling != 1)
                 throw Error("input " + quoted(path) + ": channel '" + it.name() + "' is subsampled (" +

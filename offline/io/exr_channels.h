@@ -54,7 +54,8 @@ class ExrFile {
 public:
     // Opens the file and reads every part's header. Throws charcoal::Error naming the file when it does not
     // exist, is not an OpenEXR file (no magic number), has a damaged or truncated header, an empty or
-    // oversized data window, a display window above kMaxExrSide a side, a deep part, or a subsampled channel.
+    // oversized data window, a display window above kMaxExrSide a side, a deep part, a subsampled channel,
+    // or a part whose chunk table is incomplete (pixel data missing): all before any pixel memory exists.
     ExrFile(const std::filesystem::path& path, int threads);
     ~ExrFile();
     ExrFile(ExrFile&&) noexcept;
