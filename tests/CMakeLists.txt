@@ -32,7 +32,8 @@ add_executable(charcoal_composite_tests
     test_exr_inputs.cpp
     test_exr_profiles.cpp
     test_frame_sequence.cpp
-    test_hostile_headers.cpp)
+    test_hostile_headers.cpp
+    test_no_data_loss.cpp)
 target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gtest GTest::gtest_main)
 # tests/data holds files written by other programs (tests/data/blender: a Cycles multilayer render).
 target_compile_definitions(charcoal_composite_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"

@@ -184,5 +184,36 @@ TEST_F(AtomicFileTest, CheckOutputWritableNamesAReadOnlyDirectory) {
     EXPECT_NE(message.find("'" + locked.string() + "'"), std::string::npos) << message;
 }
 
+TEST_F(AtomicFileTest, SameFileSeesThroughEverySpelling) {
+    writeText(directory / "in.png", "input");
+    std::filesystem::create_directory(directory / "sub");
+    std::filesystem::create_symlink(directory / "in.png", directory / "link.png");
+    std::filesystem::create_hard_link(directory / "in.png", directory / "hard.png");
+    EXPECT_TRUE(sameFile(directory / "in.png", directory / "sub" / ".." / "in.png"));
+    EXPECT_TRUE(sameFile(directory / "in.png", directory / "link.png"));
+    EXPECT_TRUE(sameFile(directory / "in.png", directory / "hard.png"));
+    EXPECT_TRUE(sameFile(directory / "new.png", directory / "sub" / ".." / "new.png")); // neither exists
+    EXPECT_FALSE(sameFile(directory / "in.png", directory / "new.png"));
+    const std::string message = errorOf([&] { checkNotAnInput(directory / "link.png", {directory / "in.png"}); });
+    EXPECT_NE(message.find("would overwrite its own input '" + (directory / "in.png").string() + "'"),
+              std::string::npos)
+        << message;
+    EXPECT_NO_THROW(checkNotAnInput(directory / "out.png", {directory / "in.png"}));
+}
+
+TEST_F(AtomicFileTest, AllOrNothingLeavesNoneWhenTheLastWriteFails) {
+    writeText(directory / "b.txt", "old b");
+    const std::string message = errorOf([&] {
+        writeAllAtomically({{directory / "a.txt", [](const std::filesystem::path& temp) { writeText(temp, "a"); }},
+                            {directory / "b.txt", [](const std::filesystem::path& temp) { writeText(temp, "b"); }},
+                            {directory / "c.txt", [](const std::filesystem::path& temp) {
+                                 throw Error("cannot write '" + temp.string() + "': No space left on device");
+                             }}});
+    });
+    EXPECT_EQ(message, "cannot write '" + (directory / "c.txt").string() + "': No space left on device");
+    EXPECT_EQ(entries(), std::vector<std::string>{"b.txt"});
+    EXPECT_EQ(contentsOf(directory / "b.txt"), "old b");
+}
+
 } // namespace
 } // namespace charcoal::io

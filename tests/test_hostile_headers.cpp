@@ -21,6 +21,14 @@ bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }
 
+// 'PATH' as messages quote it (appended: GCC 12 warns falsely, -Wrestrict, on "'" + s + "'").
+std::string quoted(const std::filesystem::path& path) {
+    std::string text = "'";
+    text += path.string();
+    text += "'";
+    return text;
+}
+
 // Prints the figure too: docs/robustness.md quotes it.
 void expectPeakBelow(const CliResult& r, long limitKb) {
     std::printf("peak RSS %ld MiB (limit %ld MiB)\n", r.peakRssKb / 1024, limitKb / 1024);
@@ -62,7 +70,7 @@ TEST_F(HostileHeaders, HeaderOnly16kExrIntoComposite) {
     EXPECT_LT(std::filesystem::file_size(dir / "h.exr"), 140u * 1024);
     CliResult r = runCli({"composite", (dir / "h.exr").string(), "-o", (dir / "out.png").string()});
     EXPECT_EQ(r.exitCode, 1) << r.err;
-    EXPECT_TRUE(contains(r.err, "'" + (dir / "h.exr").string() + "'")) << r.err;
+    EXPECT_TRUE(contains(r.err, quoted(dir / "h.exr"))) << r.err;
     EXPECT_TRUE(contains(r.err, "pixel data is missing")) << r.err;
     expectPeakBelow(r, kPeakLimitKb);
     expectNoOutput();
@@ -87,7 +95,7 @@ TEST_F(HostileHeaders, ThreeHundredChannel2kExrIntoDiff) {
     EXPECT_LT(std::filesystem::file_size(dir / "a.exr"), 32u * 1024);
     CliResult r = runCli({"diff", (dir / "a.exr").string(), (dir / "b.exr").string()});
     EXPECT_EQ(r.exitCode, 4) << r.err;
-    EXPECT_TRUE(contains(r.err, "'" + (dir / "a.exr").string() + "'")) << r.err;
+    EXPECT_TRUE(contains(r.err, quoted(dir / "a.exr"))) << r.err;
     EXPECT_TRUE(contains(r.err, "pixel data is missing")) << r.err;
     expectPeakBelow(r, kPeakLimitKb);
 }

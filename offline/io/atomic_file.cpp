@@ -3,10 +3,14 @@
 #include "charcoal/error.h"
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <memory>
+#include <set>
 #include <string>
 #include <system_error>
 
@@ -26,10 +30,39 @@ std::filesystem::path directoryOf(const std::filesystem::path& path) {
     return parent.empty() ? std::filesystem::path(".") : parent;
 }
 
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    if (from.empty()) return text;
+    for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+    return text;
+}
+
 void requireFileName(const std::filesystem::path& path) {
     const std::filesystem::path name = path.filename();
     if (name.empty() || name == "." || name == "..")
         throw Error("cannot write " + quoted(path) + ": it names a directory, expected a file path");
+}
+
+// ".NAME.tmp-": what every temporary of `path` starts with, the PID and a number follow. The name is cut to
+// stay under the 255-byte file-name limit however long the output's name is.
+std::string temporaryPrefix(const std::filesystem::path& path) {
+    std::string prefix = "."; // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s + "..."
+    prefix += path.filename().string().substr(0, 200);
+    prefix += ".tmp-";
+    return prefix;
+}
+
+// "PID-N" -> PID, or 0 when `rest` is not of that form.
+pid_t temporaryOwner(const std::string& rest) {
+    const size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || dash + 1 == rest.size() || dash > 9) return 0;
+    for (size_t i = 0; i < rest.size(); ++i)
+        if (i != dash && !std::isdigit(static_cast<unsigned char>(rest[i]))) return 0;
+    return pid_t(std::stol(rest.substr(0, dash)));
+}
+
+bool processGone(pid_t pid) {
+    return ::kill(pid, 0) != 0 && errno == ESRCH;
 }
 
 // Creates the temporary file exclusively, so two writers (or a stale file left by a crashed process whose
@@ -38,12 +71,10 @@ std::filesystem::path reserveTemporary(const std::filesystem::path& path) {
     // Process-wide on purpose: uniqueness must hold across every caller in the process, and an atomic
     // counter is the smallest state that guarantees it.
     static std::atomic<uint64_t> counter{0};
-    // Stay under the 255-byte file-name limit however long the output's name is.
-    const std::string name = path.filename().string().substr(0, 200);
     const std::filesystem::path directory = directoryOf(path);
     for (int attempt = 0; attempt < 100; ++attempt) {
         const std::filesystem::path temporary =
-            directory / ("." + name + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            directory / (temporaryPrefix(path) + std::to_string(::getpid()) + "-" + std::to_string(counter++));
         const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd >= 0) {
             ::close(fd);
@@ -143,21 +174,77 @@ void removeTemporariesOnSignal() {
 
 void writeAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tempPath)>& write) {
-    requireFileName(path);
-    const std::filesystem::path temporary = reserveTemporary(path);
-    PendingTemporary pending(temporary);
+    writeAllAtomically({{path, write}});
+}
+
+void writeAllAtomically(const std::vector<AtomicWrite>& writes) {
+    for (const AtomicWrite& w : writes)
+        requireFileName(w.path);
+    std::vector<std::filesystem::path> temporaries;
+    std::vector<std::unique_ptr<PendingTemporary>> pending;
+    size_t renamed = 0;
     try {
-        write(temporary);
-        syncFile(path, temporary);
-        if (std::rename(temporary.c_str(), path.c_str()) != 0)
-            throw Error("cannot write " + quoted(path) +
-                        ": renaming the temporary file over it failed: " + std::strerror(errno));
+        for (const AtomicWrite& w : writes) {
+            temporaries.push_back(reserveTemporary(w.path));
+            pending.push_back(std::make_unique<PendingTemporary>(temporaries.back()));
+            try {
+                w.write(temporaries.back());
+                syncFile(w.path, temporaries.back());
+            } catch (const Error& e) {
+                // The user asked for the final path: the hidden temporary means nothing to them.
+                throw Error(replaced(e.what(), temporaries.back().string(), w.path.string()));
+            }
+        }
+        // Every file is complete and synced before the first rename: a failure above leaves nothing.
+        for (; renamed < writes.size(); ++renamed)
+            if (std::rename(temporaries[renamed].c_str(), writes[renamed].path.c_str()) != 0)
+                throw Error("cannot write " + quoted(writes[renamed].path) +
+                            ": renaming the temporary file over it failed: " + std::strerror(errno));
     } catch (...) {
         std::error_code ignored;
-        std::filesystem::remove(temporary, ignored);
+        for (size_t i = renamed; i < temporaries.size(); ++i)
+            std::filesystem::remove(temporaries[i], ignored);
         throw;
     }
-    syncDirectory(directoryOf(path));
+    std::set<std::filesystem::path> directories;
+    for (const AtomicWrite& w : writes)
+        if (directories.insert(directoryOf(w.path)).second) syncDirectory(directoryOf(w.path));
+}
+
+size_t removeStaleTemporaries(const std::vector<std::filesystem::path>& outputs) {
+    // One listing per directory, not one per output: a sequence has thousands of outputs in one place.
+    std::map<std::filesystem::path, std::set<std::string>> prefixes;
+    for (const std::filesystem::path& output : outputs)
+        prefixes[directoryOf(output)].insert(temporaryPrefix(output));
+    size_t removed = 0;
+    for (const auto& [directory, wanted] : prefixes) {
+        std::error_code error;
+        for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
+            const std::string name = entry.path().filename().string();
+            const size_t mark = name.rfind(".tmp-");
+            if (name.empty() || name[0] != '.' || mark == std::string::npos) continue;
+            if (!wanted.contains(name.substr(0, mark + 5))) continue;
+            const pid_t owner = temporaryOwner(name.substr(mark + 5));
+            if (owner <= 0 || !processGone(owner)) continue;
+            std::error_code ignored;
+            if (std::filesystem::remove(entry.path(), ignored)) ++removed;
+        }
+    }
+    return removed;
+}
+
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+    std::error_code error, errorA, errorB;
+    if (std::filesystem::equivalent(a, b, error)) return true; // both exist
+    const std::filesystem::path canonicalA = std::filesystem::weakly_canonical(a, errorA);
+    const std::filesystem::path canonicalB = std::filesystem::weakly_canonical(b, errorB);
+    return !errorA && !errorB && canonicalA == canonicalB;
+}
+
+void checkNotAnInput(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs) {
+    for (const std::filesystem::path& input : inputs)
+        if (sameFile(output, input))
+            throw Error("output " + quoted(output) + " would overwrite its own input " + quoted(input));
 }
 
 void checkOutputWritable(const std::filesystem::path& path) {

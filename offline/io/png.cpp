@@ -21,12 +21,31 @@ namespace {
 // crosses.
 struct ErrorSink {
     char message[256] = "unknown libpng error";
+    int writeErrno = 0; // set when writing the file failed: the message then gives the system's reason
 };
 
 extern "C" void onPngError(png_structp png, png_const_charp message) {
     auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
     std::snprintf(sink->message, sizeof sink->message, "%s", message ? message : "unknown libpng error");
     png_longjmp(png, 1);
+}
+
+// Our own write callback instead of libpng's fwrite one, which reports only "Write Error": this one keeps
+// errno (ENOSPC, EFBIG, EIO) so the message can say why.
+struct WriteTarget {
+    std::FILE* file;
+    ErrorSink* sink;
+};
+
+extern "C" void onPngWrite(png_structp png, png_bytep data, size_t length) {
+    auto* target = static_cast<WriteTarget*>(png_get_io_ptr(png));
+    if (std::fwrite(data, 1, length, target->file) == length) return;
+    target->sink->writeErrno = errno ? errno : EIO;
+    png_error(png, "write failed");
+}
+
+extern "C" void onPngFlush(png_structp png) {
+    std::fflush(static_cast<WriteTarget*>(png_get_io_ptr(png))->file);
 }
 
 // Warnings (an unknown chunk, a bad gamma value) leave the image readable; silence keeps stdout clean.
@@ -171,14 +190,16 @@ template <typename Image> void write(const std::filesystem::path& path, const Im
     structs.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onPngError, onPngWarning);
     if (structs.png) structs.info = png_create_info_struct(structs.png);
     if (!structs.info) throw Error("cannot write image " + quoted(path) + ": libpng could not allocate");
-    png_init_io(structs.png, file.get());
+    WriteTarget target{file.get(), &sink};
+    png_set_write_fn(structs.png, &target, onPngWrite, onPngFlush);
 
     // libpng copies each row before transforming it, so handing it our const samples is safe.
     std::vector<png_bytep> rows(image.height);
     for (size_t y = 0; y < rows.size(); ++y)
         rows[y] = reinterpret_cast<png_bytep>(const_cast<Sample*>(image.pixels.data() + y * image.width * 4));
     if (!writeRows(structs.png, structs.info, image.width, image.height, bitDepth, rows.data()))
-        throw Error("cannot write image " + quoted(path) + ": libpng: " + sink.message);
+        throw Error("cannot write image " + quoted(path) + ": " +
+                    (sink.writeErrno ? std::string(std::strerror(sink.writeErrno)) : "libpng: " + std::string(sink.message)));
     // A full disk may only show when the buffered tail is flushed.
     if (std::fflush(file.get()) != 0 || std::ferror(file.get()))
         throw Error("cannot write image " + quoted(path) + ": " + std::strerror(errno));

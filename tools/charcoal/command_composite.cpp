@@ -5,6 +5,7 @@
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
 #include "charcoal/error.h"
+#include "offline/io/atomic_file.h"
 #include "tools/charcoal/sequence_options.h"
 
 #include <ImfThreading.h>
@@ -162,15 +163,6 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
                 " missing; nothing was written (--keep-going renders the others)");
 }
 
-// The same file however it is spelled: relative or absolute, through symlinks or hard links.
-bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
-    std::error_code error, errorA, errorB;
-    if (std::filesystem::equivalent(a, b, error)) return true; // both exist
-    std::filesystem::path canonicalA = std::filesystem::weakly_canonical(a, errorA);
-    std::filesystem::path canonicalB = std::filesystem::weakly_canonical(b, errorB);
-    return !errorA && !errorB && canonicalA == canonicalB;
-}
-
 int runComposite(const CompositeOptions& options) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
@@ -182,9 +174,7 @@ int runComposite(const CompositeOptions& options) {
     std::vector<PlannedFrame> plan =
         planOutputs(inputFrames(input, options.sequence.frames), output, options.sequence.skipExisting);
     for (const PlannedFrame& p : plan)
-        if (sameFile(input.path(p.frame), p.output))
-            throw Error("output '" + p.output.string() + "' would overwrite its own input '" +
-                        input.path(p.frame).string() + "'");
+        io::checkNotAnInput(p.output, {input.path(p.frame)});
     checkInputsExist(input, plan, options.sequence.keepGoing);
     Imf::setGlobalThreadCount(threads);
 

@@ -3,6 +3,7 @@
 
 #include "charcoal/error.h"
 #include "offline/imagediff/diff.h"
+#include "offline/io/atomic_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -107,6 +108,8 @@ int runDiff(const DiffCommandOptions& options) {
     if (options.failMean >= 0) diff.thresholds.failMean = options.failMean;
     if (!options.heatMap.empty()) diff.heatMap = options.heatMap;
     try {
+        // Before reading anything: `--diff golden.png` must never replace the golden with a heat map.
+        if (!options.heatMap.empty()) io::checkNotAnInput(options.heatMap, {options.actual, options.golden});
         imagediff::DiffReport result = imagediff::diffImages(diff);
         return report(options, int(result.verdict), {}, &result);
     } catch (const imagediff::ImagesNotComparable& e) {

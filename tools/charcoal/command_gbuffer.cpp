@@ -45,6 +45,8 @@ int runGBuffer(const GBufferOptions& options) {
     std::vector<int> frames =
         options.sequence.frames.empty() ? std::vector<int>{1} : frames::parseFrameList(options.sequence.frames);
     std::vector<PlannedFrame> plan = planOutputs(frames, output, options.sequence.skipExisting);
+    for (const PlannedFrame& p : plan)
+        io::checkNotAnInput(p.output, {options.model});
     std::string extension = std::filesystem::path(options.output).extension().string();
     if (extension != ".exr" && extension != ".EXR")
         throw Error("output '" + options.output + "' must be an .exr file (the charcoal G-buffer profile)");

@@ -51,6 +51,7 @@ int runRender(const RenderOptions& options) {
     std::filesystem::path output = options.output;
     OutputType type = outputType(output);
     io::checkOutputWritable(output);
+    io::checkNotAnInput(output, {options.model});
     VkExtent2D extent = parseSize("size", options.camera.size);
     if (std::string problem = validateParams(options.params); !problem.empty()) throw Error("--" + problem);
 

@@ -8,7 +8,6 @@
 
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
 
 namespace charcoal::tools {
 
@@ -22,6 +21,10 @@ struct TexturesOptions {
 };
 
 int runTextures(const TexturesOptions& options) {
+    // Checked as `render` checks it, so the message names the flag and its range, not a function.
+    Params params;
+    params.alpha = options.alpha;
+    if (std::string problem = validateParams(params); !problem.empty()) throw Error("--" + problem);
     std::filesystem::path directory = options.directory;
     if (!std::filesystem::exists(directory)) {
         // Create the leaf only: a missing parent is more likely a typo than a wish.
@@ -36,23 +39,25 @@ int runTextures(const TexturesOptions& options) {
         textures::TextureImage image;
     };
     std::vector<Named> outputs;
-    try {
-        outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
-        outputs.push_back(
-            {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
-        outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
-    } catch (const std::invalid_argument& e) {
-        throw Error(std::string("--") + e.what());
-    }
+    outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
+    outputs.push_back({"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
+    outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
+    // All three or none: a full disk on the last must not leave the first two behind.
+    std::vector<io::AtomicWrite> writes;
     for (Named& named : outputs) {
         std::filesystem::path path = directory / named.file;
         io::checkOutputWritable(path);
-        textures::MipLevel& top = named.image.levels.front();
-        io::writeAtomically(path, [&](const std::filesystem::path& temp) {
-            io::writePng(temp, {top.width, top.height, top.rgba});
-        });
-        if (!options.quiet) std::printf("wrote %s (%ux%u)\n", path.string().c_str(), top.width, top.height);
+        const textures::MipLevel& top = named.image.levels.front();
+        writes.push_back({path, [&top](const std::filesystem::path& temp) {
+                              io::writePng(temp, {top.width, top.height, top.rgba});
+                          }});
     }
+    io::writeAllAtomically(writes);
+    if (!options.quiet)
+        for (Named& named : outputs) {
+            const textures::MipLevel& top = named.image.levels.front();
+            std::printf("wrote %s (%ux%u)\n", (directory / named.file).string().c_str(), top.width, top.height);
+        }
     return kExitOk;
 }
 

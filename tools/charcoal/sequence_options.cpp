@@ -25,7 +25,7 @@ void addSequenceOptions(CLI::App& app, SequenceOptions& options) {
     app.add_flag(
            "--skip-existing", options.skipExisting,
            "leave frames whose output exists (outputs are atomic, so an existing one is complete): resumes "
-           "a partial run")
+           "a partial run, removing the .NAME.tmp-PID-N files a killed run left (when PID is gone)")
         ->group("Sequence");
     app.add_flag("--keep-going", options.keepGoing,
                  "continue past a failed frame; the exit status is still 1 when any frame failed")
@@ -70,6 +70,13 @@ std::vector<PlannedFrame> planOutputs(const std::vector<int>& frames, const fram
         p.skip = skipExisting && std::filesystem::exists(p.output, error) &&
                  std::filesystem::file_size(p.output, error) > 0 && !error;
         planned.push_back(p);
+    }
+    // A resume after a killed run: its temporaries (".NAME.tmp-PID-N") would otherwise stay for ever.
+    if (skipExisting) {
+        std::vector<std::filesystem::path> outputs;
+        for (const PlannedFrame& p : planned)
+            outputs.push_back(p.output);
+        io::removeStaleTemporaries(outputs);
     }
     return planned;
 }

@@ -38,7 +38,8 @@ struct PlannedFrame {
 };
 
 // The outputs of `frames` under the output pattern. Throws charcoal::Error when several frames would share
-// one output (no placeholder), or an output's directory does not exist or is not writable.
+// one output (no placeholder), or an output's directory does not exist or is not writable. With
+// skipExisting, also removes the stale temporaries of those outputs (io::removeStaleTemporaries).
 std::vector<PlannedFrame> planOutputs(const std::vector<int>& frames, const frames::FramePattern& output,
                                       bool skipExisting);
 

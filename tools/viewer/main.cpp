@@ -48,7 +48,10 @@ int runViewer(const ViewerOptions& options) {
     std::optional<ResizeRequest> resizeAt = parseResizeAt(options.resizeAt);
     if (std::string problem = validateParams(options.params); !problem.empty()) throw Error("--" + problem);
     if (options.frames && *options.frames == 0) throw Error("--frames 0: give at least one frame");
-    if (!options.screenshot.empty()) io::checkOutputWritable(options.screenshot);
+    if (!options.screenshot.empty()) {
+        io::checkOutputWritable(options.screenshot);
+        io::checkNotAnInput(options.screenshot, {options.model});
+    }
 
     PFN_vkGetInstanceProcAddr loader = offline::loadVulkanLoader();
     GlfwSession glfw(loader); // before the model: no display is the likelier failure, and it is instant
