@@ -11,6 +11,7 @@ option(CHARCOAL_BUILD_BENCHMARKS "Build the benchmarks (not run by ctest)" ${PRO
 option(CHARCOAL_INSTALL "Install the library, its headers, CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
 option(CHARCOAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(CHARCOAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CHARCOAL_FUZZ "Build the libFuzzer targets of fuzz/ (clang, with CHARCOAL_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -81,6 +82,9 @@ if(CHARCOAL_BUILD_TOOLS)
     find_package(glfw3 3.3 CONFIG QUIET)
     add_subdirectory(offline)
     add_subdirectory(tools)
+    if(CHARCOAL_FUZZ)
+        add_subdirectory(fuzz)
+    endif()
 endif()
 
 if(CHARCOAL_BUILD_BENCHMARKS AND CHARCOAL_BUILD_TOOLS)

@@ -12,6 +12,9 @@ packages=(
     libglm-dev libglfw3-dev libopenexr-dev libimath-dev libassimp-dev libcli11-dev libpng-dev libgtest-dev
     # test and demo assets and helpers: the Stanford bunny and friends, a display server, idiff, ImageMagick
     glmark2-data xvfb xauth openimageio-tools
+    # robustness (docs/robustness.md): clang and its libFuzzer/sanitizer runtimes for fuzz/ and the sanitizer
+    # build of .ci/run, clang-format for the format check, zzuf for scripts/zzuf-meshes.sh
+    clang libclang-rt-14-dev clang-format zzuf
 )
 
 missing=()

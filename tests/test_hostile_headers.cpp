@@ -1,6 +1,7 @@
 // Tiny files whose headers claim huge images: each is refused before its pixels are allocated, so the
 // command's peak memory stays far below what the header claims (docs/robustness.md).
 #include "cli_runner.h"
+#include "offline/io/png.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -112,6 +113,37 @@ TEST_F(HostileHeaders, HundredThousandSquaredHeaderIntoCompositeAndDiff) {
     EXPECT_FALSE(contains(diff.err, "bad_alloc")) << diff.err;
     expectPeakBelow(diff, kPeakLimitKb);
     expectNoOutput();
+}
+
+// PNG's CRC-32 (ISO 3309), for chunks the test rewrites.
+uint32_t crc32(const std::string& bytes) {
+    uint32_t crc = 0xffffffffu;
+    for (unsigned char byte : bytes) {
+        crc ^= byte;
+        for (int bit = 0; bit < 8; ++bit)
+            crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+void putBigEndian(std::string& bytes, size_t at, uint32_t value) {
+    for (int i = 0; i < 4; ++i)
+        bytes[at + size_t(i)] = char((value >> (24 - 8 * i)) & 0xff);
+}
+
+// A real 4x4 PNG whose IHDR now claims 16384x16384: 2 GiB of RGBA16 that its few bytes cannot hold.
+TEST_F(HostileHeaders, PngClaiming16kIntoDiff) {
+    io::writePng(dir / "small.png", {4, 4, std::vector<uint8_t>(64, 128)});
+    std::string bytes = readFile(dir / "small.png");
+    ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+    putBigEndian(bytes, 16, 16384);
+    putBigEndian(bytes, 20, 16384);
+    putBigEndian(bytes, 29, crc32(bytes.substr(12, 17)));
+    writeFile(dir / "big.png", bytes);
+    CliResult r = runCli({"diff", (dir / "big.png").string(), (dir / "small.png").string()});
+    EXPECT_EQ(r.exitCode, 4) << r.err;
+    EXPECT_TRUE(contains(r.err, "cannot hold the 16384x16384 image")) << r.err;
+    expectPeakBelow(r, kPeakLimitKb);
 }
 
 // A complete file of 303 channels: --channels reads one of them, not all 303.

@@ -80,7 +80,12 @@ struct Header {
     png_uint_32 width = 0, height = 0;
     size_t rowBytes = 0;
     int channels = 0, bitDepth = 0;
+    uint64_t storedBytes = 0; // the file's own rows before inflating: height * (1 + row bytes as stored)
 };
+
+// Deflate's best ratio: a stream of N bytes inflates to at most about 1032 N (258-byte matches coded in
+// two bits). A file smaller than its image over this cannot hold the image, whatever its header says.
+constexpr uint64_t kMaxDeflateRatio = 1032;
 
 // Reads the header and sets the transforms to RGBA at `bitDepth` (8 or 16) in host byte order.
 bool readHeader(png_structp png, png_infop info, int bitDepth, Header* header) {
@@ -88,6 +93,9 @@ bool readHeader(png_structp png, png_infop info, int bitDepth, Header* header) {
     png_set_sig_bytes(png, 8);
     png_set_user_limits(png, maxSide, maxSide);
     png_read_info(png, info);
+    const uint64_t storedRowBits = uint64_t(png_get_image_width(png, info)) * png_get_channels(png, info) *
+                                   png_get_bit_depth(png, info);
+    header->storedBytes = uint64_t(png_get_image_height(png, info)) * (1 + (storedRowBits + 7) / 8);
     png_set_expand(png); // palette to RGB, gray below 8 bits to 8, tRNS to alpha
     if (bitDepth == 8)
         png_set_scale_16(png);
@@ -158,6 +166,13 @@ template <typename Image, typename Sample> Image read(const std::filesystem::pat
     if (uint64_t(header.width) * header.height > maxPixels)
         throw Error("cannot read image " + quoted(path) + ": " + std::to_string(header.width) + "x" +
                     std::to_string(header.height) + " exceeds the limit of 2^28 pixels");
+    // Before the pixels are allocated: a 100-byte file claiming 16384x16384 must not cost 2 GiB.
+    std::error_code sizeError;
+    const uint64_t fileBytes = std::filesystem::file_size(path, sizeError);
+    if (!sizeError && header.storedBytes > fileBytes * kMaxDeflateRatio)
+        throw Error(quoted(path) + " is not a valid PNG: " + std::to_string(fileBytes) +
+                    " bytes cannot hold the " + std::to_string(header.width) + "x" +
+                    std::to_string(header.height) + " image its header claims (truncated?)");
 
     Image image;
     image.width = header.width;

@@ -114,7 +114,8 @@ Command addRenderCommand(CLI::App& root) {
         "linear RGBA. Outputs are written atomically: a failed run leaves no file and never touches an\n"
         "existing one.");
     app->add_option("model", options->model,
-                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads)")
+                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child process, "
+                    "at most 10 s)")
         ->required()
         ->option_text("MODEL");
     app->add_option("-o,--output", options->output, "output image, .png or .exr")
