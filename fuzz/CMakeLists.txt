@@ -19,9 +19,12 @@ target_link_options(charcoal_settings INTERFACE -fno-sanitize-recover=all)
 add_library(charcoal_fuzz_input STATIC input_file.cpp)
 target_link_libraries(charcoal_fuzz_input PUBLIC charcoal_settings)
 
-# charcoal_add_fuzzer(NAME LIBRARIES... SEEDS dirs...)
+# charcoal_add_fuzzer(NAME LIBRARIES libs... SEEDS dirs... MAX_LEN bytes [RUNS n: instead of CHARCOAL_FUZZ_RUNS])
 function(charcoal_add_fuzzer name)
-    cmake_parse_arguments(FUZZ "" "MAX_LEN" "LIBRARIES;SEEDS" ${ARGN})
+    cmake_parse_arguments(FUZZ "" "MAX_LEN;RUNS" "LIBRARIES;SEEDS" ${ARGN})
+    if(NOT FUZZ_RUNS)
+        set(FUZZ_RUNS ${CHARCOAL_FUZZ_RUNS})
+    endif()
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE charcoal_fuzz_input charcoal_settings ${FUZZ_LIBRARIES})
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -29,7 +32,7 @@ function(charcoal_add_fuzzer name)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
     add_test(NAME ${name}
         COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${name}> "-DSEEDS=${FUZZ_SEEDS}"
-                -DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} -DRUNS=${CHARCOAL_FUZZ_RUNS}
+                -DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} -DRUNS=${FUZZ_RUNS}
                 -DMAX_LEN=${FUZZ_MAX_LEN} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name}-run
                 -DSUPPRESSIONS=${PROJECT_SOURCE_DIR}/tests/lsan.supp
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
@@ -41,5 +44,6 @@ charcoal_add_fuzzer(fuzz_exr_gbuffer LIBRARIES charcoal_exr MAX_LEN 4096 SEEDS $
 charcoal_add_fuzzer(fuzz_diff_image LIBRARIES charcoal_imagediff MAX_LEN 4096 SEEDS ${seeds}/diff_image)
 charcoal_add_fuzzer(fuzz_frame_sequence LIBRARIES charcoal_frames MAX_LEN 256 SEEDS ${seeds}/frame_sequence)
 # Seeds: tests/data/meshes' spheres and small files of the other formats, each behind its selector byte.
-charcoal_add_fuzzer(fuzz_mesh_import LIBRARIES charcoal_raster MAX_LEN 16384 SEEDS ${seeds}/mesh_import)
+# Every execution forks the importer (36 ms measured under ASan): a quarter of the runs keeps ctest short.
+charcoal_add_fuzzer(fuzz_mesh_import LIBRARIES charcoal_raster MAX_LEN 16384 SEEDS ${seeds}/mesh_import RUNS 500)
 charcoal_add_fuzzer(fuzz_mesh_result LIBRARIES charcoal_raster MAX_LEN 4096 SEEDS ${seeds}/mesh_result)

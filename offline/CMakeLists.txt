@@ -17,8 +17,9 @@ add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp 
 charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag)
 target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE assimp::assimp)
 
-add_library(charcoal_io STATIC io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp io/exr_writer.cpp)
-target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE PNG::PNG)
+add_library(charcoal_io STATIC io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp io/exr_precheck.cpp
+    io/exr_writer.cpp)
+target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE OpenEXR::OpenEXRCore PNG::PNG)
 
 add_library(charcoal_render STATIC render/offline_renderer.cpp)
 target_link_libraries(charcoal_render PUBLIC charcoal_device charcoal_raster charcoal_io)

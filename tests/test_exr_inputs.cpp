@@ -96,5 +96,16 @@ TEST_F(ExrInputs, DisplayWindowOverTheLimit) {
         << message;
 }
 
+// Found by fuzz_exr_gbuffer (fuzz/regressions): a 532-byte file whose string attribute claims 1.8 GB, which
+// OpenEXR's C++ library allocated while reading the header. Refused by the core library's check first.
+TEST_F(ExrInputs, AttributeLargerThanTheFile) {
+    const std::filesystem::path path = std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / ".." / ".." / "fuzz" /
+                                       "regressions" / "fuzz_exr_gbuffer" / "string_attribute_1868693506_bytes.exr";
+    ASSERT_TRUE(std::filesystem::exists(path)) << path;
+    std::string message = openError(path);
+    EXPECT_NE(message.find("Invalid size 1868693505"), std::string::npos) << message;
+    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+}
+
 } // namespace
 } // namespace charcoal::testing

@@ -10,6 +10,17 @@
 namespace charcoal::frames {
 namespace {
 
+// Found by fuzz_frame_sequence (fuzz/regressions/fuzz_frame_sequence): "shot.##007#xr" wrote frame 1 as
+// "shot.01007..." and read it back as no frame at all, so a resume would redo it for ever.
+TEST(FrameSequence, PlaceholderFollowedByADigitOrPlaceholderIsRefused) {
+    for (const char* pattern : {"shot.##007#xr", "a.%04d1.exr", "b.####@.exr", "c.%02d%02d.exr"}) {
+        const std::string message = errorOf([&] { FramePattern{pattern}; });
+        EXPECT_NE(message.find("ambiguous"), std::string::npos) << pattern << ": " << message;
+    }
+    const FramePattern fine("shot.##_007.exr");
+    EXPECT_EQ(fine.match(fine.path(12).string()), 12);
+}
+
 TEST(FrameSequence, HashesPadOneDigitEach) {
     FramePattern p("renders/shot.####.exr");
     EXPECT_TRUE(p.hasPlaceholder());

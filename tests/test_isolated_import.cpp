@@ -73,8 +73,8 @@ TEST(IsolatedImport, ImporterErrorsPassThroughUnchanged) {
     EXPECT_EQ(message, "cannot read model 'model.ply': no faces");
 }
 
-#if !defined(__SANITIZE_ADDRESS__)
 TEST(IsolatedImport, MemoryLimitStopsAGreedyImporter) {
+    if (!importMemoryLimited()) GTEST_SKIP() << "no address-space limit under AddressSanitizer";
     const std::string message = errorOf([] {
         importIsolated(
             kModel,
@@ -86,7 +86,6 @@ TEST(IsolatedImport, MemoryLimitStopsAGreedyImporter) {
     });
     EXPECT_EQ(message, "cannot read model 'model.ply': the importer ran out of memory (its limit is 256 MiB)");
 }
-#endif
 
 // The parent's reader against streams the child never writes.
 StreamResult readBytes(const std::vector<char>& bytes) {

@@ -83,6 +83,17 @@ FramePattern::FramePattern(std::string text) : text_(std::move(text)) {
         }
     }
     segments_.push_back(literal);
+    // A frame number runs until the first non-digit: a digit or another placeholder right after one
+    // leaves no way to tell where it ends ("shot.##0#.exr" writes frame 12 as "shot.1201.exr", which
+    // reads back as frame 1201), so resuming and finding frames would miss files the pattern wrote.
+    for (size_t i = 1; i < segments_.size(); ++i) {
+        const std::string& next = segments_[i];
+        const bool last = i + 1 == segments_.size();
+        if ((!last && next.empty()) || (!next.empty() && std::isdigit(static_cast<unsigned char>(next[0]))))
+            throw Error("frame pattern '" + text_ + "': a frame placeholder is followed by " +
+                        (next.empty() ? "another placeholder" : "the digit '" + next.substr(0, 1) + "'") +
+                        ", so the frame number's end is ambiguous; put a separator such as '.' or '_' between");
+    }
 }
 
 std::filesystem::path FramePattern::path(int frame) const {

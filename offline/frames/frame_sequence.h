@@ -32,7 +32,8 @@ inline constexpr size_t kMaxFramesInList = 1000000;
 class FramePattern {
 public:
     // Parses the placeholders of `text`. Throws charcoal::Error naming the pattern when a printf conversion
-    // other than %d / %0Nd appears ("%s"), or padding exceeds 9 digits.
+    // other than %d / %0Nd appears ("%s"), padding exceeds 9 digits, or a placeholder is followed by a digit
+    // or by another placeholder (the frame number's end would be ambiguous).
     explicit FramePattern(std::string text);
 
     const std::string& text() const { return text_; }

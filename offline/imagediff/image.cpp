@@ -2,6 +2,7 @@
 
 #include "charcoal/error.h"
 #include "offline/io/exr_channels.h"
+#include "offline/io/exr_precheck.h"
 #include "offline/io/png.h"
 
 #include <ImfChannelList.h>
@@ -15,6 +16,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -148,20 +150,16 @@ std::vector<std::string> defaultChannels(const std::vector<std::string>& names) 
 // Reads only the channels compared, and only after the header has been checked against the limits and the
 // chunk table found complete: a few kilobytes of header must not cost gigabytes.
 Image loadExr(const std::filesystem::path& path, const std::vector<std::string>& wanted) {
+    // The compared image is the data window: limited as composite limits its output; the display window
+    // is never allocated here.
+    io::precheckExr(path, {std::numeric_limits<int32_t>::max(), io::kMaxExrSide});
     try {
         Imf::InputFile file(path.c_str());
         const Imf::Header& header = file.header();
         const Imath::Box2i window = header.dataWindow();
         const int64_t width = int64_t(window.max.x) - window.min.x + 1;
         const int64_t height = int64_t(window.max.y) - window.min.y + 1;
-        if (width > io::kMaxExrSide || height > io::kMaxExrSide)
-            throw Error("EXR " + quoted(path) + ": data window " + std::to_string(width) + "x" +
-                        std::to_string(height) + " exceeds the limit of " + std::to_string(io::kMaxExrSide) +
-                        " pixels per side");
         if (width <= 0 || height <= 0) throw Error(quoted(path) + " has no pixels");
-        if (!file.isComplete())
-            throw Error("cannot read EXR " + quoted(path) +
-                        ": pixel data is missing (a truncated file or an unfinished render)");
         Image image;
         image.width = uint32_t(width);
         image.height = uint32_t(height);

@@ -1,6 +1,7 @@
 #include "offline/io/exr_channels.h"
 
 #include "charcoal/error.h"
+#include "offline/io/exr_precheck.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -20,11 +21,6 @@ namespace {
 
 std::string quoted(const std::filesystem::path& path) {
     return "'" + path.string() + "'";
-}
-
-std::string describeBox(const Imath::Box2i& box) {
-    return "(" + std::to_string(box.min.x) + "," + std::to_string(box.min.y) + ")-(" +
-           std::to_string(box.max.x) + "," + std::to_string(box.max.y) + ")";
 }
 
 SampleType sampleType(Imf::PixelType type) {
@@ -100,6 +96,8 @@ const char* sampleTypeName(SampleType type) {
 
 ExrFile::ExrFile(const std::filesystem::path& path, int threads) : path_(path) {
     checkMagic(path);
+    // Headers, windows and chunk table against the file's size, before OpenEXR's C++ library trusts them.
+    precheckExr(path, {kMaxExrSide, kMaxExrDataSide});
     try {
         file_ = std::make_unique<Imf::MultiPartInputFile>(path.c_str(), std::max(threads, 0));
     } catch (const std::exception& e) {
@@ -108,25 +106,13 @@ ExrFile::ExrFile(const std::filesystem::path& path, int threads) : path_(path) {
             (std::strstr(e.what(), "data window") ? " (the data window must hold at least one pixel)" : ""));
     }
     const Imath::Box2i display = file_->header(0).displayWindow();
-    const int64_t displayWidth = int64_t(display.max.x) - display.min.x + 1;
-    const int64_t displayHeight = int64_t(display.max.y) - display.min.y + 1;
-    if (displayWidth > kMaxExrSide || displayHeight > kMaxExrSide)
-        throw Error("input " + quoted(path) + ": display window " + std::to_string(displayWidth) + "x" +
-                    std::to_string(displayHeight) + " exceeds the limit of " + std::to_string(kMaxExrSide) +
-                    " pixels per side");
-    width_ = int(displayWidth);
-    height_ = int(displayHeight);
+    width_ = int(int64_t(display.max.x) - display.min.x + 1); // within kMaxExrSide: precheckExr
+    height_ = int(int64_t(display.max.y) - display.min.y + 1);
     for (int part = 0; part < file_->parts(); ++part) {
         const Imf::Header& header = file_->header(part);
         if (header.hasType() && Imf::isDeepData(header.type()))
             throw Error("input " + quoted(path) + ": part " + std::to_string(part) + " holds deep data (" +
                         header.type() + "); charcoal composites flat images only");
-        const Imath::Box2i data = header.dataWindow();
-        if (int64_t(data.max.x) - data.min.x + 1 > kMaxExrDataSide ||
-            int64_t(data.max.y) - data.min.y + 1 > kMaxExrDataSide)
-            throw Error("input " + quoted(path) + ": part " + std::to_string(part) + " data window " +
-                        describeBox(data) + " exceeds the limit of " + std::to_string(kMaxExrDataSide) +
-                        " pixels per side");
         // Before anyone allocates for the pixels: a 131 KB header claiming 16384x16384 would otherwise
         // cost gigabytes before the read finds nothing behind it.
         if (!file_->partComplete(part))

@@ -69,12 +69,9 @@ void applyLimits(const ImportLimits& limits, uint64_t addressSpace) {
     const rlim_t seconds = rlim_t(std::ceil(double(limits.timeout.count()) / 1000.0)) + 1;
     rlimit cpu{seconds, seconds + 1};
     ::setrlimit(RLIMIT_CPU, &cpu);
-#if !defined(CHARCOAL_ADDRESS_SANITIZER)
+    if (!importMemoryLimited()) return;
     rlimit memory{rlim_t(addressSpace), rlim_t(addressSpace)};
     ::setrlimit(RLIMIT_AS, &memory);
-#else
-    (void)addressSpace;
-#endif
 }
 
 [[noreturn]] void runChild(int fd, const std::function<Mesh()>& import, const ImportLimits& limits,
@@ -152,6 +149,14 @@ private:
 };
 
 } // namespace
+
+bool importMemoryLimited() {
+#if defined(CHARCOAL_ADDRESS_SANITIZER)
+    return false;
+#else
+    return true;
+#endif
+}
 
 uint64_t defaultImportMemory(const std::filesystem::path& path) {
     std::error_code error;

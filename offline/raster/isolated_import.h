@@ -23,6 +23,10 @@ namespace charcoal::raster {
 // its own code), on top of what the process had mapped before the import.
 uint64_t defaultImportMemory(const std::filesystem::path& path);
 
+// Whether the child's address space is limited in this build: not under AddressSanitizer, whose shadow
+// memory alone exceeds any limit (there the deadline bounds the import).
+bool importMemoryLimited();
+
 // Runs `import` in a child process under `limits` and returns its mesh (indices checked against the
 // vertices). Throws charcoal::Error "cannot read model 'PATH': ..." when the child crashed (naming the
 // signal), did not finish in time, ran out of memory, or threw (its message, passed on as it was).
