@@ -13,6 +13,8 @@ cmake --build build-asan --parallel "$(nproc)"
 # Leaks are errors, except in the modules tests/lsan.supp names (the Vulkan driver's, with the reason).
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+# Keeps the Vulkan driver and layers mapped until exit, so leak reports name their module (no_dlclose.cpp).
+export LD_PRELOAD="$PWD/build-asan/tests/libcharcoal_no_dlclose.so"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 cpu='AtomicFileTest|MeshTest|IsolatedImport|MeshStream|SmoothNormals|BoundingSphere|Camera|PngTest|ExrInputs'
 cpu+='|ExrProfiles|FrameSequence|Flip|ImageDiff|ImageFiles|HeatMap|PassMath|Textures|DiffCli|HostileHeaders'

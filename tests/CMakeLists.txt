@@ -124,3 +124,8 @@ add_test(NAME mesh_reproducers
             -DREPRODUCERS=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/reproducers
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesh-reproducers -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reproducers.cmake)
 set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
+
+# --- the sanitizer job's helper (scripts/sanitize.sh): keeps dlopen'ed modules for LeakSanitizer's reports --
+if(CHARCOAL_SANITIZE)
+    add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
+endif()
