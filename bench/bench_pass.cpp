@@ -8,9 +8,9 @@
 // alternate between the two passes so drift in machine load affects both alike. Prints medians and the ratio.
 #include "charcoal/charcoal.h"
 #include "core/barriers.h"
-#include "offline/device/headless_device.h"
 #include "core/pipeline.h"
 #include "core/vk_check.h"
+#include "offline/device/headless_device.h"
 #include "offline/raster/camera.h"
 #include "offline/raster/mesh.h"
 #include "offline/raster/raster_pass.h"
@@ -152,11 +152,11 @@ int main(int argc, char** argv) {
         raster::RasterPass raster = raster::createRasterPass(d);
         raster::MeshBuffers buffers = raster::createMeshBuffers(d, mesh);
         raster::Camera camera = raster::frameCamera(mesh.boundsCenter, mesh.boundsRadius, {},
-                                                      float(extent.width) / float(extent.height));
+                                                    float(extent.width) / float(extent.height));
         Params params;
         offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
             raster::recordRasterPass(d, cmd, raster, buffers, g, camera.projection * camera.view,
-                                      glm::vec3(params.light.x, params.light.y, params.light.z));
+                                     glm::vec3(params.light.x, params.light.y, params.light.z));
             VkImageMemoryBarrier2 toSampled[] = {
                 core::imageBarrier(g.normalCoverage.image, imageStates::colorAttachmentWritten,
                                    imageStates::fragmentShaderSampled),

@@ -14,7 +14,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const int fd = ::memfd_create("mesh-result", MFD_CLOEXEC);
     if (fd < 0 || ::write(fd, data, size) != ssize_t(size)) std::abort();
     ::lseek(fd, 0, SEEK_SET);
-    const StreamResult result = readMeshResult(fd, std::chrono::steady_clock::now() + std::chrono::seconds(5));
+    const StreamResult result =
+        readMeshResult(fd, std::chrono::steady_clock::now() + std::chrono::seconds(5));
     ::close(fd);
     if (result.kind == StreamResult::Kind::Mesh)
         for (uint32_t index : result.mesh.indices)

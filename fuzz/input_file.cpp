@@ -32,7 +32,8 @@ std::filesystem::path writeNamedFile(const std::string& name, const uint8_t* dat
         std::filesystem::temp_directory_path() / ("charcoal-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(directory);
     const std::filesystem::path path = directory / name;
-    std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), std::streamsize(size));
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(reinterpret_cast<const char*>(data), std::streamsize(size));
     return path;
 }
 

@@ -8,9 +8,9 @@
 namespace charcoal::testing {
 
 struct CliResult {
-    int exitCode = -1; // 128 + the signal when it was killed
-    std::string out;   // standard output
-    std::string err;   // standard error
+    int exitCode = -1;  // 128 + the signal when it was killed
+    std::string out;    // standard output
+    std::string err;    // standard error
     long peakRssKb = 0; // the child's peak resident memory (getrusage ru_maxrss, KiB)
 };
 

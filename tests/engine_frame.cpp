@@ -76,7 +76,8 @@ InputImage asInput(const EngineImage& image, const ImageState& before) {
     return input;
 }
 
-ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent, VkFormat outputFormat) {
+ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent,
+                                 VkFormat outputFormat) {
     ContextCreateInfo info = offline::borrowedContextInfo(device);
     info.maxExtent = maxExtent;
     info.outputFormat = outputFormat;

@@ -3,8 +3,8 @@
 #pragma once
 
 #include "charcoal/charcoal.h"
-#include "offline/device/headless_device.h"
 #include "core/resources.h"
+#include "offline/device/headless_device.h"
 
 #include <vector>
 
@@ -20,13 +20,16 @@ EngineImage createEngineImage(offline::HeadlessDevice& device, VkFormat format, 
 void destroyEngineImage(offline::HeadlessDevice& device, EngineImage& image);
 
 // Copies tightly packed texels into the image; it ends in the copyDestination state.
-void uploadTexels(offline::HeadlessDevice& device, const EngineImage& image, const std::vector<uint8_t>& texels);
+void uploadTexels(offline::HeadlessDevice& device, const EngineImage& image,
+                  const std::vector<uint8_t>& texels);
 
 // Copies an image in the copySource state back to the host.
-std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineImage& image, size_t bytesPerTexel);
+std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineImage& image,
+                                size_t bytesPerTexel);
 
 InputImage asInput(const EngineImage& image, const ImageState& before);
 
-ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent, VkFormat outputFormat);
+ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent,
+                                 VkFormat outputFormat);
 
 } // namespace charcoal::testing

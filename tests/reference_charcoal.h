@@ -4,8 +4,8 @@
 #pragma once
 
 #include "charcoal/params.h"
-#include "textures/noise_textures.h"
 #include "offline/render/offline_renderer.h"
+#include "textures/noise_textures.h"
 
 #include <array>
 

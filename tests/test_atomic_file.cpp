@@ -194,7 +194,8 @@ TEST_F(AtomicFileTest, SameFileSeesThroughEverySpelling) {
     EXPECT_TRUE(sameFile(directory / "in.png", directory / "hard.png"));
     EXPECT_TRUE(sameFile(directory / "new.png", directory / "sub" / ".." / "new.png")); // neither exists
     EXPECT_FALSE(sameFile(directory / "in.png", directory / "new.png"));
-    const std::string message = errorOf([&] { checkNotAnInput(directory / "link.png", {directory / "in.png"}); });
+    const std::string message =
+        errorOf([&] { checkNotAnInput(directory / "link.png", {directory / "in.png"}); });
     EXPECT_NE(message.find("would overwrite its own input '" + (directory / "in.png").string() + "'"),
               std::string::npos)
         << message;
@@ -204,11 +205,12 @@ TEST_F(AtomicFileTest, SameFileSeesThroughEverySpelling) {
 TEST_F(AtomicFileTest, AllOrNothingLeavesNoneWhenTheLastWriteFails) {
     writeText(directory / "b.txt", "old b");
     const std::string message = errorOf([&] {
-        writeAllAtomically({{directory / "a.txt", [](const std::filesystem::path& temp) { writeText(temp, "a"); }},
-                            {directory / "b.txt", [](const std::filesystem::path& temp) { writeText(temp, "b"); }},
-                            {directory / "c.txt", [](const std::filesystem::path& temp) {
-                                 throw Error("cannot write '" + temp.string() + "': No space left on device");
-                             }}});
+        writeAllAtomically(
+            {{directory / "a.txt", [](const std::filesystem::path& temp) { writeText(temp, "a"); }},
+             {directory / "b.txt", [](const std::filesystem::path& temp) { writeText(temp, "b"); }},
+             {directory / "c.txt", [](const std::filesystem::path& temp) {
+                  throw Error("cannot write '" + temp.string() + "': No space left on device");
+              }}});
     });
     EXPECT_EQ(message, "cannot write '" + (directory / "c.txt").string() + "': No space left on device");
     EXPECT_EQ(entries(), std::vector<std::string>{"b.txt"});

@@ -2,9 +2,9 @@
 // --validate, asserting exit codes, messages and the files that do (and do not) appear.
 #include "charcoal/params.h"
 #include "cli_runner.h"
+#include "exr_test_files.h"
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/gbuffer_from_exr.h"
-#include "exr_test_files.h"
 #include "offline/io/exr_channels.h"
 #include "offline/io/png.h"
 
@@ -472,8 +472,7 @@ TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {
     };
     EXPECT_EQ(names(exr::Role::Normal), "ViewLayer.Normal.X ViewLayer.Normal.Y ViewLayer.Normal.Z");
     EXPECT_EQ(names(exr::Role::Uv), "ViewLayer.UV.U ViewLayer.UV.V"); // not the pass's third, UV.A
-    EXPECT_EQ(names(exr::Role::Beauty),
-              "ViewLayer.Combined.R ViewLayer.Combined.G ViewLayer.Combined.B");
+    EXPECT_EQ(names(exr::Role::Beauty), "ViewLayer.Combined.R ViewLayer.Combined.G ViewLayer.Combined.B");
     EXPECT_EQ(names(exr::Role::Coverage), "ViewLayer.Combined.A");
     EXPECT_EQ(names(exr::Role::Depth), "ViewLayer.Depth.Z");
     EXPECT_FALSE(mapping.has(exr::Role::Intensity));

@@ -28,8 +28,7 @@ protected:
 
 TEST_F(CompositeGpu, OwnProfileDrawsLikeTheHostGBuffer) {
     for (io::SampleType type : {io::SampleType::Half, io::SampleType::Float}) {
-        for (frames::OutputFormat format :
-             {frames::OutputFormat::Png8, frames::OutputFormat::ExrHalf}) {
+        for (frames::OutputFormat format : {frames::OutputFormat::Png8, frames::OutputFormat::ExrHalf}) {
             frames::CompositeSettings settings;
             settings.format = format;
             frames::DecodedFrame decoded = frames::decodeFrame(sceneFile(type), settings);

@@ -143,7 +143,8 @@ glm::mat4 worldToView() {
     return glm::lookAt(glm::vec3(2, 1, 3), glm::vec3(0), glm::vec3(0, 1, 0));
 }
 
-EngineGBuffer buildGBuffer(offline::HeadlessDevice& device, const Layout& layout, const render::HostGBuffer& g) {
+EngineGBuffer buildGBuffer(offline::HeadlessDevice& device, const Layout& layout,
+                           const render::HostGBuffer& g) {
     bool octahedral = layout.encoding == NormalEncoding::SignedOctahedral ||
                       layout.encoding == NormalEncoding::UnormOctahedral;
     bool unormEncoding =
@@ -305,8 +306,8 @@ protected:
             FrameInfo frame;
             frame.commandBuffer = cmd;
             frame.gbuffer = g.input;
-            frame.output = {output.image.image, output.image.view, output.image.format, output.usage, imageStates::discard,
-                            imageStates::copySource};
+            frame.output = {output.image.image, output.image.view,    output.image.format,
+                            output.usage,       imageStates::discard, imageStates::copySource};
             frame.extent = {kSize, kSize};
             frame.params = params;
             context.record(frame);

@@ -1,8 +1,8 @@
 // Files that are not what they claim: each is refused with a message naming the file and the problem.
 #include "offline/io/exr_channels.h"
 
-#include "cli_runner.h"
 #include "charcoal/error.h"
+#include "cli_runner.h"
 #include "exr_test_files.h"
 
 #include <ImfChannelList.h>
@@ -100,7 +100,8 @@ TEST_F(ExrInputs, DisplayWindowOverTheLimit) {
 // OpenEXR's C++ library allocated while reading the header. Refused by the core library's check first.
 TEST_F(ExrInputs, AttributeLargerThanTheFile) {
     const std::filesystem::path path = std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / ".." / ".." / "fuzz" /
-                                       "regressions" / "fuzz_exr_gbuffer" / "string_attribute_1868693506_bytes.exr";
+                                       "regressions" / "fuzz_exr_gbuffer" /
+                                       "string_attribute_1868693506_bytes.exr";
     ASSERT_TRUE(std::filesystem::exists(path)) << path;
     std::string message = openError(path);
     EXPECT_NE(message.find("Invalid size 1868693505"), std::string::npos) << message;

@@ -3,8 +3,8 @@
 // float, with data windows inside and beyond the display window.
 #include "offline/frames/compositor.h"
 
-#include "cli_runner.h"
 #include "charcoal/error.h"
+#include "cli_runner.h"
 #include "error_message.h"
 #include "exr_test_files.h"
 
@@ -22,9 +22,8 @@ namespace {
 
 using exr::Role;
 
-exr::DecodedGBuffer decode(const std::filesystem::path& path,
-                                 const exr::ProfileRequest& request = {},
-                                 const exr::Interpretation& how = {}) {
+exr::DecodedGBuffer decode(const std::filesystem::path& path, const exr::ProfileRequest& request = {},
+                           const exr::Interpretation& how = {}) {
     io::ExrFile file(path, 1);
     return exr::decodeGBuffer(file, exr::mapChannels(file, request), how);
 }

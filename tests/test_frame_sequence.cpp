@@ -1,8 +1,8 @@
 // Frame patterns and frame lists: what farms and compositors write must parse, anything else must be refused.
 #include "offline/frames/frame_sequence.h"
 
-#include "cli_runner.h"
 #include "charcoal/error.h"
+#include "cli_runner.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>

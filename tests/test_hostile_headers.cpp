@@ -159,13 +159,14 @@ TEST_F(HostileHeaders, DiffReadsOnlyTheChannelsItCompares) {
         std::vector<half> zeros(side, half(0.0f));
         Imf::FrameBuffer frameBuffer;
         for (const std::string& name : names)
-            frameBuffer.insert(name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(zeros.data()), sizeof(half), 0));
+            frameBuffer.insert(name,
+                               Imf::Slice(Imf::HALF, reinterpret_cast<char*>(zeros.data()), sizeof(half), 0));
         Imf::OutputFile file((dir / "wide.exr").c_str(), header);
         file.setFrameBuffer(frameBuffer);
         file.writePixels(side);
     }
-    CliResult r = runCli({"diff", (dir / "wide.exr").string(), (dir / "wide.exr").string(), "--channels",
-                          "layer7.Y"});
+    CliResult r =
+        runCli({"diff", (dir / "wide.exr").string(), (dir / "wide.exr").string(), "--channels", "layer7.Y"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     // All 303 channels as floats would be 303 * 1024^2 * 4 bytes = 1212 MiB per image.
     expectPeakBelow(r, 300 * 1024);

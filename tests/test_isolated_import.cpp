@@ -27,7 +27,8 @@ const std::filesystem::path kModel = "model.ply";
 
 Mesh oneTriangle() {
     Mesh mesh;
-    mesh.vertices = {{{0, 0, 0}, {0, 0, 1}, {0, 0}}, {{1, 0, 0}, {0, 0, 1}, {1, 0}}, {{0, 1, 0}, {0, 0, 1}, {0, 1}}};
+    mesh.vertices = {
+        {{0, 0, 0}, {0, 0, 1}, {0, 0}}, {{1, 0, 0}, {0, 0, 1}, {1, 0}}, {{0, 1, 0}, {0, 0, 1}, {0, 1}}};
     mesh.indices = {0, 1, 2};
     return mesh;
 }
@@ -41,7 +42,12 @@ TEST(IsolatedImport, MeshComesBackWhole) {
 
 TEST(IsolatedImport, CrashIsNamedWithItsSignal) {
     const std::string message = errorOf([] {
-        importIsolated(kModel, []() -> Mesh { std::raise(SIGSEGV); return {}; }, {});
+        importIsolated(kModel,
+                       []() -> Mesh {
+                           std::raise(SIGSEGV);
+                           return {};
+                       },
+                       {});
     });
     EXPECT_EQ(message, "cannot read model 'model.ply': the importer crashed (SIGSEGV)");
 }
@@ -49,19 +55,28 @@ TEST(IsolatedImport, CrashIsNamedWithItsSignal) {
 TEST(IsolatedImport, HangIsAbandonedAtTheDeadline) {
     const auto start = std::chrono::steady_clock::now();
     const std::string message = errorOf([] {
-        importIsolated(kModel, []() -> Mesh { for (;;) ::pause(); }, {300ms, 0});
+        importIsolated(kModel,
+                       []() -> Mesh {
+                           for (;;)
+                               ::pause();
+                       },
+                       {300ms, 0});
     });
     const auto elapsed = std::chrono::steady_clock::now() - start;
-    EXPECT_NE(message.find("cannot read model 'model.ply': gave up after 0.3 s"), std::string::npos) << message;
+    EXPECT_NE(message.find("cannot read model 'model.ply': gave up after 0.3 s"), std::string::npos)
+        << message;
     EXPECT_LT(elapsed, 3s);
 }
 
 TEST(IsolatedImport, BusyLoopIsAbandonedToo) {
     const std::string message = errorOf([] {
-        importIsolated(kModel, []() -> Mesh {
-            std::atomic<uint64_t> spins{0};
-            for (;;) spins.fetch_add(1, std::memory_order_relaxed);
-        }, {200ms, 0});
+        importIsolated(kModel,
+                       []() -> Mesh {
+                           std::atomic<uint64_t> spins{0};
+                           for (;;)
+                               spins.fetch_add(1, std::memory_order_relaxed);
+                       },
+                       {200ms, 0});
     });
     EXPECT_NE(message.find("gave up after 0.2 s"), std::string::npos) << message;
 }
@@ -76,15 +91,16 @@ TEST(IsolatedImport, ImporterErrorsPassThroughUnchanged) {
 TEST(IsolatedImport, MemoryLimitStopsAGreedyImporter) {
     if (!importMemoryLimited()) GTEST_SKIP() << "no address-space limit under AddressSanitizer";
     const std::string message = errorOf([] {
-        importIsolated(
-            kModel,
-            []() -> Mesh {
-                std::vector<std::vector<char>> hog;
-                for (;;) hog.emplace_back(64 << 20, 'x'); // touched, so it is really used
-            },
-            {10s, uint64_t(256) << 20});
+        importIsolated(kModel,
+                       []() -> Mesh {
+                           std::vector<std::vector<char>> hog;
+                           for (;;)
+                               hog.emplace_back(64 << 20, 'x'); // touched, so it is really used
+                       },
+                       {10s, uint64_t(256) << 20});
     });
-    EXPECT_EQ(message, "cannot read model 'model.ply': the importer ran out of memory (its limit is 256 MiB)");
+    EXPECT_EQ(message,
+              "cannot read model 'model.ply': the importer ran out of memory (its limit is 256 MiB)");
 }
 
 // The parent's reader against streams the child never writes.
@@ -121,7 +137,8 @@ TEST(MeshStream, RoundTripsAndRefusesWhatTheChildNeverWrites) {
     // A header claiming 2^31 vertices (64 GiB) must not allocate them: memory follows the bytes that arrive.
     std::vector<char> huge(good.begin(), good.begin() + 5);
     const uint64_t counts[2] = {uint64_t(1) << 31, uint64_t(3) << 31};
-    huge.insert(huge.end(), reinterpret_cast<const char*>(counts), reinterpret_cast<const char*>(counts) + 16);
+    huge.insert(huge.end(), reinterpret_cast<const char*>(counts),
+                reinterpret_cast<const char*>(counts) + 16);
     huge.push_back(0);
     EXPECT_EQ(readBytes(huge).kind, StreamResult::Kind::Incomplete);
 

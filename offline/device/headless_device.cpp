@@ -374,8 +374,8 @@ void createHeadlessLogicalDevice(HeadlessDevice& hd, const HeadlessDeviceOptions
     VkDevice device = VK_NULL_HANDLE;
     CHARCOAL_VK_CHECK(vki.vkCreateDevice(gpu, &deviceInfo, nullptr, &device));
     try {
-        hd.device =
-            core::makeDevice(hd.instance, gpu, device, family, hd.getInstanceProcAddr, vki.vkGetDeviceProcAddr);
+        hd.device = core::makeDevice(hd.instance, gpu, device, family, hd.getInstanceProcAddr,
+                                     vki.vkGetDeviceProcAddr);
         core::requireOwnerDeviceFunctions(hd.device.vk); // we own this device: we submit, wait and destroy
     } catch (...) {
         auto destroy =

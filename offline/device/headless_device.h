@@ -3,8 +3,8 @@
 #pragma once
 
 #include "charcoal/charcoal.h"
-#include "core/device.h"
 #include "charcoal/error.h"
+#include "core/device.h"
 
 #include <functional>
 #include <memory>

@@ -28,7 +28,8 @@ WindowDevice createWindowDevice(const HeadlessDeviceOptions& options,
     WindowDevice wd;
     try {
         createHeadlessInstance(wd.base, options, instanceExtensions);
-        core::InstanceFunctions vki = core::loadInstanceFunctions(wd.base.getInstanceProcAddr, wd.base.instance);
+        core::InstanceFunctions vki =
+            core::loadInstanceFunctions(wd.base.getInstanceProcAddr, wd.base.instance);
         if (!vki.vkGetPhysicalDeviceSurfaceSupportKHR || !vki.vkDestroySurfaceKHR)
             throw NoVulkanDevice(
                 "the Vulkan loader provides no VK_KHR_surface functions: a window cannot be shown");

@@ -12,8 +12,8 @@
 #pragma once
 
 #include "charcoal/params.h"
-#include "offline/raster/camera.h"
 #include "offline/io/exr_writer.h"
+#include "offline/raster/camera.h"
 #include "offline/render/offline_renderer.h"
 
 #include <ImathMatrix.h>

@@ -90,9 +90,10 @@ FramePattern::FramePattern(std::string text) : text_(std::move(text)) {
         const std::string& next = segments_[i];
         const bool last = i + 1 == segments_.size();
         if ((!last && next.empty()) || (!next.empty() && std::isdigit(static_cast<unsigned char>(next[0]))))
-            throw Error("frame pattern '" + text_ + "': a frame placeholder is followed by " +
-                        (next.empty() ? "another placeholder" : "the digit '" + next.substr(0, 1) + "'") +
-                        ", so the frame number's end is ambiguous; put a separator such as '.' or '_' between");
+            throw Error(
+                "frame pattern '" + text_ + "': a frame placeholder is followed by " +
+                (next.empty() ? "another placeholder" : "the digit '" + next.substr(0, 1) + "'") +
+                ", so the frame number's end is ambiguous; put a separator such as '.' or '_' between");
     }
 }
 

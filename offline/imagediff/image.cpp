@@ -187,7 +187,8 @@ Image loadExr(const std::filesystem::path& path, const std::vector<std::string>&
             throw Error("EXR " + quoted(path) + ": comparing " + std::to_string(count) + " channels of " +
                         std::to_string(width) + "x" + std::to_string(height) + " needs " +
                         std::to_string(bytes >> 20) + " MiB, over the limit of " +
-                        std::to_string(kMaxImageBytes >> 20) + " MiB per image (choose fewer with --channels)");
+                        std::to_string(kMaxImageBytes >> 20) +
+                        " MiB per image (choose fewer with --channels)");
         image.pixels.assign(size_t(width) * size_t(height) * count, 0.0f);
         Imf::FrameBuffer frameBuffer;
         const size_t xStride = sizeof(float) * count;

@@ -46,7 +46,8 @@ void requireFileName(const std::filesystem::path& path) {
 // ".NAME.tmp-": what every temporary of `path` starts with, the PID and a number follow. The name is cut to
 // stay under the 255-byte file-name limit however long the output's name is.
 std::string temporaryPrefix(const std::filesystem::path& path) {
-    std::string prefix = "."; // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s + "..."
+    std::string prefix =
+        "."; // appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "." + s + "..."
     prefix += path.filename().string().substr(0, 200);
     prefix += ".tmp-";
     return prefix;
@@ -74,7 +75,8 @@ std::filesystem::path reserveTemporary(const std::filesystem::path& path) {
     const std::filesystem::path directory = directoryOf(path);
     for (int attempt = 0; attempt < 100; ++attempt) {
         const std::filesystem::path temporary =
-            directory / (temporaryPrefix(path) + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            directory /
+            (temporaryPrefix(path) + std::to_string(::getpid()) + "-" + std::to_string(counter++));
         const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
         if (fd >= 0) {
             ::close(fd);

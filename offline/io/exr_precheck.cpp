@@ -22,8 +22,7 @@ extern "C" void keepMessage(exr_const_context_t context, exr_result_t code, cons
     void* data = nullptr;
     if (exr_get_user_data(context, &data) != EXR_ERR_SUCCESS || !data) return;
     auto* messages = static_cast<Messages*>(data);
-    if (messages->first.empty())
-        messages->first = message ? message : exr_get_error_code_as_string(code);
+    if (messages->first.empty()) messages->first = message ? message : exr_get_error_code_as_string(code);
 }
 
 class Checker {
@@ -63,8 +62,11 @@ private:
     std::vector<std::pair<uint64_t, uint64_t>> spans_; // [begin, end) of every chunk's data
 
     [[noreturn]] void fail(const std::string& what) const {
-        std::string why = !what.empty() ? what : !messages_.first.empty() ? messages_.first : "damaged header";
-        if (why.find("data window") != std::string::npos) why += " (the data window must hold at least one pixel)";
+        std::string why = !what.empty()              ? what
+                          : !messages_.first.empty() ? messages_.first
+                                                     : "damaged header";
+        if (why.find("data window") != std::string::npos)
+            why += " (the data window must hold at least one pixel)";
         throw Error("cannot read EXR '" + path_.string() + "': " + why);
     }
     [[noreturn]] void missing(const std::string& what) const {
@@ -81,19 +83,20 @@ private:
         const int64_t width = side(display.min.x, display.max.x), height = side(display.min.y, display.max.y);
         if (part == 0 && (width > limits_.maxDisplaySide || height > limits_.maxDisplaySide))
             throw Error("input '" + path_.string() + "': display window " + std::to_string(width) + "x" +
-                        std::to_string(height) + " exceeds the limit of " + std::to_string(limits_.maxDisplaySide) +
-                        " pixels per side");
-        if (side(data.min.x, data.max.x) > limits_.maxDataSide || side(data.min.y, data.max.y) > limits_.maxDataSide)
+                        std::to_string(height) + " exceeds the limit of " +
+                        std::to_string(limits_.maxDisplaySide) + " pixels per side");
+        if (side(data.min.x, data.max.x) > limits_.maxDataSide ||
+            side(data.min.y, data.max.y) > limits_.maxDataSide)
             throw Error("input '" + path_.string() + "': part " + std::to_string(part) + " data window (" +
                         std::to_string(data.min.x) + "," + std::to_string(data.min.y) + ")-(" +
-                        std::to_string(data.max.x) + "," + std::to_string(data.max.y) + ") exceeds the limit of " +
-                        std::to_string(limits_.maxDataSide) + " pixels per side");
+                        std::to_string(data.max.x) + "," + std::to_string(data.max.y) +
+                        ") exceeds the limit of " + std::to_string(limits_.maxDataSide) + " pixels per side");
     }
 
     void check(exr_result_t result, const char* what) {
         if (result == EXR_ERR_SUCCESS) return;
-        missing(std::string(what) + ": " + (messages_.first.empty() ? exr_get_error_code_as_string(result)
-                                                                     : messages_.first));
+        missing(std::string(what) + ": " +
+                (messages_.first.empty() ? exr_get_error_code_as_string(result) : messages_.first));
     }
 
     void add(const exr_chunk_info_t& chunk) {
@@ -134,7 +137,8 @@ private:
         exr_tile_level_mode_t mode = EXR_TILE_ONE_LEVEL;
         exr_tile_round_mode_t round = EXR_TILE_ROUND_DOWN;
         int32_t levelsX = 0, levelsY = 0;
-        if (exr_get_tile_descriptor(context_, part, &tileWidth, &tileHeight, &mode, &round) != EXR_ERR_SUCCESS ||
+        if (exr_get_tile_descriptor(context_, part, &tileWidth, &tileHeight, &mode, &round) !=
+                EXR_ERR_SUCCESS ||
             exr_get_tile_levels(context_, part, &levelsX, &levelsY) != EXR_ERR_SUCCESS)
             fail("");
         for (int lx = 0; lx < levelsX; ++lx)

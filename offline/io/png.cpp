@@ -93,8 +93,8 @@ bool readHeader(png_structp png, png_infop info, int bitDepth, Header* header) {
     png_set_sig_bytes(png, 8);
     png_set_user_limits(png, maxSide, maxSide);
     png_read_info(png, info);
-    const uint64_t storedRowBits = uint64_t(png_get_image_width(png, info)) * png_get_channels(png, info) *
-                                   png_get_bit_depth(png, info);
+    const uint64_t storedRowBits =
+        uint64_t(png_get_image_width(png, info)) * png_get_channels(png, info) * png_get_bit_depth(png, info);
     header->storedBytes = uint64_t(png_get_image_height(png, info)) * (1 + (storedRowBits + 7) / 8);
     png_set_expand(png); // palette to RGB, gray below 8 bits to 8, tRNS to alpha
     if (bitDepth == 8)
@@ -214,7 +214,8 @@ template <typename Image> void write(const std::filesystem::path& path, const Im
         rows[y] = reinterpret_cast<png_bytep>(const_cast<Sample*>(image.pixels.data() + y * image.width * 4));
     if (!writeRows(structs.png, structs.info, image.width, image.height, bitDepth, rows.data()))
         throw Error("cannot write image " + quoted(path) + ": " +
-                    (sink.writeErrno ? std::string(std::strerror(sink.writeErrno)) : "libpng: " + std::string(sink.message)));
+                    (sink.writeErrno ? std::string(std::strerror(sink.writeErrno))
+                                     : "libpng: " + std::string(sink.message)));
     // A full disk may only show when the buffered tail is flushed.
     if (std::fflush(file.get()) != 0 || std::ferror(file.get()))
         throw Error("cannot write image " + quoted(path) + ": " + std::strerror(errno));

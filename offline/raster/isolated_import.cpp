@@ -199,11 +199,13 @@ Mesh importIsolated(const std::filesystem::path& path, const std::function<Mesh(
         break;
     }
     if (WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU)
-        fail(path, "gave up after " + secondsText(limits.timeout) + " of CPU time: the importer did not finish");
+        fail(path,
+             "gave up after " + secondsText(limits.timeout) + " of CPU time: the importer did not finish");
     if (WIFSIGNALED(status)) fail(path, "the importer crashed (" + signalName(WTERMSIG(status)) + ")");
     if (result.kind == StreamResult::Kind::Malformed)
         fail(path, "the importer sent a malformed result (" + result.message + ")");
-    fail(path, "the importer stopped without a result (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
+    fail(path,
+         "the importer stopped without a result (exit status " + std::to_string(WEXITSTATUS(status)) + ")");
 }
 
 } // namespace charcoal::raster

@@ -132,7 +132,8 @@ void generateUvs(Mesh& mesh) {
 
 Mesh loadMesh(const std::filesystem::path& path, UpAxis up, const ImportLimits& limits) {
     checkReadable(path);
-    Mesh mesh = importIsolated(path, [&] { return importScene(path, up); }, limits);
+    Mesh mesh = importIsolated(
+        path, [&] { return importScene(path, up); }, limits);
     if (mesh.indices.empty()) fail(path, "the file holds no triangles, expected a triangle mesh");
 
     repairNormals(mesh);

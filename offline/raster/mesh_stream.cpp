@@ -65,7 +65,8 @@ public:
             const size_t now = size_t(std::min(count, slice));
             const size_t before = out.size();
             out.resize(before + now);
-            if (Status status = read(out.data() + before, now * sizeof(T)); status != Status::Ok) return status;
+            if (Status status = read(out.data() + before, now * sizeof(T)); status != Status::Ok)
+                return status;
             count -= now;
         }
         return Status::Ok;

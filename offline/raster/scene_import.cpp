@@ -130,7 +130,8 @@ std::vector<uint32_t> triangleCorners(const aiMesh& source) {
 void appendMesh(const std::filesystem::path& path, const aiMesh& source, const glm::mat4& transform,
                 bool keepUvs, Mesh& mesh) {
     const std::vector<uint32_t> corners = triangleCorners(source);
-    if (corners.size() > std::numeric_limits<uint32_t>::max()) fail(path, "more than 2^32 - 1 triangle corners");
+    if (corners.size() > std::numeric_limits<uint32_t>::max())
+        fail(path, "more than 2^32 - 1 triangle corners");
     const std::span<const glm::vec3> positions(reinterpret_cast<const glm::vec3*>(source.mVertices),
                                                source.mNumVertices);
     static_assert(sizeof(aiVector3D) == sizeof(glm::vec3));
@@ -150,10 +151,10 @@ void appendMesh(const std::filesystem::path& path, const aiMesh& source, const g
             !std::isfinite(vertex.position.z))
             fail(path, "a vertex of mesh '" + std::string(source.mName.C_Str()) +
                            "' leaves float range under its node transform, expected finite coordinates");
-        const glm::vec3 normal = source.HasNormals() ? glm::vec3(source.mNormals[index].x,
-                                                                 source.mNormals[index].y,
-                                                                 source.mNormals[index].z)
-                                                     : generated[c];
+        const glm::vec3 normal =
+            source.HasNormals()
+                ? glm::vec3(source.mNormals[index].x, source.mNormals[index].y, source.mNormals[index].z)
+                : generated[c];
         vertex.normal = normalMatrix * normal;
         if (keepUvs) {
             const aiVector3D& t = source.mTextureCoords[0][index];
@@ -161,11 +162,13 @@ void appendMesh(const std::filesystem::path& path, const aiMesh& source, const g
         }
         const auto [where, added] = joined.try_emplace(vertex, uint32_t(mesh.vertices.size()));
         if (added) {
-            if (mesh.vertices.size() >= std::numeric_limits<uint32_t>::max()) fail(path, "more than 2^32 - 1 vertices");
+            if (mesh.vertices.size() >= std::numeric_limits<uint32_t>::max())
+                fail(path, "more than 2^32 - 1 vertices");
             mesh.vertices.push_back(vertex);
         }
         mesh.indices.push_back(where->second);
-        if (mirrored && c % 3 == 2) std::swap(mesh.indices[mesh.indices.size() - 1], mesh.indices[mesh.indices.size() - 2]);
+        if (mirrored && c % 3 == 2)
+            std::swap(mesh.indices[mesh.indices.size() - 1], mesh.indices[mesh.indices.size() - 2]);
     }
 }
 

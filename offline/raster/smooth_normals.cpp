@@ -48,7 +48,8 @@ glm::vec3 normalizedOrZero(const glm::vec3& v) {
     return (std::isfinite(length) && length > 0) ? v / length : glm::vec3(0);
 }
 
-glm::vec3 faceNormal(std::span<const glm::vec3> positions, std::span<const uint32_t> corners, size_t triangle) {
+glm::vec3 faceNormal(std::span<const glm::vec3> positions, std::span<const uint32_t> corners,
+                     size_t triangle) {
     const glm::vec3& a = positions[corners[triangle * 3]];
     const glm::vec3& b = positions[corners[triangle * 3 + 1]];
     const glm::vec3& c = positions[corners[triangle * 3 + 2]];
@@ -107,7 +108,8 @@ private:
         for (uint32_t corner : members) {
             glm::vec3 sum(0);
             for (uint32_t other : members)
-                if (other == corner || glm::dot(normal(corner), normal(other)) >= limit_) sum += normal(other);
+                if (other == corner || glm::dot(normal(corner), normal(other)) >= limit_)
+                    sum += normal(other);
             out_[corner] = normalizedOrZero(sum);
         }
     }
@@ -115,8 +117,8 @@ private:
 
 } // namespace
 
-std::vector<glm::vec3> smoothCornerNormals(std::span<const glm::vec3> positions, std::span<const uint32_t> corners,
-                                           float maxAngleDegrees) {
+std::vector<glm::vec3> smoothCornerNormals(std::span<const glm::vec3> positions,
+                                           std::span<const uint32_t> corners, float maxAngleDegrees) {
     const size_t triangles = corners.size() / 3;
     std::vector<glm::vec3> faceNormals(triangles);
     for (size_t t = 0; t < triangles; ++t)
@@ -127,7 +129,8 @@ std::vector<glm::vec3> smoothCornerNormals(std::span<const glm::vec3> positions,
     groupOf.reserve(std::min(positions.size(), corners.size()));
     std::vector<uint32_t> cornerGroup(triangles * 3);
     for (size_t c = 0; c < triangles * 3; ++c)
-        cornerGroup[c] = groupOf.try_emplace(bitsOf(positions[corners[c]]), uint32_t(groupOf.size())).first->second;
+        cornerGroup[c] =
+            groupOf.try_emplace(bitsOf(positions[corners[c]]), uint32_t(groupOf.size())).first->second;
     std::vector<uint32_t> start(groupOf.size() + 1, 0);
     for (uint32_t group : cornerGroup)
         ++start[group + 1];

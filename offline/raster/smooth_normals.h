@@ -24,7 +24,7 @@ inline constexpr size_t kMaxCreaseDirections = 256;
 
 // `corners` holds three indices into `positions` per triangle. Returns one normal per corner: unit length,
 // or zero where every contributing triangle is degenerate (the caller repairs those).
-std::vector<glm::vec3> smoothCornerNormals(std::span<const glm::vec3> positions, std::span<const uint32_t> corners,
-                                           float maxAngleDegrees);
+std::vector<glm::vec3> smoothCornerNormals(std::span<const glm::vec3> positions,
+                                           std::span<const uint32_t> corners, float maxAngleDegrees);
 
 } // namespace charcoal::raster

@@ -2,9 +2,9 @@
 // one file or a frame sequence, on a workstation or split over a render farm.
 #include "tools/charcoal/cli_common.h"
 
+#include "charcoal/error.h"
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
-#include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
 #include "tools/charcoal/sequence_options.h"
 
@@ -84,7 +84,7 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     if (o.exrType != "half" && o.exrType != "float")
         throw Error("--exr-type '" + o.exrType + "': expected half or float");
     s.format = frames::outputFormat(o.output, o.bitDepth,
-                                       o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
+                                    o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
     s.compression = io::parseCompression(o.compression);
     if (o.passthrough && !frames::isExr(s.format))
         throw Error("--passthrough copies channels into an EXR output; '" + o.output + "' is not .exr");
@@ -145,7 +145,8 @@ std::vector<int> inputFrames(const frames::FramePattern& input, const std::strin
 }
 
 // Fails before any GPU work when frames are missing, unless --keep-going lets them fail one by one.
-void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan, bool keepGoing) {
+void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan,
+                      bool keepGoing) {
     std::vector<std::string> missing;
     for (const PlannedFrame& p : plan) {
         std::error_code error;

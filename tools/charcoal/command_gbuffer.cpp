@@ -3,9 +3,9 @@
 // does.
 #include "tools/charcoal/cli_common.h"
 
+#include "charcoal/error.h"
 #include "offline/exr/charcoal_profile.h"
 #include "offline/frames/frame_pipeline.h"
-#include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
 #include "offline/render/offline_renderer.h"
 #include "tools/charcoal/camera_options.h"
@@ -42,8 +42,9 @@ int runGBuffer(const GBufferOptions& options) {
     frames::FramePattern output(options.output);
     if (output.hasPlaceholder() && options.sequence.frames.empty())
         throw Error("output '" + options.output + "' has a frame placeholder: give the frames with --frames");
-    std::vector<int> frames =
-        options.sequence.frames.empty() ? std::vector<int>{1} : frames::parseFrameList(options.sequence.frames);
+    std::vector<int> frames = options.sequence.frames.empty()
+                                  ? std::vector<int>{1}
+                                  : frames::parseFrameList(options.sequence.frames);
     std::vector<PlannedFrame> plan = planOutputs(frames, output, options.sequence.skipExisting);
     for (const PlannedFrame& p : plan)
         io::checkNotAnInput(p.output, {options.model});
@@ -126,9 +127,10 @@ Command addGBufferCommand(CLI::App& root) {
         "period; farm chunks must pass the whole shot's --turntable-origin and --turntable-period.\n"
         "Only --light changes the G-buffer; the other parameter flags are accepted for symmetry with "
         "render.");
-    app->add_option("model", options->model,
-                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child process, "
-                    "at most 10 s)")
+    app->add_option(
+           "model", options->model,
+           "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child process, "
+           "at most 10 s)")
         ->required()
         ->option_text("MODEL");
     app->add_option("-o,--output", options->output, "output .exr, or a pattern such as 'gb/bunny.####.exr'")

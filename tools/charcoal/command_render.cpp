@@ -75,7 +75,8 @@ int runRender(const RenderOptions& options) {
     double startupMs = millisecondsSince(deviceStart);
 
     render::RenderTimings timings;
-    render::RenderedImage image = renderer->renderMesh(extent, options.camera.camera, options.params, &timings);
+    render::RenderedImage image =
+        renderer->renderMesh(extent, options.camera.camera, options.params, &timings);
     renderer.reset();
 
     auto writeStart = std::chrono::steady_clock::now();
@@ -113,9 +114,10 @@ Command addRenderCommand(CLI::App& root) {
         "fixed in world space. Output type follows the extension: .png is 8-bit sRGB, .exr is half-float\n"
         "linear RGBA. Outputs are written atomically: a failed run leaves no file and never touches an\n"
         "existing one.");
-    app->add_option("model", options->model,
-                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child process, "
-                    "at most 10 s)")
+    app->add_option(
+           "model", options->model,
+           "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child process, "
+           "at most 10 s)")
         ->required()
         ->option_text("MODEL");
     app->add_option("-o,--output", options->output, "output image, .png or .exr")

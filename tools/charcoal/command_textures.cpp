@@ -40,7 +40,8 @@ int runTextures(const TexturesOptions& options) {
     };
     std::vector<Named> outputs;
     outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
-    outputs.push_back({"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
+    outputs.push_back(
+        {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
     outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
     // All three or none: a full disk on the last must not leave the first two behind.
     std::vector<io::AtomicWrite> writes;
@@ -56,7 +57,8 @@ int runTextures(const TexturesOptions& options) {
     if (!options.quiet)
         for (Named& named : outputs) {
             const textures::MipLevel& top = named.image.levels.front();
-            std::printf("wrote %s (%ux%u)\n", (directory / named.file).string().c_str(), top.width, top.height);
+            std::printf("wrote %s (%ux%u)\n", (directory / named.file).string().c_str(), top.width,
+                        top.height);
         }
     return kExitOk;
 }

@@ -16,8 +16,9 @@ void addSequenceOptions(CLI::App& app, SequenceOptions& options) {
         // A farm's unset frame variable must not turn into "every frame on disk".
         ->check(CLI::Validator(
             [](std::string& text) {
-                return text.empty() ? std::string("an empty frame list; omit --frames to use the frames on disk")
-                                    : std::string();
+                return text.empty()
+                           ? std::string("an empty frame list; omit --frames to use the frames on disk")
+                           : std::string();
             },
             "LIST"))
         ->option_text("LIST")

@@ -62,7 +62,8 @@ std::string windowTitle(const std::string& model, VkExtent2D extent, double msPe
 
 } // namespace
 
-FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, const raster::Mesh& mesh, bool screenshots)
+FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, const raster::Mesh& mesh,
+                     bool screenshots)
     : device_(device), d_(device.base.device), window_(window), screenshots_(screenshots),
       usage_(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (screenshots ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0)),
       format_(chooseSurfaceFormat(d_, device.surface)),
@@ -248,17 +249,21 @@ void FrameLoop::recordFrame(Slot& slot, uint32_t imageIndex, const ViewSettings&
 
     VkExtent2D extent = swapchain_.extent;
     raster::Camera camera = raster::frameCamera(bounds_.center, bounds_.radius, view.camera,
-                                                  float(extent.width) / float(extent.height));
+                                                float(extent.width) / float(extent.height));
     const Vec3& light = view.params.light;
     raster::recordRasterPass(d_, slot.cmd, raster_, mesh_, gbuffer_, camera.projection * camera.view,
-                              glm::vec3(light.x, light.y, light.z));
+                             glm::vec3(light.x, light.y, light.z));
 
     FrameInfo frame;
     frame.commandBuffer = slot.cmd;
     frame.gbuffer.images[0] = gbufferImage(gbuffer_.normalCoverage);
     frame.gbuffer.images[1] = gbufferImage(gbuffer_.intensityUv);
     VkImage image = swapchain_.images[imageIndex];
-    frame.output = {image, swapchain_.views[imageIndex], swapchain_.format, usage_, kAcquired,
+    frame.output = {image,
+                    swapchain_.views[imageIndex],
+                    swapchain_.format,
+                    usage_,
+                    kAcquired,
                     screenshots_ ? imageStates::copySource : imageStates::present};
     frame.extent = extent;
     frame.frameIndex = uint32_t(frameIndex_);

@@ -8,8 +8,8 @@
 #include "window.h"
 
 #include "offline/device/window_device.h"
-#include "offline/raster/mesh.h"
 #include "offline/io/atomic_file.h"
+#include "offline/raster/mesh.h"
 
 #include <cstdio>
 #include <iostream>

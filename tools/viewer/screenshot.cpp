@@ -1,8 +1,8 @@
 #include "screenshot.h"
 
+#include "charcoal/error.h"
 #include "charcoal/sync.h"
 #include "core/barriers.h"
-#include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
 #include "offline/io/png.h"
 

@@ -1,7 +1,7 @@
 #include "window.h"
 
-#include "offline/device/headless_device.h"
 #include "core/vk_check.h"
+#include "offline/device/headless_device.h"
 
 // Vulkan's types first: GLFW declares its Vulkan functions only when it sees them.
 #include <GLFW/glfw3.h>
@@ -61,7 +61,7 @@ GlfwSession::GlfwSession(PFN_vkGetInstanceProcAddr loader) {
     if (!glfwVulkanSupported()) {
         glfwTerminate();
         throw offline::NoVulkanDevice("GLFW found no Vulkan loader (Debian: apt-get install libvulkan1 "
-                                   "mesa-vulkan-drivers)");
+                                      "mesa-vulkan-drivers)");
     }
     // GLFW 3.3 dlopens libvulkan.so.1 like offline::loadVulkanLoader, so the dynamic linker hands both the same
     // library; a different one (an LD_LIBRARY_PATH or RPATH quirk) would fail surface creation obscurely.

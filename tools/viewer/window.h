@@ -5,8 +5,8 @@
 // InputEvents; the frame loop takes them once per frame (takeEvents) and applies them (controls.h).
 #pragma once
 
-#include "controls.h"
 #include "charcoal/error.h"
+#include "controls.h"
 
 #include <vulkan/vulkan.h>
 

@@ -143,8 +143,8 @@ void runHeadless(const RunOptions& options, ValidationLog& log) {
         std::array<Buffer, kFramesInFlight> readback;
         for (Buffer& buffer : readback)
             buffer = createBuffer(gpu, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        FrameTarget target{output.image, output.view, output.format, output.usage, kAfterReadback,
-                           charcoal::imageStates::copySource};
+        FrameTarget target{output.image, output.view,    output.format,
+                           output.usage, kAfterReadback, charcoal::imageStates::copySource};
 
         auto start = std::chrono::steady_clock::now();
         for (uint32_t frame = 0; frame < options.frames; ++frame) {

@@ -240,7 +240,11 @@ int main() {
         frame.commandBuffer = cmd;
         frame.gbuffer.images[0] = asInput(normalCoverage, gbufferFormat);
         frame.gbuffer.images[1] = asInput(intensityUv, gbufferFormat);
-        frame.output = {output.image, output.view, output.format, output.usage, charcoal::imageStates::discard,
+        frame.output = {output.image,
+                        output.view,
+                        output.format,
+                        output.usage,
+                        charcoal::imageStates::discard,
                         charcoal::imageStates::copySource};
         frame.extent = size;
         try {
