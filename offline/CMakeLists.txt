@@ -9,7 +9,7 @@ target_include_directories(charcoal_internal INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(charcoal_internal INTERFACE charcoal charcoal_settings glm::glm)
 
 # Devices the tools own: the headless one, and (for the viewer alone) one that presents to a window.
-add_library(charcoal_device STATIC device/headless_device.cpp)
+add_library(charcoal_device STATIC device/headless_device.cpp device/pipeline_cache_file.cpp)
 target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_DL_LIBS})
 
 add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp raster/mesh.cpp raster/mesh_stream.cpp
@@ -27,10 +27,12 @@ target_link_libraries(charcoal_render PUBLIC charcoal_device charcoal_raster cha
 # EXR channels as G-buffer roles: the profile table, Blender's names, our own profile, the decoding.
 add_library(charcoal_exr STATIC
     exr/blender_names.cpp
+    exr/channel_index.cpp
     exr/channel_profiles.cpp
     exr/charcoal_profile.cpp
     exr/gbuffer_from_exr.cpp
-    )
+    exr/profile_table.cpp
+    exr/roles.cpp)
 target_link_libraries(charcoal_exr PUBLIC charcoal_render)
 
 # Frame sequences: patterns and lists, the bounded decode/GPU/encode pipeline, compositing one frame.

@@ -1,10 +1,13 @@
 #include "textures/texture_set.h"
 
 #include "core/barriers.h"
+#include "core/samplers.h"
 #include "core/vk_check.h"
 #include "textures/noise_textures.h"
 
+#include <array>
 #include <cstring>
+#include <span>
 
 namespace charcoal::textures {
 
@@ -35,21 +38,6 @@ core::Image createTexture(const core::Device& device, uint32_t size) {
     return core::createImage(device, desc);
 }
 
-VkSampler createSampler(const core::Device& device, VkSamplerAddressMode u, VkSamplerAddressMode v) {
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = VK_FILTER_LINEAR;
-    info.minFilter = VK_FILTER_LINEAR;
-    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-    info.addressModeU = u;
-    info.addressModeV = v;
-    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
-    info.maxLod = VK_LOD_CLAMP_NONE;
-    VkSampler sampler = VK_NULL_HANDLE;
-    CHARCOAL_VK_CHECK(device.vk.vkCreateSampler(device.device, &info, device.allocator, &sampler));
-    return sampler;
-}
-
 // Copies the chain into the staging buffer at `offset` and appends one copy region per mip level.
 void stage(const textures::TextureImage& texture, const core::Buffer& staging, VkDeviceSize& offset,
            std::vector<VkBufferImageCopy>& regions) {
@@ -73,13 +61,13 @@ TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight)
         set.randomNoise = createTexture(device, textures::kRandomNoiseSize);
         set.contrastNoise = createTexture(device, textures::kContrastNoiseSize);
         set.paperNormals = createTexture(device, textures::kPaperSize);
-        set.repeatSampler =
-            createSampler(device, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+        set.repeatSampler = core::createSampler(device, {});
         // v is the enhanced intensity plus a small offset, so fully lit pixels look past the end of the
         // texture: there the page is blank (a white border), rather than the last row of spots repeated
         // (clamp) or the dense other end (wrap). Bright areas stay clean, as the article's figures show.
-        set.contrastSampler =
-            createSampler(device, VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER);
+        core::SamplerDesc contrast;
+        contrast.addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+        set.contrastSampler = core::createSampler(device, contrast);
         VkDeviceSize bytes = chainBytes(textures::kRandomNoiseSize) +
                              chainBytes(textures::kContrastNoiseSize) + chainBytes(textures::kPaperSize);
         for (uint32_t i = 0; i < framesInFlight; ++i)
@@ -104,21 +92,24 @@ void destroyTextureSet(const core::Device& device, TextureSet& set) {
 }
 
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
-                    uint32_t seed, float alpha) {
+                    TexelCache& cache, uint32_t seed, float alpha) {
     bool seedStale = set.seed != seed;
     bool alphaStale = seedStale || set.alpha != alpha;
     if (!alphaStale) return;
 
+    const Texels texels = cache.get(seed, alpha);
     struct Upload {
         const core::Image* image;
-        textures::TextureImage texels;
+        const TextureImage* texels;
     };
-    std::vector<Upload> uploads;
+    std::array<Upload, 3> storage;
+    size_t count = 0;
     if (seedStale) {
-        uploads.push_back({&set.randomNoise, textures::makeRandomNoise(seed)});
-        uploads.push_back({&set.paperNormals, textures::makePaperNormalMap(seed)});
+        storage[count++] = {&set.randomNoise, texels.randomNoise.get()};
+        storage[count++] = {&set.paperNormals, texels.paperNormals.get()};
     }
-    uploads.push_back({&set.contrastNoise, textures::makeContrastEnhancedNoise(seed, alpha)});
+    storage[count++] = {&set.contrastNoise, texels.contrastNoise.get()};
+    const std::span<const Upload> uploads(storage.data(), count);
 
     // Earlier frames may still be sampling these images: the barrier orders their reads before our writes.
     ImageState previous = set.seed ? imageStates::fragmentShaderSampled : imageStates::discard;
@@ -133,7 +124,7 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
     VkDeviceSize offset = 0;
     for (const Upload& upload : uploads) {
         std::vector<VkBufferImageCopy> regions;
-        stage(upload.texels, staging, offset, regions);
+        stage(*upload.texels, staging, offset, regions);
         device.vk.vkCmdCopyBufferToImage(cmd, staging.buffer, upload.image->image,
                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
                                          regions.data());

@@ -6,6 +6,7 @@
 #include "charcoal/error.h"
 #include "core/device.h"
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -23,8 +24,8 @@ public:
 };
 
 struct PhysicalDeviceInfo {
-    uint32_t index =
-        0; // position in vkEnumeratePhysicalDevices order: what --device and CHARCOAL_DEVICE take
+    // Position in vkEnumeratePhysicalDevices order: what --device and CHARCOAL_DEVICE take.
+    uint32_t index = 0;
     std::string name;
     VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
     uint32_t apiVersion = 0;
@@ -56,6 +57,9 @@ struct HeadlessDeviceOptions {
     // Index into the enumeration order. Unset: $CHARCOAL_DEVICE if set, else the first discrete GPU, then
     // integrated, virtual, CPU.
     std::optional<uint32_t> deviceIndex;
+    // Keep a VkPipelineCache on disk between runs (offline/device/pipeline_cache_file.h): read when the
+    // device is created, written back when it is destroyed.
+    bool persistentPipelineCache = false;
 };
 
 struct HeadlessDevice {
@@ -67,10 +71,12 @@ struct HeadlessDevice {
     core::Device device; // device.device is owned here
     PhysicalDeviceInfo info;
     bool pushDescriptors = false;
-    std::unique_ptr<ValidationLog>
-        validationLog; // non-null when validation is on; stable address for the callback
+    // Non-null when validation is on; a stable address for the callback.
+    std::unique_ptr<ValidationLog> validationLog;
     std::unique_ptr<std::pair<ValidationLog*, bool>> validationSink; // the callback's user data: log, echo
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+    // With HeadlessDeviceOptions::persistentPipelineCache: where device.pipelineCache is saved.
+    std::optional<std::filesystem::path> pipelineCacheFile;
 };
 
 // Opens the Vulkan loader (libvulkan.so.1) and returns its vkGetInstanceProcAddr, the one every device here

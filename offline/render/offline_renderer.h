@@ -9,6 +9,7 @@
 #include "offline/raster/mesh.h"
 #include "offline/raster/raster_pass.h"
 
+#include <array>
 #include <vector>
 
 namespace charcoal::render {
@@ -24,7 +25,9 @@ struct HostGBuffer {
     uint32_t width = 0, height = 0;
     std::vector<float> normalCoverage; // xyz normal, w coverage
     std::vector<float> intensityUv;    // x intensity, yz UV, w unused
-    bool hasIntensity = true;
+    bool hasIntensity = true;          // false: the pass lights the normals with Params::light
+    NormalSpace normalSpace = NormalSpace::World;
+    std::array<float, 16> worldToView{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
 };
 
 struct RenderedImage {
@@ -70,7 +73,7 @@ private:
     raster::RasterPass rasterPass_;
     raster::BoundingSphere meshBounds_;
     raster::MeshBuffers meshBuffers_;
-    raster::GBuffer gbuffer_;   // the raster pass's, recreated when the extent changes
+    raster::RasterTargets gbuffer_;   // the raster pass's, recreated when the extent changes
     core::Image uploadedNormal_; // host G-buffers as RGBA32F, recreated when the extent changes
     core::Image uploadedSurface_;
     core::Buffer uploadStaging_; // reused by every renderGBuffer: a sequence re-allocates nothing
