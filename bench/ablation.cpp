@@ -28,7 +28,8 @@ std::span<const AblationVariant> ablationVariants() {
 AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) : device_(device) {
     const core::Device& d = device.device;
     pointSampler_ = core::createSampler(d, core::kPointClampSampler);
-    pass_ = core::createFullscreenPass(d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false});
+    pass_ = core::createFullscreenPass(
+        d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false});
     for (const AblationVariant& variant : ablationVariants()) {
         passes::PipelineVariants pipelines;
         pipelines.fragmentSpirv = variant.spirv;
@@ -63,8 +64,10 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& frame, size_t var
         before.add(core::imageBarrier(image.image, image.before, imageStates::fragmentShaderSampled));
         after.add(core::imageBarrier(image.image, imageStates::fragmentShaderSampled, image.after));
     }
-    before.add(core::imageBarrier(frame.output.image, frame.output.before, imageStates::colorAttachmentWritten));
-    after.add(core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
+    before.add(
+        core::imageBarrier(frame.output.image, frame.output.before, imageStates::colorAttachmentWritten));
+    after.add(
+        core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_);
     const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);

@@ -24,7 +24,8 @@ BenchScene::BenchScene(offline::HeadlessDevice& device, const raster::Mesh& mesh
     output_ = core::createImage(d, {extent, kOutputFormat, kOutputUsage});
     sampler_ = core::createSampler(d, core::kPointClampSampler);
     trivialPass_ = core::createFullscreenPass(d, {2, 0, 1, false});
-    trivialPipeline_ = core::createFullscreenPipeline(d, trivialPass_, trivial_pass_frag_spirv, kOutputFormat);
+    trivialPipeline_ =
+        core::createFullscreenPipeline(d, trivialPass_, trivial_pass_frag_spirv, kOutputFormat);
 
     raster::RasterPass raster = raster::createRasterPass(d);
     raster::MeshBuffers buffers = raster::createMeshBuffers(d, mesh);
@@ -74,16 +75,20 @@ void BenchScene::recordTrivial(VkCommandBuffer cmd) const {
     const core::Device& d = device_.device;
     core::ImageBarrierBatch<3> before, after;
     for (const core::Image* image : {&gbuffer_.normalCoverage, &gbuffer_.intensityUv}) {
-        before.add(core::imageBarrier(image->image, imageStates::fragmentShaderSampled, imageStates::fragmentShaderSampled));
-        after.add(core::imageBarrier(image->image, imageStates::fragmentShaderSampled, imageStates::fragmentShaderSampled));
+        before.add(core::imageBarrier(image->image, imageStates::fragmentShaderSampled,
+                                      imageStates::fragmentShaderSampled));
+        after.add(core::imageBarrier(image->image, imageStates::fragmentShaderSampled,
+                                     imageStates::fragmentShaderSampled));
     }
     before.add(core::imageBarrier(output_.image, imageStates::discard, imageStates::colorAttachmentWritten));
-    after.add(core::imageBarrier(output_.image, imageStates::colorAttachmentWritten, imageStates::fragmentShaderSampled));
+    after.add(core::imageBarrier(output_.image, imageStates::colorAttachmentWritten,
+                                 imageStates::fragmentShaderSampled));
     const VkDescriptorImageInfo images[2] = {
         {sampler_, gbuffer_.normalCoverage.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
         {sampler_, gbuffer_.intensityUv.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
     before.record(d, cmd);
-    core::recordFullscreenDraw(d, cmd, trivialPass_, {trivialPipeline_, output_.view, extent_, images, nullptr, 0});
+    core::recordFullscreenDraw(d, cmd, trivialPass_,
+                               {trivialPipeline_, output_.view, extent_, images, nullptr, 0});
     after.record(d, cmd);
 }
 

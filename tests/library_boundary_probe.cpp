@@ -12,7 +12,8 @@ int main(int argc, char**) {
         charcoal::ContextCreateInfo info;
         charcoal::Context context(info);
         context.record(charcoal::FrameInfo{});
-        std::printf("%s %zu\n", charcoal::versionString(), charcoal::Context::supportedOutputFormats().size());
+        std::printf("%s %zu\n", charcoal::versionString(),
+                    charcoal::Context::supportedOutputFormats().size());
         std::printf("%s\n", charcoal::validateParams(charcoal::Params{}).c_str());
         (void)charcoal::Context::requirements();
     }

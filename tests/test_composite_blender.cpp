@@ -72,8 +72,7 @@ TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {
     };
     EXPECT_EQ(names(exr::Role::Normal), "ViewLayer.Normal.X ViewLayer.Normal.Y ViewLayer.Normal.Z");
     EXPECT_EQ(names(exr::Role::Uv), "ViewLayer.UV.U ViewLayer.UV.V"); // not the pass's third, UV.A
-    EXPECT_EQ(names(exr::Role::Beauty),
-              "ViewLayer.Combined.R ViewLayer.Combined.G ViewLayer.Combined.B");
+    EXPECT_EQ(names(exr::Role::Beauty), "ViewLayer.Combined.R ViewLayer.Combined.G ViewLayer.Combined.B");
     EXPECT_EQ(names(exr::Role::Coverage), "ViewLayer.Combined.A");
     EXPECT_EQ(names(exr::Role::Depth), "ViewLayer.Depth.Z");
     EXPECT_FALSE(mapping.has(exr::Role::Intensity));

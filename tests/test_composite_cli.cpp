@@ -2,9 +2,9 @@
 // --validate, asserting exit codes, messages and the files that do (and do not) appear.
 #include "charcoal/params.h"
 #include "composite_cli_fixture.h"
+#include "exr_test_files.h"
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/gbuffer_from_exr.h"
-#include "exr_test_files.h"
 #include "offline/io/exr_channels.h"
 #include "offline/io/png.h"
 

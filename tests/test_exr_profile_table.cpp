@@ -55,8 +55,8 @@ std::filesystem::path writeLumenFile(const std::filesystem::path& dir, bool with
 
 class ProfileTable : public ::testing::Test {
 protected:
-    std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                ("charcoal-profile-table-" + std::to_string(::getpid()));
+    std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("charcoal-profile-table-" + std::to_string(::getpid()));
     void SetUp() override { std::filesystem::create_directories(dir); }
     void TearDown() override { std::filesystem::remove_all(dir); }
 };

@@ -3,8 +3,8 @@
 // float, with data windows inside and beyond the display window.
 #include "offline/frames/compositor.h"
 
-#include "cli_runner.h"
 #include "charcoal/error.h"
+#include "cli_runner.h"
 #include "error_message.h"
 #include "exr_test_files.h"
 
@@ -22,9 +22,8 @@ namespace {
 
 using exr::Role;
 
-exr::DecodedExr decode(const std::filesystem::path& path,
-                                 const exr::ProfileRequest& request = {},
-                                 const exr::Interpretation& how = {}) {
+exr::DecodedExr decode(const std::filesystem::path& path, const exr::ProfileRequest& request = {},
+                       const exr::Interpretation& how = {}) {
     io::ExrFile file(path, 1);
     return exr::decodeGBuffer(file, exr::mapChannels(file, request), how);
 }
@@ -43,9 +42,9 @@ void expectScene(const exr::DecodedExr& decoded, float tolerance = 0,
     int mismatches = 0;
     for (size_t p = 0; p < size_t(g.width) * g.height && mismatches < 5; ++p) {
         ScenePixel pixel = scenePixel(int(p % g.width), int(p / g.width));
-        float want = lambert ? 0.0f
+        float want = lambert                           ? 0.0f
                      : pixel.coverage > 0 && intensity ? intensity(pixel)
-                                                        : expected.intensityUv[p * 4];
+                                                       : expected.intensityUv[p * 4];
         bool same = std::abs(g.intensityUv[p * 4] - want) <= tolerance;
         for (int c = 0; c < 4; ++c)
             same = same && g.normalCoverage[p * 4 + c] == expected.normalCoverage[p * 4 + c];
@@ -232,7 +231,8 @@ TEST_F(ExrProfiles, CameraSpaceNormalsGoToThePassWithWorldToCamera) {
     exr::DecodedExr decoded = decode(dir / "c.exr", {}, how);
     EXPECT_EQ(decoded.gbuffer.normalSpace, NormalSpace::View);
     EXPECT_FALSE(decoded.gbuffer.hasIntensity);
-    for (int i = 0; i < 16; ++i) // OpenEXR's row-vector matrix row by row: the column-vector one, column-major
+    for (int i = 0; i < 16;
+         ++i) // OpenEXR's row-vector matrix row by row: the column-vector one, column-major
         EXPECT_EQ(decoded.gbuffer.worldToView[size_t(i)], worldToCamera[i / 4][i % 4]) << "element " << i;
     const size_t centre = (24 * kExrWidth + 40) * 4;
     ScenePixel pixel = scenePixel(40, 24);

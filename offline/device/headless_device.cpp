@@ -415,7 +415,8 @@ void savePipelineCache(const HeadlessDevice& hd) {
         size == 0 || size > kMaxPipelineCacheBytes)
         return;
     std::vector<char> data(size);
-    if (vk.vkGetPipelineCacheData(hd.device.device, hd.device.pipelineCache, &size, data.data()) != VK_SUCCESS)
+    if (vk.vkGetPipelineCacheData(hd.device.device, hd.device.pipelineCache, &size, data.data()) !=
+        VK_SUCCESS)
         return;
     data.resize(size);
     writePipelineCache(*hd.pipelineCacheFile, data);

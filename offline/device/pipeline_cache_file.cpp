@@ -25,7 +25,8 @@ std::optional<std::filesystem::path> cacheDirectory() {
         if (std::strcmp(dir, "off") == 0) return std::nullopt;
         return std::filesystem::path(dir);
     }
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "charcoal";
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+        return std::filesystem::path(xdg) / "charcoal";
     if (const char* home = std::getenv("HOME"); home && *home)
         return std::filesystem::path(home) / ".cache" / "charcoal";
     return std::nullopt;

@@ -21,7 +21,8 @@ std::optional<std::filesystem::path> pipelineCachePath(const VkPhysicalDevicePro
 // The file's contents when its header is this device's (VkPipelineCacheHeaderVersionOne: vendor, device,
 // UUID) and it is at most kMaxPipelineCacheBytes; else empty.
 inline constexpr uint64_t kMaxPipelineCacheBytes = 64ull << 20;
-std::vector<char> readPipelineCache(const std::filesystem::path& path, const VkPhysicalDeviceProperties& properties);
+std::vector<char> readPipelineCache(const std::filesystem::path& path,
+                                    const VkPhysicalDeviceProperties& properties);
 
 // Best effort: creates the directory and replaces the file atomically; returns false on any failure.
 bool writePipelineCache(const std::filesystem::path& path, const std::vector<char>& data);

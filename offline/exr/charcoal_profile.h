@@ -11,8 +11,8 @@
 // (0,0) top-left to (1,1) bottom-right of the display window).
 #pragma once
 
-#include "charcoal/version.h"
 #include "charcoal/params.h"
+#include "charcoal/version.h"
 #include "offline/io/exr_writer.h"
 #include "offline/raster/camera.h"
 #include "offline/render/offline_renderer.h"

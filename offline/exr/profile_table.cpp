@@ -66,7 +66,8 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
 
     ProfileSpec charcoal;
     charcoal.name = "charcoal";
-    charcoal.description = "what 'charcoal gbuffer' writes: N.X/Y/Z, A, intensity, uv.U/V (+ its light and camera)";
+    charcoal.description =
+        "what 'charcoal gbuffer' writes: N.X/Y/Z, A, intensity, uv.U/V (+ its light and camera)";
     charcoal.claims = [](const ChannelIndex& index) {
         const Imf::Header& header = index.file().header(0);
         return header.find(kProfileAttribute) != header.end();
@@ -81,8 +82,9 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
 
     ProfileSpec blender;
     blender.name = "blender";
-    blender.description = "<ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .DiffCol.R/G/B "
-                          "(Blender 4: 'Diffuse Color'); --layer picks the view layer when several have passes";
+    blender.description =
+        "<ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .DiffCol.R/G/B "
+        "(Blender 4: 'Diffuse Color'); --layer picks the view layer when several have passes";
     blender.claims = [](const ChannelIndex& index) {
         const Imf::Header& header = index.file().header(0);
         return header.find("BlenderMultiChannel") != header.end() || hasBlenderPassName(index);
@@ -98,10 +100,12 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
     nuke.roles[size_t(Role::Normal)].layers = {"N", "Normal", "normal", "normals", "Normals"};
     nuke.roles[size_t(Role::Uv)].layers = {"uv", "UV", "st", "UVs"};
     nuke.roles[size_t(Role::Intensity)].channels = {{"intensity"}, {"charcoal.intensity"}};
-    nuke.roles[size_t(Role::Coverage)].channels = {{"A"}, {"a"}, {"rgba.A"}, {"rgba.alpha"}, {"alpha"}, {"beauty.A"}};
+    nuke.roles[size_t(Role::Coverage)].channels = {{"A"},          {"a"},     {"rgba.A"},
+                                                   {"rgba.alpha"}, {"alpha"}, {"beauty.A"}};
     nuke.roles[size_t(Role::Beauty)] = {{"rgba", "beauty", "RGBA"}, {{"R", "G", "B"}, {"r", "g", "b"}}};
     nuke.roles[size_t(Role::Depth)].channels = {{"Z"}, {"depth.Z"}, {"Depth.Z"}, {"depth"}, {"z"}, {"Z.Z"}};
-    nuke.roles[size_t(Role::Albedo)].layers = {"albedo", "Albedo", "diffuse_albedo", "DiffCol", "diffuse_color"};
+    nuke.roles[size_t(Role::Albedo)].layers = {"albedo", "Albedo", "diffuse_albedo", "DiffCol",
+                                               "diffuse_color"};
     table.push_back(std::move(nuke));
     return table;
 }

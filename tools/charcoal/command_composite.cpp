@@ -268,7 +268,8 @@ Command addCompositeCommand(CLI::App& root) {
         ->option_text("OUTPUT");
     addSequenceOptions(*app, options->sequence);
     const char* channels = "Channels";
-    app->add_option("--profile", options->profile, exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
+    app->add_option("--profile", options->profile,
+                    exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
         ->option_text("NAME")
         ->group(channels);
     app->add_option("--layer", options->layer, "Blender view layer to use, e.g. ViewLayer")

@@ -1,7 +1,7 @@
 // charcoal: the command line. Each subcommand lives in its own tools/command_*.cpp and is a client of the
 // same public API an engine uses.
-#include "offline/io/atomic_file.h"
 #include "charcoal/version.h"
+#include "offline/io/atomic_file.h"
 #include "tools/charcoal/cli_common.h"
 
 #include <cstdio>
