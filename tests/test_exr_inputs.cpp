@@ -96,16 +96,22 @@ TEST_F(ExrInputs, DisplayWindowOverTheLimit) {
         << message;
 }
 
-// Found by fuzz_exr_gbuffer (fuzz/regressions): a 532-byte file whose string attribute claims 1.8 GB, which
-// OpenEXR's C++ library allocated while reading the header. Refused by the core library's check first.
+// Found by fuzz_exr_gbuffer (fuzz/regressions): files of a few hundred bytes whose string attribute claims
+// 1.8 GB, which OpenEXR's C++ library allocated while reading the header. The second one the core library
+// reports but recovers from (it skips the attribute), so any report of the core check must refuse it.
 TEST_F(ExrInputs, AttributeLargerThanTheFile) {
-    const std::filesystem::path path = std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / ".." / ".." / "fuzz" /
-                                       "regressions" / "fuzz_exr_gbuffer" /
-                                       "string_attribute_1868693506_bytes.exr";
-    ASSERT_TRUE(std::filesystem::exists(path)) << path;
-    std::string message = openError(path);
-    EXPECT_NE(message.find("Invalid size 1868693505"), std::string::npos) << message;
-    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+    const std::filesystem::path regressions = std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / ".." / ".." /
+                                              "fuzz" / "regressions" / "fuzz_exr_gbuffer";
+    const std::pair<const char*, const char*> cases[] = {
+        {"string_attribute_1868693506_bytes.exr", "Invalid size 1868693505"},
+        {"string_attribute_skipped_by_core.exr", "Invalid size 1970234369"}};
+    for (const auto& [name, expected] : cases) {
+        const std::filesystem::path path = regressions / name;
+        ASSERT_TRUE(std::filesystem::exists(path)) << path;
+        std::string message = openError(path);
+        EXPECT_NE(message.find(expected), std::string::npos) << message;
+        EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+    }
 }
 
 } // namespace

@@ -31,7 +31,10 @@ public:
         exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
         init.error_handler_fn = keepMessage;
         init.user_data = &messages_;
-        if (exr_start_read(&context_, path.c_str(), &init) != EXR_ERR_SUCCESS) fail("");
+        // The core library recovers from some damage it reports (it skips an attribute whose size exceeds
+        // the file), but OpenEXR's C++ library, which reads the file next, would not: any report fails.
+        if (exr_start_read(&context_, path.c_str(), &init) != EXR_ERR_SUCCESS || !messages_.first.empty())
+            fail("");
     }
     ~Checker() { exr_finish(&context_); }
     Checker(const Checker&) = delete;
