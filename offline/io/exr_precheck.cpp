@@ -33,8 +33,11 @@ public:
         init.user_data = &messages_;
         // The core library recovers from some damage it reports (it skips an attribute whose size exceeds
         // the file), but OpenEXR's C++ library, which reads the file next, would not: any report fails.
-        if (exr_start_read(&context_, path.c_str(), &init) != EXR_ERR_SUCCESS || !messages_.first.empty())
+        const exr_result_t started = exr_start_read(&context_, path.c_str(), &init);
+        if (started != EXR_ERR_SUCCESS || !messages_.first.empty()) {
+            exr_finish(&context_); // the destructor does not run for a constructor that throws
             fail("");
+        }
     }
     ~Checker() { exr_finish(&context_); }
     Checker(const Checker&) = delete;
