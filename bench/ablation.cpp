@@ -60,7 +60,8 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& frame, size_t var
     passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent),
                             textures_.paperNormals.view, textures_.repeatSampler);
     passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);
-    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant], {frame.gbuffer, frame.params.grain});
+    VkPipeline pipeline =
+        passes::pipelineFor(d, pass_, pipelines_[variant], {frame.gbuffer, frame.params.grain});
     core::ImageBarrierBatch<3> before, after;
     for (uint32_t i = 0; i < frame.gbuffer.imageCount; ++i) {
         const InputImage& image = frame.gbuffer.images[i];

@@ -94,12 +94,15 @@ struct Coherence {
 double motionPixels(const render::HostGBuffer& a, const render::HostGBuffer& b, const imagediff::Mask& mask) {
     std::vector<double> moves;
     const uint32_t w = a.width;
-    auto uv = [](const render::HostGBuffer& g, size_t i) { return glm::vec2(g.intensityUv[i * 4 + 1], g.intensityUv[i * 4 + 2]); };
+    auto uv = [](const render::HostGBuffer& g, size_t i) {
+        return glm::vec2(g.intensityUv[i * 4 + 1], g.intensityUv[i * 4 + 2]);
+    };
     for (uint32_t y = 1; y + 1 < a.height; ++y)
         for (uint32_t x = 1; x + 1 < w; ++x) {
             const size_t i = size_t(y) * w + x;
             if (!mask[i]) continue;
-            const glm::vec2 dx = uv(a, i + 1) - uv(a, i), dy = uv(a, i + w) - uv(a, i), d = uv(b, i) - uv(a, i);
+            const glm::vec2 dx = uv(a, i + 1) - uv(a, i), dy = uv(a, i + w) - uv(a, i),
+                            d = uv(b, i) - uv(a, i);
             const float det = dx.x * dy.y - dx.y * dy.x;
             if (std::abs(det) < 1e-20f) continue;
             // d = px * dx + py * dy, solved for the pixel offset (px, py)
@@ -117,7 +120,8 @@ Coherence measure(render::OfflineRenderer& renderer, const Scene& scene, Params 
     // A flat surface gets the light that gives it the target tone; a model keeps the default light, and
     // both then turn it by the angle that moves the flat surfaces' tone by 1/255.
     const bool flat = glm::length(scene.normal) > 0;
-    const glm::vec3 axis = flat ? scene.normal : glm::normalize(glm::vec3(params.light.x, params.light.y, params.light.z));
+    const glm::vec3 axis =
+        flat ? scene.normal : glm::normalize(glm::vec3(params.light.x, params.light.y, params.light.z));
     const float from = flat ? angle : 0.0f;
     params.light = lightAt(axis, from);
     render::RenderedImage base = renderer.renderMesh(extent, scene.camera, params);
@@ -131,7 +135,8 @@ Coherence measure(render::OfflineRenderer& renderer, const Scene& scene, Params 
     imagediff::Mask movedMask = figureMask(movedBuffer);
 
     Params relit = params;
-    relit.light = lightAt(axis, flat ? from - turn : turn); // a flat surface's light nearer its normal: lighter
+    relit.light =
+        lightAt(axis, flat ? from - turn : turn); // a flat surface's light nearer its normal: lighter
     render::RenderedImage lit = renderer.renderMesh(extent, scene.camera, relit);
 
     Coherence c;
@@ -185,20 +190,21 @@ int main(int argc, char** argv) {
             {"bunny", "/usr/share/glmark2/models/bunny.obj", {30, 15, 0, 30}, glm::vec3(0)},
         };
         offline::HeadlessDevice device = offline::createHeadlessDevice({});
-        std::printf("device: %s (%s %s), %ux%u frames\n", device.info.name.c_str(), device.info.driverName.c_str(),
-                    device.info.driverInfo.c_str(), size, size);
+        std::printf("device: %s (%s %s), %ux%u frames\n", device.info.name.c_str(),
+                    device.info.driverName.c_str(), device.info.driverInfo.c_str(), size, size);
         {
             render::OfflineRenderer renderer(device, {2 * size, 2 * size}, render::OutputEncoding::Srgb8);
             std::printf("\n%% of figure pixels (eroded 3 px) changing by more than 32/255:\n");
-            std::printf("  %-30s %-9s %16s %13s %14s\n", "scene", "grain", "camera yaw 0.05", "its motion", "tone +1/255");
+            std::printf("  %-30s %-9s %16s %13s %14s\n", "scene", "grain", "camera yaw 0.05", "its motion",
+                        "tone +1/255");
             for (const Scene& scene : scenes) {
                 renderer.setMesh(raster::loadMesh(scene.mesh));
                 for (GrainModel model : {GrainModel::Classic, GrainModel::Coherent}) {
                     Params params;
                     params.grain = model;
                     Coherence c = measure(renderer, scene, params, extent);
-                    std::printf("  %-30s %-9s %15.2f%% %10.2f px %13.2f%%\n", scene.name.c_str(), modelName(model),
-                                100 * c.yawChanged, c.motionPixels, 100 * c.toneChanged);
+                    std::printf("  %-30s %-9s %15.2f%% %10.2f px %13.2f%%\n", scene.name.c_str(),
+                                modelName(model), 100 * c.yawChanged, c.motionPixels, 100 * c.toneChanged);
                 }
             }
             std::printf("\nGrain wavelength on the evenly lit quad (px, %ux%u):\n", 2 * size, 2 * size);
@@ -210,7 +216,8 @@ int main(int argc, char** argv) {
                 const VkExtent2D large{2 * size, 2 * size};
                 double near = wavelength(renderer, scenes[0], params, 1.6f, large);
                 double far = wavelength(renderer, scenes[0], params, 8.0f, large);
-                std::printf("  %-9s %12.2f %14.2f %12.2f\n", modelName(model), near, far, far > 0 ? near / far : 0.0);
+                std::printf("  %-9s %12.2f %14.2f %12.2f\n", modelName(model), near, far,
+                            far > 0 ? near / far : 0.0);
             }
         }
         offline::destroyHeadlessDevice(device);

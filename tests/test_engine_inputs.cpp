@@ -297,7 +297,7 @@ protected:
     // Renders the layout into `outputFormat` and returns the worst difference from the reference, in levels.
     int worstDifference(const Layout& layout, VkFormat outputFormat, bool hasIntensity) {
         Params params;
-        params.grain = GrainModel::Classic; // the reference evaluates the article's grain
+        params.grain = GrainModel::Classic;        // the reference evaluates the article's grain
         params.paperScale = float(kSize) / 512.0f; // one paper texel per pixel (see reference_charcoal.h)
         render::HostGBuffer canonical = syntheticGBuffer(kSize, params, hasIntensity, 11);
         EngineGBuffer g = buildGBuffer(device(), layout, canonical);

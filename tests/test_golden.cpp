@@ -26,7 +26,8 @@ const char* goldenOf(GrainModel model) {
 }
 
 // The same arguments as the golden test's COMMAND (less --validate, which does not change a pixel).
-CliResult render(GrainModel model, const std::filesystem::path& out, const std::vector<std::string>& extra = {}) {
+CliResult render(GrainModel model, const std::filesystem::path& out,
+                 const std::vector<std::string>& extra = {}) {
     std::vector<std::string> args{"render", kBunny, "-o", out.string(), "--size", "256x256", "-q"};
     if (model == GrainModel::Classic) args.insert(args.end(), {"--grain", "classic"});
     args.insert(args.end(), extra.begin(), extra.end());
@@ -72,7 +73,8 @@ TEST_P(GoldenDeterminism, TwoRendersAreBitIdenticalAndPassTheGolden) {
                 figures(vsGolden.out).c_str());
 }
 
-INSTANTIATE_TEST_SUITE_P(GrainModels, GoldenDeterminism, ::testing::Values(GrainModel::Coherent, GrainModel::Classic),
+INSTANTIATE_TEST_SUITE_P(GrainModels, GoldenDeterminism,
+                         ::testing::Values(GrainModel::Coherent, GrainModel::Classic),
                          [](const ::testing::TestParamInfo<GrainModel>& m) { return modelName(m.param); });
 
 struct Nudge {
@@ -104,7 +106,8 @@ std::vector<Nudge> nudges() {
                 if (field.components == 3) label += std::string("_") + "xyz"[c];
                 for (char& ch : label)
                     ch = ch == '-' ? '_' : ch;
-                all.push_back({model, label, {std::string("--") + field.name, joined(values, field.components)}});
+                all.push_back(
+                    {model, label, {std::string("--") + field.name, joined(values, field.components)}});
             }
         }
         all.push_back({model, prefix + "seed", {"--seed", std::to_string(Params{}.seed + 1)}});

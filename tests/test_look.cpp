@@ -201,7 +201,8 @@ TEST_P(Look, DarkestThirdHasTwiceTheGrainOfTheBrightestThird) {
     Frame sharp = render(params);
     render::RenderedImage grain = frame.image;
     for (size_t i = 0; i < grain.rgba8.size(); i += 4) // 128 + the smudge's contribution
-        grain.rgba8[i] = uint8_t(std::clamp(128 + int(frame.image.rgba8[i]) - int(sharp.image.rgba8[i]), 0, 255));
+        grain.rgba8[i] =
+            uint8_t(std::clamp(128 + int(frame.image.rgba8[i]) - int(sharp.image.rgba8[i]), 0, 255));
     std::vector<size_t> interior = interiorPixels(frame.gbuffer, 0.0f, 1.0f);
     ASSERT_GT(interior.size(), 3000u);
     std::sort(interior.begin(), interior.end(), [&](size_t a, size_t b) {

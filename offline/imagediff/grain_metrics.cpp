@@ -101,7 +101,8 @@ double grainWavelength(const GrayImage& image, const Mask& mask, uint32_t maxSid
             for (int dy = -4; dy <= 4; ++dy)
                 for (int dx = -4; dx <= 4; ++dx)
                     mean += at(x0 + int(x) + dx, y0 + int(y) + dy);
-            const double window = std::sin(std::numbers::pi * (x + 0.5) / n) * std::sin(std::numbers::pi * (y + 0.5) / n);
+            const double window =
+                std::sin(std::numbers::pi * (x + 0.5) / n) * std::sin(std::numbers::pi * (y + 0.5) / n);
             field[size_t(y) * n + x] = (at(x0 + int(x), y0 + int(y)) - mean / 81.0) * window * window;
         }
     std::vector<Complex> line(n);

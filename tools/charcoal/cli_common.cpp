@@ -93,7 +93,8 @@ void addParamOptions(CLI::App& app, Params& params) {
     }
     for (const ParamChoice& choice : paramChoices()) {
         std::string names;
-        for (const char* value : choice.values) { // appended: GCC 12 warns falsely (-Wrestrict) about "|" + string
+        for (const char* value :
+             choice.values) { // appended: GCC 12 warns falsely (-Wrestrict) about "|" + string
             if (!names.empty()) names += '|';
             names += value;
         }
