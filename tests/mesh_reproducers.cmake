@@ -1,6 +1,6 @@
 # Replays the meshes that crashed or hung `charcoal render` before the importer ran in a child process
 # (tests/data/meshes/reproducers: the end_header -> end_headex pair and zzuf finds, docs/robustness.md),
-# and a generated OBJ of 100,000 copies of one triangle that took assimp's normal smoothing 224 s.
+# and a generated OBJ of 100,000 copies of one triangle that took assimp's normal smoothing over 60 s.
 # Each must end within 15 s (the OBJ within 10 s) with exit 0, or exit 1 and a one-line error naming the
 # file, and leave no output after a failure.
 #   cmake -DCHARCOAL=... -DREPRODUCERS=... -DWORK_DIR=... -P mesh_reproducers.cmake

@@ -157,7 +157,7 @@ TEST(SmoothNormals, CreasesAboveTheAngleStaySharp) {
     EXPECT_NEAR(smooth[0].z, std::sqrt(0.5f), 1e-6f);
 }
 
-// The case that took assimp 224 s: 100,000 copies of one triangle, every corner at one of three points.
+// The case that took assimp over 60 s: 100,000 copies of one triangle, every corner at one of three points.
 TEST(SmoothNormals, ManyCoincidentCornersStayLinear) {
     const std::vector<glm::vec3> positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     std::vector<uint32_t> corners;

@@ -1,7 +1,7 @@
 // offline/raster/isolated_import.h — running the model importer where it cannot take the tool down.
 //
-// Assimp 5.2.5 crashes (SIGSEGV) on 14 % of mutated binary PLY files and loops for ever on 10 % of ASCII
-// ones (zzuf, docs/robustness.md); no setting avoids it. So the import runs in a forked child process with
+// Assimp 5.2.5 crashed (SIGSEGV) on 18 of 200 mutated binary PLY files and looped for ever on 19 of 200
+// ASCII ones (zzuf, docs/robustness.md); no setting avoids it. So the import runs in a forked child process with
 // an address-space limit (RLIMIT_AS) and a CPU-time limit, and the tool waits for it with a wall-clock
 // deadline. The mesh comes back over a pipe (mesh_stream.h). A crash, a hang or an exhausted limit becomes
 // a charcoal::Error naming the file; the tool's own memory holds only the mesh that arrived.
@@ -19,8 +19,8 @@
 namespace charcoal::raster {
 
 // The child's address-space budget for `path` when ImportLimits::memoryBytes is 0: 2 GiB plus 16 bytes
-// per byte of the file (assimp's peak on the models we measured stays below 6 bytes per file byte plus
-// its own code), on top of what the process had mapped before the import.
+// per byte of the file, on top of what the process had mapped before the import. Generous on purpose:
+// it is there to stop a runaway import, not to judge an honest one.
 uint64_t defaultImportMemory(const std::filesystem::path& path);
 
 // Whether the child's address space is limited in this build: not under AddressSanitizer, whose shadow

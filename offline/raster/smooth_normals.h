@@ -5,7 +5,7 @@
 // gets the normalized sum of the unit face normals of the corners at the same position whose normal lies
 // within `maxAngleDegrees` of its own (creases sharper than that stay sharp). Assimp finds those corners with
 // a spatial sort per vertex, so N corners at one point (an OBJ repeating one face 100,000 times, a fan
-// around a pole) cost N^2 comparisons: 224 s for 100,000 faces. Here corners are grouped by exact
+// around a pole) cost N^2 comparisons: over 60 s for 100,000 faces. Here corners are grouped by exact
 // position once, and within a group by distinct face direction; the crease test compares directions, not
 // corners, and a group with more than kMaxCreaseDirections distinct directions is smoothed without the
 // crease test, which bounds the work at kMaxCreaseDirections comparisons per corner.
