@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The format check of .ci/run: clang-format --dry-run -Werror over every tracked C++ file of the tree
 # (.clang-format; comments are never reflowed). Files listed in scripts/format-pending.txt are skipped:
-# they are being rewritten elsewhere and are formatted when that lands (then their line goes).
+# they were being changed on main when the check came; whoever next edits one formats it and drops its line.
 #   scripts/check-format.sh          check
 #   scripts/check-format.sh --fix    reformat the files that fail, in place
 set -euo pipefail
