@@ -11,6 +11,7 @@ option(CHARCOAL_BUILD_BENCHMARKS "Build the benchmarks (not run by ctest)" ${PRO
 option(CHARCOAL_INSTALL "Install the library, its headers, CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
 option(CHARCOAL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(CHARCOAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CHARCOAL_FUZZ "Build the libFuzzer targets of fuzz/ (clang, with CHARCOAL_SANITIZE)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -99,6 +100,9 @@ endif()
 if(CHARCOAL_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+if(CHARCOAL_FUZZ AND CHARCOAL_BUILD_TESTS)
+    add_subdirectory(fuzz) # after enable_testing(): its bounded runs are ctest tests (label fuzz)
 endif()
 
 # --- install and export: find_package(charcoal CONFIG) -> charcoal::charcoal ---------------------------------

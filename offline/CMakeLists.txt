@@ -12,13 +12,15 @@ target_link_libraries(charcoal_internal INTERFACE charcoal charcoal_settings glm
 add_library(charcoal_device STATIC device/headless_device.cpp device/pipeline_cache_file.cpp)
 target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_DL_LIBS})
 
-add_library(charcoal_raster STATIC raster/camera.cpp raster/mesh.cpp raster/raster_pass.cpp)
+add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp raster/mesh.cpp raster/mesh_stream.cpp
+    raster/raster_pass.cpp raster/scene_import.cpp raster/smooth_normals.cpp)
 charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag)
 target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE assimp::assimp)
 
 add_library(charcoal_io STATIC io/apng.cpp io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp
-    io/exr_writer.cpp)
-target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE PNG::PNG ZLIB::ZLIB)
+    io/exr_precheck.cpp io/exr_writer.cpp)
+target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE OpenEXR::OpenEXRCore PNG::PNG
+    ZLIB::ZLIB)
 
 add_library(charcoal_render STATIC render/offline_renderer.cpp)
 target_link_libraries(charcoal_render PUBLIC charcoal_device charcoal_raster charcoal_io)

@@ -11,6 +11,7 @@ add_executable(charcoal_tests
     test_engine_frames.cpp
     test_engine_inputs.cpp
     test_cli_render.cpp
+    test_isolated_import.cpp
     test_mesh.cpp
     test_png.cpp
     test_apng.cpp
@@ -36,6 +37,8 @@ add_executable(charcoal_composite_tests
     test_exr_profiles.cpp
     test_exr_profile_table.cpp
     test_frame_sequence.cpp
+    test_hostile_headers.cpp
+    test_no_data_loss.cpp
     test_surface_position.cpp)
 target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gtest GTest::gtest_main)
 # tests/data holds files written by other programs (tests/data/blender: a Cycles multilayer render).
@@ -127,6 +130,18 @@ add_test(NAME readme_library_example_compiles
     COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DINCLUDE=${PROJECT_SOURCE_DIR}/include
             -DCXX=${CMAKE_CXX_COMPILER} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme-snippet
             -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippet.cmake)
+
+# --- hostile inputs: crashes, hangs and memory from tiny files (docs/robustness.md) -------------------------
+add_test(NAME mesh_reproducers
+    COMMAND ${CMAKE_COMMAND} -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+            -DREPRODUCERS=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/reproducers
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesh-reproducers -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reproducers.cmake)
+set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
+
+# --- the sanitizer job's helper (scripts/sanitize.sh): keeps dlopen'ed modules for LeakSanitizer's reports --
+if(CHARCOAL_SANITIZE)
+    add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
+endif()
 
 # --- the library's boundary (docs/architecture.md) ---------------------------------------------------------
 # An engine linking charcoal::charcoal alone gets no loader, no dlopen, no environment reads.

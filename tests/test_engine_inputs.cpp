@@ -143,7 +143,8 @@ glm::mat4 worldToView() {
     return glm::lookAt(glm::vec3(2, 1, 3), glm::vec3(0), glm::vec3(0, 1, 0));
 }
 
-EngineGBuffer buildGBuffer(offline::HeadlessDevice& device, const Layout& layout, const render::HostGBuffer& g) {
+EngineGBuffer buildGBuffer(offline::HeadlessDevice& device, const Layout& layout,
+                           const render::HostGBuffer& g) {
     bool octahedral = layout.encoding == NormalEncoding::SignedOctahedral ||
                       layout.encoding == NormalEncoding::UnormOctahedral;
     bool unormEncoding =
@@ -296,7 +297,7 @@ protected:
     // Renders the layout into `outputFormat` and returns the worst difference from the reference, in levels.
     int worstDifference(const Layout& layout, VkFormat outputFormat, bool hasIntensity) {
         Params params;
-        params.grain = GrainModel::Classic; // the reference evaluates the article's grain
+        params.grain = GrainModel::Classic;        // the reference evaluates the article's grain
         params.paperScale = float(kSize) / 512.0f; // one paper texel per pixel (see reference_charcoal.h)
         render::HostGBuffer canonical = syntheticGBuffer(kSize, params, hasIntensity, 11);
         EngineGBuffer g = buildGBuffer(device(), layout, canonical);
@@ -306,8 +307,8 @@ protected:
             FrameInfo frame;
             frame.commandBuffer = cmd;
             frame.gbuffer = g.input;
-            frame.output = {output.image.image, output.image.view, output.image.format, output.usage, imageStates::discard,
-                            imageStates::copySource};
+            frame.output = {output.image.image, output.image.view,    output.image.format,
+                            output.usage,       imageStates::discard, imageStates::copySource};
             frame.extent = {kSize, kSize};
             frame.params = params;
             context.record(frame);

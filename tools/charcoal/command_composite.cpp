@@ -2,9 +2,10 @@
 // one file or a frame sequence, on a workstation or split over a render farm.
 #include "tools/charcoal/cli_common.h"
 
+#include "charcoal/error.h"
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
-#include "charcoal/error.h"
+#include "offline/io/atomic_file.h"
 #include "tools/charcoal/sequence_options.h"
 
 #include <ImfThreading.h>
@@ -87,7 +88,7 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     if (o.exrType != "half" && o.exrType != "float")
         throw Error("--exr-type '" + o.exrType + "': expected half or float");
     s.format = frames::outputFormat(o.output, o.bitDepth,
-                                       o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
+                                    o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
     s.compression = io::parseCompression(o.compression);
     if (o.passthrough && !frames::isExr(s.format))
         throw Error("--passthrough copies channels into an EXR output; '" + o.output + "' is not .exr");
@@ -148,7 +149,8 @@ std::vector<int> inputFrames(const frames::FramePattern& input, const std::strin
 }
 
 // Fails before any GPU work when frames are missing, unless --keep-going lets them fail one by one.
-void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan, bool keepGoing) {
+void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan,
+                      bool keepGoing) {
     std::vector<std::string> missing;
     for (const PlannedFrame& p : plan) {
         std::error_code error;
@@ -166,15 +168,6 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
                 " missing; nothing was written (--keep-going renders the others)");
 }
 
-// The same file however it is spelled: relative or absolute, through symlinks or hard links.
-bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
-    std::error_code error, errorA, errorB;
-    if (std::filesystem::equivalent(a, b, error)) return true; // both exist
-    std::filesystem::path canonicalA = std::filesystem::weakly_canonical(a, errorA);
-    std::filesystem::path canonicalB = std::filesystem::weakly_canonical(b, errorB);
-    return !errorA && !errorB && canonicalA == canonicalB;
-}
-
 int runComposite(const CompositeOptions& options) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
@@ -186,9 +179,7 @@ int runComposite(const CompositeOptions& options) {
     std::vector<PlannedFrame> plan =
         planOutputs(inputFrames(input, options.sequence.frames), output, options.sequence.skipExisting);
     for (const PlannedFrame& p : plan)
-        if (sameFile(input.path(p.frame), p.output))
-            throw Error("output '" + p.output.string() + "' would overwrite its own input '" +
-                        input.path(p.frame).string() + "'");
+        io::checkNotAnInput(p.output, {input.path(p.frame)});
     checkInputsExist(input, plan, options.sequence.keepGoing);
     Imf::setGlobalThreadCount(threads);
 
@@ -289,7 +280,8 @@ Command addCompositeCommand(CLI::App& root) {
         ->option_text("OUTPUT");
     addSequenceOptions(*app, options->sequence);
     const char* channels = "Channels";
-    app->add_option("--profile", options->profile, exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
+    app->add_option("--profile", options->profile,
+                    exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
         ->option_text("NAME")
         ->group(channels);
     app->add_option("--layer", options->layer, "Blender view layer to use, e.g. ViewLayer")

@@ -3,6 +3,7 @@
 
 #include "charcoal/error.h"
 #include "offline/imagediff/diff.h"
+#include "offline/io/atomic_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -107,6 +108,8 @@ int runDiff(const DiffCommandOptions& options) {
     if (options.failMean >= 0) diff.thresholds.failMean = options.failMean;
     if (!options.heatMap.empty()) diff.heatMap = options.heatMap;
     try {
+        // Before reading anything: `--diff golden.png` must never replace the golden with a heat map.
+        if (!options.heatMap.empty()) io::checkNotAnInput(options.heatMap, {options.actual, options.golden});
         imagediff::DiffReport result = imagediff::diffImages(diff);
         return report(options, int(result.verdict), {}, &result);
     } catch (const imagediff::ImagesNotComparable& e) {
@@ -196,6 +199,10 @@ Command addDiffCommand(CLI::App& root) {
         "  4   an image cannot be read (missing, corrupt, lacks a --channels name) or --diff cannot be "
         "written\n"
         "  64  usage error: unknown flag, missing or malformed argument\n"
+        "\n"
+        "Limits: EXR data windows up to 16384 pixels a side, PNGs up to 2^28 pixels, at most 4 GiB of\n"
+        "compared channels per image (only the --channels ones are read); incomplete EXRs are refused\n"
+        "before their pixels are allocated. --diff must not name ACTUAL or GOLDEN.\n"
         "\n"
         "Examples:\n"
         "  charcoal diff actual.png golden.png --diff diff.png\n"

@@ -1,7 +1,7 @@
 // charcoal: the command line. Each subcommand lives in its own tools/command_*.cpp and is a client of the
 // same public API an engine uses.
-#include "offline/io/atomic_file.h"
 #include "charcoal/version.h"
+#include "offline/io/atomic_file.h"
 #include "tools/charcoal/cli_common.h"
 
 #include <cstdio>
@@ -59,6 +59,13 @@ int main(int argc, char** argv) {
         "  2   no Vulkan driver or no device that can run charcoal (install mesa-vulkan-drivers)\n"
         "  64  usage error: unknown flag, missing or malformed argument\n"
         "  'charcoal diff' has its own: 0 pass, 1 warning, 2 failure, 3 and up errors (see its --help)\n"
+        "\n"
+        "Limits (docs/robustness.md):\n"
+        "  models     imported in a child process: at most 10 s, and 2 GiB + 16 bytes per byte of the file\n"
+        "             of memory; a crash or hang of the importer is an error naming the file\n"
+        "  EXR, PNG   at most 16384 pixels per side (PNG: 2^28 pixels); an incomplete EXR is refused before\n"
+        "             its pixels are allocated; diff decodes at most 4 GiB per image, only --channels\n"
+        "  outputs    never one of the command's inputs; written whole or not at all\n"
         "\n"
         "Environment:\n"
         "  CHARCOAL_DEVICE  device index to use when --device is not given (see 'charcoal devices')\n"
