@@ -70,10 +70,10 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     FrameInfo frame = given;
     frame.params.grain = ablationVariants()[variant].grain;
     textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
-    passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent),
-                            textures_);
+    passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent), textures_);
     passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);
-    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant], {frame.gbuffer, frame.params.grain, frame.params.debugView});
+    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant],
+                                              {frame.gbuffer, frame.params.grain, frame.params.debugView});
     core::ImageBarrierBatch<3> before, after;
     for (uint32_t i = 0; i < frame.gbuffer.imageCount; ++i) {
         const InputImage& image = frame.gbuffer.images[i];
@@ -88,7 +88,8 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
         passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_);
     const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);
     before.record(d, cmd);
-    core::recordFullscreenDraw(d, cmd, pass_, {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, 0});
+    core::recordFullscreenDraw(d, cmd, pass_,
+                               {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, 0});
     after.record(d, cmd);
 }
 

@@ -83,10 +83,11 @@ std::function<void(VkCommandBuffer)> contextPass(Context& context, FrameInfo& fr
 }
 
 void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
-    std::printf("\nThe pass against the trivial pass (median submit-to-fence of %d alternating iterations):\n",
-                options.iterations);
-    std::printf("  %-11s %12s %14s %7s %14s %7s\n", "size", "trivial ms", "coherent ms", "ratio", "classic ms",
-                "ratio");
+    std::printf(
+        "\nThe pass against the trivial pass (median submit-to-fence of %d alternating iterations):\n",
+        options.iterations);
+    std::printf("  %-11s %12s %14s %7s %14s %7s\n", "size", "trivial ms", "coherent ms", "ratio",
+                "classic ms", "ratio");
     for (VkExtent2D extent : options.sizes) {
         bench::BenchScene scene(device, mesh, extent);
         ContextCreateInfo info = offline::borrowedContextInfo(device);
@@ -100,11 +101,11 @@ void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
         uint32_t frameIndex = 0;
         std::vector<double> ms = bench::interleavedMedians(
             device,
-            {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }, contextPass(context, coherent, frameIndex),
-             contextPass(context, classic, frameIndex)},
+            {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); },
+             contextPass(context, coherent, frameIndex), contextPass(context, classic, frameIndex)},
             options.iterations);
-        std::printf("  %5ux%-5u %12.2f %14.2f %7.2f %14.2f %7.2f\n", extent.width, extent.height, ms[0], ms[1],
-                    ms[1] / ms[0], ms[2], ms[2] / ms[0]);
+        std::printf("  %5ux%-5u %12.2f %14.2f %7.2f %14.2f %7.2f\n", extent.width, extent.height, ms[0],
+                    ms[1], ms[1] / ms[0], ms[2], ms[2] / ms[0]);
         device.device.vk.vkDeviceWaitIdle(device.device.device);
     }
 }
@@ -114,12 +115,13 @@ void ablationTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
     bench::BenchScene scene(device, mesh, extent);
     bench::AblatedPass ablated(device, extent);
     FrameInfo frame = scene.frame();
-    std::vector<std::function<void(VkCommandBuffer)>> passes{[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }};
+    std::vector<std::function<void(VkCommandBuffer)>> passes{
+        [&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }};
     for (size_t v = 0; v < bench::ablationVariants().size(); ++v)
         passes.push_back([&, v](VkCommandBuffer cmd) { ablated.record(cmd, frame, v); });
     std::vector<double> ms = bench::interleavedMedians(device, passes, options.iterations);
-    std::printf("\nWhat each stage costs, at %ux%u (the pass with one stage replaced by a constant):\n", extent.width,
-                extent.height);
+    std::printf("\nWhat each stage costs, at %ux%u (the pass with one stage replaced by a constant):\n",
+                extent.width, extent.height);
     std::printf("  %-40s %8s %14s %14s\n", "variant", "ms", "x trivial", "stage costs");
     std::printf("  %-40s %8.2f %14.2f %14s\n", "trivial pass (floor)", ms[0], 1.0, "");
     double whole = 0;

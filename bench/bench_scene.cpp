@@ -87,7 +87,8 @@ void BenchScene::recordTrivial(VkCommandBuffer cmd) const {
         {sampler_, gbuffer_.normalCoverage.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
         {sampler_, gbuffer_.intensityUv.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
     before.record(d, cmd);
-    core::recordFullscreenDraw(d, cmd, trivialPass_, {trivialPipeline_, {&output_.view, 1}, extent_, images, nullptr, 0});
+    core::recordFullscreenDraw(d, cmd, trivialPass_,
+                               {trivialPipeline_, {&output_.view, 1}, extent_, images, nullptr, 0});
     after.record(d, cmd);
 }
 

@@ -9,8 +9,8 @@ BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<con
     BakedImage bake;
     try {
         for (VkFormat format : formats) {
-            bake.images.push_back(
-                createImage(device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT}));
+            bake.images.push_back(createImage(
+                device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT}));
             bake.views.push_back(bake.images.back().view);
         }
         bake.pass = createFullscreenPass(device, desc);
@@ -36,10 +36,12 @@ void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkE
     ImageBarrierBatch<kMaxFullscreenTargets> toWrite, toRead;
     for (const Image& image : bake.images) {
         toWrite.add(imageBarrier(image.image, previous, imageStates::colorAttachmentWritten));
-        toRead.add(imageBarrier(image.image, imageStates::colorAttachmentWritten, imageStates::fragmentShaderSampled));
+        toRead.add(imageBarrier(image.image, imageStates::colorAttachmentWritten,
+                                imageStates::fragmentShaderSampled));
     }
     toWrite.record(device, cmd);
-    recordFullscreenDraw(device, cmd, bake.pass, {bake.pipeline, bake.views, extent, images, pushConstants, slot});
+    recordFullscreenDraw(device, cmd, bake.pass,
+                         {bake.pipeline, bake.views, extent, images, pushConstants, slot});
     toRead.record(device, cmd);
     bake.written = true;
 }

@@ -21,13 +21,14 @@ FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDe
     try {
         std::array<VkDescriptorSetLayoutBinding, kMaxFullscreenBindings> bindings{};
         for (uint32_t i = 0; i < desc.bindingCount; ++i)
-            bindings[i] = {i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+            bindings[i] = {i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                           nullptr};
         VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
         layoutInfo.flags = desc.pushDescriptors ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
         layoutInfo.bindingCount = desc.bindingCount;
         layoutInfo.pBindings = bindings.data();
-        CHARCOAL_VK_CHECK(vk.vkCreateDescriptorSetLayout(device.device, &layoutInfo, device.allocator,
-                                                         &pass.setLayout));
+        CHARCOAL_VK_CHECK(
+            vk.vkCreateDescriptorSetLayout(device.device, &layoutInfo, device.allocator, &pass.setLayout));
 
         VkPushConstantRange pushRange{VK_SHADER_STAGE_FRAGMENT_BIT, 0, desc.pushConstantBytes};
         VkPipelineLayoutCreateInfo pipelineLayoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -71,7 +72,8 @@ void destroyFullscreenPass(const Device& device, FullscreenPass& pass) {
 }
 
 VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
-                                    std::span<const uint32_t> fragmentSpirv, std::span<const VkFormat> colorFormats,
+                                    std::span<const uint32_t> fragmentSpirv,
+                                    std::span<const VkFormat> colorFormats,
                                     const VkSpecializationInfo* specialization) {
     GraphicsPipelineDesc desc;
     desc.vertexSpirv = fullscreen_vert_spirv;
@@ -89,8 +91,8 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
         throw Error("recordFullscreenDraw: " + std::to_string(draw.images.size()) + " images for " +
                     std::to_string(pass.desc.bindingCount) + " bindings");
     if (draw.targets.empty() || draw.targets.size() > kMaxFullscreenTargets)
-        throw Error("recordFullscreenDraw: " + std::to_string(draw.targets.size()) + " targets, expected 1 to " +
-                    std::to_string(kMaxFullscreenTargets));
+        throw Error("recordFullscreenDraw: " + std::to_string(draw.targets.size()) +
+                    " targets, expected 1 to " + std::to_string(kMaxFullscreenTargets));
     std::array<VkRenderingAttachmentInfo, kMaxFullscreenTargets> colors{};
     for (size_t i = 0; i < draw.targets.size(); ++i) {
         colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;

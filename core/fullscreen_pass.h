@@ -39,7 +39,8 @@ void destroyFullscreenPass(const Device& device, FullscreenPass& pass);
 // A pipeline for `pass` running `fragmentSpirv` (specialized by `specialization` when given) into colour
 // targets of `colorFormats` (fragment outputs 0, 1...). The caller destroys it.
 VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
-                                    std::span<const uint32_t> fragmentSpirv, std::span<const VkFormat> colorFormats,
+                                    std::span<const uint32_t> fragmentSpirv,
+                                    std::span<const VkFormat> colorFormats,
                                     const VkSpecializationInfo* specialization = nullptr);
 inline VkPipeline createFullscreenPipeline(const Device& device, const FullscreenPass& pass,
                                            std::span<const uint32_t> fragmentSpirv, VkFormat colorFormat,
@@ -51,7 +52,7 @@ struct FullscreenDraw {
     VkPipeline pipeline = VK_NULL_HANDLE;
     // In COLOR_ATTACHMENT_OPTIMAL, the pipeline's colour formats in order; every pixel of `extent` is written.
     std::span<const VkImageView> targets;
-    VkExtent2D extent{0, 0};             // from (0, 0)
+    VkExtent2D extent{0, 0};                       // from (0, 0)
     std::span<const VkDescriptorImageInfo> images; // bindings 0..n-1, exactly desc.bindingCount of them
     const void* pushConstants = nullptr;           // desc.pushConstantBytes bytes
     uint32_t slot = 0;                             // frame slot: which descriptor set (ignored when pushed)

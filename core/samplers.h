@@ -6,7 +6,7 @@
 namespace charcoal::core {
 
 struct SamplerDesc {
-    VkFilter filter = VK_FILTER_LINEAR;                          // magnification and minification
+    VkFilter filter = VK_FILTER_LINEAR; // magnification and minification
     VkSamplerMipmapMode mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
     VkSamplerAddressMode addressU = VK_SAMPLER_ADDRESS_MODE_REPEAT;
     VkSamplerAddressMode addressV = VK_SAMPLER_ADDRESS_MODE_REPEAT;
@@ -15,10 +15,12 @@ struct SamplerDesc {
 };
 
 // Nearest, clamped, level 0: for texelFetch-style reads of images the size of the frame (G-buffers).
-inline constexpr SamplerDesc kPointClampSampler{VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+inline constexpr SamplerDesc kPointClampSampler{VK_FILTER_NEAREST,
+                                                VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                                 VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                                 VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                                VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE, 0.0f};
+                                                VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE,
+                                                0.0f};
 
 VkSampler createSampler(const Device& device, const SamplerDesc& desc);
 

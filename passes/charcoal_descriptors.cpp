@@ -15,8 +15,9 @@ CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSa
     // reads the ones its specialization names.
     for (uint32_t i = 0; i < shader::kMaxGBufferImages; ++i)
         images[shader::kBindingGBuffer0 + i] = {pointSampler, g.images[i < g.imageCount ? i : 0].view, kRead};
-    images[shader::kBindingDepth] = usesDepth(g) ? VkDescriptorImageInfo{pointSampler, g.depth.view, kDepthReadLayout}
-                                                 : images[shader::kBindingGBuffer0];
+    images[shader::kBindingDepth] = usesDepth(g)
+                                        ? VkDescriptorImageInfo{pointSampler, g.depth.view, kDepthReadLayout}
+                                        : images[shader::kBindingGBuffer0];
     images[shader::kBindingRandomNoise] = {textures.repeatSampler, textures.randomNoise.view, kRead};
     images[shader::kBindingContrastNoise] = {textures.contrastSampler, textures.contrastNoise.view, kRead};
     images[shader::kBindingPaperShade] = {pointSampler, paper.bake.views[0], kRead};

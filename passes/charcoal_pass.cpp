@@ -98,8 +98,8 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
 
     try {
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
-        pass = core::createFullscreenPass(
-            device, {shader::kBindingCount, sizeof(CharcoalPushConstants), framesInFlight, info.pushDescriptors});
+        pass = core::createFullscreenPass(device, {shader::kBindingCount, sizeof(CharcoalPushConstants),
+                                                   framesInFlight, info.pushDescriptors});
         pipelines.outputFormat = outputFormat;
         pipelines.linearOutput = passes::outputIsLinear(outputFormat);
         const GBufferLayout defaultLayout;
@@ -149,7 +149,8 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
 // Fixed storage: record() allocates nothing per frame.
 void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const {
     core::ImageBarrierBatch<kMaxGBufferImages + 2> batch; // G-buffer images, depth, output
-    auto add = [&](VkImage image, const ImageState& theirs, const ImageState& ours, VkImageAspectFlags aspects) {
+    auto add = [&](VkImage image, const ImageState& theirs, const ImageState& ours,
+                   VkImageAspectFlags aspects) {
         batch.add(before ? core::imageBarrier(image, theirs, ours, aspects, 1)
                          : core::imageBarrier(image, ours, theirs, aspects, 1));
     };
@@ -161,7 +162,8 @@ void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, 
         add(g.depth.image, before ? g.depth.before : g.depth.after, kDepthSampled,
             passes::barrierAspects(g.depth.format));
     const OutputImage& out = frame.output;
-    add(out.image, before ? out.before : out.after, imageStates::colorAttachmentWritten, VK_IMAGE_ASPECT_COLOR_BIT);
+    add(out.image, before ? out.before : out.after, imageStates::colorAttachmentWritten,
+        VK_IMAGE_ASPECT_COLOR_BIT);
     batch.record(device, cmd);
 }
 
@@ -192,17 +194,20 @@ void Context::record(const FrameInfo& frame) {
 
     // The pass's own resources first: its textures for (seed, alpha), the paper for the extent and paper
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
-    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha);
+    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed,
+                             frame.params.alpha);
     passes::updatePaperBake(s.device, s.paper, cmd, slot, passes::paperBakeKey(frame.params, frame.extent),
                             s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
-    VkPipeline pipeline = passes::pipelineFor(s.device, s.pass, s.pipelines, {frame.gbuffer, frame.params.grain, frame.params.debugView});
+    VkPipeline pipeline = passes::pipelineFor(s.device, s.pass, s.pipelines,
+                                              {frame.gbuffer, frame.params.grain, frame.params.debugView});
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve);
     const CharcoalPushConstants pc = passes::packPushConstants(frame);
-    core::recordFullscreenDraw(s.device, cmd, s.pass, {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
+    core::recordFullscreenDraw(s.device, cmd, s.pass,
+                               {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
 }

@@ -26,14 +26,14 @@ const std::array<ParamField, 15> kFields{{
      [](Params& p) { return &p.alpha; }},
     {"ratio", "smudge: 0 sharp enhanced intensity, 1 only the noise texture", 1, 0.0f, 1.0f, 0.05f,
      [](Params& p) { return &p.ratio; }},
-    {"u-scale", "classic: scale of the random u offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
-     [](Params& p) { return &p.uScale; }, kAffectsClassic},
-    {"v-scale", "classic: scale of the random v offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
-     [](Params& p) { return &p.vScale; }, kAffectsClassic},
-    {"grain-scale", "noise repeats per unit of surface UV (classic: the grain's size on the surface)", 1, 0.01f,
-     1024.0f, 0.5f, [](Params& p) { return &p.grainScale; }},
-    {"grain-size", "coherent: grain wavelength on screen, in pixels of a 1080-line image", 1, 0.5f, 16.0f, 0.5f,
-     [](Params& p) { return &p.grainSize; }, kAffectsCoherent},
+    {"u-scale", "classic: scale of the random u offset into the contrast-enhanced noise", 1, 0.0f, 1.0f,
+     0.02f, [](Params& p) { return &p.uScale; }, kAffectsClassic},
+    {"v-scale", "classic: scale of the random v offset into the contrast-enhanced noise", 1, 0.0f, 1.0f,
+     0.02f, [](Params& p) { return &p.vScale; }, kAffectsClassic},
+    {"grain-scale", "noise repeats per unit of surface UV (classic: the grain's size on the surface)", 1,
+     0.01f, 1024.0f, 0.5f, [](Params& p) { return &p.grainScale; }},
+    {"grain-size", "coherent: grain wavelength on screen, in pixels of a 1080-line image", 1, 0.5f, 16.0f,
+     0.5f, [](Params& p) { return &p.grainSize; }, kAffectsCoherent},
     {"tooth", "coherent: how much the paper's tooth decides where the ink lands, 0 to 1", 1, 0.0f, 1.0f, 0.1f,
      [](Params& p) { return &p.tooth; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
@@ -49,15 +49,17 @@ const std::array<ParamField, 15> kFields{{
 }};
 
 constexpr const char* kGrainModels[] = {"coherent", "classic"};
-constexpr const char* kDebugViews[] = {"none",     "intensity", "enhanced", "grain",  "smudged",
-                                       "paper",    "paper-height", "coverage", "normal", "anchor"};
+constexpr const char* kDebugViews[] = {"none",  "intensity",    "enhanced", "grain",  "smudged",
+                                       "paper", "paper-height", "coverage", "normal", "anchor"};
 
 const std::array<ParamChoice, 2> kChoices{{
-    {"grain", "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
+    {"grain",
+     "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
      kGrainModels, [](const Params& p) { return uint32_t(p.grain); },
      [](Params& p, uint32_t value) { p.grain = GrainModel(value); }},
-    {"debug-view", "draw one stage instead of the drawing (docs/figures.md): intensity, enhanced, grain, smudged, "
-                   "paper, paper-height, coverage, normal, anchor",
+    {"debug-view",
+     "draw one stage instead of the drawing (docs/figures.md): intensity, enhanced, grain, smudged, "
+     "paper, paper-height, coverage, normal, anchor",
      kDebugViews, [](const Params& p) { return uint32_t(p.debugView); },
      [](Params& p, uint32_t value) { p.debugView = DebugView(value); }},
 }};
@@ -92,8 +94,8 @@ std::string validateParams(const Params& params) {
     }
     for (const ParamChoice& choice : kChoices)
         if (choice.get(params) >= choice.values.size())
-            return std::string(choice.name) + " = " + std::to_string(choice.get(params)) + " is not one of its " +
-                   std::to_string(choice.values.size()) + " values";
+            return std::string(choice.name) + " = " + std::to_string(choice.get(params)) +
+                   " is not one of its " + std::to_string(choice.values.size()) + " values";
     if (length(params.light) < 1e-6f) return "light = 0,0,0 has no direction: give a non-zero vector";
     if (params.paperLight.z <= 0.0f)
         return "paper-light.z = " + formatNumber(params.paperLight.z) +

@@ -14,7 +14,8 @@ static_assert(uint32_t(NormalEncoding::SignedXyz) == shader::kNormalSignedXyz &&
               uint32_t(NormalEncoding::UnormOctahedral) == shader::kNormalUnormOctahedral);
 static_assert(uint32_t(GrainModel::Coherent) == shader::kGrainCoherent &&
               uint32_t(GrainModel::Classic) == shader::kGrainClassic);
-static_assert(uint32_t(DebugView::None) == shader::kDebugNone && uint32_t(DebugView::Anchor) == shader::kDebugAnchor &&
+static_assert(uint32_t(DebugView::None) == shader::kDebugNone &&
+              uint32_t(DebugView::Anchor) == shader::kDebugAnchor &&
               uint32_t(DebugView::PaperHeight) == shader::kDebugPaperHeight);
 static_assert(uint32_t(GrainAnchor::Uv) == shader::kAnchorUv &&
               uint32_t(GrainAnchor::Position) == shader::kAnchorPosition);
@@ -26,8 +27,8 @@ uint32_t channelRef(ChannelRef ref) {
     return ref.image * shader::kChannelsPerImage + ref.channel;
 }
 
-VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass, const PipelineVariants& variants,
-                   const PipelineKey& key) {
+VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
+                   const PipelineVariants& variants, const PipelineKey& key) {
     const GBufferLayout& layout = key.layout;
     // One 32-bit value per constant, at its ID's position.
     std::array<uint32_t, shader::kSpecCount> values{};
@@ -47,15 +48,16 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     VkSpecializationInfo specialization{shader::kSpecCount, entries.data(), sizeof(values), values.data()};
-    std::span<const uint32_t> spirv = variants.fragmentSpirv.empty() ? std::span<const uint32_t>(charcoal_frag_spirv)
-                                                                    : variants.fragmentSpirv;
+    std::span<const uint32_t> spirv = variants.fragmentSpirv.empty()
+                                          ? std::span<const uint32_t>(charcoal_frag_spirv)
+                                          : variants.fragmentSpirv;
     return core::createFullscreenPipeline(device, pass, spirv, variants.outputFormat, &specialization);
 }
 
 } // namespace
 
-VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass, PipelineVariants& variants,
-                       const PipelineKey& key) {
+VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass,
+                       PipelineVariants& variants, const PipelineKey& key) {
     for (const PipelineVariant& variant : variants.variants)
         if (variant.key == key) return variant.pipeline;
     variants.variants.reserve(variants.variants.size() + 1); // so the push_back below cannot throw

@@ -25,15 +25,16 @@ struct PipelineVariant {
 };
 
 struct PipelineVariants {
-    std::span<const uint32_t> fragmentSpirv; // empty: shaders/charcoal.frag (the benchmark's ablations differ)
-    bool linearOutput = false;               // the output format stores linear values (SRGB, float)
+    std::span<const uint32_t>
+        fragmentSpirv;         // empty: shaders/charcoal.frag (the benchmark's ablations differ)
+    bool linearOutput = false; // the output format stores linear values (SRGB, float)
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
     std::vector<PipelineVariant> variants;
 };
 
 // The pipeline for `key`, compiled and kept when it is not there yet.
-VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass, PipelineVariants& variants,
-                       const PipelineKey& key);
+VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass,
+                       PipelineVariants& variants, const PipelineKey& key);
 void destroyPipelineVariants(const core::Device& device, PipelineVariants& variants);
 
 } // namespace charcoal::passes

@@ -57,8 +57,8 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     // grainSize is in pixels of a 1080-line image: it scales with the output, as the paper does.
     const float grainPixels = p.grainSize * float(frame.extent.height) / 1080.0f;
     const float texelPixels = grainPixels / kGrainTexels;
-    pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels, kMaxOctave,
-                         1.0f / float(textures::kGrainNoiseSize));
+    pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels,
+                         kMaxOctave, 1.0f / float(textures::kGrainNoiseSize));
     pc.inkColor = glm::vec4(toVec3(p.inkColor), 0.0f);
     pc.paperColor = glm::vec4(toVec3(p.paperColor), 0.0f);
     pc.frame = glm::uvec4(0u, frame.extent.width, frame.extent.height, 0u);

@@ -11,9 +11,9 @@ static_assert(sizeof(ToneCurvePushConstants) == 16);
 ToneCurve createToneCurve(const core::Device& device, uint32_t framesInFlight) {
     ToneCurve curve;
     const VkFormat format = VK_FORMAT_R16G16_SFLOAT;
-    curve.bake = core::createBakedImage(device, {shader::kToneCurveSize, 1}, {&format, 1},
-                                        tone_curve_frag_spirv,
-                                        {0, sizeof(ToneCurvePushConstants), framesInFlight, false});
+    curve.bake =
+        core::createBakedImage(device, {shader::kToneCurveSize, 1}, {&format, 1}, tone_curve_frag_spirv,
+                               {0, sizeof(ToneCurvePushConstants), framesInFlight, false});
     return curve;
 }
 

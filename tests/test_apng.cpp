@@ -34,8 +34,10 @@ std::vector<Chunk> chunksOf(const std::filesystem::path& path) {
     for (size_t at = 8; at + 12 <= bytes.size();) {
         const uint32_t length = get32(&bytes[at]);
         Chunk chunk{std::string(bytes.begin() + ptrdiff_t(at) + 4, bytes.begin() + ptrdiff_t(at) + 8),
-                    std::vector<uint8_t>(bytes.begin() + ptrdiff_t(at) + 8, bytes.begin() + ptrdiff_t(at + 8 + length))};
-        EXPECT_EQ(get32(&bytes[at + 8 + length]), uint32_t(crc32(0, &bytes[at + 4], uInt(4 + length)))) << chunk.type;
+                    std::vector<uint8_t>(bytes.begin() + ptrdiff_t(at) + 8,
+                                         bytes.begin() + ptrdiff_t(at + 8 + length))};
+        EXPECT_EQ(get32(&bytes[at + 8 + length]), uint32_t(crc32(0, &bytes[at + 4], uInt(4 + length))))
+            << chunk.type;
         chunks.push_back(std::move(chunk));
         at += 12 + length;
     }
@@ -55,7 +57,8 @@ io::ImageRgba8 frame(uint32_t w, uint32_t h, int seed, bool grey) {
 }
 
 // The frame's raw scanlines from the deflated data, unfiltered (Paeth only, as the writer uses).
-std::vector<uint8_t> unfiltered(const std::vector<uint8_t>& deflated, uint32_t w, uint32_t h, size_t channels) {
+std::vector<uint8_t> unfiltered(const std::vector<uint8_t>& deflated, uint32_t w, uint32_t h,
+                                size_t channels) {
     std::vector<uint8_t> raw((w * channels + 1) * h);
     uLongf size = uLongf(raw.size());
     EXPECT_EQ(uncompress(raw.data(), &size, deflated.data(), uLong(deflated.size())), Z_OK);
@@ -86,8 +89,8 @@ TEST(Apng, FramesInOrderFirstFrameForEveryReaderGreyStoredAsGrey) {
     std::vector<std::string> types;
     for (const Chunk& c : chunks)
         types.push_back(c.type);
-    EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "sRGB", "acTL", "fcTL", "IDAT", "fcTL", "fdAT", "fcTL", "fdAT",
-                                               "IEND"}));
+    EXPECT_EQ(types, (std::vector<std::string>{"IHDR", "sRGB", "acTL", "fcTL", "IDAT", "fcTL", "fdAT", "fcTL",
+                                               "fdAT", "IEND"}));
     EXPECT_EQ(chunks[0].data[9], 0) << "grey frames are stored as 8-bit grey";
     EXPECT_EQ(get32(chunks[2].data.data()), 3u);     // frames
     EXPECT_EQ(get32(chunks[2].data.data() + 4), 0u); // loops: forever
@@ -127,7 +130,8 @@ TEST(Apng, TheCommandAnimatesASequenceAndRefusesItsOwnInput) {
     TempDir dir;
     for (int f = 1; f <= 3; ++f)
         io::writePng(dir / ("f." + std::to_string(f) + ".png"), frame(6, 4, f, true));
-    CliResult r = runCli({"animate", (dir / "f.@.png").string(), "-o", (dir / "anim.png").string(), "--fps", "5"});
+    CliResult r =
+        runCli({"animate", (dir / "f.@.png").string(), "-o", (dir / "anim.png").string(), "--fps", "5"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("3 frames, 6x4, 5 fps"), std::string::npos) << r.out;
     EXPECT_EQ(io::readPng(dir / "anim.png").pixels, frame(6, 4, 1, true).pixels);

@@ -16,7 +16,8 @@ namespace {
 constexpr uint32_t kSide = 128;
 
 imagediff::GrayImage grayOf(const render::RenderedImage& image) {
-    imagediff::GrayImage gray{image.width, image.height, std::vector<uint8_t>(size_t(image.width) * image.height)};
+    imagediff::GrayImage gray{image.width, image.height,
+                              std::vector<uint8_t>(size_t(image.width) * image.height)};
     for (size_t i = 0; i < gray.values.size(); ++i)
         gray.values[i] = image.rgba8[i * 4];
     return gray;
@@ -46,7 +47,8 @@ render::HostGBuffer flatSurface(float intensity, bool withPosition, float unitsP
             nc[0] = 0, nc[1] = 0, nc[2] = 1, nc[3] = 1;
             float* iuv = &g.intensityUv[i];
             iuv[0] = intensity, iuv[1] = u, iuv[2] = v, iuv[3] = 0;
-            if (withPosition) g.position[i] = u, g.position[i + 1] = v, g.position[i + 2] = 0, g.position[i + 3] = 0;
+            if (withPosition)
+                g.position[i] = u, g.position[i + 1] = v, g.position[i + 2] = 0, g.position[i + 3] = 0;
         }
     return g;
 }
@@ -66,7 +68,8 @@ protected:
     }
 
     // The scene's frames at two camera settings: the figure's changed fraction (eroded 3 px).
-    double changedUnderYaw(const raster::Mesh& mesh, raster::CameraSettings camera, GrainModel model, Vec3 light) {
+    double changedUnderYaw(const raster::Mesh& mesh, raster::CameraSettings camera, GrainModel model,
+                           Vec3 light) {
         render::OfflineRenderer renderer(device(), {256, 256}, render::OutputEncoding::Srgb8);
         renderer.setMesh(mesh);
         Params params;
@@ -142,22 +145,25 @@ TEST_F(CoherentGrain, AToneChangeOf1Of255ChangesAlmostNoPixel) {
 
 TEST_F(CoherentGrain, HoldsStillUnderSubPixelCameraMotionOnAFloor) {
     // Issue 9's floor: the UV-mapped quad seen at pitch 75, its grain moving by ~0.15 px.
-    raster::Mesh quad = raster::loadMesh(std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "meshes" / "quad.obj");
+    raster::Mesh quad =
+        raster::loadMesh(std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "meshes" / "quad.obj");
     const Vec3 light{0.956f, 0, 0.294f};
     double coherent = changedUnderYaw(quad, {0, 75, 0, 30}, GrainModel::Coherent, light);
     double classic = changedUnderYaw(quad, {0, 75, 0, 30}, GrainModel::Classic, light);
-    std::printf("0.05 degree yaw: coherent %.2f %%, classic %.2f %% of the floor changes by more than 32/255\n",
-                100 * coherent, 100 * classic);
+    std::printf(
+        "0.05 degree yaw: coherent %.2f %%, classic %.2f %% of the floor changes by more than 32/255\n",
+        100 * coherent, 100 * classic);
     EXPECT_LE(coherent, 0.03);
     EXPECT_GT(classic, 0.05) << "the classic grain shimmers here: the test must see it";
 }
 
 TEST_F(CoherentGrain, KeepsItsSizeOnScreenAtFiveTimesTheDistance) {
-    raster::Mesh quad = raster::loadMesh(std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "meshes" / "quad.obj");
+    raster::Mesh quad =
+        raster::loadMesh(std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "meshes" / "quad.obj");
     for (GrainModel model : {GrainModel::Coherent, GrainModel::Classic}) {
         const double near = wavelengthAt(quad, 1.6f, model), far = wavelengthAt(quad, 8.0f, model);
-        std::printf("%s: wavelength %.2f px near, %.2f px far\n", model == GrainModel::Classic ? "classic" : "coherent",
-                    near, far);
+        std::printf("%s: wavelength %.2f px near, %.2f px far\n",
+                    model == GrainModel::Classic ? "classic" : "coherent", near, far);
         ASSERT_GT(near, 0);
         ASSERT_GT(far, 0);
         if (model == GrainModel::Coherent) {

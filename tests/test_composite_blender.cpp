@@ -3,10 +3,10 @@
 // without its UV pass too.
 #include "composite_cli_fixture.h"
 
-#include <cmath>
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/gbuffer_from_exr.h"
 #include "offline/io/png.h"
+#include <cmath>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -17,10 +17,12 @@ namespace charcoal::testing {
 namespace {
 
 // A copy of the fixture without the channels whose names contain `drop` (all samples widened to float).
-void writeWithout(const std::filesystem::path& from, const std::filesystem::path& to, const std::string& drop) {
+void writeWithout(const std::filesystem::path& from, const std::filesystem::path& to,
+                  const std::string& drop) {
     Imf::InputFile in(from.string().c_str());
     const Imath::Box2i window = in.header().dataWindow();
-    const size_t width = size_t(window.max.x - window.min.x + 1), height = size_t(window.max.y - window.min.y + 1);
+    const size_t width = size_t(window.max.x - window.min.x + 1),
+                 height = size_t(window.max.y - window.min.y + 1);
     Imf::Header header = in.header();
     Imf::ChannelList kept;
     std::vector<std::string> names;
@@ -33,8 +35,9 @@ void writeWithout(const std::filesystem::path& from, const std::filesystem::path
     std::vector<std::vector<float>> planes(names.size(), std::vector<float>(width * height));
     Imf::FrameBuffer buffer;
     for (size_t c = 0; c < names.size(); ++c) {
-        char* base = reinterpret_cast<char*>(planes[c].data()) -
-                     (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * ptrdiff_t(width)) * ptrdiff_t(sizeof(float));
+        char* base =
+            reinterpret_cast<char*>(planes[c].data()) -
+            (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * ptrdiff_t(width)) * ptrdiff_t(sizeof(float));
         buffer.insert(names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
     }
     in.setFrameBuffer(buffer);
@@ -102,7 +105,8 @@ TEST_F(CompositeCli, RealBlenderFileWithoutItsUvPassCompositesWithNoFlags) {
         for (const io::ExrChannel& channel : file.channels())
             ASSERT_EQ(channel.name.find(".UV."), std::string::npos) << channel.name;
     }
-    CliResult r = runCli({"composite", (dir / "no_uv.exr").string(), "-o", (dir / "no_uv.png").string(), "--validate"});
+    CliResult r =
+        runCli({"composite", (dir / "no_uv.exr").string(), "-o", (dir / "no_uv.png").string(), "--validate"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "grain on depth+fov")) << r.out;
     size_t warnings = 0;

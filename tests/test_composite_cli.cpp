@@ -135,8 +135,8 @@ TEST_F(CompositeCli, BadInputsAreRefusedWithoutTouchingTheOutput) {
     expectRefused("cut.exr", "truncated");
     writeTestExr(dir / "roles.exr",
                  {{"", {normalChannel("N.X", 0), normalChannel("N.Y", 1), normalChannel("N.Z", 2)}}});
-    expectRefused("roles.exr",
-                  "missing uv (uv.U/V, or a position in P.X/Y/Z, or depth in Z), coverage (A, or finite depth in Z); found normal (N.X, N.Y, N.Z)");
+    expectRefused("roles.exr", "missing uv (uv.U/V, or a position in P.X/Y/Z, or depth in Z), coverage (A, "
+                               "or finite depth in Z); found normal (N.X, N.Y, N.Z)");
     writeTestExr(dir / "empty.exr", {plain});
     makeDataWindowEmpty(dir / "empty.exr");
     expectRefused("empty.exr", "the data window must hold at least one pixel");

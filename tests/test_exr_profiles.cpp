@@ -258,7 +258,9 @@ TEST_F(ExrProfiles, MissingRolesListFoundMissingAndChannels) {
                                   {normalChannel("N.X", 0), normalChannel("N.Y", 1), normalChannel("N.Z", 2),
                                    beautyChannel("R", 0)}}});
     std::string message = errorOf([&] { decode(dir / "x.exr"); });
-    EXPECT_NE(message.find("missing uv (uv.U/V, or a position in P.X/Y/Z, or depth in Z), coverage (A, or finite depth in Z)"), std::string::npos)
+    EXPECT_NE(message.find("missing uv (uv.U/V, or a position in P.X/Y/Z, or depth in Z), coverage (A, or "
+                           "finite depth in Z)"),
+              std::string::npos)
         << message;
     EXPECT_NE(message.find("found normal (N.X, N.Y, N.Z)"), std::string::npos) << message;
     EXPECT_NE(message.find("the file's channels are N.X, N.Y, N.Z, R"), std::string::npos) << message;

@@ -56,7 +56,8 @@ TEST_F(SurfacePosition, APositionPassIsTakenAsItIs) {
     std::vector<TestChannel> channels = withoutUv();
     const char* xyz[] = {"P.X", "P.Y", "P.Z"};
     for (int c = 0; c < 3; ++c)
-        channels.push_back({xyz[c], Imf::FLOAT, [c](const ScenePixel& p) { return p.uv[c % 2] * 3.0f + float(c); }});
+        channels.push_back(
+            {xyz[c], Imf::FLOAT, [c](const ScenePixel& p) { return p.uv[c % 2] * 3.0f + float(c); }});
     writeTestExr(dir / "p.exr", {{"", channels}});
     exr::DecodedExr decoded = decode(dir / "p.exr");
     EXPECT_EQ(decoded.anchor, exr::AnchorSource::Position);

@@ -34,7 +34,8 @@ std::vector<int64_t> blur(const std::vector<int64_t>& in, uint32_t size, bool al
                 sum += kKernel[t] * in[size_t(sy) * size + sx];
             }
             // Rounded division by 256, symmetric around zero so the mean stays 0.
-            out[size_t(y) * size + x] = sum >= 0 ? (sum + 128) >> kKernelShift : -((-sum + 128) >> kKernelShift);
+            out[size_t(y) * size + x] =
+                sum >= 0 ? (sum + 128) >> kKernelShift : -((-sum + 128) >> kKernelShift);
         }
     return out;
 }
@@ -71,7 +72,8 @@ TextureImage makeGrainNoise(uint32_t seed, uint32_t size) {
     if (size < kMinTextureSize || size > kMaxTextureSize || !std::has_single_bit(size))
         throw std::invalid_argument("makeGrainNoise: size = " + std::to_string(size) +
                                     " is out of range: must be a power of two in [" +
-                                    std::to_string(kMinTextureSize) + ", " + std::to_string(kMaxTextureSize) + "]");
+                                    std::to_string(kMinTextureSize) + ", " + std::to_string(kMaxTextureSize) +
+                                    "]");
     Pcg32 rng(seed, kGrainStream);
     const std::vector<int64_t> r = gaussianField(rng, size);
     const std::vector<int64_t> g = gaussianField(rng, size);

@@ -32,7 +32,8 @@ Texels TexelCache::get(uint32_t seed, float alpha) {
         if (const BySeed* hit = find(bySeed_, [&](const BySeed& e) { return e.seed == seed; }))
             texels.randomNoise = hit->randomNoise, texels.paperNormals = hit->paperNormals,
             texels.grainNoise = hit->grainNoise;
-        if (const ByAlpha* hit = find(byAlpha_, [&](const ByAlpha& e) { return e.seed == seed && e.alpha == alpha; }))
+        if (const ByAlpha* hit =
+                find(byAlpha_, [&](const ByAlpha& e) { return e.seed == seed && e.alpha == alpha; }))
             texels.contrastNoise = hit->contrastNoise;
     }
     // Generated outside the lock, so a prepare() on a loading thread never stalls a record().

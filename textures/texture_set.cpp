@@ -77,8 +77,8 @@ TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight)
         core::SamplerDesc contrast;
         contrast.addressV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
         set.contrastSampler = core::createSampler(device, contrast);
-        VkDeviceSize bytes = chainBytes(textures::kRandomNoiseSize) + chainBytes(textures::kContrastNoiseSize) +
-                             chainBytes(textures::kPaperSize) +
+        VkDeviceSize bytes = chainBytes(textures::kRandomNoiseSize) +
+                             chainBytes(textures::kContrastNoiseSize) + chainBytes(textures::kPaperSize) +
                              VkDeviceSize(textures::kGrainNoiseSize) * textures::kGrainNoiseSize * 4;
         for (uint32_t i = 0; i < framesInFlight; ++i)
             set.staging.push_back(

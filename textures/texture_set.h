@@ -22,7 +22,7 @@ struct TextureSet {
     VkSampler contrastSampler = VK_NULL_HANDLE;
     VkSampler grainSampler = VK_NULL_HANDLE; // bilinear, repeat, level 0
     VkSampler curveSampler = VK_NULL_HANDLE; // bilinear, clamp to edge, level 0: lookup tables
-    std::vector<core::Buffer> staging; // one per frame in flight, each large enough for all the textures
+    std::vector<core::Buffer> staging;      // one per frame in flight, each large enough for all the textures
     textures::HeightStatistics paperHeight; // of paperNormals' alpha, as uploaded
     // What the images hold now; empty before the first upload.
     std::optional<uint32_t> seed;

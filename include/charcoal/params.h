@@ -112,12 +112,12 @@ inline constexpr uint32_t kAffectsAll = kAffectsClassic | kAffectsCoherent;
 
 // Describes one adjustable field of Params, for command lines, tools and tests that treat them uniformly.
 struct ParamField {
-    const char* name;        // flag-style name: "oversaturation", "u-scale", "paper-light"
-    const char* description; // one line
-    int components;          // 1 for a float, 3 for a Vec3
-    float min, max;          // valid range of each component
-    float step;              // a small change that must visibly change the image (sensitivity tests)
-    float* (*get)(Params&);  // address of the first component
+    const char* name;              // flag-style name: "oversaturation", "u-scale", "paper-light"
+    const char* description;       // one line
+    int components;                // 1 for a float, 3 for a Vec3
+    float min, max;                // valid range of each component
+    float step;                    // a small change that must visibly change the image (sensitivity tests)
+    float* (*get)(Params&);        // address of the first component
     uint32_t models = kAffectsAll; // the grain models whose picture it changes
 };
 
@@ -126,8 +126,8 @@ std::span<const ParamField> paramFields();
 
 // One field of Params that takes one of a few named values (the grain model).
 struct ParamChoice {
-    const char* name;                // flag-style name: "grain"
-    const char* description;         // one line
+    const char* name;                    // flag-style name: "grain"
+    const char* description;             // one line
     std::span<const char* const> values; // the names, in the enum's order; the first is the default
     uint32_t (*get)(const Params&);
     void (*set)(Params&, uint32_t);

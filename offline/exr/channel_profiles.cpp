@@ -53,8 +53,8 @@ std::vector<const io::ExrChannel*> findOverride(const io::ExrFile& file, const C
             names.push_back(override.name.substr(start, comma - start));
         names.push_back(override.name.substr(start));
         if (int(names.size()) != components)
-            throw Error(flag + ": the " + roleName(override.role) + " role has " + std::to_string(components) +
-                        " component(s), expected that many channel names");
+            throw Error(flag + ": the " + roleName(override.role) + " role has " +
+                        std::to_string(components) + " component(s), expected that many channel names");
         for (const std::string& name : names) {
             const io::ExrChannel* channel = index.find(name);
             if (!channel)
@@ -151,16 +151,16 @@ void requireRoles(const io::ExrFile& file, const ChannelMapping& mapping, std::s
     std::vector<std::string> missing, found;
     for (Role role : required)
         if (!mapping.has(role))
-            missing.push_back(std::string(roleName(role)) + " (" + expectedNames(mapping, role, table) +
-                              // Coverage also comes from finite depth when there is no alpha.
-                              (role == Role::Coverage
-                                   ? ", or finite depth in " + expectedNames(mapping, Role::Depth, table)
-                                   : std::string()) +
-                              // The grain's anchor may also be a position, or depth to reconstruct one.
-                              (role == Role::Uv ? ", or a position in " + expectedNames(mapping, Role::Position, table) +
-                                                      ", or depth in " + expectedNames(mapping, Role::Depth, table)
-                                                : std::string()) +
-                              ")");
+            missing.push_back(
+                std::string(roleName(role)) + " (" + expectedNames(mapping, role, table) +
+                // Coverage also comes from finite depth when there is no alpha.
+                (role == Role::Coverage ? ", or finite depth in " + expectedNames(mapping, Role::Depth, table)
+                                        : std::string()) +
+                // The grain's anchor may also be a position, or depth to reconstruct one.
+                (role == Role::Uv ? ", or a position in " + expectedNames(mapping, Role::Position, table) +
+                                        ", or depth in " + expectedNames(mapping, Role::Depth, table)
+                                  : std::string()) +
+                ")");
     if (missing.empty()) return;
     for (size_t i = 0; i < kRoleCount; ++i) {
         if (!mapping.has(Role(i))) continue;

@@ -38,7 +38,8 @@ struct ChannelMapping {
     const ProfileSpec* profile = nullptr; // the row of `table` used: detected or requested
     std::string layer;                    // the view layer used; empty for profiles without layers
     int part = -1;                        // the part --part chose; -1: every part
-    std::array<std::vector<const io::ExrChannel*>, kRoleCount> roles; // into ExrFile::channels(); empty: absent
+    std::array<std::vector<const io::ExrChannel*>, kRoleCount>
+        roles; // into ExrFile::channels(); empty: absent
 
     const std::vector<const io::ExrChannel*>& operator[](Role role) const { return roles[size_t(role)]; }
     bool has(Role role) const { return !roles[size_t(role)].empty(); }

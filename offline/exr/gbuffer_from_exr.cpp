@@ -1,8 +1,8 @@
 #include "offline/exr/gbuffer_from_exr.h"
 
+#include "charcoal/error.h"
 #include "offline/exr/charcoal_profile.h"
 #include "offline/exr/surface_position.h"
-#include "charcoal/error.h"
 
 #include <ImfStandardAttributes.h>
 #include <ImfVecAttribute.h>
@@ -127,8 +127,8 @@ std::optional<Vec3> fileLight(const io::ExrFile& file) {
     return Vec3{light->value().x, light->value().y, light->value().z};
 }
 
-DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
-                             const Interpretation& how, io::BufferPool* pool) {
+DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping, const Interpretation& how,
+                         io::BufferPool* pool) {
     std::vector<Role> required = requiredRoles(mapping, how);
     requireRoles(file, mapping, required, "roles the charcoal pass needs");
     DecodedExr out;
@@ -151,7 +151,8 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
     const bool useBeauty =
         out.intensity == IntensitySource::Beauty || out.intensity == IntensitySource::Lighting;
     const bool useAlbedo = out.intensity == IntensitySource::Lighting;
-    const bool depthAnchor = out.anchor == AnchorSource::DepthAndCamera || out.anchor == AnchorSource::DepthAndFov;
+    const bool depthAnchor =
+        out.anchor == AnchorSource::DepthAndCamera || out.anchor == AnchorSource::DepthAndFov;
     const bool coverageFromDepth = !mapping.has(Role::Coverage);
     const bool useDepth = coverageFromDepth || depthAnchor;
     const bool useNormal = mapping.has(Role::Normal);
@@ -204,7 +205,8 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         if (useDepth) {
             const float depth = scratch.depth[p];
             finite = finite && !std::isnan(depth);
-            if (coverageFromDepth) nc[3] = (std::isfinite(depth) && depth > 0 && depth < kBackgroundDepth) ? 1.0f : 0.0f;
+            if (coverageFromDepth)
+                nc[3] = (std::isfinite(depth) && depth > 0 && depth < kBackgroundDepth) ? 1.0f : 0.0f;
         }
         const float* beauty = useBeauty ? &scratch.beauty[p * 3] : nullptr;
         const float* albedo = useAlbedo ? &scratch.albedo[p * 3] : nullptr;

@@ -18,9 +18,9 @@
 #pragma once
 
 #include "charcoal/charcoal.h"
-#include "offline/io/buffer_pool.h"
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/surface_position.h"
+#include "offline/io/buffer_pool.h"
 #include "offline/render/offline_renderer.h"
 
 #include <array>
@@ -58,7 +58,8 @@ IntensitySource resolveIntensity(const ChannelMapping& mapping, IntensitySource 
 std::vector<Role> requiredRoles(const ChannelMapping& mapping, const Interpretation& how);
 
 struct DecodedExr {
-    render::HostGBuffer gbuffer; // without intensity (hasIntensity false) when it is Lambert: the pass lights it
+    render::HostGBuffer
+        gbuffer; // without intensity (hasIntensity false) when it is Lambert: the pass lights it
     uint64_t nonFinitePixels = 0; // pixels made background because a used channel was NaN or infinite
     IntensitySource intensity = IntensitySource::Lambert; // the source used
     AnchorSource anchor = AnchorSource::Uv;               // what the grain is anchored on
@@ -68,8 +69,8 @@ struct DecodedExr {
 // Reads and converts one file, taking its buffers from `pool` when given (and handing the scratch ones back).
 // Throws charcoal::Error naming the file when a required role is missing, camera-space normals have no
 // worldToCamera (attribute or --camera), or the pixel data cannot be read.
-DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
-                             const Interpretation& how, io::BufferPool* pool = nullptr);
+DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping, const Interpretation& how,
+                         io::BufferPool* pool = nullptr);
 
 // The charcoal.light attribute of part 0, when present.
 std::optional<Vec3> fileLight(const io::ExrFile& file);

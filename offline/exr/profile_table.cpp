@@ -66,7 +66,8 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
 
     ProfileSpec charcoal;
     charcoal.name = "charcoal";
-    charcoal.description = "what 'charcoal gbuffer' writes: N.X/Y/Z, A, intensity, uv.U/V (+ its light and camera)";
+    charcoal.description =
+        "what 'charcoal gbuffer' writes: N.X/Y/Z, A, intensity, uv.U/V (+ its light and camera)";
     charcoal.claims = [](const ChannelIndex& index) {
         const Imf::Header& header = index.file().header(0);
         return header.find(kProfileAttribute) != header.end();
@@ -81,9 +82,10 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
 
     ProfileSpec blender;
     blender.name = "blender";
-    blender.description = "<ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .Position.X/Y/Z, "
-                          ".DiffCol.R/G/B (Blender 4: 'Diffuse Color'); --layer picks the view layer when several "
-                          "have passes";
+    blender.description =
+        "<ViewLayer>.Normal.X/Y/Z, .UV.U/V, .Combined.R/G/B/A, .Depth.Z, .Position.X/Y/Z, "
+        ".DiffCol.R/G/B (Blender 4: 'Diffuse Color'); --layer picks the view layer when several "
+        "have passes";
     blender.claims = [](const ChannelIndex& index) {
         const Imf::Header& header = index.file().header(0);
         return header.find("BlenderMultiChannel") != header.end() || hasBlenderPassName(index);
@@ -94,15 +96,18 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
 
     ProfileSpec nuke;
     nuke.name = "nuke";
-    nuke.description = "Nuke, Arnold, generic: N.X/Y/Z or N.R/G/B or N.red/..., uv.U/V or UV.*, R G B A, Z, P.X/Y/Z";
+    nuke.description =
+        "Nuke, Arnold, generic: N.X/Y/Z or N.R/G/B or N.red/..., uv.U/V or UV.*, R G B A, Z, P.X/Y/Z";
     nuke.claims = [](const ChannelIndex&) { return true; };
     nuke.roles[size_t(Role::Normal)].layers = {"N", "Normal", "normal", "normals", "Normals"};
     nuke.roles[size_t(Role::Uv)].layers = {"uv", "UV", "st", "UVs"};
     nuke.roles[size_t(Role::Intensity)].channels = {{"intensity"}, {"charcoal.intensity"}};
-    nuke.roles[size_t(Role::Coverage)].channels = {{"A"}, {"a"}, {"rgba.A"}, {"rgba.alpha"}, {"alpha"}, {"beauty.A"}};
+    nuke.roles[size_t(Role::Coverage)].channels = {{"A"},          {"a"},     {"rgba.A"},
+                                                   {"rgba.alpha"}, {"alpha"}, {"beauty.A"}};
     nuke.roles[size_t(Role::Beauty)] = {{"rgba", "beauty", "RGBA"}, {{"R", "G", "B"}, {"r", "g", "b"}}};
     nuke.roles[size_t(Role::Depth)].channels = {{"Z"}, {"depth.Z"}, {"Depth.Z"}, {"depth"}, {"z"}, {"Z.Z"}};
-    nuke.roles[size_t(Role::Albedo)].layers = {"albedo", "Albedo", "diffuse_albedo", "DiffCol", "diffuse_color"};
+    nuke.roles[size_t(Role::Albedo)].layers = {"albedo", "Albedo", "diffuse_albedo", "DiffCol",
+                                               "diffuse_color"};
     nuke.roles[size_t(Role::Position)].layers = {"P", "Pworld", "P_world", "position", "Position"};
     table.push_back(std::move(nuke));
     return table;

@@ -70,7 +70,8 @@ AnchorSource resolveAnchor(const io::ExrFile& file, const ChannelMapping& mappin
 
 std::vector<float> positionsFromDepth(const std::vector<float>& depth, int width, int height,
                                       const std::optional<std::array<float, 16>>& worldToCamera,
-                                      const std::optional<std::array<float, 16>>& worldToNdc, float fovDegrees) {
+                                      const std::optional<std::array<float, 16>>& worldToNdc,
+                                      float fovDegrees) {
     std::vector<float> out(size_t(width) * size_t(height) * 4, 0.0f);
     // With the camera: camera space is OpenEXR's (+z along the view), NDC = camera point * cameraToNDC.
     std::optional<Matrix> cameraToWorld, cameraToNdc;

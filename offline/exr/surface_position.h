@@ -34,7 +34,8 @@ inline constexpr float kBlenderDefaultFovDegrees = 39.5978f;
 // bottom-right, at pixel centres. Pixels whose depth is not a finite positive number get 0.
 std::vector<float> positionsFromDepth(const std::vector<float>& depth, int width, int height,
                                       const std::optional<std::array<float, 16>>& worldToCamera,
-                                      const std::optional<std::array<float, 16>>& worldToNdc, float fovDegrees);
+                                      const std::optional<std::array<float, 16>>& worldToNdc,
+                                      float fovDegrees);
 
 // The header's worldToCamera and worldToNDC, row by row, when present.
 std::optional<std::array<float, 16>> headerMatrix(const io::ExrFile& file, int part, const char* name);

@@ -1,7 +1,7 @@
 #include "offline/frames/compositor.h"
 
-#include "offline/exr/charcoal_profile.h"
 #include "charcoal/error.h"
+#include "offline/exr/charcoal_profile.h"
 #include "offline/io/atomic_file.h"
 #include "offline/io/png.h"
 
@@ -50,7 +50,8 @@ std::vector<PassthroughPlane> readPassthrough(const io::ExrFile& file) {
     return planes;
 }
 
-std::string describe(const exr::ChannelMapping& mapping, exr::IntensitySource intensity, exr::AnchorSource anchor) {
+std::string describe(const exr::ChannelMapping& mapping, exr::IntensitySource intensity,
+                     exr::AnchorSource anchor) {
     std::string text = mapping.profile->name + " profile";
     if (!mapping.layer.empty()) text += ", view layer '" + mapping.layer + "'";
     text += ", intensity from " + std::string(exr::intensitySourceName(intensity));
@@ -85,7 +86,7 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
     io::ExrFile file(input, settings.threads);
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
     exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
-                 "roles the charcoal pass needs");
+                      "roles the charcoal pass needs");
     return describe(mapping, exr::resolveIntensity(mapping, settings.interpretation.intensity),
                     exr::resolveAnchor(file, mapping, mapping.primaryPart()));
 }
@@ -154,7 +155,8 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
         }
         default: {
             // The input's own identity as a G-buffer does not describe a drawing.
-            const std::string drop[] = {exr::kProfileAttribute, exr::kLightAttribute, exr::kNormalSpaceAttribute};
+            const std::string drop[] = {exr::kProfileAttribute, exr::kLightAttribute,
+                                        exr::kNormalSpaceAttribute};
             Imf::Header header = io::outputHeader(int(image.width), int(image.height), settings.compression,
                                                   frame.header ? &*frame.header : nullptr, drop);
             header.insert(exr::kVersionAttribute, Imf::StringAttribute(versionString()));

@@ -7,9 +7,9 @@
 #pragma once
 
 #include "charcoal/params.h"
+#include "offline/device/headless_device.h"
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/gbuffer_from_exr.h"
-#include "offline/device/headless_device.h"
 #include "offline/io/exr_writer.h"
 #include "offline/render/offline_renderer.h"
 

@@ -78,7 +78,8 @@ Bytes compressedImage(const ImageRgba8& frame, bool grey, const std::string& whe
 
 } // namespace
 
-void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>& frames, const ApngOptions& options) {
+void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>& frames,
+               const ApngOptions& options) {
     std::string where = "'"; // appended: GCC 12 warns falsely (-Wrestrict) about "'" + string
     where += path.string();
     where += "'";
@@ -91,8 +92,9 @@ void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>&
         if (frames[i].width != width || frames[i].height != height ||
             frames[i].pixels.size() != size_t(width) * height * 4 || width == 0 || height == 0)
             throw Error("cannot write animation " + where + ": frame " + std::to_string(i + 1) + " is " +
-                        std::to_string(frames[i].width) + "x" + std::to_string(frames[i].height) + ", frame 1 " +
-                        std::to_string(width) + "x" + std::to_string(height) + ": every frame must have one size");
+                        std::to_string(frames[i].width) + "x" + std::to_string(frames[i].height) +
+                        ", frame 1 " + std::to_string(width) + "x" + std::to_string(height) +
+                        ": every frame must have one size");
     const bool grey = allGrey(frames);
 
     Bytes out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -116,7 +118,8 @@ void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>&
         put32(frameControl, 0); // y offset
         put16(frameControl, 1); // delay: 1 / framesPerSecond seconds
         put16(frameControl, uint16_t(options.framesPerSecond));
-        frameControl.insert(frameControl.end(), {0, 0}); // dispose: none; blend: source (every pixel replaced)
+        frameControl.insert(frameControl.end(),
+                            {0, 0}); // dispose: none; blend: source (every pixel replaced)
         chunk(out, "fcTL", frameControl);
         Bytes image = compressedImage(frames[i], grey, where);
         if (i == 0) {
@@ -134,7 +137,8 @@ void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>&
     if (!file) throw Error("cannot write animation " + where + ": " + std::strerror(errno));
     if (std::fwrite(out.data(), 1, out.size(), file.get()) != out.size() || std::fflush(file.get()) != 0)
         throw Error("cannot write animation " + where + ": " + std::strerror(errno));
-    if (std::fclose(file.release()) != 0) throw Error("cannot write animation " + where + ": " + std::strerror(errno));
+    if (std::fclose(file.release()) != 0)
+        throw Error("cannot write animation " + where + ": " + std::strerror(errno));
 }
 
 } // namespace charcoal::io

@@ -20,6 +20,7 @@ struct ApngOptions {
 
 // Writes exactly `path` (wrap in writeAtomically for a temporary file). Throws charcoal::Error naming the
 // path when there are no frames, their sizes differ, or the file cannot be written.
-void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>& frames, const ApngOptions& options);
+void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>& frames,
+               const ApngOptions& options);
 
 } // namespace charcoal::io

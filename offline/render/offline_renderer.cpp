@@ -76,7 +76,8 @@ std::vector<float> widenHalves(const void* data, size_t count) {
 
 } // namespace
 
-OfflineRenderer::OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent, OutputEncoding encoding)
+OfflineRenderer::OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent,
+                                 OutputEncoding encoding)
     : device_(device), maxExtent_(maxExtent), encoding_(encoding),
       context_(contextInfo(device, maxExtent, encoding)) {
     rasterPass_ = raster::createRasterPass(device_.device);
@@ -130,12 +131,12 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
         gbuffer_ = raster::createRasterTargets(d, extent);
     }
     raster::Camera view = raster::frameCamera(meshBounds_.center, meshBounds_.radius, camera,
-                                                float(extent.width) / extent.height);
+                                              float(extent.width) / extent.height);
     glm::vec3 light(params.light.x, params.light.y, params.light.z);
     Stopwatch gbufferTime;
     offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
         raster::recordRasterPass(d, cmd, rasterPass_, meshBuffers_, gbuffer_, view.projection * view.view,
-                                  light);
+                                 light);
     });
     if (timings) timings->gbufferMs = gbufferTime.elapsedMs();
 
@@ -203,12 +204,14 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
                                             core::MemoryUse::Upload);
     }
     for (size_t i = 0; i < imageCount; ++i)
-        std::memcpy(static_cast<uint8_t*>(uploadStaging_.mapped) + imageBytes * i, planes[i]->data(), imageBytes);
+        std::memcpy(static_cast<uint8_t*>(uploadStaging_.mapped) + imageBytes * i, planes[i]->data(),
+                    imageBytes);
     core::flushBuffer(d, uploadStaging_);
     offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
         VkImageMemoryBarrier2 toCopy[3];
         for (size_t i = 0; i < imageCount; ++i)
-            toCopy[i] = core::imageBarrier(images[i]->image, imageStates::discard, imageStates::copyDestination);
+            toCopy[i] =
+                core::imageBarrier(images[i]->image, imageStates::discard, imageStates::copyDestination);
         core::pipelineBarrier(d, cmd, std::span(toCopy, imageCount));
         for (size_t i = 0; i < imageCount; ++i)
             core::copyBufferToImage(d, cmd, uploadStaging_.buffer, imageBytes * i, images[i]->image, extent);

@@ -27,7 +27,8 @@ struct HostGBuffer {
     std::vector<float> intensityUv;    // x intensity, yz UV, w unused
     bool hasIntensity = true;          // false: the pass lights the normals with Params::light
     NormalSpace normalSpace = NormalSpace::World;
-    std::array<float, 16> worldToView{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
+    std::array<float, 16> worldToView{1, 0, 0, 0, 0, 1, 0, 0,
+                                      0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
     // xyz surface position, w unused; empty: none. With a position the grain is anchored on it
     // (GrainAnchor::Position) and the UV is not read: G-buffers without UV.
     std::vector<float> position;
@@ -76,11 +77,11 @@ private:
     raster::RasterPass rasterPass_;
     raster::BoundingSphere meshBounds_;
     raster::MeshBuffers meshBuffers_;
-    raster::RasterTargets gbuffer_;   // the raster pass's, recreated when the extent changes
-    core::Image uploadedNormal_; // host G-buffers as RGBA32F, recreated when the extent changes
+    raster::RasterTargets gbuffer_; // the raster pass's, recreated when the extent changes
+    core::Image uploadedNormal_;    // host G-buffers as RGBA32F, recreated when the extent changes
     core::Image uploadedSurface_;
     core::Image uploadedPosition_; // only for host G-buffers with a position
-    core::Buffer uploadStaging_; // reused by every renderGBuffer: a sequence re-allocates nothing
+    core::Buffer uploadStaging_;   // reused by every renderGBuffer: a sequence re-allocates nothing
     core::Image output_;
     core::Buffer readback_;
     uint32_t frameIndex_ = 0;

@@ -17,15 +17,16 @@ using uvec4 = glm::uvec4;
 #endif
 
 // Descriptor set 0 of the charcoal pass.
-CHARCOAL_SHARED_CONST kBindingGBuffer0 = 0;      // G-buffer colour images 0..3 (texelFetch)
+CHARCOAL_SHARED_CONST kBindingGBuffer0 = 0; // G-buffer colour images 0..3 (texelFetch)
 CHARCOAL_SHARED_CONST kMaxGBufferImages = 4;
-CHARCOAL_SHARED_CONST kBindingDepth = 4;         // G-buffer depth, when coverage comes from depth (texelFetch)
-CHARCOAL_SHARED_CONST kBindingRandomNoise = 5;   // random RGBA noise, repeat, level 0
+CHARCOAL_SHARED_CONST kBindingDepth = 4;       // G-buffer depth, when coverage comes from depth (texelFetch)
+CHARCOAL_SHARED_CONST kBindingRandomNoise = 5; // random RGBA noise, repeat, level 0
 CHARCOAL_SHARED_CONST kBindingContrastNoise = 6; // contrast-enhanced noise, u repeat / white border in v
 CHARCOAL_SHARED_CONST kBindingPaperShade = 7;    // the baked paper term, one texel per pixel (texelFetch)
-CHARCOAL_SHARED_CONST kBindingGrainNoise = 8;    // the coherent grain's Gaussian fields, repeat, bilinear, level 0
-CHARCOAL_SHARED_CONST kBindingToneCurve = 9;     // the coherent grain's thresholds and depths by tone, bilinear
-CHARCOAL_SHARED_CONST kBindingPaperHeight = 10;  // the baked paper height, in standard deviations (texelFetch)
+CHARCOAL_SHARED_CONST kBindingGrainNoise =
+    8; // the coherent grain's Gaussian fields, repeat, bilinear, level 0
+CHARCOAL_SHARED_CONST kBindingToneCurve = 9; // the coherent grain's thresholds and depths by tone, bilinear
+CHARCOAL_SHARED_CONST kBindingPaperHeight = 10; // the baked paper height, in standard deviations (texelFetch)
 CHARCOAL_SHARED_CONST kBindingCount = 11;
 
 // Specialization constants: the G-buffer layout and the output encoding, fixed per pipeline so the shader
@@ -38,11 +39,11 @@ CHARCOAL_SHARED_CONST kSpecIntensityRef = 3;
 CHARCOAL_SHARED_CONST kSpecUvRef = 4;
 CHARCOAL_SHARED_CONST kSpecCoverageSource = 5; // kCoverage* below
 CHARCOAL_SHARED_CONST kSpecCoverageRef = 6;
-CHARCOAL_SHARED_CONST kSpecLinearOutput = 7;   // 1: the target stores linear values (SRGB or float formats)
-CHARCOAL_SHARED_CONST kSpecGrainModel = 8;     // kGrain* below (charcoal::GrainModel order)
-CHARCOAL_SHARED_CONST kSpecAnchor = 9;         // kAnchor* below (charcoal::GrainAnchor order)
+CHARCOAL_SHARED_CONST kSpecLinearOutput = 7; // 1: the target stores linear values (SRGB or float formats)
+CHARCOAL_SHARED_CONST kSpecGrainModel = 8;   // kGrain* below (charcoal::GrainModel order)
+CHARCOAL_SHARED_CONST kSpecAnchor = 9;       // kAnchor* below (charcoal::GrainAnchor order)
 CHARCOAL_SHARED_CONST kSpecPositionRef = 10;
-CHARCOAL_SHARED_CONST kSpecDebugView = 11;     // kDebug* below (charcoal::DebugView order)
+CHARCOAL_SHARED_CONST kSpecDebugView = 11; // kDebug* below (charcoal::DebugView order)
 CHARCOAL_SHARED_CONST kSpecCount = 12;
 
 // Values of kSpecDebugView: the drawing, or one of its intermediate stages as grey (docs/figures.md).
@@ -54,8 +55,8 @@ CHARCOAL_SHARED_CONST kDebugSmudged = 4u;     // the smudge of the two, before t
 CHARCOAL_SHARED_CONST kDebugPaper = 5u;       // the paper's shade
 CHARCOAL_SHARED_CONST kDebugPaperHeight = 6u; // the paper's height: 0.5 + height / 6 standard deviations
 CHARCOAL_SHARED_CONST kDebugCoverage = 7u;
-CHARCOAL_SHARED_CONST kDebugNormal = 8u;      // the decoded unit normal, n * 0.5 + 0.5
-CHARCOAL_SHARED_CONST kDebugAnchor = 9u;      // the grain's anchor: fract of the UV (or the position's x, y)
+CHARCOAL_SHARED_CONST kDebugNormal = 8u; // the decoded unit normal, n * 0.5 + 0.5
+CHARCOAL_SHARED_CONST kDebugAnchor = 9u; // the grain's anchor: fract of the UV (or the position's x, y)
 
 // Values of kSpecAnchor.
 CHARCOAL_SHARED_CONST kAnchorUv = 0u;
@@ -85,14 +86,14 @@ CHARCOAL_SHARED_CONST kChannelsPerImage = 4u;
 
 struct CharcoalPushConstants {
     vec4 lightAmbient; // xyz: unit direction towards the light, in the normals' space; w: ambient
-    vec4 tone;         // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: tooth (coherent)
-    vec4 noise;        // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: 1 / the flat paper's
-                       // shade (coherent: bare flat paper is exactly the paper colour)
-    vec4 grain;        // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
-                       // texel, z the octaves' limit either way, w 1 / the grain noise's size
-    vec4 inkColor;     // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
-    vec4 paperColor;   // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
-    uvec4 frame;       // x: unused, y: render width, z: render height, w: unused
+    vec4 tone;       // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: tooth (coherent)
+    vec4 noise;      // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: 1 / the flat paper's
+                     // shade (coherent: bare flat paper is exactly the paper colour)
+    vec4 grain;      // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
+                     // texel, z the octaves' limit either way, w 1 / the grain noise's size
+    vec4 inkColor;   // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
+    vec4 paperColor; // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
+    uvec4 frame;     // x: unused, y: render width, z: render height, w: unused
 };
 
 #ifdef __cplusplus

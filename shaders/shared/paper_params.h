@@ -15,7 +15,8 @@ using vec4 = glm::vec4;
 #define CHARCOAL_SHARED_CONST const uint
 #endif
 
-CHARCOAL_SHARED_CONST kPaperBindingNormals = 0; // paper normal map (xyz: normal * 0.5 + 0.5), repeat, trilinear
+CHARCOAL_SHARED_CONST kPaperBindingNormals =
+    0; // paper normal map (xyz: normal * 0.5 + 0.5), repeat, trilinear
 CHARCOAL_SHARED_CONST kPaperBindingCount = 1;
 
 struct PaperPushConstants {

@@ -25,13 +25,17 @@ struct AnimateOptions {
 int runAnimate(const AnimateOptions& options) {
     const frames::FramePattern input(options.input);
     if (!input.hasPlaceholder())
-        throw Error("input '" + options.input + "' has no frame placeholder (####, %04d or @): expected a sequence");
-    std::vector<int> list = options.frames.empty() ? frames::findFrames(input) : frames::parseFrameList(options.frames);
+        throw Error("input '" + options.input +
+                    "' has no frame placeholder (####, %04d or @): expected a sequence");
+    std::vector<int> list =
+        options.frames.empty() ? frames::findFrames(input) : frames::parseFrameList(options.frames);
     if (list.empty()) throw Error("no file matches the input pattern '" + options.input + "'; give --frames");
     const std::filesystem::path output = options.output;
     for (int frame : list)
-        if (std::filesystem::exists(input.path(frame)) && std::filesystem::equivalent(input.path(frame), output))
-            throw Error("output '" + options.output + "' would overwrite its own input frame " + std::to_string(frame));
+        if (std::filesystem::exists(input.path(frame)) &&
+            std::filesystem::equivalent(input.path(frame), output))
+            throw Error("output '" + options.output + "' would overwrite its own input frame " +
+                        std::to_string(frame));
     io::checkOutputWritable(output);
     std::vector<io::ImageRgba8> images;
     for (int frame : list)
@@ -40,8 +44,8 @@ int runAnimate(const AnimateOptions& options) {
         io::writeApng(temp, images, {options.fps, options.loops});
     });
     if (!options.quiet)
-        std::printf("wrote %s (%zu frames, %ux%u, %u fps)\n", options.output.c_str(), images.size(), images[0].width,
-                    images[0].height, options.fps);
+        std::printf("wrote %s (%zu frames, %ux%u, %u fps)\n", options.output.c_str(), images.size(),
+                    images[0].width, images[0].height, options.fps);
     return kExitOk;
 }
 
@@ -51,11 +55,16 @@ Command addAnimateCommand(CLI::App& root) {
     auto options = std::make_shared<AnimateOptions>();
     CLI::App* app = root.add_subcommand("animate", "turn a PNG frame sequence into one animated PNG");
     app->description(
-        "Reads the PNG frames of a sequence (INPUT holds a frame placeholder: ####, %04d or @) and writes them\n"
+        "Reads the PNG frames of a sequence (INPUT holds a frame placeholder: ####, %04d or @) and writes "
+        "them\n"
         "as one animated PNG (APNG), which browsers and image viewers play and any PNG reader shows as its\n"
         "first frame. Grey frames are stored as grey. The same frames give the same bytes.");
-    app->add_option("input", options->input, "the frames, e.g. 'out/turn.####.png'")->required()->option_text("INPUT");
-    app->add_option("-o,--output", options->output, "the animated .png to write")->required()->option_text("OUTPUT");
+    app->add_option("input", options->input, "the frames, e.g. 'out/turn.####.png'")
+        ->required()
+        ->option_text("INPUT");
+    app->add_option("-o,--output", options->output, "the animated .png to write")
+        ->required()
+        ->option_text("OUTPUT");
     app->add_option("--frames", options->frames, "which frames, e.g. 1-36 or 1-72x2 [default: those on disk]")
         ->option_text("LIST");
     app->add_option("--fps", options->fps, "frames per second, 1..1000 [default 12]")

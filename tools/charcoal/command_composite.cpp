@@ -212,10 +212,11 @@ int runComposite(const CompositeOptions& options) {
         if (frame.gbuffer.anchor == exr::AnchorSource::DepthAndFov && !toldAboutAnchor.exchange(true)) {
             char fov[32];
             std::snprintf(fov, sizeof fov, "%.1f", double(settings.interpretation.fovDegrees));
-            run.warning(i, "'" + input.path(todo[i].frame).string() +
-                               "' has no UV or position pass and no camera matrices: the grain is anchored on "
-                               "positions from its depth seen through an assumed " + fov +
-                               " degree lens (--fov; Blender's default camera), so it follows the camera");
+            run.warning(i,
+                        "'" + input.path(todo[i].frame).string() +
+                            "' has no UV or position pass and no camera matrices: the grain is anchored on "
+                            "positions from its depth seen through an assumed " +
+                            fov + " degree lens (--fov; Blender's default camera), so it follows the camera");
         }
         if (uint64_t bad = frame.gbuffer.nonFinitePixels)
             run.warning(

@@ -71,10 +71,9 @@ int main(int argc, char** argv) {
         "  CHARCOAL_DEVICE  device index to use when --device is not given (see 'charcoal devices')\n"
         "\n"
         "Run 'charcoal COMMAND --help' for the flags of each command.\n");
-    std::vector<Command> commands = {addRenderCommand(root),   addCompositeCommand(root),
-                                     addGBufferCommand(root),  addDiffCommand(root),
-                                     addTexturesCommand(root), addDevicesCommand(root),
-                                     addAnimateCommand(root)};
+    std::vector<Command> commands = {
+        addRenderCommand(root),   addCompositeCommand(root), addGBufferCommand(root), addDiffCommand(root),
+        addTexturesCommand(root), addDevicesCommand(root),   addAnimateCommand(root)};
     for (Command& command : commands)
         command.app->get_formatter()->column_width(34);
     // The command whose flags were being parsed when parsing failed: its exit codes apply.
