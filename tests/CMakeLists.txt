@@ -17,6 +17,7 @@ add_executable(charcoal_tests
     test_apng.cpp
     test_look.cpp
     test_pass_math.cpp
+    test_paper.cpp
     reference_charcoal.cpp
     test_textures.cpp)
 target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff ZLIB::ZLIB GTest::gtest GTest::gtest_main)

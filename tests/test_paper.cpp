@@ -1,0 +1,100 @@
+// Charcoal on paper (issue 10): bare flat paper is exactly the paper colour, the relief modulates around
+// it, and the coherent grain's ink lands on the paper's tooth — the ridges first — where the classic
+// grain's ignores the page.
+#include "gpu_test.h"
+#include "offline/render/offline_renderer.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace charcoal::testing {
+namespace {
+
+constexpr uint32_t kSide = 256;
+
+render::HostGBuffer emptyPage() {
+    render::HostGBuffer g;
+    g.width = g.height = kSide;
+    g.normalCoverage.assign(size_t(kSide) * kSide * 4, 0.0f);
+    g.intensityUv.assign(size_t(kSide) * kSide * 4, 0.0f);
+    return g;
+}
+
+// A flat surface covering the frame at one intensity, its UV a uniform stretch of the pixel grid.
+render::HostGBuffer litSurface(float intensity) {
+    render::HostGBuffer g = emptyPage();
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x) {
+            const size_t i = (size_t(y) * kSide + x) * 4;
+            g.normalCoverage[i + 2] = 1, g.normalCoverage[i + 3] = 1;
+            g.intensityUv[i] = intensity, g.intensityUv[i + 1] = 0.2f + x * 0.004f,
+            g.intensityUv[i + 2] = 0.3f + y * 0.004f;
+        }
+    return g;
+}
+
+class Paper : public GpuTest {
+protected:
+    render::RenderedImage draw(const render::HostGBuffer& g, const Params& params) {
+        render::OfflineRenderer renderer(device(), {kSide, kSide}, render::OutputEncoding::Srgb8);
+        return renderer.renderGBuffer(g, params);
+    }
+    static double meanOf(const render::RenderedImage& image, int channel) {
+        double sum = 0;
+        for (size_t i = size_t(channel); i < image.rgba8.size(); i += 4)
+            sum += image.rgba8[i];
+        return sum / double(image.rgba8.size() / 4);
+    }
+};
+
+TEST_F(Paper, BareFlatPaperIsThePaperColourAndTheReliefModulatesAroundIt) {
+    for (Vec3 colour : {Vec3{1, 1, 1}, Vec3{0.97f, 0.93f, 0.84f}, Vec3{0.55f, 0.5f, 0.45f}}) {
+        Params params;
+        params.paperColor = colour;
+        params.paperRelief = 0;
+        render::RenderedImage flat = draw(emptyPage(), params);
+        params.paperRelief = Params{}.paperRelief;
+        render::RenderedImage relief = draw(emptyPage(), params);
+        const float want[3] = {colour.x * 255, colour.y * 255, colour.z * 255};
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(meanOf(flat, c), want[c], 1.0) << "flat page, channel " << c;
+            EXPECT_NEAR(meanOf(relief, c), want[c], 3.0) << "relief, channel " << c;
+        }
+        std::printf("paper %.2f,%.2f,%.2f: flat mean %.2f, with relief %.2f (want %.2f)\n", colour.x,
+                    colour.y, colour.z, meanOf(flat, 0), meanOf(relief, 0), want[0]);
+    }
+}
+
+// In the mid-tone third of a lit surface, where the ink is on the page correlates with the paper's height
+// (drawn by the paper-height debug view): ridges ink first. The classic grain's ink does not follow it.
+TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
+    const Params defaults;
+    const float tone = 0.5f; // the mid-tone third of the enhanced tone
+    const float intensity =
+        std::pow(tone, 1.0f / defaults.alpha) / defaults.oversaturation - defaults.ambient;
+    Params heightView;
+    heightView.debugView = DebugView::PaperHeight;
+    render::RenderedImage height = draw(litSurface(intensity), heightView);
+    for (GrainModel model : {GrainModel::Coherent, GrainModel::Classic}) {
+        Params params;
+        params.grain = model;
+        params.paperRelief = 0; // the ink alone: no shading of the page on top
+        render::RenderedImage drawing = draw(litSurface(intensity), params);
+        double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+        const double n = double(kSide) * kSide;
+        for (size_t i = 0; i < drawing.rgba8.size(); i += 4) {
+            const double ink = 255.0 - drawing.rgba8[i], ridge = height.rgba8[i];
+            sx += ink, sy += ridge, sxx += ink * ink, syy += ridge * ridge, sxy += ink * ridge;
+        }
+        const double r = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+        std::printf("%s: correlation of ink with the paper's height %.3f\n",
+                    model == GrainModel::Classic ? "classic" : "coherent", r);
+        if (model == GrainModel::Coherent)
+            EXPECT_GE(r, 0.3);
+        else
+            EXPECT_LT(std::abs(r), 0.3) << "the classic grain should not follow the page";
+    }
+}
+
+} // namespace
+} // namespace charcoal::testing
