@@ -26,6 +26,7 @@ struct GraphicsPipelineDesc {
     bool depthWrite = false;
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     const VkSpecializationInfo* fragmentSpecialization = nullptr;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // rasterization samples, as the attachments have
 };
 
 VkPipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc);

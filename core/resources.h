@@ -31,6 +31,7 @@ struct ImageDesc {
     VkImageUsageFlags usage = 0;
     uint32_t mipLevels = 1;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 
 enum class MemoryUse {

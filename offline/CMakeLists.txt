@@ -14,7 +14,8 @@ target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_D
 
 add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp raster/mesh.cpp raster/mesh_stream.cpp
     raster/raster_pass.cpp raster/scene_import.cpp raster/smooth_normals.cpp)
-charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag)
+charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag
+    ${PROJECT_SOURCE_DIR}/shaders/gbuffer_resolve.frag)
 target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE assimp::assimp)
 
 add_library(charcoal_io STATIC io/apng.cpp io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp

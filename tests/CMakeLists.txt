@@ -18,6 +18,7 @@ add_executable(charcoal_tests
     test_look.cpp
     test_pass_math.cpp
     test_paper.cpp
+    test_silhouettes.cpp
     reference_charcoal.cpp
     test_textures.cpp)
 target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff ZLIB::ZLIB GTest::gtest GTest::gtest_main)
@@ -55,10 +56,10 @@ gtest_discover_tests(charcoal_composite_tests DISCOVERY_TIMEOUT 60)
 include(CharcoalImageTest)
 set(CHARCOAL_GOLDEN_FAIL 0.006)
 set(CHARCOAL_GOLDEN_FAIL_PERCENT 1)
-# The classic grain against the golden made before the coherent grain existed (bit for bit on one machine),
-# and the coherent default against its own.
+# The classic grain against the golden made before the coherent grain existed (bit for bit on one machine;
+# one sample per pixel, as then), and the coherent default (4 samples) against its own.
 charcoal_add_image_test(NAME golden_bunny_256
-    COMMAND charcoal render /usr/share/glmark2/models/bunny.obj -o ${OUT} --size 256x256 --grain classic --validate
+    COMMAND charcoal render /usr/share/glmark2/models/bunny.obj -o ${OUT} --size 256x256 --grain classic --samples 1 --validate
     GOLDEN goldens/bunny_256.png
     FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
 charcoal_add_image_test(NAME golden_bunny_256_coherent

@@ -10,6 +10,7 @@
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
+#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
@@ -44,6 +45,33 @@ TEST_F(CompositeCli, RoundTripOfOurGBufferIsTheRenderBitForBit) {
     EXPECT_TRUE(Imf::hasWorldToCamera(file.header(0)));
     EXPECT_TRUE(Imf::hasWorldToNDC(file.header(0)));
     EXPECT_NE(file.header(0).find("charcoal.light"), file.header(0).end());
+}
+
+// The built-in G-buffer's silhouettes are multisampled (--samples, default 4): the coverage in A is
+// fractional along them, and only 0 or 1 with one sample.
+TEST_F(CompositeCli, GBufferWritesFractionalCoverageAtSilhouettes) {
+    for (const char* samples : {"1", "4"}) {
+        const std::filesystem::path out = dir / (std::string("gb") + samples + ".exr");
+        CliResult g = runCli({"gbuffer", kBunny, "--size", "96x72", "--samples", samples, "-o", out.string(),
+                              "--validate", "-q"});
+        ASSERT_EQ(g.exitCode, 0) << g.err;
+        Imf::InputFile file(out.c_str());
+        const Imath::Box2i window = file.header().dataWindow();
+        const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+        std::vector<float> a(size_t(width) * height);
+        Imf::FrameBuffer frameBuffer;
+        frameBuffer.insert("A", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(a.data()), sizeof(float),
+                                           sizeof(float) * size_t(width)));
+        file.setFrameBuffer(frameBuffer);
+        file.readPixels(window.min.y, window.max.y);
+        const auto fractional = std::count_if(a.begin(), a.end(), [](float c) { return c > 0 && c < 1; });
+        const auto covered = std::count_if(a.begin(), a.end(), [](float c) { return c >= 1; });
+        ASSERT_GT(covered, 500) << samples << " sample(s): the bunny should cover the frame's middle";
+        if (std::string(samples) == "1")
+            EXPECT_EQ(fractional, 0) << "one sample per pixel covers or not";
+        else
+            EXPECT_GT(fractional, 100) << "a 96x72 bunny's silhouette is some 250 pixels long";
+    }
 }
 
 TEST_F(CompositeCli, RangeWithStepWritesOnlyThoseFrames) {

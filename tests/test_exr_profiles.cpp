@@ -102,6 +102,32 @@ TEST_F(ExrProfiles, BlenderOneViewLayerWithComposite) {
     expectScene(decoded, 1e-6f, beautyLuminance);
 }
 
+// A renderer's antialiased silhouette: alpha fractional and the beauty premultiplied by it. The intensity
+// taken from the beauty is unpremultiplied, so an edge pixel carries the surface's own tone and the pass
+// blends it with the paper by the alpha alone: no dark halo from counting the coverage twice.
+TEST_F(ExrProfiles, PremultipliedBeautyAtFractionalAlphaKeepsTheSurfacesTone) {
+    const float alpha = 0.375f; // exact in half
+    std::vector<TestChannel> channels{normalChannel("N.X", 0), normalChannel("N.Y", 1),
+                                      normalChannel("N.Z", 2), uvChannel("uv.U", 0), uvChannel("uv.V", 1)};
+    channels.push_back({"A", Imf::HALF, [&](const ScenePixel& p) { return p.coverage * alpha; }});
+    for (int c = 0; c < 3; ++c)
+        channels.push_back({std::string(1, "RGB"[c]), Imf::FLOAT,
+                            [&, c](const ScenePixel& p) { return p.beauty[c] * p.coverage * alpha; }});
+    writeTestExr(dir / "edge.exr", {{"", channels}});
+    exr::DecodedExr decoded = decode(dir / "edge.exr");
+    ASSERT_EQ(decoded.intensity, exr::IntensitySource::Beauty);
+    const render::HostGBuffer& g = decoded.gbuffer;
+    size_t covered = 0;
+    for (size_t p = 0; p < size_t(g.width) * g.height; ++p) {
+        const ScenePixel pixel = scenePixel(int(p % g.width), int(p / g.width));
+        if (pixel.coverage == 0) continue;
+        ++covered;
+        ASSERT_FLOAT_EQ(g.normalCoverage[p * 4 + 3], alpha) << "pixel " << p;
+        ASSERT_NEAR(g.intensityUv[p * 4], std::min(beautyLuminance(pixel), 1.0f), 1e-5f) << "pixel " << p;
+    }
+    EXPECT_GT(covered, 100u);
+}
+
 TEST_F(ExrProfiles, BlenderTwoViewLayersNeedLayer) {
     writeTestExr(dir / "b.exr", {blenderPart({"ViewLayer", "ViewLayer.001"}, true)});
     std::string message = errorOf([&] { decode(dir / "b.exr"); });

@@ -29,7 +29,7 @@ const char* goldenOf(GrainModel model) {
 CliResult render(GrainModel model, const std::filesystem::path& out,
                  const std::vector<std::string>& extra = {}) {
     std::vector<std::string> args{"render", kBunny, "-o", out.string(), "--size", "256x256", "-q"};
-    if (model == GrainModel::Classic) args.insert(args.end(), {"--grain", "classic"});
+    if (model == GrainModel::Classic) args.insert(args.end(), {"--grain", "classic", "--samples", "1"});
     args.insert(args.end(), extra.begin(), extra.end());
     return runCli(args);
 }

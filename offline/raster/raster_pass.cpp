@@ -1,17 +1,21 @@
 #include "offline/raster/raster_pass.h"
 
+#include "charcoal/error.h"
 #include "core/barriers.h"
 #include "core/pipeline.h"
+#include "core/samplers.h"
 #include "core/vk_check.h"
 
 #include "shaders/gbuffer.frag.h"
 #include "shaders/gbuffer.vert.h"
+#include "shaders/gbuffer_resolve.frag.h"
 #include "shaders/shared/gbuffer_params.h"
 
 #include <glm/geometric.hpp>
 
 #include <cstddef>
 #include <cstring>
+#include <string>
 
 namespace charcoal::raster {
 
@@ -22,14 +26,20 @@ static_assert(sizeof(GBufferPushConstants) == 80);
 static_assert(offsetof(GBufferPushConstants, light) == 64);
 
 core::Image createAttachment(const core::Device& device, VkExtent2D extent, VkFormat format,
-                             VkImageUsageFlags attachmentUsage, VkImageAspectFlags aspect) {
+                             VkImageUsageFlags usage, VkImageAspectFlags aspect, uint32_t samples = 1) {
     core::ImageDesc desc;
     desc.extent = extent;
     desc.format = format;
-    desc.usage = attachmentUsage | kGBufferUsage;
+    desc.usage = usage;
     desc.aspect = aspect;
+    desc.samples = VkSampleCountFlagBits(samples);
     return core::createImage(device, desc);
 }
+
+constexpr VkImageUsageFlags kColorUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | kGBufferUsage;
+// Multisampled images are drawn and then read by the resolve only.
+constexpr VkImageUsageFlags kMultisampledUsage =
+    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
 
 core::Buffer createFilledBuffer(const core::Device& device, const void* data, size_t bytes,
                                 VkBufferUsageFlags usage) {
@@ -41,16 +51,41 @@ core::Buffer createFilledBuffer(const core::Device& device, const void* data, si
 
 } // namespace
 
-RasterTargets createRasterTargets(const core::Device& device, VkExtent2D extent) {
+void requireSamplesSupported(const core::Device& device, uint32_t samples) {
+    const VkSampleCountFlags offered = device.limits.framebufferColorSampleCounts &
+                                       device.limits.framebufferDepthSampleCounts &
+                                       device.limits.sampledImageColorSampleCounts;
+    if (samples == 1 || ((samples & (samples - 1)) == 0 && (offered & samples))) return;
+    std::string counts;
+    for (uint32_t c = 1; c <= 64; c *= 2)
+        if (offered & c) counts += (counts.empty() ? "" : ", ") + std::to_string(c);
+    throw Error("--samples " + std::to_string(samples) +
+                ": the device cannot rasterize the G-buffer with that many samples per pixel; it offers " +
+                counts);
+}
+
+RasterTargets createRasterTargets(const core::Device& device, VkExtent2D extent, uint32_t samples) {
+    requireSamplesSupported(device, samples);
     RasterTargets g;
     g.extent = extent;
+    g.samples = samples;
     try {
-        g.normalCoverage = createAttachment(device, extent, kNormalCoverageFormat,
-                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
-        g.intensityUv = createAttachment(device, extent, kIntensityUvFormat,
-                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
-        g.depth = createAttachment(device, extent, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                   VK_IMAGE_ASPECT_DEPTH_BIT);
+        g.normalCoverage =
+            createAttachment(device, extent, kNormalCoverageFormat, kColorUsage, VK_IMAGE_ASPECT_COLOR_BIT);
+        g.intensityUv =
+            createAttachment(device, extent, kIntensityUvFormat, kColorUsage, VK_IMAGE_ASPECT_COLOR_BIT);
+        // Multisampled depth is only drawn into: nothing samples or copies it.
+        g.depth =
+            createAttachment(device, extent, kDepthFormat,
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (samples > 1 ? 0 : kGBufferUsage),
+                             VK_IMAGE_ASPECT_DEPTH_BIT, samples);
+        if (samples > 1) {
+            g.multisampledNormalCoverage =
+                createAttachment(device, extent, kNormalCoverageFormat, kMultisampledUsage,
+                                 VK_IMAGE_ASPECT_COLOR_BIT, samples);
+            g.multisampledIntensityUv = createAttachment(
+                device, extent, kIntensityUvFormat, kMultisampledUsage, VK_IMAGE_ASPECT_COLOR_BIT, samples);
+        }
     } catch (...) {
         destroyRasterTargets(device, g);
         throw;
@@ -62,6 +97,8 @@ void destroyRasterTargets(const core::Device& device, RasterTargets& g) {
     core::destroyImage(device, g.normalCoverage);
     core::destroyImage(device, g.intensityUv);
     core::destroyImage(device, g.depth);
+    core::destroyImage(device, g.multisampledNormalCoverage);
+    core::destroyImage(device, g.multisampledIntensityUv);
     g = {};
 }
 
@@ -88,8 +125,10 @@ void destroyMeshBuffers(const core::Device& device, MeshBuffers& buffers) {
     buffers = {};
 }
 
-RasterPass createRasterPass(const core::Device& device) {
+RasterPass createRasterPass(const core::Device& device, uint32_t samples, uint32_t framesInFlight) {
+    requireSamplesSupported(device, samples);
     RasterPass pass;
+    pass.samples = samples;
     VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                               sizeof(GBufferPushConstants)};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -112,8 +151,20 @@ RasterPass createRasterPass(const core::Device& device) {
     };
     desc.depthTest = true;
     desc.depthWrite = true;
+    desc.samples = VkSampleCountFlagBits(samples);
     try {
         pass.pipeline = core::createGraphicsPipeline(device, desc);
+        if (samples > 1) {
+            pass.resolveSampler = core::createSampler(device, core::kPointClampSampler);
+            pass.resolve =
+                core::createFullscreenPass(device, {shader::kResolveBindingCount, 0, framesInFlight, false});
+            const int32_t count = int32_t(samples);
+            const VkSpecializationMapEntry entry{0, 0, sizeof(count)};
+            const VkSpecializationInfo specialization{1, &entry, sizeof(count), &count};
+            const VkFormat formats[] = {kNormalCoverageFormat, kIntensityUvFormat};
+            pass.resolvePipeline = core::createFullscreenPipeline(
+                device, pass.resolve, gbuffer_resolve_frag_spirv, formats, &specialization);
+        }
     } catch (...) {
         destroyRasterPass(device, pass);
         throw;
@@ -122,6 +173,10 @@ RasterPass createRasterPass(const core::Device& device) {
 }
 
 void destroyRasterPass(const core::Device& device, RasterPass& pass) {
+    if (pass.resolvePipeline)
+        device.vk.vkDestroyPipeline(device.device, pass.resolvePipeline, device.allocator);
+    core::destroyFullscreenPass(device, pass.resolve);
+    if (pass.resolveSampler) device.vk.vkDestroySampler(device.device, pass.resolveSampler, device.allocator);
     if (pass.pipeline) device.vk.vkDestroyPipeline(device.device, pass.pipeline, device.allocator);
     if (pass.layout) device.vk.vkDestroyPipelineLayout(device.device, pass.layout, device.allocator);
     pass = {};
@@ -129,14 +184,21 @@ void destroyRasterPass(const core::Device& device, RasterPass& pass) {
 
 void recordRasterPass(const core::Device& device, VkCommandBuffer cmd, const RasterPass& pass,
                       const MeshBuffers& mesh, const RasterTargets& g, const glm::mat4& viewProjection,
-                      glm::vec3 lightDirection) {
+                      glm::vec3 lightDirection, uint32_t slot) {
     const core::DeviceFunctions& vk = device.vk;
+    if (g.samples != pass.samples)
+        throw Error("recordRasterPass: targets of " + std::to_string(g.samples) + " samples, a pass for " +
+                    std::to_string(pass.samples));
+    const bool resolve = g.samples > 1;
+    // Where the mesh is drawn: the G-buffer itself, or its multisampled twins that the resolve reads.
+    const core::Image& drawnNormal = resolve ? g.multisampledNormalCoverage : g.normalCoverage;
+    const core::Image& drawnSurface = resolve ? g.multisampledIntensityUv : g.intensityUv;
     // Every pixel is cleared, so earlier contents are discarded; a previous frame's sampling of these
     // images is ordered before our writes by the same barrier.
     VkImageMemoryBarrier2 toAttachment[] = {
-        core::imageBarrier(g.normalCoverage.image, imageStates::fragmentShaderSampled,
+        core::imageBarrier(drawnNormal.image, imageStates::fragmentShaderSampled,
                            imageStates::colorAttachmentWritten),
-        core::imageBarrier(g.intensityUv.image, imageStates::fragmentShaderSampled,
+        core::imageBarrier(drawnSurface.image, imageStates::fragmentShaderSampled,
                            imageStates::colorAttachmentWritten),
         core::imageBarrier(g.depth.image, imageStates::depthAttachmentWritten,
                            imageStates::depthAttachmentWritten, VK_IMAGE_ASPECT_DEPTH_BIT),
@@ -153,8 +215,8 @@ void recordRasterPass(const core::Device& device, VkCommandBuffer cmd, const Ras
         colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         colors[i].clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
     }
-    colors[shader::kGBufferLocationNormalCoverage].imageView = g.normalCoverage.view;
-    colors[shader::kGBufferLocationIntensityUv].imageView = g.intensityUv.view;
+    colors[shader::kGBufferLocationNormalCoverage].imageView = drawnNormal.view;
+    colors[shader::kGBufferLocationIntensityUv].imageView = drawnSurface.view;
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth.imageView = g.depth.view;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -181,6 +243,29 @@ void recordRasterPass(const core::Device& device, VkCommandBuffer cmd, const Ras
     vk.vkCmdBindIndexBuffer(cmd, mesh.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
     vk.vkCmdDrawIndexed(cmd, mesh.indexCount, 1, 0, 0, 0);
     vk.vkCmdEndRendering(cmd);
+    if (!resolve) return;
+
+    // Fractional coverage from the samples (shaders/gbuffer_resolve.frag), into the G-buffer images.
+    VkImageMemoryBarrier2 toResolve[] = {
+        core::imageBarrier(drawnNormal.image, imageStates::colorAttachmentWritten,
+                           imageStates::fragmentShaderSampled),
+        core::imageBarrier(drawnSurface.image, imageStates::colorAttachmentWritten,
+                           imageStates::fragmentShaderSampled),
+        // Every pixel is rewritten: the old contents go, after a previous frame's sampling of them.
+        core::imageBarrier(g.normalCoverage.image, imageStates::fragmentShaderSampled,
+                           imageStates::colorAttachmentWritten),
+        core::imageBarrier(g.intensityUv.image, imageStates::fragmentShaderSampled,
+                           imageStates::colorAttachmentWritten),
+    };
+    toResolve[2].oldLayout = toResolve[3].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    core::pipelineBarrier(device, cmd, toResolve);
+    const VkDescriptorImageInfo samples[shader::kResolveBindingCount] = {
+        {pass.resolveSampler, drawnNormal.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+        {pass.resolveSampler, drawnSurface.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
+    const VkImageView targets[] = {g.normalCoverage.view, g.intensityUv.view};
+    core::recordFullscreenDraw(
+        device, cmd, pass.resolve,
+        {pass.resolvePipeline, targets, g.extent, samples, nullptr, slot % pass.resolve.desc.framesInFlight});
 }
 
 } // namespace charcoal::raster

@@ -77,10 +77,10 @@ std::vector<float> widenHalves(const void* data, size_t count) {
 } // namespace
 
 OfflineRenderer::OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent,
-                                 OutputEncoding encoding)
-    : device_(device), maxExtent_(maxExtent), encoding_(encoding),
+                                 OutputEncoding encoding, uint32_t samples)
+    : device_(device), maxExtent_(maxExtent), encoding_(encoding), samples_(samples),
       context_(contextInfo(device, maxExtent, encoding)) {
-    rasterPass_ = raster::createRasterPass(device_.device);
+    rasterPass_ = raster::createRasterPass(device_.device, samples);
 }
 
 OfflineRenderer::~OfflineRenderer() {
@@ -128,7 +128,7 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
     const core::Device& d = device_.device;
     if (!sameExtent(gbuffer_.extent, extent)) {
         raster::destroyRasterTargets(d, gbuffer_);
-        gbuffer_ = raster::createRasterTargets(d, extent);
+        gbuffer_ = raster::createRasterTargets(d, extent, samples_);
     }
     raster::Camera view = raster::frameCamera(meshBounds_.center, meshBounds_.radius, camera,
                                               float(extent.width) / extent.height);

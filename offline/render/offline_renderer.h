@@ -49,8 +49,10 @@ struct RenderTimings {
 
 class OfflineRenderer {
 public:
-    // maxExtent bounds every later render; the output encoding fixes the pass's output format.
-    OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent, OutputEncoding encoding);
+    // maxExtent bounds every later render; the output encoding fixes the pass's output format; `samples`
+    // is the raster G-buffer's (renderMesh): 1, or more for fractional coverage at silhouettes.
+    OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent, OutputEncoding encoding,
+                    uint32_t samples = 1);
     ~OfflineRenderer();
     OfflineRenderer(const OfflineRenderer&) = delete;
     OfflineRenderer& operator=(const OfflineRenderer&) = delete;
@@ -73,6 +75,7 @@ private:
     offline::HeadlessDevice& device_;
     VkExtent2D maxExtent_;
     OutputEncoding encoding_;
+    uint32_t samples_;
     Context context_;
     raster::RasterPass rasterPass_;
     raster::BoundingSphere meshBounds_;

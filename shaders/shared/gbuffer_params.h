@@ -18,6 +18,11 @@ using mat4 = glm::mat4;
 CHARCOAL_SHARED_CONST kGBufferLocationNormalCoverage = 0; // RGBA16F: xyz world normal (unit), w coverage
 CHARCOAL_SHARED_CONST kGBufferLocationIntensityUv = 1;    // RGBA16F: x Lambert intensity, yz surface UV, w 0
 
+// The multisample resolve's bindings (shaders/gbuffer_resolve.frag).
+CHARCOAL_SHARED_CONST kResolveBindingNormalCoverage = 0;
+CHARCOAL_SHARED_CONST kResolveBindingIntensityUv = 1;
+CHARCOAL_SHARED_CONST kResolveBindingCount = 2;
+
 CHARCOAL_SHARED_CONST kVertexLocationPosition = 0;
 CHARCOAL_SHARED_CONST kVertexLocationNormal = 1;
 CHARCOAL_SHARED_CONST kVertexLocationUv = 2;

@@ -5,6 +5,12 @@ namespace charcoal::tools {
 void addCameraOptions(CLI::App& app, CameraOptions& options) {
     app.add_option("--size", options.size, "image size in pixels, at most 16384 per side [default 1024x768]")
         ->option_text("WxH");
+    app.add_option("--samples", options.samples,
+                   "rasterization samples per pixel: 1, 2, 4, 8 or 16 where the device offers them (every "
+                   "Vulkan device offers 1 and 4); more give silhouettes fractional coverage, antialiased "
+                   "[default 4]")
+        ->check(CLI::IsMember({1u, 2u, 4u, 8u, 16u}))
+        ->option_text("N");
     const char* group = "Camera";
     app.add_option("--up", options.up, "the model's up axis: y, or z for Z-up exports [default y]")
         ->check(CLI::IsMember({"y", "z"}))

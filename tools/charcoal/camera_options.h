@@ -15,9 +15,10 @@ struct CameraOptions {
     std::string size = "1024x768";
     std::string up = "y";
     raster::CameraSettings camera;
+    uint32_t samples = 4; // rasterization samples per pixel: fractional coverage at silhouettes
 };
 
-// --size, --up, --yaw, --pitch, --distance, --fov.
+// --size, --up, --yaw, --pitch, --distance, --fov, --samples.
 void addCameraOptions(CLI::App& app, CameraOptions& options);
 
 raster::UpAxis upAxis(const CameraOptions& options);

@@ -75,7 +75,7 @@ int runGBuffer(const GBufferOptions& options) {
         extent.height > device.device.limits.maxImageDimension2D)
         throw Error("--size " + options.camera.size + " exceeds the device's limit of " +
                     std::to_string(device.device.limits.maxImageDimension2D) + " pixels per side");
-    render::OfflineRenderer renderer(device, extent, render::OutputEncoding::Srgb8);
+    render::OfflineRenderer renderer(device, extent, render::OutputEncoding::Srgb8, options.camera.samples);
     renderer.setMesh(mesh);
 
     SequenceRun run("charcoal gbuffer", plan, options.sequence, output.hasPlaceholder());

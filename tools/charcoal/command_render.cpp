@@ -70,7 +70,8 @@ int runRender(const RenderOptions& options) {
                     std::to_string(device.device.limits.maxImageDimension2D) + " pixels per side");
     auto encoding =
         type == OutputType::Png ? render::OutputEncoding::Srgb8 : render::OutputEncoding::LinearHalf;
-    auto renderer = std::make_unique<render::OfflineRenderer>(device, extent, encoding);
+    auto renderer =
+        std::make_unique<render::OfflineRenderer>(device, extent, encoding, options.camera.samples);
     renderer->setMesh(mesh);
     double startupMs = millisecondsSince(deviceStart);
 

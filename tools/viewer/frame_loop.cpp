@@ -63,8 +63,8 @@ std::string windowTitle(const std::string& model, VkExtent2D extent, double msPe
 } // namespace
 
 FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, const raster::Mesh& mesh,
-                     bool screenshots)
-    : device_(device), d_(device.base.device), window_(window), screenshots_(screenshots),
+                     bool screenshots, uint32_t samples)
+    : device_(device), d_(device.base.device), window_(window), screenshots_(screenshots), samples_(samples),
       usage_(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (screenshots ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0)),
       format_(chooseSurfaceFormat(d_, device.surface)),
       context_(contextInfo(device, format_.format, kFramesInFlight)) {
@@ -72,7 +72,8 @@ FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, const raster
         if (screenshots_)
             checkSurfaceUsage(d_, device_.surface, VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "TRANSFER_SRC",
                               "--screenshot");
-        raster_ = raster::createRasterPass(d_);
+        raster::requireSamplesSupported(d_, samples_);
+        raster_ = raster::createRasterPass(d_, samples_, kFramesInFlight);
         mesh_ = raster::createMeshBuffers(d_, mesh);
         bounds_ = {mesh.boundsCenter, mesh.boundsRadius};
         for (Slot& slot : slots_) {
@@ -185,7 +186,7 @@ void FrameLoop::recreateSwapchain(VkExtent2D framebuffer) {
     swapchainStale_ = !swapchain_.swapchain;
     if (swapchain_.swapchain && !sameExtent(gbuffer_.extent, swapchain_.extent)) {
         raster::destroyRasterTargets(d_, gbuffer_);
-        gbuffer_ = raster::createRasterTargets(d_, swapchain_.extent);
+        gbuffer_ = raster::createRasterTargets(d_, swapchain_.extent, samples_);
     }
 }
 
@@ -252,7 +253,7 @@ void FrameLoop::recordFrame(Slot& slot, uint32_t imageIndex, const ViewSettings&
                                                 float(extent.width) / float(extent.height));
     const Vec3& light = view.params.light;
     raster::recordRasterPass(d_, slot.cmd, raster_, mesh_, gbuffer_, camera.projection * camera.view,
-                             glm::vec3(light.x, light.y, light.z));
+                             glm::vec3(light.x, light.y, light.z), uint32_t(frameIndex_));
 
     FrameInfo frame;
     frame.commandBuffer = slot.cmd;

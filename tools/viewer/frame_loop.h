@@ -48,7 +48,9 @@ class FrameLoop {
 public:
     // Throws Error when the surface offers no usable format, or lacks TRANSFER_SRC while a screenshot is
     // wanted.
-    FrameLoop(offline::WindowDevice& device, Window& window, const raster::Mesh& mesh, bool screenshots);
+    // `samples` is the G-buffer's rasterization samples per pixel (raster::requireSamplesSupported).
+    FrameLoop(offline::WindowDevice& device, Window& window, const raster::Mesh& mesh, bool screenshots,
+              uint32_t samples);
     ~FrameLoop();
     FrameLoop(const FrameLoop&) = delete;
     FrameLoop& operator=(const FrameLoop&) = delete;
@@ -73,6 +75,7 @@ private:
     const core::Device& d_;
     Window& window_;
     bool screenshots_;
+    uint32_t samples_;
     VkImageUsageFlags usage_; // of the swapchain images: colour attachment, and copy source for screenshots
     VkSurfaceFormatKHR format_;
     Context context_;

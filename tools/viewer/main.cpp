@@ -75,7 +75,7 @@ int runViewer(const ViewerOptions& options) {
     FrameLoopOptions loopOptions{options.model, options.camera.up == "z", options.frames, resizeAt};
     FrameStats stats;
     {
-        FrameLoop loop(device, window, mesh, !options.screenshot.empty());
+        FrameLoop loop(device, window, mesh, !options.screenshot.empty(), options.camera.samples);
         if (!options.frames)
             std::cout << "charcoal_viewer on " << deviceName << ": press H for help\n"
                       << paramsLine(view.params) << std::endl;
