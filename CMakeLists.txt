@@ -65,6 +65,7 @@ add_library(charcoal STATIC
     passes/params.cpp
     passes/pipeline_variants.cpp
     passes/push_constants.cpp
+    passes/tone_abstraction.cpp
     passes/tone_curve.cpp
     passes/version.cpp
     textures/grain_noise.cpp
@@ -72,7 +73,8 @@ add_library(charcoal STATIC
     textures/texel_cache.cpp
     textures/texture_set.cpp)
 add_library(charcoal::charcoal ALIAS charcoal)
-charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag shaders/paper_bake.frag shaders/tone_curve.frag)
+charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag shaders/paper_bake.frag shaders/tone_curve.frag
+    shaders/tone_abstraction_rows.frag shaders/tone_abstraction_columns.frag)
 target_include_directories(charcoal
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

@@ -20,12 +20,13 @@ namespace charcoal::bench {
 std::span<const AblationVariant> ablationVariants() {
     constexpr GrainModel coherent = GrainModel::Coherent, classic = GrainModel::Classic;
     static const AblationVariant variants[] = {
-        {"coherent: whole pass", coherent, charcoal_frag_spirv},
-        {"  without the G-buffer fetch and decode", coherent, charcoal_without_gbuffer_spirv},
-        {"  without the grain-noise octaves", coherent, charcoal_without_grain_noise_spirv},
-        {"  without the tone-curve lookup", coherent, charcoal_without_tone_curve_spirv},
-        {"  without the baked-paper fetch", coherent, charcoal_without_paper_spirv},
-        {"  without the sRGB-to-linear output decode", coherent, charcoal_without_output_decode_spirv},
+        {"coherent: whole pass", coherent, charcoal_frag_spirv, true},
+        {"  without the tone abstraction", coherent, charcoal_frag_spirv, false},
+        {"  without the G-buffer fetch and decode", coherent, charcoal_without_gbuffer_spirv, false},
+        {"  without the grain-noise octaves", coherent, charcoal_without_grain_noise_spirv, true},
+        {"  without the tone-curve lookup", coherent, charcoal_without_tone_curve_spirv, true},
+        {"  without the baked-paper fetch", coherent, charcoal_without_paper_spirv, true},
+        {"  without the sRGB-to-linear output decode", coherent, charcoal_without_output_decode_spirv, true},
         {"classic: whole pass", classic, charcoal_frag_spirv},
         {"  without the G-buffer fetch and decode", classic, charcoal_without_gbuffer_spirv},
         {"  without the random-noise lookup", classic, charcoal_without_random_noise_spirv},
@@ -51,11 +52,13 @@ AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) 
     textures_ = textures::createTextureSet(d, 1);
     paper_ = passes::createPaperBake(d, maxExtent, 1, false);
     toneCurve_ = passes::createToneCurve(d, 1);
+    abstraction_ = passes::createToneAbstraction(d, maxExtent, 1, false);
 }
 
 AblatedPass::~AblatedPass() {
     const core::Device& d = device_.device;
     d.vk.vkDeviceWaitIdle(d.device);
+    passes::destroyToneAbstraction(d, abstraction_);
     passes::destroyToneCurve(d, toneCurve_);
     passes::destroyPaperBake(d, paper_);
     textures::destroyTextureSet(d, textures_);
@@ -68,12 +71,16 @@ AblatedPass::~AblatedPass() {
 void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t variant) {
     const core::Device& d = device_.device;
     FrameInfo frame = given;
-    frame.params.grain = ablationVariants()[variant].grain;
+    const AblationVariant& ablation = ablationVariants()[variant];
+    frame.params.grain = ablation.grain;
+    if (!ablation.abstraction) frame.params.abstraction = 0;
+    const bool abstracts = passes::abstractsTone(frame.params);
     textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
     passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent), textures_);
     passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);
-    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant],
-                                              {frame.gbuffer, frame.params.grain, frame.params.debugView});
+    VkPipeline pipeline =
+        passes::pipelineFor(d, pass_, pipelines_[variant],
+                            {frame.gbuffer, frame.params.grain, frame.params.debugView, abstracts});
     core::ImageBarrierBatch<3> before, after;
     for (uint32_t i = 0; i < frame.gbuffer.imageCount; ++i) {
         const InputImage& image = frame.gbuffer.images[i];
@@ -84,10 +91,16 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
         core::imageBarrier(frame.output.image, frame.output.before, imageStates::colorAttachmentWritten));
     after.add(
         core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
-    const passes::CharcoalDescriptors images =
-        passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_);
     const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);
     before.record(d, cmd);
+    if (abstracts)
+        passes::recordToneAbstraction(d, abstraction_, cmd, 0, frame.gbuffer, frame.extent,
+                                      passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_,
+                                                                  paper_, toneCurve_, VK_NULL_HANDLE),
+                                      pc);
+    const passes::CharcoalDescriptors images =
+        passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_,
+                                    abstracts ? abstraction_.columns.views[0] : VK_NULL_HANDLE);
     core::recordFullscreenDraw(d, cmd, pass_,
                                {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, 0});
     after.record(d, cmd);

@@ -8,6 +8,7 @@
 #include "offline/device/headless_device.h"
 #include "passes/paper_bake.h"
 #include "passes/pipeline_variants.h"
+#include "passes/tone_abstraction.h"
 #include "passes/tone_curve.h"
 #include "textures/texel_cache.h"
 #include "textures/texture_set.h"
@@ -21,6 +22,7 @@ struct AblationVariant {
     const char* name; // the row of the table
     GrainModel grain;
     std::span<const uint32_t> spirv;
+    bool abstraction = false; // the tone abstraction's two passes run first (coherent, at its default)
 };
 
 // For each grain model, the whole pass first, then the pass without each of its stages.
@@ -45,6 +47,7 @@ private:
     textures::TexelCache texels_;
     passes::PaperBake paper_;
     passes::ToneCurve toneCurve_;
+    passes::ToneAbstraction abstraction_;
 };
 
 } // namespace charcoal::bench

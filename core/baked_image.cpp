@@ -14,7 +14,8 @@ BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<con
             bake.views.push_back(bake.images.back().view);
         }
         bake.pass = createFullscreenPass(device, desc);
-        bake.pipeline = createFullscreenPipeline(device, bake.pass, fragmentSpirv, formats);
+        if (!fragmentSpirv.empty())
+            bake.pipeline = createFullscreenPipeline(device, bake.pass, fragmentSpirv, formats);
     } catch (...) {
         destroyBakedImage(device, bake);
         throw;
@@ -31,7 +32,8 @@ void destroyBakedImage(const Device& device, BakedImage& bake) {
 }
 
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
-                std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot) {
+                std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot,
+                VkPipeline pipeline) {
     const ImageState previous = bake.written ? imageStates::fragmentShaderSampled : imageStates::discard;
     ImageBarrierBatch<kMaxFullscreenTargets> toWrite, toRead;
     for (const Image& image : bake.images) {
@@ -40,8 +42,9 @@ void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkE
                                 imageStates::fragmentShaderSampled));
     }
     toWrite.record(device, cmd);
-    recordFullscreenDraw(device, cmd, bake.pass,
-                         {bake.pipeline, bake.views, extent, images, pushConstants, slot});
+    recordFullscreenDraw(
+        device, cmd, bake.pass,
+        {pipeline ? pipeline : bake.pipeline, bake.views, extent, images, pushConstants, slot});
     toRead.record(device, cmd);
     bake.written = true;
 }

@@ -1,5 +1,5 @@
 // An image a pass computes for itself with a fullscreen draw and then samples: the charcoal pass's paper
-// term (one texel per output pixel) and its tone curve (a 256-texel strip). The image, the pass and
+// term (one texel per output pixel), its tone curve (a 256-texel strip) and its tone abstraction. The image, the pass and
 // pipeline that write it, and the record that rewrites it while earlier frames may still be reading it.
 #pragma once
 
@@ -19,14 +19,17 @@ struct BakedImage {
     bool written = false; // false until the first bake: nothing to wait for, nothing to keep
 };
 
+// Empty `fragmentSpirv`: no pipeline of its own; the caller keeps pipelines for bake.pass (specialized
+// variants) and names one to each recordBake.
 BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<const VkFormat> formats,
                             std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc);
 void destroyBakedImage(const Device& device, BakedImage& bake);
 
 // Records the draw into the images' top-left `extent`: a barrier that waits for earlier frames' fragment
 // reads of them (the queue's earlier submissions included), the draw, and a barrier to the fragment-sampled
-// state the reading pass expects.
+// state the reading pass expects. `pipeline`: one made for bake.pass; null draws with the bake's own.
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
-                std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot);
+                std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot,
+                VkPipeline pipeline = VK_NULL_HANDLE);
 
 } // namespace charcoal::core

@@ -8,7 +8,7 @@ bool usesDepth(const GBufferLayout& layout) {
 
 CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSampler,
                                         const textures::TextureSet& textures, const PaperBake& paper,
-                                        const ToneCurve& toneCurve) {
+                                        const ToneCurve& toneCurve, VkImageView abstractTone) {
     constexpr VkImageLayout kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     CharcoalDescriptors images{};
     // Unused G-buffer bindings repeat image 0: every binding must hold a valid view, and the shader only
@@ -25,6 +25,9 @@ CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSa
     images[shader::kBindingGrainNoise] = {textures.grainSampler, textures.grainNoise.view, kRead};
     // The strip's texels are found by coordinate: the grain sampler filters, and clamps nothing it needs.
     images[shader::kBindingToneCurve] = {textures.curveSampler, toneCurve.bake.views[0], kRead};
+    // Without abstraction the binding is not read; the paper shade, always valid, stands in.
+    images[shader::kBindingAbstractTone] = {pointSampler, abstractTone ? abstractTone : paper.bake.views[0],
+                                            kRead};
     return images;
 }
 

@@ -1,5 +1,6 @@
 // What the charcoal pass's descriptor set holds for a frame (shaders/shared/charcoal_params.h bindings):
-// the G-buffer images, depth when coverage comes from it, the noise textures, the baked paper and tone curve.
+// the G-buffer images, depth when coverage comes from it, the noise textures, the baked paper and tone curve,
+// and the abstracted tone.
 #pragma once
 
 #include "charcoal/charcoal.h"
@@ -21,9 +22,10 @@ inline constexpr VkImageLayout kDepthReadLayout = VK_IMAGE_LAYOUT_SHADER_READ_ON
 
 bool usesDepth(const GBufferLayout& layout);
 
-// `pointSampler` reads the frame-sized images (G-buffer, depth, baked paper) texel by texel.
+// `pointSampler` reads the frame-sized images (G-buffer, depth, baked paper, abstracted tone) texel by
+// texel. `abstractTone`: the tone abstraction's output, or null when the frame does not read it.
 CharcoalDescriptors charcoalDescriptors(const GBufferInput& gbuffer, VkSampler pointSampler,
                                         const textures::TextureSet& textures, const PaperBake& paper,
-                                        const ToneCurve& toneCurve);
+                                        const ToneCurve& toneCurve, VkImageView abstractTone);
 
 } // namespace charcoal::passes

@@ -11,6 +11,7 @@
 #include "passes/paper_bake.h"
 #include "passes/pipeline_variants.h"
 #include "passes/push_constants.h"
+#include "passes/tone_abstraction.h"
 #include "textures/texture_set.h"
 
 #include "shaders/shared/charcoal_params.h"
@@ -51,6 +52,7 @@ struct Context::Impl {
     passes::PipelineVariants pipelines;
     passes::PaperBake paper;
     passes::ToneCurve toneCurve;
+    passes::ToneAbstraction abstraction;
     textures::TextureSet textures;
     textures::TexelCache texels; // prepare() fills it from any thread; record() uploads from it
 
@@ -103,8 +105,14 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         pipelines.outputFormat = outputFormat;
         pipelines.linearOutput = passes::outputIsLinear(outputFormat);
         const GBufferLayout defaultLayout;
-        for (const GBufferLayout& layout : info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts)
-            passes::pipelineFor(device, pass, pipelines, {layout, info.params.grain, info.params.debugView});
+        abstraction = passes::createToneAbstraction(device, maxExtent, framesInFlight, info.pushDescriptors);
+        const bool abstracts = passes::abstractsTone(info.params);
+        for (const GBufferLayout& layout :
+             info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
+            passes::pipelineFor(device, pass, pipelines,
+                                {layout, info.params.grain, info.params.debugView, abstracts});
+            if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
+        }
         paper = passes::createPaperBake(device, maxExtent, framesInFlight, info.pushDescriptors);
         toneCurve = passes::createToneCurve(device, framesInFlight);
         textures = textures::createTextureSet(device, framesInFlight);
@@ -124,6 +132,7 @@ void Context::Impl::destroy() {
     const core::DeviceFunctions& vk = device.vk;
     textures::destroyTextureSet(device, textures);
     passes::destroyToneCurve(device, toneCurve);
+    passes::destroyToneAbstraction(device, abstraction);
     passes::destroyPaperBake(device, paper);
     passes::destroyPipelineVariants(device, pipelines);
     core::destroyFullscreenPass(device, pass);
@@ -199,13 +208,23 @@ void Context::record(const FrameInfo& frame) {
     passes::updatePaperBake(s.device, s.paper, cmd, slot, passes::paperBakeKey(frame.params, frame.extent),
                             s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
-    VkPipeline pipeline = passes::pipelineFor(s.device, s.pass, s.pipelines,
-                                              {frame.gbuffer, frame.params.grain, frame.params.debugView});
+    const bool abstracts = passes::abstractsTone(frame.params);
+    VkPipeline pipeline =
+        passes::pipelineFor(s.device, s.pass, s.pipelines,
+                            {frame.gbuffer, frame.params.grain, frame.params.debugView, abstracts});
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
-    const passes::CharcoalDescriptors images =
-        passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve);
     const CharcoalPushConstants pc = passes::packPushConstants(frame);
+    if (abstracts) {
+        // The G-buffer is read twice: by the abstraction's rows pass, then by the charcoal pass.
+        const passes::CharcoalDescriptors gbuffer = passes::charcoalDescriptors(
+            frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve, VK_NULL_HANDLE);
+        passes::recordToneAbstraction(s.device, s.abstraction, cmd, slot, frame.gbuffer, frame.extent,
+                                      gbuffer, pc);
+    }
+    const passes::CharcoalDescriptors images =
+        passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve,
+                                    abstracts ? s.abstraction.columns.views[0] : VK_NULL_HANDLE);
     core::recordFullscreenDraw(s.device, cmd, s.pass,
                                {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
 

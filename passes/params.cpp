@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 15> kFields{{
+const std::array<ParamField, 16> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -36,6 +36,10 @@ const std::array<ParamField, 15> kFields{{
      0.5f, [](Params& p) { return &p.grainSize; }, kAffectsCoherent},
     {"tooth", "coherent: how much the paper's tooth decides where the ink lands, 0 to 1", 1, 0.0f, 1.0f, 0.1f,
      [](Params& p) { return &p.tooth; }, kAffectsCoherent},
+    {"abstraction",
+     "coherent: tone abstraction, the edge-aware blur of the shading, sigma in pixels of a 1080-line image "
+     "(0: off)",
+     1, 0.0f, 32.0f, 2.0f, [](Params& p) { return &p.abstraction; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light", "direction towards the light in paper space (x right, y up, z out of the page)", 3, -1e3f,

@@ -44,6 +44,7 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     values[shader::kSpecAnchor] = uint32_t(layout.anchor);
     values[shader::kSpecPositionRef] = channelRef(layout.position);
     values[shader::kSpecDebugView] = uint32_t(key.debugView);
+    values[shader::kSpecAbstraction] = key.abstraction ? 1u : 0u;
     std::array<VkSpecializationMapEntry, shader::kSpecCount> entries{};
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};

@@ -16,6 +16,7 @@ struct PipelineKey {
     GBufferLayout layout;
     GrainModel grain = GrainModel::Coherent;
     DebugView debugView = DebugView::None;
+    bool abstraction = false; // the intensity is the tone abstraction's
     friend bool operator==(const PipelineKey&, const PipelineKey&) = default;
 };
 
@@ -25,8 +26,9 @@ struct PipelineVariant {
 };
 
 struct PipelineVariants {
-    std::span<const uint32_t>
-        fragmentSpirv;         // empty: shaders/charcoal.frag (the benchmark's ablations differ)
+    // Empty: shaders/charcoal.frag. The benchmark's ablations and the tone abstraction's first pass, which
+    // reads the G-buffer as the charcoal pass does, name their own.
+    std::span<const uint32_t> fragmentSpirv;
     bool linearOutput = false; // the output format stores linear values (SRGB, float)
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
     std::vector<PipelineVariant> variants;

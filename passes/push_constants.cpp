@@ -7,6 +7,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 
@@ -17,7 +19,7 @@ using shader::CharcoalPushConstants;
 
 // The C++ view of the GLSL block must match std430 exactly: 16-byte rows, no padding, and within the 128
 // bytes every Vulkan device guarantees for push constants.
-static_assert(sizeof(CharcoalPushConstants) == 112 && sizeof(CharcoalPushConstants) <= 128);
+static_assert(sizeof(CharcoalPushConstants) == 128 && sizeof(CharcoalPushConstants) <= 128);
 static_assert(offsetof(CharcoalPushConstants, lightAmbient) == 0);
 static_assert(offsetof(CharcoalPushConstants, tone) == 16);
 static_assert(offsetof(CharcoalPushConstants, noise) == 32);
@@ -25,6 +27,7 @@ static_assert(offsetof(CharcoalPushConstants, grain) == 48);
 static_assert(offsetof(CharcoalPushConstants, inkColor) == 64);
 static_assert(offsetof(CharcoalPushConstants, paperColor) == 80);
 static_assert(offsetof(CharcoalPushConstants, frame) == 96);
+static_assert(offsetof(CharcoalPushConstants, abstraction) == 112);
 
 // The thresholded field's dominant wavelength, in texels of its octave at the wanted screen size: measured
 // with charcoal_bench_coherence (the spectral centroid of the evenly lit quad), so that grainSize is the
@@ -32,6 +35,12 @@ static_assert(offsetof(CharcoalPushConstants, frame) == 96);
 constexpr float kGrainTexels = 8.8f;
 // The coherent grain's octaves are kept within 2^12 of the surface's own scale either way.
 constexpr float kMaxOctave = 12.0f;
+// The tone abstraction's edge-stop (shaders/edge_stop.glsl): a neighbour whose intensity differs by this
+// much weighs e^-1/2 of one of the same intensity. The bunny's ripples differ by up to half the tone range
+// within a few pixels and must still be blurred; a step of the whole range weighs 0.07 and stays a step.
+constexpr float kAbstractionRangeSigma = 0.45f;
+// Its taps either side at most: the spacing widens past sigma / 2 instead, so the cost is bounded.
+constexpr float kAbstractionMaxTaps = 6.0f;
 
 glm::vec3 toVec3(const Vec3& v) {
     return glm::vec3(v.x, v.y, v.z);
@@ -62,6 +71,13 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     pc.inkColor = glm::vec4(toVec3(p.inkColor), 0.0f);
     pc.paperColor = glm::vec4(toVec3(p.paperColor), 0.0f);
     pc.frame = glm::uvec4(0u, frame.extent.width, frame.extent.height, 0u);
+    // The abstraction's sigma in pixels of this output, like grainSize; taps at most sigma / 2 apart (and at
+    // least a pixel), out to 3 sigma.
+    const float sigma = std::max(p.abstraction * float(frame.extent.height) / 1080.0f, 1e-3f);
+    const float spacing = std::max(1.0f, std::max(sigma * 0.5f, 3.0f * sigma / kAbstractionMaxTaps));
+    const float taps = std::min(kAbstractionMaxTaps, std::ceil(3.0f * sigma / spacing));
+    pc.abstraction = glm::vec4(1.0f / (2.0f * sigma * sigma), spacing, taps,
+                               1.0f / (2.0f * kAbstractionRangeSigma * kAbstractionRangeSigma));
     return pc;
 }
 

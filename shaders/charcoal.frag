@@ -5,34 +5,23 @@
 #extension GL_GOOGLE_include_directive : require
 #include "shared/charcoal_params.h"
 
-layout(set = 0, binding = kBindingGBuffer0 + 0) uniform sampler2D gbuffer0;
-layout(set = 0, binding = kBindingGBuffer0 + 1) uniform sampler2D gbuffer1;
-layout(set = 0, binding = kBindingGBuffer0 + 2) uniform sampler2D gbuffer2;
-layout(set = 0, binding = kBindingGBuffer0 + 3) uniform sampler2D gbuffer3;
-layout(set = 0, binding = kBindingDepth) uniform sampler2D gbufferDepth;
 layout(set = 0, binding = kBindingRandomNoise) uniform sampler2D randomNoise;
 layout(set = 0, binding = kBindingContrastNoise) uniform sampler2D contrastNoise;
 layout(set = 0, binding = kBindingPaperShade) uniform sampler2D paperShade;
 layout(set = 0, binding = kBindingGrainNoise) uniform sampler2D grainNoise;
 layout(set = 0, binding = kBindingToneCurve) uniform sampler2D toneCurve;
 layout(set = 0, binding = kBindingPaperHeight) uniform sampler2D paperHeight;
+layout(set = 0, binding = kBindingAbstractTone) uniform sampler2D abstractTone;
 
-// The G-buffer layout and output encoding (ContextCreateInfo / GBufferLayout): every branch on them below
-// is decided when the pipeline is specialized.
-layout(constant_id = kSpecNormalRef) const uint kNormalRef = 0u;
-layout(constant_id = kSpecNormalEncoding) const uint kNormalEncoding = kNormalSignedXyz;
-layout(constant_id = kSpecHasIntensity) const uint kHasIntensity = 1u;
-layout(constant_id = kSpecIntensityRef) const uint kIntensityRef = 4u;
-layout(constant_id = kSpecUvRef) const uint kUvRef = 5u;
-layout(constant_id = kSpecCoverageSource) const uint kCoverageSource = kCoverageChannel;
-layout(constant_id = kSpecCoverageRef) const uint kCoverageRef = 3u;
+// The output encoding, grain model, debug view and tone abstraction: decided when the pipeline is specialized, as the layout is.
 layout(constant_id = kSpecLinearOutput) const uint kLinearOutput = 0u;
 layout(constant_id = kSpecGrainModel) const uint kGrainModel = kGrainCoherent;
-layout(constant_id = kSpecAnchor) const uint kAnchor = kAnchorUv;
-layout(constant_id = kSpecPositionRef) const uint kPositionRef = 8u;
 layout(constant_id = kSpecDebugView) const uint kDebugView = kDebugNone;
+layout(constant_id = kSpecAbstraction) const uint kAbstraction = 0u;
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
+
+#include "gbuffer_decode.glsl"
 
 layout(location = 0) out vec4 outColor;
 
@@ -41,46 +30,6 @@ layout(location = 0) out vec4 outColor;
 
 vec3 srgbToLinear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
-}
-
-// The G-buffer images are separate bindings (not an array) so no descriptor-indexing feature is needed;
-// the image index is a specialization constant, so only one case survives compilation.
-vec4 fetchImage(uint image, ivec2 pixel) {
-    switch (image) {
-    case 0u: return texelFetch(gbuffer0, pixel, 0);
-    case 1u: return texelFetch(gbuffer1, pixel, 0);
-    case 2u: return texelFetch(gbuffer2, pixel, 0);
-    default: return texelFetch(gbuffer3, pixel, 0);
-    }
-}
-
-// `count` consecutive channels from a reference (image * 4 + first channel), in x, y, z.
-vec3 fetchChannels(uint reference, uint count, ivec2 pixel) {
-    vec4 texel = fetchImage(reference / kChannelsPerImage, pixel);
-    uint first = reference % kChannelsPerImage;
-    return vec3(texel[first], count > 1u ? texel[first + 1u] : 0.0, count > 2u ? texel[first + 2u] : 0.0);
-}
-
-vec3 decodeOctahedral(vec2 e) {
-    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
-    return n;
-}
-
-vec3 decodeNormal(ivec2 pixel) {
-    const bool octahedral = kNormalEncoding == kNormalSignedOctahedral || kNormalEncoding == kNormalUnormOctahedral;
-    vec3 stored = fetchChannels(kNormalRef, octahedral ? 2u : 3u, pixel);
-    if (kNormalEncoding == kNormalUnormXyz || kNormalEncoding == kNormalUnormOctahedral) stored = stored * 2.0 - 1.0;
-    vec3 n = octahedral ? decodeOctahedral(stored.xy) : stored;
-    // A zero normal (a cleared background texel) lights to 0 instead of becoming NaN.
-    float len = length(n);
-    return len > 0.0 ? n / len : vec3(0.0);
-}
-
-float decodeCoverage(ivec2 pixel) {
-    if (kCoverageSource == kCoverageChannel) return clamp(fetchChannels(kCoverageRef, 1u, pixel).x, 0.0, 1.0);
-    float depth = texelFetch(gbufferDepth, pixel, 0).r;
-    return (kCoverageSource == kCoverageDepthReversed ? depth > 0.0 : depth < 1.0) ? 1.0 : 0.0;
 }
 
 // One stage of the drawing, as grey (or the normal and the anchor in colour), for docs/figures.md and for
@@ -109,7 +58,7 @@ void main() {
 #ifdef CHARCOAL_BENCH_WITHOUT_GBUFFER
     float coverage = 1.0;
     vec2 surfaceUv = gl_FragCoord.xy * 0.01;
-    float lambert = fract(gl_FragCoord.x * 0.001);
+    float intensity = clamp((pc.lightAmbient.w + fract(gl_FragCoord.x * 0.001)) * pc.tone.x, 0.0, 1.0);
     vec3 surfacePosition = vec3(surfaceUv, 0.0);
 #else
     float coverage = decodeCoverage(pixel);
@@ -117,11 +66,10 @@ void main() {
     vec3 surfacePosition = kAnchor == kAnchorPosition ? fetchChannels(kPositionRef, 3u, pixel) : vec3(0.0);
     vec2 surfaceUv = kAnchor == kAnchorUv ? fetchChannels(kUvRef, 2u, pixel).xy : surfacePosition.xy;
 
-    // 1. Intensity: ambient plus Lambert, oversaturated to whiten the lit side (closure).
-    float lambert = kHasIntensity != 0u ? clamp(fetchChannels(kIntensityRef, 1u, pixel).x, 0.0, 1.0)
-                                        : clamp(dot(decodeNormal(pixel), pc.lightAmbient.xyz), 0.0, 1.0);
+    // 1. Intensity: ambient plus Lambert, oversaturated to whiten the lit side (closure); or, with tone
+    // abstraction, the same simplified the way an artist would (tone_abstraction_columns.frag).
+    float intensity = kAbstraction != 0u ? texelFetch(abstractTone, pixel, 0).r : litIntensity(pixel);
 #endif
-    float intensity = clamp((pc.lightAmbient.w + lambert) * pc.tone.x, 0.0, 1.0);
     // 2. Contrast enhancement y = x^alpha.
     float enhanced = pow(intensity, pc.tone.y);
     // 3-4. The grain tone at the enhanced intensity (grain_classic.glsl, grain_coherent.glsl).

@@ -19,6 +19,7 @@ add_executable(charcoal_tests
     test_pass_math.cpp
     test_paper.cpp
     test_silhouettes.cpp
+    test_abstraction.cpp
     reference_charcoal.cpp
     test_textures.cpp)
 target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff ZLIB::ZLIB GTest::gtest GTest::gtest_main)
@@ -65,6 +66,11 @@ charcoal_add_image_test(NAME golden_bunny_256
 charcoal_add_image_test(NAME golden_bunny_256_coherent
     COMMAND charcoal render /usr/share/glmark2/models/bunny.obj -o ${OUT} --size 256x256 --validate
     GOLDEN goldens/bunny_256_coherent.png
+    FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
+# Tone abstraction off is the coherent drawing as it was before the abstraction existed.
+charcoal_add_image_test(NAME golden_bunny_256_coherent_unabstracted
+    COMMAND charcoal render /usr/share/glmark2/models/bunny.obj -o ${OUT} --size 256x256 --abstraction 0 --validate
+    GOLDEN goldens/bunny_256_coherent_unabstracted.png
     FAIL ${CHARCOAL_GOLDEN_FAIL} FAIL_PERCENT ${CHARCOAL_GOLDEN_FAIL_PERCENT})
 
 # Known-answer pairs, FLIP, the CLI's exit codes; two runs agree, every one-step Params change fails the

@@ -192,9 +192,10 @@ TEST_P(Look, RatioMovesBetweenSharpAndSmudged) {
 }
 
 // Issue 9's form of the article's "grain strongest in the darks": the covered interior's pixels ranked by
-// G-buffer intensity, the darkest third's grain at least twice the brightest third's. The grain is what the
-// smudge adds to the sharp picture (the render minus the ratio-0 render, on a flat page), so neither the
-// shading's own gradients nor the paper count; its strength is the 5x5 local deviation.
+// the intensity the drawing uses (the intensity debug view: the G-buffer's, or its tone abstraction), the
+// darkest third's grain at least twice the brightest third's. The grain is what the smudge adds to the
+// sharp picture (the render minus the ratio-0 render, on a flat page), so neither the shading's own
+// gradients nor the paper count; its strength is the 5x5 local deviation.
 TEST_P(Look, DarkestThirdHasTwiceTheGrainOfTheBrightestThird) {
     Params params = base();
     params.paperRelief = 0.0f;
@@ -205,11 +206,16 @@ TEST_P(Look, DarkestThirdHasTwiceTheGrainOfTheBrightestThird) {
     for (size_t i = 0; i < grain.rgba8.size(); i += 4) // 128 + the smudge's contribution
         grain.rgba8[i] =
             uint8_t(std::clamp(128 + int(frame.image.rgba8[i]) - int(sharp.image.rgba8[i]), 0, 255));
+    params.ratio = base().ratio;
+    params.debugView = DebugView::Intensity;
+    const Frame drawn = render(params);
     std::vector<size_t> interior = interiorPixels(frame.gbuffer, 0.0f, 1.0f);
     ASSERT_GT(interior.size(), 3000u);
-    std::sort(interior.begin(), interior.end(), [&](size_t a, size_t b) {
-        return frame.gbuffer.intensityUv[a * 4] < frame.gbuffer.intensityUv[b * 4];
-    });
+    // Ties of the 8-bit view broken by the G-buffer's intensity.
+    auto key = [&](size_t p) {
+        return std::pair(drawn.image.rgba8[p * 4], frame.gbuffer.intensityUv[p * 4]);
+    };
+    std::sort(interior.begin(), interior.end(), [&](size_t a, size_t b) { return key(a) < key(b); });
     const size_t third = interior.size() / 3;
     std::vector<size_t> darkest(interior.begin(), interior.begin() + ptrdiff_t(third));
     std::vector<size_t> brightest(interior.end() - ptrdiff_t(third), interior.end());
@@ -224,15 +230,19 @@ TEST_P(Look, SaturatedIntensityIsTheBarePaper) {
     Params params = base();
     Frame frame = render(params);
     render::RenderedImage paper = barePaper(params);
-    // (ambient + lambert) * oversaturation >= 1 with a margin, and the whole 3x3 neighbourhood saturated:
-    // the pass's screen derivatives see only saturated pixels there.
+    // (ambient + lambert) * oversaturation >= 1 with a margin, and the whole neighbourhood saturated: the
+    // pass's screen derivatives see only saturated pixels there (3x3), and so do the tone abstraction's
+    // taps, out to 3 sigma (its sigma is in pixels of a 1080-line image), whose mean is then exactly 1.
     const float saturating = 1.0f / params.oversaturation - params.ambient + 0.02f;
+    const int reach = GetParam() == GrainModel::Coherent
+                          ? 1 + int(std::ceil(3.0f * params.abstraction * float(kSize) / 1080.0f))
+                          : 1;
     size_t checked = 0;
-    for (uint32_t y = 1; y + 1 < kSize; ++y)
-        for (uint32_t x = 1; x + 1 < kSize; ++x) {
+    for (uint32_t y = uint32_t(reach); y + reach < kSize; ++y)
+        for (uint32_t x = uint32_t(reach); x + reach < kSize; ++x) {
             bool saturated = true;
-            for (int dy = -1; dy <= 1 && saturated; ++dy)
-                for (int dx = -1; dx <= 1 && saturated; ++dx) {
+            for (int dy = -reach; dy <= reach && saturated; ++dy)
+                for (int dx = -reach; dx <= reach && saturated; ++dx) {
                     const size_t q = size_t(y + dy) * kSize + (x + dx);
                     saturated = frame.gbuffer.normalCoverage[q * 4 + 3] > 0.99f &&
                                 frame.gbuffer.intensityUv[q * 4] >= saturating;
@@ -242,7 +252,9 @@ TEST_P(Look, SaturatedIntensityIsTheBarePaper) {
             ASSERT_EQ(int(frame.image.rgba8[p * 4]), int(paper.rgba8[p * 4])) << "pixel " << x << "," << y;
             ++checked;
         }
-    EXPECT_GT(checked, 500u) << "too few saturated pixels to test closure";
+    // The abstraction's wider neighbourhood leaves fewer such pixels (70 of the bunny's at 256x256).
+    EXPECT_GT(checked, GetParam() == GrainModel::Coherent ? 50u : 500u)
+        << "too few saturated pixels to test closure";
 }
 
 TEST_P(Look, SameSeedSameBytesAndSeedChangesTheGrain) {

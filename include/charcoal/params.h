@@ -3,6 +3,7 @@
 // The pass follows Majumder & Gopi, "Hardware Accelerated Real-Time Charcoal Rendering" (NPAR 2002), as
 // described by Nuebel. Per covered pixel:
 //   I   = saturate((ambient + lambert) * oversaturation)     lambert: the G-buffer's, or saturate(dot(N, L))
+//   I   = abstract(I)                                         coherent: edge-aware blur (abstraction, below)
 //   E   = pow(I, alpha)                                       the contrast-enhancement operator OP
 //   g   = grain(E)                                            the grain tone, by GrainModel (below)
 //   c   = mix(E, g, ratio)                                    the smudge
@@ -83,6 +84,12 @@ struct Params {
     // Coherent: how much the paper's tooth decides where the ink lands, 0 (the surface's grain alone) to 1
     // (the page's height alone): charcoal catches on the ridges first. Range [0, 1].
     float tooth = 0.45f;
+    // Coherent: tone abstraction, the shading simplified the way an artist draws the form and not every
+    // ripple of the mesh: the intensity I blurred across the surface, edge-aware (not across silhouettes,
+    // nor across a large step of tone such as a cast shadow's). The blur's Gaussian sigma, in pixels of a
+    // 1080-line image (it scales with the output, as grainSize does); 0 draws the shading as lit, exactly.
+    // Range [0, 32].
+    float abstraction = 8.0f;
     // What to draw: the drawing, or one of its stages.
     DebugView debugView = DebugView::None;
     // How many times the paper texture repeats over the image height (square tiles): the size of the paper

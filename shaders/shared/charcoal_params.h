@@ -27,7 +27,8 @@ CHARCOAL_SHARED_CONST kBindingGrainNoise =
     8; // the coherent grain's Gaussian fields, repeat, bilinear, level 0
 CHARCOAL_SHARED_CONST kBindingToneCurve = 9; // the coherent grain's thresholds and depths by tone, bilinear
 CHARCOAL_SHARED_CONST kBindingPaperHeight = 10; // the baked paper height, in standard deviations (texelFetch)
-CHARCOAL_SHARED_CONST kBindingCount = 11;
+CHARCOAL_SHARED_CONST kBindingAbstractTone = 11; // the abstracted intensity, one texel per pixel (texelFetch)
+CHARCOAL_SHARED_CONST kBindingCount = 12;
 
 // Specialization constants: the G-buffer layout and the output encoding, fixed per pipeline so the shader
 // has no per-pixel branch on them (a CPU rasterizer runs every side of a branch under masks). One pipeline
@@ -44,7 +45,9 @@ CHARCOAL_SHARED_CONST kSpecGrainModel = 8;   // kGrain* below (charcoal::GrainMo
 CHARCOAL_SHARED_CONST kSpecAnchor = 9;       // kAnchor* below (charcoal::GrainAnchor order)
 CHARCOAL_SHARED_CONST kSpecPositionRef = 10;
 CHARCOAL_SHARED_CONST kSpecDebugView = 11; // kDebug* below (charcoal::DebugView order)
-CHARCOAL_SHARED_CONST kSpecCount = 12;
+CHARCOAL_SHARED_CONST kSpecAbstraction =
+    12; // 1: the intensity is the tone abstraction's (kBindingAbstractTone)
+CHARCOAL_SHARED_CONST kSpecCount = 13;
 
 // Values of kSpecDebugView: the drawing, or one of its intermediate stages as grey (docs/figures.md).
 CHARCOAL_SHARED_CONST kDebugNone = 0u;
@@ -86,14 +89,16 @@ CHARCOAL_SHARED_CONST kChannelsPerImage = 4u;
 
 struct CharcoalPushConstants {
     vec4 lightAmbient; // xyz: unit direction towards the light, in the normals' space; w: ambient
-    vec4 tone;       // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: tooth (coherent)
-    vec4 noise;      // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: 1 / the flat paper's
-                     // shade (coherent: bare flat paper is exactly the paper colour)
-    vec4 grain;      // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
-                     // texel, z the octaves' limit either way, w 1 / the grain noise's size
-    vec4 inkColor;   // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
-    vec4 paperColor; // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
-    uvec4 frame;     // x: unused, y: render width, z: render height, w: unused
+    vec4 tone;        // x: oversaturation, y: alpha (contrast exponent), z: smudge ratio, w: tooth (coherent)
+    vec4 noise;       // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: 1 / the flat paper's
+                      // shade (coherent: bare flat paper is exactly the paper colour)
+    vec4 grain;       // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
+                      // texel, z the octaves' limit either way, w 1 / the grain noise's size
+    vec4 inkColor;    // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
+    vec4 paperColor;  // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
+    uvec4 frame;      // x: unused, y: render width, z: render height, w: unused
+    vec4 abstraction; // the tone abstraction's blur: x its spatial sigma in pixels, y the spacing of its taps
+                      // in pixels, z the taps either side, w 1 / (2 sigma_range^2) of its intensity edge-stop
 };
 
 #ifdef __cplusplus

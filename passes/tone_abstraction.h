@@ -1,0 +1,44 @@
+// Tone abstraction (Params::abstraction, coherent grain): the shading simplified the way an artist draws the
+// form, not every ripple of the mesh. Two fullscreen passes before the charcoal pass, recorded into the
+// same command buffer every frame it is on: the surface's intensity (decoded from the G-buffer exactly as
+// the charcoal pass decodes it, shaders/gbuffer_decode.glsl) blurred edge-aware along the rows
+// (shaders/tone_abstraction_rows.frag), then the columns (shaders/tone_abstraction_columns.frag), into
+// one R16F texel per pixel the charcoal pass reads in place of its own intensity.
+#pragma once
+
+#include "charcoal/charcoal.h"
+#include "core/baked_image.h"
+#include "passes/pipeline_variants.h"
+
+#include "shaders/shared/charcoal_params.h"
+
+#include <span>
+
+namespace charcoal::passes {
+
+struct ToneAbstraction {
+    core::BakedImage rows; // R16G16_SFLOAT at maxExtent: (row-filtered intensity, own intensity or -1)
+    PipelineVariants rowsPipelines; // the rows pass per G-buffer layout, on rows.pass (the charcoal bindings)
+    core::BakedImage columns;       // R16_SFLOAT at maxExtent: the abstracted intensity
+};
+
+// Whether a frame with these Params abstracts its tone: the coherent grain's, with abstraction > 0.
+bool abstractsTone(const Params& params);
+
+ToneAbstraction createToneAbstraction(const core::Device& device, VkExtent2D maxExtent,
+                                      uint32_t framesInFlight, bool pushDescriptors);
+void destroyToneAbstraction(const core::Device& device, ToneAbstraction& abstraction);
+
+// Compiles the rows pass for `layout` now rather than at its first frame.
+void prepareToneAbstraction(const core::Device& device, ToneAbstraction& abstraction,
+                            const GBufferLayout& layout);
+
+// Records both passes over `extent`. `gbuffer` holds the charcoal pass's descriptors (only the G-buffer ones
+// are read) and the G-buffer images are in the fragment-sampled state; `pc` is the frame's charcoal push
+// block. The abstracted intensity ends in the fragment-sampled state.
+void recordToneAbstraction(const core::Device& device, ToneAbstraction& abstraction, VkCommandBuffer cmd,
+                           uint32_t slot, const GBufferLayout& layout, VkExtent2D extent,
+                           std::span<const VkDescriptorImageInfo> gbuffer,
+                           const shader::CharcoalPushConstants& pc);
+
+} // namespace charcoal::passes

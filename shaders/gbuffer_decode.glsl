@@ -1,0 +1,77 @@
+// The G-buffer as the contract describes it (docs/gbuffer.md), decoded per pixel: the one reading of it,
+// shared by the charcoal pass (charcoal.frag) and the tone abstraction's first pass (tone_abstraction_rows.frag).
+// The includer declares the push block `pc` (CharcoalPushConstants) before including this file.
+
+layout(set = 0, binding = kBindingGBuffer0 + 0) uniform sampler2D gbuffer0;
+layout(set = 0, binding = kBindingGBuffer0 + 1) uniform sampler2D gbuffer1;
+layout(set = 0, binding = kBindingGBuffer0 + 2) uniform sampler2D gbuffer2;
+layout(set = 0, binding = kBindingGBuffer0 + 3) uniform sampler2D gbuffer3;
+layout(set = 0, binding = kBindingDepth) uniform sampler2D gbufferDepth;
+
+// The G-buffer layout (ContextCreateInfo / GBufferLayout): every branch on it below is decided when the
+// pipeline is specialized.
+layout(constant_id = kSpecNormalRef) const uint kNormalRef = 0u;
+layout(constant_id = kSpecNormalEncoding) const uint kNormalEncoding = kNormalSignedXyz;
+layout(constant_id = kSpecHasIntensity) const uint kHasIntensity = 1u;
+layout(constant_id = kSpecIntensityRef) const uint kIntensityRef = 4u;
+layout(constant_id = kSpecUvRef) const uint kUvRef = 5u;
+layout(constant_id = kSpecCoverageSource) const uint kCoverageSource = kCoverageChannel;
+layout(constant_id = kSpecCoverageRef) const uint kCoverageRef = 3u;
+layout(constant_id = kSpecAnchor) const uint kAnchor = kAnchorUv;
+layout(constant_id = kSpecPositionRef) const uint kPositionRef = 8u;
+
+// The G-buffer images are separate bindings (not an array) so no descriptor-indexing feature is needed;
+// the image index is a specialization constant, so only one case survives compilation.
+vec4 fetchImage(uint image, ivec2 pixel) {
+    switch (image) {
+    case 0u: return texelFetch(gbuffer0, pixel, 0);
+    case 1u: return texelFetch(gbuffer1, pixel, 0);
+    case 2u: return texelFetch(gbuffer2, pixel, 0);
+    default: return texelFetch(gbuffer3, pixel, 0);
+    }
+}
+
+// `count` consecutive channels from a reference (image * 4 + first channel), in x, y, z.
+vec3 fetchChannels(uint reference, uint count, ivec2 pixel) {
+    vec4 texel = fetchImage(reference / kChannelsPerImage, pixel);
+    uint first = reference % kChannelsPerImage;
+    return vec3(texel[first], count > 1u ? texel[first + 1u] : 0.0, count > 2u ? texel[first + 2u] : 0.0);
+}
+
+vec3 decodeOctahedral(vec2 e) {
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * vec2(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0);
+    return n;
+}
+
+vec3 decodeNormal(ivec2 pixel) {
+    const bool octahedral = kNormalEncoding == kNormalSignedOctahedral || kNormalEncoding == kNormalUnormOctahedral;
+    vec3 stored = fetchChannels(kNormalRef, octahedral ? 2u : 3u, pixel);
+    if (kNormalEncoding == kNormalUnormXyz || kNormalEncoding == kNormalUnormOctahedral) stored = stored * 2.0 - 1.0;
+    vec3 n = octahedral ? decodeOctahedral(stored.xy) : stored;
+    // A zero normal (a cleared background texel) lights to 0 instead of becoming NaN.
+    float len = length(n);
+    return len > 0.0 ? n / len : vec3(0.0);
+}
+
+float decodeCoverage(ivec2 pixel) {
+    if (kCoverageSource == kCoverageChannel) return clamp(fetchChannels(kCoverageRef, 1u, pixel).x, 0.0, 1.0);
+    float depth = texelFetch(gbufferDepth, pixel, 0).r;
+    return (kCoverageSource == kCoverageDepthReversed ? depth > 0.0 : depth < 1.0) ? 1.0 : 0.0;
+}
+
+
+// The surface's intensity before the contrast enhancement: ambient plus Lambert (the G-buffer's, or the
+// normal's under Params::light), oversaturated to whiten the lit side (the closure effect). Unsaturated
+// here: the tone abstraction averages it so, and a highlight oversaturated past 1 stays bare paper when
+// blurred with a little less bright neighbours.
+float oversaturatedIntensity(ivec2 pixel) {
+    float lambert = kHasIntensity != 0u ? clamp(fetchChannels(kIntensityRef, 1u, pixel).x, 0.0, 1.0)
+                                        : clamp(dot(decodeNormal(pixel), pc.lightAmbient.xyz), 0.0, 1.0);
+    return (pc.lightAmbient.w + lambert) * pc.tone.x;
+}
+
+// The same, saturated: the intensity I the pass draws.
+float litIntensity(ivec2 pixel) {
+    return clamp(oversaturatedIntensity(pixel), 0.0, 1.0);
+}

@@ -1,0 +1,32 @@
+// The tone abstraction's second pass (shaders/tone_abstraction_columns.frag, passes/tone_abstraction.cpp):
+// its binding and parameter block. The first pass (tone_abstraction_rows.frag) reads the G-buffer through
+// the charcoal pass's own bindings and push block (charcoal_params.h), whose `abstraction` row these mirror.
+#ifndef CHARCOAL_SHADERS_SHARED_ABSTRACTION_PARAMS_H
+#define CHARCOAL_SHADERS_SHARED_ABSTRACTION_PARAMS_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/vec4.hpp>
+namespace charcoal::shader {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+#define CHARCOAL_SHARED_CONST constexpr uint32_t
+#else
+#define CHARCOAL_SHARED_CONST const uint
+#endif
+
+CHARCOAL_SHARED_CONST kAbstractionBindingRows = 0; // the first pass's output (texelFetch)
+CHARCOAL_SHARED_CONST kAbstractionBindingCount = 1;
+
+struct AbstractionPushConstants {
+    vec4 blur;   // as CharcoalPushConstants::abstraction: x 1 / (2 sigma^2) in pixels, y the taps' spacing in
+                 // pixels, z the taps either side, w 1 / (2 sigma_range^2) of the intensity
+                 // edge-stop (edge_stop.glsl)
+    uvec4 frame; // x: unused, y: render width, z: render height, w: unused
+};
+
+#ifdef __cplusplus
+} // namespace charcoal::shader
+#endif
+#undef CHARCOAL_SHARED_CONST
+#endif

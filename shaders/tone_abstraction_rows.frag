@@ -1,0 +1,44 @@
+#version 460
+// Tone abstraction, first pass (passes/tone_abstraction.h): the surface's intensity blurred along the rows,
+// edge-aware, so the charcoal pass shades the form and not every ripple of the mesh. A cross-bilateral
+// filter split into rows then columns (tone_abstraction_columns.frag):
+//   * spatial: a Gaussian of sigma pixels, sampled by taps spaced at most sigma / 2 apart;
+//   * the silhouette: background texels take no part, and partly covered ones in proportion to their
+//     coverage, so no paper value is blurred into the surface and the edge keeps its own tone;
+//   * the tone's own edges: a neighbour's weight falls with its intensity's distance from this pixel's
+//     (a Gaussian of sigma_range on the saturated intensities the picture shows, edge_stop.glsl), so a cast
+//     shadow's or an occlusion's step stays a step.
+// What is averaged is the oversaturated intensity before its saturation, so highlights past 1 stay bare
+// paper (the closure) and only the mid-tones' ripples go. Writes (filtered oversaturated intensity, this
+// pixel's own saturated intensity), or (0, -1) where nothing is covered: the column pass needs both.
+#extension GL_GOOGLE_include_directive : require
+#include "shared/charcoal_params.h"
+
+layout(push_constant) uniform Push { CharcoalPushConstants pc; };
+
+#include "gbuffer_decode.glsl"
+#include "edge_stop.glsl"
+
+layout(location = 0) out vec2 outRows;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    if (decodeCoverage(pixel) <= 0.0) {
+        outRows = vec2(0.0, -1.0);
+        return;
+    }
+    float own = litIntensity(pixel);
+    int lastColumn = int(pc.frame.y) - 1, taps = int(pc.abstraction.z);
+    float sum = 0.0, weights = 0.0;
+    for (int k = -taps; k <= taps; ++k) {
+        float d = float(k) * pc.abstraction.y;
+        ivec2 q = ivec2(clamp(pixel.x + int(round(d)), 0, lastColumn), pixel.y);
+        float coverage = decodeCoverage(q);
+        if (coverage <= 0.0) continue;
+        float intensity = oversaturatedIntensity(q), step = clamp(intensity, 0.0, 1.0) - own;
+        float w = exp(-d * d * pc.abstraction.x) * rangeWeight(step, pc.abstraction.w) * coverage;
+        sum += w * intensity;
+        weights += w;
+    }
+    outRows = vec2(sum / weights, own); // weights > 0: k = 0 is this covered pixel
+}
