@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED) # test_presets.cpp reads the preset files it checks
 include(GoogleTest)
 
 add_executable(charcoal_tests
@@ -11,13 +12,21 @@ add_executable(charcoal_tests
     test_engine_frames.cpp
     test_engine_inputs.cpp
     test_cli_render.cpp
+    test_cli_usage.cpp
+    test_exit_codes.cpp
     test_mesh.cpp
     test_png.cpp
     test_look.cpp
     test_pass_math.cpp
     reference_charcoal.cpp
+    test_presets.cpp
     test_textures.cpp)
-target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff GTest::gtest GTest::gtest_main)
+target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff charcoal_cli_common
+    nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+if(CHARCOAL_BUILD_VIEWER)
+    target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_VIEWER_PATH="$<TARGET_FILE:charcoal_viewer>")
+    add_dependencies(charcoal_tests charcoal_viewer)
+endif()
 # CLI tests run the real executable, built before the tests.
 target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -13,6 +13,10 @@
 namespace charcoal::testing {
 
 CliResult runCli(const std::vector<std::string>& args) {
+    return runProgram(CHARCOAL_CLI_PATH, args);
+}
+
+CliResult runProgram(const std::string& programPath, const std::vector<std::string>& args) {
     int outPipe[2], errPipe[2];
     if (pipe(outPipe) != 0 || pipe(errPipe) != 0) throw std::runtime_error("pipe failed");
     pid_t pid = fork();
@@ -24,7 +28,7 @@ CliResult runCli(const std::vector<std::string>& args) {
         dup2(errPipe[1], 2);
         close(outPipe[0]), close(errPipe[0]), close(outPipe[1]), close(errPipe[1]);
         std::vector<char*> argv;
-        std::string program = CHARCOAL_CLI_PATH;
+        std::string program = programPath;
         argv.push_back(program.data());
         std::vector<std::string> copies = args;
         for (std::string& arg : copies)

@@ -15,6 +15,8 @@ struct CliResult {
 
 // Runs `charcoal args...` (CHARCOAL_CLI_PATH, set by CMake) with an empty standard input.
 CliResult runCli(const std::vector<std::string>& args);
+// Runs any program so (the viewer, the benchmarks).
+CliResult runProgram(const std::string& program, const std::vector<std::string>& args);
 
 // A fresh empty directory under the system temp directory, removed by the destructor.
 class TempDir {

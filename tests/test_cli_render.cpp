@@ -43,31 +43,30 @@ TEST(CliRender, BadInputIsRefusedAndWritesNothing) {
     const std::vector<BadInput> cases = {
         {"missing model", {"render", "{dir}/nope.obj", "-o", "{dir}/out.png"}, 1, "nope.obj"},
         {"corrupt model", {"render", "{dir}/corrupt.obj", "-o", "{dir}/out.png"}, 1, "corrupt.obj"},
-        {"unknown extension", {"render", kBunny, "-o", "{dir}/out.jpg"}, 1, "unknown extension '.jpg'"},
-        {"no extension", {"render", kBunny, "-o", "{dir}/out"}, 1, "no extension"},
-        {"zero size", {"render", kBunny, "-o", "{dir}/out.png", "--size", "0x64"}, 1, "at least 1 pixel"},
+        {"unknown extension", {"render", kBunny, "-o", "{dir}/out.jpg"}, 64, "unknown extension '.jpg'"},
+        {"no extension", {"render", kBunny, "-o", "{dir}/out"}, 64, "no extension"},
+        {"zero size", {"render", kBunny, "-o", "{dir}/out.png", "--size", "0x64"}, 64, "at least 1 pixel"},
         {"absurd size",
          {"render", kBunny, "-o", "{dir}/out.png", "--size", "100000x100000"},
-         1,
+         64,
          "at most 16384"},
-        {"malformed size", {"render", kBunny, "-o", "{dir}/out.png", "--size", "big"}, 1, "WIDTHxHEIGHT"},
-        {"missing output directory", {"render", kBunny, "-o", "{dir}/missing/out.png"}, 1, "missing"},
+        {"malformed size", {"render", kBunny, "-o", "{dir}/out.png", "--size", "big"}, 64, "WIDTHxHEIGHT"},
         {"output directory is a file",
          {"render", kBunny, "-o", "{dir}/corrupt.obj/out.png"},
          1,
          "not a directory"},
         {"ratio out of range",
          {"render", kBunny, "-o", "{dir}/out.png", "--ratio", "1.5"},
-         1,
+         64,
          "ratio = 1.5 is out of range [0, 1]"},
-        {"malformed light", {"render", kBunny, "-o", "{dir}/out.png", "--light", "1,2"}, 1, "X,Y,Z"},
-        {"zero light", {"render", kBunny, "-o", "{dir}/out.png", "--light", "0,0,0"}, 1, "no direction"},
+        {"malformed light", {"render", kBunny, "-o", "{dir}/out.png", "--light", "1,2"}, 64, "X,Y,Z"},
+        {"zero light", {"render", kBunny, "-o", "{dir}/out.png", "--light", "0,0,0"}, 64, "no direction"},
         {"unknown flag", {"render", kBunny, "-o", "{dir}/out.png", "--smudge", "1"}, 64, "--smudge"},
         {"bad device",
          {"render", kBunny, "-o", "{dir}/out.png", "--device", "9", "--size", "8x8"},
          1,
          "--device 9 does not exist"},
-        {"textures alpha", {"textures", "--alpha", "9", "-o", "{dir}/t"}, 1, "alpha = 9"},
+        {"textures alpha", {"textures", "--alpha", "9", "-o", "{dir}/t"}, 64, "alpha = 9"},
     };
     for (const BadInput& c : cases) {
         SCOPED_TRACE(c.name);
@@ -87,7 +86,7 @@ TEST(CliRender, FailedRunLeavesAnExistingOutputUntouched) {
     EXPECT_EQ(result.exitCode, 1);
     EXPECT_EQ(readFile(dir / "out.png"), "previous frame");
     result = runCli({"render", kBunny, "-o", (dir / "out.png").string(), "--alpha", "0"});
-    EXPECT_EQ(result.exitCode, 1);
+    EXPECT_EQ(result.exitCode, 64);
     EXPECT_EQ(readFile(dir / "out.png"), "previous frame");
 }
 

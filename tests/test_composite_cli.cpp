@@ -179,11 +179,8 @@ TEST_F(CompositeCli, NanNormalsBecomePaperWithOneWarning) {
 
 TEST_F(CompositeCli, UnwritableOutputFailsBeforeAnyWork) {
     writeFrames("s.%04d.exr", {1});
-    CliResult r = composite({(dir / "s.0001.exr").string(), "-o", (dir / "no" / "such" / "o.png").string()});
-    EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(contains(r.err, "directory '" + (dir / "no" / "such").string() + "' does not exist"))
-        << r.err;
     writeFile(dir / "file", "x");
+    CliResult r;
     r = composite({(dir / "s.0001.exr").string(), "-o", (dir / "file" / "o.png").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.err, "is not a directory")) << r.err;
@@ -218,7 +215,7 @@ TEST_F(CompositeCli, ExrOutputKeepsAttributesAndPassesChannelsThrough) {
     for (const char* want : {"R", "source.R", "source.A", "N.X", "uv.V"})
         EXPECT_NE(std::find(names.begin(), names.end(), want), names.end()) << want;
     r = composite({(dir / "b.exr").string(), "-o", (dir / "x.png").string(), "--passthrough"});
-    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.exitCode, 64);
     EXPECT_TRUE(contains(r.err, "--passthrough copies channels into an EXR output")) << r.err;
 }
 
@@ -267,7 +264,7 @@ TEST_F(CompositeCli, MalformedSequenceAndMeaningFlagsAreRefused) {
     } cases[] = {
         // An unset farm variable must not mean "every frame on disk".
         {{"--frames", ""}, 64, "an empty frame list"},
-        {{"--frames", "1-3x"}, 1, "ends in 'x' without a step"},
+        {{"--frames", "1-3x"}, 64, "ends in 'x' without a step"},
         {{"--threads", "0"}, 64, "--threads"},
         {{"--exposure", "nan"}, 64, "--exposure nan is out of range"},
         {{"--exposure", "1e30"}, 64, "is out of range, expected -64..64 stops"},

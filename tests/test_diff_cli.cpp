@@ -57,6 +57,36 @@ TEST_F(DiffCli, OneChangedPixelFailsWarnsOrPassesByThreshold) {
     EXPECT_EQ(mean.exitCode, 2) << mean.out; // mean 0.156863 / 192 = 0.00082
 }
 
+TEST_F(DiffCli, IdiffSpellingsRunUnchanged) {
+    // A CI line written for OpenImageIO's idiff, as it is: thresholds, the difference image, -q.
+    CliResult fail = diff({path("one.png"), path("golden.png"), "-fail", "0.02", "-failpercent", "1", "-warn",
+                           "0.004", "-warnpercent", "0.5", "-o", path("idiff.png")});
+    EXPECT_EQ(fail.exitCode, 2) << fail.out << fail.err; // 1 pixel of 48 is 2.08 % > 1 %
+    EXPECT_TRUE(std::filesystem::exists(dir / "idiff.png"));
+    CliResult pass = diff(
+        {path("one.png"), path("golden.png"), "-fail", "0.02", "-failpercent", "3", "-warnpercent", "3"});
+    EXPECT_EQ(pass.exitCode, 0) << pass.out << pass.err;
+    // -hardfail: the one pixel's error (0.157) alone fails the comparison the percentages let pass.
+    CliResult hard = diff({path("one.png"), path("golden.png"), "-fail", "0.02", "-failpercent", "3",
+                           "-warnpercent", "3", "-hardfail", "0.1"});
+    EXPECT_EQ(hard.exitCode, 2) << hard.out;
+    EXPECT_TRUE(contains(hard.out, "hard fail       max error 0.156863; fails above 0.1")) << hard.out;
+    EXPECT_EQ(diff({path("one.png"), path("golden.png"), "-failpercent", "3", "-warnpercent", "3",
+                    "-hardwarn", "0.1"})
+                  .exitCode,
+              1);
+    // -q: the verdict is the exit status alone, as idiff -q.
+    CliResult quiet = diff({path("one.png"), path("golden.png"), "-q"});
+    EXPECT_EQ(quiet.exitCode, 2);
+    EXPECT_EQ(quiet.out, "");
+    EXPECT_EQ(quiet.err, "");
+    // idiff options we have no equivalent for are refused by name, never misread as -f -a -i -l.
+    CliResult perceptual = diff({path("one.png"), path("golden.png"), "-p"});
+    EXPECT_EQ(perceptual.exitCode, 64);
+    EXPECT_TRUE(contains(perceptual.err, "charcoal diff: error: idiff's -p has no equivalent"))
+        << perceptual.err;
+}
+
 TEST_F(DiffCli, SizeAndChannelMismatchesExitThreeNamingBothImages) {
     writeRgba8(dir / "small.png", 4, 4, patternPixel);
     CliResult size = diff({path("small.png"), path("golden.png")});

@@ -67,6 +67,15 @@ TEST(FrameSequence, ListsRangesAndSteps) {
     EXPECT_EQ(parseFrameList("1-100x4").size(), 25u);
 }
 
+TEST(FrameSequence, BlendersDottedRangesAreRanges) {
+    // `blender -f 1..24` and Blender's own frame_start..frame_end: the same frames as 1-24.
+    EXPECT_EQ(parseFrameList("1..24"), parseFrameList("1-24"));
+    EXPECT_EQ(parseFrameList("-3..-1"), (std::vector<int>{-3, -2, -1}));
+    EXPECT_EQ(parseFrameList("1..9x4,20"), (std::vector<int>{1, 5, 9, 20}));
+    EXPECT_NE(errorOf([] { parseFrameList("5..1"); }).find("'5..1' runs backwards"), std::string::npos);
+    EXPECT_NE(errorOf([] { parseFrameList("1...3"); }).find("'1...3'"), std::string::npos);
+}
+
 TEST(FrameSequence, BadListsNameTheItem) {
     EXPECT_NE(errorOf([] { parseFrameList("10-1"); }).find("'10-1' runs backwards"), std::string::npos);
     EXPECT_NE(errorOf([] { parseFrameList("1-10x0"); }).find("step that is not a positive"),

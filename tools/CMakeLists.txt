@@ -1,18 +1,32 @@
 # The tools: the `charcoal` command line (tools/charcoal) and the interactive viewer (tools/viewer).
 # What every command-line front end shares: exit codes, the Params, device and camera flags.
-add_library(charcoal_cli_common STATIC charcoal/cli_common.cpp charcoal/camera_options.cpp)
-target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster CLI11::CLI11)
+# presets.cpp reads and writes the preset files (nlohmann-json, Debian's nlohmann-json3-dev).
+find_package(nlohmann_json 3.10 REQUIRED)
+add_library(charcoal_cli_common STATIC
+    charcoal/camera_options.cpp
+    charcoal/cli_common.cpp
+    charcoal/param_options.cpp
+    charcoal/parse_errors.cpp
+    charcoal/presets.cpp
+    charcoal/suggest.cpp)
+target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster charcoal_io CLI11::CLI11
+    PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(charcoal_cli
     charcoal/main.cpp
+    charcoal/bitmap_font.cpp
     charcoal/command_composite.cpp
     charcoal/command_devices.cpp
     charcoal/command_diff.cpp
-    charcoal/command_render.cpp
     charcoal/command_gbuffer.cpp
+    charcoal/command_presets.cpp
+    charcoal/command_render.cpp
+    charcoal/command_sweep.cpp
     charcoal/command_textures.cpp
+    charcoal/contact_sheet.cpp
     charcoal/progress.cpp
-    charcoal/sequence_options.cpp)
+    charcoal/sequence_options.cpp
+    charcoal/sweep_axis.cpp)
 target_link_libraries(charcoal_cli PRIVATE charcoal_cli_common charcoal_render charcoal_frames charcoal_imagediff
     Threads::Threads)
 set_target_properties(charcoal_cli PROPERTIES OUTPUT_NAME charcoal RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

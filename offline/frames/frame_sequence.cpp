@@ -30,7 +30,13 @@ std::optional<int> parseInt(const std::string& text) {
 }
 
 // Splits "A-B" where either side may carry its own '-' sign: the separator is the first '-' after a digit.
+// Blender's "A..B" (its frame_start..frame_end, as in `blender -f 1..24`) is the same range.
 bool splitRange(const std::string& item, std::string& first, std::string& last) {
+    if (size_t dots = item.find(".."); dots != std::string::npos) {
+        first = item.substr(0, dots);
+        last = item.substr(dots + 2);
+        return true;
+    }
     for (size_t i = 1; i < item.size(); ++i)
         if (item[i] == '-' && std::isdigit(static_cast<unsigned char>(item[i - 1]))) {
             first = item.substr(0, i);

@@ -11,7 +11,7 @@
 //
 // A frame list is a comma-separated list of items, each a frame or a range:
 //   7            one frame
-//   1-100        every frame from 1 to 100, inclusive
+//   1-100        every frame from 1 to 100, inclusive (also 1..100, as Blender writes it)
 //   1-100x4      every 4th frame from 1: 1, 5, 9, ... 97 (the last frame is only included when on the step)
 //   -10--1       negative frames
 //   1,5,10-20    any mixture

@@ -30,7 +30,9 @@ DiffReport diffImages(const DiffOptions& options) {
         perPixel = pixelErrors(actual, golden);
     }
     report.counts = countThresholds(perPixel, options.thresholds);
-    report.verdict = decide(report.counts, report.numeric.pixels, report.thresholdMean, options.thresholds);
+    const double maxError = report.flip ? report.flip->max : report.numeric.worst.error;
+    report.verdict =
+        decide(report.counts, report.numeric.pixels, report.thresholdMean, options.thresholds, maxError);
     if (options.heatMap) {
         writeHeatMap(*options.heatMap, perPixel, golden, options.thresholds);
         report.heatMap = options.heatMap->string();

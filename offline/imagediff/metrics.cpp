@@ -99,11 +99,13 @@ ThresholdCounts countThresholds(std::span<const float> perPixel, const Threshold
     return {countOver(perPixel, thresholds.fail), countOver(perPixel, thresholds.warn)};
 }
 
-Verdict decide(const ThresholdCounts& counts, uint64_t pixels, double meanError,
-               const Thresholds& thresholds) {
+Verdict decide(const ThresholdCounts& counts, uint64_t pixels, double meanError, const Thresholds& thresholds,
+               double maxError) {
     if (double(counts.overFail) > thresholds.failPercent / 100.0 * double(pixels)) return Verdict::Fail;
     if (thresholds.failMean && !(meanError <= *thresholds.failMean)) return Verdict::Fail;
+    if (thresholds.hardFail && !(maxError <= *thresholds.hardFail)) return Verdict::Fail;
     if (double(counts.overWarn) > thresholds.warnPercent / 100.0 * double(pixels)) return Verdict::Warn;
+    if (thresholds.hardWarn && !(maxError <= *thresholds.hardWarn)) return Verdict::Warn;
     return Verdict::Pass;
 }
 

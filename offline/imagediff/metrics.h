@@ -28,6 +28,8 @@ struct Thresholds {
     double warn = 1e-6;             // per-pixel error above which a pixel warns (idiff -warn)
     double warnPercent = 0;         // percentage of warning pixels allowed (idiff -warnpercent)
     std::optional<double> failMean; // fail when the mean error exceeds this
+    std::optional<double> hardFail; // fail when any one pixel's error exceeds this (idiff -hardfail)
+    std::optional<double> hardWarn; // warn when any one pixel's error exceeds this (idiff -hardwarn)
 };
 
 enum class Verdict { Pass = 0, Warn = 1, Fail = 2 };
@@ -61,7 +63,8 @@ struct ThresholdCounts {
 };
 ThresholdCounts countThresholds(std::span<const float> perPixel, const Thresholds& thresholds);
 
-Verdict decide(const ThresholdCounts& counts, uint64_t pixels, double meanError,
-               const Thresholds& thresholds);
+// `maxError`: the largest per-pixel error, for the hard limits.
+Verdict decide(const ThresholdCounts& counts, uint64_t pixels, double meanError, const Thresholds& thresholds,
+               double maxError = 0);
 
 } // namespace charcoal::imagediff

@@ -125,6 +125,13 @@ std::string formatText(const DiffReport& r) {
     if (r.thresholds.failMean)
         out << "  mean " << per << (r.metric == Metric::Flip ? "      " : "     ") << number(r.thresholdMean)
             << "; fails above " << number(*r.thresholds.failMean) << "\n";
+    const double maxError = r.flip ? r.flip->max : n.worst.error;
+    if (r.thresholds.hardFail)
+        out << "  hard fail       max " << per << " " << number(maxError) << "; fails above "
+            << number(*r.thresholds.hardFail) << "\n";
+    if (r.thresholds.hardWarn)
+        out << "  hard warn       max " << per << " " << number(maxError) << "; warns above "
+            << number(*r.thresholds.hardWarn) << "\n";
     if (r.heatMap) out << "  heat map        " << *r.heatMap << "\n";
     if (r.driver)
         out << "  driver          " << r.driver->driverName << " " << r.driver->driverInfo << " on "
@@ -157,7 +164,9 @@ std::string formatJson(const DiffReport& r) {
     out << "  \"thresholds\": {\"fail\": " << jsonNumber(t.fail)
         << ", \"fail_percent\": " << jsonNumber(t.failPercent) << ", \"warn\": " << jsonNumber(t.warn)
         << ", \"warn_percent\": " << jsonNumber(t.warnPercent)
-        << ", \"fail_mean\": " << (t.failMean ? jsonNumber(*t.failMean) : "null") << "},\n";
+        << ", \"fail_mean\": " << (t.failMean ? jsonNumber(*t.failMean) : "null")
+        << ", \"hard_fail\": " << (t.hardFail ? jsonNumber(*t.hardFail) : "null")
+        << ", \"hard_warn\": " << (t.hardWarn ? jsonNumber(*t.hardWarn) : "null") << "},\n";
     out << "  \"pixels_over_fail\": " << r.counts.overFail << ",\n";
     out << "  \"fraction_over_fail\": " << jsonNumber(double(r.counts.overFail) / pixels) << ",\n";
     out << "  \"pixels_over_warn\": " << r.counts.overWarn << ",\n";

@@ -1,23 +1,24 @@
 #include "tools/charcoal/cli_common.h"
 
-#include "charcoal/error.h"
+#include "offline/io/atomic_file.h"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iostream>
 #include <sstream>
 
 namespace charcoal::tools {
 
-namespace {
-
-std::string formatVector(const float* v, int components) {
-    std::ostringstream out;
-    for (int i = 0; i < components; ++i)
-        out << (i ? "," : "") << v[i];
-    return out.str();
+std::string exitStatusHelp() {
+    return "Exit status:\n"
+           "  0   success\n"
+           "  1   bad input: a model, EXR or preset file that cannot be used, an unwritable output, a size "
+           "the\n"
+           "      device cannot hold, or a Vulkan error; no output was written\n"
+           "  2   no Vulkan driver or no device that can run charcoal (install mesa-vulkan-drivers)\n"
+           "  64  malformed argument: unknown flag, missing, unparsable or out-of-range value\n";
 }
-
-} // namespace
 
 std::vector<float> parseNumbers(const std::string& flag, const std::string& text, int expected) {
     std::vector<float> values;
@@ -32,15 +33,15 @@ std::vector<float> parseNumbers(const std::string& flag, const std::string& text
             used = 0;
         }
         if (used == 0 || used != item.size() || !std::isfinite(value))
-            throw Error("--" + flag + " '" + text + "': '" + item + "' is not a number");
+            throw UsageError("--" + flag + " '" + text + "': '" + item + "' is not a number");
         values.push_back(value);
     }
     if (int(values.size()) != expected)
-        throw Error("--" + flag + " '" + text + "': expected " +
-                    (expected == 1   ? std::string("one number")
-                     : expected == 3 ? std::string("3 numbers X,Y,Z")
-                                     : std::to_string(expected) + " comma-separated numbers") +
-                    ", got " + std::to_string(values.size()));
+        throw UsageError("--" + flag + " '" + text + "': expected " +
+                         (expected == 1   ? std::string("one number")
+                          : expected == 3 ? std::string("3 numbers X,Y,Z")
+                                          : std::to_string(expected) + " comma-separated numbers") +
+                         ", got " + std::to_string(values.size()));
     return values;
 }
 
@@ -69,54 +70,56 @@ void checkValidation(const offline::HeadlessDevice& device) {
                     " message(s) (printed above)");
 }
 
-void addParamOptions(CLI::App& app, Params& params) {
-    static const Params defaults{};
-    for (const ParamField& field : paramFields()) {
-        Params copy = defaults;
-        std::string defaultText = formatVector(field.get(copy), field.components);
-        std::ostringstream range;
-        range << field.min << ".." << field.max;
-        std::string description =
-            std::string(field.description) + " [" + range.str() + "; default " + defaultText + "]";
-        std::string flag = field.name;
-        auto* option = app.add_option_function<std::string>(
-            "--" + flag,
-            [&params, &field, flag](const std::string& text) {
-                std::vector<float> values = parseNumbers(flag, text, field.components);
-                float* target = field.get(params);
-                for (int i = 0; i < field.components; ++i)
-                    target[i] = values[size_t(i)];
-            },
-            description);
-        option->option_text(field.components == 3 ? "X,Y,Z" : "VALUE");
-        option->group("Charcoal parameters");
+namespace {
+
+// render::OfflineRenderer reads the output and both RGBA16F G-buffer images back through one buffer of 16
+// bytes per pixel (offline/render/offline_renderer.cpp), its largest allocation.
+constexpr uint64_t kReadbackBytesPerPixel = 16;
+
+struct AllocationLimit {
+    uint64_t bytes;
+    const char* name; // the limit that binds
+};
+
+AllocationLimit largestAllocation(const core::Device& d) {
+    VkPhysicalDeviceMaintenance4Properties maintenance4{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_4_PROPERTIES};
+    VkPhysicalDeviceMaintenance3Properties maintenance3{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    maintenance3.pNext = &maintenance4;
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    properties.pNext = &maintenance3;
+    d.vki.vkGetPhysicalDeviceProperties2(d.physicalDevice, &properties);
+    if (maintenance4.maxBufferSize < maintenance3.maxMemoryAllocationSize)
+        return {maintenance4.maxBufferSize, "maxBufferSize"};
+    return {maintenance3.maxMemoryAllocationSize, "maxMemoryAllocationSize"};
+}
+
+} // namespace
+
+void checkExtentFits(const offline::HeadlessDevice& device, VkExtent2D extent, const std::string& sizeText) {
+    const uint32_t side = device.device.limits.maxImageDimension2D;
+    if (extent.width > side || extent.height > side)
+        throw Error("--size " + sizeText + " exceeds " + device.info.name + "'s limit of " +
+                    std::to_string(side) + " pixels per side (maxImageDimension2D)");
+    const AllocationLimit allocation = largestAllocation(device.device);
+    const uint64_t limit = allocation.bytes;
+    const uint64_t bytes = uint64_t(extent.width) * extent.height * kReadbackBytesPerPixel;
+    if (bytes > limit) {
+        const uint64_t pixels = limit / kReadbackBytesPerPixel;
+        const uint64_t height = std::min<uint64_t>(pixels / extent.width, side);
+        throw Error("--size " + sizeText + " needs a " + std::to_string(bytes >> 20) +
+                    " MiB readback buffer (" + std::to_string(kReadbackBytesPerPixel) +
+                    " bytes per pixel), but " + device.info.name + " allocates at most " +
+                    std::to_string(limit >> 20) + " MiB at once (" + allocation.name + "): at most " +
+                    std::to_string(pixels) + " pixels, e.g. " + std::to_string(extent.width) + "x" +
+                    std::to_string(height));
     }
-    for (const ParamChoice& choice : paramChoices()) {
-        std::string names;
-        for (const char* value : choice.values) { // appended: GCC 12 warns falsely (-Wrestrict) about "|" + string
-            if (!names.empty()) names += '|';
-            names += value;
-        }
-        std::string flag = choice.name;
-        app.add_option_function<std::string>(
-               "--" + flag,
-               [&params, &choice, flag, names](const std::string& text) {
-                   for (uint32_t i = 0; i < choice.values.size(); ++i)
-                       if (text == choice.values[i]) return choice.set(params, i);
-                   throw Error("--" + flag + " '" + text + "': expected one of " + names);
-               },
-               std::string(choice.description) + " [default " + choice.values[0] + "]")
-            ->option_text(names)
-            ->group("Charcoal parameters");
-    }
-    app.add_option("--seed", params.seed, "seed of the noise and paper textures [default 1]")
-        ->option_text("N")
-        ->group("Charcoal parameters");
 }
 
 VkExtent2D parseSize(const std::string& flag, const std::string& text) {
     size_t x = text.find('x');
-    auto bad = [&](const std::string& why) { return Error("--" + flag + " '" + text + "': " + why); };
+    auto bad = [&](const std::string& why) { return UsageError("--" + flag + " '" + text + "': " + why); };
     if (x == std::string::npos) throw bad("expected WIDTHxHEIGHT, e.g. 1920x1080");
     auto side = [&](const std::string& part) -> uint32_t {
         if (part.empty() || part.find_first_not_of("0123456789") != std::string::npos)
@@ -130,14 +133,42 @@ VkExtent2D parseSize(const std::string& flag, const std::string& text) {
     return {side(text.substr(0, x)), side(text.substr(x + 1))};
 }
 
-int runGuarded(const std::string& command, const std::function<int()>& body) {
+std::string shortestDecimal(float value) {
+    char text[32];
+    auto [end, error] = std::to_chars(text, text + sizeof text, value);
+    return error == std::errc() ? std::string(text, end) : std::string("nan");
+}
+
+std::filesystem::path prepareOutputDirectory(const std::filesystem::path& output) {
+    std::filesystem::path directory = output.parent_path();
+    std::filesystem::path outermost;
+    std::error_code error;
+    for (std::filesystem::path d = directory; !d.empty() && !std::filesystem::exists(d, error);
+         d = d.parent_path()) {
+        outermost = d;
+        if (d == d.parent_path()) break;
+    }
+    if (!outermost.empty() && !std::filesystem::create_directories(directory, error) && error)
+        throw Error("cannot create the output directory '" + directory.string() + "': " + error.message());
+    io::checkOutputWritable(output);
+    return outermost;
+}
+
+std::string createdNote(const std::filesystem::path& created) {
+    return created.empty() ? std::string() : " (created " + created.string() + "/)";
+}
+
+int runGuarded(const std::string& program, const std::function<int()>& body) {
     try {
         return body();
     } catch (const offline::NoVulkanDevice& e) {
-        std::cerr << "charcoal " << command << ": error: " << e.what() << "\n";
+        std::cerr << program << ": error: " << e.what() << "\n";
         return kExitNoDevice;
+    } catch (const UsageError& e) {
+        std::cerr << program << ": error: " << e.what() << "\n";
+        return kExitUsage;
     } catch (const std::exception& e) {
-        std::cerr << "charcoal " << command << ": error: " << e.what() << "\n";
+        std::cerr << program << ": error: " << e.what() << "\n";
         return kExitFailure;
     }
 }

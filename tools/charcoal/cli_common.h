@@ -1,8 +1,8 @@
-// Pieces every `charcoal` command shares: the exit codes, option parsers, the Params flags generated from
-// charcoal::paramFields(), and opening the headless device.
+// Pieces every `charcoal` command shares: the exit codes and the one error style, option parsers, and
+// opening the headless device.
 #pragma once
 
-#include "charcoal/params.h"
+#include "charcoal/error.h"
 #include "offline/device/headless_device.h"
 
 #include <CLI/CLI.hpp>
@@ -11,26 +11,47 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace charcoal::tools {
 
-// Exit codes of every command, documented in `charcoal --help`.
+// Exit codes of every command but `charcoal diff`, documented in `charcoal --help` (exitStatusHelp).
+// The line between 64 and 1: 64 when the command line alone is wrong (it could be refused without looking
+// at a file or a device), 1 when what it names cannot be used.
 enum ExitCode : int {
     kExitOk = 0,
-    kExitFailure = 1,  // bad input, unreadable model, unwritable output, a Vulkan error
+    kExitFailure =
+        1, // bad input: unreadable model or EXR, bad preset file, unwritable output, a Vulkan error
     kExitNoDevice = 2, // no Vulkan driver or no device that can run charcoal
-    kExitUsage = 64,   // unknown flag, missing argument (EX_USAGE)
+    kExitUsage = 64, // malformed argument: unknown flag, missing or unparsable value, out of range (EX_USAGE)
 };
+
+// The "Exit status:" block of a command's --help, from the codes above.
+std::string exitStatusHelp();
+
+// A malformed argument (exit 64). Thrown by the parsers below; runGuarded maps it.
+class UsageError : public Error {
+public:
+    using Error::Error;
+};
+
+// Runs `parse` (a parser of argument text from offline/, which throws charcoal::Error) and rethrows its
+// Error as a UsageError: the same message, the usage exit code.
+template <typename Parse> auto asUsage(Parse&& parse) -> decltype(parse()) {
+    try {
+        return parse();
+    } catch (const UsageError&) {
+        throw;
+    } catch (const Error& e) {
+        throw UsageError(e.what());
+    }
+}
 
 // A subcommand: its CLI11 app and what runs when it was chosen. `run` returns an ExitCode.
 struct Command {
     CLI::App* app = nullptr;
     std::function<int()> run;
-    // Exit codes main() uses when this command's flags fail to parse (CLI11's errors) or one of our own
-    // flag parsers throws. `charcoal diff` overrides them: its 1 and 2 mean WARNING and FAILURE.
-    int usageExitCode = kExitUsage;
-    int badValueExitCode = kExitFailure;
 };
 
 Command addRenderCommand(CLI::App& root);
@@ -39,6 +60,12 @@ Command addDevicesCommand(CLI::App& root);
 Command addCompositeCommand(CLI::App& root);
 Command addGBufferCommand(CLI::App& root);
 Command addDiffCommand(CLI::App& root);
+Command addPresetsCommand(CLI::App& root);
+Command addSweepCommand(CLI::App& root);
+
+// Rewrites OpenImageIO idiff's spellings among `charcoal diff`'s arguments (args[0] is "diff") into ours:
+// -fail T, -failpercent P, -warn T, -warnpercent P, -hardfail T, -o FILE, -q... (command_diff.cpp).
+void translateIdiffSpellings(std::vector<std::string>& args);
 
 struct DeviceOptions {
     std::optional<uint32_t> index;
@@ -51,20 +78,39 @@ offline::HeadlessDevice openDevice(const DeviceOptions& options);
 // After a --validate run: throws when the validation layers reported anything.
 void checkValidation(const offline::HeadlessDevice& device);
 
-// One flag per Params field (--ambient, --light X,Y,Z, ...) plus --seed, defaults shown from Params{}.
-void addParamOptions(CLI::App& app, Params& params);
+// The headless device and its teardown, for commands that draw.
+struct DeviceGuard {
+    offline::HeadlessDevice& device;
+    ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
+};
 
-// "1024x768" -> extent; throws charcoal::Error naming the flag and value when malformed or out of
-// [1, kMaxSide] on either side.
+// Throws Error when the device cannot draw `extent` offline: a side over maxImageDimension2D, or a readback
+// buffer over the largest allocation the device promises (maxMemoryAllocationSize, maxBufferSize). Said up
+// front with the largest size that fits, instead of a Vulkan error from deep inside a run.
+void checkExtentFits(const offline::HeadlessDevice& device, VkExtent2D extent, const std::string& sizeText);
+
+// "1024x768" -> extent; throws UsageError naming the flag and value when malformed or out of [1, kMaxSide]
+// on either side.
 inline constexpr uint32_t kMaxSide = 16384;
 VkExtent2D parseSize(const std::string& flag, const std::string& text);
 
 // "X,Y,Z" (or one number, or any count) -> exactly `expected` finite floats, strictly: no trailing junk.
-// Throws charcoal::Error naming --flag, the value, and what was expected.
+// Throws UsageError naming --flag, the value, and what was expected.
 std::vector<float> parseNumbers(const std::string& flag, const std::string& text, int expected);
 
-// Runs a command body: maps charcoal::Error and NoVulkanDevice to one "charcoal CMD: error: ..." line on
-// stderr and the matching exit code.
-int runGuarded(const std::string& command, const std::function<int()>& body);
+// The shortest decimal that reads back as the same float (0.1f is "0.1"): what command lines and presets
+// written by the tools hold, so they reproduce a value bit for bit.
+std::string shortestDecimal(float value);
+
+// Creates the missing directories above `output` (as Blender, Houdini's ROPs and Nuke's Write node do) and
+// returns the outermost one it created, empty when all existed; then checks the output can be written there
+// (io::checkOutputWritable). Throws Error naming the directory when one cannot be made.
+std::filesystem::path prepareOutputDirectory(const std::filesystem::path& output);
+// " (created DIR/)" for a log line, empty when nothing was created.
+std::string createdNote(const std::filesystem::path& created);
+
+// Runs a command body: maps UsageError, charcoal::Error and NoVulkanDevice to one "PROGRAM: error: ..."
+// line on stderr (`program` is "charcoal render", "charcoal_viewer") and the matching exit code.
+int runGuarded(const std::string& program, const std::function<int()>& body);
 
 } // namespace charcoal::tools

@@ -2,9 +2,10 @@
 // one file or a frame sequence, on a workstation or split over a render farm.
 #include "tools/charcoal/cli_common.h"
 
+#include "charcoal/error.h"
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
-#include "charcoal/error.h"
+#include "tools/charcoal/param_options.h"
 #include "tools/charcoal/sequence_options.h"
 
 #include <ImfThreading.h>
@@ -34,7 +35,7 @@ struct CompositeOptions {
     std::string exrType = "half", compression = "zip";
     bool passthrough = false;
     bool timings = false;
-    Params params;
+    ParamOptions params;
     DeviceOptions device;
     CLI::App* app = nullptr;
 };
@@ -68,29 +69,33 @@ exr::Matrix44 parseCamera(const std::string& text) {
     return m;
 }
 
+// Everything here is read from the arguments alone, so anything wrong is a usage error (64); only the
+// preset, a file, can be bad input.
 frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     frames::CompositeSettings s;
-    if (o.profile != "auto") exr::findProfile(exr::builtinProfiles(), o.profile); // refuse a bad name early
+    if (o.profile != "auto") asUsage([&] { return exr::findProfile(exr::builtinProfiles(), o.profile); });
     s.profile.profile = o.profile;
     s.profile.layer = o.layer;
     s.profile.part = o.part;
     for (const std::string& text : o.channels)
-        s.profile.overrides.push_back(exr::parseChannelOverride(text));
-    s.interpretation.normalSpace = exr::parseNormalSpace(o.normalSpace);
+        s.profile.overrides.push_back(asUsage([&] { return exr::parseChannelOverride(text); }));
+    s.interpretation.normalSpace = asUsage([&] { return exr::parseNormalSpace(o.normalSpace); });
     if (!o.camera.empty()) s.interpretation.worldToCamera = parseCamera(o.camera);
-    s.interpretation.intensity = exr::parseIntensitySource(o.intensity);
+    s.interpretation.intensity = asUsage([&] { return exr::parseIntensitySource(o.intensity); });
     s.interpretation.exposure = o.exposure;
-    if (o.app->get_option("--light")->count() > 0) s.interpretation.light = o.params.light;
     s.interpretation.fovDegrees = o.fov;
-    if (std::string problem = validateParams(o.params); !problem.empty()) throw Error("--" + problem);
-    s.params = o.params;
     if (o.exrType != "half" && o.exrType != "float")
-        throw Error("--exr-type '" + o.exrType + "': expected half or float");
-    s.format = frames::outputFormat(o.output, o.bitDepth,
-                                       o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
-    s.compression = io::parseCompression(o.compression);
+        throw UsageError("--exr-type '" + o.exrType + "': expected half or float");
+    s.format = asUsage([&] {
+        return frames::outputFormat(o.output, o.bitDepth,
+                                    o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
+    });
+    s.compression = asUsage([&] { return io::parseCompression(o.compression); });
     if (o.passthrough && !frames::isExr(s.format))
-        throw Error("--passthrough copies channels into an EXR output; '" + o.output + "' is not .exr");
+        throw UsageError("--passthrough copies channels into an EXR output; '" + o.output + "' is not .exr");
+    ResolvedParams params = resolveParams(o.params);
+    if (params.lightGiven) s.interpretation.light = params.params.light;
+    s.params = params.params;
     s.passthrough = o.passthrough;
     s.threads = threads;
     return s;
@@ -137,11 +142,12 @@ void warnAboutHoles(const frames::FramePattern& input, const std::vector<int>& f
 std::vector<int> inputFrames(const frames::FramePattern& input, const std::string& frames) {
     if (!input.hasPlaceholder()) {
         if (!frames.empty())
-            throw Error("--frames given but input '" + input.text() +
-                        "' has no frame placeholder (####, %04d, @)");
+            throw UsageError("--frames given but input '" + input.text() +
+                             "' has no frame placeholder (####, %04d, @)");
         return {0};
     }
-    std::vector<int> list = frames.empty() ? frames::findFrames(input) : frames::parseFrameList(frames);
+    std::vector<int> list =
+        frames.empty() ? frames::findFrames(input) : asUsage([&] { return frames::parseFrameList(frames); });
     if (list.empty()) throw Error("no file matches the input pattern '" + input.text() + "'; give --frames");
     if (frames.empty()) warnAboutHoles(input, list);
     return list;
@@ -179,12 +185,13 @@ int runComposite(const CompositeOptions& options) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
     warnAboutIgnoredFlags(options, settings);
-    frames::FramePattern input(options.input), output(options.output);
+    frames::FramePattern input = asUsage([&] { return frames::FramePattern(options.input); });
+    frames::FramePattern output = asUsage([&] { return frames::FramePattern(options.output); });
     if (!input.hasPlaceholder() && output.hasPlaceholder())
-        throw Error("input '" + options.input + "' is one file but the output '" + options.output +
-                    "' has a frame placeholder");
-    std::vector<PlannedFrame> plan =
-        planOutputs(inputFrames(input, options.sequence.frames), output, options.sequence.skipExisting);
+        throw UsageError("input '" + options.input + "' is one file but the output '" + options.output +
+                         "' has a frame placeholder");
+    const std::vector<int> frameList = inputFrames(input, options.sequence.frames);
+    std::vector<PlannedFrame> plan = planOutputs(frameList, output, options.sequence.skipExisting);
     for (const PlannedFrame& p : plan)
         if (sameFile(input.path(p.frame), p.output))
             throw Error("output '" + p.output.string() + "' would overwrite its own input '" +
@@ -197,15 +204,15 @@ int runComposite(const CompositeOptions& options) {
     std::string description;
     if (!todo.empty() && !options.sequence.keepGoing)
         description = frames::checkInput(input.path(todo.front().frame), settings);
+    const std::string created = createdNotes(prepareOutputDirectories(plan));
 
     offline::HeadlessDevice device = openDevice(options.device);
-    struct DeviceGuard {
-        offline::HeadlessDevice& device;
-        ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
-    } guard{device};
+    DeviceGuard guard{device};
     if (!options.sequence.quiet)
-        std::printf("compositing %zu frame(s) of '%s'%s on %s\n", plan.size(), options.input.c_str(),
-                    description.empty() ? "" : (" (" + description + ")").c_str(), device.info.name.c_str());
+        std::printf("compositing %zu frame(s) of '%s'%s on %s%s\n", plan.size(), options.input.c_str(),
+                    description.empty() ? "" : (" (" + description + ")").c_str(), device.info.name.c_str(),
+                    created.c_str());
+    run.start();
 
     frames::FrameRenderer renderer(device, settings.format);
     // Enough for every frame the pipeline holds: two G-buffer images and up to three scratch planes each.
@@ -284,7 +291,8 @@ Command addCompositeCommand(CLI::App& root) {
         ->required()
         ->option_text("INPUT");
     app->add_option("-o,--output", options->output,
-                    "output .png or .exr, or a pattern such as 'out/shot.####.png'")
+                    "output .png or .exr, or a pattern such as 'out/shot.####.png' (missing directories are "
+                    "created)")
         ->required()
         ->option_text("OUTPUT");
     addSequenceOptions(*app, options->sequence);
@@ -363,10 +371,11 @@ Command addCompositeCommand(CLI::App& root) {
         "  charcoal composite 'renders/shot.####.exr' --frames 1-240 -o 'out/shot.####.png'\n"
         "  charcoal composite beauty_and_aovs.exr -o drawing.exr --profile nuke --normal-space camera\n"
         "  charcoal composite 'gb/bunny.####.exr' -o 'out/bunny.####.png' --frames 1-48x4 --keep-going\n"
+        "  charcoal composite cycles_multilayer.exr -o drawing.png --preset sepia-conte\n"
         "Farms: split --frames into chunks (one process each); --skip-existing resumes a partial run.\n"
         "Progress lines: 'progress: 37% (89/240) frame 89 done out/shot.0089.png'.\n"
-        "Exit status: 0 every frame written or skipped, 1 any frame failed (or bad input), 2 no Vulkan\n"
-        "device, 64 usage error.");
+        "\n" +
+        exitStatusHelp() + "  (1 also when any frame failed, with or without --keep-going)\n");
     return {app, [options] { return runComposite(*options); }};
 }
 

@@ -33,6 +33,10 @@ Command addDevicesCommand(CLI::App& root) {
     app->description(
         "Lists every Vulkan physical device in enumeration order. INDEX is what --device and\n"
         "CHARCOAL_DEVICE take; '*' marks the default (discrete, then integrated, virtual, CPU).");
+    app->footer("Exit status:\n"
+                "  0   the devices were listed (some may be marked unusable)\n"
+                "  2   no Vulkan driver, or the loader found no device (install mesa-vulkan-drivers)\n"
+                "  64  usage error: unknown flag or argument\n");
     return {app, [] { return runDevices(); }};
 }
 

@@ -30,8 +30,34 @@ struct DiffCommandOptions {
     std::string actual, golden, heatMap, metric = "numeric", channels;
     double pixelsPerDegree = 0;
     imagediff::Thresholds thresholds;
-    double failMean = -1;
+    double failMean = -1, hardFail = -1, hardWarn = -1;
     bool json = false;
+    bool quiet = false;
+    bool verbose = false;
+};
+
+// idiff's single-dash spellings that CLI11 would read as clusters of one-letter flags, and ours for each;
+// null where charcoal diff has no equivalent (refused by name rather than misread). idiff's -o, -q and -v
+// are one letter: they are plain short flags below.
+struct IdiffSpelling {
+    const char* idiff;
+    const char* ours;
+};
+constexpr IdiffSpelling kIdiffSpellings[] = {
+    {"-fail", "--fail"},
+    {"-failpercent", "--fail-percent"},
+    {"-warn", "--warn"},
+    {"-warnpercent", "--warn-percent"},
+    {"-hardfail", "--hard-fail"},
+    {"-hardwarn", "--hard-warn"},
+    {"-failrelative", nullptr},
+    {"-warnrelative", nullptr},
+    {"-allowfailures", nullptr},
+    {"-od", nullptr},
+    {"-abs", nullptr},
+    {"-scale", nullptr},
+    {"-a", nullptr},
+    {"-p", nullptr},
 };
 
 // CLI11's own range checks print the whole double range in their message; these say what is expected.
@@ -80,6 +106,7 @@ int report(const DiffCommandOptions& options, int code, const std::string& error
     std::string reason;
     std::optional<imagediff::DriverSummary> driver = findDriver(&reason);
     if (!error.empty()) std::cerr << "charcoal diff: error: " << error << "\n";
+    if (options.quiet) return code; // idiff -q: the exit status alone
     if (result) {
         imagediff::DiffReport withDriver = *result;
         withDriver.driver = driver;
@@ -105,6 +132,8 @@ int runDiff(const DiffCommandOptions& options) {
     diff.pixelsPerDegree = options.pixelsPerDegree;
     diff.thresholds = options.thresholds;
     if (options.failMean >= 0) diff.thresholds.failMean = options.failMean;
+    if (options.hardFail >= 0) diff.thresholds.hardFail = options.hardFail;
+    if (options.hardWarn >= 0) diff.thresholds.hardWarn = options.hardWarn;
     if (!options.heatMap.empty()) diff.heatMap = options.heatMap;
     try {
         imagediff::DiffReport result = imagediff::diffImages(diff);
@@ -117,6 +146,16 @@ int runDiff(const DiffCommandOptions& options) {
 }
 
 } // namespace
+
+void translateIdiffSpellings(std::vector<std::string>& args) {
+    for (std::string& arg : args)
+        for (const IdiffSpelling& spelling : kIdiffSpellings) {
+            if (arg != spelling.idiff) continue;
+            if (!spelling.ours)
+                throw UsageError("idiff's " + arg + " has no equivalent in charcoal diff (see its --help)");
+            arg = spelling.ours;
+        }
+}
 
 Command addDiffCommand(CLI::App& root) {
     auto options = std::make_shared<DiffCommandOptions>();
@@ -160,6 +199,16 @@ Command addDiffCommand(CLI::App& root) {
         ->check(percentage)
         ->option_text("P")
         ->group("Thresholds");
+    app->add_option("--hard-fail", options->hardFail,
+                    "also fail when any one pixel's error is above T (idiff -hardfail) [default: off]")
+        ->check(nonNegative)
+        ->option_text("T")
+        ->group("Thresholds");
+    app->add_option("--hard-warn", options->hardWarn,
+                    "also warn when any one pixel's error is above T (idiff -hardwarn) [default: off]")
+        ->check(nonNegative)
+        ->option_text("T")
+        ->group("Thresholds");
     app->add_option("--fail-mean", options->failMean,
                     "also fail when the mean error (mean FLIP with --metric flip) is above M [default: off]")
         ->check(nonNegative)
@@ -180,13 +229,17 @@ Command addDiffCommand(CLI::App& root) {
                     "where present, else every EXR channel]")
         ->option_text("LIST");
     app->add_option(
-           "--diff", options->heatMap,
+           "-o,--diff", options->heatMap,
            "write a heat map of the error (PNG): grey = equal, blue = under --warn, yellow = over --warn, "
            "red to white = over --fail (see docs/image-tests.md)")
         ->option_text("FILE");
     app->add_flag(
         "--json", options->json,
         "print the report as JSON (with the Vulkan driver's name and version, null without Vulkan)");
+    app->add_flag("-q,--quiet", options->quiet,
+                  "print nothing but errors: the exit status is the verdict (idiff -q)");
+    app->add_flag("-v,--verbose", options->verbose,
+                  "accepted for idiff's -v: the report always has every figure");
     app->footer(
         "Exit status of diff (differs from the other commands):\n"
         "  0   PASS: within the thresholds\n"
@@ -197,11 +250,17 @@ Command addDiffCommand(CLI::App& root) {
         "written\n"
         "  64  usage error: unknown flag, missing or malformed argument\n"
         "\n"
+        "idiff's spellings are accepted, so CI scripts written for idiff run unchanged: -fail, "
+        "-failpercent,\n"
+        "-warn, -warnpercent, -hardfail, -hardwarn, -o (the heat map), -q, -v. idiff's -failrelative,\n"
+        "-warnrelative, -allowfailures, -od, -abs, -scale, -a and -p are refused by name.\n"
+        "\n"
         "Examples:\n"
         "  charcoal diff actual.png golden.png --diff diff.png\n"
         "  charcoal diff out.png golden.png --fail 0.02 --fail-percent 0.1 --warn 0.004 --warn-percent 1\n"
         "  charcoal diff out.exr golden.exr --channels R,G,B --metric flip --fail 0.1 --fail-mean 0.01 "
-        "--json\n");
+        "--json\n"
+        "  charcoal diff out.png golden.png -fail 0.02 -failpercent 1 -o diff.png -q\n");
     // runGuarded's codes (1, 2) would read as verdicts, so nothing may escape runDiff.
     auto run = [options] {
         try {
@@ -211,7 +270,7 @@ Command addDiffCommand(CLI::App& root) {
             return int(kDiffFileError);
         }
     };
-    return {app, run, kExitUsage, kExitUsage};
+    return {app, run};
 }
 
 } // namespace charcoal::tools

@@ -3,12 +3,13 @@
 // does.
 #include "tools/charcoal/cli_common.h"
 
+#include "charcoal/error.h"
 #include "offline/exr/charcoal_profile.h"
 #include "offline/frames/frame_pipeline.h"
-#include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
 #include "offline/render/offline_renderer.h"
 #include "tools/charcoal/camera_options.h"
+#include "tools/charcoal/param_options.h"
 #include "tools/charcoal/sequence_options.h"
 
 #include <ImfThreading.h>
@@ -28,7 +29,7 @@ struct GBufferOptions {
     int turntablePeriod = 0;            // frames per revolution; 0: the number of frames listed
     std::optional<int> turntableOrigin; // the frame at --yaw; unset: the first frame listed
     std::string pixelType = "half", compression = "zip";
-    Params params;
+    ParamOptions params;
     DeviceOptions device;
 };
 
@@ -39,43 +40,45 @@ struct GBufferFrame {
 
 int runGBuffer(const GBufferOptions& options) {
     const int threads = threadCount(options.sequence.threads);
-    frames::FramePattern output(options.output);
+    frames::FramePattern output = asUsage([&] { return frames::FramePattern(options.output); });
     if (output.hasPlaceholder() && options.sequence.frames.empty())
-        throw Error("output '" + options.output + "' has a frame placeholder: give the frames with --frames");
-    std::vector<int> frames =
-        options.sequence.frames.empty() ? std::vector<int>{1} : frames::parseFrameList(options.sequence.frames);
+        throw UsageError("output '" + options.output +
+                         "' has a frame placeholder: give the frames with --frames");
+    std::vector<int> frames = options.sequence.frames.empty()
+                                  ? std::vector<int>{1}
+                                  : asUsage([&] { return frames::parseFrameList(options.sequence.frames); });
     std::vector<PlannedFrame> plan = planOutputs(frames, output, options.sequence.skipExisting);
     std::string extension = std::filesystem::path(options.output).extension().string();
     if (extension != ".exr" && extension != ".EXR")
-        throw Error("output '" + options.output + "' must be an .exr file (the charcoal G-buffer profile)");
+        throw UsageError("output '" + options.output +
+                         "' must be an .exr file (the charcoal G-buffer profile)");
     if (options.pixelType != "half" && options.pixelType != "float")
-        throw Error("--pixel-type '" + options.pixelType + "': expected half or float");
+        throw UsageError("--pixel-type '" + options.pixelType + "': expected half or float");
     exr::GBufferExrOptions exr;
     exr.sampleType = options.pixelType == "float" ? io::SampleType::Float : io::SampleType::Half;
-    exr.compression = io::parseCompression(options.compression);
+    exr.compression = asUsage([&] { return io::parseCompression(options.compression); });
     exr.threads = threads;
     VkExtent2D extent = parseSize("size", options.camera.size);
-    if (std::string problem = validateParams(options.params); !problem.empty()) throw Error("--" + problem);
     const int period = options.turntablePeriod ? options.turntablePeriod : int(frames.size());
     const int origin = options.turntableOrigin.value_or(frames.front());
     if (options.turntable && period <= 0)
-        throw Error("--turntable-period " + std::to_string(period) + " must be at least 1");
+        throw UsageError("--turntable-period " + std::to_string(period) + " must be at least 1");
+    const Params params = resolveParams(options.params).params;
     Imf::setGlobalThreadCount(threads);
 
     raster::Mesh mesh = raster::loadMesh(options.model, upAxis(options.camera));
+    const std::string created = createdNotes(prepareOutputDirectories(plan));
     offline::HeadlessDevice device = openDevice(options.device);
-    struct DeviceGuard {
-        offline::HeadlessDevice& device;
-        ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
-    } guard{device};
-    if (extent.width > device.device.limits.maxImageDimension2D ||
-        extent.height > device.device.limits.maxImageDimension2D)
-        throw Error("--size " + options.camera.size + " exceeds the device's limit of " +
-                    std::to_string(device.device.limits.maxImageDimension2D) + " pixels per side");
+    DeviceGuard guard{device};
+    checkExtentFits(device, extent, options.camera.size);
+    if (!options.sequence.quiet && !created.empty())
+        std::printf("writing %zu G-buffer frame(s) to '%s'%s\n", plan.size(), options.output.c_str(),
+                    created.c_str());
     render::OfflineRenderer renderer(device, extent, render::OutputEncoding::Srgb8);
     renderer.setMesh(mesh);
 
     SequenceRun run("charcoal gbuffer", plan, options.sequence, output.hasPlaceholder());
+    run.start();
     const std::vector<PlannedFrame>& todo = run.todo();
     frames::PipelineStages<raster::CameraSettings, GBufferFrame> stages;
     stages.decode = [&](size_t i) {
@@ -85,14 +88,14 @@ int runGBuffer(const GBufferOptions& options) {
         return camera;
     };
     stages.render = [&](size_t, raster::CameraSettings& camera) {
-        renderer.renderMesh(extent, camera, options.params);
+        renderer.renderMesh(extent, camera, params);
         float aspect = float(extent.width) / float(extent.height);
         return GBufferFrame{renderer.readGBuffer(),
                             raster::frameCamera(mesh.boundsCenter, mesh.boundsRadius, camera, aspect)};
     };
     stages.encode = [&](size_t i, GBufferFrame& frame) {
         io::writeAtomically(todo[i].output, [&](const std::filesystem::path& temp) {
-            exr::writeGBufferExr(temp, frame.gbuffer, frame.camera, options.params.light, exr);
+            exr::writeGBufferExr(temp, frame.gbuffer, frame.camera, params.light, exr);
         });
         run.done(i);
     };
@@ -128,7 +131,8 @@ Command addGBufferCommand(CLI::App& root) {
                     "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads)")
         ->required()
         ->option_text("MODEL");
-    app->add_option("-o,--output", options->output, "output .exr, or a pattern such as 'gb/bunny.####.exr'")
+    app->add_option("-o,--output", options->output,
+                    "output .exr, or a pattern such as 'gb/bunny.####.exr' (missing directories are created)")
         ->required()
         ->option_text("OUTPUT");
     addCameraOptions(*app, options->camera);
@@ -158,7 +162,9 @@ Command addGBufferCommand(CLI::App& root) {
     app->footer("Examples:\n"
                 "  charcoal gbuffer bunny.obj -o bunny.exr --size 1920x1080\n"
                 "  charcoal gbuffer bunny.obj --frames 1-48 --turntable -o 'gb/bunny.####.exr'\n"
-                "  charcoal composite 'gb/bunny.####.exr' --frames 1-48 -o 'out/bunny.####.png'");
+                "  charcoal composite 'gb/bunny.####.exr' --frames 1-48 -o 'out/bunny.####.png'\n"
+                "\n" +
+                exitStatusHelp() + "  (1 also when any frame failed, with or without --keep-going)\n");
     return {app, [options] { return runGBuffer(*options); }};
 }
 

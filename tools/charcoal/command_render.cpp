@@ -1,6 +1,7 @@
 // charcoal render MODEL -o OUT: a mesh drawn in charcoal, to PNG or EXR.
 #include "tools/charcoal/camera_options.h"
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/param_options.h"
 
 #include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
@@ -21,7 +22,7 @@ struct RenderOptions {
     std::string model;
     std::string output;
     CameraOptions camera; // --size, --up and the orbit, as `charcoal gbuffer` and the viewer have them
-    Params params;
+    ParamOptions params;
     DeviceOptions device;
     bool timings = false;
     bool quiet = false;
@@ -35,7 +36,7 @@ OutputType outputType(const std::filesystem::path& path) {
         c = char(std::tolower(static_cast<unsigned char>(c)));
     if (extension == ".png") return OutputType::Png;
     if (extension == ".exr") return OutputType::Exr;
-    throw Error(
+    throw UsageError(
         "output '" + path.string() + "' has " +
         (extension.empty() ? std::string("no extension") : "the unknown extension '" + extension + "'") +
         ": expected .png (8-bit sRGB) or .exr (half-float linear)");
@@ -50,23 +51,17 @@ int runRender(const RenderOptions& options) {
     // Everything that can be checked without the GPU is checked first, so a typo costs nothing.
     std::filesystem::path output = options.output;
     OutputType type = outputType(output);
-    io::checkOutputWritable(output);
     VkExtent2D extent = parseSize("size", options.camera.size);
-    if (std::string problem = validateParams(options.params); !problem.empty()) throw Error("--" + problem);
+    const Params params = resolveParams(options.params).params;
 
     raster::Mesh mesh = raster::loadMesh(options.model, upAxis(options.camera));
+    std::filesystem::path created = prepareOutputDirectory(output);
     double loadMs = millisecondsSince(start);
 
     auto deviceStart = std::chrono::steady_clock::now();
     offline::HeadlessDevice device = openDevice(options.device);
-    struct DeviceGuard {
-        offline::HeadlessDevice& device;
-        ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
-    } guard{device};
-    if (extent.width > device.device.limits.maxImageDimension2D ||
-        extent.height > device.device.limits.maxImageDimension2D)
-        throw Error("--size " + options.camera.size + " exceeds the device's limit of " +
-                    std::to_string(device.device.limits.maxImageDimension2D) + " pixels per side");
+    DeviceGuard guard{device};
+    checkExtentFits(device, extent, options.camera.size);
     auto encoding =
         type == OutputType::Png ? render::OutputEncoding::Srgb8 : render::OutputEncoding::LinearHalf;
     auto renderer = std::make_unique<render::OfflineRenderer>(device, extent, encoding);
@@ -74,7 +69,7 @@ int runRender(const RenderOptions& options) {
     double startupMs = millisecondsSince(deviceStart);
 
     render::RenderTimings timings;
-    render::RenderedImage image = renderer->renderMesh(extent, options.camera.camera, options.params, &timings);
+    render::RenderedImage image = renderer->renderMesh(extent, options.camera.camera, params, &timings);
     renderer.reset();
 
     auto writeStart = std::chrono::steady_clock::now();
@@ -94,8 +89,8 @@ int runRender(const RenderOptions& options) {
                     type == OutputType::Png ? "PNG" : "EXR", writeMs, millisecondsSince(start));
     }
     if (!options.quiet)
-        std::printf("wrote %s (%ux%u) on %s\n", output.string().c_str(), extent.width, extent.height,
-                    device.info.name.c_str());
+        std::printf("wrote %s (%ux%u) on %s%s\n", output.string().c_str(), extent.width, extent.height,
+                    device.info.name.c_str(), createdNote(created).c_str());
     return kExitOk;
 }
 
@@ -116,7 +111,8 @@ Command addRenderCommand(CLI::App& root) {
                     "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads)")
         ->required()
         ->option_text("MODEL");
-    app->add_option("-o,--output", options->output, "output image, .png or .exr")
+    app->add_option("-o,--output", options->output,
+                    "output image, .png or .exr (missing directories are created)")
         ->required()
         ->option_text("FILE");
     addCameraOptions(*app, options->camera);
@@ -128,7 +124,10 @@ Command addRenderCommand(CLI::App& root) {
     app->footer("Examples:\n"
                 "  charcoal render /usr/share/glmark2/models/bunny.obj -o bunny.png\n"
                 "  charcoal render horse.3ds -o horse.exr --size 1920x1080 --yaw 120 --ratio 0.4\n"
-                "  charcoal render bunny.obj -o dark.png --alpha 4.5 --light -1,1,0.5 --validate\n");
+                "  charcoal render bunny.obj -o dark.png --alpha 4.5 --light -1,1,0.5 --validate\n"
+                "  charcoal render bunny.obj -o sepia.png --preset sepia-conte --ratio 0.3\n"
+                "\n" +
+                exitStatusHelp());
     return {app, [options] { return runRender(*options); }};
 }
 

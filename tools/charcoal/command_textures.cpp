@@ -23,14 +23,8 @@ struct TexturesOptions {
 
 int runTextures(const TexturesOptions& options) {
     std::filesystem::path directory = options.directory;
-    if (!std::filesystem::exists(directory)) {
-        // Create the leaf only: a missing parent is more likely a typo than a wish.
-        std::error_code error;
-        if (!std::filesystem::create_directory(directory, error))
-            throw Error("cannot create output directory '" + directory.string() + "': " + error.message());
-    } else if (!std::filesystem::is_directory(directory)) {
+    if (std::filesystem::exists(directory) && !std::filesystem::is_directory(directory))
         throw Error("output '" + directory.string() + "' exists and is not a directory");
-    }
     struct Named {
         const char* file;
         textures::TextureImage image;
@@ -42,11 +36,14 @@ int runTextures(const TexturesOptions& options) {
             {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
         outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
     } catch (const std::invalid_argument& e) {
-        throw Error(std::string("--") + e.what());
+        throw UsageError(std::string("--") + e.what());
     }
+    // As the other commands' outputs: the missing directories are made (and said), like Blender's.
+    std::string created = createdNote(prepareOutputDirectory(directory / outputs.front().file));
+    if (!options.quiet && !created.empty())
+        std::printf("writing into %s%s\n", directory.string().c_str(), created.c_str());
     for (Named& named : outputs) {
         std::filesystem::path path = directory / named.file;
-        io::checkOutputWritable(path);
         textures::MipLevel& top = named.image.levels.front();
         io::writeAtomically(path, [&](const std::filesystem::path& temp) {
             io::writePng(temp, {top.width, top.height, top.rgba});
@@ -69,14 +66,18 @@ Command addTexturesCommand(CLI::App& root) {
         "                      whiter, alpha > 1 the bottom (256x256)\n"
         "  paper_normals.png   tileable paper: RGB = normal * 0.5 + 0.5, A = fibre/grain height (512x512)\n"
         "The same seed and alpha give the same bytes on every machine.");
-    app->add_option("--alpha", options->alpha, "contrast-enhancement exponent, 0.1..8 [default 1.5]")
+    // The pass's own defaults, so the files show what `charcoal render` draws with.
+    app->add_option("--alpha", options->alpha,
+                    "contrast-enhancement exponent, 0.1..8 [default " + shortestDecimal(Params{}.alpha) +
+                        ", the pass's]")
         ->option_text("A");
-    app->add_option("--seed", options->seed, "texture seed [default 1]")->option_text("N");
-    app->add_option("-o,--output", options->directory, "output directory (created if its parent exists)")
+    app->add_option("--seed", options->seed, "texture seed [default " + std::to_string(Params{}.seed) + "]")
+        ->option_text("N");
+    app->add_option("-o,--output", options->directory, "output directory (created with its missing parents)")
         ->required()
         ->option_text("DIR");
     app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
-    app->footer("Example:\n  charcoal textures --alpha 4.5 --seed 7 -o textures/\n");
+    app->footer("Example:\n  charcoal textures --alpha 4.5 --seed 7 -o textures/\n\n" + exitStatusHelp());
     return {app, [options] { return runTextures(*options); }};
 }
 

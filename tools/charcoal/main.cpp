@@ -1,9 +1,11 @@
 // charcoal: the command line. Each subcommand lives in its own tools/command_*.cpp and is a client of the
 // same public API an engine uses.
-#include "offline/io/atomic_file.h"
 #include "charcoal/version.h"
+#include "offline/io/atomic_file.h"
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/parse_errors.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -30,7 +32,9 @@ private:
             {"composite",
              "draw EXR G-buffers (Blender, Nuke, Arnold, our own) in charcoal, a frame or a sequence"},
             {"gbuffer", "write a mesh's G-buffer to EXR, a frame or a turntable sequence"},
+            {"sweep", "a labelled contact sheet of one or two parameters over a range, for picking values"},
             {"diff", "compare two images (numeric metrics or FLIP) with CI thresholds and a heat map"},
+            {"presets", "list the built-in presets, or print one as a starting file"},
             {"textures", "write the generated noise and paper textures as PNG"},
             {"devices", "list the Vulkan devices and the one used by default"},
         };
@@ -52,31 +56,31 @@ int main(int argc, char** argv) {
     root.formatter(std::make_shared<CommandListFormatter>());
     root.set_version_flag("--version", std::string("charcoal ") + charcoal::versionString());
     root.footer(
-        "Exit status:\n"
-        "  0   success\n"
-        "  1   bad input (model, size, parameter, output path) or a Vulkan error; no output was written\n"
-        "  2   no Vulkan driver or no device that can run charcoal (install mesa-vulkan-drivers)\n"
-        "  64  usage error: unknown flag, missing or malformed argument\n"
+        exitStatusHelp() +
         "  'charcoal diff' has its own: 0 pass, 1 warning, 2 failure, 3 and up errors (see its --help)\n"
         "\n"
         "Environment:\n"
         "  CHARCOAL_DEVICE  device index to use when --device is not given (see 'charcoal devices')\n"
         "\n"
         "Run 'charcoal COMMAND --help' for the flags of each command.\n");
-    std::vector<Command> commands = {addRenderCommand(root),   addCompositeCommand(root),
-                                     addGBufferCommand(root),  addDiffCommand(root),
-                                     addTexturesCommand(root), addDevicesCommand(root)};
+    std::vector<Command> commands = {
+        addRenderCommand(root), addCompositeCommand(root), addGBufferCommand(root),  addSweepCommand(root),
+        addDiffCommand(root),   addPresetsCommand(root),   addTexturesCommand(root), addDevicesCommand(root)};
     for (Command& command : commands)
         command.app->get_formatter()->column_width(34);
-    // The command whose flags were being parsed when parsing failed: its exit codes apply.
-    auto parsing = [&]() -> const Command* {
-        for (const Command& command : commands)
-            if (command.app->parsed()) return &command;
-        return nullptr;
-    };
 
+    // CLI11 takes the arguments last first. `charcoal diff` also accepts idiff's spellings (-fail 0.02).
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && args.front() == "diff") {
+        int status = runGuarded("charcoal diff", [&] {
+            translateIdiffSpellings(args);
+            return int(kExitOk);
+        });
+        if (status != kExitOk) return status;
+    }
+    std::reverse(args.begin(), args.end());
     try {
-        root.parse(argc, argv);
+        root.parse(args);
     } catch (const CLI::CallForHelp& e) {
         return root.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
@@ -84,16 +88,15 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return root.exit(e);
     } catch (const CLI::ParseError& e) {
-        root.exit(e);
-        const Command* command = parsing();
-        return command ? command->usageExitCode : kExitUsage;
+        const CLI::App& app = innermostParsed(root);
+        return reportParseError(programName(root, app), app, e);
     } catch (const std::exception& e) {
         // A malformed flag value (--light 1,2) is thrown by our own parsers during parsing.
-        std::cerr << "charcoal: error: " << e.what() << "\n";
-        const Command* command = parsing();
-        return command ? command->badValueExitCode : kExitFailure;
+        const CLI::App& app = innermostParsed(root);
+        std::cerr << programName(root, app) << ": error: " << e.what() << "\n";
+        return kExitUsage;
     }
     for (Command& command : commands)
-        if (command.app->parsed()) return runGuarded(command.app->get_name(), command.run);
+        if (command.app->parsed()) return runGuarded(programName(root, *command.app), command.run);
     return kExitUsage;
 }

@@ -34,6 +34,7 @@ void addSequenceOptions(CLI::App& app, SequenceOptions& options) {
            "--progress", options.progress,
            "auto (a bar on a terminal, else lines), bar, lines ('progress: 37% (89/240) frame 89 done "
            "PATH', one per frame), none [default auto]")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
         ->option_text("STYLE")
         ->group("Sequence");
     app.add_option("--threads", options.threads,
@@ -48,7 +49,7 @@ void addSequenceOptions(CLI::App& app, SequenceOptions& options) {
 
 int threadCount(int requested) {
     if (requested < 0 || requested > 256)
-        throw Error("--threads " + std::to_string(requested) + " is out of range, expected 1..256");
+        throw UsageError("--threads " + std::to_string(requested) + " is out of range, expected 1..256");
     if (requested > 0) return requested;
     return std::max(1, int(std::thread::hardware_concurrency()));
 }
@@ -56,14 +57,11 @@ int threadCount(int requested) {
 std::vector<PlannedFrame> planOutputs(const std::vector<int>& frames, const frames::FramePattern& output,
                                       bool skipExisting) {
     if (frames.size() > 1 && !output.hasPlaceholder())
-        throw Error("output '" + output.text() + "' has no frame placeholder (####, %04d or @) but " +
-                    std::to_string(frames.size()) + " frames would be written to it");
+        throw UsageError("output '" + output.text() + "' has no frame placeholder (####, %04d or @) but " +
+                         std::to_string(frames.size()) + " frames would be written to it");
     std::vector<PlannedFrame> planned;
-    std::set<std::filesystem::path> directories;
     for (int frame : frames) {
         PlannedFrame p{frame, output.path(frame), false};
-        // Every output of a sequence usually shares one directory: check each directory once.
-        if (directories.insert(p.output.parent_path()).second) io::checkOutputWritable(p.output);
         std::error_code error;
         // An empty file is a placeholder (touch, a copy that failed), not a finished frame: ours are
         // renamed into place only when complete, so they are never empty.
@@ -72,6 +70,26 @@ std::vector<PlannedFrame> planOutputs(const std::vector<int>& frames, const fram
         planned.push_back(p);
     }
     return planned;
+}
+
+std::vector<std::filesystem::path> prepareOutputDirectories(const std::vector<PlannedFrame>& plan) {
+    std::vector<std::filesystem::path> created;
+    std::set<std::filesystem::path> directories;
+    for (const PlannedFrame& p : plan) {
+        // Every output of a sequence usually shares one directory: each is prepared once.
+        if (!directories.insert(p.output.parent_path()).second) continue;
+        if (std::filesystem::path made = prepareOutputDirectory(p.output); !made.empty())
+            created.push_back(made);
+    }
+    return created;
+}
+
+std::string createdNotes(const std::vector<std::filesystem::path>& created) {
+    if (created.empty()) return {};
+    std::string list;
+    for (const std::filesystem::path& directory : created)
+        list += (list.empty() ? "" : ", ") + directory.string() + "/";
+    return " (created " + list + ")";
 }
 
 int SequenceResult::exitCode() const {
@@ -92,20 +110,23 @@ SequenceRun::SequenceRun(std::string command, const std::vector<PlannedFrame>& p
     : command_(std::move(command)), keepGoing_(options.keepGoing), quiet_(options.quiet), numbered_(numbered),
       total_(plan.size()),
       progress_(plan.size(), options.quiet ? ProgressStyle::None : parseProgressStyle(options.progress)) {
-    for (const PlannedFrame& p : plan) {
-        if (!p.skip) {
-            todo_.push_back(p);
-            continue;
-        }
-        progress_.frame(p.frame, Progress::Status::Skipped, p.output.string());
+    for (const PlannedFrame& p : plan)
+        (p.skip ? skipped_ : todo_).push_back(p);
+}
+
+void SequenceRun::start() {
+    std::lock_guard lock(mutex_);
+    for (const PlannedFrame& p : skipped_) {
+        progress_.frame(frameNumber(p.frame), Progress::Status::Skipped, p.output.string());
         ++result_.skipped;
     }
+    skipped_.clear();
 }
 
 void SequenceRun::done(size_t index) {
     std::lock_guard lock(mutex_);
     ++result_.done;
-    progress_.frame(todo_[index].frame, Progress::Status::Done, todo_[index].output.string());
+    progress_.frame(frameNumber(todo_[index].frame), Progress::Status::Done, todo_[index].output.string());
 }
 
 bool SequenceRun::failed(size_t index, std::exception_ptr error, const std::string& path) {
@@ -119,7 +140,7 @@ bool SequenceRun::failed(size_t index, std::exception_ptr error, const std::stri
     std::lock_guard lock(mutex_);
     progress_.message(command_ + ": error: " + framePrefix(index) + what);
     ++result_.failed;
-    progress_.frame(todo_[index].frame, Progress::Status::Failed, path);
+    progress_.frame(frameNumber(todo_[index].frame), Progress::Status::Failed, path);
     return keepGoing_;
 }
 
@@ -127,11 +148,16 @@ void SequenceRun::warning(size_t index, const std::string& text) {
     progress_.message(command_ + ": warning: " + framePrefix(index) + text);
 }
 
+std::optional<int> SequenceRun::frameNumber(int frame) const {
+    return numbered_ ? std::optional<int>(frame) : std::nullopt;
+}
+
 std::string SequenceRun::framePrefix(size_t index) const {
     return numbered_ ? "frame " + std::to_string(todo_[index].frame) + ": " : std::string();
 }
 
 int SequenceRun::finish() {
+    start(); // a no-op when the command started the run
     progress_.finish();
     std::lock_guard lock(mutex_);
     result_.notStarted = total_ - result_.done - result_.skipped - result_.failed;

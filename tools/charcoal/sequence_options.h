@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct SequenceOptions {
 
 void addSequenceOptions(CLI::App& app, SequenceOptions& options);
 
-// Hardware threads when `requested` is 0; throws charcoal::Error when negative or above 256.
+// Hardware threads when `requested` is 0; throws UsageError when negative or above 256.
 int threadCount(int requested);
 
 struct PlannedFrame {
@@ -37,10 +38,16 @@ struct PlannedFrame {
     bool skip = false; // --skip-existing and the output exists
 };
 
-// The outputs of `frames` under the output pattern. Throws charcoal::Error when several frames would share
-// one output (no placeholder), or an output's directory does not exist or is not writable.
+// The outputs of `frames` under the output pattern. Throws UsageError when several frames would share one
+// output (no placeholder).
 std::vector<PlannedFrame> planOutputs(const std::vector<int>& frames, const frames::FramePattern& output,
                                       bool skipExisting);
+
+// Creates the outputs' missing directories (prepareOutputDirectory, once per directory) and returns the
+// outermost ones created. Throws Error when one cannot be created or written.
+std::vector<std::filesystem::path> prepareOutputDirectories(const std::vector<PlannedFrame>& plan);
+// " (created out/)" for the log line, empty when nothing was created.
+std::string createdNotes(const std::vector<std::filesystem::path>& created);
 
 // How a sequence ended: the exit code is kExitOk only when every frame was written or skipped.
 struct SequenceResult {
@@ -53,10 +60,13 @@ struct SequenceResult {
 // pipeline's stages report from their own threads.
 class SequenceRun {
 public:
-    // Reports the skipped frames at once. `command` prefixes messages: "charcoal composite". Messages name
-    // the frame ("frame 7: ...") when `numbered`, i.e. for sequences rather than single files.
+    // `command` prefixes messages: "charcoal composite". Messages name the frame ("frame 7: ...") when
+    // `numbered`, i.e. for sequences rather than single files.
     SequenceRun(std::string command, const std::vector<PlannedFrame>& plan, const SequenceOptions& options,
                 bool numbered);
+    // Reports the skipped frames: called once the command's own first line is out, so the progress comes
+    // after it.
+    void start();
 
     const std::vector<PlannedFrame>& todo() const { return todo_; } // the frames not skipped
     void done(size_t index);                                        // todo()[index] was written
@@ -68,7 +78,7 @@ public:
 
 private:
     std::string command_;
-    std::vector<PlannedFrame> todo_;
+    std::vector<PlannedFrame> todo_, skipped_;
     bool keepGoing_, quiet_, numbered_;
     size_t total_;
     Progress progress_;
@@ -76,6 +86,8 @@ private:
     std::mutex mutex_;
 
     std::string framePrefix(size_t index) const;
+    // The number progress shows: none for a single file, which has no frame number.
+    std::optional<int> frameNumber(int frame) const;
 };
 
 } // namespace charcoal::tools

@@ -5,6 +5,8 @@
 #include "frame_loop.h"
 #include "tools/charcoal/camera_options.h"
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/param_options.h"
+#include "tools/charcoal/parse_errors.h"
 #include "window.h"
 
 #include "offline/device/window_device.h"
@@ -26,7 +28,7 @@ constexpr const char* kDefaultModel = "/usr/share/glmark2/models/bunny.obj";
 struct ViewerOptions {
     std::string model = kDefaultModel;
     tools::CameraOptions camera;
-    Params params;
+    tools::ParamOptions params;
     tools::DeviceOptions device;
     std::optional<uint32_t> frames;
     std::string screenshot;
@@ -38,7 +40,8 @@ std::optional<ResizeRequest> parseResizeAt(const std::vector<std::string>& value
     const std::string& frames = values.at(0);
     if (frames.empty() || frames.size() > 9 || frames.find_first_not_of("0123456789") != std::string::npos ||
         std::stoul(frames) == 0)
-        throw Error("--resize-at '" + frames + "': expected a frame count of at least 1, then WIDTHxHEIGHT");
+        throw tools::UsageError("--resize-at '" + frames +
+                                "': expected a frame count of at least 1, then WIDTHxHEIGHT");
     return ResizeRequest{uint32_t(std::stoul(frames)), tools::parseSize("resize-at", values.at(1))};
 }
 
@@ -46,8 +49,9 @@ int runViewer(const ViewerOptions& options) {
     // What needs no display or GPU is checked first, so a typo costs nothing.
     VkExtent2D size = tools::parseSize("size", options.camera.size);
     std::optional<ResizeRequest> resizeAt = parseResizeAt(options.resizeAt);
-    if (std::string problem = validateParams(options.params); !problem.empty()) throw Error("--" + problem);
-    if (options.frames && *options.frames == 0) throw Error("--frames 0: give at least one frame");
+    if (options.frames && *options.frames == 0)
+        throw tools::UsageError("--frames 0: give at least one frame");
+    const Params params = tools::resolveParams(options.params).params;
     if (!options.screenshot.empty()) io::checkOutputWritable(options.screenshot);
 
     PFN_vkGetInstanceProcAddr loader = offline::loadVulkanLoader();
@@ -68,7 +72,7 @@ int runViewer(const ViewerOptions& options) {
     } guard{device};
     std::string deviceName = device.base.info.name;
 
-    ViewSettings view{options.camera.camera, options.params};
+    ViewSettings view{options.camera.camera, params};
     FrameLoopOptions loopOptions{options.model, options.camera.up == "z", options.frames, resizeAt};
     FrameStats stats;
     {
@@ -129,11 +133,10 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return tools::kExitUsage;
+        return tools::reportParseError("charcoal_viewer", app, e);
     } catch (const std::exception& e) { // our own flag parsers (--light 1,2)
         std::cerr << "charcoal_viewer: error: " << e.what() << "\n";
-        return tools::kExitFailure;
+        return tools::kExitUsage;
     }
-    return tools::runGuarded("viewer", [&] { return viewer::runViewer(options); });
+    return tools::runGuarded("charcoal_viewer", [&] { return viewer::runViewer(options); });
 }

@@ -1,0 +1,177 @@
+// Presets (tools/charcoal/presets.h, docs/presets.md): the file format round-trips every Params field bit for
+// bit, every field of the table is a key, bad files are refused naming the file, the key and the value, and
+// `--preset` draws exactly what the equivalent flags draw.
+#include "cli_runner.h"
+#include "error_message.h"
+#include "tools/charcoal/param_options.h"
+#include "tools/charcoal/presets.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <set>
+
+namespace charcoal::testing {
+namespace {
+
+using tools::parsePreset;
+using tools::Preset;
+
+constexpr const char* kBunny = "/usr/share/glmark2/models/bunny.obj";
+
+bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+// Params with every table field moved off its default by its step, the choices off their first value and
+// another seed: a field the format forgot would come back at its default.
+Params everythingChanged() {
+    Params p;
+    for (const ParamField& field : paramFields()) {
+        float* v = field.get(p);
+        for (int i = 0; i < field.components; ++i)
+            v[i] = v[i] + field.step <= field.max ? v[i] + field.step : v[i] - field.step;
+    }
+    for (const ParamChoice& choice : paramChoices())
+        choice.set(p, uint32_t(choice.values.size() - 1));
+    p.seed = 4000000123u;
+    return p;
+}
+
+TEST(Presets, EveryFieldRoundTripsBitForBit) {
+    const Params changed = everythingChanged();
+    ASSERT_EQ(validateParams(changed), "");
+    Preset back = parsePreset(tools::presetJson(changed, "all of them"), "test");
+    EXPECT_TRUE(back.params == changed);
+    EXPECT_EQ(back.description, "all of them");
+    // Every key of the tables is written, and nothing else.
+    nlohmann::json file = nlohmann::json::parse(tools::presetJson(changed, ""));
+    std::set<std::string> keys;
+    for (const auto& [key, value] : file["params"].items())
+        keys.insert(key);
+    std::set<std::string> expected{"seed"};
+    for (const ParamField& field : paramFields())
+        expected.insert(field.name);
+    for (const ParamChoice& choice : paramChoices())
+        expected.insert(choice.name);
+    EXPECT_EQ(keys, expected);
+}
+
+TEST(Presets, EachKeySetsItsFieldAlone) {
+    for (const ParamField& field : paramFields()) {
+        SCOPED_TRACE(field.name);
+        Params changed;
+        float* v = field.get(changed);
+        v[0] = v[0] + field.step <= field.max ? v[0] + field.step : v[0] - field.step;
+        nlohmann::json value =
+            field.components == 1 ? nlohmann::json(v[0]) : nlohmann::json::array({v[0], v[1], v[2]});
+        nlohmann::json file = {{"charcoal_preset", 1}, {"params", {{field.name, value}}}};
+        Preset preset = parsePreset(file.dump(), "test");
+        EXPECT_TRUE(preset.params == changed);
+        EXPECT_EQ(preset.keys, std::set<std::string>{field.name});
+    }
+    Preset keepsDefaults = parsePreset(R"({"charcoal_preset": 1, "params": {}})", "test");
+    EXPECT_TRUE(keepsDefaults.params == Params{});
+}
+
+TEST(Presets, BuiltinPresetsAreValidAndDistinct) {
+    std::set<std::string> names;
+    for (const tools::BuiltinPreset& builtin : tools::builtinPresets()) {
+        SCOPED_TRACE(builtin.name);
+        EXPECT_TRUE(names.insert(builtin.name).second) << "duplicate name";
+        Preset preset = tools::loadPreset(builtin.name);
+        EXPECT_FALSE(preset.description.empty());
+        EXPECT_EQ(validateParams(preset.params), "");
+        EXPECT_FALSE(preset.keys.count("light")) << "a built-in look must not move the scene's light";
+    }
+    EXPECT_TRUE(tools::loadPreset("default").params == Params{});
+    EXPECT_EQ(tools::loadPreset("article").params.grain, GrainModel::Classic);
+}
+
+TEST(Presets, BadFilesNameTheFileTheKeyAndTheValue) {
+    struct Case {
+        const char* json;
+        const char* message;
+    } cases[] = {
+        {R"({"charcoal_preset": 1, "params": {"ratio": 1.5}})",
+         "preset 'p.json': params.ratio = 1.5 is out of range [0, 1]"},
+        {R"({"charcoal_preset": 1, "params": {"ratoi": 0.5}})",
+         "unknown key 'params.ratoi' (did you mean params.ratio?)"},
+        {R"({"charcoal_preset": 1, "params": {"ratio": "0.5"}})",
+         "params.ratio = \"0.5\": expected a number"},
+        {R"({"charcoal_preset": 1, "params": {"light": [1, 2]}})",
+         "params.light = [1,2]: expected [X, Y, Z], 3 numbers"},
+        {R"({"charcoal_preset": 1, "params": {"grain": "fine"}})",
+         "params.grain = \"fine\": expected one of coherent, classic"},
+        {R"({"charcoal_preset": 1, "params": {"seed": -1}})", "params.seed = -1: expected a whole number"},
+        {R"({"charcoal_preset": 1, "params": {"light": [0, 0, 0]}})", "light = 0,0,0 has no direction"},
+        {R"({"charcoal_preset": 1, "ratio": 0.5, "params": {}})",
+         "'ratio' is a parameter: it goes inside \"params\""},
+        {R"({"charcoal_preset": 2, "params": {}})", "\"charcoal_preset\" must be 1, got 2"},
+        {R"({"params": {}})", "\"charcoal_preset\" must be 1 (it is missing)"},
+        {R"({"charcoal_preset": 1})", "\"params\" is missing"},
+        {R"({"charcoal_preset": 1, "params": {"ratio": 0.5,}})",
+         "preset 'p.json': not JSON: parse error at line 1"},
+        {R"([1, 2])", "expected a JSON object"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.json);
+        std::string message = errorOf([&] { parsePreset(c.json, "p.json"); });
+        EXPECT_TRUE(contains(message, c.message)) << message;
+        EXPECT_TRUE(message.rfind("preset 'p.json': ", 0) == 0) << message;
+    }
+}
+
+TEST(PresetsCli, APresetDrawsWhatItsFlagsDraw) {
+    TempDir dir;
+    writeFile(dir / "look.json", R"({"charcoal_preset": 1, "description": "test look", "params":
+        {"ratio": 0.3, "alpha": 3.5, "grain": "classic", "ink-color": [0.3, 0.2, 0.1], "seed": 9}})");
+    const std::vector<std::string> size = {"--size", "96x64", "-q"};
+    auto render = [&](const std::string& name, std::vector<std::string> flags) {
+        std::vector<std::string> args = {"render", kBunny, "-o", (dir / name).string()};
+        args.insert(args.end(), size.begin(), size.end());
+        args.insert(args.end(), flags.begin(), flags.end());
+        CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return readFile(dir / name);
+    };
+    std::string flags = render("flags.png", {"--ratio", "0.3", "--alpha", "3.5", "--grain", "classic",
+                                             "--ink-color", "0.3,0.2,0.1", "--seed", "9"});
+    EXPECT_EQ(render("preset.png", {"--preset", (dir / "look.json").string()}), flags);
+    // A flag after the preset wins, whatever the order on the command line.
+    std::string override = render("override.png", {"--alpha", "2", "--preset", (dir / "look.json").string()});
+    EXPECT_EQ(override, render("override_flags.png", {"--ratio", "0.3", "--alpha", "2", "--grain", "classic",
+                                                      "--ink-color", "0.3,0.2,0.1", "--seed", "9"}));
+    EXPECT_NE(override, flags);
+    // A built-in by name, and `charcoal presets NAME` prints a file that draws the same.
+    std::string builtin = render("builtin.png", {"--preset", "sepia-conte"});
+    CliResult printed = runCli({"presets", "sepia-conte"});
+    ASSERT_EQ(printed.exitCode, 0) << printed.err;
+    writeFile(dir / "printed.json", printed.out);
+    EXPECT_EQ(render("printed.png", {"--preset", (dir / "printed.json").string()}), builtin);
+}
+
+TEST(PresetsCli, BadPresetsAreBadInputNamingTheFile) {
+    TempDir dir;
+    writeFile(dir / "bad.json", R"({"charcoal_preset": 1, "params": {"paper-relief": 9}})");
+    for (const char* command : {"render", "composite", "gbuffer"}) {
+        SCOPED_TRACE(command);
+        const char* output = std::string(command) == "gbuffer" ? "o.exr" : "o.png";
+        CliResult r = runCli(
+            {command, "input", "-o", (dir / output).string(), "--preset", (dir / "bad.json").string()});
+        EXPECT_EQ(r.exitCode, 1) << r.err;
+        EXPECT_TRUE(contains(r.err, std::string("charcoal ") + command + ": error: preset '" +
+                                        (dir / "bad.json").string() +
+                                        "': params.paper-relief = 9 is out of range"))
+            << r.err;
+    }
+    CliResult missing = runCli({"render", kBunny, "-o", (dir / "o.png").string(), "--preset", "sepia-cont"});
+    EXPECT_EQ(missing.exitCode, 1);
+    EXPECT_TRUE(contains(missing.err, "no built-in preset of that name (did you mean sepia-conte?)"))
+        << missing.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
+}
+
+} // namespace
+} // namespace charcoal::testing

@@ -1,0 +1,130 @@
+#include "tools/charcoal/param_options.h"
+
+#include "tools/charcoal/cli_common.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace charcoal::tools {
+
+namespace {
+
+std::string fieldText(const ParamField& field, const Params& params) {
+    Params copy = params;
+    const float* v = field.get(copy);
+    std::string text;
+    for (int i = 0; i < field.components; ++i)
+        text += (i ? "," : "") + shortestDecimal(v[i]);
+    return text;
+}
+
+std::string presetHelp() {
+    std::string names;
+    for (const BuiltinPreset& builtin : builtinPresets())
+        names += std::string(names.empty() ? "" : ", ") + builtin.name;
+    return "start from a preset: a JSON file (docs/presets.md) or a built-in one (" + names +
+           "; 'charcoal presets' describes them); the flags below override it";
+}
+
+} // namespace
+
+void addParamOptions(CLI::App& app, ParamOptions& options) {
+    const char* group = "Charcoal parameters";
+    app.add_option("--preset", options.preset, presetHelp())->option_text("FILE|NAME")->group(group);
+    const Params defaults{};
+    for (const ParamField& field : paramFields()) {
+        std::ostringstream range;
+        range << field.min << ".." << field.max;
+        std::string description = std::string(field.description) + " [" + range.str() + "; default " +
+                                  fieldText(field, defaults) + "]";
+        std::string flag = field.name;
+        app.add_option_function<std::string>(
+               "--" + flag,
+               [&options, &field, flag](const std::string& text) {
+                   std::vector<float> values = parseNumbers(flag, text, field.components);
+                   options.flags.push_back([&field, values](Params& params) {
+                       std::copy(values.begin(), values.end(), field.get(params));
+                   });
+                   options.given.push_back(flag);
+               },
+               description)
+            ->option_text(field.components == 3 ? "X,Y,Z" : "VALUE")
+            ->group(group);
+    }
+    for (const ParamChoice& choice : paramChoices()) {
+        std::string names;
+        for (const char* value :
+             choice.values) { // appended: GCC 12 warns falsely (-Wrestrict) about "|" + string
+            if (!names.empty()) names += '|';
+            names += value;
+        }
+        std::string flag = choice.name;
+        app.add_option_function<std::string>(
+               "--" + flag,
+               [&options, &choice, flag, names](const std::string& text) {
+                   for (uint32_t i = 0; i < choice.values.size(); ++i)
+                       if (text == choice.values[i]) {
+                           options.flags.push_back([&choice, i](Params& params) { choice.set(params, i); });
+                           options.given.push_back(flag);
+                           return;
+                       }
+                   throw UsageError("--" + flag + " '" + text + "': expected one of " + names);
+               },
+               std::string(choice.description) + " [default " + choice.values[choice.get(defaults)] + "]")
+            ->option_text(names)
+            ->group(group);
+    }
+    app.add_option_function<uint32_t>(
+           "--seed",
+           [&options](uint32_t seed) {
+               options.flags.push_back([seed](Params& params) { params.seed = seed; });
+               options.given.push_back("seed");
+           },
+           "seed of the noise and paper textures [default " + std::to_string(defaults.seed) + "]")
+        ->option_text("N")
+        ->group(group);
+}
+
+ResolvedParams resolveParams(const ParamOptions& options) {
+    // The flags alone first: an out-of-range flag is refused as the usage error it is, whatever the preset.
+    Params flagsOnly;
+    for (const auto& set : options.flags)
+        set(flagsOnly);
+    if (std::string problem = validateParams(flagsOnly); !problem.empty()) throw UsageError("--" + problem);
+
+    ResolvedParams resolved;
+    if (!options.preset.empty()) {
+        resolved.preset = loadPreset(options.preset);
+        resolved.params = resolved.preset->params;
+        resolved.lightGiven = resolved.preset->keys.count("light") > 0;
+    }
+    for (const auto& set : options.flags)
+        set(resolved.params);
+    resolved.lightGiven = resolved.lightGiven || std::find(options.given.begin(), options.given.end(),
+                                                           "light") != options.given.end();
+    if (std::string problem = validateParams(resolved.params); !problem.empty())
+        throw UsageError("--" + problem);
+    return resolved;
+}
+
+std::string paramFlags(const Params& params, const std::vector<std::string>& skip) {
+    auto skipped = [&](const std::string& name) {
+        return std::find(skip.begin(), skip.end(), name) != skip.end();
+    };
+    const Params defaults{};
+    std::string flags;
+    for (const ParamField& field : paramFields()) {
+        std::string value = fieldText(field, params);
+        if (!skipped(field.name) && value != fieldText(field, defaults))
+            flags += std::string(flags.empty() ? "" : " ") + "--" + field.name + " " + value;
+    }
+    for (const ParamChoice& choice : paramChoices())
+        if (!skipped(choice.name) && choice.get(params) != choice.get(defaults))
+            flags += std::string(flags.empty() ? "" : " ") + "--" + choice.name + " " +
+                     choice.values[choice.get(params)];
+    if (!skipped("seed") && params.seed != defaults.seed)
+        flags += std::string(flags.empty() ? "" : " ") + "--seed " + std::to_string(params.seed);
+    return flags;
+}
+
+} // namespace charcoal::tools

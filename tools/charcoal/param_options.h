@@ -1,0 +1,48 @@
+// tools/charcoal/param_options.h — the charcoal parameter flags of every drawing command, generated from
+// charcoal::paramFields() and charcoal::paramChoices() (one flag per row, its range and default shown from
+// the row and Params{}), --seed, and --preset FILE|NAME.
+//
+// The Params a command draws with are built in one order whatever the order on the command line:
+// Params{}, then the preset's keys, then the flags given. A flag's bad value is a usage error (64); a bad
+// preset file is bad input (1).
+#pragma once
+
+#include "charcoal/params.h"
+#include "tools/charcoal/presets.h"
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace charcoal::tools {
+
+struct ParamOptions {
+    std::string preset; // --preset FILE|NAME; empty: none
+    // One per parameter flag given, setting its field (values were parsed when the flag was).
+    std::vector<std::function<void(Params&)>> flags;
+    std::vector<std::string> given; // the flags' names, as in the table: "ratio", "light", "seed"
+};
+
+// Adds --preset, one flag per table row and --seed to `app`, in the group "Charcoal parameters".
+void addParamOptions(CLI::App& app, ParamOptions& options);
+
+struct ResolvedParams {
+    Params params;
+    std::optional<Preset> preset;
+    // --light was given, or the preset sets it: `composite` then uses it instead of the file's light.
+    bool lightGiven = false;
+};
+
+// Params{} + preset + flags. Throws UsageError when the flags alone give an invalid Params (a value out of
+// range, a zero light), Error when the preset cannot be loaded.
+ResolvedParams resolveParams(const ParamOptions& options);
+
+// The flags that turn Params{} into `params`: every field, choice and seed that differs, in table order, as
+// they would be typed ("--ratio 0.4 --ink-color 0.3,0.2,0.1"); numbers in their shortest exact form, so the
+// flags reproduce `params` bit for bit. `skip` names fields left out ("light" when it is the file's).
+std::string paramFlags(const Params& params, const std::vector<std::string>& skip = {});
+
+} // namespace charcoal::tools
