@@ -17,7 +17,7 @@ set_target_properties(charcoal_bench_pass PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${
 
 # Composite vs the bare EXR-read + PNG-write floor on a 1080p sequence.
 add_executable(charcoal_bench_composite bench_composite.cpp)
-target_link_libraries(charcoal_bench_composite PRIVATE charcoal_frames charcoal_settings)
+target_link_libraries(charcoal_bench_composite PRIVATE charcoal_frames charcoal_cli_common charcoal_settings)
 target_compile_definitions(charcoal_bench_composite PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
 add_dependencies(charcoal_bench_composite charcoal_cli)
 set_target_properties(charcoal_bench_composite PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

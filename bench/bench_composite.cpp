@@ -2,7 +2,7 @@
 // and writing PNGs (the floor), on a 1920x1080 sequence. Not a test: it prints figures for
 // docs/performance.md.
 //
-//   charcoal_bench_composite [--frames N] [--size WxH] [--runs R] [--keep DIR]
+//   charcoal_bench_composite [--frames N] [--size WxH] [--runs R] [--keep DIR]   (--help: the flags)
 //
 // 1. `charcoal gbuffer` writes an N-frame turntable of the bunny (our profile), converted here into a
 //    Blender Cycles multilayer sequence (ViewLayer.Combined.RGBA half, .Depth.Z, .Normal.XYZ, .UV.UVA float,
@@ -15,6 +15,10 @@
 #include "offline/io/exr_channels.h"
 #include "offline/io/exr_writer.h"
 #include "offline/io/png.h"
+#include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/parse_errors.h"
+
+#include <CLI/CLI.hpp>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -135,18 +139,29 @@ void readAndWritePng(const fs::path& exr, const fs::path& png) {
 int main(int argc, char** argv) {
     int frames = 24, runs = 3;
     std::string size = "1920x1080";
-    fs::path keep;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        std::string flag = argv[i];
-        if (flag == "--frames")
-            frames = std::atoi(argv[i + 1]);
-        else if (flag == "--runs")
-            runs = std::atoi(argv[i + 1]);
-        else if (flag == "--size")
-            size = argv[i + 1];
-        else if (flag == "--keep")
-            keep = argv[i + 1];
+    std::string keepText;
+    // The tools' parser and error style: --help answers at once, an unknown flag is refused (64) instead of
+    // silently starting a three-minute run.
+    CLI::App app("charcoal_bench_composite: charcoal composite against the bare EXR read + PNG write floor "
+                 "(docs/performance.md)",
+                 "charcoal_bench_composite");
+    app.add_option("--frames", frames, "frames in the sequence [default 24]")->check(CLI::Range(1, 10000));
+    app.add_option("--size", size, "frame size [default 1920x1080]")->option_text("WxH");
+    app.add_option("--runs", runs, "runs of each side, the best kept [default 3]")->check(CLI::Range(1, 100));
+    app.add_option("--keep", keepText, "keep the sequences and outputs in DIR [default: a temporary directory]")
+        ->option_text("DIR");
+    try {
+        app.parse(argc, argv);
+        charcoal::tools::parseSize("size", size);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return charcoal::tools::reportParseError("charcoal_bench_composite", app, e);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "charcoal_bench_composite: error: %s\n", e.what());
+        return charcoal::tools::kExitUsage;
     }
+    fs::path keep = keepText;
     const std::string cli = CHARCOAL_CLI_PATH;
     const fs::path dir =
         keep.empty() ? fs::temp_directory_path() / ("charcoal-bench-" + std::to_string(::getpid())) : keep;

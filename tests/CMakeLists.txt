@@ -27,6 +27,11 @@ if(CHARCOAL_BUILD_VIEWER)
     target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_VIEWER_PATH="$<TARGET_FILE:charcoal_viewer>")
     add_dependencies(charcoal_tests charcoal_viewer)
 endif()
+if(TARGET charcoal_bench_composite)
+    target_compile_definitions(charcoal_tests PRIVATE
+        CHARCOAL_BENCH_COMPOSITE_PATH="$<TARGET_FILE:charcoal_bench_composite>")
+    add_dependencies(charcoal_tests charcoal_bench_composite)
+endif()
 # CLI tests run the real executable, built before the tests.
 target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -105,9 +110,11 @@ add_subdirectory(integration)
 # --- charcoal_viewer (docs/viewer.md) ---------------------------------------------------------------------
 if(CHARCOAL_BUILD_VIEWER)
     # The key and mouse mapping, without a window.
-    add_executable(charcoal_viewer_tests test_viewer_controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp)
+    add_executable(charcoal_viewer_tests test_viewer_controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp
+        ${PROJECT_SOURCE_DIR}/tools/viewer/command_line.cpp)
     target_include_directories(charcoal_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/viewer)
-    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_raster glfw GTest::gtest GTest::gtest_main)
+    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_cli_common charcoal_raster glfw GTest::gtest
+        GTest::gtest_main)
     gtest_discover_tests(charcoal_viewer_tests TEST_PREFIX viewer_controls. DISCOVERY_TIMEOUT 60)
 
     # The viewer in a window under validation (xvfb-run, tests/window_command.cmake), its last frame read back
@@ -125,9 +132,19 @@ if(CHARCOAL_BUILD_VIEWER)
     add_test(NAME viewer_resize
         COMMAND ${CMAKE_COMMAND} -DSIZE=256x256 -DFRAMES=6 -DRESIZE_AT=2,320x200
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-resize ${viewer_test})
+    # The panel, by scripted input, on EXR G-buffers (tests/viewer/run_viewer_panel_test.cmake): the Blender
+    # fixture with three parameters changed, and a sequence scrubbed to its third frame; each drawing must
+    # equal charcoal composite's with those parameters, its copied command line's and its preset's, bit for bit.
+    foreach(mode blender sequence)
+        add_test(NAME viewer_panel_${mode}
+            COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:charcoal_viewer> -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+                    -DMODE=${mode} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-panel-${mode}
+                    -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_panel_test.cmake)
+    endforeach()
     # One X server at a time: parallel `xvfb-run -a` can pick the same display number.
-    set_tests_properties(viewer_screenshot viewer_resize PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: "
-        RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
+    set_tests_properties(viewer_screenshot viewer_resize viewer_panel_blender viewer_panel_sequence PROPERTIES
+        SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
 endif()
 
 # The README's library example, compiled against the public headers exactly as written.

@@ -89,8 +89,10 @@ TEST(CliProgress, TheBarFitsTheTerminalWidth) {
     for (int columns : {50, 30, 120}) {
         SCOPED_TRACE(columns);
         setenv("COLUMNS", std::to_string(columns).c_str(), 1);
+        std::string output = (dir / "o").string();
+        output += std::to_string(columns); // appended: GCC 12 warns falsely (-Wrestrict) about "o" + string
         CliResult r = runCli({"composite", (dir / "gb" / "b.####.exr").string(), "--progress", "bar", "-o",
-                              (dir / ("o" + std::to_string(columns)) / "b.####.png").string()});
+                              output + "/b.####.png"});
         unsetenv("COLUMNS");
         ASSERT_EQ(r.exitCode, 0) << r.err;
         std::vector<std::string> redraws = barRedraws(r.out);
@@ -98,7 +100,9 @@ TEST(CliProgress, TheBarFitsTheTerminalWidth) {
         for (const std::string& line : redraws)
             EXPECT_LT(int(line.size()), columns) << "'" << line << "' would wrap";
         EXPECT_TRUE(contains(redraws.back(), "100%")) << redraws.back();
-        if (columns >= 80) EXPECT_TRUE(contains(redraws.back(), "frames/s")) << "room for every figure";
+        if (columns >= 80) {
+            EXPECT_TRUE(contains(redraws.back(), "frames/s")) << "room for every figure";
+        }
     }
 }
 
@@ -149,6 +153,23 @@ TEST(CliHelp, UnknownFlagsGetTheNearestFlag) {
     r = runCli({"rendr", kBunny});
     EXPECT_EQ(r.err, "charcoal: error: unknown command 'rendr' (did you mean render?)\n");
 }
+
+#ifdef CHARCOAL_BENCH_COMPOSITE_PATH
+TEST(CliHelp, TheCompositeBenchmarkAnswersHelpAndRefusesUnknownFlags) {
+    auto start = std::chrono::steady_clock::now();
+    CliResult help = runProgram(CHARCOAL_BENCH_COMPOSITE_PATH, {"--help"});
+    EXPECT_EQ(help.exitCode, 0);
+    EXPECT_TRUE(contains(help.out, "--frames")) << help.out;
+    EXPECT_TRUE(contains(help.out, "--keep")) << help.out;
+    CliResult typo = runProgram(CHARCOAL_BENCH_COMPOSITE_PATH, {"--frmes", "3"});
+    EXPECT_EQ(typo.exitCode, 64);
+    EXPECT_EQ(typo.err, "charcoal_bench_composite: error: unknown flag --frmes (did you mean --frames?)\n");
+    CliResult size = runProgram(CHARCOAL_BENCH_COMPOSITE_PATH, {"--size", "big"});
+    EXPECT_EQ(size.exitCode, 64);
+    // Neither started the benchmark (minutes): both answered at once.
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+}
+#endif
 
 } // namespace
 } // namespace charcoal::testing

@@ -1,5 +1,6 @@
 // What charcoal_viewer's mouse and keys do (tools/viewer/controls.h): no window, only the event -> view
 // mapping the frame loop applies once per frame.
+#include "command_line.h"
 #include "controls.h"
 
 #include <GLFW/glfw3.h>
@@ -116,9 +117,33 @@ TEST(ViewerControls, RenderCommandNamesTheViewAndOnlyChangedParams) {
     EXPECT_EQ(command,
               "charcoal render 'my model.obj' -o charcoal.png --size 640x480 --up z --yaw 30 --pitch 15 "
               "--ratio 0.65 --seed 2");
-    EXPECT_EQ(paramsLine(Params{}), "alpha 2  ratio 0.6  oversaturation 1.5  ambient 0.1  grain-scale 1  "
-                                    "paper-scale 1.5  paper-relief 0.6"
-                                    "  light -1,0.6,0.6  seed 1");
+}
+
+TEST(ViewerControls, ParamsLineHasEveryFieldOfTheTables) {
+    const std::string line = paramsLine(Params{});
+    size_t at = 0;
+    for (const ParamField& field : paramFields()) { // in the tables' order
+        at = line.find(std::string(field.name) + " ", at);
+        EXPECT_NE(at, std::string::npos) << field.name << " in: " << line;
+    }
+    for (const ParamChoice& choice : paramChoices())
+        EXPECT_NE(line.find(std::string(choice.name) + " " + choice.values[0]), std::string::npos) << line;
+    EXPECT_TRUE(line.find("ratio 0.6") != std::string::npos && line.find("light -1,0.6,0.6") == 0) << line;
+    EXPECT_EQ(line.substr(line.size() - 6), "seed 1");
+}
+
+TEST(ViewerControls, CompositeCommandGivesTheLightOnlyWhenItIsNotTheFiles) {
+    Params params;
+    params.ratio = 0.35f;
+    const Vec3 fileLight{0.2f, 0.9f, 0.1f};
+    params.light = fileLight;
+    EXPECT_EQ(compositeCommand("shot.exr", std::nullopt, params, fileLight),
+              "charcoal composite shot.exr -o charcoal.png --ratio 0.35");
+    // Moved back to Params{}'s light, which is not the file's: said, though it is the default.
+    params.light = Params{}.light;
+    EXPECT_EQ(compositeCommand("renders/shot.####.exr", 12, params, fileLight),
+              "charcoal composite 'renders/shot.####.exr' --frames 12 -o 'charcoal.####.png' --light -1,0.6,0.6 "
+              "--ratio 0.35");
 }
 
 } // namespace

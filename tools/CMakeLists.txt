@@ -46,14 +46,28 @@ if(CHARCOAL_BUILD_VIEWER)
     if(NOT glfw3_FOUND)
         message(FATAL_ERROR "CHARCOAL_BUILD_VIEWER needs GLFW 3.3 (Debian: libglfw3-dev)")
     endif()
+    # The panel: Dear ImGui 1.86 and its GLFW and Vulkan backends, as Debian builds them (libimgui-dev, a
+    # static library). Its Vulkan backend calls the loader's own symbols, so the viewer links libvulkan: the
+    # same libvulkan.so.1 the window device dlopens, so the handles are the loader's either way.
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+    # libimgui.a's backends call Vulkan and GLFW: they link after it.
+    set_property(TARGET PkgConfig::IMGUI APPEND PROPERTY INTERFACE_LINK_LIBRARIES Vulkan::Vulkan glfw)
     add_executable(charcoal_viewer
         ${PROJECT_SOURCE_DIR}/offline/device/window_device.cpp
+        viewer/command_line.cpp
         viewer/controls.cpp
+        viewer/exr_scene.cpp
         viewer/frame_loop.cpp
+        viewer/imgui_overlay.cpp
         viewer/main.cpp
+        viewer/mesh_scene.cpp
+        viewer/panel.cpp
         viewer/screenshot.cpp
+        viewer/script.cpp
         viewer/swapchain.cpp
         viewer/window.cpp)
-    target_link_libraries(charcoal_viewer PRIVATE charcoal_cli_common charcoal_raster charcoal_io glfw)
+    target_link_libraries(charcoal_viewer PRIVATE charcoal_cli_common charcoal_frames charcoal_raster charcoal_io
+        glfw PkgConfig::IMGUI)
     set_target_properties(charcoal_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()

@@ -107,6 +107,10 @@ ResolvedParams resolveParams(const ParamOptions& options) {
     return resolved;
 }
 
+std::string paramFlag(const Params& params, const ParamField& field) {
+    return std::string("--") + field.name + " " + fieldText(field, params);
+}
+
 std::string paramFlags(const Params& params, const std::vector<std::string>& skip) {
     auto skipped = [&](const std::string& name) {
         return std::find(skip.begin(), skip.end(), name) != skip.end();
@@ -114,9 +118,8 @@ std::string paramFlags(const Params& params, const std::vector<std::string>& ski
     const Params defaults{};
     std::string flags;
     for (const ParamField& field : paramFields()) {
-        std::string value = fieldText(field, params);
-        if (!skipped(field.name) && value != fieldText(field, defaults))
-            flags += std::string(flags.empty() ? "" : " ") + "--" + field.name + " " + value;
+        if (!skipped(field.name) && fieldText(field, params) != fieldText(field, defaults))
+            flags += (flags.empty() ? "" : " ") + paramFlag(params, field);
     }
     for (const ParamChoice& choice : paramChoices())
         if (!skipped(choice.name) && choice.get(params) != choice.get(defaults))

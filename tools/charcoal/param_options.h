@@ -44,5 +44,7 @@ ResolvedParams resolveParams(const ParamOptions& options);
 // they would be typed ("--ratio 0.4 --ink-color 0.3,0.2,0.1"); numbers in their shortest exact form, so the
 // flags reproduce `params` bit for bit. `skip` names fields left out ("light" when it is the file's).
 std::string paramFlags(const Params& params, const std::vector<std::string>& skip = {});
+// One field's flag as typed, whatever its value: "--light -1,0.6,0.6".
+std::string paramFlag(const Params& params, const ParamField& field);
 
 } // namespace charcoal::tools

@@ -1,12 +1,12 @@
 #include "controls.h"
 
 #include "charcoal/error.h"
+#include "tools/charcoal/cli_common.h"
 
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <numbers>
@@ -86,19 +86,7 @@ void moveLight(Params& params, float azimuthDegrees, float elevationDegrees) {
 }
 
 std::string number(float value) {
-    char text[32];
-    auto [end, error] = std::to_chars(text, text + sizeof(text), value);
-    return error == std::errc() ? std::string(text, end) : std::string("nan");
-}
-
-std::string fieldValue(const ParamField& f, Params& params) {
-    const float* value = f.get(params);
-    std::string text;
-    for (int i = 0; i < f.components; ++i) {
-        if (i) text += ',';
-        text += number(value[i]);
-    }
-    return text;
+    return tools::shortestDecimal(value);
 }
 
 // Yaw and pitch, in degrees, kept in [-180, 180] and short of the poles.
@@ -157,6 +145,9 @@ bool applyKey(const KeyPress& press, float aspect, const ViewSettings& initial, 
     case GLFW_KEY_H:
         result.helpRequested = true;
         return true;
+    case GLFW_KEY_F1:
+        result.panelToggled = true;
+        return true;
     case GLFW_KEY_ESCAPE:
     case GLFW_KEY_Q:
         result.quitRequested = true;
@@ -164,18 +155,6 @@ bool applyKey(const KeyPress& press, float aspect, const ViewSettings& initial, 
     default:
         return false;
     }
-}
-
-// Single quotes unless the text is plainly safe for a POSIX shell.
-std::string shellQuoted(const std::string& text) {
-    bool safe = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./-+:=,@%", c);
-    });
-    if (safe) return text;
-    std::string quoted = "'";
-    for (char c : text)
-        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
 }
 
 } // namespace
@@ -226,7 +205,8 @@ std::string helpText() {
         "  S / Shift+S    seed + 1 / seed - 1 (new noise and paper)\n"
         "  Shift+arrows   move the light: left/right turn it about the up axis, up/down raise or lower it\n"
         "  Backspace      back to the view and parameters the viewer started with\n"
-        "  H              this help, the current values and a 'charcoal render' command for this view\n"
+        "  H              this help, the current values and the command that draws this view offline\n"
+        "  F1             hide or show the panel (it also has every parameter, presets and the command)\n"
         "  Esc / Q        quit\n";
     return text;
 }
@@ -234,32 +214,15 @@ std::string helpText() {
 std::string paramsLine(const Params& params) {
     Params copy = params;
     std::string line;
-    for (const char* name : {"alpha", "ratio", "oversaturation", "ambient", "grain-scale", "paper-scale",
-                             "paper-relief", "light"}) {
-        const ParamField& f = field(name);
-        line += std::string(line.empty() ? "" : "  ") + name + " " + fieldValue(f, copy);
-    }
-    return line + "  seed " + std::to_string(params.seed);
-}
-
-std::string renderCommand(const std::string& model, bool zUp, unsigned width, unsigned height,
-                          const ViewSettings& view) {
-    const raster::CameraSettings defaultsCamera{};
-    std::string command = "charcoal render " + shellQuoted(model) + " -o charcoal.png --size " +
-                          std::to_string(width) + "x" + std::to_string(height);
-    if (zUp) command += " --up z";
-    command += " --yaw " + number(view.camera.yawDegrees) + " --pitch " + number(view.camera.pitchDegrees);
-    if (view.camera.distance > 0) command += " --distance " + number(view.camera.distance);
-    if (view.camera.fovYDegrees != defaultsCamera.fovYDegrees)
-        command += " --fov " + number(view.camera.fovYDegrees);
-    Params current = view.params;
-    Params defaults{};
     for (const ParamField& f : paramFields()) {
-        std::string value = fieldValue(f, current);
-        if (value != fieldValue(f, defaults)) command += std::string(" --") + f.name + " " + value;
+        const float* value = f.get(copy);
+        line += std::string(line.empty() ? "" : "  ") + f.name + " ";
+        for (int i = 0; i < f.components; ++i)
+            line += (i ? "," : "") + number(value[i]);
     }
-    if (view.params.seed != defaults.seed) command += " --seed " + std::to_string(view.params.seed);
-    return command;
+    for (const ParamChoice& c : paramChoices())
+        line += std::string("  ") + c.name + " " + c.values[c.get(params)];
+    return line + "  seed " + std::to_string(params.seed);
 }
 
 } // namespace charcoal::viewer

@@ -3,7 +3,7 @@
 // The window's callbacks only record InputEvents; the frame loop hands them to applyEvents once per frame,
 // so all state changes happen in one place, in order, between frames. Every Params change is clamped to the
 // field's range in charcoal::paramFields() and rounded to a short decimal, so the values printed (and the
-// `charcoal render` command line of the H key) reproduce exactly what is on screen.
+// command line of the H key and the panel) reproduce exactly what is on screen.
 #pragma once
 
 #include "charcoal/params.h"
@@ -27,10 +27,11 @@ struct InputEvents {
     double scroll = 0;           // wheel steps, positive away from the user (zoom in)
 };
 
-// What the viewer shows: the orbit camera and the pass's parameters.
+// What the viewer shows: the orbit camera (meshes), the pass's parameters, and which of a sequence's frames.
 struct ViewSettings {
     raster::CameraSettings camera;
     Params params;
+    size_t frame = 0; // index into the scene's frames (scene.h)
 };
 
 struct ControlResult {
@@ -38,6 +39,7 @@ struct ControlResult {
     bool cameraChanged = false;
     bool helpRequested = false;
     bool quitRequested = false;
+    bool panelToggled = false; // F1: show or hide the panel
 };
 
 // Applies the events to `view`. `aspect` (framebuffer width / height) turns the default "fit" distance
@@ -48,12 +50,7 @@ ControlResult applyEvents(const InputEvents& events, float aspect, const ViewSet
 // The keys and what they do, one per line.
 std::string helpText();
 
-// One line with every value the keys change, e.g. "alpha 2.1  ratio 0.6  ...  seed 1".
+// Every value of Params in the tables' order, e.g. "light -1,0.6,0.6  ambient 0.1  ...  seed 1".
 std::string paramsLine(const Params& params);
-
-// A `charcoal render` command that renders the current view at `size`: camera and every Params field that
-// differs from its default.
-std::string renderCommand(const std::string& model, bool zUp, unsigned width, unsigned height,
-                          const ViewSettings& view);
 
 } // namespace charcoal::viewer

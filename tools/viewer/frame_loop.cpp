@@ -1,9 +1,10 @@
 #include "frame_loop.h"
 
+#include "core/barriers.h"
 #include "core/vk_check.h"
-#include "offline/raster/camera.h"
 
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 
 #include <chrono>
 #include <cstdio>
@@ -13,35 +14,11 @@ namespace charcoal::viewer {
 
 namespace {
 
-// How the swapchain image reaches the pass: its old contents are discarded (UNDEFINED), but the layout
+// How the swapchain image reaches the scene: its old contents are discarded (UNDEFINED), but the layout
 // transition must come after the acquire semaphore's wait, which the submit places at this stage. A
 // barrier from imageStates::discard (stage NONE) would not chain with that wait.
 constexpr ImageState kAcquired{VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE,
                                VK_IMAGE_LAYOUT_UNDEFINED};
-
-constexpr VkImageUsageFlags kGBufferImageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | raster::kGBufferUsage;
-
-ContextCreateInfo contextInfo(const offline::WindowDevice& wd, VkFormat format, uint32_t framesInFlight) {
-    const offline::HeadlessDevice& hd = wd.base;
-    ContextCreateInfo info = offline::borrowedContextInfo(hd);
-    // maxExtent only bounds record()'s extent (nothing is allocated for it), so the device's largest image
-    // means no window size ever needs a new Context.
-    uint32_t side = hd.device.limits.maxImageDimension2D;
-    info.maxExtent = {side, side};
-    info.outputFormat = format;
-    info.framesInFlight = framesInFlight;
-    info.pushDescriptors = hd.pushDescriptors;
-    return info;
-}
-
-InputImage gbufferImage(const core::Image& image) {
-    return {image.image,
-            image.view,
-            image.format,
-            kGBufferImageUsage,
-            imageStates::colorAttachmentWritten,
-            imageStates::fragmentShaderSampled};
-}
 
 bool sameExtent(VkExtent2D a, VkExtent2D b) {
     return a.width == b.width && a.height == b.height;
@@ -51,29 +28,28 @@ double msSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The title carries the frame time and the values the keys change, so they are in view while tuning.
-std::string windowTitle(const std::string& model, VkExtent2D extent, double msPerFrame,
-                        const Params& params) {
-    char timing[64] = "";
-    if (msPerFrame > 0) std::snprintf(timing, sizeof(timing), " - %.1f ms/frame", msPerFrame);
-    return "charcoal_viewer - " + model + " - " + std::to_string(extent.width) + "x" +
-           std::to_string(extent.height) + timing + " - " + paramsLine(params);
+void transition(const core::Device& d, VkCommandBuffer cmd, VkImage image, const ImageState& from,
+                const ImageState& to) {
+    VkImageMemoryBarrier2 barrier = core::imageBarrier(image, from, to);
+    core::pipelineBarrier(d, cmd, {&barrier, 1});
+}
+
+VkImageUsageFlags swapchainUsage(const Scene& scene, const FrameLoopOptions& options) {
+    return VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | scene.targetUsage() |
+           (options.drawingScreenshots || options.windowScreenshots ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
 }
 
 } // namespace
 
-FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, const raster::Mesh& mesh, bool screenshots)
-    : device_(device), d_(device.base.device), window_(window), screenshots_(screenshots),
-      usage_(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | (screenshots ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0)),
-      format_(chooseSurfaceFormat(d_, device.surface)),
-      context_(contextInfo(device, format_.format, kFramesInFlight)) {
+FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, Scene& scene, VkSurfaceFormatKHR format,
+                     FrameLoopOptions options)
+    : device_(device), d_(device.base.device), window_(window), scene_(scene), options_(std::move(options)),
+      format_(format), usage_(swapchainUsage(scene, options_)),
+      overlay_(device, window.handle(), format.format, kFramesInFlight), panel_(options_.presetPath),
+      panelVisible_(!options_.panelHidden) {
     try {
-        if (screenshots_)
-            checkSurfaceUsage(d_, device_.surface, VK_IMAGE_USAGE_TRANSFER_SRC_BIT, "TRANSFER_SRC",
-                              "--screenshot");
-        raster_ = raster::createRasterPass(d_);
-        mesh_ = raster::createMeshBuffers(d_, mesh);
-        bounds_ = {mesh.boundsCenter, mesh.boundsRadius};
+        checkSurfaceUsage(d_, device_.surface, usage_, "COLOR_ATTACHMENT, TRANSFER_SRC and TRANSFER_DST",
+                          "the viewer");
         for (Slot& slot : slots_) {
             VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
             poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT; // reset whole each frame
@@ -88,8 +64,7 @@ FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, const raster
             fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT; // the first wait finds no earlier frame
             CHARCOAL_VK_CHECK(d_.vk.vkCreateFence(d_.device, &fenceInfo, d_.allocator, &slot.done));
             VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-            CHARCOAL_VK_CHECK(
-                d_.vk.vkCreateSemaphore(d_.device, &semaphoreInfo, d_.allocator, &slot.acquired));
+            CHARCOAL_VK_CHECK(d_.vk.vkCreateSemaphore(d_.device, &semaphoreInfo, d_.allocator, &slot.acquired));
         }
     } catch (...) {
         release();
@@ -107,37 +82,48 @@ void FrameLoop::release() {
         if (slot.acquired) d_.vk.vkDestroySemaphore(d_.device, slot.acquired, d_.allocator);
         if (slot.done) d_.vk.vkDestroyFence(d_.device, slot.done, d_.allocator);
         if (slot.pool) d_.vk.vkDestroyCommandPool(d_.device, slot.pool, d_.allocator); // frees its buffer
-        destroyScreenshotBuffer(d_, slot.screenshot);
+        destroyScreenshotBuffer(d_, slot.drawing);
+        destroyScreenshotBuffer(d_, slot.window);
         slot = {};
     }
+    overlay_.detach();
     destroySwapchain(d_, swapchain_);
-    raster::destroyRasterTargets(d_, gbuffer_);
-    raster::destroyMeshBuffers(d_, mesh_);
-    raster::destroyRasterPass(d_, raster_);
 }
 
-FrameStats FrameLoop::run(ViewSettings& view, const FrameLoopOptions& options) {
+ControlResult FrameLoop::input(ViewSettings& view, const ViewSettings& initial, const PanelStats& stats) {
+    VkExtent2D framebuffer = window_.framebufferExtent();
+    float aspect = framebuffer.height ? float(framebuffer.width) / float(framebuffer.height) : 1.0f;
+    overlay_.pollInput();
+    if (options_.script) options_.script->inject(panel_);
+    overlay_.newFrame();
+    // What the panel is using is not the view's: a drag on a slider must not orbit the camera too.
+    InputEvents events = window_.takeEvents();
+    const ImGuiIO& io = ImGui::GetIO();
+    if (panelVisible_ && io.WantCaptureMouse) events.dragX = events.dragY = events.scroll = 0;
+    if (panelVisible_ && io.WantCaptureKeyboard) events.keys.clear();
+    ControlResult result = applyEvents(events, aspect, initial, view);
+    if (result.panelToggled) panelVisible_ = !panelVisible_;
+    if (panelVisible_) panel_.draw(view, scene_, swapchain_.swapchain ? swapchain_.extent : framebuffer, stats);
+    overlay_.endFrame();
+    return result;
+}
+
+FrameStats FrameLoop::run(ViewSettings& view) {
     const ViewSettings initial = view;
     FrameStats stats;
+    PanelStats rates;
     auto start = std::chrono::steady_clock::now();
-    auto titleStart = start;
-    uint32_t titleFrames = 0;
-    double msPerFrame = 0;
-    bool titleStale = true;
-    std::string name = std::filesystem::path(options.model).filename().string();
-    while (!window_.shouldClose() && !(options.frames && stats.frames >= *options.frames)) {
+    auto rateStart = start;
+    uint32_t rateFrames = 0;
+    while (!window_.shouldClose() && !(options_.frames && stats.frames >= *options_.frames)) {
         glfwPollEvents();
+        ControlResult input = this->input(view, initial, rates);
         VkExtent2D framebuffer = window_.framebufferExtent();
-        float aspect = framebuffer.height ? float(framebuffer.width) / float(framebuffer.height) : 1.0f;
-        ControlResult input = applyEvents(window_.takeEvents(), aspect, initial, view);
         if (input.paramsChanged) std::cout << paramsLine(view.params) << std::endl;
         if (input.helpRequested)
             std::cout << helpText() << "current: " << paramsLine(view.params) << "\n"
-                      << renderCommand(options.model, options.zUp, framebuffer.width, framebuffer.height,
-                                       view)
-                      << std::endl;
+                      << scene_.commandLine(view, framebuffer) << std::endl;
         if (input.quitRequested) break;
-        titleStale = titleStale || input.paramsChanged;
 
         if (framebuffer.width == 0 || framebuffer.height == 0) { // minimised: nothing to draw into
             glfwWaitEvents();
@@ -148,66 +134,72 @@ FrameStats FrameLoop::run(ViewSettings& view, const FrameLoopOptions& options) {
             glfwWaitEvents();
             continue;
         }
+        scene_.prepare(view, swapchain_.extent);
         if (!drawFrame(view)) continue;
 
         if (++stats.frames == 1) stats.firstFrameMs = msSince(start);
-        if (options.resizeAt && stats.frames == options.resizeAt->afterFrames)
-            window_.requestSize(options.resizeAt->size);
-        if (++titleFrames; msSince(titleStart) > 500) {
-            msPerFrame = msSince(titleStart) / titleFrames;
-            titleStart = std::chrono::steady_clock::now();
-            titleFrames = 0;
-            titleStale = true;
+        if (options_.resizeAt && stats.frames == options_.resizeAt->afterFrames)
+            window_.requestSize(options_.resizeAt->size);
+        if (++rateFrames; msSince(rateStart) > 500) {
+            rates.frameMs = msSince(rateStart) / rateFrames;
+            rates.fps = 1000.0 / rates.frameMs;
+            rateStart = std::chrono::steady_clock::now();
+            rateFrames = 0;
+            char title[96];
+            std::snprintf(title, sizeof title, " - %ux%u - %.1f ms/frame", swapchain_.extent.width,
+                          swapchain_.extent.height, rates.frameMs);
+            window_.setTitle("charcoal_viewer - " + scene_.description() + title);
         }
-        if (titleStale) {
-            window_.setTitle(windowTitle(name, swapchain_.extent, msPerFrame, view.params));
-            titleStale = false;
-        }
+        if (options_.script && options_.script->quitRequested()) break; // after the frame with its last input
     }
     CHARCOAL_VK_CHECK(d_.vk.vkDeviceWaitIdle(d_.device));
     stats.totalMs = msSince(start);
     return stats;
 }
 
-void FrameLoop::saveScreenshot(const std::filesystem::path& path) const {
-    if (!screenshots_ || !lastSubmittedSlot_)
+void FrameLoop::saveDrawing(const std::filesystem::path& path) const {
+    if (!options_.drawingScreenshots || !lastSubmittedSlot_)
         throw Error("no frame was presented: there is no screenshot to write");
-    writeScreenshot(d_, slots_[*lastSubmittedSlot_].screenshot, path);
+    writeScreenshot(d_, slots_[*lastSubmittedSlot_].drawing, path);
+}
+
+void FrameLoop::saveWindow(const std::filesystem::path& path) const {
+    if (!options_.windowScreenshots || !lastSubmittedSlot_)
+        throw Error("no frame was presented: there is no window screenshot to write");
+    writeScreenshot(d_, slots_[*lastSubmittedSlot_].window, path);
 }
 
 void FrameLoop::recreateSwapchain(VkExtent2D framebuffer) {
-    CHARCOAL_VK_CHECK(d_.vk.vkDeviceWaitIdle(d_.device)); // no frame may still use the images or the G-buffer
+    CHARCOAL_VK_CHECK(d_.vk.vkDeviceWaitIdle(d_.device)); // no frame may still use the images
     Swapchain next = createSwapchain(d_, device_.surface, format_, usage_, framebuffer, swapchain_.swapchain);
+    overlay_.detach();
     destroySwapchain(d_, swapchain_);
     swapchain_ = std::move(next);
     swapchainFor_ = framebuffer;
     swapchainStale_ = !swapchain_.swapchain;
-    if (swapchain_.swapchain && !sameExtent(gbuffer_.extent, swapchain_.extent)) {
-        raster::destroyRasterTargets(d_, gbuffer_);
-        gbuffer_ = raster::createRasterTargets(d_, swapchain_.extent);
-    }
+    if (swapchain_.swapchain) overlay_.attach(swapchain_);
 }
 
 bool FrameLoop::drawFrame(const ViewSettings& view) {
     uint32_t slotIndex = uint32_t(frameIndex_ % kFramesInFlight);
     Slot& slot = slots_[slotIndex];
     CHARCOAL_VK_CHECK(d_.vk.vkWaitForFences(d_.device, 1, &slot.done, VK_TRUE, UINT64_MAX));
+    scene_.completed(slotIndex);
     uint32_t imageIndex = 0;
     VkResult acquired = d_.vk.vkAcquireNextImageKHR(d_.device, swapchain_.swapchain, UINT64_MAX,
                                                     slot.acquired, VK_NULL_HANDLE, &imageIndex);
-    if (acquired ==
-        VK_ERROR_OUT_OF_DATE_KHR) { // nothing signalled: the fence and semaphore stay as they were
+    if (acquired == VK_ERROR_OUT_OF_DATE_KHR) { // nothing signalled: the fence and semaphore stay as they were
         swapchainStale_ = true;
         return false;
     }
     CHARCOAL_VK_CHECK(acquired); // VK_SUBOPTIMAL_KHR still delivers an image: draw it, recreate after
     CHARCOAL_VK_CHECK(d_.vk.vkResetFences(d_.device, 1, &slot.done));
     CHARCOAL_VK_CHECK(d_.vk.vkResetCommandPool(d_.device, slot.pool, 0));
-    recordFrame(slot, imageIndex, view);
+    recordFrame(slot, slotIndex, imageIndex, view);
 
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     wait.semaphore = slot.acquired;
-    wait.stageMask = kAcquired.stages; // also holds the G-buffer's colour writes: one submit keeps it simple
+    wait.stageMask = kAcquired.stages; // also holds the scene's first writes: one submit keeps it simple
     VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     signal.semaphore = swapchain_.rendered[imageIndex];
     // A signal, not a barrier: it must cover the final transition to PRESENT_SRC, whose barrier ends at
@@ -233,39 +225,38 @@ bool FrameLoop::drawFrame(const ViewSettings& view) {
     present.pSwapchains = &swapchain_.swapchain;
     present.pImageIndices = &imageIndex;
     VkResult presented = d_.vk.vkQueuePresentKHR(device_.base.queue, &present);
-    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR ||
-        acquired == VK_SUBOPTIMAL_KHR)
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
         swapchainStale_ = true;
     else
         CHARCOAL_VK_CHECK(presented);
     return true;
 }
 
-void FrameLoop::recordFrame(Slot& slot, uint32_t imageIndex, const ViewSettings& view) {
+void FrameLoop::recordFrame(Slot& slot, uint32_t slotIndex, uint32_t imageIndex, const ViewSettings& view) {
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     CHARCOAL_VK_CHECK(d_.vk.vkBeginCommandBuffer(slot.cmd, &begin));
 
-    VkExtent2D extent = swapchain_.extent;
-    raster::Camera camera = raster::frameCamera(bounds_.center, bounds_.radius, view.camera,
-                                                  float(extent.width) / float(extent.height));
-    const Vec3& light = view.params.light;
-    raster::recordRasterPass(d_, slot.cmd, raster_, mesh_, gbuffer_, camera.projection * camera.view,
-                              glm::vec3(light.x, light.y, light.z));
-
-    FrameInfo frame;
-    frame.commandBuffer = slot.cmd;
-    frame.gbuffer.images[0] = gbufferImage(gbuffer_.normalCoverage);
-    frame.gbuffer.images[1] = gbufferImage(gbuffer_.intensityUv);
-    VkImage image = swapchain_.images[imageIndex];
-    frame.output = {image, swapchain_.views[imageIndex], swapchain_.format, usage_, kAcquired,
-                    screenshots_ ? imageStates::copySource : imageStates::present};
-    frame.extent = extent;
-    frame.frameIndex = uint32_t(frameIndex_);
-    frame.params = view.params;
-    context_.record(frame);
-    if (screenshots_) recordScreenshotCopy(d_, slot.cmd, image, format_.format, extent, slot.screenshot);
-
+    const VkExtent2D extent = swapchain_.extent;
+    const VkImage image = swapchain_.images[imageIndex];
+    FrameTarget target{image, swapchain_.views[imageIndex], swapchain_.format, usage_, extent, kAcquired, frameIndex_};
+    ImageState state = scene_.record(slot.cmd, slotIndex, target, view);
+    if (options_.drawingScreenshots) { // before the panel: a screenshot of the drawing never holds it
+        DrawingRect drawing = scene_.drawing(extent);
+        transition(d_, slot.cmd, image, state, imageStates::copySource);
+        recordScreenshotCopy(d_, slot.cmd, image, format_.format, drawing.offset, drawing.extent, kOverlayTarget,
+                             slot.drawing);
+    } else {
+        transition(d_, slot.cmd, image, state, kOverlayTarget);
+    }
+    overlay_.record(slot.cmd, imageIndex, extent);
+    if (options_.windowScreenshots) {
+        transition(d_, slot.cmd, image, kOverlayTarget, imageStates::copySource);
+        recordScreenshotCopy(d_, slot.cmd, image, format_.format, {0, 0}, extent, imageStates::present,
+                             slot.window);
+    } else {
+        transition(d_, slot.cmd, image, kOverlayTarget, imageStates::present);
+    }
     CHARCOAL_VK_CHECK(d_.vk.vkEndCommandBuffer(slot.cmd));
 }
 

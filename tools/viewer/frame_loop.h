@@ -1,20 +1,20 @@
-// tools/viewer/frame_loop.h — the viewer's frames: G-buffer raster pass, charcoal pass into the
-// swapchain image, present; two frames in flight.
+// tools/viewer/frame_loop.h — the viewer's frames: the scene's drawing (scene.h) into the swapchain image,
+// the panel over it (panel.h through imgui_overlay.h), present; two frames in flight.
 //
-// Per frame: wait for the frame slot's fence, acquire an image, record the raster pass into the G-buffer
-// and charcoal::Context::record with the swapchain image as output, submit (waiting for the acquire,
-// signalling the image's semaphore), present. One G-buffer serves both slots: the raster pass's first
-// barrier orders the previous frame's sampling before its writes on the one queue. Resizes recreate the
-// swapchain and the G-buffer, never the Context (its maxExtent is the device's largest image); a 0x0
-// (minimised) window blocks in glfwWaitEvents until it has pixels again.
+// Per frame: the window's input goes to the panel first (a script may stand in for it, script.h) and to
+// the keys and mouse only where the panel does not want it; wait for the frame slot's fence, acquire an
+// image, record the scene, [copy the drawing for --screenshot], the panel, [copy the window for
+// --window-screenshot], submit (waiting for the acquire, signalling the image's semaphore), present. The
+// drawing is copied before the panel is drawn, so the panel never changes a screenshot of it. Resizes
+// recreate the swapchain; a 0x0 (minimised) window blocks in glfwWaitEvents until it has pixels again.
 #pragma once
 
-#include "charcoal/charcoal.h"
-#include "controls.h"
+#include "imgui_overlay.h"
 #include "offline/device/window_device.h"
-#include "offline/raster/mesh.h"
-#include "offline/raster/raster_pass.h"
+#include "panel.h"
+#include "scene.h"
 #include "screenshot.h"
+#include "script.h"
 #include "swapchain.h"
 #include "window.h"
 
@@ -32,10 +32,13 @@ struct ResizeRequest {
 };
 
 struct FrameLoopOptions {
-    std::string model; // shown by H in the `charcoal render` command line
-    bool zUp = false;
     std::optional<uint32_t> frames; // stop after this many presented frames
     std::optional<ResizeRequest> resizeAt;
+    std::optional<InputScript> script;
+    bool panelHidden = false;
+    std::string presetPath = "charcoal-preset.json";
+    bool drawingScreenshots = false; // --screenshot: keep a copy of each frame's drawing
+    bool windowScreenshots = false;  // --window-screenshot: and of the window as presented
 };
 
 struct FrameStats {
@@ -46,18 +49,19 @@ struct FrameStats {
 
 class FrameLoop {
 public:
-    // Throws Error when the surface offers no usable format, or lacks TRANSFER_SRC while a screenshot is
-    // wanted.
-    FrameLoop(offline::WindowDevice& device, Window& window, const raster::Mesh& mesh, bool screenshots);
+    // Throws Error when the surface lacks a usage the scene or a screenshot needs.
+    FrameLoop(offline::WindowDevice& device, Window& window, Scene& scene, VkSurfaceFormatKHR format,
+              FrameLoopOptions options);
     ~FrameLoop();
     FrameLoop(const FrameLoop&) = delete;
     FrameLoop& operator=(const FrameLoop&) = delete;
 
-    // Until the window closes, Esc or Q, or options.frames frames. Prints Params when they change.
-    FrameStats run(ViewSettings& view, const FrameLoopOptions& options);
+    // Until the window closes, Esc or Q, the script's quit, or options.frames frames.
+    FrameStats run(ViewSettings& view);
 
-    // Writes the last presented image as a PNG (the GPU is idle after run()). Needs `screenshots`.
-    void saveScreenshot(const std::filesystem::path& path) const;
+    // The last presented frame's drawing, or the whole window with the panel (the GPU is idle after run()).
+    void saveDrawing(const std::filesystem::path& path) const;
+    void saveWindow(const std::filesystem::path& path) const;
 
 private:
     static constexpr uint32_t kFramesInFlight = 2;
@@ -66,32 +70,33 @@ private:
         VkCommandBuffer cmd = VK_NULL_HANDLE;
         VkFence done = VK_NULL_HANDLE;         // signalled: the GPU finished this slot's last frame
         VkSemaphore acquired = VK_NULL_HANDLE; // the acquired image is ready to be written
-        ScreenshotBuffer screenshot;
+        ScreenshotBuffer drawing, window;
     };
 
     offline::WindowDevice& device_;
     const core::Device& d_;
     Window& window_;
-    bool screenshots_;
-    VkImageUsageFlags usage_; // of the swapchain images: colour attachment, and copy source for screenshots
+    Scene& scene_;
+    FrameLoopOptions options_;
     VkSurfaceFormatKHR format_;
-    Context context_;
+    VkImageUsageFlags usage_; // of the swapchain images
+    ImguiOverlay overlay_;
+    Panel panel_;
+    bool panelVisible_;
     Swapchain swapchain_;
     VkExtent2D swapchainFor_{0, 0}; // the framebuffer size the swapchain was made for
     bool swapchainStale_ = true;
-    raster::RasterTargets gbuffer_;
-    raster::RasterPass raster_;
-    raster::MeshBuffers mesh_;
-    raster::BoundingSphere bounds_;
     std::array<Slot, kFramesInFlight> slots_{};
     uint64_t frameIndex_ = 0;
     std::optional<uint32_t> lastSubmittedSlot_;
 
     void release();
+    // The window's input since the last frame: to the panel (or the script) first, then the keys.
+    ControlResult input(ViewSettings& view, const ViewSettings& initial, const PanelStats& stats);
     void recreateSwapchain(VkExtent2D framebuffer);
     // False when the swapchain went out of date before anything was submitted.
     bool drawFrame(const ViewSettings& view);
-    void recordFrame(Slot& slot, uint32_t imageIndex, const ViewSettings& view);
+    void recordFrame(Slot& slot, uint32_t slotIndex, uint32_t imageIndex, const ViewSettings& view);
 };
 
 } // namespace charcoal::viewer

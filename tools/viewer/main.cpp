@@ -1,8 +1,12 @@
-// charcoal_viewer MODEL: look at a model as a charcoal drawing and tune the parameters live.
+// charcoal_viewer [MODEL|EXR]: a mesh or EXR G-buffers as a charcoal drawing in a window, with a panel to
+// tune every parameter live.
 //
 // main() only parses the command line and wires the pieces: window.h (GLFW, input events),
-// offline/device/window_device.h (the device that presents), frame_loop.h (the frames), controls.h (what the keys do).
+// offline/device/window_device.h (the device that presents), mesh_scene.h or exr_scene.h (what is drawn),
+// frame_loop.h (the frames), panel.h (the panel), script.h (scripted input), controls.h (the keys).
+#include "exr_scene.h"
 #include "frame_loop.h"
+#include "mesh_scene.h"
 #include "tools/charcoal/camera_options.h"
 #include "tools/charcoal/cli_common.h"
 #include "tools/charcoal/param_options.h"
@@ -10,11 +14,14 @@
 #include "window.h"
 
 #include "offline/device/window_device.h"
+#include "offline/io/exr_channels.h"
 #include "offline/raster/mesh.h"
-#include "offline/io/atomic_file.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,15 +31,19 @@ namespace charcoal::viewer {
 namespace {
 
 constexpr const char* kDefaultModel = "/usr/share/glmark2/models/bunny.obj";
+constexpr VkExtent2D kSmallestExrWindow{1024, 768}; // room for the panel beside a small frame
 
 struct ViewerOptions {
-    std::string model = kDefaultModel;
+    std::string input = kDefaultModel;
     tools::CameraOptions camera;
     tools::ParamOptions params;
     tools::DeviceOptions device;
     std::optional<uint32_t> frames;
-    std::string screenshot;
+    std::optional<int> frame;
+    std::string screenshot, windowScreenshot, script;
+    bool hidePanel = false;
     std::vector<std::string> resizeAt; // N WxH
+    CLI::App* app = nullptr;
 };
 
 std::optional<ResizeRequest> parseResizeAt(const std::vector<std::string>& values) {
@@ -45,21 +56,53 @@ std::optional<ResizeRequest> parseResizeAt(const std::vector<std::string>& value
     return ResizeRequest{uint32_t(std::stoul(frames)), tools::parseSize("resize-at", values.at(1))};
 }
 
+bool isExrInput(const std::string& input) {
+    std::string extension = std::filesystem::path(input).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return extension == ".exr";
+}
+
+// An EXR's frame at 1:1 with room for the panel, unless --size says otherwise.
+VkExtent2D exrWindowSize(const std::string& input) {
+    frames::FramePattern pattern(input);
+    std::filesystem::path first = input;
+    if (pattern.hasPlaceholder()) {
+        std::vector<int> found = frames::findFrames(pattern);
+        if (found.empty()) throw Error("no file matches the input pattern '" + input + "'");
+        first = pattern.path(found.front());
+    }
+    io::ExrFile file(first, 1);
+    return {std::max(uint32_t(file.width()), kSmallestExrWindow.width),
+            std::max(uint32_t(file.height()), kSmallestExrWindow.height)};
+}
+
 int runViewer(const ViewerOptions& options) {
     // What needs no display or GPU is checked first, so a typo costs nothing.
+    const bool exr = isExrInput(options.input);
     VkExtent2D size = tools::parseSize("size", options.camera.size);
     std::optional<ResizeRequest> resizeAt = parseResizeAt(options.resizeAt);
-    if (options.frames && *options.frames == 0)
-        throw tools::UsageError("--frames 0: give at least one frame");
-    const Params params = tools::resolveParams(options.params).params;
-    if (!options.screenshot.empty()) io::checkOutputWritable(options.screenshot);
+    if (options.frames && *options.frames == 0) throw tools::UsageError("--frames 0: give at least one frame");
+    if (options.frame && !exr) throw tools::UsageError("--frame picks a frame of an EXR sequence");
+    const tools::ResolvedParams params = tools::resolveParams(options.params);
+    for (const std::string& output : {options.screenshot, options.windowScreenshot})
+        if (!output.empty()) tools::prepareOutputDirectory(output);
+    FrameLoopOptions loopOptions;
+    loopOptions.frames = options.frames;
+    loopOptions.resizeAt = resizeAt;
+    if (!options.script.empty()) loopOptions.script = InputScript::load(options.script);
+    loopOptions.panelHidden = options.hidePanel;
+    loopOptions.drawingScreenshots = !options.screenshot.empty();
+    loopOptions.windowScreenshots = !options.windowScreenshot.empty();
+    if (exr && options.app->get_option("--size")->count() == 0) size = exrWindowSize(options.input);
 
     PFN_vkGetInstanceProcAddr loader = offline::loadVulkanLoader();
     GlfwSession glfw(loader); // before the model: no display is the likelier failure, and it is instant
-    raster::Mesh mesh = raster::loadMesh(options.model, tools::upAxis(options.camera));
+    std::optional<raster::Mesh> mesh;
+    if (!exr) mesh = raster::loadMesh(options.input, tools::upAxis(options.camera));
 
     WindowState state;
-    Window window(size, "charcoal_viewer - " + options.model, state);
+    Window window(size, "charcoal_viewer - " + options.input, state);
     offline::HeadlessDeviceOptions deviceOptions;
     deviceOptions.validation = options.device.validate;
     deviceOptions.deviceIndex = options.device.index;
@@ -72,16 +115,25 @@ int runViewer(const ViewerOptions& options) {
     } guard{device};
     std::string deviceName = device.base.info.name;
 
-    ViewSettings view{options.camera.camera, params};
-    FrameLoopOptions loopOptions{options.model, options.camera.up == "z", options.frames, resizeAt};
+    ViewSettings view{options.camera.camera, params.params};
     FrameStats stats;
     {
-        FrameLoop loop(device, window, mesh, !options.screenshot.empty());
-        if (!options.frames)
-            std::cout << "charcoal_viewer on " << deviceName << ": press H for help\n"
+        const VkSurfaceFormatKHR format = chooseSurfaceFormat(device.base.device, device.surface);
+        std::unique_ptr<Scene> scene;
+        if (exr) {
+            auto files = std::make_unique<ExrScene>(device, options.input, options.frame, params.lightGiven, format.format);
+            view.frame = files->startIndex();
+            scene = std::move(files);
+        } else {
+            scene = std::make_unique<MeshScene>(device, *mesh, options.input, options.camera.up == "z", format.format);
+        }
+        FrameLoop loop(device, window, *scene, format, std::move(loopOptions));
+        if (!options.frames && options.script.empty())
+            std::cout << "charcoal_viewer on " << deviceName << ": F1 shows or hides the panel, H prints the keys\n"
                       << paramsLine(view.params) << std::endl;
-        stats = loop.run(view, loopOptions);
-        if (!options.screenshot.empty()) loop.saveScreenshot(options.screenshot);
+        stats = loop.run(view);
+        if (!options.screenshot.empty()) loop.saveDrawing(options.screenshot);
+        if (!options.windowScreenshot.empty()) loop.saveWindow(options.windowScreenshot);
     }
     // Torn down before the verdict, so messages about destruction (leaks, in-use objects) count too.
     offline::destroyWindowDevice(device);
@@ -92,7 +144,8 @@ int runViewer(const ViewerOptions& options) {
             "presented %u frames on %s: first %.1f ms (texture upload), then %.1f ms/frame; total %.1f ms\n",
             stats.frames, deviceName.c_str(), stats.firstFrameMs, steady, stats.totalMs);
     }
-    if (!options.screenshot.empty()) std::printf("wrote %s\n", options.screenshot.c_str());
+    for (const std::string& output : {options.screenshot, options.windowScreenshot})
+        if (!output.empty()) std::printf("wrote %s\n", output.c_str());
     return tools::kExitOk;
 }
 
@@ -103,31 +156,46 @@ int runViewer(const ViewerOptions& options) {
 int main(int argc, char** argv) {
     using namespace charcoal;
     viewer::ViewerOptions options;
-    CLI::App app("charcoal_viewer: a model as a charcoal drawing in a window, parameters tuned live "
-                 "(press H in the window for the keys)",
+    CLI::App app("charcoal_viewer: a mesh or EXR G-buffers as a charcoal drawing in a window, every parameter "
+                 "tuned live in a panel (F1 hides it; H prints the keys)",
                  "charcoal_viewer");
-    app.add_option("model", options.model,
-                   std::string("mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads) [default ") +
+    options.app = &app;
+    app.add_option("input", options.input,
+                   std::string("a mesh (anything assimp reads), or an EXR G-buffer or frame pattern "
+                               "('shot.####.exr', drawn as 'charcoal composite' draws it) [default ") +
                        viewer::kDefaultModel + "]")
-        ->option_text("MODEL");
+        ->option_text("MODEL|EXR");
     tools::addCameraOptions(app, options.camera);
+    app.get_option("--size")->description(
+        "window size [default 1024x768; for an EXR its frame's size, at least 1024x768]");
     tools::addParamOptions(app, options.params);
     tools::addDeviceOptions(app, options.device);
-    app.add_option("--frames", options.frames, "present this many frames, then exit (scripts, tests)")
+    app.add_option("--frame", options.frame, "the frame of an EXR sequence shown first [default: the first found]")
         ->option_text("N");
+    app.add_flag("--hide-panel", options.hidePanel, "start with the panel hidden (F1 shows it)");
+    const char* scripting = "Scripts and tests";
+    app.add_option("--frames", options.frames, "present this many frames, then exit")->option_text("N")->group(scripting);
     app.add_option("--screenshot", options.screenshot,
-                   "on exit, write the last presented frame, read back from the swapchain image, to this PNG")
-        ->option_text("FILE");
+                   "on exit, write the last frame's drawing (copied before the panel is drawn) to this PNG")
+        ->option_text("FILE")
+        ->group(scripting);
+    app.add_option("--window-screenshot", options.windowScreenshot,
+                   "on exit, write the last frame as presented, panel included, to this PNG")
+        ->option_text("FILE")
+        ->group(scripting);
+    app.add_option("--script", options.script,
+                   "play this panel input, one event per frame: set LABEL VALUE, choose LABEL ITEM, click LABEL, "
+                   "wait N, quit (docs/viewer.md)")
+        ->option_text("FILE")
+        ->group(scripting);
     app.add_option("--resize-at", options.resizeAt,
                    "after N presented frames, resize the window to WxH (tests swapchain recreation)")
         ->expected(2)
         ->option_text("N WxH")
-        ->group("Testing");
-    app.footer(
-        viewer::helpText() + // the keys, from the table the window uses (docs/viewer.md)
-        "\nExit status: 0 success; 1 no display, bad input or a Vulkan error (or a validation message with "
-        "--validate); 2 no Vulkan driver or no device that can present; 64 usage error.\n"
-        "Without a display: xvfb-run -a charcoal_viewer MODEL --frames 10 --screenshot shot.png\n");
+        ->group(scripting);
+    app.footer(viewer::helpText() + // the keys, from the table the window uses (docs/viewer.md)
+               "\n" + tools::exitStatusHelp() + "  (1 also: no display, or a validation message with --validate)\n" +
+               "Without a display: xvfb-run -a charcoal_viewer MODEL --frames 10 --screenshot shot.png\n");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

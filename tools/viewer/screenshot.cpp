@@ -12,7 +12,8 @@
 namespace charcoal::viewer {
 
 void recordScreenshotCopy(const core::Device& device, VkCommandBuffer cmd, VkImage image, VkFormat format,
-                          VkExtent2D extent, ScreenshotBuffer& target) {
+                          VkOffset2D offset, VkExtent2D extent, const ImageState& after,
+                          ScreenshotBuffer& target) {
     if (target.extent.width != extent.width || target.extent.height != extent.height) {
         core::destroyBuffer(device, target.buffer);
         target.buffer = core::createBuffer(device, VkDeviceSize(extent.width) * extent.height * 4,
@@ -22,15 +23,15 @@ void recordScreenshotCopy(const core::Device& device, VkCommandBuffer cmd, VkIma
     target.format = format;
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageOffset = {offset.x, offset.y, 0};
     region.imageExtent = {extent.width, extent.height, 1};
     device.vk.vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target.buffer.buffer,
                                      1, &region);
-    VkImageMemoryBarrier2 toPresent =
-        core::imageBarrier(image, imageStates::copySource, imageStates::present);
+    VkImageMemoryBarrier2 onwards = core::imageBarrier(image, imageStates::copySource, after);
     VkBufferMemoryBarrier2 toHost = core::bufferBarrier(
         target.buffer.buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    core::pipelineBarrier(device, cmd, {&toPresent, 1}, {&toHost, 1});
+    core::pipelineBarrier(device, cmd, {&onwards, 1}, {&toHost, 1});
 }
 
 void writeScreenshot(const core::Device& device, const ScreenshotBuffer& source,

@@ -1,10 +1,11 @@
-// tools/viewer/screenshot.h — --screenshot: copies of the swapchain images as they are presented.
+// tools/viewer/screenshot.h — --screenshot and --window-screenshot: copies of the swapchain images.
 //
-// Each frame in flight has its own buffer, so a copy never races the frame before it; the frame loop
-// writes the one of the last frame it submitted once the GPU is idle. The copy sits between the pass and
-// presentation: the pass leaves the image as a copy source, the copy reads it, one barrier hands it on.
+// Each frame in flight has its own buffers, so a copy never races the frame before it; the frame loop
+// writes the ones of the last frame it submitted once the GPU is idle. The drawing is copied between the
+// scene and the panel (so the panel never reaches it), the window as presented after the panel.
 #pragma once
 
+#include "charcoal/sync.h"
 #include "core/resources.h"
 
 #include <filesystem>
@@ -17,11 +18,12 @@ struct ScreenshotBuffer {
     VkFormat format = VK_FORMAT_UNDEFINED; // one of the 8-bit formats chooseSurfaceFormat picks
 };
 
-// Records the copy of `image` (in imageStates::copySource) into `target` and the image's transition to
-// imageStates::present. Reallocates `target` when the size changed: the GPU must be done with it (the
+// Records the copy of `region` of `image` (in imageStates::copySource) into `target` and the image's
+// transition to `after`. Reallocates `target` when the size changed: the GPU must be done with it (the
 // frame's fence was waited for).
 void recordScreenshotCopy(const core::Device& device, VkCommandBuffer cmd, VkImage image, VkFormat format,
-                          VkExtent2D extent, ScreenshotBuffer& target);
+                          VkOffset2D offset, VkExtent2D extent, const ImageState& after,
+                          ScreenshotBuffer& target);
 
 // Writes the copied pixels as an RGBA PNG, atomically. The GPU must have finished the copy.
 void writeScreenshot(const core::Device& device, const ScreenshotBuffer& source,

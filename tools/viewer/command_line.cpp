@@ -1,0 +1,52 @@
+#include "command_line.h"
+
+#include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/param_options.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+
+namespace charcoal::viewer {
+
+std::string shellQuoted(const std::string& text) {
+    bool safe = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./-+:=,@%", c);
+    });
+    if (safe) return text;
+    std::string quoted = "'";
+    for (char c : text)
+        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+std::string renderCommand(const std::string& model, bool zUp, unsigned width, unsigned height,
+                          const ViewSettings& view) {
+    using tools::shortestDecimal;
+    const raster::CameraSettings defaultsCamera{};
+    std::string command = "charcoal render " + shellQuoted(model) + " -o charcoal.png --size " +
+                          std::to_string(width) + "x" + std::to_string(height);
+    if (zUp) command += " --up z";
+    command += " --yaw " + shortestDecimal(view.camera.yawDegrees) + " --pitch " +
+               shortestDecimal(view.camera.pitchDegrees);
+    if (view.camera.distance > 0) command += " --distance " + shortestDecimal(view.camera.distance);
+    if (view.camera.fovYDegrees != defaultsCamera.fovYDegrees)
+        command += " --fov " + shortestDecimal(view.camera.fovYDegrees);
+    if (std::string flags = tools::paramFlags(view.params); !flags.empty()) command += " " + flags;
+    return command;
+}
+
+std::string compositeCommand(const std::string& input, std::optional<int> frame, const Params& params,
+                             const Vec3& fileLight) {
+    std::string command = "charcoal composite " + shellQuoted(input);
+    if (frame) command += " --frames " + std::to_string(*frame) + " -o " + shellQuoted("charcoal.####.png");
+    else command += " -o charcoal.png";
+    // The light is the file's unless it was moved: compared with the file's, not with Params{}'s.
+    if (params.light != fileLight)
+        for (const ParamField& field : paramFields())
+            if (std::string(field.name) == "light") command += " " + tools::paramFlag(params, field);
+    if (std::string flags = tools::paramFlags(params, {"light"}); !flags.empty()) command += " " + flags;
+    return command;
+}
+
+} // namespace charcoal::viewer

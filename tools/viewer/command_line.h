@@ -1,0 +1,26 @@
+// tools/viewer/command_line.h — the command that draws offline what the viewer shows: `charcoal render` for a
+// mesh, `charcoal composite` for EXR files. The parameter flags come from tools::paramFlags (the Params tables),
+// numbers in their shortest exact form, so the command reproduces the drawing bit for bit.
+#pragma once
+
+#include "controls.h"
+
+#include <optional>
+#include <string>
+
+namespace charcoal::viewer {
+
+// Single quotes unless the text is plainly safe for a POSIX shell.
+std::string shellQuoted(const std::string& text);
+
+// The current view of `model` at `width` x `height`: camera and every Params field that differs from its
+// default.
+std::string renderCommand(const std::string& model, bool zUp, unsigned width, unsigned height,
+                          const ViewSettings& view);
+
+// The EXR `input` (a file, or a pattern with `frame` its shown frame) drawn with `params`; --light only when
+// it is not `fileLight`, the light the file itself gives.
+std::string compositeCommand(const std::string& input, std::optional<int> frame, const Params& params,
+                             const Vec3& fileLight);
+
+} // namespace charcoal::viewer

@@ -1,0 +1,136 @@
+#include "exr_scene.h"
+
+#include "command_line.h"
+#include "core/barriers.h"
+#include "core/transfer.h"
+#include "core/vk_check.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+namespace charcoal::viewer {
+
+namespace {
+
+// The ground around a frame smaller than the window: a neutral mid grey, not mistaken for paper.
+constexpr uint8_t kGround[4] = {64, 64, 64, 255};
+
+frames::CompositeSettings viewerSettings() {
+    frames::CompositeSettings settings; // as `charcoal composite` with no flags
+    settings.format = frames::OutputFormat::Png8;
+    settings.threads = std::max(1, int(std::thread::hardware_concurrency()));
+    return settings;
+}
+
+} // namespace
+
+ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::optional<int> startFrame,
+                   bool lightGiven, VkFormat swapchainFormat)
+    : device_(device), d_(device.base.device), input_(std::move(input)), pattern_(input_), lightGiven_(lightGiven),
+      bgra_(swapchainFormat == VK_FORMAT_B8G8R8A8_SRGB || swapchainFormat == VK_FORMAT_B8G8R8A8_UNORM),
+      settings_(viewerSettings()), renderer_(device.base, settings_.format) {
+    if (pattern_.hasPlaceholder()) {
+        frames_ = frames::findFrames(pattern_);
+        if (frames_.empty()) throw Error("no file matches the input pattern '" + input_ + "'");
+        if (startFrame) {
+            auto at = std::find(frames_.begin(), frames_.end(), *startFrame);
+            if (at == frames_.end())
+                throw Error("--frame " + std::to_string(*startFrame) + ": '" + pattern_.path(*startFrame).string() +
+                            "' is not among the frames found on disk");
+            startIndex_ = size_t(at - frames_.begin());
+        }
+    } else if (startFrame) {
+        throw Error("--frame given but '" + input_ + "' is one file, not a frame pattern");
+    }
+    mapping_ = frames::checkInput(framePath(startIndex_), settings_); // the roles, before any window work
+}
+
+ExrScene::~ExrScene() {
+    d_.vk.vkDeviceWaitIdle(d_.device); // a frame in flight may still copy from the staging buffer
+    core::destroyBuffer(d_, staging_);
+}
+
+std::filesystem::path ExrScene::framePath(size_t index) const {
+    return frames_.empty() ? std::filesystem::path(input_) : pattern_.path(frames_.at(index));
+}
+
+void ExrScene::decode(size_t index, ViewSettings& view) {
+    frame_ = frames::decodeFrame(framePath(index), settings_);
+    const Vec3 previousFileLight = fileLight_;
+    fileLight_ = frame_->gbuffer.light; // settings_ name no light: this is the file's own
+    const render::HostGBuffer& g = frame_->gbuffer.gbuffer;
+    frameExtent_ = {g.width, g.height};
+    // The light follows the files unless it was given or moved: then it stays where it was put.
+    if (decoded_ ? view.params.light == previousFileLight : !lightGiven_) view.params.light = fileLight_;
+    decoded_ = index;
+    drawnParams_.reset();
+}
+
+DrawingRect ExrScene::drawing(VkExtent2D window) const {
+    // Centred; a frame larger than the window shows its middle.
+    auto place = [](uint32_t frame, uint32_t room) { return room >= frame ? int32_t((room - frame) / 2) : 0; };
+    return {{place(frameExtent_.width, window.width), place(frameExtent_.height, window.height)},
+            {std::min(frameExtent_.width, window.width), std::min(frameExtent_.height, window.height)}};
+}
+
+void ExrScene::redraw(const ViewSettings& view, VkExtent2D extent) {
+    auto start = std::chrono::steady_clock::now();
+    frame_->gbuffer.light = view.params.light; // what FrameRenderer lights the frame with
+    frames::RenderedFrame drawn = renderer_.render(*frame_, view.params);
+    passMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+
+    // Frames in flight may still be copying the old pixels: the staging buffer is rewritten only once idle.
+    CHARCOAL_VK_CHECK(d_.vk.vkDeviceWaitIdle(d_.device));
+    const VkDeviceSize bytes = VkDeviceSize(extent.width) * extent.height * 4;
+    if (staging_.size < bytes) {
+        core::destroyBuffer(d_, staging_);
+        staging_ = core::createBuffer(d_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, core::MemoryUse::Upload);
+    }
+    auto* window = static_cast<uint8_t*>(staging_.mapped);
+    for (VkDeviceSize i = 0; i < bytes; i += 4)
+        std::memcpy(window + i, kGround, 4);
+    const DrawingRect rect = drawing(extent);
+    const uint32_t cropX = (drawn.image.width - rect.extent.width) / 2, cropY = (drawn.image.height - rect.extent.height) / 2;
+    for (uint32_t y = 0; y < rect.extent.height; ++y) {
+        const uint8_t* from = &drawn.image.rgba8[(size_t(y + cropY) * drawn.image.width + cropX) * 4];
+        uint8_t* to = window + (size_t(y + uint32_t(rect.offset.y)) * extent.width + uint32_t(rect.offset.x)) * 4;
+        std::memcpy(to, from, size_t(rect.extent.width) * 4);
+        for (uint32_t x = 0; bgra_ && x < rect.extent.width; ++x)
+            std::swap(to[x * 4], to[x * 4 + 2]);
+    }
+    core::flushBuffer(d_, staging_);
+    drawnParams_ = view.params;
+    drawnExtent_ = extent;
+}
+
+void ExrScene::prepare(ViewSettings& view, VkExtent2D extent) {
+    const size_t count = std::max<size_t>(frames_.size(), 1);
+    view.frame = std::min(view.frame, count - 1);
+    if (decoded_ != view.frame) decode(view.frame, view);
+    if (!drawnParams_ || !(*drawnParams_ == view.params) || drawnExtent_.width != extent.width ||
+        drawnExtent_.height != extent.height)
+        redraw(view, extent);
+}
+
+ImageState ExrScene::record(VkCommandBuffer cmd, uint32_t, const FrameTarget& target, const ViewSettings&) {
+    VkImageMemoryBarrier2 toCopy = core::imageBarrier(target.image, target.acquired, imageStates::copyDestination);
+    core::pipelineBarrier(d_, cmd, {&toCopy, 1});
+    core::copyBufferToImage(d_, cmd, staging_.buffer, 0, target.image, target.extent);
+    return imageStates::copyDestination;
+}
+
+std::string ExrScene::description() const {
+    std::string shown = framePath(decoded_.value_or(startIndex_)).filename().string();
+    return shown + ", " + std::to_string(frameExtent_.width) + "x" + std::to_string(frameExtent_.height) + ", " +
+           mapping_;
+}
+
+std::string ExrScene::commandLine(const ViewSettings& view, VkExtent2D) const {
+    std::optional<int> frame;
+    if (!frames_.empty()) frame = frames_.at(std::min(view.frame, frames_.size() - 1));
+    return compositeCommand(input_, frame, view.params, fileLight_);
+}
+
+} // namespace charcoal::viewer

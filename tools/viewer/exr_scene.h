@@ -1,0 +1,72 @@
+// tools/viewer/exr_scene.h — EXR G-buffers, one file or a frame sequence to scrub, drawn exactly as
+// `charcoal composite` draws them: frames::decodeFrame, then frames::FrameRenderer (render::OfflineRenderer
+// and the charcoal::Context) on the window's device, into host memory. The drawing is redrawn only when the
+// frame, the parameters or the window size change, and copied each frame, at 1:1 and centred, into the
+// swapchain image (cropped when larger, on a grey ground when smaller). So the viewer's pixels are the
+// composite's bytes, whatever the window.
+#pragma once
+
+#include "core/resources.h"
+#include "offline/device/window_device.h"
+#include "offline/frames/compositor.h"
+#include "offline/frames/frame_sequence.h"
+#include "scene.h"
+
+#include <optional>
+
+namespace charcoal::viewer {
+
+class ExrScene : public Scene {
+public:
+    // `input` is a file or a frame pattern (its frames are the ones found on disk); `startFrame` picks the
+    // first frame shown. `lightGiven`: view.params.light was set on the command line (--light, a preset);
+    // otherwise it follows each file's own light. Throws Error naming the file or the pattern.
+    ExrScene(offline::WindowDevice& device, std::string input, std::optional<int> startFrame, bool lightGiven,
+             VkFormat swapchainFormat);
+    ~ExrScene() override;
+    ExrScene(const ExrScene&) = delete;
+    ExrScene& operator=(const ExrScene&) = delete;
+
+    // The index into frames() of the start frame (0 for a single file).
+    size_t startIndex() const { return startIndex_; }
+
+    void prepare(ViewSettings& view, VkExtent2D extent) override;
+    ImageState record(VkCommandBuffer cmd, uint32_t slot, const FrameTarget& target,
+                      const ViewSettings& view) override;
+    void completed(uint32_t) override {}
+    VkImageUsageFlags targetUsage() const override { return VK_IMAGE_USAGE_TRANSFER_DST_BIT; }
+    DrawingRect drawing(VkExtent2D window) const override;
+    double passMs() const override { return passMs_; }
+    const char* passMsMeaning() const override {
+        return "the last redraw: upload, charcoal pass and readback, as composite runs it";
+    }
+    std::string description() const override;
+    const std::vector<int>& frames() const override { return frames_; }
+    std::string commandLine(const ViewSettings& view, VkExtent2D window) const override;
+
+private:
+    offline::WindowDevice& device_;
+    const core::Device& d_;
+    std::string input_;
+    frames::FramePattern pattern_;
+    std::vector<int> frames_; // of a pattern; empty for one file
+    size_t startIndex_ = 0;
+    bool lightGiven_;
+    bool bgra_; // the swapchain stores blue first: the drawing's RGBA is swizzled once on the host
+    frames::CompositeSettings settings_;
+    frames::FrameRenderer renderer_;
+    std::optional<frames::DecodedFrame> frame_;
+    std::optional<size_t> decoded_; // which frame frame_ holds
+    Vec3 fileLight_{};              // the light the file itself gives (its attribute, else Params{}'s)
+    std::string mapping_;           // "blender profile, view layer 'ViewLayer', intensity from beauty"
+    std::optional<Params> drawnParams_;
+    VkExtent2D drawnExtent_{0, 0}, frameExtent_{0, 0};
+    core::Buffer staging_; // the window's pixels, copied into each frame's swapchain image
+    double passMs_ = 0;
+
+    std::filesystem::path framePath(size_t index) const;
+    void decode(size_t index, ViewSettings& view);
+    void redraw(const ViewSettings& view, VkExtent2D extent);
+};
+
+} // namespace charcoal::viewer

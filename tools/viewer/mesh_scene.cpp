@@ -1,0 +1,132 @@
+#include "mesh_scene.h"
+
+#include "command_line.h"
+#include "core/vk_check.h"
+#include "offline/raster/camera.h"
+
+#include <filesystem>
+
+namespace charcoal::viewer {
+
+namespace {
+
+constexpr VkImageUsageFlags kGBufferImageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | raster::kGBufferUsage;
+
+ContextCreateInfo contextInfo(const offline::WindowDevice& wd, VkFormat format) {
+    const offline::HeadlessDevice& hd = wd.base;
+    ContextCreateInfo info = offline::borrowedContextInfo(hd);
+    // maxExtent only bounds record()'s extent (nothing is allocated for it), so the device's largest image
+    // means no window size ever needs a new Context.
+    uint32_t side = hd.device.limits.maxImageDimension2D;
+    info.maxExtent = {side, side};
+    info.outputFormat = format;
+    info.framesInFlight = MeshScene::kSlots;
+    info.pushDescriptors = hd.pushDescriptors;
+    return info;
+}
+
+InputImage gbufferImage(const core::Image& image) {
+    return {image.image,
+            image.view,
+            image.format,
+            kGBufferImageUsage,
+            imageStates::colorAttachmentWritten,
+            imageStates::fragmentShaderSampled};
+}
+
+bool sameExtent(VkExtent2D a, VkExtent2D b) {
+    return a.width == b.width && a.height == b.height;
+}
+
+} // namespace
+
+MeshScene::MeshScene(offline::WindowDevice& device, const raster::Mesh& mesh, std::string model, bool zUp,
+                     VkFormat outputFormat)
+    : device_(device), d_(device.base.device), context_(contextInfo(device, outputFormat)),
+      model_(std::move(model)), zUp_(zUp), triangles_(mesh.indices.size() / 3) {
+    try {
+        raster_ = raster::createRasterPass(d_);
+        mesh_ = raster::createMeshBuffers(d_, mesh);
+        bounds_ = {mesh.boundsCenter, mesh.boundsRadius};
+        if (d_.limits.timestampComputeAndGraphics && d_.limits.timestampPeriod > 0) {
+            VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+            info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+            info.queryCount = 2 * kSlots;
+            CHARCOAL_VK_CHECK(d_.vk.vkCreateQueryPool(d_.device, &info, d_.allocator, &timestamps_));
+            timestampPeriodNs_ = d_.limits.timestampPeriod;
+        }
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+MeshScene::~MeshScene() {
+    release();
+}
+
+void MeshScene::release() {
+    d_.vk.vkDeviceWaitIdle(d_.device);
+    if (timestamps_) d_.vk.vkDestroyQueryPool(d_.device, timestamps_, d_.allocator);
+    timestamps_ = VK_NULL_HANDLE;
+    raster::destroyRasterTargets(d_, gbuffer_);
+    raster::destroyMeshBuffers(d_, mesh_);
+    raster::destroyRasterPass(d_, raster_);
+}
+
+void MeshScene::prepare(ViewSettings&, VkExtent2D extent) {
+    if (sameExtent(gbuffer_.extent, extent)) return;
+    CHARCOAL_VK_CHECK(d_.vk.vkDeviceWaitIdle(d_.device)); // both frames in flight read the one G-buffer
+    raster::destroyRasterTargets(d_, gbuffer_);
+    gbuffer_ = raster::createRasterTargets(d_, extent);
+}
+
+ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarget& target,
+                             const ViewSettings& view) {
+    const VkExtent2D extent = target.extent;
+    raster::Camera camera = raster::frameCamera(bounds_.center, bounds_.radius, view.camera,
+                                                float(extent.width) / float(extent.height));
+    const Vec3& light = view.params.light;
+    raster::recordRasterPass(d_, cmd, raster_, mesh_, gbuffer_, camera.projection * camera.view,
+                             glm::vec3(light.x, light.y, light.z));
+
+    FrameInfo frame;
+    frame.commandBuffer = cmd;
+    frame.gbuffer.images[0] = gbufferImage(gbuffer_.normalCoverage);
+    frame.gbuffer.images[1] = gbufferImage(gbuffer_.intensityUv);
+    frame.output = {target.image,    target.view,    target.format,
+                    target.usage,    target.acquired, imageStates::colorAttachmentWritten};
+    frame.extent = extent;
+    frame.frameIndex = uint32_t(target.frameIndex); // the Context's slot is the frame loop's
+    frame.params = view.params;
+    if (timestamps_) {
+        d_.vk.vkCmdResetQueryPool(cmd, timestamps_, 2 * slot, 2);
+        d_.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 2 * slot);
+    }
+    context_.record(frame);
+    if (timestamps_) {
+        d_.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 2 * slot + 1);
+        timed_[slot] = true;
+    }
+    return imageStates::colorAttachmentWritten;
+}
+
+void MeshScene::completed(uint32_t slot) {
+    if (!timestamps_ || !timed_[slot]) return;
+    uint64_t ticks[2] = {0, 0};
+    // The fence was waited for, so the results are there: no WAIT flag, and NOT_READY would be a bug.
+    VkResult result = d_.vk.vkGetQueryPoolResults(d_.device, timestamps_, 2 * slot, 2, sizeof ticks, ticks,
+                                                  sizeof ticks[0], VK_QUERY_RESULT_64_BIT);
+    if (result == VK_SUCCESS && ticks[1] >= ticks[0])
+        passMs_ = double(ticks[1] - ticks[0]) * timestampPeriodNs_ / 1e6;
+}
+
+std::string MeshScene::description() const {
+    return std::filesystem::path(model_).filename().string() + " (" + std::to_string(triangles_) + " triangles)";
+}
+
+std::string MeshScene::commandLine(const ViewSettings& view, VkExtent2D window) const {
+    return renderCommand(model_, zUp_, window.width, window.height, view);
+}
+
+} // namespace charcoal::viewer

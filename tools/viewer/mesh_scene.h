@@ -1,0 +1,60 @@
+// tools/viewer/mesh_scene.h — a mesh drawn each frame as `charcoal render` draws it: the raster G-buffer pass,
+// then charcoal::Context::record straight into the swapchain image. One G-buffer serves both frames in
+// flight: the raster pass's first barrier orders the previous frame's sampling before its writes on the one
+// queue. The Context is created once with the device's largest image as maxExtent (which allocates nothing),
+// so no resize needs a new one. The pass's GPU time is measured with timestamps around record().
+#pragma once
+
+#include "charcoal/charcoal.h"
+#include "offline/device/window_device.h"
+#include "offline/raster/mesh.h"
+#include "offline/raster/raster_pass.h"
+#include "scene.h"
+
+#include <array>
+
+namespace charcoal::viewer {
+
+class MeshScene : public Scene {
+public:
+    static constexpr uint32_t kSlots = 2; // frames in flight
+
+    MeshScene(offline::WindowDevice& device, const raster::Mesh& mesh, std::string model, bool zUp,
+              VkFormat outputFormat);
+    ~MeshScene() override;
+    MeshScene(const MeshScene&) = delete;
+    MeshScene& operator=(const MeshScene&) = delete;
+
+    void prepare(ViewSettings& view, VkExtent2D extent) override;
+    ImageState record(VkCommandBuffer cmd, uint32_t slot, const FrameTarget& target,
+                      const ViewSettings& view) override;
+    void completed(uint32_t slot) override;
+    VkImageUsageFlags targetUsage() const override { return 0; }
+    DrawingRect drawing(VkExtent2D window) const override { return {{0, 0}, window}; }
+    double passMs() const override { return passMs_; }
+    const char* passMsMeaning() const override { return "the charcoal pass on the GPU (timestamps)"; }
+    std::string description() const override;
+    const std::vector<int>& frames() const override { return noFrames_; }
+    std::string commandLine(const ViewSettings& view, VkExtent2D window) const override;
+
+private:
+    offline::WindowDevice& device_;
+    const core::Device& d_;
+    Context context_;
+    raster::RasterTargets gbuffer_;
+    raster::RasterPass raster_;
+    raster::MeshBuffers mesh_;
+    raster::BoundingSphere bounds_;
+    std::string model_;
+    bool zUp_;
+    size_t triangles_;
+    VkQueryPool timestamps_ = VK_NULL_HANDLE; // two per slot: before and after record()
+    std::array<bool, kSlots> timed_{};        // the slot's queries were written by a submitted frame
+    double timestampPeriodNs_ = 0;
+    double passMs_ = 0;
+    std::vector<int> noFrames_;
+
+    void release();
+};
+
+} // namespace charcoal::viewer

@@ -1,0 +1,174 @@
+#include "panel.h"
+
+#include "tools/charcoal/presets.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <iostream>
+
+namespace charcoal::viewer {
+
+namespace {
+
+constexpr float kPanelWidth = 380;
+constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp; // typed values too stay in the range
+
+// A float of the table: a slider when the range is a few dozen steps wide, a logarithmic slider when it spans
+// orders of magnitude above zero (the scales), else a drag box (the light directions, +-1000).
+bool floatWidget(const char* id, const ParamField& field, float* value) {
+    const float span = field.max - field.min;
+    if (span <= 50 * field.step) return ImGui::SliderFloat(id, value, field.min, field.max, "%.3f", kClamp);
+    if (field.min > 0)
+        return ImGui::SliderFloat(id, value, field.min, field.max, "%.3f", kClamp | ImGuiSliderFlags_Logarithmic);
+    return ImGui::DragFloat(id, value, field.step / 10, field.min, field.max, "%.3f", kClamp);
+}
+
+void tooltip(const char* text) {
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+}
+
+} // namespace
+
+Panel::Panel(std::string presetPath) : presetPath_(std::move(presetPath)) {}
+
+void Panel::remember(const std::string& label) {
+    ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    widgets_[label] = {min.x, min.y, max.x, max.y};
+}
+
+std::optional<WidgetRect> Panel::find(const std::string& label) const {
+    auto at = widgets_.find(label);
+    if (at == widgets_.end()) return std::nullopt;
+    return at->second;
+}
+
+void Panel::parameters(Params& params) {
+    for (const ParamField& field : paramFields()) {
+        float* v = field.get(params);
+        if (field.components == 1) {
+            floatWidget(field.name, field, v);
+            remember(field.name);
+            tooltip(field.description);
+            continue;
+        }
+        // A vector: one box per component on a line, so each can be set on its own (and by a script).
+        ImGui::PushID(field.name);
+        const float width = (ImGui::CalcItemWidth() - 2 * ImGui::GetStyle().ItemInnerSpacing.x) / 3;
+        for (int i = 0; i < field.components; ++i) {
+            if (i) ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+            ImGui::SetNextItemWidth(width);
+            const std::string component = std::string(field.name) + "." + "xyz"[i];
+            floatWidget(("##" + component).c_str(), field, &v[i]);
+            remember(component);
+            tooltip(field.description);
+        }
+        ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+        if (field.min == 0 && field.max == 1) { // a colour: its picker too
+            ImGui::ColorEdit3("##picker", v, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_Float);
+            ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+        }
+        ImGui::TextUnformatted(field.name);
+        tooltip(field.description);
+        ImGui::PopID();
+    }
+    for (const ParamChoice& choice : paramChoices()) {
+        const uint32_t current = choice.get(params);
+        if (ImGui::BeginCombo(choice.name, choice.values[current])) {
+            for (uint32_t i = 0; i < choice.values.size(); ++i) {
+                if (ImGui::Selectable(choice.values[i], i == current)) choice.set(params, i);
+                remember(std::string(choice.name) + "/" + choice.values[i]);
+            }
+            ImGui::EndCombo();
+        }
+        remember(choice.name);
+        tooltip(choice.description);
+    }
+    const uint32_t step = 1;
+    ImGui::InputScalar("seed", ImGuiDataType_U32, &params.seed, &step);
+    remember("seed");
+    tooltip("seed of the noise and paper textures");
+}
+
+void Panel::actions(ViewSettings& view, const Scene& scene, VkExtent2D window) {
+    if (ImGui::Button("Copy command line")) {
+        std::string command = scene.commandLine(view, window);
+        ImGui::SetClipboardText(command.c_str());
+        std::cout << "command: " << command << std::endl;
+        message_ = "copied: " + command;
+    }
+    remember("Copy command line");
+    ImGui::InputText("preset file", &presetPath_);
+    remember("preset file");
+    if (ImGui::Button("Save preset")) {
+        try {
+            tools::savePreset(presetPath_, view.params, "saved by charcoal_viewer");
+            message_ = "saved " + presetPath_;
+        } catch (const std::exception& e) {
+            message_ = e.what();
+        }
+        std::cout << "preset: " << message_ << std::endl;
+    }
+    remember("Save preset");
+    ImGui::SameLine();
+    auto load = [&](const std::string& nameOrFile) {
+        try {
+            tools::Preset preset = tools::loadPreset(nameOrFile);
+            const Vec3 light = view.params.light;
+            view.params = preset.params;
+            if (!preset.keys.count("light")) view.params.light = light; // a look, not a scene: the light stays
+            message_ = "loaded " + preset.source;
+        } catch (const std::exception& e) {
+            message_ = e.what();
+        }
+        std::cout << "preset: " << message_ << std::endl;
+    };
+    if (ImGui::Button("Load preset")) load(presetPath_);
+    remember("Load preset");
+    const auto builtins = tools::builtinPresets();
+    ImGui::SetNextItemWidth(ImGui::CalcItemWidth() * 0.6f);
+    if (ImGui::BeginCombo("##builtin", builtins[size_t(builtin_)].name)) {
+        for (size_t i = 0; i < builtins.size(); ++i) {
+            if (ImGui::Selectable(builtins[i].name, int(i) == builtin_)) builtin_ = int(i);
+            remember(std::string("built-in/") + builtins[i].name);
+        }
+        ImGui::EndCombo();
+    }
+    remember("built-in");
+    ImGui::SameLine();
+    if (ImGui::Button("Load built-in")) load(builtins[size_t(builtin_)].name);
+    remember("Load built-in");
+    if (!message_.empty()) ImGui::TextWrapped("%s", message_.c_str());
+}
+
+void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, const PanelStats& stats) {
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("charcoal", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::TextWrapped("%s", scene.description().c_str());
+    ImGui::Text("%.1f fps  %.2f ms/frame  pass %.2f ms", stats.fps, stats.frameMs, scene.passMs());
+    tooltip(scene.passMsMeaning());
+    const std::vector<int>& frames = scene.frames();
+    if (!frames.empty()) {
+        int index = int(view.frame);
+        const std::string shown = "frame " + std::to_string(frames.at(view.frame));
+        if (ImGui::SliderInt("##frame", &index, 0, int(frames.size()) - 1, shown.c_str()))
+            view.frame = size_t(index);
+        remember("frame");
+    }
+    ImGui::Separator();
+    ImGui::PushItemWidth(kPanelWidth * 0.55f);
+    const Params before = view.params;
+    parameters(view.params);
+    ImGui::PopItemWidth();
+    if (std::string problem = validateParams(view.params); !problem.empty()) {
+        view.params = before; // e.g. paper-light.z dragged to 0: the pass would refuse it
+        message_ = "refused: " + problem;
+    }
+    ImGui::Separator();
+    actions(view, scene, window);
+    ImGui::TextDisabled("F1 hides this panel; H prints the keys");
+    ImGui::End();
+}
+
+} // namespace charcoal::viewer

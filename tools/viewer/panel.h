@@ -1,0 +1,50 @@
+// tools/viewer/panel.h — the viewer's Dear ImGui panel: live FPS and pass time, the frame of a sequence, a
+// widget for every Params field generated from charcoal::paramFields() (a slider, a logarithmic slider or a
+// drag box by the field's range; three for a vector, with a colour picker when its range is [0, 1]), a combo
+// for every charcoal::paramChoices() row, the seed, and buttons that copy the equivalent command line and
+// save or load presets. Every widget's rectangle is kept by its label, for scripted input (script.h).
+#pragma once
+
+#include "scene.h"
+
+#include <map>
+#include <optional>
+#include <string>
+
+namespace charcoal::viewer {
+
+struct WidgetRect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct PanelStats {
+    double fps = 0;     // presented frames per second, over the last half second
+    double frameMs = 0; // wall time per presented frame
+};
+
+class Panel {
+public:
+    // `presetPath`: the preset file the Save and Load buttons start with.
+    explicit Panel(std::string presetPath);
+
+    // Draws the panel inside an ImGui frame and applies its edits to `view`. A combination the pass refuses
+    // (validateParams) is put back and said in the panel. Copying the command line prints it on stdout as
+    // "command: ..." as well, for scripts and for terminals without a clipboard.
+    void draw(ViewSettings& view, const Scene& scene, VkExtent2D window, const PanelStats& stats);
+
+    // Where the widget labelled `label` was drawn in the last frame ("ratio", "light.y", "grain/classic" for
+    // a combo's item once open, "Save preset"...).
+    std::optional<WidgetRect> find(const std::string& label) const;
+
+private:
+    std::map<std::string, WidgetRect> widgets_;
+    std::string presetPath_;
+    int builtin_ = 0;
+    std::string message_; // the last action's outcome, under the buttons
+
+    void remember(const std::string& label);
+    void parameters(Params& params);
+    void actions(ViewSettings& view, const Scene& scene, VkExtent2D window);
+};
+
+} // namespace charcoal::viewer
