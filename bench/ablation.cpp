@@ -39,7 +39,8 @@ std::span<const AblationVariant> ablationVariants() {
 AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) : device_(device) {
     const core::Device& d = device.device;
     pointSampler_ = core::createSampler(d, core::kPointClampSampler);
-    pass_ = core::createFullscreenPass(d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false});
+    pass_ = core::createFullscreenPass(
+        d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false});
     for (const AblationVariant& variant : ablationVariants()) {
         passes::PipelineVariants pipelines;
         pipelines.fragmentSpirv = variant.spirv;
@@ -69,23 +70,26 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     FrameInfo frame = given;
     frame.params.grain = ablationVariants()[variant].grain;
     textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
-    passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent),
-                            textures_.paperNormals.view, textures_.repeatSampler);
+    passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent), textures_);
     passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);
-    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant], {frame.gbuffer, frame.params.grain});
+    VkPipeline pipeline = passes::pipelineFor(d, pass_, pipelines_[variant],
+                                              {frame.gbuffer, frame.params.grain, frame.params.debugView});
     core::ImageBarrierBatch<3> before, after;
     for (uint32_t i = 0; i < frame.gbuffer.imageCount; ++i) {
         const InputImage& image = frame.gbuffer.images[i];
         before.add(core::imageBarrier(image.image, image.before, imageStates::fragmentShaderSampled));
         after.add(core::imageBarrier(image.image, imageStates::fragmentShaderSampled, image.after));
     }
-    before.add(core::imageBarrier(frame.output.image, frame.output.before, imageStates::colorAttachmentWritten));
-    after.add(core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
+    before.add(
+        core::imageBarrier(frame.output.image, frame.output.before, imageStates::colorAttachmentWritten));
+    after.add(
+        core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_);
     const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);
     before.record(d, cmd);
-    core::recordFullscreenDraw(d, cmd, pass_, {pipeline, frame.output.view, frame.extent, images, &pc, 0});
+    core::recordFullscreenDraw(d, cmd, pass_,
+                               {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, 0});
     after.record(d, cmd);
 }
 

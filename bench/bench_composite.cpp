@@ -148,7 +148,8 @@ int main(int argc, char** argv) {
     app.add_option("--frames", frames, "frames in the sequence [default 24]")->check(CLI::Range(1, 10000));
     app.add_option("--size", size, "frame size [default 1920x1080]")->option_text("WxH");
     app.add_option("--runs", runs, "runs of each side, the best kept [default 3]")->check(CLI::Range(1, 100));
-    app.add_option("--keep", keepText, "keep the sequences and outputs in DIR [default: a temporary directory]")
+    app.add_option("--keep", keepText,
+                   "keep the sequences and outputs in DIR [default: a temporary directory]")
         ->option_text("DIR");
     try {
         app.parse(argc, argv);

@@ -15,14 +15,16 @@ CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSa
     // reads the ones its specialization names.
     for (uint32_t i = 0; i < shader::kMaxGBufferImages; ++i)
         images[shader::kBindingGBuffer0 + i] = {pointSampler, g.images[i < g.imageCount ? i : 0].view, kRead};
-    images[shader::kBindingDepth] = usesDepth(g) ? VkDescriptorImageInfo{pointSampler, g.depth.view, kDepthReadLayout}
-                                                 : images[shader::kBindingGBuffer0];
+    images[shader::kBindingDepth] = usesDepth(g)
+                                        ? VkDescriptorImageInfo{pointSampler, g.depth.view, kDepthReadLayout}
+                                        : images[shader::kBindingGBuffer0];
     images[shader::kBindingRandomNoise] = {textures.repeatSampler, textures.randomNoise.view, kRead};
     images[shader::kBindingContrastNoise] = {textures.contrastSampler, textures.contrastNoise.view, kRead};
-    images[shader::kBindingPaperShade] = {pointSampler, paper.bake.image.view, kRead};
+    images[shader::kBindingPaperShade] = {pointSampler, paper.bake.views[0], kRead};
+    images[shader::kBindingPaperHeight] = {pointSampler, paper.bake.views[1], kRead};
     images[shader::kBindingGrainNoise] = {textures.grainSampler, textures.grainNoise.view, kRead};
     // The strip's texels are found by coordinate: the grain sampler filters, and clamps nothing it needs.
-    images[shader::kBindingToneCurve] = {textures.curveSampler, toneCurve.bake.image.view, kRead};
+    images[shader::kBindingToneCurve] = {textures.curveSampler, toneCurve.bake.views[0], kRead};
     return images;
 }
 

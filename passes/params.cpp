@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 14> kFields{{
+const std::array<ParamField, 15> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -26,18 +26,20 @@ const std::array<ParamField, 14> kFields{{
      [](Params& p) { return &p.alpha; }},
     {"ratio", "smudge: 0 sharp enhanced intensity, 1 only the noise texture", 1, 0.0f, 1.0f, 0.05f,
      [](Params& p) { return &p.ratio; }},
-    {"u-scale", "classic: scale of the random u offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
-     [](Params& p) { return &p.uScale; }, kAffectsClassic},
-    {"v-scale", "classic: scale of the random v offset into the contrast-enhanced noise", 1, 0.0f, 1.0f, 0.02f,
-     [](Params& p) { return &p.vScale; }, kAffectsClassic},
-    {"grain-scale", "noise repeats per unit of surface UV (classic: the grain's size on the surface)", 1, 0.01f,
-     1024.0f, 0.5f, [](Params& p) { return &p.grainScale; }},
-    {"grain-size", "coherent: grain wavelength on screen, in pixels of a 1080-line image", 1, 0.5f, 16.0f, 0.5f,
-     [](Params& p) { return &p.grainSize; }, kAffectsCoherent},
+    {"u-scale", "classic: scale of the random u offset into the contrast-enhanced noise", 1, 0.0f, 1.0f,
+     0.02f, [](Params& p) { return &p.uScale; }, kAffectsClassic},
+    {"v-scale", "classic: scale of the random v offset into the contrast-enhanced noise", 1, 0.0f, 1.0f,
+     0.02f, [](Params& p) { return &p.vScale; }, kAffectsClassic},
+    {"grain-scale", "noise repeats per unit of surface UV (classic: the grain's size on the surface)", 1,
+     0.01f, 1024.0f, 0.5f, [](Params& p) { return &p.grainScale; }},
+    {"grain-size", "coherent: grain wavelength on screen, in pixels of a 1080-line image", 1, 0.5f, 16.0f,
+     0.5f, [](Params& p) { return &p.grainSize; }, kAffectsCoherent},
+    {"tooth", "coherent: how much the paper's tooth decides where the ink lands, 0 to 1", 1, 0.0f, 1.0f, 0.1f,
+     [](Params& p) { return &p.tooth; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light", "direction towards the light in paper space (x right, y up, z out of the page)", 3, -1e3f,
-     1e3f, 0.15f, [](Params& p) { return &p.paperLight.x; }},
+     1e3f, 0.4f, [](Params& p) { return &p.paperLight.x; }},
     {"paper-relief", "height of the paper's relief: 0 flat page, 1 as generated", 1, 0.0f, 4.0f, 0.2f,
      [](Params& p) { return &p.paperRelief; }},
     {"ink-color", "display-referred sRGB colour of full charcoal", 3, 0.0f, 1.0f, 0.05f,
@@ -47,11 +49,19 @@ const std::array<ParamField, 14> kFields{{
 }};
 
 constexpr const char* kGrainModels[] = {"coherent", "classic"};
+constexpr const char* kDebugViews[] = {"none",  "intensity",    "enhanced", "grain",  "smudged",
+                                       "paper", "paper-height", "coverage", "normal", "anchor"};
 
-const std::array<ParamChoice, 1> kChoices{{
-    {"grain", "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
+const std::array<ParamChoice, 2> kChoices{{
+    {"grain",
+     "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
      kGrainModels, [](const Params& p) { return uint32_t(p.grain); },
      [](Params& p, uint32_t value) { p.grain = GrainModel(value); }},
+    {"debug-view",
+     "draw one stage instead of the drawing (docs/figures.md): intensity, enhanced, grain, smudged, "
+     "paper, paper-height, coverage, normal, anchor",
+     kDebugViews, [](const Params& p) { return uint32_t(p.debugView); },
+     [](Params& p, uint32_t value) { p.debugView = DebugView(value); }},
 }};
 
 float length(const Vec3& v) {
@@ -84,8 +94,8 @@ std::string validateParams(const Params& params) {
     }
     for (const ParamChoice& choice : kChoices)
         if (choice.get(params) >= choice.values.size())
-            return std::string(choice.name) + " = " + std::to_string(choice.get(params)) + " is not one of its " +
-                   std::to_string(choice.values.size()) + " values";
+            return std::string(choice.name) + " = " + std::to_string(choice.get(params)) +
+                   " is not one of its " + std::to_string(choice.values.size()) + " values";
     if (length(params.light) < 1e-6f) return "light = 0,0,0 has no direction: give a non-zero vector";
     if (params.paperLight.z <= 0.0f)
         return "paper-light.z = " + formatNumber(params.paperLight.z) +

@@ -50,13 +50,15 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     }
     CharcoalPushConstants pc{};
     pc.lightAmbient = glm::vec4(light, p.ambient);
-    pc.tone = glm::vec4(p.oversaturation, p.alpha, p.ratio, 0.0f);
-    pc.noise = glm::vec4(p.uScale, p.vScale, p.grainScale, 0.0f);
+    pc.tone = glm::vec4(p.oversaturation, p.alpha, p.ratio, p.tooth);
+    // The flat page's shade is the paper light's z: its inverse makes bare flat paper the paper colour.
+    const float flatShade = glm::normalize(toVec3(p.paperLight)).z;
+    pc.noise = glm::vec4(p.uScale, p.vScale, p.grainScale, 1.0f / flatShade);
     // grainSize is in pixels of a 1080-line image: it scales with the output, as the paper does.
     const float grainPixels = p.grainSize * float(frame.extent.height) / 1080.0f;
     const float texelPixels = grainPixels / kGrainTexels;
-    pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels, kMaxOctave,
-                         1.0f / float(textures::kGrainNoiseSize));
+    pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels,
+                         kMaxOctave, 1.0f / float(textures::kGrainNoiseSize));
     pc.inkColor = glm::vec4(toVec3(p.inkColor), 0.0f);
     pc.paperColor = glm::vec4(toVec3(p.paperColor), 0.0f);
     pc.frame = glm::uvec4(0u, frame.extent.width, frame.extent.height, 0u);

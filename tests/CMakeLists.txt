@@ -14,15 +14,18 @@ add_executable(charcoal_tests
     test_cli_render.cpp
     test_cli_usage.cpp
     test_exit_codes.cpp
+    test_isolated_import.cpp
     test_mesh.cpp
     test_png.cpp
+    test_apng.cpp
     test_look.cpp
     test_pass_math.cpp
+    test_paper.cpp
     reference_charcoal.cpp
     test_presets.cpp
     test_textures.cpp)
 target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff charcoal_cli_common
-    nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+    nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 if(CHARCOAL_BUILD_VIEWER)
     target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_VIEWER_PATH="$<TARGET_FILE:charcoal_viewer>")
     add_dependencies(charcoal_tests charcoal_viewer)
@@ -49,6 +52,8 @@ add_executable(charcoal_composite_tests
     test_exr_profiles.cpp
     test_exr_profile_table.cpp
     test_frame_sequence.cpp
+    test_hostile_headers.cpp
+    test_no_data_loss.cpp
     test_surface_position.cpp)
 target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gtest GTest::gtest_main)
 # tests/data holds files written by other programs (tests/data/blender: a Cycles multilayer render).
@@ -169,3 +174,15 @@ add_test(NAME default_generator_build
     COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/default-generator
             -P ${CMAKE_CURRENT_SOURCE_DIR}/default_generator_build.cmake)
 set_tests_properties(default_generator_build PROPERTIES TIMEOUT 600)
+
+# --- hostile inputs: crashes, hangs and memory from tiny files (docs/robustness.md) -------------------------
+add_test(NAME mesh_reproducers
+    COMMAND ${CMAKE_COMMAND} -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+            -DREPRODUCERS=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/reproducers
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesh-reproducers -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reproducers.cmake)
+set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
+
+# --- the sanitizer job's helper (scripts/sanitize.sh): keeps dlopen'ed modules for LeakSanitizer's reports --
+if(CHARCOAL_SANITIZE)
+    add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
+endif()

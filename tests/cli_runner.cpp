@@ -2,21 +2,25 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 namespace charcoal::testing {
 
-CliResult runCli(const std::vector<std::string>& args) {
-    return runProgram(CHARCOAL_CLI_PATH, args);
+CliResult runCli(const std::vector<std::string>& args, const CliLimits& limits) {
+    return runProgram(CHARCOAL_CLI_PATH, args, limits);
 }
 
-CliResult runProgram(const std::string& programPath, const std::vector<std::string>& args) {
+CliResult runProgram(const std::string& programPath, const std::vector<std::string>& args,
+                     const CliLimits& limits) {
     int outPipe[2], errPipe[2];
     if (pipe(outPipe) != 0 || pipe(errPipe) != 0) throw std::runtime_error("pipe failed");
     pid_t pid = fork();
@@ -27,6 +31,11 @@ CliResult runProgram(const std::string& programPath, const std::vector<std::stri
         dup2(outPipe[1], 1);
         dup2(errPipe[1], 2);
         close(outPipe[0]), close(errPipe[0]), close(outPipe[1]), close(errPipe[1]);
+        if (limits.maxFileBytes >= 0) {
+            signal(SIGXFSZ, SIG_IGN);
+            rlimit size{rlim_t(limits.maxFileBytes), rlim_t(limits.maxFileBytes)};
+            setrlimit(RLIMIT_FSIZE, &size);
+        }
         std::vector<char*> argv;
         std::string program = programPath;
         argv.push_back(program.data());
@@ -59,7 +68,11 @@ CliResult runProgram(const std::string& programPath, const std::vector<std::stri
         }
     }
     int status = 0;
-    waitpid(pid, &status, 0);
+    rusage usage{};
+    // wait4 gives this child's own peak, not the test process's or its other children's.
+    while (wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+    }
+    result.peakRssKb = usage.ru_maxrss;
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     return result;
 }

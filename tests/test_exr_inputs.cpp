@@ -1,8 +1,8 @@
 // Files that are not what they claim: each is refused with a message naming the file and the problem.
 #include "offline/io/exr_channels.h"
 
-#include "cli_runner.h"
 #include "charcoal/error.h"
+#include "cli_runner.h"
 #include "exr_test_files.h"
 
 #include <ImfChannelList.h>
@@ -94,6 +94,24 @@ TEST_F(ExrInputs, DisplayWindowOverTheLimit) {
     EXPECT_NE(message.find("display window 16385x4 exceeds the limit of 16384 pixels per side"),
               std::string::npos)
         << message;
+}
+
+// Found by fuzz_exr_gbuffer (fuzz/regressions): files of a few hundred bytes whose string attribute claims
+// 1.8 GB, which OpenEXR's C++ library allocated while reading the header. The second one the core library
+// reports but recovers from (it skips the attribute), so any report of the core check must refuse it.
+TEST_F(ExrInputs, AttributeLargerThanTheFile) {
+    const std::filesystem::path regressions = std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / ".." / ".." /
+                                              "fuzz" / "regressions" / "fuzz_exr_gbuffer";
+    const std::pair<const char*, const char*> cases[] = {
+        {"string_attribute_1868693506_bytes.exr", "Invalid size 1868693505"},
+        {"string_attribute_skipped_by_core.exr", "Invalid size 1970234369"}};
+    for (const auto& [name, expected] : cases) {
+        const std::filesystem::path path = regressions / name;
+        ASSERT_TRUE(std::filesystem::exists(path)) << path;
+        std::string message = openError(path);
+        EXPECT_NE(message.find(expected), std::string::npos) << message;
+        EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+    }
 }
 
 } // namespace

@@ -1,14 +1,25 @@
 // Frame patterns and frame lists: what farms and compositors write must parse, anything else must be refused.
 #include "offline/frames/frame_sequence.h"
 
-#include "cli_runner.h"
 #include "charcoal/error.h"
+#include "cli_runner.h"
 #include "error_message.h"
 
 #include <gtest/gtest.h>
 
 namespace charcoal::frames {
 namespace {
+
+// Found by fuzz_frame_sequence (fuzz/regressions/fuzz_frame_sequence): "shot.##007#xr" wrote frame 1 as
+// "shot.01007..." and read it back as no frame at all, so a resume would redo it for ever.
+TEST(FrameSequence, PlaceholderFollowedByADigitOrPlaceholderIsRefused) {
+    for (const char* pattern : {"shot.##007#xr", "a.%04d1.exr", "b.####@.exr", "c.%02d%02d.exr"}) {
+        const std::string message = errorOf([&] { FramePattern{pattern}; });
+        EXPECT_NE(message.find("ambiguous"), std::string::npos) << pattern << ": " << message;
+    }
+    const FramePattern fine("shot.##_007.exr");
+    EXPECT_EQ(fine.match(fine.path(12).string()), 12);
+}
 
 TEST(FrameSequence, HashesPadOneDigitEach) {
     FramePattern p("renders/shot.####.exr");

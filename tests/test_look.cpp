@@ -124,9 +124,11 @@ TEST_P(Look, BackgroundIsTheBarePaper) {
     Params params = base();
     params.paperRelief = 0.0f; // a flat page: every background pixel is exactly the lit paper tone
     Frame frame = render(params);
+    // The article's bump leaves a flat page at the paper light's z; the coherent model draws it in the paper
+    // colour itself (white).
     const Vec3& l = params.paperLight;
     float lz = l.z / std::sqrt(l.x * l.x + l.y * l.y + l.z * l.z);
-    int expected = int(std::lround(lz * 255.0f));
+    int expected = GetParam() == GrainModel::Classic ? int(std::lround(lz * 255.0f)) : 255;
     size_t background = 0;
     for (size_t p = 0; p < size_t(kSize) * kSize; ++p) {
         if (frame.gbuffer.normalCoverage[p * 4 + 3] > 0.0f) continue;
@@ -201,7 +203,8 @@ TEST_P(Look, DarkestThirdHasTwiceTheGrainOfTheBrightestThird) {
     Frame sharp = render(params);
     render::RenderedImage grain = frame.image;
     for (size_t i = 0; i < grain.rgba8.size(); i += 4) // 128 + the smudge's contribution
-        grain.rgba8[i] = uint8_t(std::clamp(128 + int(frame.image.rgba8[i]) - int(sharp.image.rgba8[i]), 0, 255));
+        grain.rgba8[i] =
+            uint8_t(std::clamp(128 + int(frame.image.rgba8[i]) - int(sharp.image.rgba8[i]), 0, 255));
     std::vector<size_t> interior = interiorPixels(frame.gbuffer, 0.0f, 1.0f);
     ASSERT_GT(interior.size(), 3000u);
     std::sort(interior.begin(), interior.end(), [&](size_t a, size_t b) {

@@ -141,9 +141,10 @@ TEST(ViewerControls, CompositeCommandGivesTheLightOnlyWhenItIsNotTheFiles) {
               "charcoal composite shot.exr -o charcoal.png --ratio 0.35");
     // Moved back to Params{}'s light, which is not the file's: said, though it is the default.
     params.light = Params{}.light;
-    EXPECT_EQ(compositeCommand("renders/shot.####.exr", 12, params, fileLight),
-              "charcoal composite 'renders/shot.####.exr' --frames 12 -o 'charcoal.####.png' --light -1,0.6,0.6 "
-              "--ratio 0.35");
+    EXPECT_EQ(
+        compositeCommand("renders/shot.####.exr", 12, params, fileLight),
+        "charcoal composite 'renders/shot.####.exr' --frames 12 -o 'charcoal.####.png' --light -1,0.6,0.6 "
+        "--ratio 0.35");
 }
 
 } // namespace

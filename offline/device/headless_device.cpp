@@ -376,8 +376,8 @@ void createHeadlessLogicalDevice(HeadlessDevice& hd, const HeadlessDeviceOptions
     VkDevice device = VK_NULL_HANDLE;
     CHARCOAL_VK_CHECK(vki.vkCreateDevice(gpu, &deviceInfo, nullptr, &device));
     try {
-        hd.device =
-            core::makeDevice(hd.instance, gpu, device, family, hd.getInstanceProcAddr, vki.vkGetDeviceProcAddr);
+        hd.device = core::makeDevice(hd.instance, gpu, device, family, hd.getInstanceProcAddr,
+                                     vki.vkGetDeviceProcAddr);
         core::requireOwnerDeviceFunctions(hd.device.vk); // we own this device: we submit, wait and destroy
     } catch (...) {
         auto destroy =
@@ -415,7 +415,8 @@ void savePipelineCache(const HeadlessDevice& hd) {
         size == 0 || size > kMaxPipelineCacheBytes)
         return;
     std::vector<char> data(size);
-    if (vk.vkGetPipelineCacheData(hd.device.device, hd.device.pipelineCache, &size, data.data()) != VK_SUCCESS)
+    if (vk.vkGetPipelineCacheData(hd.device.device, hd.device.pipelineCache, &size, data.data()) !=
+        VK_SUCCESS)
         return;
     data.resize(size);
     writePipelineCache(*hd.pipelineCacheFile, data);

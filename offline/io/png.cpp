@@ -21,12 +21,31 @@ namespace {
 // crosses.
 struct ErrorSink {
     char message[256] = "unknown libpng error";
+    int writeErrno = 0; // set when writing the file failed: the message then gives the system's reason
 };
 
 extern "C" void onPngError(png_structp png, png_const_charp message) {
     auto* sink = static_cast<ErrorSink*>(png_get_error_ptr(png));
     std::snprintf(sink->message, sizeof sink->message, "%s", message ? message : "unknown libpng error");
     png_longjmp(png, 1);
+}
+
+// Our own write callback instead of libpng's fwrite one, which reports only "Write Error": this one keeps
+// errno (ENOSPC, EFBIG, EIO) so the message can say why.
+struct WriteTarget {
+    std::FILE* file;
+    ErrorSink* sink;
+};
+
+extern "C" void onPngWrite(png_structp png, png_bytep data, size_t length) {
+    auto* target = static_cast<WriteTarget*>(png_get_io_ptr(png));
+    if (std::fwrite(data, 1, length, target->file) == length) return;
+    target->sink->writeErrno = errno ? errno : EIO;
+    png_error(png, "write failed");
+}
+
+extern "C" void onPngFlush(png_structp png) {
+    std::fflush(static_cast<WriteTarget*>(png_get_io_ptr(png))->file);
 }
 
 // Warnings (an unknown chunk, a bad gamma value) leave the image readable; silence keeps stdout clean.
@@ -61,7 +80,12 @@ struct Header {
     png_uint_32 width = 0, height = 0;
     size_t rowBytes = 0;
     int channels = 0, bitDepth = 0;
+    uint64_t storedBytes = 0; // the file's own rows before inflating: height * (1 + row bytes as stored)
 };
+
+// Deflate's best ratio: a stream of N bytes inflates to at most about 1032 N (258-byte matches coded in
+// two bits). A file smaller than its image over this cannot hold the image, whatever its header says.
+constexpr uint64_t kMaxDeflateRatio = 1032;
 
 // Reads the header and sets the transforms to RGBA at `bitDepth` (8 or 16) in host byte order.
 bool readHeader(png_structp png, png_infop info, int bitDepth, Header* header) {
@@ -69,6 +93,9 @@ bool readHeader(png_structp png, png_infop info, int bitDepth, Header* header) {
     png_set_sig_bytes(png, 8);
     png_set_user_limits(png, maxSide, maxSide);
     png_read_info(png, info);
+    const uint64_t storedRowBits =
+        uint64_t(png_get_image_width(png, info)) * png_get_channels(png, info) * png_get_bit_depth(png, info);
+    header->storedBytes = uint64_t(png_get_image_height(png, info)) * (1 + (storedRowBits + 7) / 8);
     png_set_expand(png); // palette to RGB, gray below 8 bits to 8, tRNS to alpha
     if (bitDepth == 8)
         png_set_scale_16(png);
@@ -139,6 +166,13 @@ template <typename Image, typename Sample> Image read(const std::filesystem::pat
     if (uint64_t(header.width) * header.height > maxPixels)
         throw Error("cannot read image " + quoted(path) + ": " + std::to_string(header.width) + "x" +
                     std::to_string(header.height) + " exceeds the limit of 2^28 pixels");
+    // Before the pixels are allocated: a 100-byte file claiming 16384x16384 must not cost 2 GiB.
+    std::error_code sizeError;
+    const uint64_t fileBytes = std::filesystem::file_size(path, sizeError);
+    if (!sizeError && header.storedBytes > fileBytes * kMaxDeflateRatio)
+        throw Error(quoted(path) + " is not a valid PNG: " + std::to_string(fileBytes) +
+                    " bytes cannot hold the " + std::to_string(header.width) + "x" +
+                    std::to_string(header.height) + " image its header claims (truncated?)");
 
     Image image;
     image.width = header.width;
@@ -171,14 +205,17 @@ template <typename Image> void write(const std::filesystem::path& path, const Im
     structs.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &sink, onPngError, onPngWarning);
     if (structs.png) structs.info = png_create_info_struct(structs.png);
     if (!structs.info) throw Error("cannot write image " + quoted(path) + ": libpng could not allocate");
-    png_init_io(structs.png, file.get());
+    WriteTarget target{file.get(), &sink};
+    png_set_write_fn(structs.png, &target, onPngWrite, onPngFlush);
 
     // libpng copies each row before transforming it, so handing it our const samples is safe.
     std::vector<png_bytep> rows(image.height);
     for (size_t y = 0; y < rows.size(); ++y)
         rows[y] = reinterpret_cast<png_bytep>(const_cast<Sample*>(image.pixels.data() + y * image.width * 4));
     if (!writeRows(structs.png, structs.info, image.width, image.height, bitDepth, rows.data()))
-        throw Error("cannot write image " + quoted(path) + ": libpng: " + sink.message);
+        throw Error("cannot write image " + quoted(path) + ": " +
+                    (sink.writeErrno ? std::string(std::strerror(sink.writeErrno))
+                                     : "libpng: " + std::string(sink.message)));
     // A full disk may only show when the buffered tail is flushed.
     if (std::fflush(file.get()) != 0 || std::ferror(file.get()))
         throw Error("cannot write image " + quoted(path) + ": " + std::strerror(errno));

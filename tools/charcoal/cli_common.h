@@ -60,6 +60,7 @@ Command addDevicesCommand(CLI::App& root);
 Command addCompositeCommand(CLI::App& root);
 Command addGBufferCommand(CLI::App& root);
 Command addDiffCommand(CLI::App& root);
+Command addAnimateCommand(CLI::App& root);
 Command addPresetsCommand(CLI::App& root);
 Command addSweepCommand(CLI::App& root);
 

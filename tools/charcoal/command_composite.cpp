@@ -5,6 +5,7 @@
 #include "charcoal/error.h"
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
+#include "offline/io/atomic_file.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/sequence_options.h"
 
@@ -154,7 +155,8 @@ std::vector<int> inputFrames(const frames::FramePattern& input, const std::strin
 }
 
 // Fails before any GPU work when frames are missing, unless --keep-going lets them fail one by one.
-void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan, bool keepGoing) {
+void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan,
+                      bool keepGoing) {
     std::vector<std::string> missing;
     for (const PlannedFrame& p : plan) {
         std::error_code error;
@@ -172,15 +174,6 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
                 " missing; nothing was written (--keep-going renders the others)");
 }
 
-// The same file however it is spelled: relative or absolute, through symlinks or hard links.
-bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b) {
-    std::error_code error, errorA, errorB;
-    if (std::filesystem::equivalent(a, b, error)) return true; // both exist
-    std::filesystem::path canonicalA = std::filesystem::weakly_canonical(a, errorA);
-    std::filesystem::path canonicalB = std::filesystem::weakly_canonical(b, errorB);
-    return !errorA && !errorB && canonicalA == canonicalB;
-}
-
 int runComposite(const CompositeOptions& options) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
@@ -193,9 +186,7 @@ int runComposite(const CompositeOptions& options) {
     const std::vector<int> frameList = inputFrames(input, options.sequence.frames);
     std::vector<PlannedFrame> plan = planOutputs(frameList, output, options.sequence.skipExisting);
     for (const PlannedFrame& p : plan)
-        if (sameFile(input.path(p.frame), p.output))
-            throw Error("output '" + p.output.string() + "' would overwrite its own input '" +
-                        input.path(p.frame).string() + "'");
+        io::checkNotAnInput(p.output, {input.path(p.frame)});
     checkInputsExist(input, plan, options.sequence.keepGoing);
     Imf::setGlobalThreadCount(threads);
 
@@ -228,10 +219,11 @@ int runComposite(const CompositeOptions& options) {
         if (frame.gbuffer.anchor == exr::AnchorSource::DepthAndFov && !toldAboutAnchor.exchange(true)) {
             char fov[32];
             std::snprintf(fov, sizeof fov, "%.1f", double(settings.interpretation.fovDegrees));
-            run.warning(i, "'" + input.path(todo[i].frame).string() +
-                               "' has no UV or position pass and no camera matrices: the grain is anchored on "
-                               "positions from its depth seen through an assumed " + fov +
-                               " degree lens (--fov; Blender's default camera), so it follows the camera");
+            run.warning(i,
+                        "'" + input.path(todo[i].frame).string() +
+                            "' has no UV or position pass and no camera matrices: the grain is anchored on "
+                            "positions from its depth seen through an assumed " +
+                            fov + " degree lens (--fov; Blender's default camera), so it follows the camera");
         }
         if (uint64_t bad = frame.gbuffer.nonFinitePixels)
             run.warning(
@@ -297,7 +289,8 @@ Command addCompositeCommand(CLI::App& root) {
         ->option_text("OUTPUT");
     addSequenceOptions(*app, options->sequence);
     const char* channels = "Channels";
-    app->add_option("--profile", options->profile, exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
+    app->add_option("--profile", options->profile,
+                    exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
         ->option_text("NAME")
         ->group(channels);
     app->add_option("--layer", options->layer, "Blender view layer to use, e.g. ViewLayer")

@@ -48,6 +48,8 @@ int runGBuffer(const GBufferOptions& options) {
                                   ? std::vector<int>{1}
                                   : asUsage([&] { return frames::parseFrameList(options.sequence.frames); });
     std::vector<PlannedFrame> plan = planOutputs(frames, output, options.sequence.skipExisting);
+    for (const PlannedFrame& p : plan)
+        io::checkNotAnInput(p.output, {options.model});
     std::string extension = std::filesystem::path(options.output).extension().string();
     if (extension != ".exr" && extension != ".EXR")
         throw UsageError("output '" + options.output +
@@ -128,7 +130,8 @@ Command addGBufferCommand(CLI::App& root) {
         "Only --light changes the G-buffer; the other parameter flags are accepted for symmetry with "
         "render.");
     app->add_option("model", options->model,
-                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads)")
+                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child "
+                    "process, at most 10 s)")
         ->required()
         ->option_text("MODEL");
     app->add_option("-o,--output", options->output,

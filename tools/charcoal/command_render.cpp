@@ -51,6 +51,7 @@ int runRender(const RenderOptions& options) {
     // Everything that can be checked without the GPU is checked first, so a typo costs nothing.
     std::filesystem::path output = options.output;
     OutputType type = outputType(output);
+    io::checkNotAnInput(output, {options.model});
     VkExtent2D extent = parseSize("size", options.camera.size);
     const Params params = resolveParams(options.params).params;
 
@@ -108,7 +109,8 @@ Command addRenderCommand(CLI::App& root) {
         "linear RGBA. Outputs are written atomically: a failed run leaves no file and never touches an\n"
         "existing one.");
     app->add_option("model", options->model,
-                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads)")
+                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child "
+                    "process, at most 10 s)")
         ->required()
         ->option_text("MODEL");
     app->add_option("-o,--output", options->output,

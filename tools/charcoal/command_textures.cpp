@@ -8,7 +8,6 @@
 
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
 
 namespace charcoal::tools {
 
@@ -22,34 +21,43 @@ struct TexturesOptions {
 };
 
 int runTextures(const TexturesOptions& options) {
+    // Checked as `render` checks it, so the message names the flag and its range, not a function.
+    Params params;
+    params.alpha = options.alpha;
+    if (std::string problem = validateParams(params); !problem.empty()) throw UsageError("--" + problem);
     std::filesystem::path directory = options.directory;
     if (std::filesystem::exists(directory) && !std::filesystem::is_directory(directory))
         throw Error("output '" + directory.string() + "' exists and is not a directory");
+    // As the other commands' outputs: the missing directories are made (and said), like Blender's.
+    const std::string created = createdNote(prepareOutputDirectory(directory / "random_noise.png"));
+    if (!options.quiet && !created.empty())
+        std::printf("writing into %s%s\n", directory.string().c_str(), created.c_str());
     struct Named {
         const char* file;
         textures::TextureImage image;
     };
     std::vector<Named> outputs;
-    try {
-        outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
-        outputs.push_back(
-            {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
-        outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--") + e.what());
-    }
-    // As the other commands' outputs: the missing directories are made (and said), like Blender's.
-    std::string created = createdNote(prepareOutputDirectory(directory / outputs.front().file));
-    if (!options.quiet && !created.empty())
-        std::printf("writing into %s%s\n", directory.string().c_str(), created.c_str());
+    outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
+    outputs.push_back(
+        {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
+    outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
+    // All three or none: a full disk on the last must not leave the first two behind.
+    std::vector<io::AtomicWrite> writes;
     for (Named& named : outputs) {
         std::filesystem::path path = directory / named.file;
-        textures::MipLevel& top = named.image.levels.front();
-        io::writeAtomically(path, [&](const std::filesystem::path& temp) {
-            io::writePng(temp, {top.width, top.height, top.rgba});
-        });
-        if (!options.quiet) std::printf("wrote %s (%ux%u)\n", path.string().c_str(), top.width, top.height);
+        io::checkOutputWritable(path);
+        const textures::MipLevel& top = named.image.levels.front();
+        writes.push_back({path, [&top](const std::filesystem::path& temp) {
+                              io::writePng(temp, {top.width, top.height, top.rgba});
+                          }});
     }
+    io::writeAllAtomically(writes);
+    if (!options.quiet)
+        for (Named& named : outputs) {
+            const textures::MipLevel& top = named.image.levels.front();
+            std::printf("wrote %s (%ux%u)\n", (directory / named.file).string().c_str(), top.width,
+                        top.height);
+        }
     return kExitOk;
 }
 

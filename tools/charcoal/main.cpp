@@ -37,6 +37,7 @@ private:
             {"presets", "list the built-in presets, or print one as a starting file"},
             {"textures", "write the generated noise and paper textures as PNG"},
             {"devices", "list the Vulkan devices and the one used by default"},
+            {"animate", "turn a PNG frame sequence into one animated PNG"},
         };
         for (const auto& [name, text] : kSynopses)
             if (sub.get_name() == name) return text;
@@ -59,13 +60,21 @@ int main(int argc, char** argv) {
         exitStatusHelp() +
         "  'charcoal diff' has its own: 0 pass, 1 warning, 2 failure, 3 and up errors (see its --help)\n"
         "\n"
+        "Limits (docs/robustness.md):\n"
+        "  models     imported in a child process: at most 10 s, and 2 GiB + 16 bytes per byte of the file\n"
+        "             of memory; a crash or hang of the importer is an error naming the file\n"
+        "  EXR, PNG   at most 16384 pixels per side (PNG: 2^28 pixels); an incomplete EXR is refused before\n"
+        "             its pixels are allocated; diff decodes at most 4 GiB per image, only --channels\n"
+        "  outputs    never one of the command's inputs; written whole or not at all\n"
+        "\n"
         "Environment:\n"
         "  CHARCOAL_DEVICE  device index to use when --device is not given (see 'charcoal devices')\n"
         "\n"
         "Run 'charcoal COMMAND --help' for the flags of each command.\n");
     std::vector<Command> commands = {
-        addRenderCommand(root), addCompositeCommand(root), addGBufferCommand(root),  addSweepCommand(root),
-        addDiffCommand(root),   addPresetsCommand(root),   addTexturesCommand(root), addDevicesCommand(root)};
+        addRenderCommand(root),   addCompositeCommand(root), addGBufferCommand(root),
+        addSweepCommand(root),    addDiffCommand(root),      addPresetsCommand(root),
+        addTexturesCommand(root), addDevicesCommand(root),   addAnimateCommand(root)};
     for (Command& command : commands)
         command.app->get_formatter()->column_width(34);
 

@@ -39,7 +39,8 @@ struct PlannedFrame {
 };
 
 // The outputs of `frames` under the output pattern. Throws UsageError when several frames would share one
-// output (no placeholder).
+// output (no placeholder). With skipExisting, also removes the stale temporaries of those outputs
+// (io::removeStaleTemporaries).
 std::vector<PlannedFrame> planOutputs(const std::vector<int>& frames, const frames::FramePattern& output,
                                       bool skipExisting);
 

@@ -39,8 +39,10 @@ std::string renderCommand(const std::string& model, bool zUp, unsigned width, un
 std::string compositeCommand(const std::string& input, std::optional<int> frame, const Params& params,
                              const Vec3& fileLight) {
     std::string command = "charcoal composite " + shellQuoted(input);
-    if (frame) command += " --frames " + std::to_string(*frame) + " -o " + shellQuoted("charcoal.####.png");
-    else command += " -o charcoal.png";
+    if (frame)
+        command += " --frames " + std::to_string(*frame) + " -o " + shellQuoted("charcoal.####.png");
+    else
+        command += " -o charcoal.png";
     // The light is the file's unless it was moved: compared with the file's, not with Params{}'s.
     if (params.light != fileLight)
         for (const ParamField& field : paramFields())

@@ -217,8 +217,10 @@ std::string paramsLine(const Params& params) {
     for (const ParamField& f : paramFields()) {
         const float* value = f.get(copy);
         line += std::string(line.empty() ? "" : "  ") + f.name + " ";
-        for (int i = 0; i < f.components; ++i)
-            line += (i ? "," : "") + number(value[i]);
+        for (int i = 0; i < f.components; ++i) {
+            if (i) line += ','; // appended: GCC 12 warns falsely (-Wrestrict) about "," + string
+            line += number(value[i]);
+        }
     }
     for (const ParamChoice& c : paramChoices())
         line += std::string("  ") + c.name + " " + c.values[c.get(params)];

@@ -28,7 +28,8 @@ frames::CompositeSettings viewerSettings() {
 
 ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::optional<int> startFrame,
                    bool lightGiven, VkFormat swapchainFormat)
-    : device_(device), d_(device.base.device), input_(std::move(input)), pattern_(input_), lightGiven_(lightGiven),
+    : device_(device), d_(device.base.device), input_(std::move(input)), pattern_(input_),
+      lightGiven_(lightGiven),
       bgra_(swapchainFormat == VK_FORMAT_B8G8R8A8_SRGB || swapchainFormat == VK_FORMAT_B8G8R8A8_UNORM),
       settings_(viewerSettings()), renderer_(device.base, settings_.format) {
     if (pattern_.hasPlaceholder()) {
@@ -37,8 +38,8 @@ ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::option
         if (startFrame) {
             auto at = std::find(frames_.begin(), frames_.end(), *startFrame);
             if (at == frames_.end())
-                throw Error("--frame " + std::to_string(*startFrame) + ": '" + pattern_.path(*startFrame).string() +
-                            "' is not among the frames found on disk");
+                throw Error("--frame " + std::to_string(*startFrame) + ": '" +
+                            pattern_.path(*startFrame).string() + "' is not among the frames found on disk");
             startIndex_ = size_t(at - frames_.begin());
         }
     } else if (startFrame) {
@@ -70,7 +71,9 @@ void ExrScene::decode(size_t index, ViewSettings& view) {
 
 DrawingRect ExrScene::drawing(VkExtent2D window) const {
     // Centred; a frame larger than the window shows its middle.
-    auto place = [](uint32_t frame, uint32_t room) { return room >= frame ? int32_t((room - frame) / 2) : 0; };
+    auto place = [](uint32_t frame, uint32_t room) {
+        return room >= frame ? int32_t((room - frame) / 2) : 0;
+    };
     return {{place(frameExtent_.width, window.width), place(frameExtent_.height, window.height)},
             {std::min(frameExtent_.width, window.width), std::min(frameExtent_.height, window.height)}};
 }
@@ -92,10 +95,12 @@ void ExrScene::redraw(const ViewSettings& view, VkExtent2D extent) {
     for (VkDeviceSize i = 0; i < bytes; i += 4)
         std::memcpy(window + i, kGround, 4);
     const DrawingRect rect = drawing(extent);
-    const uint32_t cropX = (drawn.image.width - rect.extent.width) / 2, cropY = (drawn.image.height - rect.extent.height) / 2;
+    const uint32_t cropX = (drawn.image.width - rect.extent.width) / 2,
+                   cropY = (drawn.image.height - rect.extent.height) / 2;
     for (uint32_t y = 0; y < rect.extent.height; ++y) {
         const uint8_t* from = &drawn.image.rgba8[(size_t(y + cropY) * drawn.image.width + cropX) * 4];
-        uint8_t* to = window + (size_t(y + uint32_t(rect.offset.y)) * extent.width + uint32_t(rect.offset.x)) * 4;
+        uint8_t* to =
+            window + (size_t(y + uint32_t(rect.offset.y)) * extent.width + uint32_t(rect.offset.x)) * 4;
         std::memcpy(to, from, size_t(rect.extent.width) * 4);
         for (uint32_t x = 0; bgra_ && x < rect.extent.width; ++x)
             std::swap(to[x * 4], to[x * 4 + 2]);
@@ -115,7 +120,8 @@ void ExrScene::prepare(ViewSettings& view, VkExtent2D extent) {
 }
 
 ImageState ExrScene::record(VkCommandBuffer cmd, uint32_t, const FrameTarget& target, const ViewSettings&) {
-    VkImageMemoryBarrier2 toCopy = core::imageBarrier(target.image, target.acquired, imageStates::copyDestination);
+    VkImageMemoryBarrier2 toCopy =
+        core::imageBarrier(target.image, target.acquired, imageStates::copyDestination);
     core::pipelineBarrier(d_, cmd, {&toCopy, 1});
     core::copyBufferToImage(d_, cmd, staging_.buffer, 0, target.image, target.extent);
     return imageStates::copyDestination;
@@ -123,8 +129,8 @@ ImageState ExrScene::record(VkCommandBuffer cmd, uint32_t, const FrameTarget& ta
 
 std::string ExrScene::description() const {
     std::string shown = framePath(decoded_.value_or(startIndex_)).filename().string();
-    return shown + ", " + std::to_string(frameExtent_.width) + "x" + std::to_string(frameExtent_.height) + ", " +
-           mapping_;
+    return shown + ", " + std::to_string(frameExtent_.width) + "x" + std::to_string(frameExtent_.height) +
+           ", " + mapping_;
 }
 
 std::string ExrScene::commandLine(const ViewSettings& view, VkExtent2D) const {

@@ -64,7 +64,8 @@ FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, Scene& scene
             fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT; // the first wait finds no earlier frame
             CHARCOAL_VK_CHECK(d_.vk.vkCreateFence(d_.device, &fenceInfo, d_.allocator, &slot.done));
             VkSemaphoreCreateInfo semaphoreInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-            CHARCOAL_VK_CHECK(d_.vk.vkCreateSemaphore(d_.device, &semaphoreInfo, d_.allocator, &slot.acquired));
+            CHARCOAL_VK_CHECK(
+                d_.vk.vkCreateSemaphore(d_.device, &semaphoreInfo, d_.allocator, &slot.acquired));
         }
     } catch (...) {
         release();
@@ -103,7 +104,8 @@ ControlResult FrameLoop::input(ViewSettings& view, const ViewSettings& initial, 
     if (panelVisible_ && io.WantCaptureKeyboard) events.keys.clear();
     ControlResult result = applyEvents(events, aspect, initial, view);
     if (result.panelToggled) panelVisible_ = !panelVisible_;
-    if (panelVisible_) panel_.draw(view, scene_, swapchain_.swapchain ? swapchain_.extent : framebuffer, stats);
+    if (panelVisible_)
+        panel_.draw(view, scene_, swapchain_.swapchain ? swapchain_.extent : framebuffer, stats);
     overlay_.endFrame();
     return result;
 }
@@ -188,7 +190,8 @@ bool FrameLoop::drawFrame(const ViewSettings& view) {
     uint32_t imageIndex = 0;
     VkResult acquired = d_.vk.vkAcquireNextImageKHR(d_.device, swapchain_.swapchain, UINT64_MAX,
                                                     slot.acquired, VK_NULL_HANDLE, &imageIndex);
-    if (acquired == VK_ERROR_OUT_OF_DATE_KHR) { // nothing signalled: the fence and semaphore stay as they were
+    if (acquired ==
+        VK_ERROR_OUT_OF_DATE_KHR) { // nothing signalled: the fence and semaphore stay as they were
         swapchainStale_ = true;
         return false;
     }
@@ -225,7 +228,8 @@ bool FrameLoop::drawFrame(const ViewSettings& view) {
     present.pSwapchains = &swapchain_.swapchain;
     present.pImageIndices = &imageIndex;
     VkResult presented = d_.vk.vkQueuePresentKHR(device_.base.queue, &present);
-    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR || acquired == VK_SUBOPTIMAL_KHR)
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR ||
+        acquired == VK_SUBOPTIMAL_KHR)
         swapchainStale_ = true;
     else
         CHARCOAL_VK_CHECK(presented);
@@ -239,13 +243,14 @@ void FrameLoop::recordFrame(Slot& slot, uint32_t slotIndex, uint32_t imageIndex,
 
     const VkExtent2D extent = swapchain_.extent;
     const VkImage image = swapchain_.images[imageIndex];
-    FrameTarget target{image, swapchain_.views[imageIndex], swapchain_.format, usage_, extent, kAcquired, frameIndex_};
+    FrameTarget target{image,      swapchain_.views[imageIndex], swapchain_.format, usage_, extent, kAcquired,
+                       frameIndex_};
     ImageState state = scene_.record(slot.cmd, slotIndex, target, view);
     if (options_.drawingScreenshots) { // before the panel: a screenshot of the drawing never holds it
         DrawingRect drawing = scene_.drawing(extent);
         transition(d_, slot.cmd, image, state, imageStates::copySource);
-        recordScreenshotCopy(d_, slot.cmd, image, format_.format, drawing.offset, drawing.extent, kOverlayTarget,
-                             slot.drawing);
+        recordScreenshotCopy(d_, slot.cmd, image, format_.format, drawing.offset, drawing.extent,
+                             kOverlayTarget, slot.drawing);
     } else {
         transition(d_, slot.cmd, image, state, kOverlayTarget);
     }

@@ -3,9 +3,9 @@
 #include "charcoal/error.h"
 #include "core/vk_check.h"
 
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
+#include <imgui.h>
 
 #include <algorithm>
 
@@ -46,13 +46,15 @@ VkRenderPass createOverlayRenderPass(const core::Device& d, PFN_vkCreateRenderPa
     dependencies[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     dependencies[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     dependencies[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    dependencies[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    dependencies[0].dstAccessMask =
+        VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
     dependencies[1].srcSubpass = 0;
     dependencies[1].dstSubpass = VK_SUBPASS_EXTERNAL;
     dependencies[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     dependencies[1].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     dependencies[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-    dependencies[1].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    dependencies[1].dstAccessMask =
+        VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
     VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
     info.attachmentCount = 1;
     info.pAttachments = &color;
@@ -82,7 +84,8 @@ ImguiOverlay::ImguiOverlay(offline::WindowDevice& device, GLFWwindow* window, Vk
         ImGuiIO& io = ImGui::GetIO();
         io.IniFilename = nullptr; // no imgui.ini in the working directory: the panel starts the same each run
         ImGui::StyleColorsDark();
-        if (!ImGui_ImplGlfw_InitForVulkan(window, true)) throw Error("Dear ImGui's GLFW backend did not start");
+        if (!ImGui_ImplGlfw_InitForVulkan(window, true))
+            throw Error("Dear ImGui's GLFW backend did not start");
         glfwBackend_ = true;
 
         VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4}; // the font atlas, and room
@@ -110,9 +113,11 @@ ImguiOverlay::ImguiOverlay(offline::WindowDevice& device, GLFWwindow* window, Vk
         info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
         info.Allocator = d_.allocator;
         info.CheckVkResultFn = checkImguiResult;
-        if (!ImGui_ImplVulkan_Init(&info, renderPass_)) throw Error("Dear ImGui's Vulkan backend did not start");
+        if (!ImGui_ImplVulkan_Init(&info, renderPass_))
+            throw Error("Dear ImGui's Vulkan backend did not start");
         vulkanBackend_ = true;
-        offline::submitAndWait(device.base, [](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+        offline::submitAndWait(device.base,
+                               [](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
         ImGui_ImplVulkan_DestroyFontUploadObjects();
     } catch (...) {
         release();

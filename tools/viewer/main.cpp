@@ -14,6 +14,7 @@
 #include "window.h"
 
 #include "offline/device/window_device.h"
+#include "offline/io/atomic_file.h"
 #include "offline/io/exr_channels.h"
 #include "offline/raster/mesh.h"
 
@@ -82,11 +83,15 @@ int runViewer(const ViewerOptions& options) {
     const bool exr = isExrInput(options.input);
     VkExtent2D size = tools::parseSize("size", options.camera.size);
     std::optional<ResizeRequest> resizeAt = parseResizeAt(options.resizeAt);
-    if (options.frames && *options.frames == 0) throw tools::UsageError("--frames 0: give at least one frame");
+    if (options.frames && *options.frames == 0)
+        throw tools::UsageError("--frames 0: give at least one frame");
     if (options.frame && !exr) throw tools::UsageError("--frame picks a frame of an EXR sequence");
     const tools::ResolvedParams params = tools::resolveParams(options.params);
     for (const std::string& output : {options.screenshot, options.windowScreenshot})
-        if (!output.empty()) tools::prepareOutputDirectory(output);
+        if (!output.empty()) {
+            io::checkNotAnInput(output, {options.input});
+            tools::prepareOutputDirectory(output);
+        }
     FrameLoopOptions loopOptions;
     loopOptions.frames = options.frames;
     loopOptions.resizeAt = resizeAt;
@@ -121,15 +126,18 @@ int runViewer(const ViewerOptions& options) {
         const VkSurfaceFormatKHR format = chooseSurfaceFormat(device.base.device, device.surface);
         std::unique_ptr<Scene> scene;
         if (exr) {
-            auto files = std::make_unique<ExrScene>(device, options.input, options.frame, params.lightGiven, format.format);
+            auto files = std::make_unique<ExrScene>(device, options.input, options.frame, params.lightGiven,
+                                                    format.format);
             view.frame = files->startIndex();
             scene = std::move(files);
         } else {
-            scene = std::make_unique<MeshScene>(device, *mesh, options.input, options.camera.up == "z", format.format);
+            scene = std::make_unique<MeshScene>(device, *mesh, options.input, options.camera.up == "z",
+                                                format.format);
         }
         FrameLoop loop(device, window, *scene, format, std::move(loopOptions));
         if (!options.frames && options.script.empty())
-            std::cout << "charcoal_viewer on " << deviceName << ": F1 shows or hides the panel, H prints the keys\n"
+            std::cout << "charcoal_viewer on " << deviceName
+                      << ": F1 shows or hides the panel, H prints the keys\n"
                       << paramsLine(view.params) << std::endl;
         stats = loop.run(view);
         if (!options.screenshot.empty()) loop.saveDrawing(options.screenshot);
@@ -156,9 +164,10 @@ int runViewer(const ViewerOptions& options) {
 int main(int argc, char** argv) {
     using namespace charcoal;
     viewer::ViewerOptions options;
-    CLI::App app("charcoal_viewer: a mesh or EXR G-buffers as a charcoal drawing in a window, every parameter "
-                 "tuned live in a panel (F1 hides it; H prints the keys)",
-                 "charcoal_viewer");
+    CLI::App app(
+        "charcoal_viewer: a mesh or EXR G-buffers as a charcoal drawing in a window, every parameter "
+        "tuned live in a panel (F1 hides it; H prints the keys)",
+        "charcoal_viewer");
     options.app = &app;
     app.add_option("input", options.input,
                    std::string("a mesh (anything assimp reads), or an EXR G-buffer or frame pattern "
@@ -170,11 +179,14 @@ int main(int argc, char** argv) {
         "window size [default 1024x768; for an EXR its frame's size, at least 1024x768]");
     tools::addParamOptions(app, options.params);
     tools::addDeviceOptions(app, options.device);
-    app.add_option("--frame", options.frame, "the frame of an EXR sequence shown first [default: the first found]")
+    app.add_option("--frame", options.frame,
+                   "the frame of an EXR sequence shown first [default: the first found]")
         ->option_text("N");
     app.add_flag("--hide-panel", options.hidePanel, "start with the panel hidden (F1 shows it)");
     const char* scripting = "Scripts and tests";
-    app.add_option("--frames", options.frames, "present this many frames, then exit")->option_text("N")->group(scripting);
+    app.add_option("--frames", options.frames, "present this many frames, then exit")
+        ->option_text("N")
+        ->group(scripting);
     app.add_option("--screenshot", options.screenshot,
                    "on exit, write the last frame's drawing (copied before the panel is drawn) to this PNG")
         ->option_text("FILE")
@@ -183,9 +195,10 @@ int main(int argc, char** argv) {
                    "on exit, write the last frame as presented, panel included, to this PNG")
         ->option_text("FILE")
         ->group(scripting);
-    app.add_option("--script", options.script,
-                   "play this panel input, one event per frame: set LABEL VALUE, choose LABEL ITEM, click LABEL, "
-                   "wait N, quit (docs/viewer.md)")
+    app.add_option(
+           "--script", options.script,
+           "play this panel input, one event per frame: set LABEL VALUE, choose LABEL ITEM, click LABEL, "
+           "wait N, quit (docs/viewer.md)")
         ->option_text("FILE")
         ->group(scripting);
     app.add_option("--resize-at", options.resizeAt,
@@ -194,7 +207,8 @@ int main(int argc, char** argv) {
         ->option_text("N WxH")
         ->group(scripting);
     app.footer(viewer::helpText() + // the keys, from the table the window uses (docs/viewer.md)
-               "\n" + tools::exitStatusHelp() + "  (1 also: no display, or a validation message with --validate)\n" +
+               "\n" + tools::exitStatusHelp() +
+               "  (1 also: no display, or a validation message with --validate)\n" +
                "Without a display: xvfb-run -a charcoal_viewer MODEL --frames 10 --screenshot shot.png\n");
     try {
         app.parse(argc, argv);

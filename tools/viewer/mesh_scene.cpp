@@ -94,8 +94,8 @@ ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarg
     frame.commandBuffer = cmd;
     frame.gbuffer.images[0] = gbufferImage(gbuffer_.normalCoverage);
     frame.gbuffer.images[1] = gbufferImage(gbuffer_.intensityUv);
-    frame.output = {target.image,    target.view,    target.format,
-                    target.usage,    target.acquired, imageStates::colorAttachmentWritten};
+    frame.output = {target.image, target.view,     target.format,
+                    target.usage, target.acquired, imageStates::colorAttachmentWritten};
     frame.extent = extent;
     frame.frameIndex = uint32_t(target.frameIndex); // the Context's slot is the frame loop's
     frame.params = view.params;
@@ -122,7 +122,8 @@ void MeshScene::completed(uint32_t slot) {
 }
 
 std::string MeshScene::description() const {
-    return std::filesystem::path(model_).filename().string() + " (" + std::to_string(triangles_) + " triangles)";
+    return std::filesystem::path(model_).filename().string() + " (" + std::to_string(triangles_) +
+           " triangles)";
 }
 
 std::string MeshScene::commandLine(const ViewSettings& view, VkExtent2D window) const {

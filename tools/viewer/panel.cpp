@@ -20,7 +20,8 @@ bool floatWidget(const char* id, const ParamField& field, float* value) {
     const float span = field.max - field.min;
     if (span <= 50 * field.step) return ImGui::SliderFloat(id, value, field.min, field.max, "%.3f", kClamp);
     if (field.min > 0)
-        return ImGui::SliderFloat(id, value, field.min, field.max, "%.3f", kClamp | ImGuiSliderFlags_Logarithmic);
+        return ImGui::SliderFloat(id, value, field.min, field.max, "%.3f",
+                                  kClamp | ImGuiSliderFlags_Logarithmic);
     return ImGui::DragFloat(id, value, field.step / 10, field.min, field.max, "%.3f", kClamp);
 }
 
@@ -30,7 +31,8 @@ void tooltip(const char* text) {
 
 } // namespace
 
-Panel::Panel(std::string presetPath) : presetPath_(std::move(presetPath)) {}
+Panel::Panel(std::string presetPath) : presetPath_(std::move(presetPath)) {
+}
 
 void Panel::remember(const std::string& label) {
     ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
@@ -116,7 +118,8 @@ void Panel::actions(ViewSettings& view, const Scene& scene, VkExtent2D window) {
             tools::Preset preset = tools::loadPreset(nameOrFile);
             const Vec3 light = view.params.light;
             view.params = preset.params;
-            if (!preset.keys.count("light")) view.params.light = light; // a look, not a scene: the light stays
+            if (!preset.keys.count("light"))
+                view.params.light = light; // a look, not a scene: the light stays
             message_ = "loaded " + preset.source;
         } catch (const std::exception& e) {
             message_ = e.what();

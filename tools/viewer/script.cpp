@@ -49,13 +49,18 @@ InputScript InputScript::load(const std::filesystem::path& path) {
             return Error("script '" + path.string() + "', line " + std::to_string(number) + ": " + why);
         };
         Step step{Kind::Quit, "", "", line};
-        if (w[0] == "set" && w.size() == 3) step = {Kind::Set, w[1], w[2], line};
-        else if (w[0] == "choose" && w.size() == 3) step = {Kind::Choose, w[1], w[2], line};
-        else if (w[0] == "click" && w.size() == 2) step = {Kind::Click, w[1], "", line};
+        if (w[0] == "set" && w.size() == 3)
+            step = {Kind::Set, w[1], w[2], line};
+        else if (w[0] == "choose" && w.size() == 3)
+            step = {Kind::Choose, w[1], w[2], line};
+        else if (w[0] == "click" && w.size() == 2)
+            step = {Kind::Click, w[1], "", line};
         else if (w[0] == "wait" && w.size() == 2 && w[1].find_first_not_of("0123456789") == std::string::npos)
             step = {Kind::Wait, "", w[1], line};
-        else if (w[0] == "quit" && w.size() == 1) step = {Kind::Quit, "", "", line};
-        else throw bad("expected set LABEL VALUE, choose LABEL ITEM, click LABEL, wait FRAMES or quit");
+        else if (w[0] == "quit" && w.size() == 1)
+            step = {Kind::Quit, "", "", line};
+        else
+            throw bad("expected set LABEL VALUE, choose LABEL ITEM, click LABEL, wait FRAMES or quit");
         script.steps_.push_back(step);
     }
     return script;
