@@ -10,8 +10,12 @@ packages=(
     libvulkan-dev libvulkan1 mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools vulkan-tools
     # libraries
     libglm-dev libglfw3-dev libopenexr-dev libimath-dev libassimp-dev libcli11-dev libpng-dev zlib1g-dev libgtest-dev
+    # the viewer's panel (Dear ImGui 1.86 with its GLFW and Vulkan backends) and the preset files
+    libimgui-dev nlohmann-json3-dev
     # test and demo assets and helpers: the Stanford bunny and friends, a display server, idiff, ImageMagick
     glmark2-data xvfb xauth openimageio-tools
+    # GNU parallel: docs/composite.md's farm recipe, run by the documentation's test like every other command
+    parallel
     # robustness (docs/robustness.md): clang and its libFuzzer/sanitizer runtimes for fuzz/ and the sanitizer
     # build of .ci/run, clang-format for the format check, zzuf for scripts/zzuf-meshes.sh
     clang libclang-rt-14-dev clang-format zzuf

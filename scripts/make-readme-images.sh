@@ -52,3 +52,16 @@ blender_exr=tests/data/blender/cycles_multilayer.exr
 $charcoal composite $blender_exr -o $out/blender_composite.png -q
 oiiotool $blender_exr --ch ViewLayer.Combined.R,ViewLayer.Combined.G,ViewLayer.Combined.B,ViewLayer.Combined.A \
     --chnames R,G,B,A --tocolorspace sRGB -d uint8 -o $out/blender_beauty.png
+# charcoal sweep: ratio across, alpha down, on the bunny.
+$charcoal sweep $models/bunny.obj -o $out/sweep_ratio_alpha.png --vary ratio=0.2,0.5,0.8 --vary alpha=1..4:4 \
+    --size 200x150 -q
+# The viewer's panel over the Blender fixture, three parameters set through it by scripted input.
+cat > "$tmp/panel.script" <<'SCRIPT'
+set ratio 0.35
+set alpha 3.5
+choose grain classic
+wait 40
+quit
+SCRIPT
+xvfb-run -a -s "-screen 0 1280x1024x24" ./build/bin/charcoal_viewer $blender_exr --size 900x620 \
+    --script "$tmp/panel.script" --window-screenshot $out/viewer_panel.png > /dev/null

@@ -152,6 +152,27 @@ if(CHARCOAL_BUILD_VIEWER)
         SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
 endif()
 
+# --- the documentation's commands (tests/docs) --------------------------------------------------------------
+# Every ```sh block of README.md and docs/*.md, run as written in a scratch directory where the names the pages
+# use are files made from the test data; each must exit 0. One process, so a page's blocks run in its order
+# and the fixtures are made once; the viewer's blocks open windows under xvfb-run, hence the lock.
+add_executable(charcoal_docs_tests docs/test_doc_commands.cpp docs/doc_blocks.cpp docs/doc_sandbox.cpp
+    cli_runner.cpp exr_test_files.cpp)
+target_include_directories(charcoal_docs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(charcoal_docs_tests PRIVATE charcoal_render OpenEXR::OpenEXR assimp::assimp GTest::gtest
+    GTest::gtest_main)
+target_compile_definitions(charcoal_docs_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
+    CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" CHARCOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CHARCOAL_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(charcoal_docs_tests charcoal_cli)
+foreach(target charcoal_viewer charcoal_bench_coherence)
+    if(TARGET ${target})
+        add_dependencies(charcoal_docs_tests ${target})
+    endif()
+endforeach()
+add_test(NAME doc_commands COMMAND charcoal_docs_tests)
+set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS docs)
+
 # The README's library example, compiled against the public headers exactly as written.
 add_test(NAME readme_library_example_compiles
     COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DINCLUDE=${PROJECT_SOURCE_DIR}/include

@@ -69,7 +69,7 @@ TEST_F(NoDataLoss, TexturesWriteAllOrNothingAndNameTheFinalPath) {
 
 TEST_F(NoDataLoss, TexturesAlphaOutOfRangeNamesTheFlag) {
     CliResult r = runCli({"textures", "--alpha", "99", "-o", (dir / "t").string()});
-    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_EQ(r.exitCode, 64); // a malformed argument (README: exit status)
     EXPECT_TRUE(contains(r.err, "--alpha = 99 is out of range [0.1, 8]")) << r.err;
     EXPECT_FALSE(contains(r.err, "make")) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "t"));

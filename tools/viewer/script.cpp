@@ -5,6 +5,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <cfloat>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -94,8 +95,8 @@ void InputScript::inject(const Panel& panel) {
     io.KeyCtrl = false;
     setKey(GLFW_KEY_A, false);
     setKey(GLFW_KEY_ENTER, false);
-    if (finished()) {
-        io.MousePos = ImVec2(x_, y_);
+    if (finished()) { // the script's hand leaves the window: no tooltip stays up in a screenshot
+        io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
         return;
     }
     const Step& step = steps_[step_];
@@ -123,7 +124,8 @@ void InputScript::inject(const Panel& panel) {
         io.MouseDown[0] = phase == 1 || phase == 5;
         if (phase == 6) next();
         break;
-    case Kind::Wait:
+    case Kind::Wait: // the hand off the panel meanwhile, so no tooltip opens
+        x_ = y_ = -FLT_MAX;
         if (phase + 1 >= std::stoi(step.value)) next();
         break;
     case Kind::Quit:

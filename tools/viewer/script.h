@@ -9,7 +9,7 @@
 //   set "preset file" out.json  (labels with spaces in double quotes)
 //   choose grain classic        open the combo, click the item
 //   click "Save preset"         press and release the left button over it
-//   wait 3                      let three frames pass
+//   wait 3                      let three frames pass, the mouse off the panel
 //   quit                        end the viewer after this frame
 #pragma once
 
