@@ -20,21 +20,26 @@ std::string exitStatusHelp() {
            "  64  malformed argument: unknown flag, missing, unparsable or out-of-range value\n";
 }
 
+std::optional<float> parseFloat(const std::string& text) {
+    size_t used = 0;
+    float value = 0;
+    try {
+        value = std::stof(text, &used);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    if (used == 0 || used != text.size() || !std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
 std::vector<float> parseNumbers(const std::string& flag, const std::string& text, int expected) {
     std::vector<float> values;
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
-        size_t used = 0;
-        float value = 0;
-        try {
-            value = std::stof(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(value))
-            throw UsageError("--" + flag + " '" + text + "': '" + item + "' is not a number");
-        values.push_back(value);
+        std::optional<float> value = parseFloat(item);
+        if (!value) throw UsageError("--" + flag + " '" + text + "': '" + item + "' is not a number");
+        values.push_back(*value);
     }
     if (int(values.size()) != expected)
         throw UsageError("--" + flag + " '" + text + "': expected " +

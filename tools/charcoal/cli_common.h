@@ -95,6 +95,9 @@ void checkExtentFits(const offline::HeadlessDevice& device, VkExtent2D extent, c
 inline constexpr uint32_t kMaxSide = 16384;
 VkExtent2D parseSize(const std::string& flag, const std::string& text);
 
+// The whole of `text` as a finite float, strictly (no trailing junk, no NaN or infinity), else nothing.
+std::optional<float> parseFloat(const std::string& text);
+
 // "X,Y,Z" (or one number, or any count) -> exactly `expected` finite floats, strictly: no trailing junk.
 // Throws UsageError naming --flag, the value, and what was expected.
 std::vector<float> parseNumbers(const std::string& flag, const std::string& text, int expected);

@@ -28,6 +28,16 @@ std::string presetHelp() {
 
 } // namespace
 
+std::vector<std::string> paramNames() {
+    std::vector<std::string> names;
+    for (const ParamField& field : paramFields())
+        names.emplace_back(field.name);
+    for (const ParamChoice& choice : paramChoices())
+        names.emplace_back(choice.name);
+    names.emplace_back("seed");
+    return names;
+}
+
 void addParamOptions(CLI::App& app, ParamOptions& options) {
     const char* group = "Charcoal parameters";
     app.add_option("--preset", options.preset, presetHelp())->option_text("FILE|NAME")->group(group);

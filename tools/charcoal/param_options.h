@@ -26,6 +26,9 @@ struct ParamOptions {
     std::vector<std::string> given; // the flags' names, as in the table: "ratio", "light", "seed"
 };
 
+// Every parameter's name as flags, presets and sweeps spell it: the fields', the choices' and "seed".
+std::vector<std::string> paramNames();
+
 // Adds --preset, one flag per table row and --seed to `app`, in the group "Charcoal parameters".
 void addParamOptions(CLI::App& app, ParamOptions& options);
 

@@ -3,6 +3,7 @@
 #include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/param_options.h"
 #include "tools/charcoal/suggest.h"
 
 #include <nlohmann/json.hpp>
@@ -56,16 +57,6 @@ Json number(float value) {
     return Json(std::stod(shortestDecimal(value)));
 }
 
-std::vector<std::string> paramKeys() {
-    std::vector<std::string> keys;
-    for (const ParamField& field : paramFields())
-        keys.emplace_back(field.name);
-    for (const ParamChoice& choice : paramChoices())
-        keys.emplace_back(choice.name);
-    keys.emplace_back("seed");
-    return keys;
-}
-
 class PresetReader {
 public:
     explicit PresetReader(std::string source) : source_(std::move(source)) {}
@@ -85,7 +76,7 @@ public:
             fail("not JSON: " + what);
         }
         if (!root.is_object()) fail("expected a JSON object {\"charcoal_preset\": 1, \"params\": {...}}");
-        const std::vector<std::string> params = paramKeys();
+        const std::vector<std::string> params = paramNames();
         for (const auto& [key, value] : root.items()) {
             if (key == kFormatKey || key == "description" || key == "params") continue;
             if (std::find(params.begin(), params.end(), key) != params.end())
@@ -157,7 +148,7 @@ private:
             params.seed = uint32_t(value.get<unsigned long long>());
             return;
         }
-        fail("unknown key '" + at + "'" + didYouMean(key, paramKeys(), "params."));
+        fail("unknown key '" + at + "'" + didYouMean(key, paramNames(), "params."));
     }
 };
 

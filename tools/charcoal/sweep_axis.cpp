@@ -1,6 +1,7 @@
 #include "tools/charcoal/sweep_axis.h"
 
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/param_options.h"
 #include "tools/charcoal/suggest.h"
 
 #include <algorithm>
@@ -53,13 +54,7 @@ public:
                      std::to_string(kMaxSweepValues));
             return axis_;
         }
-        std::vector<std::string> names;
-        for (const ParamField& f : paramFields())
-            names.emplace_back(f.name);
-        for (const ParamChoice& c : paramChoices())
-            names.emplace_back(c.name);
-        names.emplace_back("seed");
-        fail("'" + name + "' is not a parameter" + didYouMean(name, names));
+        fail("'" + name + "' is not a parameter" + didYouMean(name, paramNames()));
     }
 
 private:
@@ -67,15 +62,9 @@ private:
     SweepAxis axis_;
 
     float number(const std::string& item) const {
-        size_t used = 0;
-        float value = 0;
-        try {
-            value = std::stof(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(value)) fail("'" + item + "' is not a number");
-        return value;
+        std::optional<float> value = parseFloat(item);
+        if (!value) fail("'" + item + "' is not a number");
+        return *value;
     }
 
     // "A..B:N" or "A..B" -> N evenly spaced numbers; else a comma-separated list.
