@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED) # test_presets.cpp reads the preset files it checks
 include(GoogleTest)
 
 add_executable(charcoal_tests
@@ -11,6 +12,8 @@ add_executable(charcoal_tests
     test_engine_frames.cpp
     test_engine_inputs.cpp
     test_cli_render.cpp
+    test_cli_usage.cpp
+    test_exit_codes.cpp
     test_isolated_import.cpp
     test_mesh.cpp
     test_png.cpp
@@ -21,8 +24,19 @@ add_executable(charcoal_tests
     test_silhouettes.cpp
     test_abstraction.cpp
     reference_charcoal.cpp
+    test_presets.cpp
     test_textures.cpp)
-target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff ZLIB::ZLIB GTest::gtest GTest::gtest_main)
+target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff charcoal_cli_common
+    nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
+if(CHARCOAL_BUILD_VIEWER)
+    target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_VIEWER_PATH="$<TARGET_FILE:charcoal_viewer>")
+    add_dependencies(charcoal_tests charcoal_viewer)
+endif()
+if(TARGET charcoal_bench_composite)
+    target_compile_definitions(charcoal_tests PRIVATE
+        CHARCOAL_BENCH_COMPOSITE_PATH="$<TARGET_FILE:charcoal_bench_composite>")
+    add_dependencies(charcoal_tests charcoal_bench_composite)
+endif()
 # CLI tests run the real executable, built before the tests.
 target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -108,9 +122,11 @@ add_subdirectory(integration)
 # --- charcoal_viewer (docs/viewer.md) ---------------------------------------------------------------------
 if(CHARCOAL_BUILD_VIEWER)
     # The key and mouse mapping, without a window.
-    add_executable(charcoal_viewer_tests test_viewer_controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp)
+    add_executable(charcoal_viewer_tests test_viewer_controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp
+        ${PROJECT_SOURCE_DIR}/tools/viewer/command_line.cpp)
     target_include_directories(charcoal_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/viewer)
-    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_raster glfw GTest::gtest GTest::gtest_main)
+    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_cli_common charcoal_raster glfw GTest::gtest
+        GTest::gtest_main)
     gtest_discover_tests(charcoal_viewer_tests TEST_PREFIX viewer_controls. DISCOVERY_TIMEOUT 60)
 
     # The viewer in a window under validation (xvfb-run, tests/window_command.cmake), its last frame read back
@@ -128,28 +144,47 @@ if(CHARCOAL_BUILD_VIEWER)
     add_test(NAME viewer_resize
         COMMAND ${CMAKE_COMMAND} -DSIZE=256x256 -DFRAMES=6 -DRESIZE_AT=2,320x200
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-resize ${viewer_test})
+    # The panel, by scripted input, on EXR G-buffers (tests/viewer/run_viewer_panel_test.cmake): the Blender
+    # fixture with three parameters changed, and a sequence scrubbed to its third frame; each drawing must
+    # equal charcoal composite's with those parameters, its copied command line's and its preset's, bit for bit.
+    foreach(mode blender sequence)
+        add_test(NAME viewer_panel_${mode}
+            COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:charcoal_viewer> -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+                    -DMODE=${mode} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-panel-${mode}
+                    -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_panel_test.cmake)
+    endforeach()
     # One X server at a time: parallel `xvfb-run -a` can pick the same display number.
-    set_tests_properties(viewer_screenshot viewer_resize PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED: "
-        RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
+    set_tests_properties(viewer_screenshot viewer_resize viewer_panel_blender viewer_panel_sequence PROPERTIES
+        SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
 endif()
+
+# --- the documentation's commands (tests/docs) --------------------------------------------------------------
+# Every ```sh block of README.md and docs/*.md, run as written in a scratch directory where the names the pages
+# use are files made from the test data; each must exit 0. One process, so a page's blocks run in its order
+# and the fixtures are made once; the viewer's blocks open windows under xvfb-run, hence the lock.
+add_executable(charcoal_docs_tests docs/test_doc_commands.cpp docs/doc_blocks.cpp docs/doc_sandbox.cpp
+    cli_runner.cpp exr_test_files.cpp)
+target_include_directories(charcoal_docs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(charcoal_docs_tests PRIVATE charcoal_render OpenEXR::OpenEXR assimp::assimp GTest::gtest
+    GTest::gtest_main)
+target_compile_definitions(charcoal_docs_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
+    CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" CHARCOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CHARCOAL_BUILD_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(charcoal_docs_tests charcoal_cli)
+foreach(target charcoal_viewer charcoal_bench_coherence)
+    if(TARGET ${target})
+        add_dependencies(charcoal_docs_tests ${target})
+    endif()
+endforeach()
+add_test(NAME doc_commands COMMAND charcoal_docs_tests)
+set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS docs)
 
 # The README's library example, compiled against the public headers exactly as written.
 add_test(NAME readme_library_example_compiles
     COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DINCLUDE=${PROJECT_SOURCE_DIR}/include
             -DCXX=${CMAKE_CXX_COMPILER} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme-snippet
             -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippet.cmake)
-
-# --- hostile inputs: crashes, hangs and memory from tiny files (docs/robustness.md) -------------------------
-add_test(NAME mesh_reproducers
-    COMMAND ${CMAKE_COMMAND} -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
-            -DREPRODUCERS=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/reproducers
-            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesh-reproducers -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reproducers.cmake)
-set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
-
-# --- the sanitizer job's helper (scripts/sanitize.sh): keeps dlopen'ed modules for LeakSanitizer's reports --
-if(CHARCOAL_SANITIZE)
-    add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
-endif()
 
 # --- the library's boundary (docs/architecture.md) ---------------------------------------------------------
 # An engine linking charcoal::charcoal alone gets no loader, no dlopen, no environment reads.
@@ -167,3 +202,15 @@ add_test(NAME default_generator_build
     COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/default-generator
             -P ${CMAKE_CURRENT_SOURCE_DIR}/default_generator_build.cmake)
 set_tests_properties(default_generator_build PROPERTIES TIMEOUT 600)
+
+# --- hostile inputs: crashes, hangs and memory from tiny files (docs/robustness.md) -------------------------
+add_test(NAME mesh_reproducers
+    COMMAND ${CMAKE_COMMAND} -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+            -DREPRODUCERS=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/reproducers
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesh-reproducers -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reproducers.cmake)
+set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
+
+# --- the sanitizer job's helper (scripts/sanitize.sh): keeps dlopen'ed modules for LeakSanitizer's reports --
+if(CHARCOAL_SANITIZE)
+    add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
+endif()

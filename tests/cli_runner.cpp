@@ -16,6 +16,11 @@
 namespace charcoal::testing {
 
 CliResult runCli(const std::vector<std::string>& args, const CliLimits& limits) {
+    return runProgram(CHARCOAL_CLI_PATH, args, limits);
+}
+
+CliResult runProgram(const std::string& programPath, const std::vector<std::string>& args,
+                     const CliLimits& limits) {
     int outPipe[2], errPipe[2];
     if (pipe(outPipe) != 0 || pipe(errPipe) != 0) throw std::runtime_error("pipe failed");
     pid_t pid = fork();
@@ -32,7 +37,7 @@ CliResult runCli(const std::vector<std::string>& args, const CliLimits& limits) 
             setrlimit(RLIMIT_FSIZE, &size);
         }
         std::vector<char*> argv;
-        std::string program = CHARCOAL_CLI_PATH;
+        std::string program = programPath;
         argv.push_back(program.data());
         std::vector<std::string> copies = args;
         for (std::string& arg : copies)

@@ -1,19 +1,33 @@
 # The tools: the `charcoal` command line (tools/charcoal) and the interactive viewer (tools/viewer).
 # What every command-line front end shares: exit codes, the Params, device and camera flags.
-add_library(charcoal_cli_common STATIC charcoal/cli_common.cpp charcoal/camera_options.cpp)
-target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster CLI11::CLI11)
+# presets.cpp reads and writes the preset files (nlohmann-json, Debian's nlohmann-json3-dev).
+find_package(nlohmann_json 3.10 REQUIRED)
+add_library(charcoal_cli_common STATIC
+    charcoal/camera_options.cpp
+    charcoal/cli_common.cpp
+    charcoal/param_options.cpp
+    charcoal/parse_errors.cpp
+    charcoal/presets.cpp
+    charcoal/suggest.cpp)
+target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster charcoal_io CLI11::CLI11
+    PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(charcoal_cli
     charcoal/main.cpp
+    charcoal/bitmap_font.cpp
     charcoal/command_animate.cpp
     charcoal/command_composite.cpp
     charcoal/command_devices.cpp
     charcoal/command_diff.cpp
-    charcoal/command_render.cpp
     charcoal/command_gbuffer.cpp
+    charcoal/command_presets.cpp
+    charcoal/command_render.cpp
+    charcoal/command_sweep.cpp
     charcoal/command_textures.cpp
+    charcoal/contact_sheet.cpp
     charcoal/progress.cpp
-    charcoal/sequence_options.cpp)
+    charcoal/sequence_options.cpp
+    charcoal/sweep_axis.cpp)
 target_link_libraries(charcoal_cli PRIVATE charcoal_cli_common charcoal_render charcoal_frames charcoal_imagediff
     Threads::Threads)
 set_target_properties(charcoal_cli PROPERTIES OUTPUT_NAME charcoal RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -33,14 +47,28 @@ if(CHARCOAL_BUILD_VIEWER)
     if(NOT glfw3_FOUND)
         message(FATAL_ERROR "CHARCOAL_BUILD_VIEWER needs GLFW 3.3 (Debian: libglfw3-dev)")
     endif()
+    # The panel: Dear ImGui 1.86 and its GLFW and Vulkan backends, as Debian builds them (libimgui-dev, a
+    # static library). Its Vulkan backend calls the loader's own symbols, so the viewer links libvulkan: the
+    # same libvulkan.so.1 the window device dlopens, so the handles are the loader's either way.
+    find_package(PkgConfig REQUIRED)
+    pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+    # libimgui.a's backends call Vulkan and GLFW: they link after it.
+    set_property(TARGET PkgConfig::IMGUI APPEND PROPERTY INTERFACE_LINK_LIBRARIES Vulkan::Vulkan glfw)
     add_executable(charcoal_viewer
         ${PROJECT_SOURCE_DIR}/offline/device/window_device.cpp
+        viewer/command_line.cpp
         viewer/controls.cpp
+        viewer/exr_scene.cpp
         viewer/frame_loop.cpp
+        viewer/imgui_overlay.cpp
         viewer/main.cpp
+        viewer/mesh_scene.cpp
+        viewer/panel.cpp
         viewer/screenshot.cpp
+        viewer/script.cpp
         viewer/swapchain.cpp
         viewer/window.cpp)
-    target_link_libraries(charcoal_viewer PRIVATE charcoal_cli_common charcoal_raster charcoal_io glfw)
+    target_link_libraries(charcoal_viewer PRIVATE charcoal_cli_common charcoal_frames charcoal_raster charcoal_io
+        glfw PkgConfig::IMGUI)
     set_target_properties(charcoal_viewer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()

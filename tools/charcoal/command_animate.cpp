@@ -23,12 +23,13 @@ struct AnimateOptions {
 };
 
 int runAnimate(const AnimateOptions& options) {
-    const frames::FramePattern input(options.input);
+    const frames::FramePattern input = asUsage([&] { return frames::FramePattern(options.input); });
     if (!input.hasPlaceholder())
-        throw Error("input '" + options.input +
-                    "' has no frame placeholder (####, %04d or @): expected a sequence");
-    std::vector<int> list =
-        options.frames.empty() ? frames::findFrames(input) : frames::parseFrameList(options.frames);
+        throw UsageError("input '" + options.input +
+                         "' has no frame placeholder (####, %04d or @): expected a sequence");
+    std::vector<int> list = options.frames.empty()
+                                ? frames::findFrames(input)
+                                : asUsage([&] { return frames::parseFrameList(options.frames); });
     if (list.empty()) throw Error("no file matches the input pattern '" + options.input + "'; give --frames");
     const std::filesystem::path output = options.output;
     for (int frame : list)
@@ -36,16 +37,16 @@ int runAnimate(const AnimateOptions& options) {
             std::filesystem::equivalent(input.path(frame), output))
             throw Error("output '" + options.output + "' would overwrite its own input frame " +
                         std::to_string(frame));
-    io::checkOutputWritable(output);
     std::vector<io::ImageRgba8> images;
     for (int frame : list)
         images.push_back(io::readPng(input.path(frame)));
+    const std::string created = createdNote(prepareOutputDirectory(output)); // as every command's output
     io::writeAtomically(output, [&](const std::filesystem::path& temp) {
         io::writeApng(temp, images, {options.fps, options.loops});
     });
     if (!options.quiet)
-        std::printf("wrote %s (%zu frames, %ux%u, %u fps)\n", options.output.c_str(), images.size(),
-                    images[0].width, images[0].height, options.fps);
+        std::printf("wrote %s (%zu frames, %ux%u, %u fps)%s\n", options.output.c_str(), images.size(),
+                    images[0].width, images[0].height, options.fps, created.c_str());
     return kExitOk;
 }
 
@@ -72,7 +73,9 @@ Command addAnimateCommand(CLI::App& root) {
         ->option_text("N");
     app->add_option("--loops", options->loops, "times to play, 0 for ever [default 0]")->option_text("N");
     app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
-    app->footer("Example:\n  charcoal animate 'out/turn.####.png' --frames 1-36 --fps 12 -o turntable.png\n");
+    app->footer(
+        "Example:\n  charcoal animate 'out/turn.####.png' --frames 1-36 --fps 12 -o turntable.png\n\n" +
+        exitStatusHelp());
     return {app, [options] { return runAnimate(*options); }};
 }
 
