@@ -56,7 +56,9 @@ constexpr const char* kGrainModels[] = {"coherent", "classic"};
 constexpr const char* kDebugViews[] = {"none",  "intensity",    "enhanced", "grain",  "smudged",
                                        "paper", "paper-height", "coverage", "normal", "anchor"};
 
-const std::array<ParamChoice, 2> kChoices{{
+constexpr const char* kMedia[] = {"dark", "light"};
+
+const std::array<ParamChoice, 3> kChoices{{
     {"grain",
      "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
      kGrainModels, [](const Params& p) { return uint32_t(p.grain); },
@@ -66,6 +68,11 @@ const std::array<ParamChoice, 2> kChoices{{
      "paper, paper-height, coverage, normal, anchor",
      kDebugViews, [](const Params& p) { return uint32_t(p.debugView); },
      [](Params& p, uint32_t value) { p.debugView = DebugView(value); }},
+    {"medium",
+     "dark: laid in the shadows, the light left as paper (charcoal); light: laid where the light falls, the "
+     "shadows left as paper (white chalk on toned paper, with --ink-color lighter than --paper-color)",
+     kMedia, [](const Params& p) { return uint32_t(p.medium); },
+     [](Params& p, uint32_t value) { p.medium = Medium(value); }},
 }};
 
 float length(const Vec3& v) {

@@ -68,7 +68,7 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     const float texelPixels = grainPixels / kGrainTexels;
     pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels,
                          kMaxOctave, 1.0f / float(textures::kGrainNoiseSize));
-    pc.inkColor = glm::vec4(toVec3(p.inkColor), 0.0f);
+    pc.inkColor = glm::vec4(toVec3(p.inkColor), p.medium == Medium::Light ? 1.0f : 0.0f);
     pc.paperColor = glm::vec4(toVec3(p.paperColor), 0.0f);
     pc.frame = glm::uvec4(0u, frame.extent.width, frame.extent.height, 0u);
     // The abstraction's sigma in pixels of this output, like grainSize; taps at most sigma / 2 apart (and at

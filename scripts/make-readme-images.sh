@@ -65,3 +65,27 @@ quit
 SCRIPT
 xvfb-run -a -s "-screen 0 1280x1024x24" ./build/bin/charcoal_viewer $blender_exr --size 900x620 \
     --script "$tmp/panel.script" --window-screenshot $out/viewer_panel.png > /dev/null
+# The gallery: three models, the article's grain and the coherent default, and three media.
+sepia=(--ink-color 0.24,0.13,0.07 --paper-color 0.96,0.92,0.83)
+chalk=(--medium light --ink-color 0.98,0.97,0.94 --paper-color 0.38,0.40,0.44 --oversaturation 1 --ambient 0)
+gallery() { # name, then the command up to its output flag
+    local name=$1
+    shift
+    "$@" -o $out/gallery/${name}_classic.png --grain classic -q
+    "$@" -o $out/gallery/${name}_coherent.png -q
+    "$@" -o $out/gallery/${name}_sepia.png "${sepia[@]}" -q
+    "$@" -o $out/gallery/${name}_chalk.png "${chalk[@]}" -q
+}
+mkdir -p $out/gallery
+gallery bunny $charcoal render $models/bunny.obj --size 300x225
+gallery horse $charcoal render $models/horse.3ds --size 300x225 --yaw 60
+gallery blender $charcoal composite $blender_exr
+$charcoal render $models/bunny.obj -o $out/abstraction_off.png --size 400x300 --abstraction 0 -q
+$charcoal render $models/bunny.obj -o $out/abstraction_on.png --size 400x300 -q
+# docs/figures.md: its own command blocks, run as written in a scratch folder, their pictures kept.
+figures=$(mktemp -d)
+awk '/^```sh$/ { inside = 1; next } /^```$/ { inside = 0 } inside' docs/figures.md > "$figures/figures.sh"
+(cd "$figures" && PATH="$OLDPWD/build/bin:$PATH" bash -euo pipefail figures.sh)
+mkdir -p $out/figures
+mv "$figures"/figure-*.png "$figures"/debug-*.png $out/figures/
+rm -rf "$figures"

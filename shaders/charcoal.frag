@@ -89,8 +89,10 @@ void main() {
     if (kGrainModel == kGrainCoherent) paper *= pc.noise.w;
 
     // A select, not only the mix: garbage (even NaN) under zero coverage must not reach the picture.
-    float tone = (coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0) * paper;
-    vec3 color = kDebugView == kDebugNone ? mix(pc.inkColor.rgb, pc.paperColor.rgb, tone)
+    float tone = coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0;
+    // The relief shades the paper, not the medium over it: black ink on any paper is as the article's
+    // mix(ink, paper, tone * shade); a light medium is not darkened in the paper's valleys.
+    vec3 color = kDebugView == kDebugNone ? mix(pc.inkColor.rgb, pc.paperColor.rgb * paper, tone)
                                           : debugColor(coverage, intensity, enhanced, grain, smudged, paper, pixel,
                                                        surfaceUv);
     // The tone is display-referred; a linear target gets its decode so it displays the same.

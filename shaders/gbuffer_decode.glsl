@@ -65,10 +65,14 @@ float decodeCoverage(ivec2 pixel) {
 // normal's under Params::light), oversaturated to whiten the lit side (the closure effect). Unsaturated
 // here: the tone abstraction averages it so, and a highlight oversaturated past 1 stays bare paper when
 // blurred with a little less bright neighbours.
+// A light medium (Params::medium, white chalk on toned paper; pc.inkColor.a = 1) is laid where the light
+// falls: the shadow's darkness 1 - (ambient + Lambert) is what it sees as light, oversaturated the same
+// way, so closure leaves the shadows as bare paper as it leaves a dark medium's highlights.
 float oversaturatedIntensity(ivec2 pixel) {
     float lambert = kHasIntensity != 0u ? clamp(fetchChannels(kIntensityRef, 1u, pixel).x, 0.0, 1.0)
                                         : clamp(dot(decodeNormal(pixel), pc.lightAmbient.xyz), 0.0, 1.0);
-    return (pc.lightAmbient.w + lambert) * pc.tone.x;
+    float light = pc.lightAmbient.w + lambert;
+    return (pc.inkColor.a != 0.0 ? 1.0 - light : light) * pc.tone.x;
 }
 
 // The same, saturated: the intensity I the pass draws.

@@ -23,6 +23,7 @@ add_executable(charcoal_tests
     test_paper.cpp
     test_silhouettes.cpp
     test_abstraction.cpp
+    test_medium.cpp
     reference_charcoal.cpp
     test_presets.cpp
     test_textures.cpp)

@@ -80,7 +80,9 @@ std::array<float, 3> referencePixel(const render::HostGBuffer& g, const Params& 
         normalize3(lx, ly, lz);
         lambert = saturate(nx * lx + ny * ly + nz * lz);
     }
-    float intensity = saturate((p.ambient + lambert) * p.oversaturation);
+    // A light medium sees the shadow's depth as its light (shaders/gbuffer_decode.glsl).
+    const float light = p.ambient + lambert;
+    float intensity = saturate((p.medium == Medium::Light ? 1.0f - light : light) * p.oversaturation);
     float enhanced = std::pow(intensity, p.alpha);
     Vec4 rnd = bilinear(t.randomNoise, s[1] * p.grainScale, s[2] * p.grainScale, false);
     float grain = bilinear(t.contrastNoise, rnd.x * p.uScale, enhanced + rnd.y * p.vScale, true).x;
@@ -97,9 +99,10 @@ std::array<float, 3> referencePixel(const render::HostGBuffer& g, const Params& 
     normalize3(lx, ly, lz);
     float paper = saturate(lx * px + ly * py + lz * pz);
 
-    float tone = mix(1.0f, smudged, coverage) * paper;
-    return {mix(p.inkColor.x, p.paperColor.x, tone), mix(p.inkColor.y, p.paperColor.y, tone),
-            mix(p.inkColor.z, p.paperColor.z, tone)};
+    // The relief shades the paper, not the medium laid over it.
+    float tone = mix(1.0f, smudged, coverage);
+    return {mix(p.inkColor.x, p.paperColor.x * paper, tone), mix(p.inkColor.y, p.paperColor.y * paper, tone),
+            mix(p.inkColor.z, p.paperColor.z * paper, tone)};
 }
 
 render::HostGBuffer syntheticGBuffer(uint32_t size, const Params& params, bool hasIntensity, uint32_t seed) {

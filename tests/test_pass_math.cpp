@@ -34,6 +34,10 @@ std::vector<Case> cases() {
     hard.paperRelief = 2.0f, hard.paperLight = {0.3f, -0.2f, 1.0f}, hard.seed = 7;
     hard.inkColor = {0.1f, 0.05f, 0.2f}, hard.paperColor = {0.95f, 0.9f, 0.8f};
     all.push_back({"hard", hard, true});
+    Params chalk = soft;
+    chalk.medium = Medium::Light;
+    chalk.inkColor = {0.98f, 0.97f, 0.94f}, chalk.paperColor = {0.38f, 0.4f, 0.44f};
+    all.push_back({"white chalk on toned paper", chalk, false});
     return all;
 }
 

@@ -37,6 +37,12 @@ enum class GrainModel : uint32_t {
     Classic,  // the article's exactly: random offsets into the rows of the contrast-enhanced noise
 };
 
+// What is drawn with: the tone decides where the medium is laid.
+enum class Medium : uint32_t {
+    Dark,  // charcoal, graphite, conté: laid in the shadows, the light left as bare paper (the article)
+    Light, // white chalk on toned paper: laid where the light falls, the shadows left as bare paper
+};
+
 // The picture record() draws: the drawing, or one of its stages (docs/figures.md). The stages show what the
 // article's figures show, and let an integrator check the G-buffer it hands over.
 enum class DebugView : uint32_t {
@@ -102,9 +108,12 @@ struct Params {
     // Range [0, 4].
     float paperRelief = 0.6f;
     // Colours of full charcoal (tone 0) and of bare paper (tone 1), display-referred sRGB in [0, 1].
-    // Black on white gives the article's output exactly.
+    // Black on white gives the article's output exactly. The paper's relief shades the paper, not the
+    // medium laid over it: colour = mix(inkColor, paperColor * paperShade, tone).
     Vec3 inkColor{0.0f, 0.0f, 0.0f};
     Vec3 paperColor{1.0f, 1.0f, 1.0f};
+    // A dark medium on light paper, or a light one (inkColor lighter than paperColor) on toned paper.
+    Medium medium = Medium::Dark;
     // Seed of the generated noise and paper textures. Same seed and parameters: same image, bit for bit,
     // on the same driver.
     uint32_t seed = 1;

@@ -94,7 +94,8 @@ struct CharcoalPushConstants {
                       // shade (coherent: bare flat paper is exactly the paper colour)
     vec4 grain;       // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
                       // texel, z the octaves' limit either way, w 1 / the grain noise's size
-    vec4 inkColor;    // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
+    vec4 inkColor;    // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: 1 for a light
+                      // medium (Params::medium), else 0
     vec4 paperColor;  // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
     uvec4 frame;      // x: unused, y: render width, z: render height, w: unused
     vec4 abstraction; // the tone abstraction's blur: x its spatial sigma in pixels, y the spacing of its taps

@@ -4,6 +4,7 @@
 #include "core/vk_check.h"
 #include "offline/raster/camera.h"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace charcoal::viewer {
@@ -12,13 +13,18 @@ namespace {
 
 constexpr VkImageUsageFlags kGBufferImageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | raster::kGBufferUsage;
 
-ContextCreateInfo contextInfo(const offline::WindowDevice& wd, VkFormat format) {
+// Window sizes are rounded up to this many pixels per side for the Context's maxExtent, so dragging a
+// window's border makes a new Context (about 30 ms on lavapipe) every few hundred pixels, not every frame.
+constexpr uint32_t kContextExtentStep = 512;
+
+uint32_t roundedSide(uint32_t side, uint32_t limit) {
+    return std::min(limit, (side + kContextExtentStep - 1) / kContextExtentStep * kContextExtentStep);
+}
+
+ContextCreateInfo contextInfo(const offline::WindowDevice& wd, VkFormat format, VkExtent2D maxExtent) {
     const offline::HeadlessDevice& hd = wd.base;
     ContextCreateInfo info = offline::borrowedContextInfo(hd);
-    // maxExtent only bounds record()'s extent (nothing is allocated for it), so the device's largest image
-    // means no window size ever needs a new Context.
-    uint32_t side = hd.device.limits.maxImageDimension2D;
-    info.maxExtent = {side, side};
+    info.maxExtent = maxExtent;
     info.outputFormat = format;
     info.framesInFlight = MeshScene::kSlots;
     info.pushDescriptors = hd.pushDescriptors;
@@ -42,8 +48,8 @@ bool sameExtent(VkExtent2D a, VkExtent2D b) {
 
 MeshScene::MeshScene(offline::WindowDevice& device, const raster::Mesh& mesh, std::string model, bool zUp,
                      uint32_t samples, VkFormat outputFormat)
-    : device_(device), d_(device.base.device), context_(contextInfo(device, outputFormat)),
-      model_(std::move(model)), zUp_(zUp), samples_(samples), triangles_(mesh.indices.size() / 3) {
+    : device_(device), d_(device.base.device), outputFormat_(outputFormat), model_(std::move(model)),
+      zUp_(zUp), samples_(samples), triangles_(mesh.indices.size() / 3) {
     try {
         raster::requireSamplesSupported(d_, samples_);
         raster_ = raster::createRasterPass(d_, samples_, kSlots);
@@ -80,6 +86,12 @@ void MeshScene::prepare(ViewSettings&, VkExtent2D extent) {
     CHARCOAL_VK_CHECK(d_.vk.vkDeviceWaitIdle(d_.device)); // both frames in flight read the one G-buffer
     raster::destroyRasterTargets(d_, gbuffer_);
     gbuffer_ = raster::createRasterTargets(d_, extent, samples_);
+    if (!context_ || extent.width > contextExtent_.width || extent.height > contextExtent_.height) {
+        const uint32_t limit = d_.limits.maxImageDimension2D;
+        contextExtent_ = {roundedSide(extent.width, limit), roundedSide(extent.height, limit)};
+        context_.reset();
+        context_.emplace(contextInfo(device_, outputFormat_, contextExtent_));
+    }
 }
 
 ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarget& target,
@@ -104,7 +116,7 @@ ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarg
         d_.vk.vkCmdResetQueryPool(cmd, timestamps_, 2 * slot, 2);
         d_.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 2 * slot);
     }
-    context_.record(frame);
+    context_->record(frame);
     if (timestamps_) {
         d_.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 2 * slot + 1);
         timed_[slot] = true;

@@ -1,8 +1,9 @@
 // tools/viewer/mesh_scene.h — a mesh drawn each frame as `charcoal render` draws it: the raster G-buffer pass,
 // then charcoal::Context::record straight into the swapchain image. One G-buffer serves both frames in
 // flight: the raster pass's first barrier orders the previous frame's sampling before its writes on the one
-// queue. The Context is created once with the device's largest image as maxExtent (which allocates nothing),
-// so no resize needs a new one. The pass's GPU time is measured with timestamps around record().
+// queue. The Context's baked images (paper, tone abstraction) are allocated at its maxExtent, so it is made
+// for the window's size rounded up to a step and made again only when the window outgrows it. The pass's
+// GPU time is measured with timestamps around record().
 #pragma once
 
 #include "charcoal/charcoal.h"
@@ -12,6 +13,7 @@
 #include "scene.h"
 
 #include <array>
+#include <optional>
 
 namespace charcoal::viewer {
 
@@ -41,7 +43,9 @@ public:
 private:
     offline::WindowDevice& device_;
     const core::Device& d_;
-    Context context_;
+    VkFormat outputFormat_;
+    std::optional<Context> context_; // made by prepare() for the first extent, and when one outgrows it
+    VkExtent2D contextExtent_{0, 0};
     raster::RasterTargets gbuffer_;
     raster::RasterPass raster_;
     raster::MeshBuffers mesh_;
