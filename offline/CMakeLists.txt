@@ -9,7 +9,8 @@ target_include_directories(charcoal_internal INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(charcoal_internal INTERFACE charcoal charcoal_settings glm::glm)
 
 # Devices the tools own: the headless one, and (for the viewer alone) one that presents to a window.
-add_library(charcoal_device STATIC device/headless_device.cpp device/pipeline_cache_file.cpp)
+add_library(charcoal_device STATIC device/headless_device.cpp device/pipeline_cache_file.cpp
+    device/validation_log.cpp)
 target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_DL_LIBS})
 
 add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp raster/mesh.cpp raster/mesh_stream.cpp

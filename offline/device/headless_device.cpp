@@ -60,19 +60,6 @@ bool hasDeviceExtension(const core::InstanceFunctions& vki, VkPhysicalDevice gpu
     });
 }
 
-VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                                   VkDebugUtilsMessageTypeFlagsEXT,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* user) {
-    auto* sink = static_cast<std::pair<ValidationLog*, bool>*>(user);
-    std::string message =
-        std::string(severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT ? "error" : "warning") + ": " +
-        (data->pMessageIdName ? data->pMessageIdName : "") + " " + (data->pMessage ? data->pMessage : "");
-    if (sink->second) std::cerr << "vulkan validation " << message << "\n";
-    sink->first->add(std::move(message));
-    return VK_FALSE; // never abort the call: the log is the verdict
-}
-
 int typeRank(VkPhysicalDeviceType type) {
     switch (type) {
     case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
@@ -263,26 +250,6 @@ const char* deviceTypeName(VkPhysicalDeviceType type) {
     }
 }
 
-void ValidationLog::add(std::string message) {
-    std::lock_guard lock(mutex_);
-    messages_.push_back(std::move(message));
-}
-
-std::vector<std::string> ValidationLog::messages() const {
-    std::lock_guard lock(mutex_);
-    return messages_;
-}
-
-size_t ValidationLog::count() const {
-    std::lock_guard lock(mutex_);
-    return messages_.size();
-}
-
-void ValidationLog::clear() {
-    std::lock_guard lock(mutex_);
-    messages_.clear();
-}
-
 std::vector<PhysicalDeviceInfo> listPhysicalDevices() {
     PFN_vkGetInstanceProcAddr get = loadVulkanLoader();
     bool debugUtils = false;
@@ -313,7 +280,7 @@ void createHeadlessInstance(HeadlessDevice& hd, const HeadlessDeviceOptions& opt
         info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-        info.pfnUserCallback = onValidationMessage;
+        info.pfnUserCallback = logValidationMessage;
         hd.validationSink =
             std::make_unique<std::pair<ValidationLog*, bool>>(hd.validationLog.get(), options.echoValidation);
         info.pUserData = hd.validationSink.get();

@@ -5,6 +5,7 @@
 #include "charcoal/charcoal.h"
 #include "charcoal/error.h"
 #include "core/device.h"
+#include "offline/device/validation_log.h"
 
 #include <filesystem>
 #include <functional>
@@ -35,19 +36,6 @@ struct PhysicalDeviceInfo {
 };
 
 const char* deviceTypeName(VkPhysicalDeviceType type);
-
-// Messages of the validation layers, collected while the device lives. Tests assert this stays empty.
-class ValidationLog {
-public:
-    void add(std::string message);
-    std::vector<std::string> messages() const;
-    size_t count() const;
-    void clear();
-
-private:
-    mutable std::mutex mutex_;
-    std::vector<std::string> messages_;
-};
 
 struct HeadlessDeviceOptions {
     // Khronos validation with synchronization validation; every warning and error goes to the log (and to
