@@ -10,6 +10,7 @@
 #include "charcoal/error.h"
 #include "offline/device/headless_device.h"
 #include "offline/imagediff/grain_metrics.h"
+#include "offline/render/figure_views.h"
 #include "offline/render/offline_renderer.h"
 
 #include <glm/geometric.hpp>
@@ -44,20 +45,8 @@ struct Scene {
     glm::vec3 normal; // of the flat surface the light is set against; zero: the default light (the bunny)
 };
 
-imagediff::GrayImage grayOf(const render::RenderedImage& image) {
-    imagediff::GrayImage gray{image.width, image.height, {}};
-    gray.values.resize(size_t(image.width) * image.height);
-    for (size_t i = 0; i < gray.values.size(); ++i)
-        gray.values[i] = image.rgba8[i * 4];
-    return gray;
-}
-
-imagediff::Mask figureMask(const render::HostGBuffer& g) {
-    imagediff::Mask mask(size_t(g.width) * g.height);
-    for (size_t i = 0; i < mask.size(); ++i)
-        mask[i] = g.normalCoverage[i * 4 + 3] > 0.5f;
-    return imagediff::erode(mask, g.width, g.height, 3);
-}
+using render::figureMask;
+using render::grayOf;
 
 imagediff::Mask both(const imagediff::Mask& a, const imagediff::Mask& b) {
     imagediff::Mask out(a.size());

@@ -4,6 +4,7 @@
 // same grain anchored on a position as on the UV.
 #include "gpu_test.h"
 #include "offline/imagediff/grain_metrics.h"
+#include "offline/render/figure_views.h"
 #include "offline/render/offline_renderer.h"
 
 #include <algorithm>
@@ -15,20 +16,8 @@ namespace {
 
 constexpr uint32_t kSide = 128;
 
-imagediff::GrayImage grayOf(const render::RenderedImage& image) {
-    imagediff::GrayImage gray{image.width, image.height,
-                              std::vector<uint8_t>(size_t(image.width) * image.height)};
-    for (size_t i = 0; i < gray.values.size(); ++i)
-        gray.values[i] = image.rgba8[i * 4];
-    return gray;
-}
-
-imagediff::Mask figureMask(const render::HostGBuffer& g) {
-    imagediff::Mask mask(size_t(g.width) * g.height);
-    for (size_t i = 0; i < mask.size(); ++i)
-        mask[i] = g.normalCoverage[i * 4 + 3] > 0.5f;
-    return imagediff::erode(mask, g.width, g.height, 3);
-}
+using render::figureMask;
+using render::grayOf;
 
 // A flat, fully covered surface facing +z at one intensity, its UV (and, optionally, its position) a
 // uniform stretch of the pixel grid: `texelsPerPixel` units of UV per 100 pixels.

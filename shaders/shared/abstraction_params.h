@@ -4,16 +4,9 @@
 #ifndef CHARCOAL_SHADERS_SHARED_ABSTRACTION_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_ABSTRACTION_PARAMS_H
 
-#ifdef __cplusplus
-#include <cstdint>
-#include <glm/vec4.hpp>
-namespace charcoal::shader {
-using vec4 = glm::vec4;
-using uvec4 = glm::uvec4;
-#define CHARCOAL_SHARED_CONST constexpr uint32_t
-#else
-#define CHARCOAL_SHARED_CONST const uint
-#endif
+#include "shared_types.h"
+
+CHARCOAL_SHARED_BEGIN
 
 CHARCOAL_SHARED_CONST kAbstractionBindingRows = 0; // the first pass's output (texelFetch)
 CHARCOAL_SHARED_CONST kAbstractionBindingCount = 1;
@@ -25,8 +18,5 @@ struct AbstractionPushConstants {
     uvec4 frame; // x: unused, y: render width, z: render height, w: unused
 };
 
-#ifdef __cplusplus
-} // namespace charcoal::shader
-#endif
-#undef CHARCOAL_SHARED_CONST
+CHARCOAL_SHARED_END
 #endif

@@ -5,16 +5,9 @@
 #ifndef CHARCOAL_SHADERS_SHARED_CHARCOAL_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_CHARCOAL_PARAMS_H
 
-#ifdef __cplusplus
-#include <cstdint>
-#include <glm/vec4.hpp>
-namespace charcoal::shader {
-using vec4 = glm::vec4;
-using uvec4 = glm::uvec4;
-#define CHARCOAL_SHARED_CONST constexpr uint32_t
-#else
-#define CHARCOAL_SHARED_CONST const uint
-#endif
+#include "shared_types.h"
+
+CHARCOAL_SHARED_BEGIN
 
 // Descriptor set 0 of the charcoal pass.
 CHARCOAL_SHARED_CONST kBindingGBuffer0 = 0; // G-buffer colour images 0..3 (texelFetch)
@@ -102,8 +95,5 @@ struct CharcoalPushConstants {
                       // in pixels, z the taps either side, w 1 / (2 sigma_range^2) of its intensity edge-stop
 };
 
-#ifdef __cplusplus
-} // namespace charcoal::shader
-#endif
-#undef CHARCOAL_SHARED_CONST
+CHARCOAL_SHARED_END
 #endif

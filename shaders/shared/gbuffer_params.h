@@ -3,17 +3,9 @@
 #ifndef CHARCOAL_SHADERS_SHARED_GBUFFER_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_GBUFFER_PARAMS_H
 
-#ifdef __cplusplus
-#include <cstdint>
-#include <glm/mat4x4.hpp>
-#include <glm/vec4.hpp>
-namespace charcoal::shader {
-using vec4 = glm::vec4;
-using mat4 = glm::mat4;
-#define CHARCOAL_SHARED_CONST constexpr uint32_t
-#else
-#define CHARCOAL_SHARED_CONST const uint
-#endif
+#include "shared_types.h"
+
+CHARCOAL_SHARED_BEGIN
 
 CHARCOAL_SHARED_CONST kGBufferLocationNormalCoverage = 0; // RGBA16F: xyz world normal (unit), w coverage
 CHARCOAL_SHARED_CONST kGBufferLocationIntensityUv = 1;    // RGBA16F: x Lambert intensity, yz surface UV, w 0
@@ -32,8 +24,5 @@ struct GBufferPushConstants {
     vec4 light;          // xyz: unit direction towards the light, world space; w: unused
 };
 
-#ifdef __cplusplus
-} // namespace charcoal::shader
-#endif
-#undef CHARCOAL_SHARED_CONST
+CHARCOAL_SHARED_END
 #endif

@@ -5,15 +5,9 @@
 #ifndef CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
 
-#ifdef __cplusplus
-#include <cstdint>
-#include <glm/vec4.hpp>
-namespace charcoal::shader {
-using vec4 = glm::vec4;
-#define CHARCOAL_SHARED_CONST constexpr uint32_t
-#else
-#define CHARCOAL_SHARED_CONST const uint
-#endif
+#include "shared_types.h"
+
+CHARCOAL_SHARED_BEGIN
 
 CHARCOAL_SHARED_CONST kPaperBindingNormals =
     0; // paper normal map (xyz: normal * 0.5 + 0.5), repeat, trilinear
@@ -25,8 +19,5 @@ struct PaperPushConstants {
     vec4 height; // the paper's height (alpha) in the normal map: x its mean, y 1 / its standard deviation
 };
 
-#ifdef __cplusplus
-} // namespace charcoal::shader
-#endif
-#undef CHARCOAL_SHARED_CONST
+CHARCOAL_SHARED_END
 #endif

@@ -5,15 +5,9 @@
 #ifndef CHARCOAL_SHADERS_SHARED_TONE_CURVE_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_TONE_CURVE_PARAMS_H
 
-#ifdef __cplusplus
-#include <cstdint>
-#include <glm/vec4.hpp>
-namespace charcoal::shader {
-using vec4 = glm::vec4;
-#define CHARCOAL_SHARED_CONST constexpr uint32_t
-#else
-#define CHARCOAL_SHARED_CONST const uint
-#endif
+#include "shared_types.h"
+
+CHARCOAL_SHARED_BEGIN
 
 CHARCOAL_SHARED_CONST kToneCurveSize = 256;
 
@@ -21,8 +15,5 @@ struct ToneCurvePushConstants {
     vec4 tone; // x: alpha (the contrast exponent), yzw: unused
 };
 
-#ifdef __cplusplus
-} // namespace charcoal::shader
-#endif
-#undef CHARCOAL_SHARED_CONST
+CHARCOAL_SHARED_END
 #endif

@@ -2,6 +2,14 @@
 
 namespace charcoal::tools {
 
+void addModelArgument(CLI::App& app, std::string& model) {
+    app.add_option("model", model,
+                   "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child "
+                   "process, at most 10 s)")
+        ->required()
+        ->option_text("MODEL");
+}
+
 void addCameraOptions(CLI::App& app, CameraOptions& options) {
     app.add_option("--size", options.size, "image size in pixels, at most 16384 per side [default 1024x768]")
         ->option_text("WxH");

@@ -21,6 +21,9 @@ struct CameraOptions {
 // --size, --up, --yaw, --pitch, --distance, --fov, --samples.
 void addCameraOptions(CLI::App& app, CameraOptions& options);
 
+// The required positional MODEL: a mesh file, imported in a child process (offline/raster/isolated_import.h).
+void addModelArgument(CLI::App& app, std::string& model);
+
 raster::UpAxis upAxis(const CameraOptions& options);
 
 } // namespace charcoal::tools

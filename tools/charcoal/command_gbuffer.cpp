@@ -129,11 +129,7 @@ Command addGBufferCommand(CLI::App& root) {
         "period; farm chunks must pass the whole shot's --turntable-origin and --turntable-period.\n"
         "Only --light changes the G-buffer; the other parameter flags are accepted for symmetry with "
         "render.");
-    app->add_option("model", options->model,
-                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child "
-                    "process, at most 10 s)")
-        ->required()
-        ->option_text("MODEL");
+    addModelArgument(*app, options->model);
     app->add_option("-o,--output", options->output,
                     "output .exr, or a pattern such as 'gb/bunny.####.exr' (missing directories are created)")
         ->required()

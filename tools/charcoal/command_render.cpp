@@ -109,11 +109,7 @@ Command addRenderCommand(CLI::App& root) {
         "fixed in world space. Output type follows the extension: .png is 8-bit sRGB, .exr is half-float\n"
         "linear RGBA. Outputs are written atomically: a failed run leaves no file and never touches an\n"
         "existing one.");
-    app->add_option("model", options->model,
-                    "mesh file: OBJ, 3DS, PLY, glTF, FBX, ... (anything assimp reads; imported in a child "
-                    "process, at most 10 s)")
-        ->required()
-        ->option_text("MODEL");
+    addModelArgument(*app, options->model);
     app->add_option("-o,--output", options->output,
                     "output image, .png or .exr (missing directories are created)")
         ->required()
