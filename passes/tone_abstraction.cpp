@@ -11,7 +11,7 @@ using shader::AbstractionPushConstants;
 static_assert(sizeof(AbstractionPushConstants) == 32);
 
 constexpr VkFormat kRowsFormat = VK_FORMAT_R16G16_SFLOAT;
-constexpr VkFormat kToneFormat = VK_FORMAT_R16_SFLOAT;
+constexpr VkFormat kToneFormat = VK_FORMAT_R16G16_SFLOAT;
 
 // The rows pass reads only the G-buffer, whatever the frame's grain model or debug view: one pipeline per
 // layout.
@@ -21,6 +21,10 @@ PipelineKey rowsKey(const GBufferLayout& layout) {
 
 } // namespace
 
+VkExtent2D abstractionExtent(VkExtent2D extent) {
+    return {(extent.width + 1) / 2, (extent.height + 1) / 2};
+}
+
 bool abstractsTone(const Params& params) {
     return params.grain == GrainModel::Coherent && params.abstraction > 0.0f;
 }
@@ -28,14 +32,15 @@ bool abstractsTone(const Params& params) {
 ToneAbstraction createToneAbstraction(const core::Device& device, VkExtent2D maxExtent,
                                       uint32_t framesInFlight, bool pushDescriptors) {
     ToneAbstraction a;
+    const VkExtent2D size = abstractionExtent(maxExtent);
     try {
         a.rows = core::createBakedImage(
-            device, maxExtent, {&kRowsFormat, 1}, {},
+            device, size, {&kRowsFormat, 1}, {},
             {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), framesInFlight, pushDescriptors});
         a.rowsPipelines.fragmentSpirv = tone_abstraction_rows_frag_spirv;
         a.rowsPipelines.outputFormat = kRowsFormat;
         a.columns =
-            core::createBakedImage(device, maxExtent, {&kToneFormat, 1}, tone_abstraction_columns_frag_spirv,
+            core::createBakedImage(device, size, {&kToneFormat, 1}, tone_abstraction_columns_frag_spirv,
                                    {shader::kAbstractionBindingCount, sizeof(AbstractionPushConstants),
                                     framesInFlight, pushDescriptors});
     } catch (...) {
@@ -60,11 +65,12 @@ void recordToneAbstraction(const core::Device& device, ToneAbstraction& a, VkCom
                            std::span<const VkDescriptorImageInfo> gbuffer,
                            const shader::CharcoalPushConstants& pc) {
     VkPipeline rowsPipeline = pipelineFor(device, a.rows.pass, a.rowsPipelines, rowsKey(layout));
-    core::recordBake(device, a.rows, cmd, extent, gbuffer, &pc, slot, rowsPipeline);
-    AbstractionPushConstants columnsPc{pc.abstraction, pc.frame};
+    const VkExtent2D half = abstractionExtent(extent);
+    core::recordBake(device, a.rows, cmd, half, gbuffer, &pc, slot, rowsPipeline);
+    AbstractionPushConstants columnsPc{pc.abstraction, glm::uvec4(0u, half.width, half.height, 0u)};
     const VkDescriptorImageInfo rows{gbuffer[shader::kBindingGBuffer0].sampler, a.rows.views[0],
                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    core::recordBake(device, a.columns, cmd, extent, {&rows, 1}, &columnsPc, slot);
+    core::recordBake(device, a.columns, cmd, half, {&rows, 1}, &columnsPc, slot);
 }
 
 } // namespace charcoal::passes

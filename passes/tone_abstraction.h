@@ -2,8 +2,10 @@
 // form, not every ripple of the mesh. Two fullscreen passes before the charcoal pass, recorded into the
 // same command buffer every frame it is on: the surface's intensity (decoded from the G-buffer exactly as
 // the charcoal pass decodes it, shaders/gbuffer_decode.glsl) blurred edge-aware along the rows
-// (shaders/tone_abstraction_rows.frag), then the columns (shaders/tone_abstraction_columns.frag), into
-// one R16F texel per pixel the charcoal pass reads in place of its own intensity.
+// (shaders/tone_abstraction_rows.frag), then the columns (shaders/tone_abstraction_columns.frag), at half
+// the output's resolution in each direction: the blur is wide (sigma 8 px at 1080 lines), so a quarter of
+// the texels carry it, and the charcoal pass upsamples it guided by each pixel's own intensity
+// (shaders/abstract_tone.glsl), which keeps silhouettes and steps of tone at full resolution.
 #pragma once
 
 #include "charcoal/charcoal.h"
@@ -17,10 +19,14 @@
 namespace charcoal::passes {
 
 struct ToneAbstraction {
-    core::BakedImage rows; // R16G16_SFLOAT at maxExtent: (row-filtered intensity, own intensity or -1)
+    // Both R16G16_SFLOAT at abstractionExtent(maxExtent), and -1 in g where nothing is covered:
+    core::BakedImage rows;          // (row-filtered oversaturated intensity, own saturated intensity)
     PipelineVariants rowsPipelines; // the rows pass per G-buffer layout, on rows.pass (the charcoal bindings)
-    core::BakedImage columns;       // R16_SFLOAT at maxExtent: the abstracted intensity
+    core::BakedImage columns;       // (abstracted intensity, own saturated intensity): the upsampling's guide
 };
+
+// The abstraction's images' size for an output of `extent`: half of it, rounded up.
+VkExtent2D abstractionExtent(VkExtent2D extent);
 
 // Whether a frame with these Params abstracts its tone: the coherent grain's, with abstraction > 0.
 bool abstractsTone(const Params& params);

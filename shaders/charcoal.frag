@@ -22,6 +22,8 @@ layout(constant_id = kSpecAbstraction) const uint kAbstraction = 0u;
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 
 #include "gbuffer_decode.glsl"
+#include "edge_stop.glsl"
+#include "abstract_tone.glsl"
 
 layout(location = 0) out vec4 outColor;
 
@@ -68,7 +70,8 @@ void main() {
 
     // 1. Intensity: ambient plus Lambert, oversaturated to whiten the lit side (closure); or, with tone
     // abstraction, the same simplified the way an artist would (tone_abstraction_columns.frag).
-    float intensity = kAbstraction != 0u ? texelFetch(abstractTone, pixel, 0).r : litIntensity(pixel);
+    float intensity = litIntensity(pixel);
+    if (kAbstraction != 0u) intensity = abstractedIntensity(pixel, intensity);
 #endif
     // 2. Contrast enhancement y = x^alpha.
     float enhanced = pow(intensity, pc.tone.y);

@@ -22,7 +22,9 @@ layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 layout(location = 0) out vec2 outRows;
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    // One texel per 2x2 pixels of the output (passes/tone_abstraction.h): this texel filters the row of its
+    // block's first pixel, at the full resolution's tap positions.
+    ivec2 pixel = ivec2(gl_FragCoord.xy) * 2;
     if (decodeCoverage(pixel) <= 0.0) {
         outRows = vec2(0.0, -1.0);
         return;
