@@ -109,8 +109,9 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         const bool abstracts = passes::abstractsTone(info.params);
         for (const GBufferLayout& layout :
              info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
-            passes::pipelineFor(device, pass, pipelines,
-                                {layout, info.params.grain, info.params.debugView, abstracts});
+            passes::pipelineFor(
+                device, pass, pipelines,
+                {layout, info.params.grain, info.params.debugView, abstracts, info.params.layer});
             if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
         }
         paper = passes::createPaperBake(device, maxExtent, framesInFlight, info.pushDescriptors);
@@ -209,9 +210,9 @@ void Context::record(const FrameInfo& frame) {
                             s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
     const bool abstracts = passes::abstractsTone(frame.params);
-    VkPipeline pipeline =
-        passes::pipelineFor(s.device, s.pass, s.pipelines,
-                            {frame.gbuffer, frame.params.grain, frame.params.debugView, abstracts});
+    VkPipeline pipeline = passes::pipelineFor(
+        s.device, s.pass, s.pipelines,
+        {frame.gbuffer, frame.params.grain, frame.params.debugView, abstracts, frame.params.layer});
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
     const CharcoalPushConstants pc = passes::packPushConstants(frame);

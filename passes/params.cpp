@@ -100,6 +100,8 @@ std::string validateParams(const Params& params) {
         if (choice.get(params) >= choice.values.size())
             return std::string(choice.name) + " = " + std::to_string(choice.get(params)) +
                    " is not one of its " + std::to_string(choice.values.size()) + " values";
+    if (uint32_t(params.layer) > uint32_t(OutputLayer::InkLinear))
+        return "layer = " + std::to_string(uint32_t(params.layer)) + " is not one of its 3 values";
     if (length(params.light) < 1e-6f) return "light = 0,0,0 has no direction: give a non-zero vector";
     if (params.paperLight.z <= 0.0f)
         return "paper-light.z = " + formatNumber(params.paperLight.z) +

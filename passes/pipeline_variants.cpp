@@ -45,6 +45,7 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     values[shader::kSpecPositionRef] = channelRef(layout.position);
     values[shader::kSpecDebugView] = uint32_t(key.debugView);
     values[shader::kSpecAbstraction] = key.abstraction ? 1u : 0u;
+    values[shader::kSpecOutputLayer] = uint32_t(key.layer);
     std::array<VkSpecializationMapEntry, shader::kSpecCount> entries{};
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};

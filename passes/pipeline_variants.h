@@ -17,6 +17,7 @@ struct PipelineKey {
     GrainModel grain = GrainModel::Coherent;
     DebugView debugView = DebugView::None;
     bool abstraction = false; // the intensity is the tone abstraction's
+    OutputLayer layer = OutputLayer::Drawing;
     friend bool operator==(const PipelineKey&, const PipelineKey&) = default;
 };
 

@@ -18,6 +18,7 @@ layout(constant_id = kSpecLinearOutput) const uint kLinearOutput = 0u;
 layout(constant_id = kSpecGrainModel) const uint kGrainModel = kGrainCoherent;
 layout(constant_id = kSpecDebugView) const uint kDebugView = kDebugNone;
 layout(constant_id = kSpecAbstraction) const uint kAbstraction = 0u;
+layout(constant_id = kSpecOutputLayer) const uint kOutputLayer = kLayerDrawing;
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 
@@ -31,6 +32,8 @@ layout(location = 0) out vec4 outColor;
 vec3 srgbToLinear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
 }
+
+#include "ink_layer.glsl"
 
 // One stage of the drawing, as grey (or the normal and the anchor in colour), for docs/figures.md and for
 // checking a G-buffer's inputs. The tone stages are white where nothing is covered, as on the page.
@@ -89,7 +92,12 @@ void main() {
     if (kGrainModel == kGrainCoherent) paper *= pc.noise.w;
 
     // A select, not only the mix: garbage (even NaN) under zero coverage must not reach the picture.
-    float tone = (coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0) * paper;
+    float drawn = coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0;
+    if (kOutputLayer != kLayerDrawing && kDebugView == kDebugNone) {
+        outColor = inkLayer(drawn, paper);
+        return;
+    }
+    float tone = drawn * paper;
     vec3 color = kDebugView == kDebugNone ? mix(pc.inkColor.rgb, pc.paperColor.rgb, tone)
                                           : debugColor(coverage, intensity, enhanced, grain, smudged, paper, pixel,
                                                        surfaceUv);

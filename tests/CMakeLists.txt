@@ -55,6 +55,7 @@ add_executable(charcoal_composite_tests
     test_exr_profile_table.cpp
     test_frame_sequence.cpp
     test_hostile_headers.cpp
+    test_ink_layer.cpp
     test_no_data_loss.cpp
     test_surface_position.cpp)
 target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gtest GTest::gtest_main)
@@ -214,3 +215,4 @@ set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
 if(CHARCOAL_SANITIZE)
     add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
 endif()
+

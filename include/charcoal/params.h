@@ -52,6 +52,18 @@ enum class DebugView : uint32_t {
     Anchor,      // the grain's anchor: fract of the UV (of the position's x and y)
 };
 
+// What record() writes: the drawing, or its ink alone with alpha for a compositor to lay over a plate or
+// another paper (docs/composite.md, "Ink layer"). The paper's tooth still decides where the ink lands; the
+// paper's colour and its bump's shade are left out, so the ink over the bare paper (the drawing where
+// nothing is covered) is the drawing. The two ink layers differ in the space the over is exact in:
+//   Ink        alpha = 1 - tone, colour straight (the ink colour, as PNG stores it): the over is exact on
+//              display-referred values (sRGB-encoded, as image editors blend a PNG)
+//   InkLinear  colour premultiplied (as EXR stores it), alpha chosen so the over on linear values (as EXR
+//              compositors blend) gives the drawing's linear value: exact for neutral ink and paper, exact
+//              in luminance otherwise
+// Ignored by the debug views.
+enum class OutputLayer : uint32_t { Drawing, Ink, InkLinear };
+
 struct Params {
     // Direction towards the light, in the space of the G-buffer's normals (world space for our raster pass).
     // Any non-zero length; normalized by the pass. Used when the G-buffer carries no intensity.
@@ -92,6 +104,8 @@ struct Params {
     float abstraction = 8.0f;
     // What to draw: the drawing, or one of its stages.
     DebugView debugView = DebugView::None;
+    // The drawing, or its ink alone (OutputLayer above). Not a look: presets and sweeps leave it alone.
+    OutputLayer layer = OutputLayer::Drawing;
     // How many times the paper texture repeats over the image height (square tiles): the size of the paper
     // grain relative to the picture, independent of the output resolution. Range [0.05, 64].
     float paperScale = 1.5f;

@@ -22,6 +22,12 @@ uint16_t linearToSrgb16(float linear) {
     return uint16_t(std::lround(srgb * 65535.0f));
 }
 
+// Alpha is linear in PNG: the drawing's 1 is 65535, the ink layer's coverage kept as it is.
+uint16_t alpha16(float alpha) {
+    float v = alpha <= 0 ? 0 : alpha >= 1 ? 1 : alpha;
+    return uint16_t(std::lround(v * 65535.0f));
+}
+
 // Every channel of the input, under a name unique in the output: the drawing's R G B A keep theirs.
 std::vector<PassthroughPlane> readPassthrough(const io::ExrFile& file) {
     std::map<std::string, int> uses;
@@ -149,7 +155,8 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
         case OutputFormat::Png16: {
             io::ImageRgba16 png{image.width, image.height, std::vector<uint16_t>(pixels * 4)};
             for (size_t i = 0; i < pixels * 4; ++i)
-                png.pixels[i] = i % 4 == 3 ? uint16_t(65535) : linearToSrgb16(image.rgbaLinear[i]);
+                png.pixels[i] =
+                    i % 4 == 3 ? alpha16(image.rgbaLinear[i]) : linearToSrgb16(image.rgbaLinear[i]);
             io::writePng16(temp, png);
             break;
         }

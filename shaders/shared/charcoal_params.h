@@ -47,7 +47,13 @@ CHARCOAL_SHARED_CONST kSpecPositionRef = 10;
 CHARCOAL_SHARED_CONST kSpecDebugView = 11; // kDebug* below (charcoal::DebugView order)
 CHARCOAL_SHARED_CONST kSpecAbstraction =
     12; // 1: the intensity is the tone abstraction's (kBindingAbstractTone)
-CHARCOAL_SHARED_CONST kSpecCount = 13;
+CHARCOAL_SHARED_CONST kSpecOutputLayer = 13; // kLayer* below (charcoal::OutputLayer order)
+CHARCOAL_SHARED_CONST kSpecCount = 14;
+
+// Values of kSpecOutputLayer: the drawing, or its ink alone with alpha (shaders/ink_layer.glsl).
+CHARCOAL_SHARED_CONST kLayerDrawing = 0u;
+CHARCOAL_SHARED_CONST kLayerInk = 1u;       // alpha = 1 - tone: the over is exact on display-referred values
+CHARCOAL_SHARED_CONST kLayerInkLinear = 2u; // alpha for an over exact on linear values
 
 // Values of kSpecDebugView: the drawing, or one of its intermediate stages as grey (docs/figures.md).
 CHARCOAL_SHARED_CONST kDebugNone = 0u;

@@ -35,6 +35,7 @@ struct CompositeOptions {
     int bitDepth = 8;
     std::string exrType = "half", compression = "zip";
     bool passthrough = false;
+    std::string paper = "drawn";
     bool timings = false;
     ParamOptions params;
     DeviceOptions device;
@@ -97,6 +98,15 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     ResolvedParams params = resolveParams(o.params);
     if (params.lightGiven) s.interpretation.light = params.params.light;
     s.params = params.params;
+    if (o.paper != "drawn" && o.paper != "none")
+        throw UsageError("--paper '" + o.paper + "': expected drawn or none");
+    if (o.paper == "none") {
+        if (s.params.debugView != DebugView::None)
+            throw UsageError(
+                "--paper none writes the drawing's ink; --debug-view shows a stage of it instead");
+        // Each file type's over: EXR compositors blend linear values, PNG editors display-referred ones.
+        s.params.layer = frames::isExr(s.format) ? OutputLayer::InkLinear : OutputLayer::Ink;
+    }
     s.passthrough = o.passthrough;
     s.threads = threads;
     return s;
@@ -353,6 +363,12 @@ Command addCompositeCommand(CLI::App& root) {
     app->add_flag("--passthrough", options->passthrough,
                   "EXR output: copy every input channel next to the drawing's R G B A (clashing names get "
                   "'source.')")
+        ->group(outputGroup);
+    app->add_option(
+           "--paper", options->paper,
+           "drawn, or none: the ink alone with alpha (EXR premultiplied, PNG straight), to lay over a "
+           "plate; over the bare paper it is the drawing [default drawn]")
+        ->option_text("drawn|none")
         ->group(outputGroup);
     app->add_flag(
         "--timings", options->timings,
