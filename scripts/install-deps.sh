@@ -16,6 +16,8 @@ packages=(
     glmark2-data xvfb xauth openimageio-tools
     # GNU parallel: docs/composite.md's farm recipe, run by the documentation's test like every other command
     parallel
+    # the Dask farm driver (docs/farm.md) and its test: dask-scheduler, dask-worker, for /usr/bin/python3
+    python3-distributed
     # robustness (docs/robustness.md): clang and its libFuzzer/sanitizer runtimes for fuzz/ and the sanitizer
     # build of .ci/run, clang-format for the format check, zzuf for scripts/zzuf-meshes.sh
     clang libclang-rt-14-dev clang-format zzuf

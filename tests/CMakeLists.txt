@@ -216,3 +216,15 @@ if(CHARCOAL_SANITIZE)
     add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
 endif()
 
+# --- the farm on Dask (docs/farm.md): a real dask-scheduler and two dask-worker processes on loopback ------
+# Debian's python3-distributed is installed for /usr/bin/python3 (scripts/install-deps.sh), not for any
+# other interpreter on PATH.
+find_program(CHARCOAL_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(CHARCOAL_SYSTEM_PYTHON)
+    add_test(NAME farm_dask
+        COMMAND ${CHARCOAL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_dask_farm.py
+                $<TARGET_FILE:charcoal_cli> ${PROJECT_SOURCE_DIR}/tools/farm/charcoal_dask.py
+                ${CMAKE_CURRENT_BINARY_DIR}/farm-dask)
+    set_tests_properties(farm_dask PROPERTIES TIMEOUT 240)
+endif()
+
