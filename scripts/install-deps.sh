@@ -18,6 +18,8 @@ packages=(
     parallel
     # the Dask farm driver (docs/farm.md) and its test: dask-scheduler, dask-worker, for /usr/bin/python3
     python3-distributed
+    # the Blender add-on's test (docs/blender.md): Blender 3.4, headless (about 40 s to install, 300 MB)
+    blender
     # robustness (docs/robustness.md): clang and its libFuzzer/sanitizer runtimes for fuzz/ and the sanitizer
     # build of .ci/run, clang-format for the format check, zzuf for scripts/zzuf-meshes.sh
     clang libclang-rt-14-dev clang-format zzuf

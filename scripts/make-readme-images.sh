@@ -65,3 +65,9 @@ quit
 SCRIPT
 xvfb-run -a -s "-screen 0 1280x1024x24" ./build/bin/charcoal_viewer $blender_exr --size 900x620 \
     --script "$tmp/panel.script" --window-screenshot $out/viewer_panel.png > /dev/null
+# The Blender add-on's panel (docs/blender.md), drawn by Blender 3.4 itself under Xvfb.
+empty=$(mktemp -d)
+blender -b --factory-startup --python-expr "import bpy; bpy.ops.wm.save_as_mainfile(filepath='$empty/empty.blend')" >/dev/null
+xvfb-run -a -s "-screen 0 1000x1100x24" blender "$empty/empty.blend" --python scripts/blender-panel-screenshot.py \
+    -- "$PWD/$out/blender_panel.png" >/dev/null
+rm -rf "$empty"

@@ -228,3 +228,15 @@ if(CHARCOAL_SYSTEM_PYTHON)
     set_tests_properties(farm_dask PROPERTIES TIMEOUT 240)
 endif()
 
+# --- the Blender add-on (docs/blender.md), in a real headless Blender 3.4 (Debian's blender) --------------
+find_program(CHARCOAL_BLENDER blender)
+if(CHARCOAL_BLENDER)
+    add_test(NAME blender_addon
+        COMMAND ${CHARCOAL_BLENDER} -b --factory-startup --python-exit-code 1
+                --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_blender_addon.py
+                -- $<TARGET_FILE:charcoal_cli> ${PROJECT_SOURCE_DIR}/tools/blender
+                ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
+    set_tests_properties(blender_addon PROPERTIES TIMEOUT 300)
+else()
+    message(STATUS "blender not found: the blender_addon test is not added (scripts/install-deps.sh installs it)")
+endif()

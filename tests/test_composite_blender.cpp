@@ -136,6 +136,18 @@ TEST_F(CompositeCli, RealBlenderFileWithoutItsUvPassCompositesWithNoFlags) {
     EXPECT_NE(a.pixels, b.pixels) << "another anchor, other grains";
 }
 
+// Issue 13: a Blender render lacking a pass is refused with where Blender enables it, not only the names.
+// Without UV and Z nothing anchors the grain.
+TEST_F(CompositeCli, RealBlenderFileWithoutUvAndDepthSaysWhereBlenderEnablesThem) {
+    writeWithout(blenderFixture(), dir / "no_uv.exr", ".UV.");
+    writeWithout(dir / "no_uv.exr", dir / "no_uv_z.exr", ".Depth.");
+    CliResult r = runCli({"composite", (dir / "no_uv_z.exr").string(), "-o", (dir / "x.png").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "missing uv")) << r.err;
+    EXPECT_TRUE(contains(r.err, "in Blender: View Layer Properties > Passes > Data > Normal")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
+}
+
 TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {
     const std::filesystem::path input = blenderFixture();
     ASSERT_TRUE(std::filesystem::exists(input)) << input;

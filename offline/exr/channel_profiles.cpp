@@ -145,6 +145,18 @@ ChannelMapping mapChannels(const io::ExrFile& file, const ProfileRequest& reques
     return mapping;
 }
 
+namespace {
+
+// A Blender user is told where Blender enables the passes: the names alone do not say it.
+std::string blenderHint(const ProfileSpec& profile) {
+    if (profile.name != std::string("blender")) return {};
+    return "; in Blender: View Layer Properties > Passes > Data > Normal, UV (Cycles only) and Z, Render "
+           "Properties > Film > Transparent (the coverage), or the Charcoal add-on's Enable Charcoal Passes "
+           "(docs/blender.md)";
+}
+
+} // namespace
+
 void requireRoles(const io::ExrFile& file, const ChannelMapping& mapping, std::span<const Role> required,
                   const std::string& needs) {
     std::span<const ProfileSpec> table = mapping.table;
@@ -178,7 +190,7 @@ void requireRoles(const io::ExrFile& file, const ChannelMapping& mapping, std::s
                 (mapping.layer.empty() ? std::string() : " (view layer '" + mapping.layer + "')") +
                 (mapping.part < 0 ? "; the file's channels are "
                                   : "; the channels of part '" + file.partName(mapping.part) + "' are ") +
-                joined(all) + ". Map roles by hand with --channel ROLE=NAME");
+                joined(all) + ". Map roles by hand with --channel ROLE=NAME" + blenderHint(*mapping.profile));
 }
 
 } // namespace charcoal::exr

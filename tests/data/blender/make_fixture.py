@@ -4,7 +4,7 @@
 #
 #   blender -b --factory-startup --python tests/data/blender/make_fixture.py -- OUT.exr
 #
-# Blender is not a dependency of charcoal: it is only needed to regenerate this file (README.md here).
+# Blender is not needed to build or run charcoal: here it only regenerates this file (README.md here).
 # The scene is built from nothing: a smooth UV sphere and a smooth, subdivided Suzanne (both with the UV map
 # their primitive operator makes), a cube, a sun, a camera; Cycles on the CPU, 16 samples, no denoising,
 # transparent film (so Combined.A is coverage), passes Combined, Z, Normal, UV, 160x120, OpenEXR multilayer,

@@ -1,0 +1,118 @@
+# tests/blender/test_blender_addon.py — the Charcoal add-on (tools/blender/charcoal_blender.py) in a real,
+# headless Blender 3.4:
+#
+#   blender -b --factory-startup --python-exit-code 1 --python test_blender_addon.py -- CHARCOAL ADDON_DIR WORK
+#
+# On a scene built here (a cube, a sphere moving over 3 frames, a sun, a camera; Cycles, 8 samples, 96x72),
+# with none of charcoal's passes enabled: the add-on registers its panel, enables the passes, renders the 3
+# frames and draws them with a preset and a parameter changed by hand; its frames must be byte-identical to
+# `charcoal composite` of the EXRs it rendered with the same flags, those EXRs must carry the UV pass (the
+# grain on the surfaces, not on depth), the user's output settings must be as they were, and charcoal's
+# error (a bad flag) must come back as the operator's.
+import filecmp
+import math
+import os
+import subprocess
+import sys
+
+import bpy
+from mathutils import Vector
+
+
+def fail(message):
+    print("FAIL: " + message, file=sys.stderr, flush=True)
+    sys.exit(1)
+
+
+def check(condition, message):
+    if not condition:
+        fail(message)
+
+
+def look_at(obj, target):
+    obj.rotation_euler = (Vector(target) - obj.location).to_track_quat("-Z", "Y").to_euler()
+
+
+def build_scene(work):
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    scene = bpy.context.scene
+    bpy.ops.mesh.primitive_cube_add(size=1.2, location=(0.9, 0.0, 0.6), rotation=(0, 0, math.radians(30)))
+    bpy.ops.mesh.primitive_uv_sphere_add(radius=0.7, location=(-0.9, 0.0, 0.7), calc_uvs=True)
+    sphere = bpy.context.active_object
+    for polygon in sphere.data.polygons:
+        polygon.use_smooth = True
+    for frame, x in ((1, -1.1), (3, -0.6)):  # it moves, so the frames differ
+        sphere.location.x = x
+        sphere.keyframe_insert("location", frame=frame)
+    bpy.ops.object.light_add(type="SUN", location=(3, -3, 5))
+    look_at(bpy.context.active_object, (0, 0, 0))
+    bpy.ops.object.camera_add(location=(0.0, -4.5, 2.0))
+    camera = bpy.context.active_object
+    look_at(camera, (0, 0, 0.6))
+    scene.camera = camera
+    scene.frame_start, scene.frame_end = 1, 3
+    scene.render.engine = "CYCLES"
+    scene.cycles.device = "CPU"
+    scene.cycles.samples = 8
+    scene.cycles.use_adaptive_sampling = False
+    scene.cycles.use_denoising = False
+    scene.render.resolution_x, scene.render.resolution_y = 96, 72
+    scene.render.resolution_percentage = 100
+    scene.render.filepath = os.path.join(work, "out", "shot_")
+    layer = bpy.context.view_layer
+    check(not layer.use_pass_normal and not layer.use_pass_uv, "a factory scene already has the passes")
+    return scene
+
+
+def main():
+    charcoal, addon_dir, work = sys.argv[sys.argv.index("--") + 1:]
+    os.makedirs(work, exist_ok=True)
+    sys.path.insert(0, addon_dir)
+    import charcoal_blender
+    charcoal_blender.register()
+    check(hasattr(bpy.types, "CHARCOAL_PT_panel"), "the add-on registered no panel")
+    check(charcoal_blender.CHARCOAL_PT_panel.bl_context == "render", "the panel is not in the render properties")
+
+    scene = build_scene(work)
+    settings = scene.charcoal
+    settings.executable = charcoal
+    settings.gbuffer_path = os.path.join(work, "gb") + os.sep
+    settings.preset = "sepia-conte"
+    settings.ratio = 0.5  # set by hand: passed as --ratio over the preset
+    check(charcoal_blender.composite_flags(settings) == ["--preset", "sepia-conte", "--ratio", "0.5"],
+          "flags: %s" % charcoal_blender.composite_flags(settings))
+
+    check(bpy.ops.charcoal.enable_passes() == {"FINISHED"}, "enable_passes did not finish")
+    layer = bpy.context.view_layer
+    check(layer.use_pass_normal and layer.use_pass_uv and layer.use_pass_z and scene.render.film_transparent,
+          "enable_passes left a pass off")
+    check(bpy.ops.charcoal.render_animation() == {"FINISHED"}, "render_animation did not finish")
+    check(scene.render.image_settings.file_format == "PNG" and scene.render.filepath.endswith("shot_"),
+          "the user's output settings were not restored")
+
+    reference = os.path.join(work, "reference", "shot_####.png")
+    done = subprocess.run([charcoal, "composite", os.path.join(work, "gb", "gbuffer.####.exr"), "--frames", "1-3",
+                           "-o", reference, "--progress", "none", "--preset", "sepia-conte", "--ratio", "0.5"],
+                          capture_output=True, text=True, timeout=120)
+    check(done.returncode == 0, "charcoal composite of the add-on's EXRs failed: " + done.stderr)
+    check("blender profile" in done.stdout and "depth+fov" not in done.stdout,
+          "the EXRs are not a Blender G-buffer with its UV pass: " + done.stdout)
+    for frame in (1, 2, 3):
+        ours = os.path.join(work, "out", "shot_%04d.png" % frame)
+        check(os.path.exists(ours), "the add-on wrote no " + ours)
+        check(filecmp.cmp(ours, reference.replace("####", "%04d" % frame), shallow=False),
+              "frame %d differs from charcoal composite's" % frame)
+    check(not filecmp.cmp(os.path.join(work, "out", "shot_0001.png"), os.path.join(work, "out", "shot_0003.png"),
+                          shallow=False), "frames 1 and 3 are the same: the animation was not rendered")
+
+    # charcoal's own error reaches Blender: an operator reporting ERROR raises in a script.
+    settings.extra = "--alpha 99"
+    try:
+        bpy.ops.charcoal.render_animation()
+        fail("render_animation with --alpha 99 did not fail")
+    except RuntimeError as error:
+        check("charcoal composite exited with 64" in str(error) and "alpha" in str(error), str(error))
+    print("PASS: 3 frames byte-identical to charcoal composite of the add-on's EXRs", flush=True)
+
+
+main()
