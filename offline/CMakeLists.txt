@@ -32,11 +32,13 @@ add_library(charcoal_exr STATIC
     exr/channel_index.cpp
     exr/channel_profiles.cpp
     exr/charcoal_profile.cpp
+    exr/colour_space.cpp
     exr/gbuffer_from_exr.cpp
     exr/profile_table.cpp
     exr/surface_position.cpp
     exr/roles.cpp)
-target_link_libraries(charcoal_exr PUBLIC charcoal_render)
+# OpenColorIO: the beauty's colour space (exr/colour_space.h), privately: its types stay in the .cpp.
+target_link_libraries(charcoal_exr PUBLIC charcoal_render PRIVATE PkgConfig::OCIO)
 
 # Frame sequences: patterns and lists, the bounded decode/GPU/encode pipeline, compositing one frame.
 add_library(charcoal_frames STATIC frames/compositor.cpp frames/frame_sequence.cpp)

@@ -10,6 +10,8 @@ packages=(
     libvulkan-dev libvulkan1 mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools vulkan-tools
     # libraries
     libglm-dev libglfw3-dev libopenexr-dev libimath-dev libassimp-dev libcli11-dev libpng-dev zlib1g-dev libgtest-dev
+    # OpenColorIO: the beauty's colour space for its luminance (docs/composite.md, "Colour")
+    libopencolorio-dev
     # the viewer's panel (Dear ImGui 1.86 with its GLFW and Vulkan backends) and the preset files
     libimgui-dev nlohmann-json3-dev
     # test and demo assets and helpers: the Stanford bunny and friends, a display server, idiff, ImageMagick

@@ -27,10 +27,6 @@ bool finite3(const float* v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
 
-float luminance(const float* rgb) {
-    return 0.2126f * rgb[0] + 0.7152f * rgb[1] + 0.0722f * rgb[2];
-}
-
 float saturate(float v) {
     return v < 0 ? 0 : v > 1 ? 1 : v;
 }
@@ -181,6 +177,14 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
                    std::numeric_limits<float>::infinity());
     }
     file.read(targets);
+    // The luminance is a luminance only in the space its coefficients are for: the config's reference.
+    BeautyColour colour;
+    if (useBeauty) {
+        colour =
+            resolveBeautyColour(file.header(mapping[Role::Beauty].front()->part), file.path(), how.colour);
+        colour.toReference(scratch.beauty.data(), pixels);
+        if (useAlbedo) colour.toReference(scratch.albedo.data(), pixels);
+    }
 
     // Camera-space normals stay as they are: the pass lights them with the light turned into camera space.
     // OpenEXR's row-vector worldToCamera, read row by row, is the column-major matrix of the column-vector
@@ -224,14 +228,14 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         case IntensitySource::Channel:
             break;
         case IntensitySource::Beauty: {
-            float y = luminance(beauty) * exposure;
+            float y = colour.luminance(beauty) * exposure;
             if (mapping.has(Role::Coverage) && nc[3] > 0) y /= nc[3];
             iuv[0] = saturate(y);
             break;
         }
         case IntensitySource::Lighting: {
-            float a = luminance(albedo);
-            iuv[0] = saturate(luminance(beauty) * exposure / (a > 1e-6f ? a : 1.0f));
+            float a = colour.luminance(albedo);
+            iuv[0] = saturate(colour.luminance(beauty) * exposure / (a > 1e-6f ? a : 1.0f));
             break;
         }
         default: // Lambert: the pass's

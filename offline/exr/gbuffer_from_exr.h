@@ -19,6 +19,7 @@
 
 #include "charcoal/charcoal.h"
 #include "offline/exr/channel_profiles.h"
+#include "offline/exr/colour_space.h"
 #include "offline/exr/surface_position.h"
 #include "offline/io/buffer_pool.h"
 #include "offline/render/offline_renderer.h"
@@ -50,6 +51,8 @@ struct Interpretation {
     // The horizontal field of view assumed to reconstruct positions from depth when a file has neither UV,
     // position nor camera matrices (surface_position.h): Blender's default camera.
     float fovDegrees = kBlenderDefaultFovDegrees;
+    // The beauty's colour space and the OpenColorIO config to convert it with (colour_space.h).
+    ColourRequest colour;
 };
 
 // The intensity source `requested` resolves to for this mapping (Auto: channel, beauty, Lambert in that

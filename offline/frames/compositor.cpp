@@ -93,8 +93,25 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
     exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
                       "roles the charcoal pass needs");
-    return describe(mapping, exr::resolveIntensity(mapping, settings.interpretation.intensity),
-                    exr::resolveAnchor(file, mapping, mapping.primaryPart()));
+    const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
+    std::string text = describe(mapping, intensity, exr::resolveAnchor(file, mapping, mapping.primaryPart()));
+    if (intensity == exr::IntensitySource::Beauty || intensity == exr::IntensitySource::Lighting) {
+        const Imf::Header& header = file.header(mapping[exr::Role::Beauty].front()->part);
+        // Resolved here too, so a bad config or colour space fails before the GPU starts.
+        const exr::BeautyColour colour =
+            exr::resolveBeautyColour(header, input, settings.interpretation.colour);
+        if (!colour.description().empty()) text += ", " + colour.description();
+    }
+    return text;
+}
+
+std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings) {
+    io::ExrFile file(input, settings.threads);
+    exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
+    if (intensity != exr::IntensitySource::Beauty && intensity != exr::IntensitySource::Lighting) return {};
+    return exr::colourWarning(file.header(mapping[exr::Role::Beauty].front()->part), input,
+                              settings.interpretation.colour);
 }
 
 DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSettings& settings,

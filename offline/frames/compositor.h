@@ -71,6 +71,9 @@ DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSett
 // before starting the GPU. Returns the mapping's one-line description, e.g. "blender profile, view layer
 // 'ViewLayer', intensity from beauty" (and ", grain on depth+fov" when the grain is not on the UV).
 std::string checkInput(const std::filesystem::path& input, const CompositeSettings& settings);
+// The warning for a beauty whose file says it is not linear Rec. 709 while no OpenColorIO config is in use
+// (exr::colourWarning); empty when there is none or the intensity does not come from the beauty.
+std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings);
 
 // Owns the OfflineRenderer; recreates it when a frame is larger than any before (sequences rarely change
 // size, and a fixed maximum would waste memory on small shots).

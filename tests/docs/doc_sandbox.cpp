@@ -71,6 +71,8 @@ DocSandbox::DocSandbox(fs::path scratch) : scratch_(std::move(scratch)), fixture
         link(blender, fixtures_ / "renders" / name);
     }
     link(blender, fixtures_ / "cycles_multilayer.exr");
+    // The pages' OpenColorIO config: the colour tests' (ACEScg and linear Rec. 709).
+    link(fs::path(CHARCOAL_TEST_DATA_DIR) / "ocio" / "config.ocio", fixtures_ / "config.ocio");
     // `charcoal` and the benchmarks resolve through PATH, `build/bin/...` through the link below.
     const fs::path bin = fs::path(CHARCOAL_CLI_PATH).parent_path();
     setenv("PATH", (bin.string() + ":" + std::getenv("PATH")).c_str(), 1);
@@ -88,7 +90,8 @@ fs::path DocSandbox::directoryFor(const std::string& page) {
         link(fixtures_ / "bunny.png", directory / name);
     for (const char* name : {"out.exr", "golden.exr"})
         link(fixtures_ / "bunny.exr", directory / name);
-    for (const char* name : {"model.glb", "beauty_and_aovs.exr", "renders", "cycles_multilayer.exr"})
+    for (const char* name :
+         {"model.glb", "beauty_and_aovs.exr", "renders", "cycles_multilayer.exr", "config.ocio"})
         link(fixtures_ / name, directory / name);
     return directory;
 }

@@ -30,6 +30,7 @@ struct CompositeOptions {
     std::string profile = "auto", layer, part;
     std::vector<std::string> channels;
     std::string normalSpace = "world", camera, intensity = "auto";
+    std::string colorspace, ocioConfig;
     float exposure = 0;
     float fov = exr::kBlenderDefaultFovDegrees;
     int bitDepth = 8;
@@ -86,6 +87,8 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     s.interpretation.intensity = asUsage([&] { return exr::parseIntensitySource(o.intensity); });
     s.interpretation.exposure = o.exposure;
     s.interpretation.fovDegrees = o.fov;
+    s.interpretation.colour.colorspace = o.colorspace;
+    s.interpretation.colour.config = o.ocioConfig;
     if (o.exrType != "half" && o.exrType != "float")
         throw UsageError("--exr-type '" + o.exrType + "': expected half or float");
     s.format = asUsage([&] {
@@ -203,8 +206,12 @@ int runComposite(const CompositeOptions& options) {
     SequenceRun run("charcoal composite", plan, options.sequence, input.hasPlaceholder());
     const std::vector<PlannedFrame>& todo = run.todo();
     std::string description;
-    if (!todo.empty() && !options.sequence.keepGoing)
+    if (!todo.empty() && !options.sequence.keepGoing) {
         description = frames::checkInput(input.path(todo.front().frame), settings);
+        if (std::string warning = frames::colourWarning(input.path(todo.front().frame), settings);
+            !warning.empty())
+            std::fprintf(stderr, "charcoal composite: warning: %s\n", warning.c_str());
+    }
     const std::string created = createdNotes(prepareOutputDirectories(plan));
 
     offline::HeadlessDevice device = openDevice(options.device);
@@ -348,6 +355,18 @@ Command addCompositeCommand(CLI::App& root) {
             },
             "STOPS"))
         ->option_text("STOPS")
+        ->group(meaning);
+    app->add_option(
+           "--colorspace", options->colorspace,
+           "the beauty's colour space in the OpenColorIO config, e.g. ACEScg; its luminance is taken "
+           "after converting to the config's scene_linear [default: the file's colorspace attribute, "
+           "else scene_linear]")
+        ->option_text("NAME")
+        ->group(meaning);
+    app->add_option("--ocio-config", options->ocioConfig,
+                    "OpenColorIO config for --colorspace [default $OCIO; without one the beauty is linear "
+                    "Rec. 709]")
+        ->option_text("FILE")
         ->group(meaning);
     const char* outputGroup = "Output";
     app->add_option("--bit-depth", options->bitDepth, "PNG bits per sample, 8 or 16 (sRGB) [default 8]")

@@ -1,0 +1,64 @@
+// offline/exr/colour_space.h — the beauty's colour space, so that its luminance is a luminance.
+//
+// The intensity taken from a beauty pass is its luminance, which depends on the RGB primaries. Without an
+// OpenColorIO config the beauty is read as linear Rec. 709 (the OpenEXR default) and a file that says
+// otherwise (its `chromaticities`, or a `colorspace` / `oiio:ColorSpace` attribute naming another space) is
+// warned about. With a config ($OCIO, or --ocio-config), the input colour space (--colorspace, else the
+// file's attribute, else the config's scene_linear role) is converted to the config's scene-linear reference
+// and the luminance taken there with the config's luma coefficients. OpenColorIO stays inside the .cpp.
+#pragma once
+
+#include <ImfHeader.h>
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace charcoal::exr {
+
+struct ColourRequest {
+    std::string config; // an OpenColorIO config file; empty: $OCIO, else none
+    std::string
+        colorspace; // the input colour space's name in it; empty: the file's attribute, else scene_linear
+};
+
+// How a beauty's RGB becomes the values its luminance is taken from.
+class BeautyColour {
+public:
+    // Rec. 709: the values as they are.
+    BeautyColour();
+    ~BeautyColour();
+    BeautyColour(const BeautyColour&);
+    BeautyColour& operator=(const BeautyColour&);
+
+    // Converts `pixels` RGB triples in place to the reference space (nothing when there is no conversion).
+    void toReference(float* rgb, size_t pixels) const;
+    float luminance(const float* rgb) const {
+        return luma_[0] * rgb[0] + luma_[1] * rgb[1] + luma_[2] * rgb[2];
+    }
+    // "ACEScg to scene_linear 'lin_rec709' of tests/data/ocio/config.ocio"; empty without a conversion.
+    const std::string& description() const { return description_; }
+
+private:
+    friend BeautyColour resolveBeautyColour(const Imf::Header&, const std::filesystem::path&,
+                                            const ColourRequest&);
+    struct Processor;
+    std::shared_ptr<const Processor> processor_;
+    std::array<float, 3> luma_{0.2126f, 0.7152f, 0.0722f};
+    std::string description_;
+};
+
+// The colour handling of a file whose beauty is read. Throws charcoal::Error naming the config for an
+// unreadable config and naming the colour space (and listing the config's) for one the config lacks;
+// --colorspace without any config is an Error too (it would silently mean nothing).
+BeautyColour resolveBeautyColour(const Imf::Header& header, const std::filesystem::path& file,
+                                 const ColourRequest& request);
+
+// Without a config: why this file's beauty is probably not Rec. 709, for one warning ("'x.exr' says its
+// colour space is ACEScg (its colorspace attribute)..."); empty when nothing says so or a config is in use.
+std::string colourWarning(const Imf::Header& header, const std::filesystem::path& file,
+                          const ColourRequest& request);
+
+} // namespace charcoal::exr
