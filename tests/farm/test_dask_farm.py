@@ -173,9 +173,12 @@ exec "{charcoal}" "$@"
             check(time.monotonic() < deadline, "worker w1 ran no chunk within 60 s")
             check(driver_run.poll() is None, "the run ended before w1 ran a chunk")
             for child in children_of(victim.pid):
-                if b"composite" in Path(f"/proc/{child}/cmdline").read_bytes():
-                    composite = child
-            time.sleep(0.05)
+                try:
+                    if b"composite" in Path(f"/proc/{child}/cmdline").read_bytes():
+                        composite = child
+                except OSError:  # it ended between the listing and the read
+                    pass
+            time.sleep(0.01)  # a chunk of one small frame lasts a few tenths of a second
         victim.kill()
         victim.wait(timeout=10)
         deadline = time.monotonic() + 10
