@@ -151,6 +151,61 @@ TEST_F(CompositeCli, ColourSpaceFromTheFileOrOcioIsUsedAndWithoutAConfigWarned) 
     EXPECT_EQ(readFile(dir / "flags.png"), readFile(dir / "ocio.png"));
 }
 
+// The output's R G B A, one float each per pixel.
+std::vector<float> readRgba(const std::filesystem::path& path) {
+    io::ExrFile file(path, 1);
+    std::vector<float> rgba(size_t(file.width()) * size_t(file.height()) * 4);
+    std::vector<io::ChannelTarget> targets;
+    const char* names[] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c)
+        for (const io::ExrChannel& channel : file.channels())
+            if (channel.name == names[c])
+                targets.push_back({&channel, io::SampleType::Float, reinterpret_cast<char*>(rgba.data() + c),
+                                   4 * sizeof(float), 4 * sizeof(float) * size_t(file.width()), 0});
+    file.read(targets);
+    return rgba;
+}
+
+// An EXR drawing written in ACEScg is the Rec. 709 one through the inverse matrix, and says so.
+TEST_F(CompositeCli, ExrOutputInAnotherColourSpaceIsTheInverseMatrixOfTheRec709One) {
+    ::unsetenv("OCIO");
+    CliResult r =
+        composite({blenderFixture().string(), "-o", (dir / "rec709.exr").string(), "--exr-type", "float"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = composite({blenderFixture().string(), "-o", (dir / "acescg.exr").string(), "--exr-type", "float",
+                   "--ocio-config", kConfig.string(), "--output-colorspace", "ACEScg"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::vector<float> rec709 = readRgba(dir / "rec709.exr"), acescg = readRgba(dir / "acescg.exr");
+    ASSERT_EQ(rec709.size(), acescg.size());
+    // M (ACEScg to Rec. 709) applied to the ACEScg output gives back the Rec. 709 one: to half precision,
+    // the pass's output, plus the conversion's float rounding.
+    double worst = 0;
+    for (size_t p = 0; p < rec709.size() / 4; ++p) {
+        for (int row = 0; row < 3; ++row) {
+            double back = 0;
+            for (int c = 0; c < 3; ++c)
+                back += kAp1To709[row][c] * acescg[p * 4 + c];
+            worst = std::max(worst, std::abs(back - rec709[p * 4 + row]));
+        }
+        ASSERT_EQ(acescg[p * 4 + 3], rec709[p * 4 + 3]) << "alpha is not a colour";
+    }
+    EXPECT_LT(worst, 1e-4);
+    io::ExrFile file(dir / "acescg.exr", 1);
+    const auto* name = file.header(0).findTypedAttribute<Imf::StringAttribute>("colorspace");
+    ASSERT_NE(name, nullptr);
+    EXPECT_EQ(name->value(), "ACEScg");
+
+    r = composite({blenderFixture().string(), "-o", (dir / "x.png").string(), "--ocio-config",
+                   kConfig.string(), "--output-colorspace", "ACEScg"});
+    EXPECT_EQ(r.exitCode, 64);
+    EXPECT_TRUE(contains(r.err, "--output-colorspace converts an EXR output")) << r.err;
+    r = composite({blenderFixture().string(), "-o", (dir / "x.exr").string(), "--ocio-config",
+                   kConfig.string(), "--output-colorspace", "P3-D65"});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.err, "colour space 'P3-D65' (--output-colorspace) is not in")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.exr"));
+}
+
 TEST_F(CompositeCli, BadColourSettingsAreRefusedNamingWhatIsWrong) {
     ::unsetenv("OCIO");
     CliResult r =

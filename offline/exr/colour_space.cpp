@@ -21,6 +21,10 @@ struct BeautyColour::Processor {
     OCIO::ConstCPUProcessorRcPtr cpu;
 };
 
+struct OutputColour::Processor {
+    OCIO::ConstCPUProcessorRcPtr cpu;
+};
+
 namespace {
 
 // Names writers give linear Rec. 709 / sRGB-primaries data: no conversion is missing for them.
@@ -127,6 +131,59 @@ BeautyColour resolveBeautyColour(const Imf::Header& header, const std::filesyste
     }
     colour.description_ =
         "beauty " + input + " to scene_linear '" + config->getColorSpace(reference)->getName() + "'";
+    return colour;
+}
+
+OutputColour::OutputColour() = default;
+OutputColour::~OutputColour() = default;
+OutputColour::OutputColour(const OutputColour&) = default;
+OutputColour& OutputColour::operator=(const OutputColour&) = default;
+
+void OutputColour::convert(float* rgba, size_t pixels) const {
+    if (!processor_) return;
+    for (size_t p = 0; p < pixels; ++p) {
+        float* px = rgba + p * 4;
+        const float a = px[3];
+        // A transform need not be linear (a log space): it applies to the colour, not to colour * alpha.
+        const float unpremultiply = a > 0 && a < 1 ? 1.0f / a : 1.0f;
+        for (int c = 0; c < 3; ++c)
+            px[c] *= unpremultiply;
+        processor_->cpu->applyRGB(px);
+        if (a > 0 && a < 1)
+            for (int c = 0; c < 3; ++c)
+                px[c] *= a;
+    }
+}
+
+OutputColour resolveOutputColour(const std::string& configFile, const std::string& name) {
+    const std::string path = configPath({configFile, {}});
+    if (path.empty())
+        throw Error("--output-colorspace " + name +
+                    " needs an OpenColorIO config to convert to: set $OCIO or give --ocio-config");
+    OCIO::ConstConfigRcPtr config = loadConfig(path);
+    if (!config->getColorSpace(name.c_str()))
+        throw Error("colour space '" + name + "' (--output-colorspace) is not in the OpenColorIO config '" +
+                    path + "', which has: " + spaceList(config));
+    std::string source;
+    for (int i = 0; i < config->getNumColorSpaces() && source.empty(); ++i) {
+        const char* candidate = config->getColorSpaceNameByIndex(i);
+        if (namesRec709Linear(candidate) && std::string(candidate) != "raw") source = candidate;
+    }
+    if (source.empty())
+        throw Error("the OpenColorIO config '" + path +
+                    "' has no linear Rec. 709 colour space (such as lin_rec709 "
+                    "or 'Utility - Linear - sRGB') to convert the drawing from; it has: " +
+                    spaceList(config));
+    OutputColour colour;
+    colour.name_ = name;
+    try {
+        auto processor = std::make_shared<OutputColour::Processor>();
+        processor->cpu = config->getProcessor(source.c_str(), name.c_str())->getDefaultCPUProcessor();
+        if (!processor->cpu->isNoOp()) colour.processor_ = processor;
+    } catch (const OCIO::Exception& e) {
+        throw Error("OpenColorIO cannot convert '" + source + "' to '" + name + "' in '" + path +
+                    "': " + e.what());
+    }
     return colour;
 }
 

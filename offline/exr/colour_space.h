@@ -56,6 +56,30 @@ private:
 BeautyColour resolveBeautyColour(const Imf::Header& header, const std::filesystem::path& file,
                                  const ColourRequest& request);
 
+// The conversion of a drawing's linear Rec. 709 RGB (an EXR output's) to a colour space of a config.
+class OutputColour {
+public:
+    OutputColour();
+    ~OutputColour();
+    OutputColour(const OutputColour&);
+    OutputColour& operator=(const OutputColour&);
+    bool converts() const { return bool(processor_); }
+    const std::string& name() const { return name_; } // the output colour space, for its attribute
+    // Converts `pixels` RGBA quadruples in place, premultiplied ones unpremultiplied around the conversion.
+    void convert(float* rgba, size_t pixels) const;
+
+private:
+    friend OutputColour resolveOutputColour(const std::string&, const std::string&);
+    struct Processor;
+    std::shared_ptr<const Processor> processor_;
+    std::string name_;
+};
+
+// `name` in the config (`config`, else $OCIO), reached from the config's linear Rec. 709 colour space (found
+// by its name: lin_rec709, Utility - Linear - sRGB, Linear Rec.709 (sRGB)...). Throws charcoal::Error
+// without a config, for a space it lacks (listing its spaces) or when it has no linear Rec. 709 space.
+OutputColour resolveOutputColour(const std::string& config, const std::string& name);
+
 // Without a config: why this file's beauty is probably not Rec. 709, for one warning ("'x.exr' says its
 // colour space is ACEScg (its colorspace attribute)..."); empty when nothing says so or a config is in use.
 std::string colourWarning(const Imf::Header& header, const std::filesystem::path& file,

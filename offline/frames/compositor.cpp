@@ -184,6 +184,10 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
             Imf::Header header = io::outputHeader(int(image.width), int(image.height), settings.compression,
                                                   frame.header ? &*frame.header : nullptr, drop);
             header.insert(exr::kVersionAttribute, Imf::StringAttribute(versionString()));
+            if (settings.outputColour.converts()) {
+                settings.outputColour.convert(image.rgbaLinear.data(), pixels);
+                header.insert("colorspace", Imf::StringAttribute(settings.outputColour.name()));
+            }
             const io::SampleType type =
                 settings.format == OutputFormat::ExrFloat ? io::SampleType::Float : io::SampleType::Half;
             std::vector<io::OutputChannel> channels;

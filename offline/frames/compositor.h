@@ -39,8 +39,9 @@ struct CompositeSettings {
     Params params; // light replaced per frame by the one decoding chose (see Interpretation)
     OutputFormat format = OutputFormat::Png8;
     Imf::Compression compression = Imf::ZIP_COMPRESSION; // EXR outputs
-    bool passthrough = false; // EXR outputs: copy every input channel next to the drawing
-    int threads = 1;          // OpenEXR threads per file
+    bool passthrough = false;       // EXR outputs: copy every input channel next to the drawing
+    exr::OutputColour outputColour; // EXR outputs: the colour space written (none: linear Rec. 709)
+    int threads = 1;                // OpenEXR threads per file
 };
 
 // One input channel copied to the output as it is (its own sample type), one sample per display pixel.

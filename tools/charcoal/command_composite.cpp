@@ -30,7 +30,7 @@ struct CompositeOptions {
     std::string profile = "auto", layer, part;
     std::vector<std::string> channels;
     std::string normalSpace = "world", camera, intensity = "auto";
-    std::string colorspace, ocioConfig;
+    std::string colorspace, ocioConfig, outputColorspace;
     float exposure = 0;
     float fov = exr::kBlenderDefaultFovDegrees;
     int bitDepth = 8;
@@ -111,6 +111,9 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
         s.params.layer = frames::isExr(s.format) ? OutputLayer::InkLinear : OutputLayer::Ink;
     }
     s.passthrough = o.passthrough;
+    if (!o.outputColorspace.empty() && !frames::isExr(s.format))
+        throw UsageError("--output-colorspace converts an EXR output; '" + o.output +
+                         "' is PNG (display-referred sRGB)");
     s.threads = threads;
     return s;
 }
@@ -190,6 +193,8 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
 int runComposite(const CompositeOptions& options) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
+    if (!options.outputColorspace.empty())
+        settings.outputColour = exr::resolveOutputColour(options.ocioConfig, options.outputColorspace);
     warnAboutIgnoredFlags(options, settings);
     frames::FramePattern input = asUsage([&] { return frames::FramePattern(options.input); });
     frames::FramePattern output = asUsage([&] { return frames::FramePattern(options.output); });
@@ -377,6 +382,11 @@ Command addCompositeCommand(CLI::App& root) {
         ->group(outputGroup);
     app->add_option("--compression", options->compression,
                     "EXR compression: none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab [default zip]")
+        ->option_text("NAME")
+        ->group(outputGroup);
+    app->add_option("--output-colorspace", options->outputColorspace,
+                    "EXR output: write the drawing in this colour space of the OpenColorIO config (from its "
+                    "linear Rec. 709 one) and name it in the colorspace attribute [default: linear Rec. 709]")
         ->option_text("NAME")
         ->group(outputGroup);
     app->add_flag("--passthrough", options->passthrough,
