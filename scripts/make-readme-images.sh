@@ -89,3 +89,9 @@ awk '/^```sh$/ { inside = 1; next } /^```$/ { inside = 0 } inside' docs/figures.
 mkdir -p $out/figures
 mv "$figures"/figure-*.png "$figures"/debug-*.png $out/figures/
 rm -rf "$figures"
+# The Blender add-on's panel (docs/blender.md), drawn by Blender 3.4 itself under Xvfb.
+empty=$(mktemp -d)
+blender -b --factory-startup --python-expr "import bpy; bpy.ops.wm.save_as_mainfile(filepath='$empty/empty.blend')" >/dev/null
+xvfb-run -a -s "-screen 0 1000x1100x24" blender "$empty/empty.blend" --python scripts/blender-panel-screenshot.py \
+    -- "$PWD/$out/blender_panel.png" >/dev/null
+rm -rf "$empty"

@@ -48,6 +48,7 @@ gtest_discover_tests(charcoal_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 add_executable(charcoal_composite_tests
     cli_runner.cpp
     exr_test_files.cpp
+    test_colour_space.cpp
     test_composite_blender.cpp
     test_composite_cli.cpp
     test_composite_gpu.cpp
@@ -56,6 +57,7 @@ add_executable(charcoal_composite_tests
     test_exr_profile_table.cpp
     test_frame_sequence.cpp
     test_hostile_headers.cpp
+    test_ink_layer.cpp
     test_no_data_loss.cpp
     test_surface_position.cpp)
 target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gtest GTest::gtest_main)
@@ -214,4 +216,29 @@ set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
 # --- the sanitizer job's helper (scripts/sanitize.sh): keeps dlopen'ed modules for LeakSanitizer's reports --
 if(CHARCOAL_SANITIZE)
     add_library(charcoal_no_dlclose SHARED support/no_dlclose.cpp)
+endif()
+
+# --- the farm on Dask (docs/farm.md): a real dask-scheduler and two dask-worker processes on loopback ------
+# Debian's python3-distributed is installed for /usr/bin/python3 (scripts/install-deps.sh), not for any
+# other interpreter on PATH.
+find_program(CHARCOAL_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(CHARCOAL_SYSTEM_PYTHON)
+    add_test(NAME farm_dask
+        COMMAND ${CHARCOAL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_dask_farm.py
+                $<TARGET_FILE:charcoal_cli> ${PROJECT_SOURCE_DIR}/tools/farm/charcoal_dask.py
+                ${CMAKE_CURRENT_BINARY_DIR}/farm-dask)
+    set_tests_properties(farm_dask PROPERTIES TIMEOUT 240)
+endif()
+
+# --- the Blender add-on (docs/blender.md), in a real headless Blender 3.4 (Debian's blender) --------------
+find_program(CHARCOAL_BLENDER blender)
+if(CHARCOAL_BLENDER)
+    add_test(NAME blender_addon
+        COMMAND ${CHARCOAL_BLENDER} -b --factory-startup --python-exit-code 1
+                --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_blender_addon.py
+                -- $<TARGET_FILE:charcoal_cli> ${PROJECT_SOURCE_DIR}/tools/blender
+                ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
+    set_tests_properties(blender_addon PROPERTIES TIMEOUT 300)
+else()
+    message(STATUS "blender not found: the blender_addon test is not added (scripts/install-deps.sh installs it)")
 endif()

@@ -22,6 +22,12 @@ uint16_t linearToSrgb16(float linear) {
     return uint16_t(std::lround(srgb * 65535.0f));
 }
 
+// Alpha is linear in PNG: the drawing's 1 is 65535, the ink layer's coverage kept as it is.
+uint16_t alpha16(float alpha) {
+    float v = alpha <= 0 ? 0 : alpha >= 1 ? 1 : alpha;
+    return uint16_t(std::lround(v * 65535.0f));
+}
+
 // Every channel of the input, under a name unique in the output: the drawing's R G B A keep theirs.
 std::vector<PassthroughPlane> readPassthrough(const io::ExrFile& file) {
     std::map<std::string, int> uses;
@@ -87,8 +93,25 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
     exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
                       "roles the charcoal pass needs");
-    return describe(mapping, exr::resolveIntensity(mapping, settings.interpretation.intensity),
-                    exr::resolveAnchor(file, mapping, mapping.primaryPart()));
+    const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
+    std::string text = describe(mapping, intensity, exr::resolveAnchor(file, mapping, mapping.primaryPart()));
+    if (intensity == exr::IntensitySource::Beauty || intensity == exr::IntensitySource::Lighting) {
+        const Imf::Header& header = file.header(mapping[exr::Role::Beauty].front()->part);
+        // Resolved here too, so a bad config or colour space fails before the GPU starts.
+        const exr::BeautyColour colour =
+            exr::resolveBeautyColour(header, input, settings.interpretation.colour);
+        if (!colour.description().empty()) text += ", " + colour.description();
+    }
+    return text;
+}
+
+std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings) {
+    io::ExrFile file(input, settings.threads);
+    exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
+    if (intensity != exr::IntensitySource::Beauty && intensity != exr::IntensitySource::Lighting) return {};
+    return exr::colourWarning(file.header(mapping[exr::Role::Beauty].front()->part), input,
+                              settings.interpretation.colour);
 }
 
 DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSettings& settings,
@@ -149,7 +172,8 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
         case OutputFormat::Png16: {
             io::ImageRgba16 png{image.width, image.height, std::vector<uint16_t>(pixels * 4)};
             for (size_t i = 0; i < pixels * 4; ++i)
-                png.pixels[i] = i % 4 == 3 ? uint16_t(65535) : linearToSrgb16(image.rgbaLinear[i]);
+                png.pixels[i] =
+                    i % 4 == 3 ? alpha16(image.rgbaLinear[i]) : linearToSrgb16(image.rgbaLinear[i]);
             io::writePng16(temp, png);
             break;
         }
@@ -160,6 +184,10 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
             Imf::Header header = io::outputHeader(int(image.width), int(image.height), settings.compression,
                                                   frame.header ? &*frame.header : nullptr, drop);
             header.insert(exr::kVersionAttribute, Imf::StringAttribute(versionString()));
+            if (settings.outputColour.converts()) {
+                settings.outputColour.convert(image.rgbaLinear.data(), pixels);
+                header.insert("colorspace", Imf::StringAttribute(settings.outputColour.name()));
+            }
             const io::SampleType type =
                 settings.format == OutputFormat::ExrFloat ? io::SampleType::Float : io::SampleType::Half;
             std::vector<io::OutputChannel> channels;

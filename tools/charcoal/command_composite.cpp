@@ -30,11 +30,13 @@ struct CompositeOptions {
     std::string profile = "auto", layer, part;
     std::vector<std::string> channels;
     std::string normalSpace = "world", camera, intensity = "auto";
+    std::string colorspace, ocioConfig, outputColorspace;
     float exposure = 0;
     float fov = exr::kBlenderDefaultFovDegrees;
     int bitDepth = 8;
     std::string exrType = "half", compression = "zip";
     bool passthrough = false;
+    std::string paper = "drawn";
     bool timings = false;
     ParamOptions params;
     DeviceOptions device;
@@ -85,6 +87,8 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     s.interpretation.intensity = asUsage([&] { return exr::parseIntensitySource(o.intensity); });
     s.interpretation.exposure = o.exposure;
     s.interpretation.fovDegrees = o.fov;
+    s.interpretation.colour.colorspace = o.colorspace;
+    s.interpretation.colour.config = o.ocioConfig;
     if (o.exrType != "half" && o.exrType != "float")
         throw UsageError("--exr-type '" + o.exrType + "': expected half or float");
     s.format = asUsage([&] {
@@ -97,7 +101,19 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     ResolvedParams params = resolveParams(o.params);
     if (params.lightGiven) s.interpretation.light = params.params.light;
     s.params = params.params;
+    if (o.paper != "drawn" && o.paper != "none")
+        throw UsageError("--paper '" + o.paper + "': expected drawn or none");
+    if (o.paper == "none") {
+        if (s.params.debugView != DebugView::None)
+            throw UsageError(
+                "--paper none writes the drawing's ink; --debug-view shows a stage of it instead");
+        // Each file type's over: EXR compositors blend linear values, PNG editors display-referred ones.
+        s.params.layer = frames::isExr(s.format) ? OutputLayer::InkLinear : OutputLayer::Ink;
+    }
     s.passthrough = o.passthrough;
+    if (!o.outputColorspace.empty() && !frames::isExr(s.format))
+        throw UsageError("--output-colorspace converts an EXR output; '" + o.output +
+                         "' is PNG (display-referred sRGB)");
     s.threads = threads;
     return s;
 }
@@ -177,6 +193,8 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
 int runComposite(const CompositeOptions& options) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
+    if (!options.outputColorspace.empty())
+        settings.outputColour = exr::resolveOutputColour(options.ocioConfig, options.outputColorspace);
     warnAboutIgnoredFlags(options, settings);
     frames::FramePattern input = asUsage([&] { return frames::FramePattern(options.input); });
     frames::FramePattern output = asUsage([&] { return frames::FramePattern(options.output); });
@@ -193,8 +211,12 @@ int runComposite(const CompositeOptions& options) {
     SequenceRun run("charcoal composite", plan, options.sequence, input.hasPlaceholder());
     const std::vector<PlannedFrame>& todo = run.todo();
     std::string description;
-    if (!todo.empty() && !options.sequence.keepGoing)
+    if (!todo.empty() && !options.sequence.keepGoing) {
         description = frames::checkInput(input.path(todo.front().frame), settings);
+        if (std::string warning = frames::colourWarning(input.path(todo.front().frame), settings);
+            !warning.empty())
+            std::fprintf(stderr, "charcoal composite: warning: %s\n", warning.c_str());
+    }
     const std::string created = createdNotes(prepareOutputDirectories(plan));
 
     offline::HeadlessDevice device = openDevice(options.device);
@@ -339,6 +361,18 @@ Command addCompositeCommand(CLI::App& root) {
             "STOPS"))
         ->option_text("STOPS")
         ->group(meaning);
+    app->add_option(
+           "--colorspace", options->colorspace,
+           "the beauty's colour space in the OpenColorIO config, e.g. ACEScg; its luminance is taken "
+           "after converting to the config's scene_linear [default: the file's colorspace attribute, "
+           "else scene_linear]")
+        ->option_text("NAME")
+        ->group(meaning);
+    app->add_option("--ocio-config", options->ocioConfig,
+                    "OpenColorIO config for --colorspace [default $OCIO; without one the beauty is linear "
+                    "Rec. 709]")
+        ->option_text("FILE")
+        ->group(meaning);
     const char* outputGroup = "Output";
     app->add_option("--bit-depth", options->bitDepth, "PNG bits per sample, 8 or 16 (sRGB) [default 8]")
         ->option_text("BITS")
@@ -350,9 +384,20 @@ Command addCompositeCommand(CLI::App& root) {
                     "EXR compression: none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab [default zip]")
         ->option_text("NAME")
         ->group(outputGroup);
+    app->add_option("--output-colorspace", options->outputColorspace,
+                    "EXR output: write the drawing in this colour space of the OpenColorIO config (from its "
+                    "linear Rec. 709 one) and name it in the colorspace attribute [default: linear Rec. 709]")
+        ->option_text("NAME")
+        ->group(outputGroup);
     app->add_flag("--passthrough", options->passthrough,
                   "EXR output: copy every input channel next to the drawing's R G B A (clashing names get "
                   "'source.')")
+        ->group(outputGroup);
+    app->add_option(
+           "--paper", options->paper,
+           "drawn, or none: the ink alone with alpha (EXR premultiplied, PNG straight), to lay over a "
+           "plate; over the bare paper it is the drawing [default drawn]")
+        ->option_text("drawn|none")
         ->group(outputGroup);
     app->add_flag(
         "--timings", options->timings,
