@@ -32,6 +32,8 @@ using shader::CharcoalPushConstants;
 static_assert(shader::kMaxGBufferImages == kMaxGBufferImages);
 
 constexpr uint32_t kMaxFramesInFlight = 8;
+constexpr uint32_t kMaxViewsPerFrame = 8;
+constexpr uint32_t kMaxSlots = kMaxFramesInFlight * kMaxViewsPerFrame;
 // The state of passes::kDepthReadLayout.
 constexpr ImageState kDepthSampled = imageStates::fragmentShaderSampled;
 
@@ -46,6 +48,11 @@ struct Context::Impl {
     VkExtent2D maxExtent{};
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
     uint32_t framesInFlight = 0;
+    uint32_t viewsPerFrame = 1;
+    // What each resource slot last recorded, as frameIndex + 1 (0: nothing yet). The Context cannot see
+    // the caller's fences, but it can see a (frameIndex, view) come round twice: that second record()
+    // would overwrite the staging texels and descriptors the first one's commands are still to read.
+    std::array<uint64_t, kMaxSlots> recordedFrame{};
     BarrierMode barrierMode = BarrierMode::Library;
     VkSampler gbufferSampler = VK_NULL_HANDLE;
     core::FullscreenPass pass;
@@ -60,6 +67,9 @@ struct Context::Impl {
     ~Impl();
     void destroy();
     void checkFrame(const FrameInfo& frame) const;
+    uint32_t slotOf(const FrameInfo& frame) const {
+        return (frame.frameIndex % framesInFlight) * viewsPerFrame + frame.view;
+    }
     void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const;
 };
 
@@ -70,6 +80,9 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     if (info.framesInFlight < 1 || info.framesInFlight > kMaxFramesInFlight)
         throw Error("ContextCreateInfo::framesInFlight is " + std::to_string(info.framesInFlight) +
                     ": expected 1 to " + std::to_string(kMaxFramesInFlight));
+    if (info.viewsPerFrame < 1 || info.viewsPerFrame > kMaxViewsPerFrame)
+        throw Error("ContextCreateInfo::viewsPerFrame is " + std::to_string(info.viewsPerFrame) +
+                    ": expected 1 to " + std::to_string(kMaxViewsPerFrame) + " (the record()s of one frame)");
     std::span<const VkFormat> formats = passes::outputFormats();
     if (std::find(formats.begin(), formats.end(), info.outputFormat) == formats.end())
         throw Error(std::string("ContextCreateInfo::outputFormat ") + passes::formatName(info.outputFormat) +
@@ -96,16 +109,19 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     maxExtent = info.maxExtent;
     outputFormat = info.outputFormat;
     framesInFlight = info.framesInFlight;
+    viewsPerFrame = info.viewsPerFrame;
     barrierMode = info.barrierMode;
 
+    // Every per-frame resource (staging buffer, descriptor sets) exists once per (frame in flight, view).
+    const uint32_t slots = framesInFlight * viewsPerFrame;
     try {
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
-        pass = core::createFullscreenPass(device, {shader::kBindingCount, sizeof(CharcoalPushConstants),
-                                                   framesInFlight, info.pushDescriptors});
+        pass = core::createFullscreenPass(
+            device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors});
         pipelines.outputFormat = outputFormat;
         pipelines.linearOutput = passes::outputIsLinear(outputFormat);
         const GBufferLayout defaultLayout;
-        abstraction = passes::createToneAbstraction(device, maxExtent, framesInFlight, info.pushDescriptors);
+        abstraction = passes::createToneAbstraction(device, maxExtent, slots, info.pushDescriptors);
         const bool abstracts = passes::abstractsTone(info.params);
         for (const GBufferLayout& layout :
              info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
@@ -113,9 +129,9 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
                                 {layout, info.params.grain, info.params.debugView, abstracts});
             if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
         }
-        paper = passes::createPaperBake(device, maxExtent, framesInFlight, info.pushDescriptors);
-        toneCurve = passes::createToneCurve(device, framesInFlight);
-        textures = textures::createTextureSet(device, framesInFlight);
+        paper = passes::createPaperBake(device, maxExtent, slots, info.pushDescriptors);
+        toneCurve = passes::createToneCurve(device, slots);
+        textures = textures::createTextureSet(device, slots);
         texels.get(info.params.seed, info.params.alpha);
     } catch (...) {
         destroy();
@@ -147,6 +163,22 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
     if (frame.extent.width > maxExtent.width || frame.extent.height > maxExtent.height)
         throw Error("FrameInfo::extent " + extentText(frame.extent) + " exceeds the context's maxExtent " +
                     extentText(maxExtent));
+    if (frame.view >= viewsPerFrame)
+        throw Error("FrameInfo::view is " + std::to_string(frame.view) +
+                    " but the Context was created with "
+                    "viewsPerFrame " +
+                    std::to_string(viewsPerFrame) + ": views are numbered 0 to " +
+                    std::to_string(viewsPerFrame - 1) + "; declare more in ContextCreateInfo::viewsPerFrame");
+    if (recordedFrame[slotOf(frame)] == uint64_t(frame.frameIndex) + 1)
+        throw Error("FrameInfo::frameIndex " + std::to_string(frame.frameIndex) + " with view " +
+                    std::to_string(frame.view) +
+                    " was already recorded by this Context: its slot's staging "
+                    "buffer and descriptors belong to that recording until the GPU has run it. A second "
+                    "pass in the same frame (another eye or view) needs a view of its own: create the "
+                    "Context with viewsPerFrame = " +
+                    std::to_string(viewsPerFrame + 1) +
+                    " and give each record() a different FrameInfo::view; a new frame needs a new "
+                    "frameIndex (a counter that advances every frame)");
     passes::checkGBuffer(frame.gbuffer);
     passes::checkOutput(frame.output, outputFormat);
     if (std::string problem = validateParams(frame.params); !problem.empty())
@@ -199,7 +231,7 @@ void Context::record(const FrameInfo& frame) {
     Impl& s = *impl_;
     s.checkFrame(frame);
     VkCommandBuffer cmd = frame.commandBuffer;
-    uint32_t slot = frame.frameIndex % s.framesInFlight;
+    const uint32_t slot = s.slotOf(frame);
 
     // The pass's own resources first: its textures for (seed, alpha), the paper for the extent and paper
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
@@ -229,6 +261,7 @@ void Context::record(const FrameInfo& frame) {
                                {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
+    s.recordedFrame[slot] = uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
 }
 
 } // namespace charcoal

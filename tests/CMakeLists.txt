@@ -11,6 +11,7 @@ add_executable(charcoal_tests
     test_determinism.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp
+    test_engine_views.cpp
     test_cli_render.cpp
     test_cli_usage.cpp
     test_exit_codes.cpp

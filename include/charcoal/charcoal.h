@@ -24,9 +24,11 @@
 //     three noise textures, the baked paper term at maxExtent, one staging buffer per frame in flight), all
 //     created by the constructor and freed by the destructor; nothing is allocated per frame.
 //
-// Frames in flight: record() uses resources of slot frameIndex % framesInFlight. The caller guarantees the
-// GPU has finished the command buffer previously recorded with the same slot (the usual fence per frame),
-// and calls record() once per frameIndex (several passes per frame: one Context each).
+// Frames in flight and views: record() uses the resources of slot (frameIndex % framesInFlight, view). The
+// caller guarantees the GPU has finished the command buffer previously recorded with the same slot (the
+// usual fence per frame). Several passes in one frame (two eyes, split screen) each take a view of their
+// own: declare ContextCreateInfo::viewsPerFrame and number them with FrameInfo::view. A (frameIndex, view)
+// recorded twice is refused: the second record() would overwrite resources the first one's commands read.
 // Lifetime: destroy (or move-assign over) a Context only when the GPU no longer uses anything it recorded,
 // e.g. after vkDeviceWaitIdle.
 // Errors: every function reports failure by throwing charcoal::Error with a message naming the value or
@@ -153,6 +155,10 @@ struct ContextCreateInfo {
     VkExtent2D maxExtent{0, 0};                              // largest render extent record() will be given
     VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB;         // see supportedOutputFormats()
     uint32_t framesInFlight = 2; // 1..8: how many recorded frames may be pending on the GPU at once
+    // 1..8: how many record()s one frame makes (FrameInfo::view 0 .. viewsPerFrame-1), e.g. 2 for two eyes
+    // or a split screen. Each view has its own staging buffer and descriptor set per frame in flight, so
+    // its textures and descriptors are not overwritten by the frame's other views.
+    uint32_t viewsPerFrame = 1;
     BarrierMode barrierMode = BarrierMode::Library;
     // Set when the device was created with VK_KHR_push_descriptor: descriptors are then pushed into the
     // command buffer and the pass allocates no descriptor sets at all.
@@ -172,7 +178,8 @@ struct FrameInfo {
     GBufferInput gbuffer;
     OutputImage output;
     VkExtent2D extent{0, 0}; // rendered region, from (0,0); at most maxExtent and the images' size
-    uint32_t frameIndex = 0; // any increasing counter; slot = frameIndex % framesInFlight
+    uint32_t frameIndex = 0; // a counter that advances every frame; slot = frameIndex % framesInFlight
+    uint32_t view = 0;       // which of the frame's ContextCreateInfo::viewsPerFrame record()s this is
     Params params;
 };
 
@@ -197,8 +204,9 @@ public:
 
     // Records the pass into frame.commandBuffer. Throws Error (recording nothing) when Params are out of
     // range, the extent is zero or larger than maxExtent, a handle is missing, an image's format does not
-    // fit its role (the output's: not the Context's outputFormat) or its usage lacks what the pass needs;
-    // the message names the image and the problem.
+    // fit its role (the output's: not the Context's outputFormat) or its usage lacks what the pass needs,
+    // the view is not below viewsPerFrame, or this (frameIndex, view) was recorded before; the message
+    // names the image or field and the problem.
     void record(const FrameInfo& frame);
 
     // Generates, on the calling thread, the textures `params` needs (they depend on seed and alpha; ~20 ms
