@@ -31,6 +31,10 @@ const char* layoutName(VkImageLayout layout) {
         return "VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL";
     case VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL:
         return "VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL";
+    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL:
+        return "VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL";
+    case VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL:
+        return "VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL";
     default:
         return "a layout";
     }
@@ -71,11 +75,39 @@ void requireLayoutUsage(const std::string& name, const ImageState& state, VkImag
                     " in the image's usage");
 }
 
-void requireHandles(const std::string& name, const InputImage& image) {
+bool isDepthLayout(VkImageLayout layout) {
+    return layout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
+}
+
+// A depth image in a colour layout (or a colour image in a depth one) is usually InputImage's default left
+// in place: the message gives the state to set, which the usage check below could only hint at.
+void requireAspectLayout(const std::string& name, const ImageState& state, VkFormat format, bool depth) {
+    if (depth && state.layout == VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL)
+        throw Error(name +
+                    " has layout VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL (InputImage's colour default), "
+                    "which no depth image can be in, and this one has format " +
+                    formatName(format) + ": set " + name +
+                    " = charcoal::imageStates::depthAttachmentWritten if a depth pass just "
+                    "wrote it, or the state your renderer leaves it in");
+    if (!depth && isDepthLayout(state.layout))
+        throw Error(name + " has layout " + layoutName(state.layout) +
+                    ", a depth layout, but the image has "
+                    "colour format " +
+                    formatName(format) + ": set " + name +
+                    " = charcoal::imageStates::colorAttachmentWritten if a G-buffer pass just wrote it, or "
+                    "the state your renderer leaves it in");
+}
+
+void requireHandles(const std::string& name, const InputImage& image, bool depth = false) {
     if (!image.image || !image.view) throw Error(name + " needs both an image and a view");
     if (!(image.usage & VK_IMAGE_USAGE_SAMPLED_BIT))
         throw Error(name + " (" + formatName(image.format) +
                     ") lacks VK_IMAGE_USAGE_SAMPLED_BIT in its usage");
+    requireAspectLayout(name + ".before", image.before, image.format, depth);
+    requireAspectLayout(name + ".after", image.after, image.format, depth);
     requireLayoutUsage(name + ".before", image.before, image.usage);
     requireLayoutUsage(name + ".after", image.after, image.usage);
 }
@@ -223,11 +255,13 @@ void checkGBuffer(const GBufferInput& g) {
     if (g.coverageSource == CoverageSource::Channel) {
         requireChannels(g, "coverage", g.coverage, 1);
     } else {
-        requireHandles("gbuffer.depth", g.depth);
+        // The format before the states: the layout advice depends on the image really being a depth image.
+        if (!g.depth.image || !g.depth.view) throw Error("gbuffer.depth needs both an image and a view");
         if (describeFormat(g.depth.format).kind != FormatKind::Depth)
             throw Error(
                 std::string("gbuffer.depth has format ") + formatName(g.depth.format) +
                 ", expected VK_FORMAT_D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT or D16_UNORM");
+        requireHandles("gbuffer.depth", g.depth, true);
     }
 }
 

@@ -64,8 +64,10 @@ struct InputImage {
     VkImageView view = VK_NULL_HANDLE; // 2D, one mip level, one layer; depth images: the depth aspect only
     VkFormat format = VK_FORMAT_UNDEFINED; // the view's format, checked against the role tables below
     VkImageUsageFlags usage = 0;           // the usage it was created with: inputs need SAMPLED
-    ImageState before = imageStates::colorAttachmentWritten; // library mode: how you leave it to the pass
-    ImageState after = imageStates::fragmentShaderSampled;   // library mode: how the pass leaves it to you
+    // Library mode: how you leave it to the pass. The default suits a colour image a G-buffer pass just
+    // wrote; GBufferInput::depth starts at depthAttachmentWritten instead.
+    ImageState before = imageStates::colorAttachmentWritten;
+    ImageState after = imageStates::fragmentShaderSampled; // library mode: how the pass leaves it to you
 };
 
 // How the normal is stored.
@@ -129,7 +131,14 @@ struct GBufferLayout {
 struct GBufferInput : GBufferLayout {
     InputImage images[kMaxGBufferImages]{};
     uint32_t imageCount = 2;
-    InputImage depth{}; // D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, D16_UNORM
+    // D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, D16_UNORM. Its `before` defaults to the state a
+    // depth pass leaves it in, not InputImage's colour default (no depth image can be in that layout).
+    InputImage depth{VK_NULL_HANDLE,
+                     VK_NULL_HANDLE,
+                     VK_FORMAT_UNDEFINED,
+                     0,
+                     imageStates::depthAttachmentWritten,
+                     imageStates::fragmentShaderSampled};
     NormalSpace normalSpace = NormalSpace::World;
     float worldToView[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
 };
