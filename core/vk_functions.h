@@ -73,7 +73,9 @@ namespace charcoal::core {
     X(vkCmdSetViewport)                                                                                      \
     X(vkCmdSetScissor)                                                                                       \
     X(vkCmdDraw)                                                                                             \
-    X(vkCmdCopyBufferToImage)
+    X(vkCmdCopyBufferToImage)                                                                                \
+    X(vkCmdResetQueryPool)                                                                                   \
+    X(vkCmdWriteTimestamp2)
 
 // What only a device's owner calls (the headless device, the G-buffer raster pass, benchmarks, tests):
 // loaded when the loader has them, required by createHeadlessDevice, never by the pass, so an engine's
@@ -100,8 +102,6 @@ namespace charcoal::core {
     X(vkCreateQueryPool)                                                                                     \
     X(vkDestroyQueryPool)                                                                                    \
     X(vkGetQueryPoolResults)                                                                                 \
-    X(vkCmdResetQueryPool)                                                                                   \
-    X(vkCmdWriteTimestamp2)                                                                                  \
     X(vkCmdBindVertexBuffers)                                                                                \
     X(vkCmdBindIndexBuffer)                                                                                  \
     X(vkCmdDrawIndexed)                                                                                      \
@@ -115,6 +115,8 @@ namespace charcoal::core {
 // viewer's windowed device, offline/device/window_device.h).
 #define CHARCOAL_OPTIONAL_DEVICE_FUNCTIONS(X)                                                                \
     X(vkCmdPushDescriptorSetKHR)                                                                             \
+    X(vkCmdBeginDebugUtilsLabelEXT)                                                                          \
+    X(vkCmdEndDebugUtilsLabelEXT)                                                                            \
     X(vkCreateSwapchainKHR)                                                                                  \
     X(vkDestroySwapchainKHR)                                                                                 \
     X(vkGetSwapchainImagesKHR)                                                                               \

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -54,6 +55,7 @@ struct Context::Impl {
     // would overwrite the staging texels and descriptors the first one's commands are still to read.
     std::array<uint64_t, kMaxSlots> recordedFrame{};
     BarrierMode barrierMode = BarrierMode::Library;
+    bool debugLabels = false;
     VkSampler gbufferSampler = VK_NULL_HANDLE;
     core::FullscreenPass pass;
     passes::PipelineVariants pipelines;
@@ -71,6 +73,8 @@ struct Context::Impl {
         return (frame.frameIndex % framesInFlight) * viewsPerFrame + frame.view;
     }
     void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const;
+    void beginMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const;
+    void endMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const;
 };
 
 Context::Impl::Impl(const ContextCreateInfo& info) {
@@ -101,6 +105,11 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     if (!(formatProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT))
         throw Error(std::string("ContextCreateInfo::outputFormat ") + passes::formatName(info.outputFormat) +
                     " cannot be a colour attachment on this device");
+    if (info.debugLabels &&
+        (!device.vk.vkCmdBeginDebugUtilsLabelEXT || !device.vk.vkCmdEndDebugUtilsLabelEXT))
+        throw Error("ContextCreateInfo::debugLabels is set but vkCmdBeginDebugUtilsLabelEXT is not provided: "
+                    "enable VK_EXT_debug_utils when creating the instance (VkInstanceCreateInfo::"
+                    "ppEnabledExtensionNames), or clear the flag");
     if (info.pushDescriptors && !device.vk.vkCmdPushDescriptorSetKHR)
         throw Error("ContextCreateInfo::pushDescriptors is set but the device does not provide "
                     "vkCmdPushDescriptorSetKHR: enable VK_KHR_push_descriptor when creating it");
@@ -111,6 +120,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     framesInFlight = info.framesInFlight;
     viewsPerFrame = info.viewsPerFrame;
     barrierMode = info.barrierMode;
+    debugLabels = info.debugLabels;
 
     // Every per-frame resource (staging buffer, descriptor sets) exists once per (frame in flight, view).
     const uint32_t slots = framesInFlight * viewsPerFrame;
@@ -208,6 +218,32 @@ void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, 
     batch.record(device, cmd);
 }
 
+// The debug label and the first timestamp, when asked for: what a GPU debugger or profiler sees of the pass.
+void Context::Impl::beginMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const {
+    if (debugLabels) {
+        // One name per view, so two eyes are told apart: "charcoal", "charcoal view 1".
+        char name[32] = "charcoal";
+        if (frame.view > 0) std::snprintf(name, sizeof(name), "charcoal view %u", frame.view);
+        VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+        label.pLabelName = name;
+        label.color[0] = label.color[1] = label.color[2] = 0.25f; // charcoal grey
+        label.color[3] = 1.0f;
+        device.vk.vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
+    }
+    if (frame.timestampQueryPool) {
+        device.vk.vkCmdResetQueryPool(cmd, frame.timestampQueryPool, frame.firstTimestampQuery, 2);
+        device.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, frame.timestampQueryPool,
+                                       frame.firstTimestampQuery);
+    }
+}
+
+void Context::Impl::endMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const {
+    if (frame.timestampQueryPool)
+        device.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, frame.timestampQueryPool,
+                                       frame.firstTimestampQuery + 1);
+    if (debugLabels) device.vk.vkCmdEndDebugUtilsLabelEXT(cmd);
+}
+
 Context::Context(const ContextCreateInfo& info) : impl_(std::make_unique<Impl>(info)) {
 }
 Context::~Context() = default;
@@ -232,6 +268,8 @@ void Context::record(const FrameInfo& frame) {
     s.checkFrame(frame);
     VkCommandBuffer cmd = frame.commandBuffer;
     const uint32_t slot = s.slotOf(frame);
+    // Opened after the checks, so a refused record() leaves the command buffer as it was given.
+    s.beginMarkers(cmd, frame);
 
     // The pass's own resources first: its textures for (seed, alpha), the paper for the extent and paper
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
@@ -261,6 +299,7 @@ void Context::record(const FrameInfo& frame) {
                                {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
+    s.endMarkers(cmd, frame);
     s.recordedFrame[slot] = uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
 }
 

@@ -13,6 +13,7 @@ add_executable(charcoal_tests
     test_engine_inputs.cpp
     test_engine_views.cpp
     test_depth_state.cpp
+    test_engine_markers.cpp
     test_cli_render.cpp
     test_cli_usage.cpp
     test_exit_codes.cpp

@@ -172,6 +172,9 @@ struct ContextCreateInfo {
     // Set when the device was created with VK_KHR_push_descriptor: descriptors are then pushed into the
     // command buffer and the pass allocates no descriptor sets at all.
     bool pushDescriptors = false;
+    // Set when the instance was created with VK_EXT_debug_utils: record() wraps its commands in a debug
+    // label "charcoal", so the pass is named in RenderDoc, Nsight and the validation layers' messages.
+    bool debugLabels = false;
     // The G-buffer layouts record() will be given, each compiled into a pipeline by the constructor (only
     // read during construction). Empty: the default GBufferLayout{}. A frame with a layout not declared
     // here still draws: its pipeline is compiled inside that record(), once (tens of milliseconds on a CPU
@@ -190,6 +193,11 @@ struct FrameInfo {
     uint32_t frameIndex = 0; // a counter that advances every frame; slot = frameIndex % framesInFlight
     uint32_t view = 0;       // which of the frame's ContextCreateInfo::viewsPerFrame record()s this is
     Params params;
+    // Optional GPU timing: a VK_QUERY_TYPE_TIMESTAMP pool of yours. record() resets queries
+    // firstTimestampQuery and firstTimestampQuery + 1 and writes a timestamp into each, before and after
+    // all its commands (ALL_COMMANDS stage). Read them once the frame's fence has signalled.
+    VkQueryPool timestampQueryPool = VK_NULL_HANDLE;
+    uint32_t firstTimestampQuery = 0;
 };
 
 // What a render graph must arrange around record() in BarrierMode::Caller: each G-buffer colour image in
