@@ -48,6 +48,7 @@ configure_file(cmake/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/charcoal/v
 # It borrows the caller's device and never owns one: no loader, no dlopen, no environment, no files
 # (tests/library_boundary.cmake checks the archive's symbols).
 add_library(charcoal STATIC
+    capi/charcoal_c.cpp
     core/baked_image.cpp
     core/barriers.cpp
     core/device.cpp

@@ -1,6 +1,6 @@
 #include "core/vk_check.h"
 
-#include "charcoal/error.h"
+#include "core/vulkan_error.h"
 
 #include <string>
 
@@ -49,8 +49,9 @@ void throwVkError(const char* call, VkResult result, const char* file, int line)
     // "vk.vkCreateImage(device, &info, ...)" reads as "vkCreateImage".
     if (auto paren = message.find('('); paren != std::string::npos) message.resize(paren);
     if (auto member = message.find_last_of(".>"); member != std::string::npos) message.erase(0, member + 1);
-    throw Error(message + " failed with " + resultName(result) + " (" + std::to_string(int(result)) +
-                ") at " + file + ":" + std::to_string(line));
+    throw VulkanError(message + " failed with " + resultName(result) + " (" + std::to_string(int(result)) +
+                          ") at " + file + ":" + std::to_string(line),
+                      result);
 }
 
 } // namespace charcoal::core

@@ -25,6 +25,12 @@ add_test(NAME integration_find_package
             ${step})
 set_tests_properties(integration_find_package PROPERTIES FIXTURES_REQUIRED charcoal_installed)
 
+# The C interface from a C program that includes only charcoal/charcoal_c.h, under validation.
+add_test(NAME integration_c_api
+    COMMAND ${CMAKE_COMMAND} -DSTEP=build -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/c_api
+            -DBINARY=${work}/c-api "-DGENERATOR=${CMAKE_GENERATOR}" -DPREFIX=${prefix} -DRUN=c_consumer ${step})
+set_tests_properties(integration_c_api PROPERTIES FIXTURES_REQUIRED charcoal_installed)
+
 find_program(CHARCOAL_PKG_CONFIG pkg-config)
 if(CHARCOAL_PKG_CONFIG)
     add_test(NAME integration_pkg_config
@@ -76,7 +82,7 @@ set_tests_properties(engine_sample_window PROPERTIES FIXTURES_REQUIRED engine_sa
     SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb) # one `xvfb-run -a` at a time (tests/CMakeLists.txt)
 
 set_tests_properties(integration_install integration_sample_build integration_find_package
-    integration_add_subdirectory engine_sample_golden engine_sample_caller_barriers engine_sample_descriptor_sets
+    integration_c_api integration_add_subdirectory engine_sample_golden engine_sample_caller_barriers engine_sample_descriptor_sets
     engine_sample_pass_lighting engine_sample_coherent engine_sample_coherent_caller_barriers engine_sample_window
     PROPERTIES LABELS integration TIMEOUT 300)
 if(CHARCOAL_PKG_CONFIG)

@@ -1,0 +1,311 @@
+// The C interface (include/charcoal/charcoal_c.h) over charcoal::Context: conversions of the C mirrors into
+// the C++ structures, and every exception caught at the boundary and turned into a charcoal_result.
+#include "charcoal/charcoal_c.h"
+
+#include "charcoal/charcoal.h"
+#include "core/vulkan_error.h"
+
+#include <algorithm>
+#include <cstring>
+#include <new>
+#include <optional>
+#include <string>
+#include <vector>
+
+// The mirrors must hold the same fields as the C++ structures: a field added on one side and not the other
+// changes the size and stops the build here, rather than shifting every later field at run time.
+static_assert(sizeof(charcoal_params) == sizeof(charcoal::Params),
+              "charcoal_params mirrors charcoal::Params");
+static_assert(sizeof(charcoal_image_state) == sizeof(charcoal::ImageState));
+static_assert(CHARCOAL_MAX_GBUFFER_IMAGES == charcoal::kMaxGBufferImages);
+
+struct charcoal_context_T {
+    charcoal::Context context;
+    std::string lastError;
+};
+
+namespace {
+
+using namespace charcoal;
+
+ImageState toCpp(const charcoal_image_state& s) {
+    return {s.stages, s.access, s.layout};
+}
+charcoal_image_state toC(const ImageState& s) {
+    return {s.stages, s.access, s.layout};
+}
+Vec3 toCpp(const charcoal_vec3& v) {
+    return {v.x, v.y, v.z};
+}
+charcoal_vec3 toC(const Vec3& v) {
+    return {v.x, v.y, v.z};
+}
+ChannelRef toCpp(const charcoal_channel_ref& r) {
+    return {r.image, r.channel};
+}
+charcoal_channel_ref toC(const ChannelRef& r) {
+    return {r.image, r.channel};
+}
+
+Params toCpp(const charcoal_params& p) {
+    Params q;
+    q.light = toCpp(p.light);
+    q.ambient = p.ambient;
+    q.oversaturation = p.oversaturation;
+    q.alpha = p.alpha;
+    q.ratio = p.ratio;
+    q.uScale = p.u_scale;
+    q.vScale = p.v_scale;
+    q.grainScale = p.grain_scale;
+    q.grain = GrainModel(p.grain);
+    q.grainSize = p.grain_size;
+    q.tooth = p.tooth;
+    q.abstraction = p.abstraction;
+    q.debugView = DebugView(p.debug_view);
+    q.paperScale = p.paper_scale;
+    q.paperLight = toCpp(p.paper_light);
+    q.paperRelief = p.paper_relief;
+    q.inkColor = toCpp(p.ink_color);
+    q.paperColor = toCpp(p.paper_color);
+    q.seed = p.seed;
+    return q;
+}
+
+charcoal_params toC(const Params& q) {
+    charcoal_params p;
+    p.light = toC(q.light);
+    p.ambient = q.ambient;
+    p.oversaturation = q.oversaturation;
+    p.alpha = q.alpha;
+    p.ratio = q.ratio;
+    p.u_scale = q.uScale;
+    p.v_scale = q.vScale;
+    p.grain_scale = q.grainScale;
+    p.grain = charcoal_grain_model(q.grain);
+    p.grain_size = q.grainSize;
+    p.tooth = q.tooth;
+    p.abstraction = q.abstraction;
+    p.debug_view = charcoal_debug_view(q.debugView);
+    p.paper_scale = q.paperScale;
+    p.paper_light = toC(q.paperLight);
+    p.paper_relief = q.paperRelief;
+    p.ink_color = toC(q.inkColor);
+    p.paper_color = toC(q.paperColor);
+    p.seed = q.seed;
+    return p;
+}
+
+GBufferLayout toCpp(const charcoal_gbuffer_layout& l) {
+    GBufferLayout g;
+    g.normal = toCpp(l.normal);
+    g.normalEncoding = NormalEncoding(l.normal_encoding);
+    g.hasIntensity = l.has_intensity != VK_FALSE;
+    g.intensity = toCpp(l.intensity);
+    g.uv = toCpp(l.uv);
+    g.coverageSource = CoverageSource(l.coverage_source);
+    g.coverage = toCpp(l.coverage);
+    g.anchor = GrainAnchor(l.anchor);
+    g.position = toCpp(l.position);
+    return g;
+}
+
+charcoal_gbuffer_layout toC(const GBufferLayout& g) {
+    charcoal_gbuffer_layout l;
+    l.normal = toC(g.normal);
+    l.normal_encoding = charcoal_normal_encoding(g.normalEncoding);
+    l.has_intensity = g.hasIntensity ? VK_TRUE : VK_FALSE;
+    l.intensity = toC(g.intensity);
+    l.uv = toC(g.uv);
+    l.coverage_source = charcoal_coverage_source(g.coverageSource);
+    l.coverage = toC(g.coverage);
+    l.anchor = charcoal_grain_anchor(g.anchor);
+    l.position = toC(g.position);
+    return l;
+}
+
+InputImage toCpp(const charcoal_input_image& i) {
+    return {i.image, i.view, i.format, i.usage, toCpp(i.before), toCpp(i.after)};
+}
+charcoal_input_image toC(const InputImage& i) {
+    return {i.image, i.view, i.format, i.usage, toC(i.before), toC(i.after)};
+}
+
+FrameInfo toCpp(const charcoal_frame_info& f) {
+    FrameInfo frame;
+    frame.commandBuffer = f.command_buffer;
+    static_cast<GBufferLayout&>(frame.gbuffer) = toCpp(f.gbuffer.layout);
+    for (uint32_t i = 0; i < kMaxGBufferImages; ++i)
+        frame.gbuffer.images[i] = toCpp(f.gbuffer.images[i]);
+    frame.gbuffer.imageCount = f.gbuffer.image_count;
+    frame.gbuffer.depth = toCpp(f.gbuffer.depth);
+    frame.gbuffer.normalSpace = NormalSpace(f.gbuffer.normal_space);
+    std::memcpy(frame.gbuffer.worldToView, f.gbuffer.world_to_view, sizeof(frame.gbuffer.worldToView));
+    const charcoal_output_image& o = f.output;
+    frame.output = {o.image, o.view, o.format, o.usage, toCpp(o.before), toCpp(o.after)};
+    frame.extent = f.extent;
+    frame.frameIndex = f.frame_index;
+    frame.view = f.view;
+    frame.params = toCpp(f.params);
+    frame.timestampQueryPool = f.timestamp_query_pool;
+    frame.firstTimestampQuery = f.first_timestamp_query;
+    return frame;
+}
+
+// Runs `call`, turning whatever it throws into a result and a message: nothing may unwind into C.
+template <typename Call> charcoal_result guarded(std::string& message, Call&& call) noexcept {
+    try {
+        call();
+        message.clear();
+        return CHARCOAL_SUCCESS;
+    } catch (const core::VulkanError& e) {
+        message = e.what();
+        return CHARCOAL_ERROR_VULKAN;
+    } catch (const Error& e) {
+        message = e.what();
+        return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    } catch (const std::bad_alloc&) {
+        message = "out of host memory";
+        return CHARCOAL_ERROR_OUT_OF_HOST_MEMORY;
+    } catch (const std::exception& e) {
+        message = std::string("internal error: ") + e.what();
+        return CHARCOAL_ERROR_INTERNAL;
+    } catch (...) {
+        message = "internal error: an unknown exception";
+        return CHARCOAL_ERROR_INTERNAL;
+    }
+}
+
+void copyMessage(const std::string& message, char* out, size_t size) {
+    if (!out || size == 0) return;
+    size_t n = std::min(message.size(), size - 1);
+    std::memcpy(out, message.data(), n);
+    out[n] = '\0';
+}
+
+} // namespace
+
+extern "C" {
+
+charcoal_image_state charcoal_image_state_named(charcoal_named_state state) {
+    switch (state) {
+    case CHARCOAL_STATE_COLOR_ATTACHMENT_WRITTEN:
+        return toC(imageStates::colorAttachmentWritten);
+    case CHARCOAL_STATE_DEPTH_ATTACHMENT_WRITTEN:
+        return toC(imageStates::depthAttachmentWritten);
+    case CHARCOAL_STATE_FRAGMENT_SHADER_SAMPLED:
+        return toC(imageStates::fragmentShaderSampled);
+    case CHARCOAL_STATE_COPY_SOURCE:
+        return toC(imageStates::copySource);
+    case CHARCOAL_STATE_COPY_DESTINATION:
+        return toC(imageStates::copyDestination);
+    case CHARCOAL_STATE_PRESENT:
+        return toC(imageStates::present);
+    case CHARCOAL_STATE_DISCARD:
+    default:
+        return toC(imageStates::discard);
+    }
+}
+
+void charcoal_params_defaults(charcoal_params* params) {
+    if (params) *params = toC(Params{});
+}
+
+void charcoal_context_create_info_defaults(charcoal_context_create_info* info) {
+    if (!info) return;
+    const ContextCreateInfo d;
+    *info = {};
+    info->queue_family_index = d.queueFamilyIndex;
+    info->max_extent = d.maxExtent;
+    info->output_format = d.outputFormat;
+    info->frames_in_flight = d.framesInFlight;
+    info->views_per_frame = d.viewsPerFrame;
+    info->barrier_mode = charcoal_barrier_mode(d.barrierMode);
+    info->push_descriptors = d.pushDescriptors ? VK_TRUE : VK_FALSE;
+    info->debug_labels = d.debugLabels ? VK_TRUE : VK_FALSE;
+    info->params = toC(d.params);
+}
+
+void charcoal_frame_info_defaults(charcoal_frame_info* frame) {
+    if (!frame) return;
+    const FrameInfo d;
+    *frame = {};
+    frame->command_buffer = d.commandBuffer;
+    frame->gbuffer.layout = toC(static_cast<const GBufferLayout&>(d.gbuffer));
+    for (uint32_t i = 0; i < kMaxGBufferImages; ++i)
+        frame->gbuffer.images[i] = toC(d.gbuffer.images[i]);
+    frame->gbuffer.image_count = d.gbuffer.imageCount;
+    frame->gbuffer.depth = toC(d.gbuffer.depth);
+    frame->gbuffer.normal_space = charcoal_normal_space(d.gbuffer.normalSpace);
+    std::memcpy(frame->gbuffer.world_to_view, d.gbuffer.worldToView, sizeof(d.gbuffer.worldToView));
+    const OutputImage& o = d.output;
+    frame->output = {o.image, o.view, o.format, o.usage, toC(o.before), toC(o.after)};
+    frame->extent = d.extent;
+    frame->frame_index = d.frameIndex;
+    frame->view = d.view;
+    frame->params = toC(d.params);
+    frame->timestamp_query_pool = d.timestampQueryPool;
+    frame->first_timestamp_query = d.firstTimestampQuery;
+}
+
+charcoal_result charcoal_context_create(const charcoal_context_create_info* info, charcoal_context* context,
+                                        char* error_message, size_t error_message_size) {
+    std::string message;
+    if (context) *context = nullptr;
+    charcoal_result result = guarded(message, [&] {
+        if (!info) throw Error("charcoal_context_create: info is NULL");
+        if (!context) throw Error("charcoal_context_create: context (where the handle goes) is NULL");
+        if (info->layout_count && !info->layouts)
+            throw Error("charcoal_context_create_info::layouts is NULL but layout_count is " +
+                        std::to_string(info->layout_count));
+        std::vector<GBufferLayout> layouts;
+        for (uint32_t i = 0; i < info->layout_count; ++i)
+            layouts.push_back(toCpp(info->layouts[i]));
+        ContextCreateInfo c;
+        c.instance = info->instance;
+        c.physicalDevice = info->physical_device;
+        c.device = info->device;
+        c.queueFamilyIndex = info->queue_family_index;
+        c.getInstanceProcAddr = info->get_instance_proc_addr;
+        c.getDeviceProcAddr = info->get_device_proc_addr;
+        c.pipelineCache = info->pipeline_cache;
+        c.allocator = info->allocator;
+        c.maxExtent = info->max_extent;
+        c.outputFormat = info->output_format;
+        c.framesInFlight = info->frames_in_flight;
+        c.viewsPerFrame = info->views_per_frame;
+        c.barrierMode = BarrierMode(info->barrier_mode);
+        c.pushDescriptors = info->push_descriptors != VK_FALSE;
+        c.debugLabels = info->debug_labels != VK_FALSE;
+        c.layouts = layouts;
+        c.params = toCpp(info->params);
+        *context = new charcoal_context_T{Context(c), {}};
+    });
+    copyMessage(message, error_message, error_message_size);
+    return result;
+}
+
+charcoal_result charcoal_context_record(charcoal_context context, const charcoal_frame_info* frame) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT; // no context to keep the message in
+    return guarded(context->lastError, [&] {
+        if (!frame) throw Error("charcoal_context_record: frame is NULL");
+        context->context.record(toCpp(*frame));
+    });
+}
+
+charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError, [&] {
+        if (!params) throw Error("charcoal_context_prepare: params is NULL");
+        context->context.prepare(toCpp(*params));
+    });
+}
+
+const char* charcoal_context_last_error(charcoal_context context) {
+    return context ? context->lastError.c_str() : "charcoal_context_last_error: context is NULL";
+}
+
+void charcoal_context_destroy(charcoal_context context) {
+    delete context;
+}
+
+} // extern "C"

@@ -1,0 +1,238 @@
+/* charcoal/charcoal_c.h — the charcoal pass from C, or from any language that binds C (Python, Rust, C#),
+ * or from C++ built with -fno-exceptions.
+ *
+ * The same pass as charcoal/charcoal.h (the primary API; read its comments for what each field means),
+ * behind an opaque handle: every function returns a charcoal_result instead of throwing, and no exception
+ * ever crosses this interface. The message of a failure is kept in the context it happened on
+ * (charcoal_context_last_error), or written to the buffer charcoal_context_create is given: the library has
+ * no global state, so several contexts on several threads each keep their own.
+ *
+ * Structures are plain C mirrors of the C++ ones, fields in snake_case. Fill them from the defaults
+ * functions (charcoal_*_defaults), which give the C++ defaults, then set what you need: a zeroed structure
+ * is not a valid description (the defaults are not all zero).
+ */
+#ifndef CHARCOAL_CHARCOAL_C_H
+#define CHARCOAL_CHARCOAL_C_H
+
+#include <vulkan/vulkan.h>
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct charcoal_context_T* charcoal_context;
+
+typedef enum charcoal_result {
+    CHARCOAL_SUCCESS = 0,
+    /* A description was refused (a value out of range, a missing handle, a format or state that does not
+     * fit): the message names the field and what to do. Nothing was created or recorded. */
+    CHARCOAL_ERROR_INVALID_ARGUMENT = -1,
+    /* A Vulkan call failed (out of device memory, a lost device): the message names the call and VkResult. */
+    CHARCOAL_ERROR_VULKAN = -2,
+    CHARCOAL_ERROR_OUT_OF_HOST_MEMORY = -3,
+    /* Anything else: a bug in charcoal, please report the message. */
+    CHARCOAL_ERROR_INTERNAL = -4
+} charcoal_result;
+
+/* charcoal::ImageState (charcoal/sync.h). */
+typedef struct charcoal_image_state {
+    VkPipelineStageFlags2 stages;
+    VkAccessFlags2 access;
+    VkImageLayout layout;
+} charcoal_image_state;
+
+/* The named states of charcoal::imageStates. */
+typedef enum charcoal_named_state {
+    CHARCOAL_STATE_DISCARD = 0,
+    CHARCOAL_STATE_COLOR_ATTACHMENT_WRITTEN = 1,
+    CHARCOAL_STATE_DEPTH_ATTACHMENT_WRITTEN = 2,
+    CHARCOAL_STATE_FRAGMENT_SHADER_SAMPLED = 3,
+    CHARCOAL_STATE_COPY_SOURCE = 4,
+    CHARCOAL_STATE_COPY_DESTINATION = 5,
+    CHARCOAL_STATE_PRESENT = 6
+} charcoal_named_state;
+
+charcoal_image_state charcoal_image_state_named(charcoal_named_state state);
+
+typedef enum charcoal_barrier_mode {
+    CHARCOAL_BARRIER_MODE_LIBRARY = 0,
+    CHARCOAL_BARRIER_MODE_CALLER = 1
+} charcoal_barrier_mode;
+
+typedef enum charcoal_normal_encoding {
+    CHARCOAL_NORMAL_SIGNED_XYZ = 0,
+    CHARCOAL_NORMAL_UNORM_XYZ = 1,
+    CHARCOAL_NORMAL_SIGNED_OCTAHEDRAL = 2,
+    CHARCOAL_NORMAL_UNORM_OCTAHEDRAL = 3
+} charcoal_normal_encoding;
+
+typedef enum charcoal_normal_space {
+    CHARCOAL_NORMAL_SPACE_WORLD = 0,
+    CHARCOAL_NORMAL_SPACE_VIEW = 1
+} charcoal_normal_space;
+
+typedef enum charcoal_coverage_source {
+    CHARCOAL_COVERAGE_CHANNEL = 0,
+    CHARCOAL_COVERAGE_DEPTH = 1,
+    CHARCOAL_COVERAGE_DEPTH_REVERSED = 2
+} charcoal_coverage_source;
+
+typedef enum charcoal_grain_anchor {
+    CHARCOAL_GRAIN_ANCHOR_UV = 0,
+    CHARCOAL_GRAIN_ANCHOR_POSITION = 1
+} charcoal_grain_anchor;
+
+typedef enum charcoal_grain_model {
+    CHARCOAL_GRAIN_COHERENT = 0,
+    CHARCOAL_GRAIN_CLASSIC = 1
+} charcoal_grain_model;
+
+/* charcoal::DebugView: CHARCOAL_DEBUG_VIEW_NONE (0) is the drawing; the others are its stages in the order
+ * of charcoal/params.h. */
+typedef uint32_t charcoal_debug_view;
+#define CHARCOAL_DEBUG_VIEW_NONE 0u
+
+typedef struct charcoal_vec3 {
+    float x, y, z;
+} charcoal_vec3;
+
+/* charcoal::Params (charcoal/params.h), every field in its order there. */
+typedef struct charcoal_params {
+    charcoal_vec3 light;
+    float ambient;
+    float oversaturation;
+    float alpha;
+    float ratio;
+    float u_scale;
+    float v_scale;
+    float grain_scale;
+    charcoal_grain_model grain;
+    float grain_size;
+    float tooth;
+    float abstraction;
+    charcoal_debug_view debug_view;
+    float paper_scale;
+    charcoal_vec3 paper_light;
+    float paper_relief;
+    charcoal_vec3 ink_color;
+    charcoal_vec3 paper_color;
+    uint32_t seed;
+} charcoal_params;
+
+typedef struct charcoal_channel_ref {
+    uint32_t image;
+    uint32_t channel;
+} charcoal_channel_ref;
+
+/* charcoal::GBufferLayout. */
+typedef struct charcoal_gbuffer_layout {
+    charcoal_channel_ref normal;
+    charcoal_normal_encoding normal_encoding;
+    VkBool32 has_intensity;
+    charcoal_channel_ref intensity;
+    charcoal_channel_ref uv;
+    charcoal_coverage_source coverage_source;
+    charcoal_channel_ref coverage;
+    charcoal_grain_anchor anchor;
+    charcoal_channel_ref position;
+} charcoal_gbuffer_layout;
+
+/* charcoal::InputImage. */
+typedef struct charcoal_input_image {
+    VkImage image;
+    VkImageView view;
+    VkFormat format;
+    VkImageUsageFlags usage;
+    charcoal_image_state before;
+    charcoal_image_state after;
+} charcoal_input_image;
+
+#define CHARCOAL_MAX_GBUFFER_IMAGES 4
+
+/* charcoal::GBufferInput. */
+typedef struct charcoal_gbuffer {
+    charcoal_gbuffer_layout layout;
+    charcoal_input_image images[CHARCOAL_MAX_GBUFFER_IMAGES];
+    uint32_t image_count;
+    charcoal_input_image depth;
+    charcoal_normal_space normal_space;
+    float world_to_view[16];
+} charcoal_gbuffer;
+
+/* charcoal::OutputImage. */
+typedef struct charcoal_output_image {
+    VkImage image;
+    VkImageView view;
+    VkFormat format;
+    VkImageUsageFlags usage;
+    charcoal_image_state before;
+    charcoal_image_state after;
+} charcoal_output_image;
+
+/* charcoal::ContextCreateInfo. `layouts` (layout_count of them) is read only during creation. */
+typedef struct charcoal_context_create_info {
+    VkInstance instance;
+    VkPhysicalDevice physical_device;
+    VkDevice device;
+    uint32_t queue_family_index;
+    PFN_vkGetInstanceProcAddr get_instance_proc_addr;
+    PFN_vkGetDeviceProcAddr get_device_proc_addr;
+    VkPipelineCache pipeline_cache;
+    const VkAllocationCallbacks* allocator;
+    VkExtent2D max_extent;
+    VkFormat output_format;
+    uint32_t frames_in_flight;
+    uint32_t views_per_frame;
+    charcoal_barrier_mode barrier_mode;
+    VkBool32 push_descriptors;
+    VkBool32 debug_labels;
+    const charcoal_gbuffer_layout* layouts;
+    uint32_t layout_count;
+    charcoal_params params;
+} charcoal_context_create_info;
+
+/* charcoal::FrameInfo. */
+typedef struct charcoal_frame_info {
+    VkCommandBuffer command_buffer;
+    charcoal_gbuffer gbuffer;
+    charcoal_output_image output;
+    VkExtent2D extent;
+    uint32_t frame_index;
+    uint32_t view;
+    charcoal_params params;
+    VkQueryPool timestamp_query_pool;
+    uint32_t first_timestamp_query;
+} charcoal_frame_info;
+
+/* The C++ defaults. */
+void charcoal_params_defaults(charcoal_params* params);
+void charcoal_context_create_info_defaults(charcoal_context_create_info* info);
+void charcoal_frame_info_defaults(charcoal_frame_info* frame);
+
+/* Creates a context (charcoal::Context). On failure *context is NULL and, when error_message is not NULL,
+ * the message is written there, cut to error_message_size bytes including its terminating zero. */
+charcoal_result charcoal_context_create(const charcoal_context_create_info* info, charcoal_context* context,
+                                        char* error_message, size_t error_message_size);
+
+/* Records the pass (charcoal::Context::record). On failure nothing was recorded; the message is
+ * charcoal_context_last_error(context). */
+charcoal_result charcoal_context_record(charcoal_context context, const charcoal_frame_info* frame);
+
+/* charcoal::Context::prepare: generates the textures `params` needs ahead of a record(). */
+charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params);
+
+/* The message of the last failure of a call on `context` ("" after a success). Valid until the next call
+ * on the same context. */
+const char* charcoal_context_last_error(charcoal_context context);
+
+/* Destroys the context once the GPU no longer uses anything it recorded. NULL is ignored. */
+void charcoal_context_destroy(charcoal_context context);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* CHARCOAL_CHARCOAL_C_H */
