@@ -75,7 +75,7 @@ enum class NormalEncoding {
     SignedXyz,        // xyz in [-1, 1]: RGBA16F, RGBA32F, RGBA16_SNORM, RGBA8_SNORM
     UnormXyz,         // xyz * 0.5 + 0.5: RGBA8_UNORM, A2B10G10R10_UNORM, RGBA16_UNORM
     SignedOctahedral, // octahedral xy in [-1, 1]: RG16F, RG32F, RG16_SNORM, RG8_SNORM (or two of four)
-    UnormOctahedral,  // octahedral xy * 0.5 + 0.5: RG8_UNORM, RG16_UNORM
+    UnormOctahedral,  // octahedral xy * 0.5 + 0.5: RG8_UNORM, RG16_UNORM (or two of four: RGBA8, RGB10A2)
 };
 
 // The space the normals are in. The pass lights them with Params::light given in world space; for view

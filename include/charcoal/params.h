@@ -53,8 +53,9 @@ enum class DebugView : uint32_t {
 };
 
 struct Params {
-    // Direction towards the light, in the space of the G-buffer's normals (world space for our raster pass).
-    // Any non-zero length; normalized by the pass. Used when the G-buffer carries no intensity.
+    // Direction towards the light, in world space (for view-space normals the pass turns it into view space
+    // with GBufferInput::worldToView). Any non-zero length; normalized by the pass. Used when the G-buffer
+    // carries no intensity.
     Vec3 light{-1.0f, 0.6f, 0.6f};
     // Ambient term added to the Lambert intensity before oversaturation. Range [0, 1].
     float ambient = 0.1f;
