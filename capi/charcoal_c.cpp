@@ -124,10 +124,10 @@ charcoal_gbuffer_layout toC(const GBufferLayout& g) {
 }
 
 InputImage toCpp(const charcoal_input_image& i) {
-    return {i.image, i.view, i.format, i.usage, toCpp(i.before), toCpp(i.after)};
+    return {i.image, i.view, i.format, i.usage, toCpp(i.before), toCpp(i.after), i.extent};
 }
 charcoal_input_image toC(const InputImage& i) {
-    return {i.image, i.view, i.format, i.usage, toC(i.before), toC(i.after)};
+    return {i.image, i.view, i.format, i.usage, toC(i.before), toC(i.after), i.extent};
 }
 
 FrameInfo toCpp(const charcoal_frame_info& f) {
@@ -141,8 +141,10 @@ FrameInfo toCpp(const charcoal_frame_info& f) {
     frame.gbuffer.normalSpace = NormalSpace(f.gbuffer.normal_space);
     std::memcpy(frame.gbuffer.worldToView, f.gbuffer.world_to_view, sizeof(frame.gbuffer.worldToView));
     const charcoal_output_image& o = f.output;
-    frame.output = {o.image, o.view, o.format, o.usage, toCpp(o.before), toCpp(o.after)};
+    frame.output = {o.image, o.view, o.format, o.usage, toCpp(o.before), toCpp(o.after), o.extent};
     frame.extent = f.extent;
+    frame.inputOffset = f.input_offset;
+    frame.outputOffset = f.output_offset;
     frame.frameIndex = f.frame_index;
     frame.view = f.view;
     frame.params = toCpp(f.params);
@@ -238,8 +240,10 @@ void charcoal_frame_info_defaults(charcoal_frame_info* frame) {
     frame->gbuffer.normal_space = charcoal_normal_space(d.gbuffer.normalSpace);
     std::memcpy(frame->gbuffer.world_to_view, d.gbuffer.worldToView, sizeof(d.gbuffer.worldToView));
     const OutputImage& o = d.output;
-    frame->output = {o.image, o.view, o.format, o.usage, toC(o.before), toC(o.after)};
+    frame->output = {o.image, o.view, o.format, o.usage, toC(o.before), toC(o.after), o.extent};
     frame->extent = d.extent;
+    frame->input_offset = d.inputOffset;
+    frame->output_offset = d.outputOffset;
     frame->frame_index = d.frameIndex;
     frame->view = d.view;
     frame->params = toC(d.params);

@@ -102,12 +102,12 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
         colors[i].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     }
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, draw.extent};
+    rendering.renderArea = {draw.offset, draw.extent};
     rendering.layerCount = 1;
     rendering.colorAttachmentCount = uint32_t(draw.targets.size());
     rendering.pColorAttachments = colors.data();
     vk.vkCmdBeginRendering(cmd, &rendering);
-    setViewportAndScissor(device, cmd, draw.extent);
+    setViewportAndScissor(device, cmd, draw.extent, draw.offset);
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
 
     if (pass.desc.bindingCount > 0) {

@@ -52,10 +52,11 @@ struct FullscreenDraw {
     VkPipeline pipeline = VK_NULL_HANDLE;
     // In COLOR_ATTACHMENT_OPTIMAL, the pipeline's colour formats in order; every pixel of `extent` is written.
     std::span<const VkImageView> targets;
-    VkExtent2D extent{0, 0};                       // from (0, 0)
+    VkExtent2D extent{0, 0};                       // from `offset`
     std::span<const VkDescriptorImageInfo> images; // bindings 0..n-1, exactly desc.bindingCount of them
     const void* pushConstants = nullptr;           // desc.pushConstantBytes bytes
     uint32_t slot = 0;                             // frame slot: which descriptor set (ignored when pushed)
+    VkOffset2D offset{0, 0};                       // where in the targets the drawn rectangle starts
 };
 
 // Begins rendering into the targets, binds the pipeline and descriptors, pushes the constants, draws the

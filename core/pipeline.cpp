@@ -107,9 +107,10 @@ VkPipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDe
     return pipeline;
 }
 
-void setViewportAndScissor(const Device& device, VkCommandBuffer cmd, VkExtent2D extent) {
-    VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, extent};
+void setViewportAndScissor(const Device& device, VkCommandBuffer cmd, VkExtent2D extent, VkOffset2D offset) {
+    VkViewport viewport{
+        float(offset.x), float(offset.y), float(extent.width), float(extent.height), 0.0f, 1.0f};
+    VkRect2D scissor{offset, extent};
     device.vk.vkCmdSetViewport(cmd, 0, 1, &viewport);
     device.vk.vkCmdSetScissor(cmd, 0, 1, &scissor);
 }

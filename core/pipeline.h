@@ -32,6 +32,7 @@ struct GraphicsPipelineDesc {
 VkPipeline createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc);
 
 // Sets the dynamic viewport and scissor to the whole of `extent` (depth range 0..1).
-void setViewportAndScissor(const Device& device, VkCommandBuffer cmd, VkExtent2D extent);
+void setViewportAndScissor(const Device& device, VkCommandBuffer cmd, VkExtent2D extent,
+                           VkOffset2D offset = {0, 0});
 
 } // namespace charcoal::core

@@ -190,6 +190,7 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
                     " and give each record() a different FrameInfo::view; a new frame needs a new "
                     "frameIndex (a counter that advances every frame)");
     passes::checkGBuffer(frame.gbuffer);
+    passes::checkRectangles(frame);
     passes::checkOutput(frame.output, outputFormat);
     if (std::string problem = validateParams(frame.params); !problem.empty())
         throw Error("FrameInfo::params: " + problem);
@@ -295,8 +296,9 @@ void Context::record(const FrameInfo& frame) {
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve,
                                     abstracts ? s.abstraction.columns.views[0] : VK_NULL_HANDLE);
-    core::recordFullscreenDraw(s.device, cmd, s.pass,
-                               {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
+    core::recordFullscreenDraw(
+        s.device, cmd, s.pass,
+        {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot, frame.outputOffset});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
     s.endMarkers(cmd, frame);

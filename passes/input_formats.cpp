@@ -1,5 +1,7 @@
 #include "passes/input_formats.h"
 
+#include "passes/charcoal_descriptors.h"
+
 #include <algorithm>
 #include <array>
 
@@ -263,6 +265,44 @@ void checkGBuffer(const GBufferInput& g) {
                 ", expected VK_FORMAT_D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT or D16_UNORM");
         requireHandles("gbuffer.depth", g.depth, true);
     }
+}
+
+namespace {
+
+std::string offsetText(VkOffset2D o) {
+    return std::to_string(o.x) + "," + std::to_string(o.y);
+}
+
+void requireInside(const std::string& offsetName, VkOffset2D offset, VkExtent2D extent,
+                   const std::string& imageName, VkExtent2D imageExtent) {
+    if (imageExtent.width == 0 && imageExtent.height == 0) return; // not declared
+    if (uint64_t(offset.x) + extent.width > imageExtent.width ||
+        uint64_t(offset.y) + extent.height > imageExtent.height)
+        throw Error(offsetName + " " + offsetText(offset) + " + FrameInfo::extent " +
+                    std::to_string(extent.width) + "x" + std::to_string(extent.height) + " exceeds " +
+                    imageName + "'s extent " + std::to_string(imageExtent.width) + "x" +
+                    std::to_string(imageExtent.height) +
+                    ": the rectangle must lie inside every image it reads or writes");
+}
+
+void requireOffset(const std::string& name, VkOffset2D offset) {
+    if (offset.x < 0 || offset.y < 0 || offset.x > 0xffff || offset.y > 0xffff)
+        throw Error(name + " is " + offsetText(offset) + ": expected 0 to 65535 on each axis");
+}
+
+} // namespace
+
+void checkRectangles(const FrameInfo& frame) {
+    requireOffset("FrameInfo::inputOffset", frame.inputOffset);
+    requireOffset("FrameInfo::outputOffset", frame.outputOffset);
+    const GBufferInput& g = frame.gbuffer;
+    for (uint32_t i = 0; i < g.imageCount; ++i)
+        requireInside("FrameInfo::inputOffset", frame.inputOffset, frame.extent, imageName(i),
+                      g.images[i].extent);
+    if (usesDepth(g))
+        requireInside("FrameInfo::inputOffset", frame.inputOffset, frame.extent, "gbuffer.depth",
+                      g.depth.extent);
+    requireInside("FrameInfo::outputOffset", frame.outputOffset, frame.extent, "output", frame.output.extent);
 }
 
 void checkOutput(const OutputImage& output, VkFormat contextFormat) {

@@ -25,6 +25,9 @@ bool outputIsLinear(VkFormat format);
 
 // Throws charcoal::Error naming the image ("gbuffer.images[1]", "output") and what is wrong with it.
 void checkGBuffer(const GBufferInput& gbuffer);
+// FrameInfo::inputOffset and outputOffset: non-negative, below 65536, and with the extent inside every image
+// that declares its extent.
+void checkRectangles(const FrameInfo& frame);
 void checkOutput(const OutputImage& output, VkFormat contextFormat);
 
 // The aspects a barrier on an image of this format must name (depth, or depth and stencil).

@@ -70,7 +70,11 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
                          kMaxOctave, 1.0f / float(textures::kGrainNoiseSize));
     pc.inkColor = glm::vec4(toVec3(p.inkColor), 0.0f);
     pc.paperColor = glm::vec4(toVec3(p.paperColor), 0.0f);
-    pc.frame = glm::uvec4(0u, frame.extent.width, frame.extent.height, 0u);
+    // The offsets as x | y << 16 (record() keeps them below 65536): the shaders read the G-buffer at
+    // inputOffset + p and write the output at outputOffset + p.
+    auto packed = [](VkOffset2D o) { return uint32_t(o.x) | uint32_t(o.y) << 16; };
+    pc.frame = glm::uvec4(packed(frame.inputOffset), frame.extent.width, frame.extent.height,
+                          packed(frame.outputOffset));
     // The abstraction's sigma in pixels of this output, like grainSize; taps at most sigma / 2 apart (and at
     // least a pixel), out to 3 sigma.
     const float sigma = std::max(p.abstraction * float(frame.extent.height) / 1080.0f, 1e-3f);

@@ -54,7 +54,8 @@ vec3 debugColor(float coverage, float intensity, float enhanced, float grain, fl
 // replace one stage by a cheap stand-in, so the benchmark can tell what each stage costs.
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    // From the rectangle's corner (FrameInfo::outputOffset): the G-buffer, paper and abstraction agree on it.
+    ivec2 pixel = ivec2(gl_FragCoord.xy) - ivec2(pc.frame.w & 0xffffu, pc.frame.w >> 16u);
 #ifdef CHARCOAL_BENCH_WITHOUT_GBUFFER
     float coverage = 1.0;
     vec2 surfaceUv = gl_FragCoord.xy * 0.01;

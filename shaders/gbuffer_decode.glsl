@@ -22,7 +22,13 @@ layout(constant_id = kSpecPositionRef) const uint kPositionRef = 8u;
 
 // The G-buffer images are separate bindings (not an array) so no descriptor-indexing feature is needed;
 // the image index is a specialization constant, so only one case survives compilation.
-vec4 fetchImage(uint image, ivec2 pixel) {
+// `pixel` counts from the rendered rectangle's corner; FrameInfo::inputOffset places it in the G-buffer.
+ivec2 gbufferTexel(ivec2 pixel) {
+    return pixel + ivec2(pc.frame.x & 0xffffu, pc.frame.x >> 16u);
+}
+
+vec4 fetchImage(uint image, ivec2 rectPixel) {
+    ivec2 pixel = gbufferTexel(rectPixel);
     switch (image) {
     case 0u: return texelFetch(gbuffer0, pixel, 0);
     case 1u: return texelFetch(gbuffer1, pixel, 0);
@@ -56,7 +62,7 @@ vec3 decodeNormal(ivec2 pixel) {
 
 float decodeCoverage(ivec2 pixel) {
     if (kCoverageSource == kCoverageChannel) return clamp(fetchChannels(kCoverageRef, 1u, pixel).x, 0.0, 1.0);
-    float depth = texelFetch(gbufferDepth, pixel, 0).r;
+    float depth = texelFetch(gbufferDepth, gbufferTexel(pixel), 0).r;
     return (kCoverageSource == kCoverageDepthReversed ? depth > 0.0 : depth < 1.0) ? 1.0 : 0.0;
 }
 

@@ -14,6 +14,7 @@ add_executable(charcoal_tests
     test_engine_views.cpp
     test_depth_state.cpp
     test_engine_markers.cpp
+    test_engine_rectangles.cpp
     test_cli_render.cpp
     test_cli_usage.cpp
     test_exit_codes.cpp

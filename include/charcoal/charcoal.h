@@ -68,6 +68,9 @@ struct InputImage {
     // wrote; GBufferInput::depth starts at depthAttachmentWritten instead.
     ImageState before = imageStates::colorAttachmentWritten;
     ImageState after = imageStates::fragmentShaderSampled; // library mode: how the pass leaves it to you
+    // The image's size, so record() can check that FrameInfo::inputOffset + extent lies inside it. {0, 0}:
+    // not declared, not checked (the caller then guarantees it).
+    VkExtent2D extent{0, 0};
 };
 
 // How the normal is stored.
@@ -138,7 +141,8 @@ struct GBufferInput : GBufferLayout {
                      VK_FORMAT_UNDEFINED,
                      0,
                      imageStates::depthAttachmentWritten,
-                     imageStates::fragmentShaderSampled};
+                     imageStates::fragmentShaderSampled,
+                     {0, 0}};
     NormalSpace normalSpace = NormalSpace::World;
     float worldToView[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
 };
@@ -150,6 +154,8 @@ struct OutputImage {
     VkImageUsageFlags usage = 0;              // must include COLOR_ATTACHMENT
     ImageState before = imageStates::discard; // every pixel is overwritten, so old contents may go
     ImageState after = imageStates::fragmentShaderSampled;
+    // The image's size, checked against FrameInfo::outputOffset + extent; {0, 0}: not declared.
+    VkExtent2D extent{0, 0};
 };
 
 struct ContextCreateInfo {
@@ -189,7 +195,13 @@ struct FrameInfo {
     VkCommandBuffer commandBuffer = VK_NULL_HANDLE; // recording, outside a render pass
     GBufferInput gbuffer;
     OutputImage output;
-    VkExtent2D extent{0, 0}; // rendered region, from (0,0); at most maxExtent and the images' size
+    VkExtent2D extent{0, 0}; // the rendered rectangle's size: at most maxExtent
+    // Where the rectangle starts in the G-buffer images and in the output (render size vs display size,
+    // side-by-side views): pixel outputOffset + p of the output is drawn from texel inputOffset + p of the
+    // G-buffer. Non-negative; even offsets keep the 2x2 quads the grain's derivatives come from aligned,
+    // so a rectangle draws bit for bit what it draws at (0, 0).
+    VkOffset2D inputOffset{0, 0};
+    VkOffset2D outputOffset{0, 0};
     uint32_t frameIndex = 0; // a counter that advances every frame; slot = frameIndex % framesInFlight
     uint32_t view = 0;       // which of the frame's ContextCreateInfo::viewsPerFrame record()s this is
     Params params;

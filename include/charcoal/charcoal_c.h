@@ -148,6 +148,7 @@ typedef struct charcoal_input_image {
     VkImageUsageFlags usage;
     charcoal_image_state before;
     charcoal_image_state after;
+    VkExtent2D extent; /* {0, 0}: not declared, not checked */
 } charcoal_input_image;
 
 #define CHARCOAL_MAX_GBUFFER_IMAGES 4
@@ -170,6 +171,7 @@ typedef struct charcoal_output_image {
     VkImageUsageFlags usage;
     charcoal_image_state before;
     charcoal_image_state after;
+    VkExtent2D extent; /* {0, 0}: not declared, not checked */
 } charcoal_output_image;
 
 /* charcoal::ContextCreateInfo. `layouts` (layout_count of them) is read only during creation. */
@@ -200,6 +202,8 @@ typedef struct charcoal_frame_info {
     charcoal_gbuffer gbuffer;
     charcoal_output_image output;
     VkExtent2D extent;
+    VkOffset2D input_offset;
+    VkOffset2D output_offset;
     uint32_t frame_index;
     uint32_t view;
     charcoal_params params;
