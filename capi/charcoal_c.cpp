@@ -150,6 +150,7 @@ FrameInfo toCpp(const charcoal_frame_info& f) {
     frame.params = toCpp(f.params);
     frame.timestampQueryPool = f.timestamp_query_pool;
     frame.firstTimestampQuery = f.first_timestamp_query;
+    frame.paperWhiteNits = f.paper_white_nits;
     return frame;
 }
 
@@ -249,6 +250,7 @@ void charcoal_frame_info_defaults(charcoal_frame_info* frame) {
     frame->params = toC(d.params);
     frame->timestamp_query_pool = d.timestampQueryPool;
     frame->first_timestamp_query = d.firstTimestampQuery;
+    frame->paper_white_nits = d.paperWhiteNits;
 }
 
 charcoal_result charcoal_context_create(const charcoal_context_create_info* info, charcoal_context* context,

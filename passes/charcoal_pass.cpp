@@ -191,6 +191,16 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
                     "frameIndex (a counter that advances every frame)");
     passes::checkGBuffer(frame.gbuffer);
     passes::checkRectangles(frame);
+    if (frame.paperWhiteNits != 0.0f) {
+        if (!(frame.paperWhiteNits > 0.0f && frame.paperWhiteNits <= 10000.0f))
+            throw Error("FrameInfo::paperWhiteNits is " + std::to_string(frame.paperWhiteNits) +
+                        ": expected 0 (SDR) or a luminance in (0, 10000] nits");
+        if (outputFormat != VK_FORMAT_R16G16B16A16_SFLOAT)
+            throw Error(std::string("FrameInfo::paperWhiteNits is set but the Context's outputFormat is ") +
+                        passes::formatName(outputFormat) +
+                        ": a paper white in nits needs an R16G16B16A16_SFLOAT (scRGB) target; leave it 0 for "
+                        "SDR (HDR10/PQ output is not implemented)");
+    }
     passes::checkOutput(frame.output, outputFormat);
     if (std::string problem = validateParams(frame.params); !problem.empty())
         throw Error("FrameInfo::params: " + problem);

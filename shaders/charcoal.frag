@@ -96,7 +96,7 @@ void main() {
                                                        surfaceUv);
     // The tone is display-referred; a linear target gets its decode so it displays the same.
 #ifndef CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE
-    if (kLinearOutput != 0u) color = srgbToLinear(color);
+    if (kLinearOutput != 0u) color = srgbToLinear(color) * pc.paperColor.a; // HDR: paper white in scRGB
 #endif
     outColor = vec4(color, 1.0);
 }

@@ -210,6 +210,11 @@ struct FrameInfo {
     // all its commands (ALL_COMMANDS stage). Read them once the frame's fence has signalled.
     VkQueryPool timestampQueryPool = VK_NULL_HANDLE;
     uint32_t firstTimestampQuery = 0;
+    // HDR: the luminance of bare paper in nits, for an R16G16B16A16_SFLOAT target presented as scRGB
+    // (linear BT.709, 1.0 = 80 nits): the linear colour is scaled by paperWhiteNits / 80, so bare white
+    // paper is paperWhiteNits (203 is the usual reference white). 0, the default: SDR, linear [0, 1] values.
+    // Per frame, so it can follow the display's brightness setting. (0, 10000] otherwise.
+    float paperWhiteNits = 0.0f;
 };
 
 // What a render graph must arrange around record() in BarrierMode::Caller: each G-buffer colour image in

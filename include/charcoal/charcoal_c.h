@@ -209,6 +209,7 @@ typedef struct charcoal_frame_info {
     charcoal_params params;
     VkQueryPool timestamp_query_pool;
     uint32_t first_timestamp_query;
+    float paper_white_nits;
 } charcoal_frame_info;
 
 /* The C++ defaults. */

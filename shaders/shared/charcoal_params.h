@@ -95,7 +95,8 @@ struct CharcoalPushConstants {
     vec4 grain;       // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
                       // texel, z the octaves' limit either way, w 1 / the grain noise's size
     vec4 inkColor;    // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: unused
-    vec4 paperColor;  // rgb: colour of bare paper, display-referred (sRGB-encoded); a: unused
+    vec4 paperColor;  // rgb: colour of bare paper, display-referred (sRGB-encoded); a: the factor on a linear
+                      // output (1, or scRGB's paperWhiteNits / 80)
     uvec4 frame;      // x: G-buffer offset (x | y << 16), y: render width, z: render height, w: output offset
     vec4 abstraction; // the tone abstraction's blur: x its spatial sigma in pixels, y the spacing of its taps
                       // in pixels, z the taps either side, w 1 / (2 sigma_range^2) of its intensity edge-stop
