@@ -124,10 +124,10 @@ charcoal_gbuffer_layout toC(const GBufferLayout& g) {
 }
 
 InputImage toCpp(const charcoal_input_image& i) {
-    return {i.image, i.view, i.format, i.usage, toCpp(i.before), toCpp(i.after), i.extent};
+    return {i.image, i.view, i.format, i.usage, toCpp(i.before), toCpp(i.after), i.extent, i.layer};
 }
 charcoal_input_image toC(const InputImage& i) {
-    return {i.image, i.view, i.format, i.usage, toC(i.before), toC(i.after), i.extent};
+    return {i.image, i.view, i.format, i.usage, toC(i.before), toC(i.after), i.extent, i.layer};
 }
 
 FrameInfo toCpp(const charcoal_frame_info& f) {
@@ -141,7 +141,7 @@ FrameInfo toCpp(const charcoal_frame_info& f) {
     frame.gbuffer.normalSpace = NormalSpace(f.gbuffer.normal_space);
     std::memcpy(frame.gbuffer.worldToView, f.gbuffer.world_to_view, sizeof(frame.gbuffer.worldToView));
     const charcoal_output_image& o = f.output;
-    frame.output = {o.image, o.view, o.format, o.usage, toCpp(o.before), toCpp(o.after), o.extent};
+    frame.output = {o.image, o.view, o.format, o.usage, toCpp(o.before), toCpp(o.after), o.extent, o.layer};
     frame.extent = f.extent;
     frame.inputOffset = f.input_offset;
     frame.outputOffset = f.output_offset;
@@ -241,7 +241,7 @@ void charcoal_frame_info_defaults(charcoal_frame_info* frame) {
     frame->gbuffer.normal_space = charcoal_normal_space(d.gbuffer.normalSpace);
     std::memcpy(frame->gbuffer.world_to_view, d.gbuffer.worldToView, sizeof(d.gbuffer.worldToView));
     const OutputImage& o = d.output;
-    frame->output = {o.image, o.view, o.format, o.usage, toC(o.before), toC(o.after), o.extent};
+    frame->output = {o.image, o.view, o.format, o.usage, toC(o.before), toC(o.after), o.extent, o.layer};
     frame->extent = d.extent;
     frame->input_offset = d.inputOffset;
     frame->output_offset = d.outputOffset;

@@ -3,7 +3,7 @@
 namespace charcoal::core {
 
 VkImageMemoryBarrier2 imageBarrier(VkImage image, const ImageState& from, const ImageState& to,
-                                   VkImageAspectFlags aspect, uint32_t mipLevels) {
+                                   VkImageAspectFlags aspect, uint32_t mipLevels, uint32_t arrayLayer) {
     VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     barrier.srcStageMask = from.stages;
     barrier.srcAccessMask = from.access;
@@ -14,7 +14,7 @@ VkImageMemoryBarrier2 imageBarrier(VkImage image, const ImageState& from, const 
     barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.image = image;
-    barrier.subresourceRange = {aspect, 0, mipLevels, 0, 1};
+    barrier.subresourceRange = {aspect, 0, mipLevels, arrayLayer, 1};
     return barrier;
 }
 

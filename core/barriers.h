@@ -13,7 +13,7 @@ namespace charcoal::core {
 
 VkImageMemoryBarrier2 imageBarrier(VkImage image, const ImageState& from, const ImageState& to,
                                    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT,
-                                   uint32_t mipLevels = VK_REMAINING_MIP_LEVELS);
+                                   uint32_t mipLevels = VK_REMAINING_MIP_LEVELS, uint32_t arrayLayer = 0);
 
 VkBufferMemoryBarrier2 bufferBarrier(VkBuffer buffer, VkPipelineStageFlags2 fromStages,
                                      VkAccessFlags2 fromAccess, VkPipelineStageFlags2 toStages,
@@ -28,12 +28,15 @@ void pipelineBarrier(const Device& device, VkCommandBuffer cmd, std::span<const 
 namespace charcoal::core {
 
 // Image barriers gathered for one vkCmdPipelineBarrier2, in fixed storage (nothing allocated per frame).
-// An image added twice (one image in several roles) keeps its first barrier: it is transitioned once.
+// An image layer added twice (one image in several roles) keeps its first barrier: it is transitioned once.
+// Two layers of one image (two views of an array G-buffer) are two subresources, each with its barrier.
 template <size_t Capacity> class ImageBarrierBatch {
 public:
     void add(const VkImageMemoryBarrier2& barrier) {
         for (size_t i = 0; i < count_; ++i)
-            if (barriers_[i].image == barrier.image) return;
+            if (barriers_[i].image == barrier.image &&
+                barriers_[i].subresourceRange.baseArrayLayer == barrier.subresourceRange.baseArrayLayer)
+                return;
         if (count_ < Capacity) barriers_[count_++] = barrier;
     }
     void record(const Device& device, VkCommandBuffer cmd) const {

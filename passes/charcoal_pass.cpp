@@ -211,20 +211,20 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
 // Fixed storage: record() allocates nothing per frame.
 void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const {
     core::ImageBarrierBatch<kMaxGBufferImages + 2> batch; // G-buffer images, depth, output
-    auto add = [&](VkImage image, const ImageState& theirs, const ImageState& ours,
+    auto add = [&](VkImage image, uint32_t layer, const ImageState& theirs, const ImageState& ours,
                    VkImageAspectFlags aspects) {
-        batch.add(before ? core::imageBarrier(image, theirs, ours, aspects, 1)
-                         : core::imageBarrier(image, ours, theirs, aspects, 1));
+        batch.add(before ? core::imageBarrier(image, theirs, ours, aspects, 1, layer)
+                         : core::imageBarrier(image, ours, theirs, aspects, 1, layer));
     };
     const GBufferInput& g = frame.gbuffer;
     for (uint32_t i = 0; i < g.imageCount; ++i)
-        add(g.images[i].image, before ? g.images[i].before : g.images[i].after,
+        add(g.images[i].image, g.images[i].layer, before ? g.images[i].before : g.images[i].after,
             imageStates::fragmentShaderSampled, VK_IMAGE_ASPECT_COLOR_BIT);
     if (passes::usesDepth(g))
-        add(g.depth.image, before ? g.depth.before : g.depth.after, kDepthSampled,
+        add(g.depth.image, g.depth.layer, before ? g.depth.before : g.depth.after, kDepthSampled,
             passes::barrierAspects(g.depth.format));
     const OutputImage& out = frame.output;
-    add(out.image, before ? out.before : out.after, imageStates::colorAttachmentWritten,
+    add(out.image, out.layer, before ? out.before : out.after, imageStates::colorAttachmentWritten,
         VK_IMAGE_ASPECT_COLOR_BIT);
     batch.record(device, cmd);
 }

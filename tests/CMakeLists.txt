@@ -16,6 +16,7 @@ add_executable(charcoal_tests
     test_engine_markers.cpp
     test_engine_rectangles.cpp
     test_hdr_output.cpp
+    test_engine_layers.cpp
     test_cli_render.cpp
     test_cli_usage.cpp
     test_exit_codes.cpp

@@ -61,7 +61,7 @@ enum class BarrierMode {
 // One image the pass reads or writes, as you created it.
 struct InputImage {
     VkImage image = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE; // 2D, one mip level, one layer; depth images: the depth aspect only
+    VkImageView view = VK_NULL_HANDLE; // 2D, one mip level, one layer (`layer`); depth: the depth aspect only
     VkFormat format = VK_FORMAT_UNDEFINED; // the view's format, checked against the role tables below
     VkImageUsageFlags usage = 0;           // the usage it was created with: inputs need SAMPLED
     // Library mode: how you leave it to the pass. The default suits a colour image a G-buffer pass just
@@ -71,6 +71,8 @@ struct InputImage {
     // The image's size, so record() can check that FrameInfo::inputOffset + extent lies inside it. {0, 0}:
     // not declared, not checked (the caller then guarantees it).
     VkExtent2D extent{0, 0};
+    // The array layer `view` shows (a layer of an array G-buffer, one per view): the barriers cover it alone.
+    uint32_t layer = 0;
 };
 
 // How the normal is stored.
@@ -142,7 +144,8 @@ struct GBufferInput : GBufferLayout {
                      0,
                      imageStates::depthAttachmentWritten,
                      imageStates::fragmentShaderSampled,
-                     {0, 0}};
+                     {0, 0},
+                     0};
     NormalSpace normalSpace = NormalSpace::World;
     float worldToView[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
 };
@@ -156,6 +159,7 @@ struct OutputImage {
     ImageState after = imageStates::fragmentShaderSampled;
     // The image's size, checked against FrameInfo::outputOffset + extent; {0, 0}: not declared.
     VkExtent2D extent{0, 0};
+    uint32_t layer = 0; // the array layer `view` shows: the barriers cover it alone
 };
 
 struct ContextCreateInfo {

@@ -149,6 +149,7 @@ typedef struct charcoal_input_image {
     charcoal_image_state before;
     charcoal_image_state after;
     VkExtent2D extent; /* {0, 0}: not declared, not checked */
+    uint32_t layer;    /* the array layer the view shows */
 } charcoal_input_image;
 
 #define CHARCOAL_MAX_GBUFFER_IMAGES 4
@@ -172,6 +173,7 @@ typedef struct charcoal_output_image {
     charcoal_image_state before;
     charcoal_image_state after;
     VkExtent2D extent; /* {0, 0}: not declared, not checked */
+    uint32_t layer;    /* the array layer the view shows */
 } charcoal_output_image;
 
 /* charcoal::ContextCreateInfo. `layouts` (layout_count of them) is read only during creation. */

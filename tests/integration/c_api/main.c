@@ -108,6 +108,7 @@ static charcoal_input_image asInput(const Image* image) {
     input.before = clearDestination(); /* we filled it with a clear */
     input.after = charcoal_image_state_named(CHARCOAL_STATE_FRAGMENT_SHADER_SAMPLED);
     input.extent.width = input.extent.height = 0; /* not declared */
+    input.layer = 0;
     return input;
 }
 
