@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -32,6 +33,8 @@ using shader::CharcoalPushConstants;
 static_assert(shader::kMaxGBufferImages == kMaxGBufferImages);
 
 constexpr uint32_t kMaxFramesInFlight = 8;
+constexpr uint32_t kMaxViewsPerFrame = 8;
+constexpr uint32_t kMaxSlots = kMaxFramesInFlight * kMaxViewsPerFrame;
 // The state of passes::kDepthReadLayout.
 constexpr ImageState kDepthSampled = imageStates::fragmentShaderSampled;
 
@@ -46,7 +49,13 @@ struct Context::Impl {
     VkExtent2D maxExtent{};
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
     uint32_t framesInFlight = 0;
+    uint32_t viewsPerFrame = 1;
+    // What each resource slot last recorded, as frameIndex + 1 (0: nothing yet). The Context cannot see
+    // the caller's fences, but it can see a (frameIndex, view) come round twice: that second record()
+    // would overwrite the staging texels and descriptors the first one's commands are still to read.
+    std::array<uint64_t, kMaxSlots> recordedFrame{};
     BarrierMode barrierMode = BarrierMode::Library;
+    bool debugLabels = false;
     VkSampler gbufferSampler = VK_NULL_HANDLE;
     core::FullscreenPass pass;
     passes::PipelineVariants pipelines;
@@ -60,7 +69,12 @@ struct Context::Impl {
     ~Impl();
     void destroy();
     void checkFrame(const FrameInfo& frame) const;
+    uint32_t slotOf(const FrameInfo& frame) const {
+        return (frame.frameIndex % framesInFlight) * viewsPerFrame + frame.view;
+    }
     void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const;
+    void beginMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const;
+    void endMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const;
 };
 
 Context::Impl::Impl(const ContextCreateInfo& info) {
@@ -70,6 +84,9 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     if (info.framesInFlight < 1 || info.framesInFlight > kMaxFramesInFlight)
         throw Error("ContextCreateInfo::framesInFlight is " + std::to_string(info.framesInFlight) +
                     ": expected 1 to " + std::to_string(kMaxFramesInFlight));
+    if (info.viewsPerFrame < 1 || info.viewsPerFrame > kMaxViewsPerFrame)
+        throw Error("ContextCreateInfo::viewsPerFrame is " + std::to_string(info.viewsPerFrame) +
+                    ": expected 1 to " + std::to_string(kMaxViewsPerFrame) + " (the record()s of one frame)");
     std::span<const VkFormat> formats = passes::outputFormats();
     if (std::find(formats.begin(), formats.end(), info.outputFormat) == formats.end())
         throw Error(std::string("ContextCreateInfo::outputFormat ") + passes::formatName(info.outputFormat) +
@@ -88,6 +105,11 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     if (!(formatProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT))
         throw Error(std::string("ContextCreateInfo::outputFormat ") + passes::formatName(info.outputFormat) +
                     " cannot be a colour attachment on this device");
+    if (info.debugLabels &&
+        (!device.vk.vkCmdBeginDebugUtilsLabelEXT || !device.vk.vkCmdEndDebugUtilsLabelEXT))
+        throw Error("ContextCreateInfo::debugLabels is set but vkCmdBeginDebugUtilsLabelEXT is not provided: "
+                    "enable VK_EXT_debug_utils when creating the instance (VkInstanceCreateInfo::"
+                    "ppEnabledExtensionNames), or clear the flag");
     if (info.pushDescriptors && !device.vk.vkCmdPushDescriptorSetKHR)
         throw Error("ContextCreateInfo::pushDescriptors is set but the device does not provide "
                     "vkCmdPushDescriptorSetKHR: enable VK_KHR_push_descriptor when creating it");
@@ -96,16 +118,20 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     maxExtent = info.maxExtent;
     outputFormat = info.outputFormat;
     framesInFlight = info.framesInFlight;
+    viewsPerFrame = info.viewsPerFrame;
     barrierMode = info.barrierMode;
+    debugLabels = info.debugLabels;
 
+    // Every per-frame resource (staging buffer, descriptor sets) exists once per (frame in flight, view).
+    const uint32_t slots = framesInFlight * viewsPerFrame;
     try {
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
-        pass = core::createFullscreenPass(device, {shader::kBindingCount, sizeof(CharcoalPushConstants),
-                                                   framesInFlight, info.pushDescriptors});
+        pass = core::createFullscreenPass(
+            device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors});
         pipelines.outputFormat = outputFormat;
         pipelines.linearOutput = passes::outputIsLinear(outputFormat);
         const GBufferLayout defaultLayout;
-        abstraction = passes::createToneAbstraction(device, maxExtent, framesInFlight, info.pushDescriptors);
+        abstraction = passes::createToneAbstraction(device, maxExtent, slots, info.pushDescriptors);
         const bool abstracts = passes::abstractsTone(info.params);
         for (const GBufferLayout& layout :
              info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
@@ -114,9 +140,9 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
                 {layout, info.params.grain, info.params.debugView, abstracts, info.params.layer});
             if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
         }
-        paper = passes::createPaperBake(device, maxExtent, framesInFlight, info.pushDescriptors);
-        toneCurve = passes::createToneCurve(device, framesInFlight);
-        textures = textures::createTextureSet(device, framesInFlight);
+        paper = passes::createPaperBake(device, maxExtent, slots, info.pushDescriptors);
+        toneCurve = passes::createToneCurve(device, slots);
+        textures = textures::createTextureSet(device, slots);
         texels.get(info.params.seed, info.params.alpha);
     } catch (...) {
         destroy();
@@ -148,7 +174,34 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
     if (frame.extent.width > maxExtent.width || frame.extent.height > maxExtent.height)
         throw Error("FrameInfo::extent " + extentText(frame.extent) + " exceeds the context's maxExtent " +
                     extentText(maxExtent));
+    if (frame.view >= viewsPerFrame)
+        throw Error("FrameInfo::view is " + std::to_string(frame.view) +
+                    " but the Context was created with "
+                    "viewsPerFrame " +
+                    std::to_string(viewsPerFrame) + ": views are numbered 0 to " +
+                    std::to_string(viewsPerFrame - 1) + "; declare more in ContextCreateInfo::viewsPerFrame");
+    if (recordedFrame[slotOf(frame)] == uint64_t(frame.frameIndex) + 1)
+        throw Error("FrameInfo::frameIndex " + std::to_string(frame.frameIndex) + " with view " +
+                    std::to_string(frame.view) +
+                    " was already recorded by this Context: its slot's staging "
+                    "buffer and descriptors belong to that recording until the GPU has run it. A second "
+                    "pass in the same frame (another eye or view) needs a view of its own: create the "
+                    "Context with viewsPerFrame = " +
+                    std::to_string(viewsPerFrame + 1) +
+                    " and give each record() a different FrameInfo::view; a new frame needs a new "
+                    "frameIndex (a counter that advances every frame)");
     passes::checkGBuffer(frame.gbuffer);
+    passes::checkRectangles(frame);
+    if (frame.paperWhiteNits != 0.0f) {
+        if (!(frame.paperWhiteNits > 0.0f && frame.paperWhiteNits <= 10000.0f))
+            throw Error("FrameInfo::paperWhiteNits is " + std::to_string(frame.paperWhiteNits) +
+                        ": expected 0 (SDR) or a luminance in (0, 10000] nits");
+        if (outputFormat != VK_FORMAT_R16G16B16A16_SFLOAT)
+            throw Error(std::string("FrameInfo::paperWhiteNits is set but the Context's outputFormat is ") +
+                        passes::formatName(outputFormat) +
+                        ": a paper white in nits needs an R16G16B16A16_SFLOAT (scRGB) target; leave it 0 for "
+                        "SDR (HDR10/PQ output is not implemented)");
+    }
     passes::checkOutput(frame.output, outputFormat);
     if (std::string problem = validateParams(frame.params); !problem.empty())
         throw Error("FrameInfo::params: " + problem);
@@ -159,22 +212,48 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
 // Fixed storage: record() allocates nothing per frame.
 void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const {
     core::ImageBarrierBatch<kMaxGBufferImages + 2> batch; // G-buffer images, depth, output
-    auto add = [&](VkImage image, const ImageState& theirs, const ImageState& ours,
+    auto add = [&](VkImage image, uint32_t layer, const ImageState& theirs, const ImageState& ours,
                    VkImageAspectFlags aspects) {
-        batch.add(before ? core::imageBarrier(image, theirs, ours, aspects, 1)
-                         : core::imageBarrier(image, ours, theirs, aspects, 1));
+        batch.add(before ? core::imageBarrier(image, theirs, ours, aspects, 1, layer)
+                         : core::imageBarrier(image, ours, theirs, aspects, 1, layer));
     };
     const GBufferInput& g = frame.gbuffer;
     for (uint32_t i = 0; i < g.imageCount; ++i)
-        add(g.images[i].image, before ? g.images[i].before : g.images[i].after,
+        add(g.images[i].image, g.images[i].layer, before ? g.images[i].before : g.images[i].after,
             imageStates::fragmentShaderSampled, VK_IMAGE_ASPECT_COLOR_BIT);
     if (passes::usesDepth(g))
-        add(g.depth.image, before ? g.depth.before : g.depth.after, kDepthSampled,
+        add(g.depth.image, g.depth.layer, before ? g.depth.before : g.depth.after, kDepthSampled,
             passes::barrierAspects(g.depth.format));
     const OutputImage& out = frame.output;
-    add(out.image, before ? out.before : out.after, imageStates::colorAttachmentWritten,
+    add(out.image, out.layer, before ? out.before : out.after, imageStates::colorAttachmentWritten,
         VK_IMAGE_ASPECT_COLOR_BIT);
     batch.record(device, cmd);
+}
+
+// The debug label and the first timestamp, when asked for: what a GPU debugger or profiler sees of the pass.
+void Context::Impl::beginMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const {
+    if (debugLabels) {
+        // One name per view, so two eyes are told apart: "charcoal", "charcoal view 1".
+        char name[32] = "charcoal";
+        if (frame.view > 0) std::snprintf(name, sizeof(name), "charcoal view %u", frame.view);
+        VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+        label.pLabelName = name;
+        label.color[0] = label.color[1] = label.color[2] = 0.25f; // charcoal grey
+        label.color[3] = 1.0f;
+        device.vk.vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
+    }
+    if (frame.timestampQueryPool) {
+        device.vk.vkCmdResetQueryPool(cmd, frame.timestampQueryPool, frame.firstTimestampQuery, 2);
+        device.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, frame.timestampQueryPool,
+                                       frame.firstTimestampQuery);
+    }
+}
+
+void Context::Impl::endMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const {
+    if (frame.timestampQueryPool)
+        device.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, frame.timestampQueryPool,
+                                       frame.firstTimestampQuery + 1);
+    if (debugLabels) device.vk.vkCmdEndDebugUtilsLabelEXT(cmd);
 }
 
 Context::Context(const ContextCreateInfo& info) : impl_(std::make_unique<Impl>(info)) {
@@ -200,7 +279,9 @@ void Context::record(const FrameInfo& frame) {
     Impl& s = *impl_;
     s.checkFrame(frame);
     VkCommandBuffer cmd = frame.commandBuffer;
-    uint32_t slot = frame.frameIndex % s.framesInFlight;
+    const uint32_t slot = s.slotOf(frame);
+    // Opened after the checks, so a refused record() leaves the command buffer as it was given.
+    s.beginMarkers(cmd, frame);
 
     // The pass's own resources first: its textures for (seed, alpha), the paper for the extent and paper
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
@@ -226,10 +307,13 @@ void Context::record(const FrameInfo& frame) {
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve,
                                     abstracts ? s.abstraction.columns.views[0] : VK_NULL_HANDLE);
-    core::recordFullscreenDraw(s.device, cmd, s.pass,
-                               {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot});
+    core::recordFullscreenDraw(
+        s.device, cmd, s.pass,
+        {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot, frame.outputOffset});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
+    s.endMarkers(cmd, frame);
+    s.recordedFrame[slot] = uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
 }
 
 } // namespace charcoal

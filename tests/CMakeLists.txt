@@ -11,6 +11,12 @@ add_executable(charcoal_tests
     test_determinism.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp
+    test_engine_views.cpp
+    test_depth_state.cpp
+    test_engine_markers.cpp
+    test_engine_rectangles.cpp
+    test_hdr_output.cpp
+    test_engine_layers.cpp
     test_cli_render.cpp
     test_cli_usage.cpp
     test_exit_codes.cpp

@@ -24,9 +24,11 @@
 //     three noise textures, the baked paper term at maxExtent, one staging buffer per frame in flight), all
 //     created by the constructor and freed by the destructor; nothing is allocated per frame.
 //
-// Frames in flight: record() uses resources of slot frameIndex % framesInFlight. The caller guarantees the
-// GPU has finished the command buffer previously recorded with the same slot (the usual fence per frame),
-// and calls record() once per frameIndex (several passes per frame: one Context each).
+// Frames in flight and views: record() uses the resources of slot (frameIndex % framesInFlight, view). The
+// caller guarantees the GPU has finished the command buffer previously recorded with the same slot (the
+// usual fence per frame). Several passes in one frame (two eyes, split screen) each take a view of their
+// own: declare ContextCreateInfo::viewsPerFrame and number them with FrameInfo::view. A (frameIndex, view)
+// recorded twice is refused: the second record() would overwrite resources the first one's commands read.
 // Lifetime: destroy (or move-assign over) a Context only when the GPU no longer uses anything it recorded,
 // e.g. after vkDeviceWaitIdle.
 // Errors: every function reports failure by throwing charcoal::Error with a message naming the value or
@@ -59,11 +61,18 @@ enum class BarrierMode {
 // One image the pass reads or writes, as you created it.
 struct InputImage {
     VkImage image = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE; // 2D, one mip level, one layer; depth images: the depth aspect only
+    VkImageView view = VK_NULL_HANDLE; // 2D, one mip level, one layer (`layer`); depth: the depth aspect only
     VkFormat format = VK_FORMAT_UNDEFINED; // the view's format, checked against the role tables below
     VkImageUsageFlags usage = 0;           // the usage it was created with: inputs need SAMPLED
-    ImageState before = imageStates::colorAttachmentWritten; // library mode: how you leave it to the pass
-    ImageState after = imageStates::fragmentShaderSampled;   // library mode: how the pass leaves it to you
+    // Library mode: how you leave it to the pass. The default suits a colour image a G-buffer pass just
+    // wrote; GBufferInput::depth starts at depthAttachmentWritten instead.
+    ImageState before = imageStates::colorAttachmentWritten;
+    ImageState after = imageStates::fragmentShaderSampled; // library mode: how the pass leaves it to you
+    // The image's size, so record() can check that FrameInfo::inputOffset + extent lies inside it. {0, 0}:
+    // not declared, not checked (the caller then guarantees it).
+    VkExtent2D extent{0, 0};
+    // The array layer `view` shows (a layer of an array G-buffer, one per view): the barriers cover it alone.
+    uint32_t layer = 0;
 };
 
 // How the normal is stored.
@@ -71,7 +80,7 @@ enum class NormalEncoding {
     SignedXyz,        // xyz in [-1, 1]: RGBA16F, RGBA32F, RGBA16_SNORM, RGBA8_SNORM
     UnormXyz,         // xyz * 0.5 + 0.5: RGBA8_UNORM, A2B10G10R10_UNORM, RGBA16_UNORM
     SignedOctahedral, // octahedral xy in [-1, 1]: RG16F, RG32F, RG16_SNORM, RG8_SNORM (or two of four)
-    UnormOctahedral,  // octahedral xy * 0.5 + 0.5: RG8_UNORM, RG16_UNORM
+    UnormOctahedral,  // octahedral xy * 0.5 + 0.5: RG8_UNORM, RG16_UNORM (or two of four: RGBA8, RGB10A2)
 };
 
 // The space the normals are in. The pass lights them with Params::light given in world space; for view
@@ -127,7 +136,16 @@ struct GBufferLayout {
 struct GBufferInput : GBufferLayout {
     InputImage images[kMaxGBufferImages]{};
     uint32_t imageCount = 2;
-    InputImage depth{}; // D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, D16_UNORM
+    // D32_SFLOAT, D24_UNORM_S8_UINT, D32_SFLOAT_S8_UINT, D16_UNORM. Its `before` defaults to the state a
+    // depth pass leaves it in, not InputImage's colour default (no depth image can be in that layout).
+    InputImage depth{VK_NULL_HANDLE,
+                     VK_NULL_HANDLE,
+                     VK_FORMAT_UNDEFINED,
+                     0,
+                     imageStates::depthAttachmentWritten,
+                     imageStates::fragmentShaderSampled,
+                     {0, 0},
+                     0};
     NormalSpace normalSpace = NormalSpace::World;
     float worldToView[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
 };
@@ -139,6 +157,9 @@ struct OutputImage {
     VkImageUsageFlags usage = 0;              // must include COLOR_ATTACHMENT
     ImageState before = imageStates::discard; // every pixel is overwritten, so old contents may go
     ImageState after = imageStates::fragmentShaderSampled;
+    // The image's size, checked against FrameInfo::outputOffset + extent; {0, 0}: not declared.
+    VkExtent2D extent{0, 0};
+    uint32_t layer = 0; // the array layer `view` shows: the barriers cover it alone
 };
 
 struct ContextCreateInfo {
@@ -153,10 +174,17 @@ struct ContextCreateInfo {
     VkExtent2D maxExtent{0, 0};                              // largest render extent record() will be given
     VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB;         // see supportedOutputFormats()
     uint32_t framesInFlight = 2; // 1..8: how many recorded frames may be pending on the GPU at once
+    // 1..8: how many record()s one frame makes (FrameInfo::view 0 .. viewsPerFrame-1), e.g. 2 for two eyes
+    // or a split screen. Each view has its own staging buffer and descriptor set per frame in flight, so
+    // its textures and descriptors are not overwritten by the frame's other views.
+    uint32_t viewsPerFrame = 1;
     BarrierMode barrierMode = BarrierMode::Library;
     // Set when the device was created with VK_KHR_push_descriptor: descriptors are then pushed into the
     // command buffer and the pass allocates no descriptor sets at all.
     bool pushDescriptors = false;
+    // Set when the instance was created with VK_EXT_debug_utils: record() wraps its commands in a debug
+    // label "charcoal", so the pass is named in RenderDoc, Nsight and the validation layers' messages.
+    bool debugLabels = false;
     // The G-buffer layouts record() will be given, each compiled into a pipeline by the constructor (only
     // read during construction). Empty: the default GBufferLayout{}. A frame with a layout not declared
     // here still draws: its pipeline is compiled inside that record(), once (tens of milliseconds on a CPU
@@ -171,9 +199,26 @@ struct FrameInfo {
     VkCommandBuffer commandBuffer = VK_NULL_HANDLE; // recording, outside a render pass
     GBufferInput gbuffer;
     OutputImage output;
-    VkExtent2D extent{0, 0}; // rendered region, from (0,0); at most maxExtent and the images' size
-    uint32_t frameIndex = 0; // any increasing counter; slot = frameIndex % framesInFlight
+    VkExtent2D extent{0, 0}; // the rendered rectangle's size: at most maxExtent
+    // Where the rectangle starts in the G-buffer images and in the output (render size vs display size,
+    // side-by-side views): pixel outputOffset + p of the output is drawn from texel inputOffset + p of the
+    // G-buffer. Non-negative; even offsets keep the 2x2 quads the grain's derivatives come from aligned,
+    // so a rectangle draws bit for bit what it draws at (0, 0).
+    VkOffset2D inputOffset{0, 0};
+    VkOffset2D outputOffset{0, 0};
+    uint32_t frameIndex = 0; // a counter that advances every frame; slot = frameIndex % framesInFlight
+    uint32_t view = 0;       // which of the frame's ContextCreateInfo::viewsPerFrame record()s this is
     Params params;
+    // Optional GPU timing: a VK_QUERY_TYPE_TIMESTAMP pool of yours. record() resets queries
+    // firstTimestampQuery and firstTimestampQuery + 1 and writes a timestamp into each, before and after
+    // all its commands (ALL_COMMANDS stage). Read them once the frame's fence has signalled.
+    VkQueryPool timestampQueryPool = VK_NULL_HANDLE;
+    uint32_t firstTimestampQuery = 0;
+    // HDR: the luminance of bare paper in nits, for an R16G16B16A16_SFLOAT target presented as scRGB
+    // (linear BT.709, 1.0 = 80 nits): the linear colour is scaled by paperWhiteNits / 80, so bare white
+    // paper is paperWhiteNits (203 is the usual reference white). 0, the default: SDR, linear [0, 1] values.
+    // Per frame, so it can follow the display's brightness setting. (0, 10000] otherwise.
+    float paperWhiteNits = 0.0f;
 };
 
 // What a render graph must arrange around record() in BarrierMode::Caller: each G-buffer colour image in
@@ -197,8 +242,9 @@ public:
 
     // Records the pass into frame.commandBuffer. Throws Error (recording nothing) when Params are out of
     // range, the extent is zero or larger than maxExtent, a handle is missing, an image's format does not
-    // fit its role (the output's: not the Context's outputFormat) or its usage lacks what the pass needs;
-    // the message names the image and the problem.
+    // fit its role (the output's: not the Context's outputFormat) or its usage lacks what the pass needs,
+    // the view is not below viewsPerFrame, or this (frameIndex, view) was recorded before; the message
+    // names the image or field and the problem.
     void record(const FrameInfo& frame);
 
     // Generates, on the calling thread, the textures `params` needs (they depend on seed and alpha; ~20 ms
