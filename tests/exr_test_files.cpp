@@ -4,6 +4,7 @@
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
+#include <ImfInputFile.h>
 #include <ImfMultiPartOutputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfOutputPart.h>
@@ -256,6 +257,38 @@ void makeDataWindowEmpty(const std::filesystem::path& path) {
     int32_t maxX = minX - 1;
     std::memcpy(box + 8, &maxX, 4);
     writeFile(path, bytes);
+}
+
+void rewriteExr(const std::filesystem::path& from, const std::filesystem::path& to,
+                const std::function<bool(const std::string& channel)>& keep,
+                const std::function<void(Imf::Header&)>& editHeader) {
+    Imf::InputFile in(from.string().c_str());
+    const Imath::Box2i window = in.header().dataWindow();
+    const size_t width = size_t(window.max.x - window.min.x + 1),
+                 height = size_t(window.max.y - window.min.y + 1);
+    Imf::Header header = in.header();
+    if (editHeader) editHeader(header);
+    Imf::ChannelList kept;
+    std::vector<std::string> names;
+    for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
+        if (!keep || keep(it.name())) {
+            kept.insert(it.name(), Imf::Channel(Imf::FLOAT));
+            names.push_back(it.name());
+        }
+    header.channels() = kept;
+    std::vector<std::vector<float>> planes(names.size(), std::vector<float>(width * height));
+    Imf::FrameBuffer buffer;
+    for (size_t c = 0; c < names.size(); ++c) {
+        char* base =
+            reinterpret_cast<char*>(planes[c].data()) -
+            (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * ptrdiff_t(width)) * ptrdiff_t(sizeof(float));
+        buffer.insert(names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
+    }
+    in.setFrameBuffer(buffer);
+    in.readPixels(window.min.y, window.max.y);
+    Imf::OutputFile out(to.string().c_str(), header);
+    out.setFrameBuffer(buffer);
+    out.writePixels(int(height));
 }
 
 } // namespace charcoal::testing

@@ -76,4 +76,10 @@ TestPart blenderPart(const std::vector<std::string>& layers, bool composite,
 // Overwrites the dataWindow attribute's max.x with min.x - 1: a zero-width window OpenEXR cannot write.
 void makeDataWindowEmpty(const std::filesystem::path& path);
 
+// A copy of the EXR `from` at `to`, every sample widened to float, keeping the channels `keep` accepts, its
+// header edited by `editHeader` (both optional): fixtures without a pass, or with an attribute added.
+void rewriteExr(const std::filesystem::path& from, const std::filesystem::path& to,
+                const std::function<bool(const std::string& channel)>& keep,
+                const std::function<void(Imf::Header&)>& editHeader);
+
 } // namespace charcoal::testing

@@ -23,35 +23,10 @@ constexpr double kAp1To709[3][3] = {{1.7048586763, -0.6217160219, -0.0832993717}
                                     {-0.0239640729, -0.1289755402, 1.1530140837}};
 constexpr double kRec709Luma[3] = {0.2126, 0.7152, 0.0722};
 
-// A copy of the fixture with a string attribute added (every channel widened to float).
+// A copy of the fixture with a string attribute added.
 void copyWithAttribute(const std::filesystem::path& from, const std::filesystem::path& to, const char* name,
                        const std::string& value) {
-    Imf::InputFile in(from.string().c_str());
-    const Imath::Box2i window = in.header().dataWindow();
-    const size_t width = size_t(window.max.x - window.min.x + 1),
-                 height = size_t(window.max.y - window.min.y + 1);
-    Imf::Header header = in.header();
-    header.insert(name, Imf::StringAttribute(value));
-    Imf::ChannelList channels;
-    std::vector<std::string> names;
-    for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it) {
-        channels.insert(it.name(), Imf::Channel(Imf::FLOAT));
-        names.push_back(it.name());
-    }
-    header.channels() = channels;
-    std::vector<std::vector<float>> planes(names.size(), std::vector<float>(width * height));
-    Imf::FrameBuffer buffer;
-    for (size_t c = 0; c < names.size(); ++c) {
-        char* base =
-            reinterpret_cast<char*>(planes[c].data()) -
-            (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * ptrdiff_t(width)) * ptrdiff_t(sizeof(float));
-        buffer.insert(names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
-    }
-    in.setFrameBuffer(buffer);
-    in.readPixels(window.min.y, window.max.y);
-    Imf::OutputFile out(to.string().c_str(), header);
-    out.setFrameBuffer(buffer);
-    out.writePixels(int(height));
+    rewriteExr(from, to, {}, [&](Imf::Header& header) { header.insert(name, Imf::StringAttribute(value)); });
 }
 
 // One channel of the fixture, one float per pixel.

@@ -16,35 +16,11 @@
 namespace charcoal::testing {
 namespace {
 
-// A copy of the fixture without the channels whose names contain `drop` (all samples widened to float).
+// A copy of the fixture without the channels whose names contain `drop`.
 void writeWithout(const std::filesystem::path& from, const std::filesystem::path& to,
                   const std::string& drop) {
-    Imf::InputFile in(from.string().c_str());
-    const Imath::Box2i window = in.header().dataWindow();
-    const size_t width = size_t(window.max.x - window.min.x + 1),
-                 height = size_t(window.max.y - window.min.y + 1);
-    Imf::Header header = in.header();
-    Imf::ChannelList kept;
-    std::vector<std::string> names;
-    for (auto it = in.header().channels().begin(); it != in.header().channels().end(); ++it)
-        if (std::string(it.name()).find(drop) == std::string::npos) {
-            kept.insert(it.name(), Imf::Channel(Imf::FLOAT));
-            names.push_back(it.name());
-        }
-    header.channels() = kept;
-    std::vector<std::vector<float>> planes(names.size(), std::vector<float>(width * height));
-    Imf::FrameBuffer buffer;
-    for (size_t c = 0; c < names.size(); ++c) {
-        char* base =
-            reinterpret_cast<char*>(planes[c].data()) -
-            (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * ptrdiff_t(width)) * ptrdiff_t(sizeof(float));
-        buffer.insert(names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * width));
-    }
-    in.setFrameBuffer(buffer);
-    in.readPixels(window.min.y, window.max.y);
-    Imf::OutputFile out(to.string().c_str(), header);
-    out.setFrameBuffer(buffer);
-    out.writePixels(int(height));
+    rewriteExr(from, to, [&](const std::string& channel) { return channel.find(drop) == std::string::npos; },
+               {});
 }
 
 TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
