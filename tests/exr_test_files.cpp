@@ -1,6 +1,7 @@
 #include "exr_test_files.h"
 
 #include "cli_runner.h"
+#include "offline/io/exr_channels.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -257,6 +258,22 @@ void makeDataWindowEmpty(const std::filesystem::path& path) {
     int32_t maxX = minX - 1;
     std::memcpy(box + 8, &maxX, 4);
     writeFile(path, bytes);
+}
+
+std::vector<float> readRgba(const std::filesystem::path& path) {
+    io::ExrFile file(path, 1);
+    std::vector<float> rgba(size_t(file.width()) * size_t(file.height()) * 4);
+    std::vector<io::ChannelTarget> targets;
+    const char* names[] = {"R", "G", "B", "A"};
+    for (int c = 0; c < 4; ++c)
+        for (const io::ExrChannel& channel : file.channels())
+            if (channel.name == names[c])
+                targets.push_back({&channel, io::SampleType::Float, reinterpret_cast<char*>(rgba.data() + c),
+                                   4 * sizeof(float), 4 * sizeof(float) * size_t(file.width()), 0});
+    if (targets.size() != 4)
+        throw std::runtime_error(path.string() + ": expected the channels R, G, B and A");
+    file.read(targets);
+    return rgba;
 }
 
 void rewriteExr(const std::filesystem::path& from, const std::filesystem::path& to,

@@ -76,6 +76,9 @@ TestPart blenderPart(const std::vector<std::string>& layers, bool composite,
 // Overwrites the dataWindow attribute's max.x with min.x - 1: a zero-width window OpenEXR cannot write.
 void makeDataWindowEmpty(const std::filesystem::path& path);
 
+// The R, G, B and A channels of an EXR file, interleaved as floats; throws when one of them is missing.
+std::vector<float> readRgba(const std::filesystem::path& path);
+
 // A copy of the EXR `from` at `to`, every sample widened to float, keeping the channels `keep` accepts, its
 // header edited by `editHeader` (both optional): fixtures without a pass, or with an attribute added.
 void rewriteExr(const std::filesystem::path& from, const std::filesystem::path& to,

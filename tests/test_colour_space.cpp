@@ -126,21 +126,6 @@ TEST_F(CompositeCli, ColourSpaceFromTheFileOrOcioIsUsedAndWithoutAConfigWarned) 
     EXPECT_EQ(readFile(dir / "flags.png"), readFile(dir / "ocio.png"));
 }
 
-// The output's R G B A, one float each per pixel.
-std::vector<float> readRgba(const std::filesystem::path& path) {
-    io::ExrFile file(path, 1);
-    std::vector<float> rgba(size_t(file.width()) * size_t(file.height()) * 4);
-    std::vector<io::ChannelTarget> targets;
-    const char* names[] = {"R", "G", "B", "A"};
-    for (int c = 0; c < 4; ++c)
-        for (const io::ExrChannel& channel : file.channels())
-            if (channel.name == names[c])
-                targets.push_back({&channel, io::SampleType::Float, reinterpret_cast<char*>(rgba.data() + c),
-                                   4 * sizeof(float), 4 * sizeof(float) * size_t(file.width()), 0});
-    file.read(targets);
-    return rgba;
-}
-
 // An EXR drawing written in ACEScg is the Rec. 709 one through the inverse matrix, and says so.
 TEST_F(CompositeCli, ExrOutputInAnotherColourSpaceIsTheInverseMatrixOfTheRec709One) {
     ::unsetenv("OCIO");

@@ -12,23 +12,6 @@ namespace {
 
 constexpr double kStep8 = 1.0 / 255.0;
 
-// The output's R G B A, one float each per pixel.
-std::vector<float> readRgba(const std::filesystem::path& path) {
-    io::ExrFile file(path, 1);
-    const size_t pixels = size_t(file.width()) * size_t(file.height());
-    std::vector<float> rgba(pixels * 4);
-    std::vector<io::ChannelTarget> targets;
-    const char* names[] = {"R", "G", "B", "A"};
-    for (int c = 0; c < 4; ++c)
-        for (const io::ExrChannel& channel : file.channels())
-            if (channel.name == names[c])
-                targets.push_back({&channel, io::SampleType::Float, reinterpret_cast<char*>(rgba.data() + c),
-                                   4 * sizeof(float), 4 * sizeof(float) * size_t(file.width()), 0});
-    EXPECT_EQ(targets.size(), 4u) << path;
-    file.read(targets);
-    return rgba;
-}
-
 // Unclamped, as the shader's srgbToLinear: the bumped paper is brighter than white where it faces the
 // light, and the EXR keeps it so.
 double linearToSrgb(double v) {
