@@ -27,6 +27,10 @@ std::span<const AblationVariant> ablationVariants() {
         {"  without the tone-curve lookup", coherent, charcoal_without_tone_curve_spirv, true},
         {"  without the baked-paper fetch", coherent, charcoal_without_paper_spirv, true},
         {"  without the sRGB-to-linear output decode", coherent, charcoal_without_output_decode_spirv, true},
+        {"  the abstraction's rows pass alone", coherent, charcoal_frag_spirv, true,
+         AblationVariant::Alone::AbstractionRows},
+        {"  the abstraction's two passes alone", coherent, charcoal_frag_spirv, true,
+         AblationVariant::Alone::AbstractionPasses},
         {"classic: whole pass", classic, charcoal_frag_spirv},
         {"  without the G-buffer fetch and decode", classic, charcoal_without_gbuffer_spirv},
         {"  without the random-noise lookup", classic, charcoal_without_random_noise_spirv},
@@ -93,11 +97,20 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
         core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
     const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);
     before.record(d, cmd);
-    if (abstracts)
-        passes::recordToneAbstraction(d, abstraction_, cmd, 0, frame.gbuffer, frame.extent,
-                                      passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_,
-                                                                  paper_, toneCurve_, VK_NULL_HANDLE),
-                                      pc);
+    const passes::CharcoalDescriptors gbufferOnly = passes::charcoalDescriptors(
+        frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_, VK_NULL_HANDLE);
+    if (ablation.alone == AblationVariant::Alone::AbstractionRows) {
+        core::recordBake(d, abstraction_.rows, cmd, passes::abstractionExtent(frame.extent), gbufferOnly, &pc,
+                         0,
+                         passes::pipelineFor(d, abstraction_.rows.pass, abstraction_.rowsPipelines,
+                                             {frame.gbuffer, GrainModel::Coherent, DebugView::None, false}));
+    } else if (abstracts) {
+        passes::recordToneAbstraction(d, abstraction_, cmd, 0, frame.gbuffer, frame.extent, gbufferOnly, pc);
+    }
+    if (ablation.alone != AblationVariant::Alone::No) {
+        after.record(d, cmd);
+        return;
+    }
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_,
                                     abstracts ? abstraction_.columns.views[0] : VK_NULL_HANDLE);

@@ -23,6 +23,8 @@ struct AblationVariant {
     GrainModel grain;
     std::span<const uint32_t> spirv;
     bool abstraction = false; // the tone abstraction's two passes run first (coherent, at its default)
+    // A part of the pass timed alone (its own cost, not a difference): the abstraction's passes.
+    enum class Alone { No, AbstractionRows, AbstractionPasses } alone = Alone::No;
 };
 
 // For each grain model, the whole pass first, then the pass without each of its stages.

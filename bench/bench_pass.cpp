@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <vector>
 
 using namespace charcoal;
@@ -20,17 +21,20 @@ namespace {
 
 const char* const kUsage =
     "usage: charcoal_bench_pass [--sizes WxH[,WxH...]] [--iterations N] [--ablation-size WxH]\n"
+    "                           [--tables pass,ablation,record]\n"
     "\n"
     "Times the charcoal pass against a trivial fullscreen pass over the same G-buffer (the Stanford bunny)\n"
     "and output, alternating them in one loop so machine load affects both alike, and prints median\n"
     "submit-to-fence times and their ratio; then the pass without each of its stages; then the CPU time of\n"
     "record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160 --iterations 20\n"
-    "--ablation-size 1920x1080.\n";
+    "--ablation-size 1920x1080, all three tables.\n";
 
 struct Options {
     std::vector<VkExtent2D> sizes{{1280, 720}, {1920, 1080}, {3840, 2160}};
     VkExtent2D ablationSize{1920, 1080};
     int iterations = 20;
+    std::string tables = "pass,ablation,record"; // which of the three tables to print
+    bool prints(std::string_view table) const;
 };
 
 VkExtent2D parseSize(const std::string& text) {
@@ -40,6 +44,22 @@ VkExtent2D parseSize(const std::string& text) {
         !extent.height)
         throw Error("expected a size WIDTHxHEIGHT, got '" + text + "'");
     return extent;
+}
+
+std::vector<std::string> splitList(const std::string& list) {
+    std::vector<std::string> items;
+    for (size_t start = 0, comma; start <= list.size(); start = comma + 1) {
+        comma = list.find(',', start);
+        if (comma == std::string::npos) comma = list.size();
+        items.push_back(list.substr(start, comma - start));
+    }
+    return items;
+}
+
+bool Options::prints(std::string_view table) const {
+    for (const std::string& listed : splitList(tables))
+        if (listed == table) return true;
+    return false;
 }
 
 Options parseOptions(int argc, char** argv) {
@@ -55,15 +75,16 @@ Options parseOptions(int argc, char** argv) {
             std::exit(0);
         } else if (arg == "--sizes") {
             options.sizes.clear();
-            std::string list = value();
-            for (size_t start = 0, comma; start <= list.size(); start = comma + 1) {
-                comma = list.find(',', start);
-                if (comma == std::string::npos) comma = list.size();
-                options.sizes.push_back(parseSize(list.substr(start, comma - start)));
-            }
+            for (const std::string& size : splitList(value()))
+                options.sizes.push_back(parseSize(size));
         } else if (arg == "--iterations") {
             options.iterations = std::atoi(value().c_str());
             if (options.iterations < 3) throw Error("--iterations must be at least 3");
+        } else if (arg == "--tables") {
+            options.tables = value();
+            for (const std::string& table : splitList(options.tables))
+                if (table != "pass" && table != "ablation" && table != "record")
+                    throw Error("--tables: unknown table '" + table + "' (expected pass, ablation, record)");
         } else if (arg == "--ablation-size") {
             options.ablationSize = parseSize(value());
         } else {
@@ -131,6 +152,8 @@ void ablationTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
         char cost[32] = "";
         if (variant.name[0] != ' ') // a whole pass: the rows below are without one of its stages
             whole = variantMs;
+        else if (variant.alone != bench::AblationVariant::Alone::No)
+            std::snprintf(cost, sizeof cost, "%.2f ms", variantMs);
         else
             std::snprintf(cost, sizeof cost, "%.2f ms", whole - variantMs);
         std::printf("  %-40s %8.2f %14.2f %14s\n", variant.name, variantMs, variantMs / ms[0], cost);
@@ -153,9 +176,9 @@ int main(int argc, char** argv) {
         std::printf("device: %s (%s %s)\n", device.info.name.c_str(), device.info.driverName.c_str(),
                     device.info.driverInfo.c_str());
         raster::Mesh mesh = raster::loadMesh("/usr/share/glmark2/models/bunny.obj");
-        passCostTable(device, mesh, options);
-        ablationTable(device, mesh, options);
-        recordTable(device, mesh);
+        if (options.prints("pass")) passCostTable(device, mesh, options);
+        if (options.prints("ablation")) ablationTable(device, mesh, options);
+        if (options.prints("record")) recordTable(device, mesh);
         offline::destroyHeadlessDevice(device);
         return 0;
     } catch (const std::exception& e) {
