@@ -21,19 +21,21 @@ namespace {
 
 const char* const kUsage =
     "usage: charcoal_bench_pass [--sizes WxH[,WxH...]] [--iterations N] [--ablation-size WxH]\n"
-    "                           [--tables pass,ablation,record]\n"
+    "                           [--tables pass,ablation,record] [--clock wall|cpu]\n"
     "\n"
     "Times the charcoal pass against a trivial fullscreen pass over the same G-buffer (the Stanford bunny)\n"
     "and output, alternating them in one loop so machine load affects both alike, and prints median\n"
     "submit-to-fence times and their ratio; then the pass without each of its stages; then the CPU time of\n"
     "record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160 --iterations 20\n"
-    "--ablation-size 1920x1080, all three tables.\n";
+    "--ablation-size 1920x1080, all three tables, --clock wall. --clock cpu times the process's CPU time\n"
+    "instead (lavapipe's threads are the process's): steadier on a machine loaded by other work.\n";
 
 struct Options {
     std::vector<VkExtent2D> sizes{{1280, 720}, {1920, 1080}, {3840, 2160}};
     VkExtent2D ablationSize{1920, 1080};
     int iterations = 20;
     std::string tables = "pass,ablation,record"; // which of the three tables to print
+    bench::Clock clock = bench::Clock::Wall;
     bool prints(std::string_view table) const;
 };
 
@@ -85,6 +87,11 @@ Options parseOptions(int argc, char** argv) {
             for (const std::string& table : splitList(options.tables))
                 if (table != "pass" && table != "ablation" && table != "record")
                     throw Error("--tables: unknown table '" + table + "' (expected pass, ablation, record)");
+        } else if (arg == "--clock") {
+            const std::string clock = value();
+            if (clock != "wall" && clock != "cpu")
+                throw Error("--clock takes wall or cpu, got '" + clock + "'");
+            options.clock = clock == "cpu" ? bench::Clock::ProcessCpu : bench::Clock::Wall;
         } else if (arg == "--ablation-size") {
             options.ablationSize = parseSize(value());
         } else {
@@ -105,8 +112,8 @@ std::function<void(VkCommandBuffer)> contextPass(Context& context, FrameInfo& fr
 
 void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
     std::printf(
-        "\nThe pass against the trivial pass (median submit-to-fence of %d alternating iterations):\n",
-        options.iterations);
+        "\nThe pass against the trivial pass (median submit-to-fence %s of %d alternating iterations):\n",
+        options.clock == bench::Clock::Wall ? "wall time" : "process CPU time", options.iterations);
     std::printf("  %-11s %12s %14s %7s %14s %7s\n", "size", "trivial ms", "coherent ms", "ratio",
                 "classic ms", "ratio");
     for (VkExtent2D extent : options.sizes) {
@@ -124,7 +131,7 @@ void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
             device,
             {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); },
              contextPass(context, coherent, frameIndex), contextPass(context, classic, frameIndex)},
-            options.iterations);
+            options.iterations, options.clock);
         std::printf("  %5ux%-5u %12.2f %14.2f %7.2f %14.2f %7.2f\n", extent.width, extent.height, ms[0],
                     ms[1], ms[1] / ms[0], ms[2], ms[2] / ms[0]);
         device.device.vk.vkDeviceWaitIdle(device.device.device);
@@ -140,7 +147,7 @@ void ablationTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
         [&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); }};
     for (size_t v = 0; v < bench::ablationVariants().size(); ++v)
         passes.push_back([&, v](VkCommandBuffer cmd) { ablated.record(cmd, frame, v); });
-    std::vector<double> ms = bench::interleavedMedians(device, passes, options.iterations);
+    std::vector<double> ms = bench::interleavedMedians(device, passes, options.iterations, options.clock);
     std::printf("\nWhat each stage costs, at %ux%u (the pass with one stage replaced by a constant):\n",
                 extent.width, extent.height);
     std::printf("  %-40s %8s %14s %14s\n", "variant", "ms", "x trivial", "stage costs");

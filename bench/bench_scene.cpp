@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 namespace charcoal::bench {
 namespace {
@@ -92,7 +93,23 @@ void BenchScene::recordTrivial(VkCommandBuffer cmd) const {
     after.record(d, cmd);
 }
 
-double submitMs(offline::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record) {
+namespace {
+
+double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+} // namespace
+
+double submitMs(offline::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record,
+                Clock clock) {
+    if (clock == Clock::ProcessCpu) {
+        const double start = processCpuMs();
+        offline::submitAndWait(device, record);
+        return processCpuMs() - start;
+    }
     auto start = std::chrono::steady_clock::now();
     offline::submitAndWait(device, record);
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -105,13 +122,13 @@ double median(std::vector<double> values) {
 
 std::vector<double> interleavedMedians(offline::HeadlessDevice& device,
                                        const std::vector<std::function<void(VkCommandBuffer)>>& passes,
-                                       int iterations) {
+                                       int iterations, Clock clock) {
     std::vector<std::vector<double>> times(passes.size());
     for (const auto& pass : passes)
         submitMs(device, pass); // first use: pipelines' draw-time variants, uploads, the paper bake
     for (int i = 0; i < iterations; ++i)
         for (size_t p = 0; p < passes.size(); ++p)
-            times[p].push_back(submitMs(device, passes[p]));
+            times[p].push_back(submitMs(device, passes[p], clock));
     std::vector<double> medians;
     for (std::vector<double>& t : times)
         medians.push_back(median(std::move(t)));

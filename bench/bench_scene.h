@@ -40,13 +40,18 @@ private:
 };
 
 // Wall-clock milliseconds of one submission of `record`, from submit to fence.
-double submitMs(offline::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record);
+// What a time is: the wall clock, or the CPU time of the whole process (lavapipe's rasterizer threads are
+// ours), which other processes' load on the machine leaves alone as long as nothing is swapped out.
+enum class Clock { Wall, ProcessCpu };
+
+double submitMs(offline::HeadlessDevice& device, const std::function<void(VkCommandBuffer)>& record,
+                Clock clock = Clock::Wall);
 double median(std::vector<double> values);
 
 // Median submit-to-fence times of several passes measured in one loop, one submission of each per
 // iteration, so drift in machine load affects all of them alike. Each pass runs once untimed first.
 std::vector<double> interleavedMedians(offline::HeadlessDevice& device,
                                        const std::vector<std::function<void(VkCommandBuffer)>>& passes,
-                                       int iterations);
+                                       int iterations, Clock clock = Clock::Wall);
 
 } // namespace charcoal::bench
