@@ -22,7 +22,8 @@ PipelineKey rowsKey(const GBufferLayout& layout) {
 } // namespace
 
 VkExtent2D abstractionExtent(VkExtent2D extent) {
-    return {(extent.width + 1) / 2, (extent.height + 1) / 2};
+    constexpr uint32_t s = shader::kAbstractionDownsample;
+    return {(extent.width + s - 1) / s, (extent.height + s - 1) / s};
 }
 
 bool abstractsTone(const Params& params) {

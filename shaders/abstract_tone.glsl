@@ -1,14 +1,15 @@
-// The tone abstraction's result at a pixel of the output (passes/tone_abstraction.h): the half-resolution
+// The tone abstraction's result at a pixel of the output (passes/tone_abstraction.h): the reduced-resolution
 // abstracted intensity upsampled bilinearly, each of the four texels weighted also by whether it covers
 // any surface and by how close its own intensity is to this pixel's (the edge-stop of the blur,
 // edge_stop.glsl): a joint bilateral upsampling (Kopf, Cohen, Lischinski, Uyttendaele, SIGGRAPH 2007), so
-// a silhouette or a step of tone is as sharp as the G-buffer, not as the half-resolution blur. Where no
+// a silhouette or a step of tone is as sharp as the G-buffer, not as the reduced-resolution blur. Where no
 // texel qualifies (a sliver of surface between background texels) the pixel keeps its own intensity.
-// Needs: abstractTone (binding), pc (CharcoalPushConstants), edge_stop.glsl.
+// Needs: abstractTone (binding), pc (CharcoalPushConstants), edge_stop.glsl, shared/abstraction_params.h.
 float abstractedIntensity(ivec2 pixel, float own) {
-    ivec2 last = ivec2((int(pc.frame.y) + 1) / 2, (int(pc.frame.z) + 1) / 2) - 1;
-    // Texel t's centre is output pixel 2t's: the position of this pixel in texels.
-    vec2 at = vec2(pixel) * 0.5;
+    const int scale = int(kAbstractionDownsample);
+    ivec2 last = (ivec2(pc.frame.yz) + scale - 1) / scale - 1;
+    // Texel t's centre is output pixel (scale t)'s: the position of this pixel in texels.
+    vec2 at = vec2(pixel) * (1.0 / float(scale));
     ivec2 base = ivec2(floor(at));
     vec2 f = at - vec2(base);
     float sum = 0.0, weights = 0.0;

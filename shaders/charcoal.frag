@@ -3,6 +3,7 @@
 // written out in include/charcoal/params.h; the parameter block, bindings and specialization constants are
 // shaders/shared/charcoal_params.h.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/abstraction_params.h"
 #include "shared/charcoal_params.h"
 
 layout(set = 0, binding = kBindingRandomNoise) uniform sampler2D randomNoise;

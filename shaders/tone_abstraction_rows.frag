@@ -12,6 +12,7 @@
 // paper (the closure) and only the mid-tones' ripples go. Writes (filtered oversaturated intensity, this
 // pixel's own saturated intensity), or (0, -1) where nothing is covered: the column pass needs both.
 #extension GL_GOOGLE_include_directive : require
+#include "shared/abstraction_params.h"
 #include "shared/charcoal_params.h"
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
@@ -22,9 +23,9 @@ layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 layout(location = 0) out vec2 outRows;
 
 void main() {
-    // One texel per 2x2 pixels of the output (passes/tone_abstraction.h): this texel filters the row of its
-    // block's first pixel, at the full resolution's tap positions.
-    ivec2 pixel = ivec2(gl_FragCoord.xy) * 2;
+    // One texel per block of kAbstractionDownsample^2 pixels of the output (passes/tone_abstraction.h):
+    // this texel filters the row of its block's first pixel, at the full resolution's tap positions.
+    ivec2 pixel = ivec2(gl_FragCoord.xy) * int(kAbstractionDownsample);
     if (decodeCoverage(pixel) <= 0.0) {
         outRows = vec2(0.0, -1.0);
         return;

@@ -8,6 +8,10 @@
 
 CHARCOAL_SHARED_BEGIN
 
+// Output pixels per texel of the abstraction's images, along each axis: the blur is wide (sigma 8 px at
+// 1080 lines) and its edges come back at full resolution in the upsampling (abstract_tone.glsl).
+CHARCOAL_SHARED_CONST kAbstractionDownsample = 2;
+
 CHARCOAL_SHARED_CONST kAbstractionBindingRows = 0; // the first pass's output (texelFetch)
 CHARCOAL_SHARED_CONST kAbstractionBindingCount = 1;
 
