@@ -2,9 +2,10 @@
 // form, not every ripple of the mesh. Two fullscreen passes before the charcoal pass, recorded into the
 // same command buffer every frame it is on: the surface's intensity (decoded from the G-buffer exactly as
 // the charcoal pass decodes it, shaders/gbuffer_decode.glsl) blurred edge-aware along the rows
-// (shaders/tone_abstraction_rows.frag), then the columns (shaders/tone_abstraction_columns.frag), at half
-// the output's resolution in each direction: the blur is wide (sigma 8 px at 1080 lines), so a quarter of
-// the texels carry it, and the charcoal pass upsamples it guided by each pixel's own intensity
+// (shaders/tone_abstraction_rows.frag), then the columns (shaders/tone_abstraction_columns.frag), at a
+// third of the output's resolution in each direction (kAbstractionDownsample): the blur is wide (sigma
+// 8 px at 1080 lines), so a ninth of the texels carry it, and the charcoal pass upsamples it guided by
+// each pixel's own intensity
 // (shaders/abstract_tone.glsl), which keeps silhouettes and steps of tone at full resolution.
 #pragma once
 
@@ -25,7 +26,7 @@ struct ToneAbstraction {
     core::BakedImage columns;       // (abstracted intensity, own saturated intensity): the upsampling's guide
 };
 
-// The abstraction's images' size for an output of `extent`: half of it, rounded up.
+// The abstraction's images' size for an output of `extent`: divided by kAbstractionDownsample, rounded up.
 VkExtent2D abstractionExtent(VkExtent2D extent);
 
 // Whether a frame with these Params abstracts its tone: the coherent grain's, with abstraction > 0.

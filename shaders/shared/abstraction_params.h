@@ -9,8 +9,10 @@
 CHARCOAL_SHARED_BEGIN
 
 // Output pixels per texel of the abstraction's images, along each axis: the blur is wide (sigma 8 px at
-// 1080 lines) and its edges come back at full resolution in the upsampling (abstract_tone.glsl).
-CHARCOAL_SHARED_CONST kAbstractionDownsample = 2;
+// 1080 lines) and its edges come back at full resolution in the upsampling (abstract_tone.glsl). Measured
+// (tests/test_abstraction.cpp, docs/drawing.md): 3 keeps a step of tone and removes the ripples as well as
+// 2 did, for a ninth of the texels; 4 softens a step 2 px out to 77 % of its contrast.
+CHARCOAL_SHARED_CONST kAbstractionDownsample = 3;
 
 CHARCOAL_SHARED_CONST kAbstractionBindingRows = 0; // the first pass's output (texelFetch)
 CHARCOAL_SHARED_CONST kAbstractionBindingCount = 1;
