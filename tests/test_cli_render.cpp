@@ -1,9 +1,14 @@
 // `charcoal render` and `charcoal textures` as a user runs them: good runs produce the file, bad input gets
 // one clear message, a non-zero exit code, and leaves no file behind (nor changes an existing one).
+#include "charcoal/params.h"
 #include "cli_runner.h"
+#include "offline/io/exr_image.h"
 #include "offline/io/png.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
 
 namespace charcoal::testing {
 namespace {
@@ -66,6 +71,14 @@ TEST(CliRender, BadInputIsRefusedAndWritesNothing) {
          {"render", kBunny, "-o", "{dir}/out.png", "--device", "9", "--size", "8x8"},
          1,
          "--device 9 does not exist"},
+        {"unknown paper",
+         {"render", kBunny, "-o", "{dir}/out.png", "--paper", "blank"},
+         64,
+         "expected drawn or none"},
+        {"ink layer of a debug view",
+         {"render", kBunny, "-o", "{dir}/out.png", "--paper", "none", "--debug-view", "grain"},
+         64,
+         "--debug-view shows a stage of it instead"},
         {"textures alpha", {"textures", "--alpha", "9", "-o", "{dir}/t"}, 64, "alpha = 9"},
     };
     for (const BadInput& c : cases) {
@@ -77,6 +90,49 @@ TEST(CliRender, BadInputIsRefusedAndWritesNothing) {
         EXPECT_NE(result.err.find(c.message), std::string::npos) << "stderr: " << result.err;
         EXPECT_EQ(dir.files(), std::vector<std::string>{"corrupt.obj"}) << "an output file appeared";
     }
+}
+
+// `render --paper none` as `composite --paper none` (tests/test_ink_layer.cpp): the PNG's straight ink over
+// the bare paper (the paper debug view's shade in the paper colour, display-referred) is the drawing
+// within the two 8-bit roundings, of the ink's alpha and of the drawing (1/255 together), and the shade's
+// in the half-float EXR (2^-11 near 1, an eighth of a step).
+TEST(CliRender, PaperNoneIsTheInkThatOverTheBarePaperIsTheDrawing) {
+    TempDir dir;
+    auto render = [&](const char* name, std::vector<std::string> extra) {
+        std::vector<std::string> args{"render", kBunny, "-o", (dir / name).string(), "--size", "96x64", "-q"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+    };
+    render("drawing.png", {});
+    render("ink.png", {"--paper", "none"});
+    render("shade.exr", {"--debug-view", "paper"});
+    const io::ImageRgba8 drawing = io::readPng(dir / "drawing.png"), ink = io::readPng(dir / "ink.png");
+    const std::vector<float> shade = io::readExrRgba(dir / "shade.exr").pixels;
+    ASSERT_EQ(drawing.pixels.size(), ink.pixels.size());
+    ASSERT_EQ(shade.size(), ink.pixels.size());
+    const charcoal::Params defaults;
+    const float paperColor[] = {defaults.paperColor.x, defaults.paperColor.y, defaults.paperColor.z};
+    double worst = 0;
+    size_t partly = 0, bare = 0;
+    for (size_t i = 0; i < ink.pixels.size() / 4; ++i) {
+        const double alpha = ink.pixels[i * 4 + 3] / 255.0;
+        partly += alpha > 0.0 && alpha < 1.0;
+        bare += alpha == 0.0;
+        const double linear = shade[i * 4];
+        const double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+        for (int c = 0; c < 3; ++c) {
+            const double over = ink.pixels[i * 4 + c] / 255.0 * alpha + paperColor[c] * s * (1.0 - alpha);
+            // The PNG clips the paper where its relief faces the light (a shade above 1).
+            worst = std::max(worst, std::abs(std::min(over, 1.0) - drawing.pixels[i * 4 + c] / 255.0));
+        }
+    }
+    std::printf(
+        "ink over the bare paper against the drawing: worst %.2f/255; %zu pixels partly inked, %zu bare\n",
+        worst * 255.0, partly, bare);
+    EXPECT_LE(worst, 1.125 / 255.0);
+    EXPECT_GT(partly, ink.pixels.size() / 4 / 10) << "the figure is partly inked, not opaque";
+    EXPECT_GT(bare, ink.pixels.size() / 4 / 10) << "the background is no ink at all";
 }
 
 TEST(CliRender, FailedRunLeavesAnExistingOutputUntouched) {

@@ -5,6 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_library(charcoal_cli_common STATIC
     charcoal/camera_options.cpp
     charcoal/cli_common.cpp
+    charcoal/paper_option.cpp
     charcoal/param_options.cpp
     charcoal/parse_errors.cpp
     charcoal/presets.cpp

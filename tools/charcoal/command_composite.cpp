@@ -6,6 +6,7 @@
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
 #include "offline/io/atomic_file.h"
+#include "tools/charcoal/paper_option.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/sequence_options.h"
 
@@ -101,15 +102,7 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     ResolvedParams params = resolveParams(o.params);
     if (params.lightGiven) s.interpretation.light = params.params.light;
     s.params = params.params;
-    if (o.paper != "drawn" && o.paper != "none")
-        throw UsageError("--paper '" + o.paper + "': expected drawn or none");
-    if (o.paper == "none") {
-        if (s.params.debugView != DebugView::None)
-            throw UsageError(
-                "--paper none writes the drawing's ink; --debug-view shows a stage of it instead");
-        // Each file type's over: EXR compositors blend linear values, PNG editors display-referred ones.
-        s.params.layer = frames::isExr(s.format) ? OutputLayer::InkLinear : OutputLayer::Ink;
-    }
+    applyPaperOption(o.paper, frames::isExr(s.format), s.params);
     s.passthrough = o.passthrough;
     if (!o.outputColorspace.empty() && !frames::isExr(s.format))
         throw UsageError("--output-colorspace converts an EXR output; '" + o.output +
@@ -393,12 +386,7 @@ Command addCompositeCommand(CLI::App& root) {
                   "EXR output: copy every input channel next to the drawing's R G B A (clashing names get "
                   "'source.')")
         ->group(outputGroup);
-    app->add_option(
-           "--paper", options->paper,
-           "drawn, or none: the ink alone with alpha (EXR premultiplied, PNG straight), to lay over a "
-           "plate; over the bare paper it is the drawing [default drawn]")
-        ->option_text("drawn|none")
-        ->group(outputGroup);
+    addPaperOption(*app, options->paper, outputGroup);
     app->add_flag(
         "--timings", options->timings,
         "print the time spent decoding, on the GPU and encoding, summed over frames, and the wall time");

@@ -1,6 +1,7 @@
 // charcoal render MODEL -o OUT: a mesh drawn in charcoal, to PNG or EXR.
 #include "tools/charcoal/camera_options.h"
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/paper_option.h"
 #include "tools/charcoal/param_options.h"
 
 #include "charcoal/error.h"
@@ -23,6 +24,7 @@ struct RenderOptions {
     std::string output;
     CameraOptions camera; // --size, --up and the orbit, as `charcoal gbuffer` and the viewer have them
     ParamOptions params;
+    std::string paper = "drawn"; // --paper: the drawing, or its ink alone (tools/charcoal/paper_option.h)
     DeviceOptions device;
     bool timings = false;
     bool quiet = false;
@@ -53,7 +55,8 @@ int runRender(const RenderOptions& options) {
     OutputType type = outputType(output);
     io::checkNotAnInput(output, {options.model});
     VkExtent2D extent = parseSize("size", options.camera.size);
-    const Params params = resolveParams(options.params).params;
+    Params params = resolveParams(options.params).params;
+    applyPaperOption(options.paper, type == OutputType::Exr, params);
 
     raster::Mesh mesh = raster::loadMesh(options.model, upAxis(options.camera));
     std::filesystem::path created = prepareOutputDirectory(output);
@@ -115,6 +118,7 @@ Command addRenderCommand(CLI::App& root) {
         ->required()
         ->option_text("FILE");
     addCameraOptions(*app, options->camera);
+    addPaperOption(*app, options->paper, "Output");
     addParamOptions(*app, options->params);
     addDeviceOptions(*app, options->device);
     app->add_flag("--timings", options->timings,
@@ -125,6 +129,7 @@ Command addRenderCommand(CLI::App& root) {
                 "  charcoal render horse.3ds -o horse.exr --size 1920x1080 --yaw 120 --ratio 0.4\n"
                 "  charcoal render bunny.obj -o dark.png --alpha 4.5 --light -1,1,0.5 --validate\n"
                 "  charcoal render bunny.obj -o sepia.png --preset sepia-conte --ratio 0.3\n"
+                "  charcoal render bunny.obj -o ink.exr --paper none      # the ink alone, to composite\n"
                 "\n" +
                 exitStatusHelp());
     return {app, [options] { return runRender(*options); }};
