@@ -62,6 +62,7 @@ add_library(charcoal STATIC
     passes/charcoal_descriptors.cpp
     passes/charcoal_pass.cpp
     passes/input_formats.cpp
+    passes/output_encoding.cpp
     passes/paper_bake.cpp
     passes/params.cpp
     passes/pipeline_variants.cpp

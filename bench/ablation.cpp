@@ -14,6 +14,7 @@
 #include "shaders/charcoal_without_paper.h"
 #include "shaders/charcoal_without_random_noise.h"
 #include "shaders/charcoal_without_tone_curve.h"
+#include "shaders/shared/output_encoding.h"
 
 namespace charcoal::bench {
 
@@ -46,7 +47,7 @@ AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) 
         passes::PipelineVariants pipelines;
         pipelines.fragmentSpirv = variant.spirv;
         pipelines.outputFormat = kOutputFormat;
-        pipelines.linearOutput = true;
+        pipelines.outputEncoding = shader::kOutputLinear; // the sRGB target decodes
         pipelines_.push_back(pipelines);
     }
     textures_ = textures::createTextureSet(d, 1);

@@ -8,6 +8,7 @@
 #include "core/vk_check.h"
 #include "passes/charcoal_descriptors.h"
 #include "passes/input_formats.h"
+#include "passes/output_encoding.h"
 #include "passes/paper_bake.h"
 #include "passes/pipeline_variants.h"
 #include "passes/push_constants.h"
@@ -48,6 +49,7 @@ struct Context::Impl {
     core::Device device;
     VkExtent2D maxExtent{};
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
+    VkColorSpaceKHR outputColorSpace = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     uint32_t framesInFlight = 0;
     uint32_t viewsPerFrame = 1;
     // What each resource slot last recorded, as frameIndex + 1 (0: nothing yet). The Context cannot see
@@ -92,6 +94,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         throw Error(std::string("ContextCreateInfo::outputFormat ") + passes::formatName(info.outputFormat) +
                     " is not an output format of the pass (RGBA8/BGRA8 UNORM or SRGB, A2B10G10R10_UNORM, "
                     "RGBA16F)");
+    const uint32_t encoding = passes::outputEncoding(info.outputFormat, info.outputColorSpace);
     device = core::makeDevice(info.instance, info.physicalDevice, info.device, info.queueFamilyIndex,
                               info.getInstanceProcAddr, info.getDeviceProcAddr, info.allocator,
                               info.pipelineCache);
@@ -117,6 +120,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         throw Error("ContextCreateInfo::params: " + problem);
     maxExtent = info.maxExtent;
     outputFormat = info.outputFormat;
+    outputColorSpace = info.outputColorSpace;
     framesInFlight = info.framesInFlight;
     viewsPerFrame = info.viewsPerFrame;
     barrierMode = info.barrierMode;
@@ -129,7 +133,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         pass = core::createFullscreenPass(
             device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors});
         pipelines.outputFormat = outputFormat;
-        pipelines.linearOutput = passes::outputIsLinear(outputFormat);
+        pipelines.outputEncoding = encoding;
         const GBufferLayout defaultLayout;
         abstraction = passes::createToneAbstraction(device, maxExtent, slots, info.pushDescriptors);
         const bool abstracts = passes::abstractsTone(info.params);
@@ -192,16 +196,7 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
                     "frameIndex (a counter that advances every frame)");
     passes::checkGBuffer(frame.gbuffer);
     passes::checkRectangles(frame);
-    if (frame.paperWhiteNits != 0.0f) {
-        if (!(frame.paperWhiteNits > 0.0f && frame.paperWhiteNits <= 10000.0f))
-            throw Error("FrameInfo::paperWhiteNits is " + std::to_string(frame.paperWhiteNits) +
-                        ": expected 0 (SDR) or a luminance in (0, 10000] nits");
-        if (outputFormat != VK_FORMAT_R16G16B16A16_SFLOAT)
-            throw Error(std::string("FrameInfo::paperWhiteNits is set but the Context's outputFormat is ") +
-                        passes::formatName(outputFormat) +
-                        ": a paper white in nits needs an R16G16B16A16_SFLOAT (scRGB) target; leave it 0 for "
-                        "SDR (HDR10/PQ output is not implemented)");
-    }
+    passes::checkPaperWhite(frame, outputFormat, outputColorSpace);
     passes::checkOutput(frame.output, outputFormat);
     if (std::string problem = validateParams(frame.params); !problem.empty())
         throw Error("FrameInfo::params: " + problem);

@@ -216,11 +216,6 @@ std::span<const VkFormat> outputFormats() {
     return kOutputFormats;
 }
 
-bool outputIsLinear(VkFormat format) {
-    FormatKind kind = describeFormat(format).kind;
-    return kind == FormatKind::Srgb || kind == FormatKind::Float;
-}
-
 void checkGBuffer(const GBufferInput& g) {
     if (g.imageCount < 1 || g.imageCount > kMaxGBufferImages)
         throw Error("gbuffer.imageCount is " + std::to_string(g.imageCount) + ": expected 1 to " +

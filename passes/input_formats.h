@@ -19,9 +19,8 @@ struct FormatInfo {
 FormatInfo describeFormat(VkFormat format);
 const char* formatName(VkFormat format);
 
-// Output formats and whether the pass writes linear values into them (SRGB and float targets).
+// Output formats (what the pass writes into each: passes/output_encoding.h).
 std::span<const VkFormat> outputFormats();
-bool outputIsLinear(VkFormat format);
 
 // Throws charcoal::Error naming the image ("gbuffer.images[1]", "output") and what is wrong with it.
 void checkGBuffer(const GBufferInput& gbuffer);

@@ -39,7 +39,7 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     values[shader::kSpecUvRef] = channelRef(layout.uv);
     values[shader::kSpecCoverageSource] = uint32_t(layout.coverageSource);
     values[shader::kSpecCoverageRef] = channelRef(layout.coverage);
-    values[shader::kSpecLinearOutput] = variants.linearOutput ? 1u : 0u;
+    values[shader::kSpecOutputEncoding] = variants.outputEncoding;
     values[shader::kSpecGrainModel] = uint32_t(key.grain);
     values[shader::kSpecAnchor] = uint32_t(layout.anchor);
     values[shader::kSpecPositionRef] = channelRef(layout.position);

@@ -30,7 +30,8 @@ struct PipelineVariants {
     // Empty: shaders/charcoal.frag. The benchmark's ablations and the tone abstraction's first pass, which
     // reads the G-buffer as the charcoal pass does, name their own.
     std::span<const uint32_t> fragmentSpirv;
-    bool linearOutput = false; // the output format stores linear values (SRGB, float)
+    // kOutput* of shaders/shared/output_encoding.h: display-referred, linear (SRGB, float, scRGB) or PQ (HDR10).
+    uint32_t outputEncoding = 0;
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
     std::vector<PipelineVariant> variants;
 };

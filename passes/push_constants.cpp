@@ -2,6 +2,8 @@
 
 #include "textures/grain_noise.h"
 
+#include "shaders/shared/output_encoding.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
@@ -69,9 +71,11 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels,
                          kMaxOctave, 1.0f / float(textures::kGrainNoiseSize));
     pc.inkColor = glm::vec4(toVec3(p.inkColor), p.medium == Medium::Light ? 1.0f : 0.0f);
-    // a: the factor on the linear output (scRGB: 1.0 is 80 nits); exactly 1 for SDR, so SDR is unchanged.
+    // a: the paper white in scRGB units (1.0 is 80 nits), the factor on a linear output and, times 80, HDR10's
+    // nits; exactly 1 for SDR, so SDR is unchanged.
     pc.paperColor =
-        glm::vec4(toVec3(p.paperColor), frame.paperWhiteNits > 0.0f ? frame.paperWhiteNits / 80.0f : 1.0f);
+        glm::vec4(toVec3(p.paperColor),
+                  frame.paperWhiteNits > 0.0f ? frame.paperWhiteNits / shader::kScRgbUnitNits : 1.0f);
     // The offsets as x | y << 16 (record() keeps them below 65536): the shaders read the G-buffer at
     // inputOffset + p and write the output at outputOffset + p.
     auto packed = [](VkOffset2D o) { return uint32_t(o.x) | uint32_t(o.y) << 16; };

@@ -1,9 +1,10 @@
 #version 460
 // The charcoal pass of Majumder & Gopi (NPAR 2002), one fullscreen pass over a G-buffer. The formulas are
 // written out in include/charcoal/params.h; the parameter block, bindings and specialization constants are
-// shaders/shared/charcoal_params.h.
+// shaders/shared/charcoal_params.h, the output's colour maths (scRGB, HDR10) shaders/shared/output_encoding.h.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/charcoal_params.h"
+#include "shared/output_encoding.h"
 
 layout(set = 0, binding = kBindingRandomNoise) uniform sampler2D randomNoise;
 layout(set = 0, binding = kBindingContrastNoise) uniform sampler2D contrastNoise;
@@ -14,7 +15,7 @@ layout(set = 0, binding = kBindingPaperHeight) uniform sampler2D paperHeight;
 layout(set = 0, binding = kBindingAbstractTone) uniform sampler2D abstractTone;
 
 // The output encoding, grain model, debug view and tone abstraction: decided when the pipeline is specialized, as the layout is.
-layout(constant_id = kSpecLinearOutput) const uint kLinearOutput = 0u;
+layout(constant_id = kSpecOutputEncoding) const uint kOutputEncoding = kOutputDisplayReferred;
 layout(constant_id = kSpecGrainModel) const uint kGrainModel = kGrainCoherent;
 layout(constant_id = kSpecDebugView) const uint kDebugView = kDebugNone;
 layout(constant_id = kSpecAbstraction) const uint kAbstraction = 0u;
@@ -106,9 +107,11 @@ void main() {
     vec3 color = kDebugView == kDebugNone ? mix(pc.inkColor.rgb, pc.paperColor.rgb * paper, tone)
                                           : debugColor(coverage, intensity, enhanced, grain, smudged, paper, pixel,
                                                        surfaceUv);
-    // The tone is display-referred; a linear target gets its decode so it displays the same.
+    // The tone is display-referred; a linear target gets its decode so it displays the same (scaled to the
+    // paper white in scRGB), an HDR10 one that decode in BT.2020 nits, PQ-encoded (shared/output_encoding.h).
 #ifndef CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE
-    if (kLinearOutput != 0u) color = srgbToLinear(color) * pc.paperColor.a; // HDR: paper white in scRGB
+    if (kOutputEncoding == kOutputLinear) color = srgbToLinear(color) * pc.paperColor.a;
+    if (kOutputEncoding == kOutputPq) color = hdr10FromLinearRec709(srgbToLinear(color), pc.paperColor.a * kScRgbUnitNits);
 #endif
     outColor = vec4(color, 1.0);
 }

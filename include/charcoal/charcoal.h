@@ -173,6 +173,19 @@ struct ContextCreateInfo {
     const VkAllocationCallbacks* allocator = nullptr;        // optional, used for every object created
     VkExtent2D maxExtent{0, 0};                              // largest render extent record() will be given
     VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB;         // see supportedOutputFormats()
+    // The colour space the output is presented in: what you gave VkSwapchainCreateInfoKHR::imageColorSpace
+    // next to imageFormat (or would, for an offscreen target). Vulkan's own enum rather than one of ours:
+    // an engine has already picked the pair from vkGetPhysicalDeviceSurfaceFormatsKHR, so it passes them
+    // through unchanged. It is here and not in FrameInfo because the pipeline is specialized on it (the
+    // encoding is a specialization constant, no per-pixel branch), as on outputFormat; a swapchain
+    // recreated in another colour space needs a new Context, as one in another format does.
+    //   VK_COLOR_SPACE_SRGB_NONLINEAR_KHR: SDR, any output format (an R16G16B16A16_SFLOAT target still
+    //     takes FrameInfo::paperWhiteNits as scRGB, as before this field existed);
+    //   VK_COLOR_SPACE_EXTENDED_SRGB_LINEAR_EXT: scRGB, R16G16B16A16_SFLOAT only;
+    //   VK_COLOR_SPACE_HDR10_ST2084_EXT: HDR10, A2B10G10R10_UNORM_PACK32 only: BT.2020 primaries, PQ
+    //     (SMPTE ST 2084) code values of absolute luminance, with bare paper at FrameInfo::paperWhiteNits.
+    // Any other value, or a format that cannot carry the colour space, is refused by name.
+    VkColorSpaceKHR outputColorSpace = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     uint32_t framesInFlight = 2; // 1..8: how many recorded frames may be pending on the GPU at once
     // 1..8: how many record()s one frame makes (FrameInfo::view 0 .. viewsPerFrame-1), e.g. 2 for two eyes
     // or a split screen. Each view has its own staging buffer and descriptor set per frame in flight, so
@@ -214,10 +227,13 @@ struct FrameInfo {
     // all its commands (ALL_COMMANDS stage). Read them once the frame's fence has signalled.
     VkQueryPool timestampQueryPool = VK_NULL_HANDLE;
     uint32_t firstTimestampQuery = 0;
-    // HDR: the luminance of bare paper in nits, for an R16G16B16A16_SFLOAT target presented as scRGB
-    // (linear BT.709, 1.0 = 80 nits): the linear colour is scaled by paperWhiteNits / 80, so bare white
-    // paper is paperWhiteNits (203 is the usual reference white). 0, the default: SDR, linear [0, 1] values.
-    // Per frame, so it can follow the display's brightness setting. (0, 10000] otherwise.
+    // HDR: the luminance of bare paper in nits (203 is the usual reference white, ITU-R BT.2408). Per frame,
+    // so it can follow the display's brightness setting; (0, 10000] when set.
+    //   scRGB (an R16G16B16A16_SFLOAT target; linear BT.709, 1.0 = 80 nits): the linear colour is scaled by
+    //     paperWhiteNits / 80, so bare white paper is paperWhiteNits. 0, the default: linear [0, 1] values.
+    //   HDR10 (outputColorSpace VK_COLOR_SPACE_HDR10_ST2084_EXT): required, PQ encodes absolute luminance;
+    //     bare white paper is the PQ code of paperWhiteNits.
+    // Any other target refuses it by name.
     float paperWhiteNits = 0.0f;
 };
 
@@ -232,7 +248,8 @@ struct PassRequirements {
 class Context {
 public:
     // Creates the pipeline, samplers, descriptor pool, textures and staging buffers. Throws Error when the
-    // device is not Vulkan 1.3, the output format cannot be a colour attachment, or a value is out of range.
+    // device is not Vulkan 1.3, the output format cannot be a colour attachment or carry the output colour
+    // space, or a value is out of range.
     explicit Context(const ContextCreateInfo& info);
     ~Context();
     Context(Context&&) noexcept;
@@ -259,7 +276,8 @@ public:
     static PassRequirements requirements();
 
     // The output formats a Context can be created with (if the device supports them as colour
-    // attachments): R8G8B8A8 and B8G8R8A8 in UNORM and SRGB, A2B10G10R10_UNORM, R16G16B16A16_SFLOAT.
+    // attachments): R8G8B8A8 and B8G8R8A8 in UNORM and SRGB, A2B10G10R10_UNORM (SDR or HDR10),
+    // R16G16B16A16_SFLOAT (SDR linear or scRGB).
     static std::span<const VkFormat> supportedOutputFormats();
 
 private:

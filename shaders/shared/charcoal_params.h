@@ -33,9 +33,9 @@ CHARCOAL_SHARED_CONST kSpecIntensityRef = 3;
 CHARCOAL_SHARED_CONST kSpecUvRef = 4;
 CHARCOAL_SHARED_CONST kSpecCoverageSource = 5; // kCoverage* below
 CHARCOAL_SHARED_CONST kSpecCoverageRef = 6;
-CHARCOAL_SHARED_CONST kSpecLinearOutput = 7; // 1: the target stores linear values (SRGB or float formats)
-CHARCOAL_SHARED_CONST kSpecGrainModel = 8;   // kGrain* below (charcoal::GrainModel order)
-CHARCOAL_SHARED_CONST kSpecAnchor = 9;       // kAnchor* below (charcoal::GrainAnchor order)
+CHARCOAL_SHARED_CONST kSpecOutputEncoding = 7; // kOutput* (output_encoding.h): display-referred, linear, PQ
+CHARCOAL_SHARED_CONST kSpecGrainModel = 8;     // kGrain* below (charcoal::GrainModel order)
+CHARCOAL_SHARED_CONST kSpecAnchor = 9;         // kAnchor* below (charcoal::GrainAnchor order)
 CHARCOAL_SHARED_CONST kSpecPositionRef = 10;
 CHARCOAL_SHARED_CONST kSpecDebugView = 11; // kDebug* below (charcoal::DebugView order)
 CHARCOAL_SHARED_CONST kSpecAbstraction =
@@ -95,8 +95,9 @@ struct CharcoalPushConstants {
                       // texel, z the octaves' limit either way, w 1 / the grain noise's size
     vec4 inkColor;    // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: 1 for a light
                       // medium (Params::medium), else 0
-    vec4 paperColor;  // rgb: colour of bare paper, display-referred (sRGB-encoded); a: the factor on a linear
-                      // output (1, or scRGB's paperWhiteNits / 80)
+    vec4 paperColor;  // rgb: colour of bare paper, display-referred (sRGB-encoded); a: the paper white in
+                      // scRGB units, paperWhiteNits / kScRgbUnitNits (1 for SDR): the factor on a linear
+                      // output, and times kScRgbUnitNits the nits of HDR10's
     uvec4 frame;      // x: G-buffer offset (x | y << 16), y: render width, z: render height, w: output offset
     vec4 abstraction; // the tone abstraction's blur: x its spatial sigma in pixels, y the spacing of its taps
                       // in pixels, z the taps either side, w 1 / (2 sigma_range^2) of its intensity edge-stop
