@@ -224,6 +224,7 @@ void charcoal_context_create_info_defaults(charcoal_context_create_info* info) {
     info->queue_family_index = d.queueFamilyIndex;
     info->max_extent = d.maxExtent;
     info->output_format = d.outputFormat;
+    info->output_color_space = d.outputColorSpace;
     info->frames_in_flight = d.framesInFlight;
     info->views_per_frame = d.viewsPerFrame;
     info->barrier_mode = charcoal_barrier_mode(d.barrierMode);
@@ -281,6 +282,7 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
         c.allocator = info->allocator;
         c.maxExtent = info->max_extent;
         c.outputFormat = info->output_format;
+        c.outputColorSpace = info->output_color_space;
         c.framesInFlight = info->frames_in_flight;
         c.viewsPerFrame = info->views_per_frame;
         c.barrierMode = BarrierMode(info->barrier_mode);

@@ -200,6 +200,9 @@ typedef struct charcoal_context_create_info {
     const VkAllocationCallbacks* allocator;
     VkExtent2D max_extent;
     VkFormat output_format;
+    /* VK_COLOR_SPACE_SRGB_NONLINEAR_KHR (the default), _EXTENDED_SRGB_LINEAR_EXT (scRGB, RGBA16F) or
+     * _HDR10_ST2084_EXT (HDR10, A2B10G10R10 with frame paper_white_nits): the swapchain's imageColorSpace. */
+    VkColorSpaceKHR output_color_space;
     uint32_t frames_in_flight;
     uint32_t views_per_frame;
     charcoal_barrier_mode barrier_mode;

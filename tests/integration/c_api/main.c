@@ -242,6 +242,15 @@ int main(void) {
     printf("refused as expected: %s\n", message);
 
     info.max_extent = size;
+    /* HDR10 is PQ in 10 bits: the RGBA8 target cannot carry it, and the message says what can. */
+    info.output_color_space = VK_COLOR_SPACE_HDR10_ST2084_EXT;
+    result = charcoal_context_create(&info, &context, message, sizeof message);
+    expect(result == CHARCOAL_ERROR_INVALID_ARGUMENT && context == NULL, "HDR10 on RGBA8 is refused");
+    expect(strstr(message, "ContextCreateInfo::outputColorSpace VK_COLOR_SPACE_HDR10_ST2084_EXT needs "
+                           "outputFormat VK_FORMAT_A2B10G10R10_UNORM_PACK32") != NULL,
+           "the message names the colour space and the format it needs");
+    printf("refused as expected: %s\n", message);
+    info.output_color_space = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     info.debug_labels = VK_TRUE; /* the instance has VK_EXT_debug_utils */
     result = charcoal_context_create(&info, &context, message, sizeof message);
     if (result != CHARCOAL_SUCCESS) {
