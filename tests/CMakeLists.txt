@@ -16,6 +16,8 @@ add_executable(charcoal_tests
     test_engine_markers.cpp
     test_engine_rectangles.cpp
     test_hdr_output.cpp
+    test_hdr10_output.cpp
+    hdr_render.cpp
     test_engine_layers.cpp
     test_cli_render.cpp
     test_cli_usage.cpp

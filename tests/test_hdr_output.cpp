@@ -1,22 +1,19 @@
-// HDR output: with FrameInfo::paperWhiteNits an RGBA16F target gets scRGB (1.0 = 80 nits), so bare white
-// paper reads paperWhiteNits / 80; without it the same target reads the SDR 1.0; and a paper white for a
-// target that cannot hold it is refused by name. Under synchronization validation.
+// HDR output, scRGB and the refusals: with FrameInfo::paperWhiteNits an RGBA16F target gets scRGB (1.0 = 80
+// nits), so bare white paper reads paperWhiteNits / 80; without it the same target reads the SDR 1.0; and a
+// paper white, or an output colour space, that the target cannot hold is refused by name. Under
+// synchronization validation. HDR10's PQ values are test_hdr10_output.cpp's.
 #include "engine_frame.h"
 #include "error_message.h"
 #include "gpu_test.h"
-
-#include <glm/gtc/packing.hpp>
+#include "hdr_render.h"
 
 #include <algorithm>
-#include <cstring>
 #include <string>
 #include <vector>
 
 namespace charcoal::testing {
 namespace {
 
-constexpr VkExtent2D kExtent{16, 16};
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 constexpr VkImageUsageFlags kOutputUsage =
     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
@@ -24,76 +21,128 @@ class HdrOutput : public GpuTest {
 protected:
     // The smallest and largest red of a picture of bare paper (nothing covered), on a flat page so every
     // pixel is the paper colour itself.
-    std::pair<float, float> bareRedRange(float paperWhiteNits) {
-        EngineImage gbuffer =
-            createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kExtent, kInputUsage);
-        uploadTexels(device(), gbuffer, std::vector<uint8_t>(kExtent.width * kExtent.height * 8, 0));
-        EngineImage output =
-            createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kExtent, kOutputUsage);
-        {
-            Context context(contextInfoFor(device(), kExtent, VK_FORMAT_R16G16B16A16_SFLOAT));
-            offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-                FrameInfo f;
-                f.commandBuffer = cmd;
-                f.gbuffer.images[0] = f.gbuffer.images[1] = asInput(gbuffer, imageStates::copyDestination);
-                f.output = {output.image.image, output.image.view,    output.image.format,
-                            output.usage,       imageStates::discard, imageStates::copySource};
-                f.extent = kExtent;
-                f.params.paperRelief = 0.0f; // a flat page: bare paper is exactly paperColor
-                f.paperWhiteNits = paperWhiteNits;
-                context.record(f);
-            });
-        }
-        std::vector<uint8_t> texels = readTexels(device(), output, 8);
+    std::pair<float, float> bareRedRange(float paperWhiteNits, VkColorSpaceKHR colorSpace) {
+        Params params;
+        params.paperRelief = 0.0f; // a flat page: bare paper is exactly paperColor
+        std::vector<uint8_t> texels =
+            drawForHdr(device(), std::vector<HdrTexel>(kHdrExtent.width * kHdrExtent.height),
+                       {VK_FORMAT_R16G16B16A16_SFLOAT, colorSpace, 8}, params, paperWhiteNits);
         float lowest = 1e9f, highest = -1e9f;
         for (size_t p = 0; p < texels.size() / 8; ++p) {
-            uint16_t h;
-            std::memcpy(&h, &texels[p * 8], 2);
-            float red = glm::unpackHalf1x16(h);
+            float red = halfTexel(texels, p).r;
             lowest = std::min(lowest, red), highest = std::max(highest, red);
         }
+        return {lowest, highest};
+    }
+
+    // What record() says about a frame of bare paper into a target of `format`, drawn by a Context created
+    // for that format and `colorSpace`.
+    std::string recordError(VkFormat format, VkColorSpaceKHR colorSpace, float paperWhiteNits,
+                            OutputLayer layer = OutputLayer::Drawing) {
+        EngineImage gbuffer = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kHdrExtent,
+                                                VK_IMAGE_USAGE_SAMPLED_BIT);
+        EngineImage output = createEngineImage(device(), format, kHdrExtent, kOutputUsage);
+        ContextCreateInfo info = contextInfoFor(device(), kHdrExtent, format);
+        info.outputColorSpace = colorSpace;
+        Context context(info);
+        std::string message;
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            FrameInfo f;
+            f.commandBuffer = cmd;
+            f.gbuffer.images[0] = f.gbuffer.images[1] = asInput(gbuffer, imageStates::discard);
+            f.output = {output.image.image, output.image.view,    output.image.format,
+                        output.usage,       imageStates::discard, imageStates::copySource};
+            f.extent = kHdrExtent;
+            f.paperWhiteNits = paperWhiteNits;
+            f.params.layer = layer;
+            message = errorOf([&] { context.record(f); });
+        });
         destroyEngineImage(device(), gbuffer);
         destroyEngineImage(device(), output);
-        return {lowest, highest};
+        return message;
+    }
+
+    std::string createError(VkFormat format, VkColorSpaceKHR colorSpace) {
+        ContextCreateInfo info = contextInfoFor(device(), kHdrExtent, format);
+        info.outputColorSpace = colorSpace;
+        return errorOf([&] { Context context(info); });
     }
 };
 
 TEST_F(HdrOutput, PaperWhite203NitsReadsBack203Over80InScRgb) {
-    auto [low, high] = bareRedRange(203.0f);
-    // 203 / 80 = 2.5375; half floats near 2.5 are 1/512 apart.
-    EXPECT_NEAR(low, 203.0f / 80.0f, 1.0f / 512.0f);
-    EXPECT_NEAR(high, 203.0f / 80.0f, 1.0f / 512.0f);
-    auto [sdrLow, sdrHigh] = bareRedRange(0.0f);
+    // The default colour space with a float target, as before outputColorSpace existed, and scRGB by name.
+    for (VkColorSpaceKHR space :
+         {VK_COLOR_SPACE_SRGB_NONLINEAR_KHR, VK_COLOR_SPACE_EXTENDED_SRGB_LINEAR_EXT}) {
+        auto [low, high] = bareRedRange(203.0f, space);
+        // 203 / 80 = 2.5375; half floats near 2.5 are 1/512 apart.
+        EXPECT_NEAR(low, 203.0f / 80.0f, 1.0f / 512.0f) << space;
+        EXPECT_NEAR(high, 203.0f / 80.0f, 1.0f / 512.0f) << space;
+    }
+    auto [sdrLow, sdrHigh] = bareRedRange(0.0f, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR);
     EXPECT_EQ(sdrLow, 1.0f) << "SDR bare paper is exactly 1";
     EXPECT_EQ(sdrHigh, 1.0f);
 }
 
 TEST_F(HdrOutput, APaperWhiteForAnSdrTargetIsRefusedByName) {
-    EngineImage gbuffer = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kExtent, kInputUsage);
-    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, kExtent, kOutputUsage);
-    Context context(contextInfoFor(device(), kExtent, VK_FORMAT_R8G8B8A8_UNORM));
-    std::string unorm, negative;
-    offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-        FrameInfo f;
-        f.commandBuffer = cmd;
-        f.gbuffer.images[0] = f.gbuffer.images[1] = asInput(gbuffer, imageStates::discard);
-        f.output = {output.image.image, output.image.view,    output.image.format,
-                    output.usage,       imageStates::discard, imageStates::copySource};
-        f.extent = kExtent;
-        f.paperWhiteNits = 203.0f;
-        unorm = errorOf([&] { context.record(f); });
-        f.paperWhiteNits = -1.0f;
-        negative = errorOf([&] { context.record(f); });
-    });
+    const std::string unorm =
+        recordError(VK_FORMAT_R8G8B8A8_UNORM, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR, 203.0f);
     EXPECT_NE(
         unorm.find("FrameInfo::paperWhiteNits is set but the Context's outputFormat is "
                    "VK_FORMAT_R8G8B8A8_UNORM: a paper white in nits needs an R16G16B16A16_SFLOAT (scRGB) "
-                   "target"),
+                   "target, or A2B10G10R10_UNORM_PACK32 with ContextCreateInfo::outputColorSpace "
+                   "VK_COLOR_SPACE_HDR10_ST2084_EXT"),
         std::string::npos)
         << unorm;
+    // An A2B10G10R10 target not declared HDR10 is SDR: the message says how to declare it.
+    const std::string sdr10 =
+        recordError(VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR, 203.0f);
+    EXPECT_NE(sdr10.find("outputFormat is VK_FORMAT_A2B10G10R10_UNORM_PACK32: a paper white in nits needs"),
+              std::string::npos)
+        << sdr10;
+    const std::string negative =
+        recordError(VK_FORMAT_R16G16B16A16_SFLOAT, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR, -1.0f);
     EXPECT_NE(negative.find("FrameInfo::paperWhiteNits is -1"), std::string::npos) << negative;
-    destroyEngineImage(device(), gbuffer);
-    destroyEngineImage(device(), output);
+}
+
+TEST_F(HdrOutput, HdrTenWithoutAPaperWhiteOrWithAnInkLayerIsRefusedByName) {
+    const std::string zero =
+        recordError(VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_COLOR_SPACE_HDR10_ST2084_EXT, 0.0f);
+    EXPECT_NE(zero.find("FrameInfo::paperWhiteNits is 0 but the Context's outputColorSpace is "
+                        "VK_COLOR_SPACE_HDR10_ST2084_EXT: PQ encodes absolute luminance"),
+              std::string::npos)
+        << zero;
+    const std::string ink = recordError(VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_COLOR_SPACE_HDR10_ST2084_EXT,
+                                        203.0f, OutputLayer::Ink);
+    EXPECT_NE(ink.find("FrameInfo::params.layer is an ink layer but the Context's outputColorSpace is "
+                       "VK_COLOR_SPACE_HDR10_ST2084_EXT"),
+              std::string::npos)
+        << ink;
+}
+
+TEST_F(HdrOutput, AColourSpaceTheFormatCannotCarryIsRefusedByName) {
+    const std::string pq8 = createError(VK_FORMAT_R8G8B8A8_UNORM, VK_COLOR_SPACE_HDR10_ST2084_EXT);
+    EXPECT_NE(
+        pq8.find("ContextCreateInfo::outputColorSpace VK_COLOR_SPACE_HDR10_ST2084_EXT needs outputFormat "
+                 "VK_FORMAT_A2B10G10R10_UNORM_PACK32 (HDR10 is 10-bit PQ code values; fewer bits band "
+                 "visibly), but outputFormat is VK_FORMAT_R8G8B8A8_UNORM"),
+        std::string::npos)
+        << pq8;
+    const std::string pqFloat = createError(VK_FORMAT_R16G16B16A16_SFLOAT, VK_COLOR_SPACE_HDR10_ST2084_EXT);
+    EXPECT_NE(pqFloat.find("but outputFormat is VK_FORMAT_R16G16B16A16_SFLOAT"), std::string::npos)
+        << pqFloat;
+    const std::string scRgb10 =
+        createError(VK_FORMAT_A2B10G10R10_UNORM_PACK32, VK_COLOR_SPACE_EXTENDED_SRGB_LINEAR_EXT);
+    EXPECT_NE(
+        scRgb10.find("ContextCreateInfo::outputColorSpace VK_COLOR_SPACE_EXTENDED_SRGB_LINEAR_EXT needs "
+                     "outputFormat VK_FORMAT_R16G16B16A16_SFLOAT"),
+        std::string::npos)
+        << scRgb10;
+    const std::string p3 =
+        createError(VK_FORMAT_R16G16B16A16_SFLOAT, VK_COLOR_SPACE_DISPLAY_P3_NONLINEAR_EXT);
+    EXPECT_NE(p3.find("ContextCreateInfo::outputColorSpace is VkColorSpaceKHR 1000104001: the pass writes "
+                      "VK_COLOR_SPACE_SRGB_NONLINEAR_KHR (SDR)"),
+              std::string::npos)
+        << p3;
 }
 
 } // namespace
