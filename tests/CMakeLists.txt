@@ -175,7 +175,7 @@ endif()
 # use are files made from the test data; each must exit 0. One process, so a page's blocks run in its order
 # and the fixtures are made once; the viewer's blocks open windows under xvfb-run, hence the lock.
 add_executable(charcoal_docs_tests docs/test_doc_commands.cpp docs/doc_blocks.cpp docs/doc_sandbox.cpp
-    cli_runner.cpp exr_test_files.cpp)
+    docs/test_doc_code.cpp docs/doc_code.cpp cli_runner.cpp exr_test_files.cpp)
 target_include_directories(charcoal_docs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(charcoal_docs_tests PRIVATE charcoal_render OpenEXR::OpenEXR assimp::assimp GTest::gtest
     GTest::gtest_main)
@@ -188,8 +188,17 @@ foreach(target charcoal_viewer charcoal_bench_coherence)
         add_dependencies(charcoal_docs_tests ${target})
     endif()
 endforeach()
-add_test(NAME doc_commands COMMAND charcoal_docs_tests)
+# The code blocks of docs/integration.md (tests/docs/doc_code.h): compiled with the project's compiler and
+# warning flags against the public headers, the sample's headers and the preludes of tests/docs.
+target_compile_definitions(charcoal_docs_tests PRIVATE
+    CHARCOAL_DOC_CXX="${CMAKE_CXX_COMPILER}"
+    # Lists joined with '|': a ';' would split the definition itself.
+    CHARCOAL_DOC_FLAGS="$<JOIN:$<TARGET_PROPERTY:charcoal_settings,INTERFACE_COMPILE_OPTIONS>,|>"
+    CHARCOAL_DOC_INCLUDES="${PROJECT_SOURCE_DIR}/include|${CMAKE_CURRENT_SOURCE_DIR}/docs|${PROJECT_SOURCE_DIR}/samples/engine_integration/src|$<JOIN:$<TARGET_PROPERTY:Vulkan::Headers,INTERFACE_INCLUDE_DIRECTORIES>,|>|$<JOIN:$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>,|>")
+add_test(NAME doc_commands COMMAND charcoal_docs_tests --gtest_filter=-DocCode.*)
 set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS docs)
+add_test(NAME doc_code_compiles COMMAND charcoal_docs_tests --gtest_filter=DocCode.*)
+set_tests_properties(doc_code_compiles PROPERTIES TIMEOUT 300 LABELS docs)
 
 # The README's library example, compiled against the public headers exactly as written.
 add_test(NAME readme_library_example_compiles

@@ -6,6 +6,20 @@
 #include <stdexcept>
 
 namespace charcoal::testing {
+namespace {
+
+// "x" of a line "<!-- x -->" (surrounding spaces ignored), else empty.
+std::string commentOf(const std::string& line) {
+    const size_t open = line.find("<!--"), close = line.rfind("-->");
+    if (open == std::string::npos || close == std::string::npos || close < open + 4) return "";
+    if (line.find_first_not_of(' ') != open) return "";
+    std::string text = line.substr(open + 4, close - open - 4);
+    text.erase(0, text.find_first_not_of(' '));
+    text.erase(text.find_last_not_of(' ') + 1);
+    return text;
+}
+
+} // namespace
 
 std::vector<DocBlock> parseBlocks(const std::string& markdown, const std::string& page) {
     std::vector<DocBlock> blocks;
@@ -13,10 +27,14 @@ std::vector<DocBlock> parseBlocks(const std::string& markdown, const std::string
     std::string line;
     bool inside = false;
     DocBlock block;
-    for (int number = 1; std::getline(in, line); ++number) {
-        if (line.rfind("```", 0) == 0) {
+    size_t indent = 0;    // of the opening fence: a block in a list item is indented with it
+    std::string previous; // the line before, for the block's comment
+    for (int number = 1; std::getline(in, line); previous = line, ++number) {
+        const size_t fence = line.find_first_not_of(' ');
+        if (fence != std::string::npos && line.compare(fence, 3, "```") == 0) {
             if (!inside) {
-                block = DocBlock{page, number, line.substr(3), "", ""};
+                block = DocBlock{page, number, line.substr(fence + 3), "", commentOf(previous), ""};
+                indent = fence;
                 inside = true;
             } else {
                 blocks.push_back(block);
@@ -25,6 +43,9 @@ std::vector<DocBlock> parseBlocks(const std::string& markdown, const std::string
             continue;
         }
         if (!inside) continue;
+        const size_t spaces =
+            fence == std::string::npos ? line.size() : fence; // a blank line has none to keep
+        line.erase(0, std::min(indent, spaces));
         block.text += line + "\n";
         if (line.rfind(kOptOut, 0) == 0) {
             std::string reason = line.substr(std::string(kOptOut).size());
