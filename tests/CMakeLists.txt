@@ -188,8 +188,8 @@ foreach(target charcoal_viewer charcoal_bench_coherence)
         add_dependencies(charcoal_docs_tests ${target})
     endif()
 endforeach()
-# The code blocks of docs/integration.md (tests/docs/doc_code.h): compiled with the project's compiler and
-# warning flags against the public headers, the sample's headers and the preludes of tests/docs.
+# The code blocks of README.md and docs/integration.md (tests/docs/doc_code.h): compiled with the project's
+# compiler and warning flags against the public headers, the sample's headers and the preludes of tests/docs.
 target_compile_definitions(charcoal_docs_tests PRIVATE
     CHARCOAL_DOC_CXX="${CMAKE_CXX_COMPILER}"
     # Lists joined with '|': a ';' would split the definition itself.
@@ -199,12 +199,6 @@ add_test(NAME doc_commands COMMAND charcoal_docs_tests --gtest_filter=-DocCode.*
 set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS docs)
 add_test(NAME doc_code_compiles COMMAND charcoal_docs_tests --gtest_filter=DocCode.*)
 set_tests_properties(doc_code_compiles PROPERTIES TIMEOUT 300 LABELS docs)
-
-# The README's library example, compiled against the public headers exactly as written.
-add_test(NAME readme_library_example_compiles
-    COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md -DINCLUDE=${PROJECT_SOURCE_DIR}/include
-            -DCXX=${CMAKE_CXX_COMPILER} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/readme-snippet
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_snippet.cmake)
 
 # --- the library's boundary (docs/architecture.md) ---------------------------------------------------------
 # An engine linking charcoal::charcoal alone gets no loader, no dlopen, no environment reads.

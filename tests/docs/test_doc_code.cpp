@@ -1,4 +1,4 @@
-// Every C++ and C block of docs/integration.md compiles: each is wrapped as doc_code.h says (after a prelude,
+// Every C++ and C block of README.md and docs/integration.md compiles: each is wrapped as doc_code.h says (after a prelude,
 // at namespace scope or as the body of the function its "<!-- compiled inside: ... -->" comment names) and
 // compiled with the project's warning flags and -Werror against the public headers, C++20 for ```cpp and
 // C11 for ```c. The page shows code for readers to copy; this keeps it code.
@@ -41,10 +41,18 @@ CliResult compile(const DocCodeUnit& unit) {
     return runProgram(CHARCOAL_DOC_CXX, args);
 }
 
-TEST(DocCode, EveryCodeBlockOfTheIntegrationGuideCompiles) {
+// The README's library example and the integration guide: the pages an engine programmer copies from.
+std::vector<DocBlock> codeBlocks() {
+    std::vector<DocBlock> code;
+    for (const char* page : {"README.md", "docs/integration.md"})
+        for (DocBlock& block : readBlocks(kRoot, page))
+            if (isCode(block)) code.push_back(std::move(block));
+    return code;
+}
+
+TEST(DocCode, EveryCodeBlockOfTheReadmeAndTheIntegrationGuideCompiles) {
     size_t cpp = 0, c = 0;
-    for (const DocBlock& block : readBlocks(kRoot, "docs/integration.md")) {
-        if (!isCode(block)) continue;
+    for (const DocBlock& block : codeBlocks()) {
         (block.language == "c" ? c : cpp)++;
         const DocCodeUnit unit = wrapBlock(block);
         const CliResult result = compile(unit);
@@ -52,8 +60,8 @@ TEST(DocCode, EveryCodeBlockOfTheIntegrationGuideCompiles) {
                                       << ") does not compile; " << (kWork / unit.fileName).string() << ":\n"
                                       << result.err << result.out;
     }
-    EXPECT_GE(cpp, 15u) << "the page's C++ blocks were not found"; // 16 when written
-    EXPECT_GE(c, 1u) << "the page's C block was not found";
+    EXPECT_GE(cpp, 16u) << "the pages' C++ blocks were not found"; // 18 when written
+    EXPECT_GE(c, 1u) << "the guide's C block was not found";
 }
 
 TEST(DocCode, ABlockThatDoesNotCompileFailsAndNamesItsLine) {
