@@ -12,14 +12,8 @@
 #include "shared_types.h"
 
 #ifdef __cplusplus
-#include <glm/common.hpp>
-#include <glm/exponential.hpp>
-#include <glm/mat3x3.hpp>
-#include <glm/vec3.hpp>
-namespace charcoal::shader {
-using vec3 = glm::vec3;
-using mat3 = glm::mat3;
-} // namespace charcoal::shader
+#include <glm/common.hpp>      // clamp, as GLSL's
+#include <glm/exponential.hpp> // pow
 #endif
 
 CHARCOAL_SHARED_BEGIN

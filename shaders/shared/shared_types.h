@@ -7,11 +7,15 @@
 
 #ifdef __cplusplus
 #include <cstdint>
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 namespace charcoal::shader {
+using vec3 = glm::vec3; // for shared functions only: a vec3 in a push block would not lay out as std430
 using vec4 = glm::vec4;
 using uvec4 = glm::uvec4;
+using mat3 = glm::mat3;
 using mat4 = glm::mat4;
 } // namespace charcoal::shader
 #define CHARCOAL_SHARED_CONST inline constexpr uint32_t
