@@ -3,6 +3,8 @@
  * warning and error), device and queue, a two-image G-buffer filled by clears, the pass recorded through
  * the C API, its own submit and wait, and the picture checked; then the refusals a C caller sees, as
  * result codes with messages. Exit status 0 on success: any validation message fails it. */
+#include "image.h"
+
 #include <charcoal/charcoal_c.h>
 
 #include <vulkan/vulkan.h>
@@ -35,14 +37,6 @@ static VKAPI_ATTR VkBool32 VKAPI_CALL countMessage(VkDebugUtilsMessageSeverityFl
     fprintf(stderr, "validation: %s\n", data->pMessage);
     return VK_FALSE;
 }
-
-typedef struct Image {
-    VkImage image;
-    VkImageView view;
-    VkDeviceMemory memory;
-    VkFormat format;
-    VkImageUsageFlags usage;
-} Image;
 
 static uint32_t memoryType(VkPhysicalDevice gpu, uint32_t allowed, VkMemoryPropertyFlags wanted) {
     VkPhysicalDeviceMemoryProperties memory;
@@ -99,7 +93,7 @@ static charcoal_image_state clearDestination(void) {
     return state;
 }
 
-static charcoal_input_image asInput(const Image* image) {
+charcoal_input_image asInput(const Image* image) {
     charcoal_input_image input;
     input.image = image->image;
     input.view = image->view;
