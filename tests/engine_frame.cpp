@@ -76,6 +76,17 @@ InputImage asInput(const EngineImage& image, const ImageState& before) {
     return input;
 }
 
+FrameInfo singleImageFrame(VkCommandBuffer cmd, const EngineImage& gbuffer, const ImageState& before,
+                           const EngineImage& output, VkExtent2D extent) {
+    FrameInfo frame;
+    frame.commandBuffer = cmd;
+    frame.gbuffer.images[0] = frame.gbuffer.images[1] = asInput(gbuffer, before);
+    frame.output = {output.image.image, output.image.view,    output.image.format,
+                    output.usage,       imageStates::discard, imageStates::copySource};
+    frame.extent = extent;
+    return frame;
+}
+
 ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent,
                                  VkFormat outputFormat) {
     ContextCreateInfo info = offline::borrowedContextInfo(device);

@@ -29,6 +29,12 @@ std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineIma
 
 InputImage asInput(const EngineImage& image, const ImageState& before);
 
+// The frame of the tests that need one picture and no particular G-buffer: `gbuffer` in both default roles
+// (normal and coverage, intensity and UV) from the state `before`, drawn over the whole of `output`, which
+// is left for a readback (copySource).
+FrameInfo singleImageFrame(VkCommandBuffer cmd, const EngineImage& gbuffer, const ImageState& before,
+                           const EngineImage& output, VkExtent2D extent);
+
 ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent,
                                  VkFormat outputFormat);
 

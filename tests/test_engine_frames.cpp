@@ -235,13 +235,7 @@ std::string refusal(offline::HeadlessDevice& device, const std::function<void(Fr
     Context context(contextInfoFor(device, kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM));
     std::string message;
     offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
-        FrameInfo frame;
-        frame.commandBuffer = cmd;
-        frame.gbuffer.imageCount = 2;
-        frame.gbuffer.images[0] = frame.gbuffer.images[1] = asInput(normal, imageStates::discard);
-        frame.output = {output.image.image, output.image.view,    output.image.format,
-                        output.usage,       imageStates::discard, imageStates::copySource};
-        frame.extent = kMaxExtent;
+        FrameInfo frame = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
         spoil(frame);
         try {
             context.record(frame);
@@ -395,13 +389,7 @@ TEST_F(EngineFrames, ThePassNeedsNoQueueFenceOrCommandPoolEntryPoint) {
     {
         Context context(info);
         offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-            FrameInfo frame;
-            frame.commandBuffer = cmd;
-            frame.gbuffer.images[0] = frame.gbuffer.images[1] = asInput(normal, imageStates::discard);
-            frame.output = {output.image.image, output.image.view,    output.image.format,
-                            output.usage,       imageStates::discard, imageStates::copySource};
-            frame.extent = {64, 48};
-            context.record(frame);
+            context.record(singleImageFrame(cmd, normal, imageStates::discard, output, {64, 48}));
         });
     }
     destroyEngineImage(device(), normal);
@@ -456,14 +444,9 @@ TEST_F(EngineFrames, ThousandCreateRecordDestroyCyclesLeakNothing) {
         {
             Context context(info);
             offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-                FrameInfo frame;
-                frame.commandBuffer = cmd;
-                frame.gbuffer.images[0] = frame.gbuffer.images[1] = asInput(
-                    normal, cycle == 0 ? imageStates::copyDestination : imageStates::fragmentShaderSampled);
-                frame.output = {output.image.image, output.image.view,    output.image.format,
-                                output.usage,       imageStates::discard, imageStates::copySource};
-                frame.extent = {16, 16};
-                context.record(frame);
+                const ImageState before =
+                    cycle == 0 ? imageStates::copyDestination : imageStates::fragmentShaderSampled;
+                context.record(singleImageFrame(cmd, normal, before, output, {16, 16}));
             });
         }
         ASSERT_EQ(counter.live.load(), 0)

@@ -29,13 +29,7 @@ struct Images {
     ~Images() { destroyEngineImage(device, gbuffer), destroyEngineImage(device, output); }
 
     FrameInfo frame(VkCommandBuffer cmd) const {
-        FrameInfo f;
-        f.commandBuffer = cmd;
-        f.gbuffer.images[0] = f.gbuffer.images[1] = asInput(gbuffer, imageStates::discard);
-        f.output = {output.image.image, output.image.view,    output.image.format,
-                    output.usage,       imageStates::discard, imageStates::copySource};
-        f.extent = kExtent;
-        return f;
+        return singleImageFrame(cmd, gbuffer, imageStates::discard, output, kExtent);
     }
 };
 

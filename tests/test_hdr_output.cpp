@@ -47,12 +47,7 @@ protected:
         Context context(info);
         std::string message;
         offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-            FrameInfo f;
-            f.commandBuffer = cmd;
-            f.gbuffer.images[0] = f.gbuffer.images[1] = asInput(gbuffer, imageStates::discard);
-            f.output = {output.image.image, output.image.view,    output.image.format,
-                        output.usage,       imageStates::discard, imageStates::copySource};
-            f.extent = kHdrExtent;
+            FrameInfo f = singleImageFrame(cmd, gbuffer, imageStates::discard, output, kHdrExtent);
             f.paperWhiteNits = paperWhiteNits;
             f.params.layer = layer;
             message = errorOf([&] { context.record(f); });
