@@ -3,6 +3,8 @@
  * warning and error), device and queue, a two-image G-buffer filled by clears, the pass recorded through
  * the C API, its own submit and wait, and the picture checked; then the refusals a C caller sees, as
  * result codes with messages. Exit status 0 on success: any validation message fails it. */
+#include "image.h"
+
 #include <charcoal/charcoal_c.h>
 
 #include <vulkan/vulkan.h>
@@ -35,14 +37,6 @@ static VKAPI_ATTR VkBool32 VKAPI_CALL countMessage(VkDebugUtilsMessageSeverityFl
     fprintf(stderr, "validation: %s\n", data->pMessage);
     return VK_FALSE;
 }
-
-typedef struct Image {
-    VkImage image;
-    VkImageView view;
-    VkDeviceMemory memory;
-    VkFormat format;
-    VkImageUsageFlags usage;
-} Image;
 
 static uint32_t memoryType(VkPhysicalDevice gpu, uint32_t allowed, VkMemoryPropertyFlags wanted) {
     VkPhysicalDeviceMemoryProperties memory;
@@ -99,7 +93,7 @@ static charcoal_image_state clearDestination(void) {
     return state;
 }
 
-static charcoal_input_image asInput(const Image* image) {
+charcoal_input_image asInput(const Image* image) {
     charcoal_input_image input;
     input.image = image->image;
     input.view = image->view;
@@ -242,6 +236,15 @@ int main(void) {
     printf("refused as expected: %s\n", message);
 
     info.max_extent = size;
+    /* HDR10 is PQ in 10 bits: the RGBA8 target cannot carry it, and the message says what can. */
+    info.output_color_space = VK_COLOR_SPACE_HDR10_ST2084_EXT;
+    result = charcoal_context_create(&info, &context, message, sizeof message);
+    expect(result == CHARCOAL_ERROR_INVALID_ARGUMENT && context == NULL, "HDR10 on RGBA8 is refused");
+    expect(strstr(message, "ContextCreateInfo::outputColorSpace VK_COLOR_SPACE_HDR10_ST2084_EXT needs "
+                           "outputFormat VK_FORMAT_A2B10G10R10_UNORM_PACK32") != NULL,
+           "the message names the colour space and the format it needs");
+    printf("refused as expected: %s\n", message);
+    info.output_color_space = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     info.debug_labels = VK_TRUE; /* the instance has VK_EXT_debug_utils */
     result = charcoal_context_create(&info, &context, message, sizeof message);
     if (result != CHARCOAL_SUCCESS) {
