@@ -138,6 +138,21 @@ TEST_F(PngTest, SameImageGivesIdenticalBytesWithSrgbAndNoTime) {
     EXPECT_EQ(bytesOf(directory / "c.png"), bytesOf(directory / "d.png"));
 }
 
+// A display's code values (an OpenColorIO display/view) are not claimed to be sRGB: no colour chunk at all.
+TEST_F(PngTest, UntaggedImagesHaveNoColourChunks) {
+    ImageRgba8 image = pattern8(4, 3);
+    image.srgb = false;
+    writePng(directory / "a.png", image);
+    ImageRgba16 wide = pattern16(4, 3);
+    wide.srgb = false;
+    writePng16(directory / "b.png", wide);
+    for (const char* file : {"a.png", "b.png"})
+        for (const char* chunk : {"sRGB", "gAMA", "cHRM"})
+            EXPECT_EQ(bytesOf(directory / file).find(chunk), std::string::npos) << file << " has " << chunk;
+    EXPECT_EQ(readPng(directory / "a.png").pixels, image.pixels);
+    EXPECT_EQ(readPng16(directory / "b.png").pixels, wide.pixels);
+}
+
 TEST_F(PngTest, TruncatedFileIsNamed) {
     writePng(directory / "whole.png", pattern8(64, 64));
     const std::string bytes = bytesOf(directory / "whole.png");

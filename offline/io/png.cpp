@@ -122,11 +122,11 @@ bool readRows(png_structp png, png_infop info, png_bytepp rows) {
 }
 
 bool writeRows(png_structp png, png_infop info, png_uint_32 width, png_uint_32 height, int bitDepth,
-               png_bytepp rows) {
+               bool srgb, png_bytepp rows) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_set_IHDR(png, info, width, height, bitDepth, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+    if (srgb) png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
     // Fixed rather than zlib's "default", which a different zlib build could interpret differently. Level 3
     // measured faster and smaller than 6 on rendered frames (1920x1080: 177 vs 382 ms, 1.24 vs 1.34 MB).
     png_set_compression_level(png, 3);
@@ -212,7 +212,7 @@ template <typename Image> void write(const std::filesystem::path& path, const Im
     std::vector<png_bytep> rows(image.height);
     for (size_t y = 0; y < rows.size(); ++y)
         rows[y] = reinterpret_cast<png_bytep>(const_cast<Sample*>(image.pixels.data() + y * image.width * 4));
-    if (!writeRows(structs.png, structs.info, image.width, image.height, bitDepth, rows.data()))
+    if (!writeRows(structs.png, structs.info, image.width, image.height, bitDepth, image.srgb, rows.data()))
         throw Error("cannot write image " + quoted(path) + ": " +
                     (sink.writeErrno ? std::string(std::strerror(sink.writeErrno))
                                      : "libpng: " + std::string(sink.message)));
