@@ -58,6 +58,7 @@ add_executable(charcoal_composite_tests
     test_composite_blender.cpp
     test_composite_cli.cpp
     test_composite_gpu.cpp
+    test_display_view.cpp
     test_exr_inputs.cpp
     test_exr_profiles.cpp
     test_exr_profile_table.cpp

@@ -37,7 +37,7 @@ TEST_F(CompositeGpu, OwnProfileDrawsLikeTheHostGBuffer) {
             frames::CompositeSettings settings;
             settings.format = format;
             frames::DecodedFrame decoded = frames::decodeFrame(sceneFile(type), settings);
-            frames::FrameRenderer renderer(device(), format);
+            frames::FrameRenderer renderer(device(), frames::drawingEncoding(settings));
             frames::RenderedFrame drawn = renderer.render(decoded, settings.params);
 
             render::OfflineRenderer reference(device(), {kExrWidth, kExrHeight},
@@ -55,7 +55,7 @@ TEST_F(CompositeGpu, BlenderFileDrawsTheSphereOnPaper) {
     writeTestExr(dir / "b.exr", {blenderPart({"ViewLayer"}, true)});
     frames::CompositeSettings settings;
     frames::DecodedFrame decoded = frames::decodeFrame(dir / "b.exr", settings);
-    frames::FrameRenderer renderer(device(), settings.format);
+    frames::FrameRenderer renderer(device(), frames::drawingEncoding(settings));
     frames::RenderedFrame drawn = renderer.render(decoded, settings.params);
     ASSERT_EQ(drawn.image.width, uint32_t(kExrWidth));
     double sphere = 0, paper = 0;
@@ -103,7 +103,7 @@ TEST_F(CompositeGpu, CameraSpaceNormalsDrawLikeWorldSpace) {
         settings.interpretation.light = sceneLight();
         frames::DecodedFrame decoded = frames::decodeFrame(path, settings);
         EXPECT_FALSE(decoded.gbuffer.gbuffer.hasIntensity); // no intensity, no beauty: the pass's Lambert
-        frames::FrameRenderer renderer(device(), settings.format);
+        frames::FrameRenderer renderer(device(), frames::drawingEncoding(settings));
         return renderer.render(decoded, settings.params).image.rgba8;
     };
     std::vector<uint8_t> world = draw(file(false), NormalSpace::World);

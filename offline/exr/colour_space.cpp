@@ -76,11 +76,49 @@ OCIO::ConstConfigRcPtr loadConfig(const std::string& path) {
     }
 }
 
-std::string spaceList(const OCIO::ConstConfigRcPtr& config) {
+// "a, b, c": the names a config offers, for a message refusing one it lacks.
+template <typename Name> std::string nameList(int count, Name name) {
     std::string names;
-    for (int i = 0; i < config->getNumColorSpaces(); ++i)
-        names += std::string(i ? ", " : "") + config->getColorSpaceNameByIndex(i);
+    for (int i = 0; i < count; ++i)
+        names += std::string(i ? ", " : "") + name(i);
     return names;
+}
+
+std::string spaceList(const OCIO::ConstConfigRcPtr& config) {
+    return nameList(config->getNumColorSpaces(), [&](int i) { return config->getColorSpaceNameByIndex(i); });
+}
+
+// The config an output conversion asked for by `flag` ("--display sRGB") is made in: $OCIO or --ocio-config.
+std::pair<std::string, OCIO::ConstConfigRcPtr> outputConfig(const std::string& file,
+                                                            const std::string& flag) {
+    const std::string path = configPath({file, {}});
+    if (path.empty())
+        throw Error(flag + " needs an OpenColorIO config to convert to: set $OCIO or give --ocio-config");
+    return {path, loadConfig(path)};
+}
+
+// The config's colour space for the drawing's own values, linear Rec. 709, found by its name: every output
+// conversion starts there (the scene_linear role need not be Rec. 709: an ACES config's is ACEScg).
+std::string linearRec709Space(const OCIO::ConstConfigRcPtr& config, const std::string& path) {
+    for (int i = 0; i < config->getNumColorSpaces(); ++i) {
+        const char* candidate = config->getColorSpaceNameByIndex(i);
+        if (namesRec709Linear(candidate) && std::string(candidate) != "raw") return candidate;
+    }
+    throw Error("the OpenColorIO config '" + path +
+                "' has no linear Rec. 709 colour space (such as lin_rec709 "
+                "or 'Utility - Linear - sRGB') to convert the drawing from; it has: " +
+                spaceList(config));
+}
+
+// The CPU processor `make` builds, or none when it changes nothing; an Error saying what could not be
+// converted when OpenColorIO refuses (a missing LUT file, a transform it cannot invert).
+template <typename Make> OCIO::ConstCPUProcessorRcPtr cpuProcessor(Make make, const std::string& what) {
+    try {
+        OCIO::ConstCPUProcessorRcPtr cpu = make()->getDefaultCPUProcessor();
+        return cpu->isNoOp() ? nullptr : cpu;
+    } catch (const OCIO::Exception& e) {
+        throw Error("OpenColorIO cannot convert " + what + ": " + e.what());
+    }
 }
 
 } // namespace
@@ -121,14 +159,9 @@ BeautyColour resolveBeautyColour(const Imf::Header& header, const std::filesyste
                     (request.colorspace.empty() ? "the " + attribute + " attribute of '" + file.string() + "'"
                                                 : std::string("--colorspace")) +
                     ") is not in the OpenColorIO config '" + path + "', which has: " + spaceList(config));
-    try {
-        auto processor = std::make_shared<BeautyColour::Processor>();
-        processor->cpu = config->getProcessor(input.c_str(), reference)->getDefaultCPUProcessor();
-        if (!processor->cpu->isNoOp()) colour.processor_ = processor;
-    } catch (const OCIO::Exception& e) {
-        throw Error("OpenColorIO cannot convert '" + input + "' to scene_linear in '" + path +
-                    "': " + e.what());
-    }
+    if (auto cpu = cpuProcessor([&] { return config->getProcessor(input.c_str(), reference); },
+                                "'" + input + "' to scene_linear in '" + path + "'"))
+        colour.processor_ = std::make_shared<BeautyColour::Processor>(BeautyColour::Processor{cpu});
     colour.description_ =
         "beauty " + input + " to scene_linear '" + config->getColorSpace(reference)->getName() + "'";
     return colour;
@@ -139,51 +172,78 @@ OutputColour::~OutputColour() = default;
 OutputColour::OutputColour(const OutputColour&) = default;
 OutputColour& OutputColour::operator=(const OutputColour&) = default;
 
-void OutputColour::convert(float* rgba, size_t pixels) const {
-    if (!processor_) return;
-    for (size_t p = 0; p < pixels; ++p) {
-        float* px = rgba + p * 4;
-        const float a = px[3];
-        // A transform need not be linear (a log space): it applies to the colour, not to colour * alpha.
-        const float unpremultiply = a > 0 && a < 1 ? 1.0f / a : 1.0f;
-        for (int c = 0; c < 3; ++c)
-            px[c] *= unpremultiply;
-        processor_->cpu->applyRGB(px);
-        if (a > 0 && a < 1)
-            for (int c = 0; c < 3; ++c)
-                px[c] *= a;
-    }
+void OutputColour::convert(float* rgba, size_t pixels, Alpha alpha) const {
+    if (!processor_ || pixels == 0) return;
+    // Covered pixels only: 0 stays 0 and 1 needs no division.
+    auto partial = [](float a) { return a > 0 && a < 1; };
+    if (alpha == Alpha::Premultiplied)
+        for (size_t p = 0; p < pixels; ++p)
+            if (float* px = rgba + p * 4; partial(px[3]))
+                for (int c = 0; c < 3; ++c)
+                    px[c] /= px[3];
+    // One call for the image: OpenColorIO then runs its vectorised loop over rows, not a call per pixel.
+    OCIO::PackedImageDesc image(rgba, long(pixels), 1, 4);
+    processor_->cpu->apply(image);
+    if (alpha == Alpha::Premultiplied)
+        for (size_t p = 0; p < pixels; ++p)
+            if (float* px = rgba + p * 4; partial(px[3]))
+                for (int c = 0; c < 3; ++c)
+                    px[c] *= px[3];
 }
 
 OutputColour resolveOutputColour(const std::string& configFile, const std::string& name) {
-    const std::string path = configPath({configFile, {}});
-    if (path.empty())
-        throw Error("--output-colorspace " + name +
-                    " needs an OpenColorIO config to convert to: set $OCIO or give --ocio-config");
-    OCIO::ConstConfigRcPtr config = loadConfig(path);
+    const auto [path, config] = outputConfig(configFile, "--output-colorspace " + name);
     if (!config->getColorSpace(name.c_str()))
         throw Error("colour space '" + name + "' (--output-colorspace) is not in the OpenColorIO config '" +
                     path + "', which has: " + spaceList(config));
-    std::string source;
-    for (int i = 0; i < config->getNumColorSpaces() && source.empty(); ++i) {
-        const char* candidate = config->getColorSpaceNameByIndex(i);
-        if (namesRec709Linear(candidate) && std::string(candidate) != "raw") source = candidate;
-    }
-    if (source.empty())
-        throw Error("the OpenColorIO config '" + path +
-                    "' has no linear Rec. 709 colour space (such as lin_rec709 "
-                    "or 'Utility - Linear - sRGB') to convert the drawing from; it has: " +
-                    spaceList(config));
+    const std::string source = linearRec709Space(config, path);
     OutputColour colour;
     colour.name_ = name;
-    try {
-        auto processor = std::make_shared<OutputColour::Processor>();
-        processor->cpu = config->getProcessor(source.c_str(), name.c_str())->getDefaultCPUProcessor();
-        if (!processor->cpu->isNoOp()) colour.processor_ = processor;
-    } catch (const OCIO::Exception& e) {
-        throw Error("OpenColorIO cannot convert '" + source + "' to '" + name + "' in '" + path +
-                    "': " + e.what());
-    }
+    if (auto cpu = cpuProcessor([&] { return config->getProcessor(source.c_str(), name.c_str()); },
+                                "'" + source + "' to '" + name + "' in '" + path + "'"))
+        colour.processor_ = std::make_shared<OutputColour::Processor>(OutputColour::Processor{cpu});
+    return colour;
+}
+
+OutputColour resolveDisplayView(const std::string& configFile, const std::string& displayName,
+                                const std::string& viewName) {
+    const auto [path, config] =
+        outputConfig(configFile, displayName.empty() ? "--view " + viewName : "--display " + displayName);
+    auto displays = [&] {
+        return nameList(config->getNumDisplays(), [&](int i) { return config->getDisplay(i); });
+    };
+    const std::string display = displayName.empty() ? config->getDefaultDisplay() : displayName;
+    if (display.empty() || config->getNumViews(display.c_str()) == 0)
+        throw Error(
+            (displayName.empty()
+                 ? std::string("the OpenColorIO config '" + path + "' has no default display; its displays: ")
+                 : "display '" + display + "' (--display) is not in the OpenColorIO config '" + path +
+                       "', which has: ") +
+            displays());
+    const std::string view = viewName.empty() ? config->getDefaultView(display.c_str()) : viewName;
+    const int views = config->getNumViews(display.c_str());
+    bool found = false;
+    for (int i = 0; i < views && !found; ++i)
+        found = view == config->getView(display.c_str(), i);
+    if (!found)
+        throw Error("view '" + view + "' (--view) is not a view of display '" + display +
+                    "' in the OpenColorIO config '" + path + "', which has: " +
+                    nameList(views, [&](int i) { return config->getView(display.c_str(), i); }));
+    const std::string source = linearRec709Space(config, path);
+    OutputColour colour;
+    colour.displayReferred_ = true;
+    colour.name_ = config->getDisplayViewColorSpaceName(display.c_str(), view.c_str());
+    colour.description_ = "display '" + display + "', view '" + view + "'";
+    auto displayView = [&] {
+        OCIO::DisplayViewTransformRcPtr transform = OCIO::DisplayViewTransform::Create();
+        transform->setSrc(source.c_str());
+        transform->setDisplay(display.c_str());
+        transform->setView(view.c_str());
+        return config->getProcessor(transform);
+    };
+    if (auto cpu =
+            cpuProcessor(displayView, "'" + source + "' to " + colour.description_ + " in '" + path + "'"))
+        colour.processor_ = std::make_shared<OutputColour::Processor>(OutputColour::Processor{cpu});
     return colour;
 }
 

@@ -5,7 +5,9 @@
 // otherwise (its `chromaticities`, or a `colorspace` / `oiio:ColorSpace` attribute naming another space) is
 // warned about. With a config ($OCIO, or --ocio-config), the input colour space (--colorspace, else the
 // file's attribute, else the config's scene_linear role) is converted to the config's scene-linear reference
-// and the luminance taken there with the config's luma coefficients. OpenColorIO stays inside the .cpp.
+// and the luminance taken there with the config's luma coefficients. The drawing leaves in linear Rec. 709
+// unless it is written in one of the config's colour spaces (EXR) or through one of its displays and views
+// (PNG or EXR). OpenColorIO stays inside the .cpp.
 #pragma once
 
 #include <ImfHeader.h>
@@ -56,7 +58,8 @@ private:
 BeautyColour resolveBeautyColour(const Imf::Header& header, const std::filesystem::path& file,
                                  const ColourRequest& request);
 
-// The conversion of a drawing's linear Rec. 709 RGB (an EXR output's) to a colour space of a config.
+// The conversion of a drawing's linear Rec. 709 RGB to a colour space of a config (an EXR output's), or to
+// the code values of one of its displays through a view (display-referred: a PNG's samples, or an EXR's).
 class OutputColour {
 public:
     OutputColour();
@@ -64,21 +67,38 @@ public:
     OutputColour(const OutputColour&);
     OutputColour& operator=(const OutputColour&);
     bool converts() const { return bool(processor_); }
-    const std::string& name() const { return name_; } // the output colour space, for its attribute
-    // Converts `pixels` RGBA quadruples in place, premultiplied ones unpremultiplied around the conversion.
-    void convert(float* rgba, size_t pixels) const;
+    // Through a display/view: the values are the display's code values, so a PNG stores them as they are
+    // (no sRGB curve of its own), even when the view changes nothing (a Raw view).
+    bool displayReferred() const { return displayReferred_; }
+    // The colour space written, for the colorspace attribute (a display/view's: the view's colour space).
+    const std::string& name() const { return name_; }
+    // "display 'sRGB', view 'Standard'" for the first line; empty for a colour space.
+    const std::string& description() const { return description_; }
+    // Converts `pixels` RGBA quadruples in place, alpha kept. A transform need not be linear (a display's
+    // curve, a log space): premultiplied colours are unpremultiplied around it, straight ones (a PNG's) not.
+    enum class Alpha { Straight, Premultiplied };
+    void convert(float* rgba, size_t pixels, Alpha alpha) const;
 
 private:
     friend OutputColour resolveOutputColour(const std::string&, const std::string&);
+    friend OutputColour resolveDisplayView(const std::string&, const std::string&, const std::string&);
     struct Processor;
     std::shared_ptr<const Processor> processor_;
-    std::string name_;
+    bool displayReferred_ = false;
+    std::string name_, description_;
 };
 
 // `name` in the config (`config`, else $OCIO), reached from the config's linear Rec. 709 colour space (found
 // by its name: lin_rec709, Utility - Linear - sRGB, Linear Rec.709 (sRGB)...). Throws charcoal::Error
 // without a config, for a space it lacks (listing its spaces) or when it has no linear Rec. 709 space.
 OutputColour resolveOutputColour(const std::string& config, const std::string& name);
+
+// The config's `display` through its `view`, from the same linear Rec. 709 space. An empty display is the
+// config's default display, an empty view that display's default view. Throws charcoal::Error without a
+// config, for a display it lacks (listing its displays), a view the display lacks (listing its views) or,
+// as above, without a linear Rec. 709 space.
+OutputColour resolveDisplayView(const std::string& config, const std::string& display,
+                                const std::string& view);
 
 // Without a config: why this file's beauty is probably not Rec. 709, for one warning ("'x.exr' says its
 // colour space is ACEScg (its colorspace attribute)..."); empty when nothing says so or a config is in use.

@@ -8,6 +8,7 @@
 #include <ImfStringAttribute.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -26,6 +27,26 @@ uint16_t linearToSrgb16(float linear) {
 uint16_t alpha16(float alpha) {
     float v = alpha <= 0 ? 0 : alpha >= 1 ? 1 : alpha;
     return uint16_t(std::lround(v * 65535.0f));
+}
+
+// A display's code value in 0..1 as a PNG sample of `maximum` (255, 65535): stored as it is, no curve.
+uint16_t codeValue(float value, float maximum) {
+    float v = value <= 0 ? 0 : value >= 1 ? 1 : value;
+    return uint16_t(std::lround(v * maximum));
+}
+
+// A PNG through a display/view: the drawing's linear values converted to the display's code values, which
+// the PNG stores untagged (its sRGB chunk would claim an encoding only the config knows); alpha as ever.
+template <typename Image> Image displayPng(render::RenderedImage& drawing, const exr::OutputColour& colour) {
+    using Sample = typename decltype(Image::pixels)::value_type;
+    constexpr float maximum = float(std::numeric_limits<Sample>::max());
+    const size_t pixels = size_t(drawing.width) * drawing.height;
+    // Straight alpha: a PNG ink layer's colour is the ink's own, not multiplied by its coverage.
+    colour.convert(drawing.rgbaLinear.data(), pixels, exr::OutputColour::Alpha::Straight);
+    Image png{drawing.width, drawing.height, std::vector<Sample>(pixels * 4), false};
+    for (size_t i = 0; i < pixels * 4; ++i)
+        png.pixels[i] = Sample(codeValue(drawing.rgbaLinear[i], maximum));
+    return png;
 }
 
 // Every channel of the input, under a name unique in the output: the drawing's R G B A keep theirs.
@@ -127,8 +148,14 @@ DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSett
     return frame;
 }
 
-FrameRenderer::FrameRenderer(offline::HeadlessDevice& device, OutputFormat format)
-    : device_(device), format_(format) {
+render::OutputEncoding drawingEncoding(const CompositeSettings& settings) {
+    return settings.format == OutputFormat::Png8 && !settings.outputColour.displayReferred()
+               ? render::OutputEncoding::Srgb8
+               : render::OutputEncoding::LinearHalf;
+}
+
+FrameRenderer::FrameRenderer(offline::HeadlessDevice& device, render::OutputEncoding encoding)
+    : device_(device), encoding_(encoding) {
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -142,9 +169,7 @@ RenderedFrame FrameRenderer::render(DecodedFrame& frame, const Params& params, i
     if (!renderer_ || g.width > maxExtent_.width || g.height > maxExtent_.height) {
         renderer_.reset();
         maxExtent_ = {std::max(maxExtent_.width, g.width), std::max(maxExtent_.height, g.height)};
-        auto encoding = format_ == OutputFormat::Png8 ? render::OutputEncoding::Srgb8
-                                                      : render::OutputEncoding::LinearHalf;
-        renderer_ = std::make_unique<render::OfflineRenderer>(device_, maxExtent_, encoding);
+        renderer_ = std::make_unique<render::OfflineRenderer>(device_, maxExtent_, encoding_);
     }
     Params withLight = params;
     withLight.light = frame.gbuffer.light;
@@ -165,6 +190,13 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
     render::RenderedImage& image = frame.image;
     const size_t pixels = size_t(image.width) * image.height;
     io::writeAtomically(output, [&](const std::filesystem::path& temp) {
+        if (!isExr(settings.format) && settings.outputColour.displayReferred()) {
+            if (settings.format == OutputFormat::Png8)
+                io::writePng(temp, displayPng<io::ImageRgba8>(image, settings.outputColour));
+            else
+                io::writePng16(temp, displayPng<io::ImageRgba16>(image, settings.outputColour));
+            return;
+        }
         switch (settings.format) {
         case OutputFormat::Png8:
             io::writePng(temp, {image.width, image.height, std::move(image.rgba8)});
@@ -184,10 +216,13 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
             Imf::Header header = io::outputHeader(int(image.width), int(image.height), settings.compression,
                                                   frame.header ? &*frame.header : nullptr, drop);
             header.insert(exr::kVersionAttribute, Imf::StringAttribute(versionString()));
-            if (settings.outputColour.converts()) {
-                settings.outputColour.convert(image.rgbaLinear.data(), pixels);
-                header.insert("colorspace", Imf::StringAttribute(settings.outputColour.name()));
-            }
+            const exr::OutputColour& colour = settings.outputColour;
+            // Premultiplied: an EXR ink layer's colour is multiplied by its alpha.
+            colour.convert(image.rgbaLinear.data(), pixels, exr::OutputColour::Alpha::Premultiplied);
+            // A display/view's colour space is named even when the view changes nothing (Raw): the values
+            // are still that display's.
+            if (colour.converts() || colour.displayReferred())
+                header.insert("colorspace", Imf::StringAttribute(colour.name()));
             const io::SampleType type =
                 settings.format == OutputFormat::ExrFloat ? io::SampleType::Float : io::SampleType::Half;
             std::vector<io::OutputChannel> channels;

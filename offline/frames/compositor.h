@@ -39,9 +39,10 @@ struct CompositeSettings {
     Params params; // light replaced per frame by the one decoding chose (see Interpretation)
     OutputFormat format = OutputFormat::Png8;
     Imf::Compression compression = Imf::ZIP_COMPRESSION; // EXR outputs
-    bool passthrough = false;       // EXR outputs: copy every input channel next to the drawing
-    exr::OutputColour outputColour; // EXR outputs: the colour space written (none: linear Rec. 709)
-    int threads = 1;                // OpenEXR threads per file
+    bool passthrough = false; // EXR outputs: copy every input channel next to the drawing
+    // The colour space (EXR) or display/view (PNG, EXR) written; none: linear Rec. 709 EXR, sRGB PNG.
+    exr::OutputColour outputColour;
+    int threads = 1; // OpenEXR threads per file
 };
 
 // One input channel copied to the output as it is (its own sample type), one sample per display pixel.
@@ -76,11 +77,15 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
 // (exr::colourWarning); empty when there is none or the intensity does not come from the beauty.
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings);
 
+// What the pass writes for these settings: the PNG bytes for an 8-bit PNG, else linear half floats (16-bit
+// PNGs, EXRs, and any output through a display/view, which starts from linear values).
+render::OutputEncoding drawingEncoding(const CompositeSettings& settings);
+
 // Owns the OfflineRenderer; recreates it when a frame is larger than any before (sequences rarely change
 // size, and a fixed maximum would waste memory on small shots).
 class FrameRenderer {
 public:
-    FrameRenderer(offline::HeadlessDevice& device, OutputFormat format);
+    FrameRenderer(offline::HeadlessDevice& device, render::OutputEncoding encoding);
     ~FrameRenderer();
     // Throws charcoal::Error when the frame exceeds the device's image size limit. The frame's G-buffer
     // goes back to `pool` (when given) once uploaded.
@@ -88,7 +93,7 @@ public:
 
 private:
     offline::HeadlessDevice& device_;
-    OutputFormat format_;
+    render::OutputEncoding encoding_;
     VkExtent2D maxExtent_{0, 0};
     std::unique_ptr<render::OfflineRenderer> renderer_;
 };

@@ -30,7 +30,7 @@ struct CompositeOptions {
     std::string profile = "auto", layer, part;
     std::vector<std::string> channels;
     std::string normalSpace = "world", camera, intensity = "auto";
-    std::string colorspace, ocioConfig, outputColorspace;
+    std::string colorspace, ocioConfig, outputColorspace, display, view;
     float exposure = 0;
     float fov = exr::kBlenderDefaultFovDegrees;
     int bitDepth = 8;
@@ -113,7 +113,12 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     s.passthrough = o.passthrough;
     if (!o.outputColorspace.empty() && !frames::isExr(s.format))
         throw UsageError("--output-colorspace converts an EXR output; '" + o.output +
-                         "' is PNG (display-referred sRGB)");
+                         "' is PNG (display-referred: give --display and --view to encode it for a display)");
+    // Both say what the output's values are: a colour space, or a display's code values.
+    if (!o.outputColorspace.empty() && !(o.display.empty() && o.view.empty()))
+        throw UsageError("--output-colorspace and --display/--view both choose the output's encoding; give "
+                         "one (--display/--view writes display-referred values, --output-colorspace "
+                         "scene-linear ones)");
     s.threads = threads;
     return s;
 }
@@ -195,6 +200,8 @@ int runComposite(const CompositeOptions& options) {
     frames::CompositeSettings settings = settingsFrom(options, threads);
     if (!options.outputColorspace.empty())
         settings.outputColour = exr::resolveOutputColour(options.ocioConfig, options.outputColorspace);
+    if (!options.display.empty() || !options.view.empty())
+        settings.outputColour = exr::resolveDisplayView(options.ocioConfig, options.display, options.view);
     warnAboutIgnoredFlags(options, settings);
     frames::FramePattern input = asUsage([&] { return frames::FramePattern(options.input); });
     frames::FramePattern output = asUsage([&] { return frames::FramePattern(options.output); });
@@ -213,6 +220,8 @@ int runComposite(const CompositeOptions& options) {
     std::string description;
     if (!todo.empty() && !options.sequence.keepGoing) {
         description = frames::checkInput(input.path(todo.front().frame), settings);
+        if (const std::string& through = settings.outputColour.description(); !through.empty())
+            description += ", output through " + through;
         if (std::string warning = frames::colourWarning(input.path(todo.front().frame), settings);
             !warning.empty())
             std::fprintf(stderr, "charcoal composite: warning: %s\n", warning.c_str());
@@ -227,7 +236,7 @@ int runComposite(const CompositeOptions& options) {
                     created.c_str());
     run.start();
 
-    frames::FrameRenderer renderer(device, settings.format);
+    frames::FrameRenderer renderer(device, frames::drawingEncoding(settings));
     // Enough for every frame the pipeline holds: two G-buffer images and up to three scratch planes each.
     io::BufferPool pool(8);
     frames::PipelineStages<frames::DecodedFrame, frames::RenderedFrame> stages;
@@ -369,12 +378,14 @@ Command addCompositeCommand(CLI::App& root) {
         ->option_text("NAME")
         ->group(meaning);
     app->add_option("--ocio-config", options->ocioConfig,
-                    "OpenColorIO config for --colorspace [default $OCIO; without one the beauty is linear "
-                    "Rec. 709]")
+                    "OpenColorIO config for --colorspace, --output-colorspace, --display and --view [default "
+                    "$OCIO; without one the beauty is linear Rec. 709]")
         ->option_text("FILE")
         ->group(meaning);
     const char* outputGroup = "Output";
-    app->add_option("--bit-depth", options->bitDepth, "PNG bits per sample, 8 or 16 (sRGB) [default 8]")
+    app->add_option("--bit-depth", options->bitDepth,
+                    "PNG bits per sample, 8 or 16 (sRGB, or the display's code values with --display/--view) "
+                    "[default 8]")
         ->option_text("BITS")
         ->group(outputGroup);
     app->add_option("--exr-type", options->exrType, "EXR sample type, half or float (linear) [default half]")
@@ -387,6 +398,18 @@ Command addCompositeCommand(CLI::App& root) {
     app->add_option("--output-colorspace", options->outputColorspace,
                     "EXR output: write the drawing in this colour space of the OpenColorIO config (from its "
                     "linear Rec. 709 one) and name it in the colorspace attribute [default: linear Rec. 709]")
+        ->option_text("NAME")
+        ->group(outputGroup);
+    app->add_option("--display", options->display,
+                    "write the drawing for this display of the OpenColorIO config, through --view: its "
+                    "DisplayViewTransform from the config's linear Rec. 709 space; a PNG stores the "
+                    "display's code values untagged, an EXR names the view's colour space (not with "
+                    "--output-colorspace) [default: the config's default display when --view is given; "
+                    "without either, PNG is sRGB]")
+        ->option_text("NAME")
+        ->group(outputGroup);
+    app->add_option("--view", options->view,
+                    "the view of --display, e.g. Standard [default: the display's default view]")
         ->option_text("NAME")
         ->group(outputGroup);
     app->add_flag("--passthrough", options->passthrough,
@@ -410,6 +433,8 @@ Command addCompositeCommand(CLI::App& root) {
         "  charcoal composite beauty_and_aovs.exr -o drawing.exr --profile nuke --normal-space camera\n"
         "  charcoal composite 'gb/bunny.####.exr' -o 'out/bunny.####.png' --frames 1-48x4 --keep-going\n"
         "  charcoal composite cycles_multilayer.exr -o drawing.png --preset sepia-conte\n"
+        "  charcoal composite shot.exr -o drawing.png --ocio-config config.ocio --display sRGB --view "
+        "Standard\n"
         "Farms: split --frames into chunks (one process each); --skip-existing resumes a partial run.\n"
         "Progress lines: 'progress: 37% (89/240) frame 89 done out/shot.0089.png'.\n"
         "\n" +

@@ -79,7 +79,7 @@ std::vector<SheetCell> drawCells(const SweepOptions& options, const std::vector<
         offline::HeadlessDevice device = openDevice(options.device);
         DeviceGuard guard{device};
         {
-            frames::FrameRenderer renderer(device, frames::OutputFormat::Png8);
+            frames::FrameRenderer renderer(device, render::OutputEncoding::Srgb8);
             for (const Cell& cell : cells) {
                 // The renderer lights the frame with the light decoding chose; a swept light is the cell's.
                 if (lightVaries) frame.gbuffer.light = cell.params.light;

@@ -31,7 +31,7 @@ ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::option
     : device_(device), d_(device.base.device), input_(std::move(input)), pattern_(input_),
       lightGiven_(lightGiven),
       bgra_(swapchainFormat == VK_FORMAT_B8G8R8A8_SRGB || swapchainFormat == VK_FORMAT_B8G8R8A8_UNORM),
-      settings_(viewerSettings()), renderer_(device.base, settings_.format) {
+      settings_(viewerSettings()), renderer_(device.base, frames::drawingEncoding(settings_)) {
     if (pattern_.hasPlaceholder()) {
         frames_ = frames::findFrames(pattern_);
         if (frames_.empty()) throw Error("no file matches the input pattern '" + input_ + "'");
