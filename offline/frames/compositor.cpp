@@ -23,14 +23,9 @@ uint16_t linearToSrgb16(float linear) {
     return uint16_t(std::lround(srgb * 65535.0f));
 }
 
-// Alpha is linear in PNG: the drawing's 1 is 65535, the ink layer's coverage kept as it is.
-uint16_t alpha16(float alpha) {
-    float v = alpha <= 0 ? 0 : alpha >= 1 ? 1 : alpha;
-    return uint16_t(std::lround(v * 65535.0f));
-}
-
-// A display's code value in 0..1 as a PNG sample of `maximum` (255, 65535): stored as it is, no curve.
-uint16_t codeValue(float value, float maximum) {
+// A value in 0..1 stored as it is, no curve, as a PNG sample of `maximum` (255, 65535): alpha, which is
+// linear in PNG (the drawing's 1, the ink layer's coverage), or a display's code value.
+uint16_t unorm(float value, float maximum) {
     float v = value <= 0 ? 0 : value >= 1 ? 1 : value;
     return uint16_t(std::lround(v * maximum));
 }
@@ -45,7 +40,7 @@ template <typename Image> Image displayPng(render::RenderedImage& drawing, const
     colour.convert(drawing.rgbaLinear.data(), pixels, exr::OutputColour::Alpha::Straight);
     Image png{drawing.width, drawing.height, std::vector<Sample>(pixels * 4), false};
     for (size_t i = 0; i < pixels * 4; ++i)
-        png.pixels[i] = Sample(codeValue(drawing.rgbaLinear[i], maximum));
+        png.pixels[i] = Sample(unorm(drawing.rgbaLinear[i], maximum));
     return png;
 }
 
@@ -205,7 +200,7 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
             io::ImageRgba16 png{image.width, image.height, std::vector<uint16_t>(pixels * 4)};
             for (size_t i = 0; i < pixels * 4; ++i)
                 png.pixels[i] =
-                    i % 4 == 3 ? alpha16(image.rgbaLinear[i]) : linearToSrgb16(image.rgbaLinear[i]);
+                    i % 4 == 3 ? unorm(image.rgbaLinear[i], 65535.0f) : linearToSrgb16(image.rgbaLinear[i]);
             io::writePng16(temp, png);
             break;
         }

@@ -22,8 +22,8 @@
 namespace charcoal::frames {
 
 enum class OutputFormat {
-    Png8,     // 8-bit sRGB PNG: the pass's RGBA8 sRGB output as it is
-    Png16,    // 16-bit sRGB PNG, encoded from the pass's half-float linear output
+    Png8,     // 8-bit sRGB PNG: the pass's RGBA8 sRGB output as it is (through a display/view: as Png16)
+    Png16,    // 16-bit sRGB PNG, encoded from the pass's half-float linear output (or a display's values)
     ExrHalf,  // linear half EXR: the pass's RGBA16F output as it is
     ExrFloat, // linear float EXR: the same values widened (no extra precision)
 };
