@@ -367,13 +367,39 @@ TEST_F(CompositeCli, DocumentedCommandsWork) {
 TEST_F(CompositeCli, HelpDocumentsEveryFlagAndProfile) {
     CliResult r = runCli({"composite", "--help"});
     ASSERT_EQ(r.exitCode, 0);
-    for (const char* flag :
-         {"--frames",       "--profile",     "--layer",       "--part",          "--channel",
-          "--normal-space", "--camera",      "--intensity",   "--exposure",      "--bit-depth",
-          "--exr-type",     "--compression", "--passthrough", "--skip-existing", "--keep-going",
-          "--progress",     "--threads",     "--light",       "--seed",          "--device",
-          "--validate",     "blender",       "nuke",          "charcoal",        "<ViewLayer>.Normal.X",
-          "Diffuse Color",  "progress: 37%"})
+    for (const char* flag : {"--frames",
+                             "--profile",
+                             "--layer",
+                             "--part",
+                             "--channel",
+                             "--normal-space",
+                             "--camera",
+                             "--intensity",
+                             "--exposure",
+                             "--bit-depth",
+                             "--exr-type",
+                             "--compression",
+                             "--passthrough",
+                             "--skip-existing",
+                             "--keep-going",
+                             "--progress",
+                             "--threads",
+                             "--light",
+                             "--seed",
+                             "--device",
+                             "--validate",
+                             "--ocio-config",
+                             "--colorspace",
+                             "--output-colorspace",
+                             "--display",
+                             "--view",
+                             "--paper",
+                             "blender",
+                             "nuke",
+                             "charcoal",
+                             "<ViewLayer>.Normal.X",
+                             "Diffuse Color",
+                             "progress: 37%"})
         EXPECT_TRUE(contains(r.out, flag)) << flag;
     r = runCli({"gbuffer", "--help"});
     ASSERT_EQ(r.exitCode, 0);

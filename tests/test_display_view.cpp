@@ -97,6 +97,16 @@ TEST_F(DisplayView, StandardViewGivesTodaysPngBack) {
         worst16 = std::max(worst16, std::abs(int(today16.pixels[i]) - int(standard16.pixels[i])));
     EXPECT_LE(worst16, 65535 / 255);
     std::printf("sRGB/Standard vs today's 16-bit PNG: worst %d of 65535\n", worst16);
+    // The ink layer's PNG colour is straight: converted as it is, not unpremultiplied.
+    draw("ink.png", {"--paper", "none"}, false);
+    draw("ink_standard.png", {"--paper", "none", "--display", "sRGB"});
+    const io::ImageRgba8 ink = io::readPng(dir / "ink.png"),
+                         inkStandard = io::readPng(dir / "ink_standard.png");
+    ASSERT_EQ(ink.pixels.size(), inkStandard.pixels.size());
+    int worstInk = 0;
+    for (size_t i = 0; i < ink.pixels.size(); ++i)
+        worstInk = std::max(worstInk, std::abs(int(ink.pixels[i]) - int(inkStandard.pixels[i])));
+    EXPECT_LE(worstInk, 1);
     // Only the config knows what a display's code values mean: no sRGB chunk claims it for them.
     EXPECT_TRUE(hasSrgbChunk(readFile(dir / "today.png")));
     EXPECT_FALSE(hasSrgbChunk(readFile(dir / "standard.png")));
@@ -171,6 +181,25 @@ TEST_F(DisplayView, ExrThroughTheDisplayHoldsTheViewsValuesAndNamesItsSpace) {
     const auto* name = file.header(0).findTypedAttribute<Imf::StringAttribute>("colorspace");
     ASSERT_NE(name, nullptr);
     EXPECT_EQ(name->value(), "srgb_display");
+    // The ink layer's EXR colour is premultiplied: the view applies to colour / alpha, alpha kept.
+    const std::vector<float> ink = linear({"--paper", "none"});
+    draw("ink_standard.exr", {"--display", "sRGB", "--exr-type", "float", "--paper", "none"});
+    const std::vector<float> inkStandard = readRgba(dir / "ink_standard.exr");
+    ASSERT_EQ(ink.size(), inkStandard.size());
+    double worstInk = 0;
+    size_t partial = 0;
+    for (size_t p = 0; p < ink.size() / 4; ++p) {
+        const double a = ink[p * 4 + 3];
+        ASSERT_EQ(inkStandard[p * 4 + 3], ink[p * 4 + 3]);
+        partial += a > 0 && a < 1;
+        for (int c = 0; c < 3; ++c) {
+            const double colour = ink[p * 4 + c],
+                         expected = a > 0 && a < 1 ? srgbCurve(colour / a) * a : srgbCurve(colour);
+            worstInk = std::max(worstInk, std::abs(inkStandard[p * 4 + c] - expected));
+        }
+    }
+    EXPECT_GT(partial, 0u) << "the ink layer must have partly covered pixels for this to mean anything";
+    EXPECT_LT(worstInk, 1e-4);
     // A colour space and a display/view both say what the values are: one or the other.
     CliResult r = composite({blenderFixture().string(), "-o", (dir / "both.exr").string(), "--ocio-config",
                              kConfig.string(), "--output-colorspace", "ACEScg", "--display", "sRGB"});
