@@ -66,6 +66,19 @@ protected:
     }
 };
 
+// The largest difference between two images' samples, and how many samples differ at all.
+template <typename Image> std::pair<int, size_t> difference(const Image& a, const Image& b) {
+    EXPECT_EQ(a.pixels.size(), b.pixels.size());
+    int worst = 0;
+    size_t differ = 0;
+    for (size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i) {
+        const int d = std::abs(int(a.pixels[i]) - int(b.pixels[i]));
+        worst = std::max(worst, d);
+        differ += d != 0;
+    }
+    return {worst, differ};
+}
+
 bool hasSrgbChunk(const std::string& png) {
     return png.find("sRGB") != std::string::npos;
 }
@@ -74,39 +87,22 @@ TEST_F(DisplayView, StandardViewGivesTodaysPngBack) {
     draw("today.png", {}, false);
     CliResult r = draw("standard.png", {"--display", "sRGB", "--view", "Standard"});
     EXPECT_TRUE(contains(r.out, "output through display 'sRGB', view 'Standard'")) << r.out;
-    const io::ImageRgba8 today = io::readPng(dir / "today.png"), standard = io::readPng(dir / "standard.png");
-    ASSERT_EQ(today.pixels.size(), standard.pixels.size());
-    int worst = 0;
-    size_t differ = 0;
-    for (size_t i = 0; i < today.pixels.size(); ++i) {
-        const int d = std::abs(int(today.pixels[i]) - int(standard.pixels[i]));
-        worst = std::max(worst, d);
-        differ += d != 0;
-    }
+    const io::ImageRgba8 today = io::readPng(dir / "today.png");
+    const auto [worst, differ] = difference(today, io::readPng(dir / "standard.png"));
     EXPECT_LE(worst, 1) << "the round trip through linear must be the identity within one 8-bit step";
     std::printf("sRGB/Standard vs today's PNG: worst %d step(s), %zu of %zu samples differ\n", worst, differ,
                 today.pixels.size());
     // The same for 16 bits, against today's 16-bit PNG (the same linear values through the same curve).
     draw("today16.png", {"--bit-depth", "16"}, false);
     draw("standard16.png", {"--display", "sRGB", "--bit-depth", "16"});
-    const io::ImageRgba16 today16 = io::readPng16(dir / "today16.png"),
-                          standard16 = io::readPng16(dir / "standard16.png");
-    ASSERT_EQ(today16.pixels.size(), standard16.pixels.size());
-    int worst16 = 0;
-    for (size_t i = 0; i < today16.pixels.size(); ++i)
-        worst16 = std::max(worst16, std::abs(int(today16.pixels[i]) - int(standard16.pixels[i])));
+    const int worst16 =
+        difference(io::readPng16(dir / "today16.png"), io::readPng16(dir / "standard16.png")).first;
     EXPECT_LE(worst16, 65535 / 255);
     std::printf("sRGB/Standard vs today's 16-bit PNG: worst %d of 65535\n", worst16);
     // The ink layer's PNG colour is straight: converted as it is, not unpremultiplied.
     draw("ink.png", {"--paper", "none"}, false);
     draw("ink_standard.png", {"--paper", "none", "--display", "sRGB"});
-    const io::ImageRgba8 ink = io::readPng(dir / "ink.png"),
-                         inkStandard = io::readPng(dir / "ink_standard.png");
-    ASSERT_EQ(ink.pixels.size(), inkStandard.pixels.size());
-    int worstInk = 0;
-    for (size_t i = 0; i < ink.pixels.size(); ++i)
-        worstInk = std::max(worstInk, std::abs(int(ink.pixels[i]) - int(inkStandard.pixels[i])));
-    EXPECT_LE(worstInk, 1);
+    EXPECT_LE(difference(io::readPng(dir / "ink.png"), io::readPng(dir / "ink_standard.png")).first, 1);
     // Only the config knows what a display's code values mean: no sRGB chunk claims it for them.
     EXPECT_TRUE(hasSrgbChunk(readFile(dir / "today.png")));
     EXPECT_FALSE(hasSrgbChunk(readFile(dir / "standard.png")));
