@@ -89,12 +89,11 @@ std::string spaceList(const OCIO::ConstConfigRcPtr& config) {
 }
 
 // The config an output conversion asked for by `flag` ("--display sRGB") is made in: $OCIO or --ocio-config.
-std::pair<std::string, OCIO::ConstConfigRcPtr> outputConfig(const std::string& file,
-                                                            const std::string& flag) {
+std::string outputConfigPath(const std::string& file, const std::string& flag) {
     const std::string path = configPath({file, {}});
     if (path.empty())
         throw Error(flag + " needs an OpenColorIO config to convert to: set $OCIO or give --ocio-config");
-    return {path, loadConfig(path)};
+    return path;
 }
 
 // The config's colour space for the drawing's own values, linear Rec. 709, found by its name: every output
@@ -192,7 +191,8 @@ void OutputColour::convert(float* rgba, size_t pixels, Alpha alpha) const {
 }
 
 OutputColour resolveOutputColour(const std::string& configFile, const std::string& name) {
-    const auto [path, config] = outputConfig(configFile, "--output-colorspace " + name);
+    const std::string path = outputConfigPath(configFile, "--output-colorspace " + name);
+    const OCIO::ConstConfigRcPtr config = loadConfig(path);
     if (!config->getColorSpace(name.c_str()))
         throw Error("colour space '" + name + "' (--output-colorspace) is not in the OpenColorIO config '" +
                     path + "', which has: " + spaceList(config));
@@ -207,12 +207,15 @@ OutputColour resolveOutputColour(const std::string& configFile, const std::strin
 
 OutputColour resolveDisplayView(const std::string& configFile, const std::string& displayName,
                                 const std::string& viewName) {
-    const auto [path, config] =
-        outputConfig(configFile, displayName.empty() ? "--view " + viewName : "--display " + displayName);
+    const std::string path =
+        outputConfigPath(configFile, displayName.empty() ? "--view " + viewName : "--display " + displayName);
+    const OCIO::ConstConfigRcPtr config = loadConfig(path);
     auto displays = [&] {
         return nameList(config->getNumDisplays(), [&](int i) { return config->getDisplay(i); });
     };
-    const std::string display = displayName.empty() ? config->getDefaultDisplay() : displayName;
+    // OpenColorIO answers "" (or null) for what a config lacks.
+    auto text = [](const char* name) { return std::string(name ? name : ""); };
+    const std::string display = displayName.empty() ? text(config->getDefaultDisplay()) : displayName;
     if (display.empty() || config->getNumViews(display.c_str()) == 0)
         throw Error(
             (displayName.empty()
@@ -220,7 +223,7 @@ OutputColour resolveDisplayView(const std::string& configFile, const std::string
                  : "display '" + display + "' (--display) is not in the OpenColorIO config '" + path +
                        "', which has: ") +
             displays());
-    const std::string view = viewName.empty() ? config->getDefaultView(display.c_str()) : viewName;
+    const std::string view = viewName.empty() ? text(config->getDefaultView(display.c_str())) : viewName;
     const int views = config->getNumViews(display.c_str());
     bool found = false;
     for (int i = 0; i < views && !found; ++i)
@@ -232,7 +235,9 @@ OutputColour resolveDisplayView(const std::string& configFile, const std::string
     const std::string source = linearRec709Space(config, path);
     OutputColour colour;
     colour.displayReferred_ = true;
-    colour.name_ = config->getDisplayViewColorSpaceName(display.c_str(), view.c_str());
+    colour.name_ = text(config->getDisplayViewColorSpaceName(display.c_str(), view.c_str()));
+    // A shared view names its display colour space by the display's name.
+    if (colour.name_ == OCIO::OCIO_VIEW_USE_DISPLAY_NAME) colour.name_ = display;
     colour.description_ = "display '" + display + "', view '" + view + "'";
     auto displayView = [&] {
         OCIO::DisplayViewTransformRcPtr transform = OCIO::DisplayViewTransform::Create();
