@@ -22,6 +22,8 @@ vec4 inkLayer(float drawn, float shade) {
         if (abs(span) > 1e-6) alpha = clamp(dot(bare - drawing, luminance) / span, 0.0, 1.0);
     }
     // The linear layer is EXR's, premultiplied; the display-referred one PNG's, straight (the ink colour).
-    vec3 color = kOutputEncoding == kOutputLinear ? srgbToLinear(ink) : ink; // never PQ: refused by record()
+    // A linear target's ink is at the paper white's scale, as the drawing is (scRGB: pc.paperColor.a).
+    vec3 color = kOutputEncoding == kOutputLinear ? srgbToLinear(ink) * pc.paperColor.a
+                                                  : ink; // never PQ: refused by record()
     return kOutputLayer == kLayerInkLinear ? vec4(color * alpha, alpha) : vec4(color, alpha);
 }

@@ -78,6 +78,31 @@ TEST_F(HdrOutput, PaperWhite203NitsReadsBack203Over80InScRgb) {
     EXPECT_EQ(sdrHigh, 1.0f);
 }
 
+// The ink layer on scRGB is at the paper white's scale too: a compositor lays it over an scRGB paper, so
+// with 203 nits every premultiplied colour is 203 / 80 of the SDR layer's.
+TEST_F(HdrOutput, AnInkLayerOnScRgbIsAtThePaperWhitesScale) {
+    std::vector<HdrTexel> gbuffer(kHdrExtent.width * kHdrExtent.height);
+    for (size_t p = 0; p < gbuffer.size(); ++p)
+        if (p % kHdrExtent.width < kHdrExtent.width / 2)
+            gbuffer[p] = {1.0f, 0.25f, float(p % 7) * 0.13f, float(p / 7) * 0.11f};
+    Params params;
+    params.layer = OutputLayer::InkLinear;
+    params.inkColor = {0.35f, 0.25f, 0.2f};
+    const HdrTarget target{VK_FORMAT_R16G16B16A16_SFLOAT, VK_COLOR_SPACE_EXTENDED_SRGB_LINEAR_EXT, 8};
+    const std::vector<uint8_t> sdr = drawForHdr(device(), gbuffer, target, params, 0.0f);
+    const std::vector<uint8_t> hdr = drawForHdr(device(), gbuffer, target, params, 203.0f);
+    size_t inked = 0;
+    for (size_t p = 0; p < gbuffer.size(); ++p) {
+        const Rgb a = halfTexel(sdr, p), b = halfTexel(hdr, p);
+        inked += a.r > 0.0f;
+        // Half floats: a relative step of 2^-11 in each, and the scale's.
+        EXPECT_NEAR(b.r, a.r * 203.0f / 80.0f, 2e-3f * b.r + 1e-6f) << "pixel " << p;
+        EXPECT_NEAR(b.g, a.g * 203.0f / 80.0f, 2e-3f * b.g + 1e-6f) << "pixel " << p;
+        EXPECT_NEAR(b.b, a.b * 203.0f / 80.0f, 2e-3f * b.b + 1e-6f) << "pixel " << p;
+    }
+    EXPECT_GT(inked, gbuffer.size() / 4) << "the covered half carries ink";
+}
+
 TEST_F(HdrOutput, APaperWhiteForAnSdrTargetIsRefusedByName) {
     const std::string unorm =
         recordError(VK_FORMAT_R8G8B8A8_UNORM, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR, 203.0f);
