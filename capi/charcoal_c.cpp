@@ -2,6 +2,7 @@
 // the C++ structures, and every exception caught at the boundary and turned into a charcoal_result.
 #include "charcoal/charcoal_c.h"
 
+#include "capi/field_count.h"
 #include "charcoal/charcoal.h"
 #include "core/vulkan_error.h"
 
@@ -18,6 +19,14 @@ static_assert(sizeof(charcoal_params) == sizeof(charcoal::Params),
               "charcoal_params mirrors charcoal::Params");
 static_assert(sizeof(charcoal_image_state) == sizeof(charcoal::ImageState));
 static_assert(CHARCOAL_MAX_GBUFFER_IMAGES == charcoal::kMaxGBufferImages);
+// The structures without arrays, field by field (capi/field_count.h).
+using charcoal::capi::fieldCount;
+static_assert(fieldCount<charcoal_gbuffer_layout>() == fieldCount<charcoal::GBufferLayout>());
+static_assert(fieldCount<charcoal_input_image>() == fieldCount<charcoal::InputImage>());
+static_assert(fieldCount<charcoal_output_image>() == fieldCount<charcoal::OutputImage>());
+static_assert(fieldCount<charcoal_frame_info>() == fieldCount<charcoal::FrameInfo>());
+static_assert(fieldCount<charcoal_context_create_info>() == fieldCount<charcoal::ContextCreateInfo>() + 1,
+              "the C mirror spells ContextCreateInfo::layouts (a span) as a pointer and a count");
 
 struct charcoal_context_T {
     charcoal::Context context;
