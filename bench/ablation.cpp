@@ -81,7 +81,8 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     if (!ablation.abstraction) frame.params.abstraction = 0;
     const bool abstracts = passes::abstractsTone(frame.params);
     textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
-    passes::updatePaperBake(d, paper_, cmd, 0, passes::paperBakeKey(frame.params, frame.extent), textures_);
+    passes::updatePaperBake(d, paper_, cmd, 0,
+                            passes::paperBakeKey(frame.params, frame.extent, frame.paperOffset), textures_);
     passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);
     VkPipeline pipeline =
         passes::pipelineFor(d, pass_, pipelines_[variant],

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
@@ -35,6 +36,8 @@ static_assert(shader::kMaxGBufferImages == kMaxGBufferImages);
 
 constexpr uint32_t kMaxFramesInFlight = 8;
 constexpr uint32_t kMaxViewsPerFrame = 8;
+// FrameInfo::paperOffset's range: 2^20 pixels, where a float still holds an eighth of a pixel.
+constexpr float kMaxPaperOffset = 1048576.0f;
 constexpr uint32_t kMaxSlots = kMaxFramesInFlight * kMaxViewsPerFrame;
 // The state of passes::kDepthReadLayout.
 constexpr ImageState kDepthSampled = imageStates::fragmentShaderSampled;
@@ -197,6 +200,11 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
     passes::checkGBuffer(frame.gbuffer);
     passes::checkRectangles(frame);
     passes::checkPaperWhite(frame, outputFormat, outputColorSpace);
+    for (float v : {frame.paperOffset.x, frame.paperOffset.y})
+        if (!(std::abs(v) <= kMaxPaperOffset))
+            throw Error("FrameInfo::paperOffset is (" + std::to_string(frame.paperOffset.x) + ", " +
+                        std::to_string(frame.paperOffset.y) + "): each must be finite, within +-" +
+                        std::to_string(int(kMaxPaperOffset)) + " pixels");
     passes::checkOutput(frame.output, outputFormat);
     if (std::string problem = validateParams(frame.params); !problem.empty())
         throw Error("FrameInfo::params: " + problem);
@@ -282,8 +290,8 @@ void Context::record(const FrameInfo& frame) {
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
     textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed,
                              frame.params.alpha);
-    passes::updatePaperBake(s.device, s.paper, cmd, slot, passes::paperBakeKey(frame.params, frame.extent),
-                            s.textures);
+    passes::updatePaperBake(s.device, s.paper, cmd, slot,
+                            passes::paperBakeKey(frame.params, frame.extent, frame.paperOffset), s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
     const bool abstracts = passes::abstractsTone(frame.params);
     VkPipeline pipeline = passes::pipelineFor(

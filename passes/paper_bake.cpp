@@ -18,8 +18,8 @@ constexpr VkFormat kPaperFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R16_SFLOAT
 
 } // namespace
 
-PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent) {
-    return {extent, params.paperScale, params.paperLight, params.paperRelief, params.seed};
+PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, Vec2 offset) {
+    return {extent, params.paperScale, params.paperLight, params.paperRelief, params.seed, offset};
 }
 
 PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint32_t framesInFlight,
@@ -43,7 +43,8 @@ void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuff
     PaperPushConstants pc{};
     pc.light = glm::vec4(light, key.relief);
     pc.frame = glm::vec4(key.scale, float(key.extent.width), float(key.extent.height), 0.0f);
-    pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, 0.0f, 0.0f);
+    pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, key.offset.x,
+                          key.offset.y);
     const VkDescriptorImageInfo normals{textures.repeatSampler, textures.paperNormals.view,
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     core::recordBake(device, paper.bake, cmd, key.extent, {&normals, 1}, &pc, slot);

@@ -20,14 +20,15 @@ struct PaperBakeKey {
     Vec3 light{0, 0, 0};
     float relief = 0;
     uint32_t seed = 0; // of the paper normal map
+    Vec2 offset{0, 0}; // FrameInfo::paperOffset: how far the page has slid, in output pixels
 
     friend bool operator==(const PaperBakeKey& a, const PaperBakeKey& b) {
         return a.extent.width == b.extent.width && a.extent.height == b.extent.height && a.scale == b.scale &&
-               a.light == b.light && a.relief == b.relief && a.seed == b.seed;
+               a.light == b.light && a.relief == b.relief && a.seed == b.seed && a.offset == b.offset;
     }
 };
 
-PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent);
+PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, Vec2 offset = {0, 0});
 
 struct PaperBake {
     core::BakedImage bake;             // the shade (R32_SFLOAT) and the height (R16_SFLOAT), maxExtent

@@ -17,7 +17,8 @@ void main() {
     // Square tiles, paperScale of them over the image height, so the paper keeps its size relative to the
     // picture at any resolution. Bumping in screen space (not tangent space) keeps the paper continuous
     // across silhouettes: the model is drawn on the paper, not wrapped in it.
-    vec2 screenUv = (vec2(pixel) + 0.5) / extent;
+    // The page slid by pc.height.zw (dynamic paper): this pixel shows the page where it was that far back.
+    vec2 screenUv = (vec2(pixel) - pc.height.zw + 0.5) / extent;
     vec2 paperUv = vec2(screenUv.x * extent.x / extent.y, screenUv.y) * pc.frame.x;
     vec4 texel = texture(paperNormals, paperUv);
     vec3 paperNormal = texel.xyz * 2.0 - 1.0;

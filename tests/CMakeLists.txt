@@ -16,6 +16,7 @@ add_executable(charcoal_tests
     test_engine_markers.cpp
     test_engine_rectangles.cpp
     test_hdr_output.cpp
+    test_dynamic_paper.cpp
     test_hdr10_output.cpp
     hdr_render.cpp
     test_engine_layers.cpp

@@ -31,7 +31,8 @@ std::vector<uint8_t> halves(const std::vector<HdrTexel>& gbuffer, bool normalIma
 } // namespace
 
 std::vector<uint8_t> drawForHdr(offline::HeadlessDevice& device, const std::vector<HdrTexel>& gbuffer,
-                                const HdrTarget& target, const Params& params, float paperWhiteNits) {
+                                const HdrTarget& target, const Params& params, float paperWhiteNits,
+                                const std::function<void(FrameInfo&)>& adjust) {
     EngineImage normals = createEngineImage(device, VK_FORMAT_R16G16B16A16_SFLOAT, kHdrExtent, kInputUsage);
     EngineImage surface = createEngineImage(device, VK_FORMAT_R16G16B16A16_SFLOAT, kHdrExtent, kInputUsage);
     uploadTexels(device, normals, halves(gbuffer, true));
@@ -52,6 +53,7 @@ std::vector<uint8_t> drawForHdr(offline::HeadlessDevice& device, const std::vect
             f.extent = kHdrExtent;
             f.params = params;
             f.paperWhiteNits = paperWhiteNits;
+            if (adjust) adjust(f);
             context.record(f);
         });
     }

@@ -7,6 +7,7 @@
 #include "offline/device/headless_device.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace charcoal::testing {
@@ -27,9 +28,10 @@ struct HdrTarget {
 };
 
 // Draws kHdrExtent texels (row by row; the normal faces the viewer) into a fresh target and returns its
-// texels, tightly packed.
+// texels, tightly packed. `adjust` may change the frame before it is recorded.
 std::vector<uint8_t> drawForHdr(offline::HeadlessDevice& device, const std::vector<HdrTexel>& gbuffer,
-                                const HdrTarget& target, const Params& params, float paperWhiteNits);
+                                const HdrTarget& target, const Params& params, float paperWhiteNits,
+                                const std::function<void(FrameInfo&)>& adjust = {});
 
 // The red, green and blue of an RGBA16F texel, and the 10-bit codes of an A2B10G10R10 one.
 struct Rgb {

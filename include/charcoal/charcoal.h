@@ -235,6 +235,14 @@ struct FrameInfo {
     //     bare white paper is the PQ code of paperWhiteNits.
     // Any other target refuses it by name.
     float paperWhiteNits = 0.0f;
+    // Dynamic paper (Cunzi, Thollot, Paris, Debunne, Gascuel, Durand, "Dynamic Canvas for
+    // Non-Photorealistic Walkthroughs", GI 2003): how far the page has slid with the scene, in output
+    // pixels (+x right, +y down). The paper is drawn in screen space, so a camera that pans leaves the
+    // drawing sliding over a still page (the shower-door effect); following the screen motion of a point of
+    // the scene with this offset keeps the page under it (docs/integration.md, "Dynamic paper", computes
+    // it from the camera). {0, 0}, the default: the page is fixed to the screen. Finite, within
+    // +-1048576. A change rebakes the paper in record() (one fullscreen pass on the GPU).
+    Vec2 paperOffset{0.0f, 0.0f};
 };
 
 // What a render graph must arrange around record() in BarrierMode::Caller: each G-buffer colour image in

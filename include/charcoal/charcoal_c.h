@@ -105,6 +105,10 @@ typedef enum charcoal_output_layer {
 /* charcoal::Medium: dark (charcoal, laid in the shadows) or light (white chalk, laid where the light falls). */
 typedef enum charcoal_medium { CHARCOAL_MEDIUM_DARK = 0, CHARCOAL_MEDIUM_LIGHT = 1 } charcoal_medium;
 
+typedef struct charcoal_vec2 {
+    float x, y;
+} charcoal_vec2;
+
 typedef struct charcoal_vec3 {
     float x, y, z;
 } charcoal_vec3;
@@ -227,6 +231,7 @@ typedef struct charcoal_frame_info {
     VkQueryPool timestamp_query_pool;
     uint32_t first_timestamp_query;
     float paper_white_nits;
+    charcoal_vec2 paper_offset; /* dynamic paper: FrameInfo::paperOffset, output pixels */
 } charcoal_frame_info;
 
 /* The C++ defaults. */

@@ -26,6 +26,11 @@
 
 namespace charcoal {
 
+struct Vec2 {
+    float x, y;
+    friend bool operator==(const Vec2&, const Vec2&) = default;
+};
+
 struct Vec3 {
     float x, y, z;
     friend bool operator==(const Vec3&, const Vec3&) = default;

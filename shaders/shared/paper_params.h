@@ -16,7 +16,8 @@ CHARCOAL_SHARED_CONST kPaperBindingCount = 1;
 struct PaperPushConstants {
     vec4 light;  // xyz: unit direction towards the light in paper space (z out of the page); w: relief
     vec4 frame;  // x: paper tiles over the image height, y: render width, z: render height, w: unused
-    vec4 height; // the paper's height (alpha) in the normal map: x its mean, y 1 / its standard deviation
+    vec4 height; // the paper's height (alpha) in the normal map: x its mean, y 1 / its standard deviation;
+                 // zw: how far the page has slid with the scene, output pixels (FrameInfo::paperOffset)
 };
 
 CHARCOAL_SHARED_END
