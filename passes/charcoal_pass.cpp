@@ -42,6 +42,11 @@ std::string extentText(VkExtent2D e) {
     return std::to_string(e.width) + "x" + std::to_string(e.height);
 }
 
+// A frame samples its grain model's textures only (shaders/charcoal.frag specializes on the model).
+textures::TextureNeeds texturesFor(const Params& params) {
+    return {params.grain == GrainModel::Classic, params.grain == GrainModel::Coherent};
+}
+
 } // namespace
 
 struct Context::Impl {
@@ -143,7 +148,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         paper = passes::createPaperBake(device, maxExtent, slots, info.pushDescriptors);
         toneCurve = passes::createToneCurve(device, slots);
         textures = textures::createTextureSet(device, slots);
-        texels.get(info.params.seed, info.params.alpha);
+        texels.get(info.params.seed, info.params.alpha, texturesFor(info.params));
     } catch (...) {
         destroy();
         throw;
@@ -264,7 +269,7 @@ Context& Context::operator=(Context&&) noexcept = default;
 
 void Context::prepare(const Params& params) {
     if (std::string problem = validateParams(params); !problem.empty()) throw Error("prepare: " + problem);
-    impl_->texels.get(params.seed, params.alpha);
+    impl_->texels.get(params.seed, params.alpha, texturesFor(params));
 }
 
 PassRequirements Context::requirements() {
@@ -285,8 +290,8 @@ void Context::record(const FrameInfo& frame) {
 
     // The pass's own resources first: its textures for (seed, alpha), the paper for the extent and paper
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
-    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed,
-                             frame.params.alpha);
+    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha,
+                             texturesFor(frame.params));
     passes::updatePaperBake(s.device, s.paper, cmd, slot, passes::paperBakeKey(frame.params, frame.extent),
                             s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);

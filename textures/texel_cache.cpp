@@ -7,7 +7,7 @@
 namespace charcoal::textures {
 namespace {
 
-template <typename Entry, typename Match> const Entry* find(const std::deque<Entry>& entries, Match match) {
+template <typename Entries, typename Match> auto find(Entries& entries, Match match) {
     auto it = std::find_if(entries.begin(), entries.end(), match);
     return it == entries.end() ? nullptr : &*it;
 }
@@ -17,38 +17,62 @@ template <typename Entry> void keepRecent(std::deque<Entry>& entries, Entry entr
     if (entries.size() > keep) entries.pop_back();
 }
 
-} // namespace
-
-bool TexelCache::has(uint32_t seed, float alpha) const {
-    std::lock_guard lock(mutex_);
-    return find(bySeed_, [&](const BySeed& e) { return e.seed == seed; }) &&
-           find(byAlpha_, [&](const ByAlpha& e) { return e.seed == seed && e.alpha == alpha; });
+bool complete(const Texels& texels, TextureNeeds needs) {
+    return texels.paperNormals && (!needs.classicGrain || (texels.randomNoise && texels.contrastNoise)) &&
+           (!needs.coherentGrain || texels.grainNoise);
 }
 
-Texels TexelCache::get(uint32_t seed, float alpha) {
+template <typename Make> void generateIfMissing(std::shared_ptr<const TextureImage>& texture, Make make) {
+    if (!texture) texture = std::make_shared<const TextureImage>(make());
+}
+
+} // namespace
+
+Texels TexelCache::lookup(uint32_t seed, float alpha, TextureNeeds needs) const {
     Texels texels;
-    {
-        std::lock_guard lock(mutex_);
-        if (const BySeed* hit = find(bySeed_, [&](const BySeed& e) { return e.seed == seed; }))
-            texels.randomNoise = hit->randomNoise, texels.paperNormals = hit->paperNormals,
-            texels.grainNoise = hit->grainNoise;
+    if (const BySeed* hit = find(bySeed_, [&](const BySeed& e) { return e.seed == seed; })) {
+        texels.paperNormals = hit->paperNormals;
+        if (needs.classicGrain) texels.randomNoise = hit->randomNoise;
+        if (needs.coherentGrain) texels.grainNoise = hit->grainNoise;
+    }
+    if (needs.classicGrain)
         if (const ByAlpha* hit =
                 find(byAlpha_, [&](const ByAlpha& e) { return e.seed == seed && e.alpha == alpha; }))
             texels.contrastNoise = hit->contrastNoise;
-    }
-    // Generated outside the lock, so a prepare() on a loading thread never stalls a record().
-    if (!texels.randomNoise) {
-        texels.randomNoise = std::make_shared<const TextureImage>(makeRandomNoise(seed));
-        texels.paperNormals = std::make_shared<const TextureImage>(makePaperNormalMap(seed));
-        texels.grainNoise = std::make_shared<const TextureImage>(makeGrainNoise(seed));
+    return texels;
+}
+
+bool TexelCache::has(uint32_t seed, float alpha, TextureNeeds needs) const {
+    std::lock_guard lock(mutex_);
+    return complete(lookup(seed, alpha, needs), needs);
+}
+
+Texels TexelCache::get(uint32_t seed, float alpha, TextureNeeds needs) {
+    Texels texels;
+    {
         std::lock_guard lock(mutex_);
+        texels = lookup(seed, alpha, needs);
+    }
+    if (complete(texels, needs)) return texels;
+    // Generated outside the lock, so a prepare() on a loading thread never stalls a record().
+    const bool contrastMissing = needs.classicGrain && !texels.contrastNoise;
+    generateIfMissing(texels.paperNormals, [&] { return makePaperNormalMap(seed); });
+    if (needs.classicGrain) {
+        generateIfMissing(texels.randomNoise, [&] { return makeRandomNoise(seed); });
+        generateIfMissing(texels.contrastNoise, [&] { return makeContrastEnhancedNoise(seed, alpha); });
+    }
+    if (needs.coherentGrain) generateIfMissing(texels.grainNoise, [&] { return makeGrainNoise(seed); });
+
+    std::lock_guard lock(mutex_);
+    // Another thread may have added the seed meanwhile: fill in what its entry lacks (the same bytes).
+    if (BySeed* hit = find(bySeed_, [&](const BySeed& e) { return e.seed == seed; })) {
+        if (!hit->paperNormals) hit->paperNormals = texels.paperNormals;
+        if (!hit->randomNoise) hit->randomNoise = texels.randomNoise;
+        if (!hit->grainNoise) hit->grainNoise = texels.grainNoise;
+    } else {
         keepRecent(bySeed_, BySeed{seed, texels.randomNoise, texels.paperNormals, texels.grainNoise}, kKeep);
     }
-    if (!texels.contrastNoise) {
-        texels.contrastNoise = std::make_shared<const TextureImage>(makeContrastEnhancedNoise(seed, alpha));
-        std::lock_guard lock(mutex_);
-        keepRecent(byAlpha_, ByAlpha{seed, alpha, texels.contrastNoise}, kKeep);
-    }
+    if (contrastMissing) keepRecent(byAlpha_, ByAlpha{seed, alpha, texels.contrastNoise}, kKeep);
     return texels;
 }
 

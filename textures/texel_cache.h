@@ -14,20 +14,30 @@
 namespace charcoal::textures {
 
 struct Texels {
+    // Null when not asked for (TextureNeeds).
     std::shared_ptr<const TextureImage> randomNoise, paperNormals, grainNoise, contrastNoise;
+};
+
+// Which textures a frame samples. A frame draws with one grain model, and generating the other's textures
+// is a third of the CPU time of a cold start (docs/performance.md): the classic grain reads the random and
+// the contrast-enhanced noise, the coherent grain the Gaussian field; the paper (its bake) reads the paper
+// normals whatever the grain.
+struct TextureNeeds {
+    bool classicGrain = true;
+    bool coherentGrain = true;
 };
 
 class TexelCache {
 public:
-    // The texels for (seed, alpha), generated on the calling thread when not cached. Thread-safe: two
-    // threads asking for the same missing key may both generate it (the same bytes); nothing blocks for
-    // longer than a lookup.
-    Texels get(uint32_t seed, float alpha);
-    // Whether get(seed, alpha) would generate nothing.
-    bool has(uint32_t seed, float alpha) const;
+    // The texels `needs` names for (seed, alpha), generated on the calling thread when not cached.
+    // Thread-safe: two threads asking for the same missing key may both generate it (the same bytes);
+    // nothing blocks for longer than a lookup.
+    Texels get(uint32_t seed, float alpha, TextureNeeds needs = {});
+    // Whether get(seed, alpha, needs) would generate nothing.
+    bool has(uint32_t seed, float alpha, TextureNeeds needs = {}) const;
 
 private:
-    struct BySeed {
+    struct BySeed { // a grain's textures stay null until a get() needs them
         uint32_t seed;
         std::shared_ptr<const TextureImage> randomNoise, paperNormals, grainNoise;
     };
@@ -41,6 +51,9 @@ private:
     mutable std::mutex mutex_;
     std::deque<BySeed> bySeed_;
     std::deque<ByAlpha> byAlpha_;
+
+    // What the cache holds of `needs` for (seed, alpha); the caller holds mutex_.
+    Texels lookup(uint32_t seed, float alpha, TextureNeeds needs) const;
 };
 
 } // namespace charcoal::textures

@@ -6,6 +6,7 @@
 #include "textures/grain_noise.h"
 #include "textures/noise_textures.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <span>
@@ -105,49 +106,64 @@ void destroyTextureSet(const core::Device& device, TextureSet& set) {
 }
 
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
-                    TexelCache& cache, uint32_t seed, float alpha) {
-    bool seedStale = set.seed != seed;
-    bool alphaStale = seedStale || set.alpha != alpha;
-    if (!alphaStale) return;
-
-    const Texels texels = cache.get(seed, alpha);
-    struct Upload {
-        const core::Image* image;
-        const TextureImage* texels;
+                    TexelCache& cache, uint32_t seed, float alpha, TextureNeeds needs) {
+    struct Texture {
+        const core::Image& image;
+        TextureSet::Contents& held;
+        bool needed;
+        bool byAlpha;
     };
-    std::array<Upload, 4> storage;
-    size_t count = 0;
-    if (seedStale) {
-        storage[count++] = {&set.randomNoise, texels.randomNoise.get()};
-        storage[count++] = {&set.paperNormals, texels.paperNormals.get()};
-        storage[count++] = {&set.grainNoise, texels.grainNoise.get()};
-    }
-    storage[count++] = {&set.contrastNoise, texels.contrastNoise.get()};
-    const std::span<const Upload> uploads(storage.data(), count);
+    const std::array<Texture, 4> all{{
+        {set.randomNoise, set.randomHeld, needs.classicGrain, false},
+        {set.contrastNoise, set.contrastHeld, needs.classicGrain, true},
+        {set.paperNormals, set.paperHeld, true, false},
+        {set.grainNoise, set.grainHeld, needs.coherentGrain, false},
+    }};
+    auto stale = [&](const Texture& t) {
+        return t.needed && (t.held.seed != seed || (t.byAlpha && t.held.alpha != alpha));
+    };
+    if (set.initialised && std::none_of(all.begin(), all.end(), stale)) return;
 
+    const Texels texels = cache.get(seed, alpha, needs);
+    const std::array<const TextureImage*, 4> source{texels.randomNoise.get(), texels.contrastNoise.get(),
+                                                    texels.paperNormals.get(), texels.grainNoise.get()};
     // Earlier frames may still be sampling these images: the barrier orders their reads before our writes.
-    ImageState previous = set.seed ? imageStates::fragmentShaderSampled : imageStates::discard;
-    std::vector<VkImageMemoryBarrier2> toCopy, toSampled;
-    for (const Upload& upload : uploads) {
-        toCopy.push_back(core::imageBarrier(upload.image->image, previous, imageStates::copyDestination));
-        toSampled.push_back(core::imageBarrier(upload.image->image, imageStates::copyDestination,
-                                               imageStates::fragmentShaderSampled));
+    // The first update also moves the images it does not fill out of the undefined layout, straight to the
+    // sampled one: the descriptors name all four, and the pipeline's grain never reads the other's.
+    std::vector<VkImageMemoryBarrier2> toCopy, toSampled, unfilled;
+    std::vector<size_t> uploads;
+    const ImageState previous = set.initialised ? imageStates::fragmentShaderSampled : imageStates::discard;
+    for (size_t i = 0; i < all.size(); ++i) {
+        const VkImage image = all[i].image.image;
+        if (stale(all[i])) {
+            uploads.push_back(i);
+            toCopy.push_back(core::imageBarrier(image, previous, imageStates::copyDestination));
+            toSampled.push_back(
+                core::imageBarrier(image, imageStates::copyDestination, imageStates::fragmentShaderSampled));
+        } else if (!set.initialised) {
+            unfilled.push_back(
+                core::imageBarrier(image, imageStates::discard, imageStates::fragmentShaderSampled));
+        }
     }
     core::pipelineBarrier(device, cmd, toCopy);
     const core::Buffer& staging = set.staging[slot];
     VkDeviceSize offset = 0;
-    for (const Upload& upload : uploads) {
+    for (size_t i : uploads) {
         std::vector<VkBufferImageCopy> regions;
-        stage(*upload.texels, staging, offset, regions);
-        device.vk.vkCmdCopyBufferToImage(cmd, staging.buffer, upload.image->image,
+        stage(*source[i], staging, offset, regions);
+        device.vk.vkCmdCopyBufferToImage(cmd, staging.buffer, all[i].image.image,
                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
                                          regions.data());
     }
-    core::flushBuffer(device, staging);
+    if (!uploads.empty()) core::flushBuffer(device, staging);
+    toSampled.insert(toSampled.end(), unfilled.begin(), unfilled.end());
     core::pipelineBarrier(device, cmd, toSampled);
-    if (seedStale) set.paperHeight = paperHeightStatistics(*texels.paperNormals);
-    set.seed = seed;
-    set.alpha = alpha;
+    if (stale(all[2])) set.paperHeight = paperHeightStatistics(*texels.paperNormals);
+    for (size_t i : uploads) {
+        all[i].held.seed = seed;
+        if (all[i].byAlpha) all[i].held.alpha = alpha;
+    }
+    set.initialised = true;
 }
 
 } // namespace charcoal::textures

@@ -24,18 +24,26 @@ struct TextureSet {
     VkSampler curveSampler = VK_NULL_HANDLE; // bilinear, clamp to edge, level 0: lookup tables
     std::vector<core::Buffer> staging;      // one per frame in flight, each large enough for all the textures
     textures::HeightStatistics paperHeight; // of paperNormals' alpha, as uploaded
-    // What the images hold now; empty before the first upload.
-    std::optional<uint32_t> seed;
-    std::optional<float> alpha;
+    // What an image holds now: the (seed, alpha) of its texels; empty before its first upload (a grain's
+    // textures wait for a frame that draws that grain).
+    struct Contents {
+        std::optional<uint32_t> seed;
+        std::optional<float> alpha; // the contrast-enhanced noise's only
+    };
+    Contents randomHeld, contrastHeld, paperHeld, grainHeld;
+    // Whether the images have left the undefined layout: the descriptors name all four whatever the grain,
+    // so the first update clears the ones it does not fill.
+    bool initialised = false;
 };
 
 TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight);
 void destroyTextureSet(const core::Device& device, TextureSet& set);
 
-// Records the upload of whichever textures are stale for (seed, alpha), through the staging buffer of
-// `slot`, taking their texels from `cache` (which generates them when not prepared); records nothing when
-// all are current. The images end in the fragment-sampled state.
+// Records the upload of whichever textures `needs` names that are stale for (seed, alpha), through the
+// staging buffer of `slot`, taking their texels from `cache` (which generates them when not prepared);
+// records nothing when all are current. The images end in the fragment-sampled state; one not needed yet is
+// cleared on the first call, so every descriptor names a defined image.
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
-                    TexelCache& cache, uint32_t seed, float alpha);
+                    TexelCache& cache, uint32_t seed, float alpha, TextureNeeds needs = {});
 
 } // namespace charcoal::textures

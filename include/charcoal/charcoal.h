@@ -247,8 +247,9 @@ public:
     // names the image or field and the problem.
     void record(const FrameInfo& frame);
 
-    // Generates, on the calling thread, the textures `params` needs (they depend on seed and alpha; ~20 ms
-    // of CPU), so that a later record() with those Params only uploads them (well under a millisecond).
+    // Generates, on the calling thread, the textures `params` needs (they depend on the grain model, seed
+    // and alpha; ~10-20 ms of CPU), so that a later record() with those Params only uploads them (well
+    // under a millisecond).
     // Call it from a loading or worker thread ahead of a look change; record() with Params that were not
     // prepared generates them itself, on the render thread. Thread-safe: it may run while record() runs
     // on another thread, but not concurrently with the Context's destruction or move. The few most recent
