@@ -105,6 +105,8 @@ protected:
         return frame;
     }
 
+    static const raster::Mesh& mesh() { return *mesh_; }
+
     // The bare paper the pass draws where nothing is covered, for the same size and Params.
     render::RenderedImage barePaper(Params params) {
         params.grain = GetParam();
@@ -264,6 +266,22 @@ TEST_P(Look, SameSeedSameBytesAndSeedChangesTheGrain) {
     params.seed = 2;
     Frame c = render(params);
     EXPECT_NE(a.image.rgba8, c.image.rgba8);
+}
+
+// A Context uploads only the textures of the grain a frame draws (textures/texel_cache.h): switching the
+// grain on one Context, there and back, must draw what a fresh Context draws with that grain.
+TEST_P(Look, SwitchingTheGrainOnOneContextDrawsWhatAFreshContextDraws) {
+    const Frame fresh = render(base());
+    Params other = base();
+    other.grain = GetParam() == GrainModel::Classic ? GrainModel::Coherent : GrainModel::Classic;
+    render::OfflineRenderer renderer(device(), {kSize, kSize}, render::OutputEncoding::Srgb8);
+    renderer.setMesh(mesh());
+    for (int round = 0; round < 2; ++round) {
+        const render::RenderedImage before = renderer.renderMesh({kSize, kSize}, {}, other);
+        EXPECT_NE(before.rgba8, fresh.image.rgba8);
+        EXPECT_EQ(renderer.renderMesh({kSize, kSize}, {}, base()).rgba8, fresh.image.rgba8)
+            << "round " << round;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(GrainModels, Look, ::testing::Values(GrainModel::Coherent, GrainModel::Classic),
