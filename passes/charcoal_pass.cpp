@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,13 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     // Every per-frame resource (staging buffer, descriptor sets) exists once per (frame in flight, view).
     const uint32_t slots = framesInFlight * viewsPerFrame;
     try {
+        // The first frame's textures are generated on a second thread while the pipelines below compile
+        // (LLVM, milliseconds each on a CPU driver): a cold start pays the longer of the two, not their sum.
+        // Joined before the constructor returns (get() rethrows its error); when this block throws, the
+        // future's destructor joins it before destroy() runs.
+        std::future<void> generating = std::async(std::launch::async, [this, &info] {
+            texels.get(info.params.seed, info.params.alpha, texturesFor(info.params));
+        });
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
         pass = core::createFullscreenPass(
             device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors});
@@ -148,7 +156,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         paper = passes::createPaperBake(device, maxExtent, slots, info.pushDescriptors);
         toneCurve = passes::createToneCurve(device, slots);
         textures = textures::createTextureSet(device, slots);
-        texels.get(info.params.seed, info.params.alpha, texturesFor(info.params));
+        generating.get();
     } catch (...) {
         destroy();
         throw;
