@@ -3,11 +3,12 @@
 # `charcoal devices` (instance and device alone, the floor), of `charcoal render` of glmark2's cube at 64x48
 # and of `charcoal composite` of a 64x48 EXR G-buffer, each the median of N runs, interleaved so machine
 # load affects all alike, from the second run on (the pipeline cache warm). Prints each median and its
-# ratio to the floor. Usage: bench/cold_start.sh [RUNS] (default 5), after scripts/build.sh.
+# ratio to the floor. Usage: bench/cold_start.sh [RUNS] (default 5), after scripts/build.sh; CHARCOAL=path
+# times another build of the command (say, main's, to compare).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${1:-5}
-charcoal=./build/bin/charcoal
+charcoal=${CHARCOAL:-./build/bin/charcoal}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cube=/usr/share/glmark2/models/cube.3ds
