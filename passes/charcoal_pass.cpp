@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,11 @@ constexpr ImageState kDepthSampled = imageStates::fragmentShaderSampled;
 
 std::string extentText(VkExtent2D e) {
     return std::to_string(e.width) + "x" + std::to_string(e.height);
+}
+
+// A frame samples its grain model's textures only (shaders/charcoal.frag specializes on the model).
+textures::TextureNeeds texturesFor(const Params& params) {
+    return {params.grain == GrainModel::Classic, params.grain == GrainModel::Coherent};
 }
 
 } // namespace
@@ -132,6 +138,13 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     // Every per-frame resource (staging buffer, descriptor sets) exists once per (frame in flight, view).
     const uint32_t slots = framesInFlight * viewsPerFrame;
     try {
+        // The first frame's textures are generated on a second thread while the pipelines below compile
+        // (LLVM, milliseconds each on a CPU driver): a cold start pays the longer of the two, not their sum.
+        // Joined before the constructor returns (get() rethrows its error); when this block throws, the
+        // future's destructor joins it before destroy() runs.
+        std::future<void> generating = std::async(std::launch::async, [this, &info] {
+            texels.get(info.params.seed, info.params.alpha, texturesFor(info.params));
+        });
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
         pass = core::createFullscreenPass(
             device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors});
@@ -150,7 +163,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         paper = passes::createPaperBake(device, maxExtent, slots, info.pushDescriptors);
         toneCurve = passes::createToneCurve(device, slots);
         textures = textures::createTextureSet(device, slots);
-        texels.get(info.params.seed, info.params.alpha);
+        generating.get();
     } catch (...) {
         destroy();
         throw;
@@ -267,7 +280,7 @@ Context& Context::operator=(Context&&) noexcept = default;
 
 void Context::prepare(const Params& params) {
     if (std::string problem = validateParams(params); !problem.empty()) throw Error("prepare: " + problem);
-    impl_->texels.get(params.seed, params.alpha);
+    impl_->texels.get(params.seed, params.alpha, texturesFor(params));
 }
 
 PassRequirements Context::requirements() {
@@ -288,8 +301,8 @@ void Context::record(const FrameInfo& frame) {
 
     // The pass's own resources first: its textures for (seed, alpha), the paper for the extent and paper
     // parameters, and the pipeline for this layout. Each records or compiles only when stale.
-    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed,
-                             frame.params.alpha);
+    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha,
+                             texturesFor(frame.params));
     passes::updatePaperBake(s.device, s.paper, cmd, slot,
                             passes::paperBakeKey(frame.params, frame.extent, frame.paperOffset), s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
