@@ -81,7 +81,10 @@ target_include_directories(charcoal
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(charcoal PUBLIC Vulkan::Headers PRIVATE $<BUILD_INTERFACE:charcoal_settings> $<BUILD_INTERFACE:glm::glm>)
+# Threads: Context creation makes the textures on a second thread while the pipelines compile.
+find_package(Threads REQUIRED)
+target_link_libraries(charcoal PUBLIC Vulkan::Headers PRIVATE Threads::Threads $<BUILD_INTERFACE:charcoal_settings>
+    $<BUILD_INTERFACE:glm::glm>)
 set_target_properties(charcoal PROPERTIES EXPORT_NAME charcoal)
 
 if(CHARCOAL_BUILD_TOOLS)
@@ -93,7 +96,6 @@ if(CHARCOAL_BUILD_TOOLS)
     # OpenColorIO by pkg-config: Debian 12's CMake package file sits where it computes a wrong prefix.
     find_package(PkgConfig REQUIRED)
     pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
-    find_package(Threads REQUIRED)
     find_package(CLI11 REQUIRED)
     find_package(glfw3 3.3 CONFIG QUIET)
     add_subdirectory(offline)
