@@ -66,6 +66,11 @@ std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineIma
     return texels;
 }
 
+OutputImage asReadbackOutput(const EngineImage& image) {
+    return {image.image.image, image.image.view,     image.image.format,
+            image.usage,       imageStates::discard, imageStates::copySource};
+}
+
 InputImage asInput(const EngineImage& image, const ImageState& before) {
     InputImage input;
     input.image = image.image.image;
@@ -81,8 +86,7 @@ FrameInfo singleImageFrame(VkCommandBuffer cmd, const EngineImage& gbuffer, cons
     FrameInfo frame;
     frame.commandBuffer = cmd;
     frame.gbuffer.images[0] = frame.gbuffer.images[1] = asInput(gbuffer, before);
-    frame.output = {output.image.image, output.image.view,    output.image.format,
-                    output.usage,       imageStates::discard, imageStates::copySource};
+    frame.output = asReadbackOutput(output);
     frame.extent = extent;
     return frame;
 }

@@ -29,6 +29,9 @@ std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineIma
 
 InputImage asInput(const EngineImage& image, const ImageState& before);
 
+// The image as the pass's output, every pixel overwritten (discard) and left for a readback (copySource).
+OutputImage asReadbackOutput(const EngineImage& image);
+
 // The frame of the tests that need one picture and no particular G-buffer: `gbuffer` in both default roles
 // (normal and coverage, intensity and UV) from the state `before`, drawn over the whole of `output`, which
 // is left for a readback (copySource).

@@ -48,8 +48,7 @@ std::vector<uint8_t> drawForHdr(offline::HeadlessDevice& device, const std::vect
             f.commandBuffer = cmd;
             f.gbuffer.images[0] = asInput(normals, imageStates::copyDestination);
             f.gbuffer.images[1] = asInput(surface, imageStates::copyDestination);
-            f.output = {output.image.image, output.image.view,    output.image.format,
-                        output.usage,       imageStates::discard, imageStates::copySource};
+            f.output = asReadbackOutput(output);
             f.extent = kHdrExtent;
             f.params = params;
             f.paperWhiteNits = paperWhiteNits;

@@ -58,8 +58,7 @@ public:
         f.gbuffer.depth.view = depth_.image.view;
         f.gbuffer.depth.format = depth_.image.format;
         f.gbuffer.depth.usage = depth_.usage;
-        f.output = {output_.image.image, output_.image.view,   output_.image.format,
-                    output_.usage,       imageStates::discard, imageStates::copySource};
+        f.output = asReadbackOutput(output_);
         f.extent = kExtent;
         f.params.light = {0.0f, 0.0f, -1.0f}; // lit from behind, no ambient: the covered half is dark
         f.params.ambient = 0.0f;

@@ -109,8 +109,7 @@ public:
             info.gbuffer.images[i].after = kGBufferAfter;
         }
         const EngineImage& output = outputs_[slot];
-        info.output = {output.image.image, output.image.view,    output.image.format,
-                       output.usage,       imageStates::discard, imageStates::copySource};
+        info.output = asReadbackOutput(output);
         info.extent = extent;
         info.frameIndex = index;
         info.params = params;

@@ -307,8 +307,7 @@ protected:
             FrameInfo frame;
             frame.commandBuffer = cmd;
             frame.gbuffer = g.input;
-            frame.output = {output.image.image, output.image.view,    output.image.format,
-                            output.usage,       imageStates::discard, imageStates::copySource};
+            frame.output = asReadbackOutput(output);
             frame.extent = {kSize, kSize};
             frame.params = params;
             context.record(frame);

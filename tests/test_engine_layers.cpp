@@ -115,8 +115,7 @@ std::vector<uint8_t> bytesOf(const std::vector<float>& texels) {
 FrameInfo frameInto(VkCommandBuffer cmd, const EngineImage& output) {
     FrameInfo f;
     f.commandBuffer = cmd;
-    f.output = {output.image.image, output.image.view,    output.image.format,
-                output.usage,       imageStates::discard, imageStates::copySource};
+    f.output = asReadbackOutput(output);
     f.extent = kExtent;
     return f;
 }

@@ -55,8 +55,7 @@ public:
             f.gbuffer.images[i].after = imageStates::fragmentShaderSampled;
         }
         const EngineImage& out = outputs_[output];
-        f.output = {out.image.image, out.image.view,       out.image.format,
-                    out.usage,       imageStates::discard, imageStates::copySource};
+        f.output = asReadbackOutput(out);
         f.extent = kExtent;
         f.frameIndex = frameIndex;
         f.view = view;
