@@ -4,6 +4,7 @@
 #include "cli_runner.h"
 #include "offline/io/exr_image.h"
 #include "offline/io/png.h"
+#include "srgb_curve.h"
 
 #include <gtest/gtest.h>
 
@@ -120,7 +121,7 @@ TEST(CliRender, PaperNoneIsTheInkThatOverTheBarePaperIsTheDrawing) {
         partly += alpha > 0.0 && alpha < 1.0;
         bare += alpha == 0.0;
         const double linear = shade[i * 4];
-        const double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+        const double s = srgbFromLinear(linear);
         for (int c = 0; c < 3; ++c) {
             const double over = ink.pixels[i * 4 + c] / 255.0 * alpha + paperColor[c] * s * (1.0 - alpha);
             // The PNG clips the paper where its relief faces the light (a shade above 1).

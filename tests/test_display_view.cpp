@@ -5,6 +5,7 @@
 // views must give what their formulas say of the linear drawing.
 #include "composite_cli_fixture.h"
 #include "offline/io/png.h"
+#include "srgb_curve.h"
 
 #include <ImfStringAttribute.h>
 
@@ -18,9 +19,6 @@ const std::filesystem::path kConfig = std::filesystem::path(CHARCOAL_TEST_DATA_D
 
 double clamp01(double v) {
     return v < 0 ? 0 : v > 1 ? 1 : v;
-}
-double srgbCurve(double v) {
-    return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
 class DisplayView : public CompositeCli {
@@ -127,9 +125,9 @@ TEST_F(DisplayView, GammaAndRawViewsAreTheirFormulasOfTheLinearDrawing) {
     EXPECT_EQ(w.worst, 0) << "Raw stores the linear values as they are";
     // And they are not today's sRGB: a pure 2.2 power lifts the shadows the sRGB curve's linear toe keeps
     // (by up to 8.5 steps, at 0.002) and lowers the mid-tones (by up to 1.5, at 0.41); Raw is far darker.
-    const Agreement srgb = compare(gamma, lin, srgbCurve);
+    const Agreement srgb = compare(gamma, lin, srgbFromLinear);
     EXPECT_GT(srgb.beyondOne, 0u) << "the Gamma 2.2 view must differ from the sRGB curve somewhere";
-    const Agreement rawAsSrgb = compare(raw, lin, srgbCurve);
+    const Agreement rawAsSrgb = compare(raw, lin, srgbFromLinear);
     EXPECT_GT(rawAsSrgb.worst, 40);
     std::printf(
         "Gamma 2.2: worst %d step(s), %.2f%% exact; as sRGB %zu samples beyond one step. Raw: worst %d; "
@@ -171,7 +169,7 @@ TEST_F(DisplayView, ExrThroughTheDisplayHoldsTheViewsValuesAndNamesItsSpace) {
     ASSERT_EQ(standard.size(), lin.size());
     double worst = 0;
     for (size_t i = 0; i < lin.size(); ++i)
-        worst = std::max(worst, std::abs(standard[i] - (i % 4 == 3 ? lin[i] : srgbCurve(lin[i]))));
+        worst = std::max(worst, std::abs(standard[i] - (i % 4 == 3 ? lin[i] : srgbFromLinear(lin[i]))));
     EXPECT_LT(worst, 1e-4);
     io::ExrFile file(dir / "standard.exr", 1);
     const auto* name = file.header(0).findTypedAttribute<Imf::StringAttribute>("colorspace");
@@ -190,7 +188,7 @@ TEST_F(DisplayView, ExrThroughTheDisplayHoldsTheViewsValuesAndNamesItsSpace) {
         partial += a > 0 && a < 1;
         for (int c = 0; c < 3; ++c) {
             const double colour = ink[p * 4 + c],
-                         expected = a > 0 && a < 1 ? srgbCurve(colour / a) * a : srgbCurve(colour);
+                         expected = a > 0 && a < 1 ? srgbFromLinear(colour / a) * a : srgbFromLinear(colour);
             worstInk = std::max(worstInk, std::abs(inkStandard[p * 4 + c] - expected));
         }
     }

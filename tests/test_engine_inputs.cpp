@@ -4,6 +4,7 @@
 #include "gpu_test.h"
 #include "passes/input_formats.h"
 #include "reference_charcoal.h"
+#include "srgb_curve.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/packing.hpp>
@@ -252,8 +253,7 @@ std::vector<int> displayBytes(VkFormat format, const std::vector<uint8_t>& texel
     std::vector<int> rgb;
     size_t pixels = size_t(kSize) * kSize;
     auto encodeSrgb = [](float linear) {
-        float c = linear <= 0.0031308f ? linear * 12.92f : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
-        return int(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f));
+        return int(std::lround(std::clamp(srgbFromLinear(linear), 0.0, 1.0) * 255.0));
     };
     for (size_t p = 0; p < pixels; ++p) {
         switch (format) {

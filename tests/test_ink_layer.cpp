@@ -4,6 +4,7 @@
 // values, straight alpha). All on the real Cycles render of tests/data/blender.
 #include "composite_cli_fixture.h"
 #include "offline/io/png.h"
+#include "srgb_curve.h"
 
 #include <cmath>
 
@@ -11,12 +12,6 @@ namespace charcoal::testing {
 namespace {
 
 constexpr double kStep8 = 1.0 / 255.0;
-
-// Unclamped, as the shader's srgbToLinear: the bumped paper is brighter than white where it faces the
-// light, and the EXR keeps it so.
-double linearToSrgb(double v) {
-    return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
-}
 
 class InkLayer : public CompositeCli {
 protected:
@@ -27,7 +22,7 @@ protected:
                   0);
         shade = readRgba(dir / "shade.exr");
         for (size_t i = 0; i < shade.size(); i += 4)
-            maxShade = std::max(maxShade, linearToSrgb(shade[i]));
+            maxShade = std::max(maxShade, srgbFromLinear(shade[i]));
     }
     int run(std::vector<std::string> args) {
         args.insert(args.begin(), blenderFixture().string());
@@ -38,7 +33,7 @@ protected:
     // The display-referred bare paper of channel c: paper * s, as the drawing shows it (the relief shades
     // the paper, not the ink: docs/drawing.md).
     double barePaper(size_t pixel, int c, const float* paper) const {
-        double s = linearToSrgb(shade[pixel * 4]);
+        double s = srgbFromLinear(shade[pixel * 4]);
         return paper[c] * s;
     }
     std::vector<float> shade;
@@ -64,9 +59,9 @@ TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
         ASSERT_LE(a, 1.0);
         for (int c = 0; c < 3; ++c) {
             const double paperLinear = shade[p * 4 + c];
-            ASSERT_NEAR(barePaper(p, c, white), linearToSrgb(paperLinear), 1e-6);
+            ASSERT_NEAR(barePaper(p, c, white), srgbFromLinear(paperLinear), 1e-6);
             const double over = ink[p * 4 + c] + (1.0 - a) * paperLinear;
-            worst = std::max(worst, std::abs(linearToSrgb(over) - linearToSrgb(drawing[p * 4 + c])));
+            worst = std::max(worst, std::abs(srgbFromLinear(over) - srgbFromLinear(drawing[p * 4 + c])));
         }
         inked += a > 0.5;
         // Paper left out: where Cycles drew nothing there is no ink at all.
