@@ -36,6 +36,7 @@ add_library(charcoal_exr STATIC
     exr/colour_space.cpp
     exr/gbuffer_from_exr.cpp
     exr/profile_table.cpp
+    exr/paper_motion.cpp
     exr/surface_position.cpp
     exr/roles.cpp)
 # OpenColorIO: the beauty's colour space (exr/colour_space.h), privately: its types stay in the .cpp.

@@ -37,8 +37,6 @@ static_assert(shader::kMaxGBufferImages == kMaxGBufferImages);
 
 constexpr uint32_t kMaxFramesInFlight = 8;
 constexpr uint32_t kMaxViewsPerFrame = 8;
-// FrameInfo::paperOffset's range: 2^20 pixels, where a float still holds an eighth of a pixel.
-constexpr float kMaxPaperOffset = 1048576.0f;
 constexpr uint32_t kMaxSlots = kMaxFramesInFlight * kMaxViewsPerFrame;
 // The state of passes::kDepthReadLayout.
 constexpr ImageState kDepthSampled = imageStates::fragmentShaderSampled;

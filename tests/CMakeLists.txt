@@ -60,6 +60,7 @@ add_executable(charcoal_composite_tests
     test_colour_space.cpp
     test_composite_blender.cpp
     test_composite_cli.cpp
+    test_composite_dynamic_paper.cpp
     test_composite_gpu.cpp
     test_display_view.cpp
     test_exr_inputs.cpp

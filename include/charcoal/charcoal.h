@@ -241,9 +241,12 @@ struct FrameInfo {
     // drawing sliding over a still page (the shower-door effect); following the screen motion of a point of
     // the scene with this offset keeps the page under it (docs/integration.md, "Dynamic paper", computes
     // it from the camera). {0, 0}, the default: the page is fixed to the screen. Finite, within
-    // +-1048576. A change rebakes the paper in record() (one fullscreen pass on the GPU).
+    // +-kMaxPaperOffset. A change rebakes the paper in record() (one fullscreen pass on the GPU).
     Vec2 paperOffset{0.0f, 0.0f};
 };
+
+// FrameInfo::paperOffset's range, in pixels either way: 2^20, where a float still holds an eighth of a pixel.
+inline constexpr float kMaxPaperOffset = 1048576.0f;
 
 // What a render graph must arrange around record() in BarrierMode::Caller: each G-buffer colour image in
 // `gbuffer`, the depth image in `depth`, the output in `output`, for the duration of the pass.

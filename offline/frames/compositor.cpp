@@ -2,6 +2,7 @@
 
 #include "charcoal/error.h"
 #include "offline/exr/charcoal_profile.h"
+#include "offline/exr/paper_motion.h"
 #include "offline/io/atomic_file.h"
 #include "offline/io/png.h"
 
@@ -111,6 +112,11 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
                       "roles the charcoal pass needs");
     const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
     std::string text = describe(mapping, intensity, exr::resolveAnchor(file, mapping, mapping.primaryPart()));
+    if (settings.paperAnchor) {
+        exr::paperOffsetFromCamera(file, mapping.primaryPart(),
+                                   *settings.paperAnchor); // fails here, not later
+        text += ", dynamic paper";
+    }
     if (intensity == exr::IntensitySource::Beauty || intensity == exr::IntensitySource::Lighting) {
         const Imf::Header& header = file.header(mapping[exr::Role::Beauty].front()->part);
         // Resolved here too, so a bad config or colour space fails before the GPU starts.
@@ -135,6 +141,8 @@ DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSett
     io::ExrFile file(input, settings.threads);
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
     DecodedFrame frame;
+    if (settings.paperAnchor)
+        frame.paperOffset = exr::paperOffsetFromCamera(file, mapping.primaryPart(), *settings.paperAnchor);
     frame.gbuffer = exr::decodeGBuffer(file, mapping, settings.interpretation, pool);
     if (isExr(settings.format)) {
         frame.header = file.header(mapping.primaryPart());
@@ -169,7 +177,7 @@ RenderedFrame FrameRenderer::render(DecodedFrame& frame, const Params& params, i
     Params withLight = params;
     withLight.light = frame.gbuffer.light;
     RenderedFrame out;
-    out.image = renderer_->renderGBuffer(g, withLight);
+    out.image = renderer_->renderGBuffer(g, withLight, frame.paperOffset);
     if (pool) {
         pool->give(std::move(frame.gbuffer.gbuffer.normalCoverage));
         pool->give(std::move(frame.gbuffer.gbuffer.intensityUv));

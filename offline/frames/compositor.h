@@ -42,6 +42,9 @@ struct CompositeSettings {
     bool passthrough = false; // EXR outputs: copy every input channel next to the drawing
     // The colour space (EXR) or display/view (PNG, EXR) written; none: linear Rec. 709 EXR, sRGB PNG.
     exr::OutputColour outputColour;
+    // Dynamic paper: the world point the page follows, from each file's worldToNDC (exr/paper_motion.h);
+    // none, the default: the page is fixed to the screen.
+    std::optional<Vec3> paperAnchor;
     int threads = 1; // OpenEXR threads per file
 };
 
@@ -56,6 +59,7 @@ struct DecodedFrame {
     exr::DecodedExr gbuffer;
     std::optional<Imf::Header> header; // EXR outputs: the input part whose attributes are kept
     std::vector<PassthroughPlane> passthrough;
+    Vec2 paperOffset{0.0f, 0.0f}; // FrameInfo::paperOffset: from the file's camera with a paperAnchor
 };
 
 struct RenderedFrame {

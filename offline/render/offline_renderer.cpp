@@ -144,7 +144,7 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
     inputs.images[0] = inputImage(gbuffer_.normalCoverage, kRasterUsage, imageStates::colorAttachmentWritten);
     inputs.images[1] = inputImage(gbuffer_.intensityUv, kRasterUsage, imageStates::colorAttachmentWritten);
     inputs.hasIntensity = true;
-    return runCharcoal(inputs, extent, params, timings);
+    return runCharcoal(inputs, extent, params, {}, timings);
 }
 
 HostGBuffer OfflineRenderer::readGBuffer() {
@@ -177,7 +177,7 @@ HostGBuffer OfflineRenderer::readGBuffer() {
     return host;
 }
 
-RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Params& params,
+RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Params& params, Vec2 paperOffset,
                                              RenderTimings* timings) {
     VkExtent2D extent{host.width, host.height};
     size_t count = size_t(host.width) * host.height * 4;
@@ -228,11 +228,11 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
         inputs.anchor = GrainAnchor::Position;
         inputs.position = {2, 0};
     }
-    return runCharcoal(inputs, extent, params, timings);
+    return runCharcoal(inputs, extent, params, paperOffset, timings);
 }
 
 RenderedImage OfflineRenderer::runCharcoal(const GBufferInput& inputs, VkExtent2D extent,
-                                           const Params& params, RenderTimings* timings) {
+                                           const Params& params, Vec2 paperOffset, RenderTimings* timings) {
     FrameInfo frame;
     frame.gbuffer = inputs;
     frame.output = {output_.image, output_.view,         output_.format,
@@ -240,6 +240,7 @@ RenderedImage OfflineRenderer::runCharcoal(const GBufferInput& inputs, VkExtent2
     frame.extent = extent;
     frame.frameIndex = frameIndex_++;
     frame.params = params;
+    frame.paperOffset = paperOffset;
     Stopwatch charcoalTime;
     offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
         frame.commandBuffer = cmd;

@@ -67,8 +67,9 @@ public:
     // Reads back the G-buffer the last renderMesh produced, in the HostGBuffer encodings.
     HostGBuffer readGBuffer();
 
-    // Runs the charcoal pass over a G-buffer uploaded from host memory.
-    RenderedImage renderGBuffer(const HostGBuffer& gbuffer, const Params& params,
+    // Runs the charcoal pass over a G-buffer uploaded from host memory, the page slid by `paperOffset`
+    // (FrameInfo::paperOffset: dynamic paper).
+    RenderedImage renderGBuffer(const HostGBuffer& gbuffer, const Params& params, Vec2 paperOffset = {},
                                 RenderTimings* timings = nullptr);
 
 private:
@@ -91,7 +92,7 @@ private:
 
     void ensureOutput(VkExtent2D extent);
     RenderedImage runCharcoal(const GBufferInput& inputs, VkExtent2D extent, const Params& params,
-                              RenderTimings* timings);
+                              Vec2 paperOffset, RenderTimings* timings);
     RenderedImage readOutput(VkExtent2D extent, RenderTimings* timings);
 };
 

@@ -38,6 +38,8 @@ struct CompositeOptions {
     std::string exrType = "half", compression = "zip";
     bool passthrough = false;
     std::string paper = "drawn";
+    bool dynamicPaper = false;
+    std::string paperAnchor;
     bool timings = false;
     ParamOptions params;
     DeviceOptions device;
@@ -103,6 +105,13 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     if (params.lightGiven) s.interpretation.light = params.params.light;
     s.params = params.params;
     applyPaperOption(o.paper, frames::isExr(s.format), s.params);
+    if (o.dynamicPaper) {
+        s.paperAnchor = Vec3{0.0f, 0.0f, 0.0f};
+        if (!o.paperAnchor.empty()) {
+            const std::vector<float> p = parseNumbers("paper-anchor", o.paperAnchor, 3);
+            s.paperAnchor = Vec3{p[0], p[1], p[2]};
+        }
+    }
     s.passthrough = o.passthrough;
     if (!o.outputColorspace.empty() && !frames::isExr(s.format))
         throw UsageError("--output-colorspace converts an EXR output; '" + o.output +
@@ -130,6 +139,8 @@ void warnAboutIgnoredFlags(const CompositeOptions& o, const frames::CompositeSet
         warn("--compression applies to EXR outputs; '" + o.output + "' is PNG");
     if (given("--camera") && o.normalSpace != "camera")
         warn("--camera is used only with --normal-space camera");
+    if (given("--paper-anchor") && !o.dynamicPaper)
+        warn("--paper-anchor is used only with --dynamic-paper; the page stays fixed to the screen");
 }
 
 // Frames found on disk with gaps between them are usually a render that has not finished or a frame that
@@ -410,6 +421,17 @@ Command addCompositeCommand(CLI::App& root) {
                   "'source.')")
         ->group(outputGroup);
     addPaperOption(*app, options->paper, outputGroup);
+    app->add_flag("--dynamic-paper", options->dynamicPaper,
+                  "slide the page with the scene: each frame's page follows the --paper-anchor point, seen "
+                  "through the file's worldToNDC (removes the drawing's sliding over a still page when the "
+                  "camera pans; a camera orbiting the anchor keeps the page still) [default: the page is "
+                  "fixed to the screen]")
+        ->group(outputGroup);
+    app->add_option("--paper-anchor", options->paperAnchor,
+                    "the world-space point the page follows with --dynamic-paper; in front of the camera in "
+                    "every frame [default 0,0,0]")
+        ->option_text("X,Y,Z")
+        ->group(outputGroup);
     app->add_flag(
         "--timings", options->timings,
         "print the time spent decoding, on the GPU and encoding, summed over frames, and the wall time");
@@ -423,6 +445,8 @@ Command addCompositeCommand(CLI::App& root) {
         "  charcoal composite cycles_multilayer.exr -o drawing.png --preset sepia-conte\n"
         "  charcoal composite shot.exr -o drawing.png --ocio-config config.ocio --display sRGB --view "
         "Standard\n"
+        "  charcoal composite 'gb/walk.####.exr' -o 'out/walk.####.png' --dynamic-paper --paper-anchor "
+        "0,1,-4\n"
         "Farms: split --frames into chunks (one process each); --skip-existing resumes a partial run.\n"
         "Progress lines: 'progress: 37% (89/240) frame 89 done out/shot.0089.png'.\n"
         "\n" +

@@ -1,0 +1,216 @@
+// Dynamic paper in EXR sequences (`charcoal composite --dynamic-paper`, exr/paper_motion.h): each frame's page
+// follows the anchor's place on the picture, from the file's worldToNDC; files without the camera, and
+// anchors behind it, are refused by name before anything is written.
+#include "offline/exr/charcoal_profile.h"
+#include "offline/exr/paper_motion.h"
+
+#include "cli_runner.h"
+#include "exr_test_files.h"
+#include "offline/io/png.h"
+#include "offline/raster/camera.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace charcoal::testing {
+namespace {
+
+constexpr uint32_t kWidth = 96, kHeight = 64;
+
+// The camera of `charcoal gbuffer`, looking at `centre` from the front: moving the centre pans it.
+raster::Camera panCamera(float x) {
+    raster::CameraSettings settings;
+    settings.yawDegrees = 0;
+    settings.pitchDegrees = 0;
+    settings.distance = 4;
+    return raster::frameCamera(glm::vec3(x, 0, 0), 1.0f, settings, float(kWidth) / float(kHeight));
+}
+
+// Where the camera puts a world point on the picture, in pixels from its centre: glm's projection, not
+// the EXR matrix the code under test reads.
+glm::vec2 fromCentre(const raster::Camera& camera, glm::vec3 p) {
+    const glm::vec4 clip = camera.projection * camera.view * glm::vec4(p, 1.0f);
+    return {clip.x / clip.w * 0.5f * float(kWidth), clip.y / clip.w * 0.5f * float(kHeight)};
+}
+
+// No figure: every pixel is background, so the picture is the bare page.
+render::HostGBuffer emptyGBuffer() {
+    render::HostGBuffer g;
+    g.width = kWidth;
+    g.height = kHeight;
+    g.normalCoverage.assign(size_t(kWidth) * kHeight * 4, 0.0f);
+    g.intensityUv.assign(size_t(kWidth) * kHeight * 4, 0.0f);
+    return g;
+}
+
+void writeFrame(const std::filesystem::path& path, const raster::Camera& camera) {
+    exr::writeGBufferExr(path, emptyGBuffer(), camera, Vec3{0, 0, 1}, {});
+}
+
+// Mean and largest absolute difference of the grey channel between a's pixel (x, y) and b's (x + dx, y),
+// over the columns both have.
+struct Difference {
+    double mean = 0;
+    int largest = 0;
+};
+Difference shiftedDifference(const io::ImageRgba8& a, const io::ImageRgba8& b, int dx) {
+    Difference d;
+    long count = 0;
+    for (uint32_t y = 0; y < a.height; ++y)
+        for (int x = std::max(0, -dx); x < int(a.width) - std::max(0, dx); ++x) {
+            const int diff = std::abs(int(a.pixels[(size_t(y) * a.width + size_t(x)) * 4]) -
+                                      int(b.pixels[(size_t(y) * b.width + size_t(x + dx)) * 4]));
+            d.mean += diff;
+            d.largest = std::max(d.largest, diff);
+            ++count;
+        }
+    d.mean /= double(count);
+    return d;
+}
+
+// `charcoal composite` on a grey page in deep relief, so the page's texture shows in 8 bits (white paper
+// clips its ridges), under the validation layers.
+CliResult compositeOnGreyPaper(const std::string& input, const std::filesystem::path& output,
+                               const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {
+        "composite", input,           "-o",         output.string(), "--validate", "-q", "--paper-relief",
+        "4",         "--paper-color", "0.6,0.6,0.6"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runCli(args);
+}
+
+TEST(DynamicPaperOffset, IsWhereTheAnchorLandsFromTheCentre) {
+    TempDir dir;
+    const raster::Camera camera = panCamera(0.37f);
+    writeFrame(dir / "f.exr", camera);
+    io::ExrFile file(dir / "f.exr", 1);
+    for (glm::vec3 anchor : {glm::vec3(0), glm::vec3(0.2f, -0.3f, 0.5f), glm::vec3(-1, 1, -2)}) {
+        const Vec2 offset = exr::paperOffsetFromCamera(file, 0, Vec3{anchor.x, anchor.y, anchor.z});
+        const glm::vec2 expected = fromCentre(camera, anchor);
+        EXPECT_NEAR(offset.x, expected.x, 1e-3);
+        EXPECT_NEAR(offset.y, expected.y, 1e-3);
+    }
+    // The camera looks at its centre: that point is the middle of the picture, so its page does not slide.
+    const Vec2 middle = exr::paperOffsetFromCamera(file, 0, Vec3{0.37f, 0, 0});
+    EXPECT_NEAR(middle.x, 0.0f, 1e-3);
+    EXPECT_NEAR(middle.y, 0.0f, 1e-3);
+}
+
+TEST(DynamicPaperOffset, RefusesAnchorsBehindTheCameraAndFilesWithoutOne) {
+    TempDir dir;
+    writeFrame(dir / "f.exr", panCamera(0));
+    io::ExrFile file(dir / "f.exr", 1);
+    try {
+        exr::paperOffsetFromCamera(file, 0, Vec3{0, 0, 10}); // the camera is at z = 4, looking at -z
+        FAIL() << "an anchor behind the camera was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("behind the camera"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("f.exr"), std::string::npos) << e.what();
+    }
+    writeTestExr(dir / "blender.exr", {blenderPart({"ViewLayer"}, true)});
+    io::ExrFile blender(dir / "blender.exr", 1);
+    try {
+        exr::paperOffsetFromCamera(blender, 0, Vec3{0, 0, 0});
+        FAIL() << "a file without worldToNDC was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("worldToNDC"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("blender.exr"), std::string::npos) << e.what();
+    }
+}
+
+// A camera that pans by 6 pixels' worth at the anchor's depth: with --dynamic-paper the second frame's
+// page is the first one's 6 pixels over; without it the page holds still on the screen.
+TEST(DynamicPaperCli, APanCarriesThePageAlong) {
+    TempDir dir;
+    const float perUnit = fromCentre(panCamera(0), glm::vec3(1, 0, 0)).x; // pixels per world unit of pan
+    constexpr int kShift = 6;
+    writeFrame(dir / "pan.0001.exr", panCamera(0));
+    writeFrame(dir / "pan.0002.exr", panCamera(-float(kShift) / perUnit)); // the origin moves 6 px right
+    const std::string input = (dir / "pan.####.exr").string();
+    auto composite = [&](const std::string& output, const std::vector<std::string>& extra) {
+        return compositeOnGreyPaper(input, dir / output, extra);
+    };
+    CliResult fixed = composite("fixed.####.png", {});
+    ASSERT_EQ(fixed.exitCode, 0) << fixed.err;
+    CliResult moving = composite("moving.####.png", {"--dynamic-paper"});
+    ASSERT_EQ(moving.exitCode, 0) << moving.err;
+    ASSERT_EQ(moving.err, "");
+
+    const io::ImageRgba8 fixed1 = io::readPng(dir / "fixed.0001.png"),
+                         fixed2 = io::readPng(dir / "fixed.0002.png");
+    const io::ImageRgba8 moving1 = io::readPng(dir / "moving.0001.png"),
+                         moving2 = io::readPng(dir / "moving.0002.png");
+    EXPECT_EQ(fixed1.pixels, fixed2.pixels); // the page is fixed to the screen
+    // The anchor is the middle of frame 1, so its page is the fixed one; frame 2's is it slid 6 px right
+    // (within a code of rounding: the offset is 6 up to float precision).
+    EXPECT_LE(shiftedDifference(moving1, fixed1, 0).largest, 1);
+    const Difference along = shiftedDifference(moving1, moving2, kShift);
+    std::printf("page slid 6 px: mean %.3f, largest %d codes from frame 1 slid; %.3f unslid\n", along.mean,
+                along.largest, shiftedDifference(moving1, moving2, 0).mean);
+    EXPECT_LE(along.largest, 1);
+    EXPECT_LT(along.mean, 0.05);
+    // ... and not where it was: the test sees a page that did not move.
+    const Difference still = shiftedDifference(moving1, moving2, 0);
+    EXPECT_GT(still.mean, 20 * along.mean + 2.0) << "the page did not slide";
+
+    // A chunk of the shot draws its frames as the whole shot does: no history from earlier frames.
+    CliResult chunk = composite("chunk.####.png", {"--frames", "2", "--dynamic-paper"});
+    ASSERT_EQ(chunk.exitCode, 0) << chunk.err;
+    EXPECT_EQ(io::readPng(dir / "chunk.0002.png").pixels, moving2.pixels);
+}
+
+TEST(DynamicPaperCli, AnAnchorOffTheMiddleSlidesEveryFrame) {
+    TempDir dir;
+    writeFrame(dir / "still.exr", panCamera(0));
+    const std::string input = (dir / "still.exr").string();
+    CliResult centred = compositeOnGreyPaper(input, dir / "centred.png", {});
+    ASSERT_EQ(centred.exitCode, 0) << centred.err;
+    // An anchor 5 pixels right of the middle: its page is the fixed one slid 5 px right, in every frame.
+    const float x = 5.0f / fromCentre(panCamera(0), glm::vec3(1, 0, 0)).x;
+    CliResult off = compositeOnGreyPaper(input, dir / "off.png",
+                                         {"--dynamic-paper", "--paper-anchor", std::to_string(x) + ",0,0"});
+    ASSERT_EQ(off.exitCode, 0) << off.err;
+    const io::ImageRgba8 page = io::readPng(dir / "centred.png"), slid = io::readPng(dir / "off.png");
+    EXPECT_LE(shiftedDifference(page, slid, 5).largest, 1);
+    EXPECT_GT(shiftedDifference(page, slid, 0).mean, 2.0) << "the page did not slide";
+}
+
+TEST(DynamicPaperCli, RefusesWhatItCannotFollowAndWritesNothing) {
+    TempDir dir;
+    writeFrame(dir / "f.exr", panCamera(0));
+    writeTestExr(dir / "blender.exr", {blenderPart({"ViewLayer"}, true)});
+    writeFile(dir / "kept.png", "an earlier output");
+
+    CliResult noCamera = runCli({"composite", (dir / "blender.exr").string(), "-o",
+                                 (dir / "kept.png").string(), "--dynamic-paper", "-q"});
+    EXPECT_EQ(noCamera.exitCode, 1);
+    EXPECT_NE(noCamera.err.find("blender.exr"), std::string::npos) << noCamera.err;
+    EXPECT_NE(noCamera.err.find("worldToNDC"), std::string::npos) << noCamera.err;
+
+    CliResult behind = runCli({"composite", (dir / "f.exr").string(), "-o", (dir / "kept.png").string(),
+                               "--dynamic-paper", "--paper-anchor", "0,0,9", "-q"});
+    EXPECT_EQ(behind.exitCode, 1);
+    EXPECT_NE(behind.err.find("behind the camera"), std::string::npos) << behind.err;
+
+    CliResult badAnchor = runCli({"composite", (dir / "f.exr").string(), "-o", (dir / "kept.png").string(),
+                                  "--dynamic-paper", "--paper-anchor", "0,nan,0", "-q"});
+    EXPECT_EQ(badAnchor.exitCode, 64);
+    EXPECT_NE(badAnchor.err.find("--paper-anchor"), std::string::npos) << badAnchor.err;
+
+    EXPECT_EQ(readFile(dir / "kept.png"), "an earlier output");
+    EXPECT_EQ(dir.files().size(), 3u); // f.exr, blender.exr, kept.png: no temporary left behind
+
+    CliResult unused = runCli({"composite", (dir / "f.exr").string(), "-o", (dir / "out.png").string(),
+                               "--paper-anchor", "0,0,0", "--validate", "-q"});
+    EXPECT_EQ(unused.exitCode, 0) << unused.err;
+    EXPECT_NE(unused.err.find("--paper-anchor is used only with --dynamic-paper"), std::string::npos)
+        << unused.err;
+}
+
+} // namespace
+} // namespace charcoal::testing
