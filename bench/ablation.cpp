@@ -82,7 +82,7 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     const bool abstracts = passes::abstractsTone(frame.params);
     textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
     passes::updatePaperBake(d, paper_, cmd, 0,
-                            passes::paperBakeKey(frame.params, frame.extent, frame.paperOffset), textures_);
+                            passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion), textures_);
     passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);
     VkPipeline pipeline =
         passes::pipelineFor(d, pass_, pipelines_[variant],

@@ -164,7 +164,8 @@ FrameInfo toCpp(const charcoal_frame_info& f) {
     frame.timestampQueryPool = f.timestamp_query_pool;
     frame.firstTimestampQuery = f.first_timestamp_query;
     frame.paperWhiteNits = f.paper_white_nits;
-    frame.paperOffset = {f.paper_offset.x, f.paper_offset.y};
+    frame.paperMotion = {
+        {f.paper_motion.offset.x, f.paper_motion.offset.y}, f.paper_motion.zoom, f.paper_motion.roll};
     return frame;
 }
 
@@ -266,7 +267,8 @@ void charcoal_frame_info_defaults(charcoal_frame_info* frame) {
     frame->timestamp_query_pool = d.timestampQueryPool;
     frame->first_timestamp_query = d.firstTimestampQuery;
     frame->paper_white_nits = d.paperWhiteNits;
-    frame->paper_offset = {d.paperOffset.x, d.paperOffset.y};
+    const PaperMotion& m = d.paperMotion;
+    frame->paper_motion = {{m.offset.x, m.offset.y}, m.zoom, m.roll};
 }
 
 charcoal_result charcoal_context_create(const charcoal_context_create_info* info, charcoal_context* context,

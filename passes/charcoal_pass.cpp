@@ -211,11 +211,7 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
     passes::checkGBuffer(frame.gbuffer);
     passes::checkRectangles(frame);
     passes::checkPaperWhite(frame, outputFormat, outputColorSpace);
-    for (float v : {frame.paperOffset.x, frame.paperOffset.y})
-        if (!(std::abs(v) <= kMaxPaperOffset))
-            throw Error("FrameInfo::paperOffset is (" + std::to_string(frame.paperOffset.x) + ", " +
-                        std::to_string(frame.paperOffset.y) + "): each must be finite, within +-" +
-                        std::to_string(int(kMaxPaperOffset)) + " pixels");
+    passes::checkPaperMotion(frame.paperMotion);
     passes::checkOutput(frame.output, outputFormat);
     if (std::string problem = validateParams(frame.params); !problem.empty())
         throw Error("FrameInfo::params: " + problem);
@@ -302,7 +298,7 @@ void Context::record(const FrameInfo& frame) {
     textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha,
                              texturesFor(frame.params));
     passes::updatePaperBake(s.device, s.paper, cmd, slot,
-                            passes::paperBakeKey(frame.params, frame.extent, frame.paperOffset), s.textures);
+                            passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion), s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
     const bool abstracts = passes::abstractsTone(frame.params);
     VkPipeline pipeline = passes::pipelineFor(

@@ -1,16 +1,21 @@
 #include "passes/paper_bake.h"
 
+#include "charcoal/error.h"
+
 #include "shaders/paper_bake.frag.h"
 #include "shaders/shared/paper_params.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <cmath>
+#include <string>
+
 namespace charcoal::passes {
 namespace {
 
 using shader::PaperPushConstants;
-static_assert(sizeof(PaperPushConstants) == 48);
+static_assert(sizeof(PaperPushConstants) == 64);
 
 // The shade in R32F, so the charcoal pass sees the very float it would have computed itself; the height in
 // R16F, plenty for a threshold.
@@ -18,8 +23,22 @@ constexpr VkFormat kPaperFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R16_SFLOAT
 
 } // namespace
 
-PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, Vec2 offset) {
-    return {extent, params.paperScale, params.paperLight, params.paperRelief, params.seed, offset};
+void checkPaperMotion(const PaperMotion& motion) {
+    for (float v : {motion.offset.x, motion.offset.y})
+        if (!(std::abs(v) <= kMaxPaperOffset))
+            throw Error("FrameInfo::paperMotion.offset is (" + std::to_string(motion.offset.x) + ", " +
+                        std::to_string(motion.offset.y) + "): each must be finite, within +-" +
+                        std::to_string(int(kMaxPaperOffset)) + " pixels");
+    if (!(motion.zoom >= 1.0f / kMaxPaperZoom && motion.zoom <= kMaxPaperZoom))
+        throw Error("FrameInfo::paperMotion.zoom is " + std::to_string(motion.zoom) +
+                    ": expected a magnification within 2^-20..2^20 (1: the page as it is)");
+    if (!(std::abs(motion.roll) <= kMaxPaperRoll))
+        throw Error("FrameInfo::paperMotion.roll is " + std::to_string(motion.roll) +
+                    ": expected a finite angle in radians within +-" + std::to_string(int(kMaxPaperRoll)));
+}
+
+PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, const PaperMotion& motion) {
+    return {extent, params.paperScale, params.paperLight, params.paperRelief, params.seed, motion};
 }
 
 PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint32_t framesInFlight,
@@ -43,8 +62,13 @@ void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuff
     PaperPushConstants pc{};
     pc.light = glm::vec4(light, key.relief);
     pc.frame = glm::vec4(key.scale, float(key.extent.width), float(key.extent.height), 0.0f);
-    pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, key.offset.x,
-                          key.offset.y);
+    const PaperMotion& motion = key.motion;
+    pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, motion.offset.x,
+                          motion.offset.y);
+    // Computed here, once, so every driver turns the page by the same cosine and sine.
+    const bool plain = motion.zoom == 1.0f && motion.roll == 0.0f;
+    pc.motion =
+        glm::vec4(std::log2(motion.zoom), std::cos(motion.roll), std::sin(motion.roll), plain ? 1.0f : 0.0f);
     const VkDescriptorImageInfo normals{textures.repeatSampler, textures.paperNormals.view,
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     core::recordBake(device, paper.bake, cmd, key.extent, {&normals, 1}, &pc, slot);

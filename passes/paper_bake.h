@@ -5,6 +5,7 @@
 // the very float it would have computed itself.
 #pragma once
 
+#include "charcoal/charcoal.h"
 #include "charcoal/params.h"
 #include "core/baked_image.h"
 #include "textures/texture_set.h"
@@ -20,15 +21,18 @@ struct PaperBakeKey {
     Vec3 light{0, 0, 0};
     float relief = 0;
     uint32_t seed = 0; // of the paper normal map
-    Vec2 offset{0, 0}; // FrameInfo::paperOffset: how far the page has slid, in output pixels
+    PaperMotion motion;
 
     friend bool operator==(const PaperBakeKey& a, const PaperBakeKey& b) {
         return a.extent.width == b.extent.width && a.extent.height == b.extent.height && a.scale == b.scale &&
-               a.light == b.light && a.relief == b.relief && a.seed == b.seed && a.offset == b.offset;
+               a.light == b.light && a.relief == b.relief && a.seed == b.seed && a.motion == b.motion;
     }
 };
 
-PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, Vec2 offset = {0, 0});
+// Throws charcoal::Error naming the field of FrameInfo::paperMotion that is not finite or out of its range.
+void checkPaperMotion(const PaperMotion& motion);
+
+PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, const PaperMotion& motion = {});
 
 struct PaperBake {
     core::BakedImage bake;             // the shade (R32_SFLOAT) and the height (R16_SFLOAT), maxExtent

@@ -84,29 +84,38 @@ CliResult compositeOnGreyPaper(const std::string& input, const std::filesystem::
     return runCli(args);
 }
 
-TEST(DynamicPaperOffset, IsWhereTheAnchorLandsFromTheCentre) {
+TEST(DynamicPaperMotion, IsWhereTheAnchorLandsAndHowLargeItIsShown) {
     TempDir dir;
     const raster::Camera camera = panCamera(0.37f);
     writeFrame(dir / "f.exr", camera);
     io::ExrFile file(dir / "f.exr", 1);
     for (glm::vec3 anchor : {glm::vec3(0), glm::vec3(0.2f, -0.3f, 0.5f), glm::vec3(-1, 1, -2)}) {
-        const Vec2 offset = exr::paperOffsetFromCamera(file, 0, Vec3{anchor.x, anchor.y, anchor.z});
+        const PaperMotion motion = exr::paperMotionFromCamera(file, 0, Vec3{anchor.x, anchor.y, anchor.z});
         const glm::vec2 expected = fromCentre(camera, anchor);
-        EXPECT_NEAR(offset.x, expected.x, 1e-3);
-        EXPECT_NEAR(offset.y, expected.y, 1e-3);
+        EXPECT_NEAR(motion.offset.x, expected.x, 1e-3);
+        EXPECT_NEAR(motion.offset.y, expected.y, 1e-3);
+        EXPECT_EQ(motion.roll, 0.0f);
+        // The zoom: pixels per world unit across the view at the anchor, per pixel of image height, here
+        // measured by projecting a small step of the anchor across the view.
+        const glm::vec3 across = glm::vec3(glm::inverse(camera.view) * glm::vec4(1e-3f, 0, 0, 0));
+        const float perUnit = glm::length(fromCentre(camera, anchor + across) - expected) / 1e-3f;
+        EXPECT_NEAR(motion.zoom, perUnit / float(kHeight), 0.02 * perUnit / float(kHeight));
     }
     // The camera looks at its centre: that point is the middle of the picture, so its page does not slide.
-    const Vec2 middle = exr::paperOffsetFromCamera(file, 0, Vec3{0.37f, 0, 0});
-    EXPECT_NEAR(middle.x, 0.0f, 1e-3);
-    EXPECT_NEAR(middle.y, 0.0f, 1e-3);
+    const PaperMotion middle = exr::paperMotionFromCamera(file, 0, Vec3{0.37f, 0, 0});
+    EXPECT_NEAR(middle.offset.x, 0.0f, 1e-3);
+    EXPECT_NEAR(middle.offset.y, 0.0f, 1e-3);
+    // Twice as far along the view, half as large.
+    const PaperMotion far = exr::paperMotionFromCamera(file, 0, Vec3{0.37f, 0, -4});
+    EXPECT_NEAR(far.zoom, middle.zoom / 2, 1e-3 * middle.zoom);
 }
 
-TEST(DynamicPaperOffset, RefusesAnchorsBehindTheCameraAndFilesWithoutOne) {
+TEST(DynamicPaperMotion, RefusesAnchorsBehindTheCameraAndFilesWithoutOne) {
     TempDir dir;
     writeFrame(dir / "f.exr", panCamera(0));
     io::ExrFile file(dir / "f.exr", 1);
     try {
-        exr::paperOffsetFromCamera(file, 0, Vec3{0, 0, 10}); // the camera is at z = 4, looking at -z
+        exr::paperMotionFromCamera(file, 0, Vec3{0, 0, 10}); // the camera is at z = 4, looking at -z
         FAIL() << "an anchor behind the camera was accepted";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("behind the camera"), std::string::npos) << e.what();
@@ -115,7 +124,7 @@ TEST(DynamicPaperOffset, RefusesAnchorsBehindTheCameraAndFilesWithoutOne) {
     writeTestExr(dir / "blender.exr", {blenderPart({"ViewLayer"}, true)});
     io::ExrFile blender(dir / "blender.exr", 1);
     try {
-        exr::paperOffsetFromCamera(blender, 0, Vec3{0, 0, 0});
+        exr::paperMotionFromCamera(blender, 0, Vec3{0, 0, 0});
         FAIL() << "a file without worldToNDC was accepted";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("worldToNDC"), std::string::npos) << e.what();
@@ -146,9 +155,8 @@ TEST(DynamicPaperCli, APanCarriesThePageAlong) {
     const io::ImageRgba8 moving1 = io::readPng(dir / "moving.0001.png"),
                          moving2 = io::readPng(dir / "moving.0002.png");
     EXPECT_EQ(fixed1.pixels, fixed2.pixels); // the page is fixed to the screen
-    // The anchor is the middle of frame 1, so its page is the fixed one; frame 2's is it slid 6 px right
-    // (within a code of rounding: the offset is 6 up to float precision).
-    EXPECT_LE(shiftedDifference(moving1, fixed1, 0).largest, 1);
+    // Frame 2's page is frame 1's slid 6 px right (within a code of rounding: the offset is 6 up to float
+    // precision); the pan keeps the anchor's depth, so its zoom.
     const Difference along = shiftedDifference(moving1, moving2, kShift);
     std::printf("page slid 6 px: mean %.3f, largest %d codes from frame 1 slid; %.3f unslid\n", along.mean,
                 along.largest, shiftedDifference(moving1, moving2, 0).mean);
@@ -164,13 +172,14 @@ TEST(DynamicPaperCli, APanCarriesThePageAlong) {
     EXPECT_EQ(io::readPng(dir / "chunk.0002.png").pixels, moving2.pixels);
 }
 
-TEST(DynamicPaperCli, AnAnchorOffTheMiddleSlidesEveryFrame) {
+TEST(DynamicPaperCli, AnAnchorOffTheMiddleSlidesThePage) {
     TempDir dir;
     writeFrame(dir / "still.exr", panCamera(0));
     const std::string input = (dir / "still.exr").string();
-    CliResult centred = compositeOnGreyPaper(input, dir / "centred.png", {});
+    CliResult centred = compositeOnGreyPaper(input, dir / "centred.png", {"--dynamic-paper"});
     ASSERT_EQ(centred.exitCode, 0) << centred.err;
-    // An anchor 5 pixels right of the middle: its page is the fixed one slid 5 px right, in every frame.
+    // An anchor 5 pixels right of the middle, at the same depth: its page is the centred anchor's slid
+    // 5 px right.
     const float x = 5.0f / fromCentre(panCamera(0), glm::vec3(1, 0, 0)).x;
     CliResult off = compositeOnGreyPaper(input, dir / "off.png",
                                          {"--dynamic-paper", "--paper-anchor", std::to_string(x) + ",0,0"});
@@ -178,6 +187,30 @@ TEST(DynamicPaperCli, AnAnchorOffTheMiddleSlidesEveryFrame) {
     const io::ImageRgba8 page = io::readPng(dir / "centred.png"), slid = io::readPng(dir / "off.png");
     EXPECT_LE(shiftedDifference(page, slid, 5).largest, 1);
     EXPECT_GT(shiftedDifference(page, slid, 0).mean, 2.0) << "the page did not slide";
+}
+
+// A dolly towards the anchor: the page is magnified as the scene is, about the anchor.
+TEST(DynamicPaperCli, ADollyMagnifiesThePage) {
+    TempDir dir;
+    auto dolly = [](float distance) {
+        raster::CameraSettings settings;
+        settings.yawDegrees = 0;
+        settings.pitchDegrees = 0;
+        settings.distance = distance;
+        return raster::frameCamera(glm::vec3(0), 1.0f, settings, float(kWidth) / float(kHeight));
+    };
+    writeFrame(dir / "d.0001.exr", dolly(4));
+    writeFrame(dir / "d.0002.exr", dolly(3.2f)); // 1.25 times nearer
+    const std::string input = (dir / "d.####.exr").string();
+    CliResult run = compositeOnGreyPaper(input, dir / "d.####.png", {"--dynamic-paper"});
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    io::ExrFile first(dir / "d.0001.exr", 1), second(dir / "d.0002.exr", 1);
+    const float z1 = exr::paperMotionFromCamera(first, 0, {0, 0, 0}).zoom;
+    const float z2 = exr::paperMotionFromCamera(second, 0, {0, 0, 0}).zoom;
+    EXPECT_NEAR(z2 / z1, 1.25f, 1e-3f);
+    // The two frames' pages differ (the page is not fixed to the screen) ...
+    const io::ImageRgba8 a = io::readPng(dir / "d.0001.png"), b = io::readPng(dir / "d.0002.png");
+    EXPECT_GT(shiftedDifference(a, b, 0).mean, 1.0);
 }
 
 TEST(DynamicPaperCli, RefusesWhatItCannotFollowAndWritesNothing) {

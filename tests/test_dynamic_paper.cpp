@@ -1,14 +1,23 @@
-// Dynamic paper (FrameInfo::paperOffset, Cunzi et al. 2003): the page slides with the scene by the offset
-// the caller gives, so a whole-pixel offset shows exactly the same page that many pixels over, a sub-pixel
-// one moves it smoothly, and an offset that is not a number is refused by name. Under synchronization
-// validation, on bare paper (nothing covered), where every pixel is the page.
+// Dynamic paper (FrameInfo::paperMotion, Cunzi et al. 2003): the page slides, magnifies and turns with the
+// scene as the caller says. A whole-pixel offset shows exactly the same page that many pixels over and a
+// sub-pixel one moves it smoothly; a zoom magnifies the page about its fixed point while its tooth keeps its
+// size on screen, continuously across the octaves of the fractal page; a quarter turn turns it; values out
+// of range are refused by name. Under synchronization validation, on bare paper (nothing covered), where
+// every pixel is the page.
 #include "engine_frame.h"
 #include "error_message.h"
 #include "gpu_test.h"
 #include "hdr_render.h"
+#include "offline/render/offline_renderer.h"
 
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace charcoal::testing {
@@ -28,7 +37,7 @@ protected:
     }
     std::vector<uint8_t> page(Vec2 offset) {
         return drawForHdr(device(), std::vector<HdrTexel>(kHdrExtent.width * kHdrExtent.height), kUnorm8,
-                          coarsePaper(), 0.0f, [&](FrameInfo& f) { f.paperOffset = offset; });
+                          coarsePaper(), 0.0f, [&](FrameInfo& f) { f.paperMotion.offset = offset; });
     }
     static int red(const std::vector<uint8_t>& texels, uint32_t x, uint32_t y) {
         return texels[(size_t(y) * kHdrExtent.width + x) * 4];
@@ -62,7 +71,7 @@ TEST_F(DynamicPaper, ASubPixelOffsetMovesThePageSmoothly) {
     EXPECT_LT(toHalf, toWhole) << "and by less than a whole one";
 }
 
-TEST_F(DynamicPaper, AnOffsetThatIsNotANumberIsRefusedByName) {
+TEST_F(DynamicPaper, MotionsOutOfRangeAreRefusedByName) {
     constexpr VkImageUsageFlags kOutputUsage =
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     EngineImage gbuffer =
@@ -71,20 +80,171 @@ TEST_F(DynamicPaper, AnOffsetThatIsNotANumberIsRefusedByName) {
     {
         Context context(contextInfoFor(device(), kHdrExtent, kUnorm8.format));
         uint32_t frameIndex = 0;
-        for (float bad :
-             {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 4e6f})
+        constexpr float nan = std::numeric_limits<float>::quiet_NaN();
+        constexpr float inf = std::numeric_limits<float>::infinity();
+        struct Bad {
+            PaperMotion motion;
+            const char* field;
+            const char* expected;
+        };
+        const Bad cases[] = {
+            {{{0.0f, nan}, 1.0f, 0.0f}, "paperMotion.offset", "finite, within"},
+            {{{inf, 0.0f}, 1.0f, 0.0f}, "paperMotion.offset", "finite, within"},
+            {{{0.0f, 4e6f}, 1.0f, 0.0f}, "paperMotion.offset", "finite, within"},
+            {{{0.0f, 0.0f}, 0.0f, 0.0f}, "paperMotion.zoom", "magnification within"},
+            {{{0.0f, 0.0f}, -2.0f, 0.0f}, "paperMotion.zoom", "magnification within"},
+            {{{0.0f, 0.0f}, nan, 0.0f}, "paperMotion.zoom", "magnification within"},
+            {{{0.0f, 0.0f}, 2e6f, 0.0f}, "paperMotion.zoom", "magnification within"},
+            {{{0.0f, 0.0f}, 1.0f, nan}, "paperMotion.roll", "finite angle"},
+            {{{0.0f, 0.0f}, 1.0f, -inf}, "paperMotion.roll", "finite angle"},
+            {{{0.0f, 0.0f}, 1.0f, 2000.0f}, "paperMotion.roll", "finite angle"},
+        };
+        for (const Bad& bad : cases)
             offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
                 FrameInfo f = singleImageFrame(cmd, gbuffer, imageStates::discard, output, kHdrExtent);
                 f.frameIndex = frameIndex++;
-                f.paperOffset = {0.0f, bad};
+                f.paperMotion = bad.motion;
                 const std::string message = errorOf([&] { context.record(f); });
-                EXPECT_NE(message.find("FrameInfo::paperOffset"), std::string::npos) << message;
-                EXPECT_NE(message.find("finite, within"), std::string::npos) << message;
+                EXPECT_NE(message.find(std::string("FrameInfo::") + bad.field), std::string::npos) << message;
+                EXPECT_NE(message.find(bad.expected), std::string::npos) << message;
             });
     }
     destroyEngineImage(device(), gbuffer);
     destroyEngineImage(device(), output);
 }
 
+// The page magnified and turned, on a larger bare picture through the offline renderer (the path
+// `charcoal composite --dynamic-paper` takes): a grey page whose texels are two pixels, in high relief, so
+// 8 bits show its tooth.
+class PaperZoomAndRoll : public GpuTest {
+protected:
+    static constexpr uint32_t kSize = 128;
+
+    static Params greyPage() {
+        Params params;
+        params.paperScale = float(kSize) / 1024.0f; // the 512-texel tile over 8 image heights: 2 px a texel
+        params.paperRelief = 2.0f;
+        params.paperColor = {0.6f, 0.6f, 0.6f};
+        return params;
+    }
+    std::vector<uint8_t> page(const PaperMotion& motion, const Params& params = greyPage()) {
+        if (!renderer_)
+            renderer_ = std::make_unique<render::OfflineRenderer>(device(), VkExtent2D{kSize, kSize},
+                                                                  render::OutputEncoding::Srgb8);
+        render::HostGBuffer bare;
+        bare.width = bare.height = kSize;
+        bare.normalCoverage.assign(size_t(kSize) * kSize * 4, 0.0f);
+        bare.intensityUv.assign(size_t(kSize) * kSize * 4, 0.0f);
+        return renderer_->renderGBuffer(bare, params, motion).rgba8;
+    }
+    static double grey(const std::vector<uint8_t>& image, uint32_t x, uint32_t y) {
+        return image[(size_t(y) * kSize + x) * 4];
+    }
+    // The image's grey at a point (pixel centres at + 0.5), bilinear.
+    static double sample(const std::vector<uint8_t>& image, double x, double y) {
+        const double fx = x - 0.5, fy = y - 0.5;
+        const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+        const double tx = fx - x0, ty = fy - y0;
+        auto at = [&](int i, int j) {
+            return grey(image, uint32_t(std::clamp(i, 0, int(kSize) - 1)),
+                        uint32_t(std::clamp(j, 0, int(kSize) - 1)));
+        };
+        return (1 - ty) * ((1 - tx) * at(x0, y0) + tx * at(x0 + 1, y0)) +
+               ty * ((1 - tx) * at(x0, y0 + 1) + tx * at(x0 + 1, y0 + 1));
+    }
+    // The tooth's contrast at the scale of a pixel: the mean |difference| of horizontal neighbours.
+    static double neighbourContrast(const std::vector<uint8_t>& image) {
+        double sum = 0;
+        for (uint32_t y = 0; y < kSize; ++y)
+            for (uint32_t x = 1; x < kSize; ++x)
+                sum += std::abs(grey(image, x, y) - grey(image, x - 1, y));
+        return sum / double(kSize * (kSize - 1));
+    }
+    static double meanDifference(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+        double sum = 0;
+        for (size_t i = 0; i < a.size(); i += 4)
+            sum += std::abs(int(a[i]) - int(b[i]));
+        return sum / double(a.size() / 4);
+    }
+    // Pearson correlation of `image` with `expected(x, y)` over the pixels farther than `inner` from the
+    // point `fixed` (where a page that did not zoom would be as far off as it gets).
+    template <typename Expected>
+    static double correlation(const std::vector<uint8_t>& image, Expected expected, glm::dvec2 fixed,
+                              double inner) {
+        double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, n = 0;
+        for (uint32_t y = 4; y + 4 < kSize; ++y)
+            for (uint32_t x = 4; x + 4 < kSize; ++x) {
+                if (glm::length(glm::dvec2(x + 0.5, y + 0.5) - fixed) < inner) continue;
+                const double a = grey(image, x, y), b = expected(x + 0.5, y + 0.5);
+                sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b, n += 1;
+            }
+        const double cov = sab / n - sa / n * sb / n;
+        return cov / std::sqrt((saa / n - sa * sa / n / n) * (sbb / n - sb * sb / n / n));
+    }
+
+private:
+    std::unique_ptr<render::OfflineRenderer> renderer_;
+};
+
+TEST_F(PaperZoomAndRoll, AZoomMagnifiesThePageAboutItsFixedPoint) {
+    const std::vector<uint8_t> still = page({});
+    constexpr double kZoom = 1.25;
+    const glm::dvec2 offset(10, -6), fixed = glm::dvec2(kSize / 2.0) + offset;
+    const std::vector<uint8_t> zoomed = page({{float(offset.x), float(offset.y)}, float(kZoom), 0.0f});
+    // What a page magnified about the fixed point shows: the unmoved page at the point that came there.
+    const double magnified = correlation(
+        zoomed,
+        [&](double x, double y) {
+            const glm::dvec2 from = glm::dvec2(kSize / 2.0) + (glm::dvec2(x, y) - fixed) / kZoom;
+            return sample(still, from.x, from.y);
+        },
+        fixed, 24.0);
+    // A page that only slid, and one that did not move at all.
+    const double slid = correlation(
+        zoomed, [&](double x, double y) { return sample(still, x - offset.x, y - offset.y); }, fixed, 24.0);
+    std::printf("zoom %.2f about (%.0f, %.0f): correlation %.2f with the magnified page, %.2f with the slid "
+                "one\n",
+                kZoom, fixed.x, fixed.y, magnified, slid);
+    EXPECT_GT(magnified, 0.6);
+    EXPECT_LT(slid, 0.3);
+}
+
+TEST_F(PaperZoomAndRoll, TheToothKeepsItsSizeOnScreenAtAnyZoom) {
+    const double base = neighbourContrast(page({}));
+    for (float zoom : {0.3f, 0.7f, 1.5f, 2.5f, 8.0f, 100.0f}) {
+        const double contrast = neighbourContrast(page({{0, 0}, zoom, 0.0f}));
+        std::printf("zoom %6.2f: neighbour contrast %.2f/255 (unzoomed %.2f)\n", double(zoom), contrast,
+                    base);
+        // A page only magnified 8x would have an eighth of it; only shrunk, it would average to grey.
+        EXPECT_GT(contrast, 0.75 * base) << "zoom " << zoom;
+        EXPECT_LT(contrast, 1.33 * base) << "zoom " << zoom;
+    }
+}
+
+TEST_F(PaperZoomAndRoll, AZoomIsContinuousAcrossTheOctaves) {
+    const std::vector<uint8_t> justBelow = page({{0, 0}, 1.996f, 0.0f}), atTwo = page({{0, 0}, 2.0f, 0.0f});
+    const double across = meanDifference(justBelow, atTwo), apart = meanDifference(page({}), atTwo);
+    std::printf("mean change: %.3f/255 from zoom 1.996 to 2 (an octave's boundary), %.2f/255 from 1 to 2\n",
+                across, apart);
+    EXPECT_LT(across, 0.1 * apart);
+}
+
+TEST_F(PaperZoomAndRoll, AQuarterTurnTurnsThePageClockwise) {
+    Params params = greyPage();
+    params.paperLight = {0.0f, 0.0f, 1.0f}; // lit straight on: the shade does not depend on which way is up
+    const std::vector<uint8_t> still = page({}, params);
+    const std::vector<uint8_t> turned = page({{0, 0}, 1.0f, 1.5707963f}, params);
+    int largest = 0;
+    size_t varied = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            // Clockwise: what was at the top right is at the bottom right.
+            const int expected = int(grey(still, y, kSize - 1 - x));
+            largest = std::max(largest, std::abs(int(grey(turned, x, y)) - expected));
+            varied += grey(still, x, y) != expected;
+        }
+    EXPECT_LE(largest, 1);
+    EXPECT_GT(varied, kSize * kSize / 4) << "the page has relief, so a wrong turn would show";
+}
 } // namespace
 } // namespace charcoal::testing

@@ -208,6 +208,34 @@ struct ContextCreateInfo {
     Params params;
 };
 
+// Dynamic paper (Cunzi, Thollot, Paris, Debunne, Gascuel, Durand, "Dynamic Canvas for Non-Photorealistic
+// Walkthroughs", GI 2003): the page moved with the scene, a 2D similarity. The paper is drawn in screen
+// space, so the figure sits on the page and the page runs on unbroken across silhouettes; but a camera that
+// moves then leaves the drawing sliding over a still page (the shower-door effect). Following the screen
+// motion of a point of the scene keeps the page under it (docs/integration.md, "Dynamic paper", computes
+// all three from the camera). A change of any of them rebakes the paper in record() (one fullscreen pass on
+// the GPU); the defaults are the page as it is, bit for bit.
+struct PaperMotion {
+    // How far the page has slid, in output pixels (+x right, +y down). Finite, within +-kMaxPaperOffset.
+    Vec2 offset{0.0f, 0.0f};
+    // How much the page is magnified about its fixed point, the output's centre slid by `offset`: a dolly
+    // or a zoom lens magnifies the scene. The page is fractal, so its tooth keeps its size on screen at any
+    // zoom while its features grow with the scene (two octaves of it blended by the fraction of log2 zoom,
+    // as the coherent grain keeps its size). Within 1 / kMaxPaperZoom..kMaxPaperZoom.
+    float zoom = 1.0f;
+    // How far the page has turned about the same point, in radians, clockwise on the screen (from +x
+    // towards +y, y down): a camera's roll. Finite, within +-kMaxPaperRoll.
+    float roll = 0.0f;
+
+    friend bool operator==(const PaperMotion&, const PaperMotion&) = default;
+};
+
+// PaperMotion's ranges: 2^20 pixels, where a float still holds an eighth of a pixel; a magnification of
+// 2^20 either way; 1024 radians, where a float still holds a thousandth of a degree.
+inline constexpr float kMaxPaperOffset = 1048576.0f;
+inline constexpr float kMaxPaperZoom = 1048576.0f;
+inline constexpr float kMaxPaperRoll = 1024.0f;
+
 struct FrameInfo {
     VkCommandBuffer commandBuffer = VK_NULL_HANDLE; // recording, outside a render pass
     GBufferInput gbuffer;
@@ -235,18 +263,10 @@ struct FrameInfo {
     //     bare white paper is the PQ code of paperWhiteNits.
     // Any other target refuses it by name.
     float paperWhiteNits = 0.0f;
-    // Dynamic paper (Cunzi, Thollot, Paris, Debunne, Gascuel, Durand, "Dynamic Canvas for
-    // Non-Photorealistic Walkthroughs", GI 2003): how far the page has slid with the scene, in output
-    // pixels (+x right, +y down). The paper is drawn in screen space, so a camera that pans leaves the
-    // drawing sliding over a still page (the shower-door effect); following the screen motion of a point of
-    // the scene with this offset keeps the page under it (docs/integration.md, "Dynamic paper", computes
-    // it from the camera). {0, 0}, the default: the page is fixed to the screen. Finite, within
-    // +-kMaxPaperOffset. A change rebakes the paper in record() (one fullscreen pass on the GPU).
-    Vec2 paperOffset{0.0f, 0.0f};
+    // Dynamic paper: how the page has moved with the scene this frame (PaperMotion). The default: the page
+    // is fixed to the screen.
+    PaperMotion paperMotion;
 };
-
-// FrameInfo::paperOffset's range, in pixels either way: 2^20, where a float still holds an eighth of a pixel.
-inline constexpr float kMaxPaperOffset = 1048576.0f;
 
 // What a render graph must arrange around record() in BarrierMode::Caller: each G-buffer colour image in
 // `gbuffer`, the depth image in `depth`, the output in `output`, for the duration of the pass.

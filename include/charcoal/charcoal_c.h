@@ -217,6 +217,13 @@ typedef struct charcoal_context_create_info {
     charcoal_params params;
 } charcoal_context_create_info;
 
+/* charcoal::PaperMotion: offset in output pixels, zoom (1: none), roll in radians clockwise on the screen. */
+typedef struct charcoal_paper_motion {
+    charcoal_vec2 offset;
+    float zoom;
+    float roll;
+} charcoal_paper_motion;
+
 /* charcoal::FrameInfo. */
 typedef struct charcoal_frame_info {
     VkCommandBuffer command_buffer;
@@ -231,7 +238,7 @@ typedef struct charcoal_frame_info {
     VkQueryPool timestamp_query_pool;
     uint32_t first_timestamp_query;
     float paper_white_nits;
-    charcoal_vec2 paper_offset; /* dynamic paper: FrameInfo::paperOffset, output pixels */
+    charcoal_paper_motion paper_motion; /* dynamic paper: FrameInfo::paperMotion */
 } charcoal_frame_info;
 
 /* The C++ defaults. */

@@ -113,7 +113,7 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
     const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
     std::string text = describe(mapping, intensity, exr::resolveAnchor(file, mapping, mapping.primaryPart()));
     if (settings.paperAnchor) {
-        exr::paperOffsetFromCamera(file, mapping.primaryPart(),
+        exr::paperMotionFromCamera(file, mapping.primaryPart(),
                                    *settings.paperAnchor); // fails here, not later
         text += ", dynamic paper";
     }
@@ -142,7 +142,7 @@ DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSett
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
     DecodedFrame frame;
     if (settings.paperAnchor)
-        frame.paperOffset = exr::paperOffsetFromCamera(file, mapping.primaryPart(), *settings.paperAnchor);
+        frame.paperMotion = exr::paperMotionFromCamera(file, mapping.primaryPart(), *settings.paperAnchor);
     frame.gbuffer = exr::decodeGBuffer(file, mapping, settings.interpretation, pool);
     if (isExr(settings.format)) {
         frame.header = file.header(mapping.primaryPart());
@@ -177,7 +177,7 @@ RenderedFrame FrameRenderer::render(DecodedFrame& frame, const Params& params, i
     Params withLight = params;
     withLight.light = frame.gbuffer.light;
     RenderedFrame out;
-    out.image = renderer_->renderGBuffer(g, withLight, frame.paperOffset);
+    out.image = renderer_->renderGBuffer(g, withLight, frame.paperMotion);
     if (pool) {
         pool->give(std::move(frame.gbuffer.gbuffer.normalCoverage));
         pool->give(std::move(frame.gbuffer.gbuffer.intensityUv));

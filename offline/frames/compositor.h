@@ -59,7 +59,7 @@ struct DecodedFrame {
     exr::DecodedExr gbuffer;
     std::optional<Imf::Header> header; // EXR outputs: the input part whose attributes are kept
     std::vector<PassthroughPlane> passthrough;
-    Vec2 paperOffset{0.0f, 0.0f}; // FrameInfo::paperOffset: from the file's camera with a paperAnchor
+    PaperMotion paperMotion; // FrameInfo::paperMotion: from the file's camera with a paperAnchor
 };
 
 struct RenderedFrame {

@@ -177,8 +177,8 @@ HostGBuffer OfflineRenderer::readGBuffer() {
     return host;
 }
 
-RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Params& params, Vec2 paperOffset,
-                                             RenderTimings* timings) {
+RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Params& params,
+                                             const PaperMotion& paper, RenderTimings* timings) {
     VkExtent2D extent{host.width, host.height};
     size_t count = size_t(host.width) * host.height * 4;
     if (host.normalCoverage.size() != count || host.intensityUv.size() != count ||
@@ -228,11 +228,12 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
         inputs.anchor = GrainAnchor::Position;
         inputs.position = {2, 0};
     }
-    return runCharcoal(inputs, extent, params, paperOffset, timings);
+    return runCharcoal(inputs, extent, params, paper, timings);
 }
 
 RenderedImage OfflineRenderer::runCharcoal(const GBufferInput& inputs, VkExtent2D extent,
-                                           const Params& params, Vec2 paperOffset, RenderTimings* timings) {
+                                           const Params& params, const PaperMotion& paper,
+                                           RenderTimings* timings) {
     FrameInfo frame;
     frame.gbuffer = inputs;
     frame.output = {output_.image, output_.view,         output_.format,
@@ -240,7 +241,7 @@ RenderedImage OfflineRenderer::runCharcoal(const GBufferInput& inputs, VkExtent2
     frame.extent = extent;
     frame.frameIndex = frameIndex_++;
     frame.params = params;
-    frame.paperOffset = paperOffset;
+    frame.paperMotion = paper;
     Stopwatch charcoalTime;
     offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
         frame.commandBuffer = cmd;

@@ -67,10 +67,10 @@ public:
     // Reads back the G-buffer the last renderMesh produced, in the HostGBuffer encodings.
     HostGBuffer readGBuffer();
 
-    // Runs the charcoal pass over a G-buffer uploaded from host memory, the page slid by `paperOffset`
-    // (FrameInfo::paperOffset: dynamic paper).
-    RenderedImage renderGBuffer(const HostGBuffer& gbuffer, const Params& params, Vec2 paperOffset = {},
-                                RenderTimings* timings = nullptr);
+    // Runs the charcoal pass over a G-buffer uploaded from host memory, the page moved by `paper`
+    // (FrameInfo::paperMotion: dynamic paper).
+    RenderedImage renderGBuffer(const HostGBuffer& gbuffer, const Params& params,
+                                const PaperMotion& paper = {}, RenderTimings* timings = nullptr);
 
 private:
     offline::HeadlessDevice& device_;
@@ -92,7 +92,7 @@ private:
 
     void ensureOutput(VkExtent2D extent);
     RenderedImage runCharcoal(const GBufferInput& inputs, VkExtent2D extent, const Params& params,
-                              Vec2 paperOffset, RenderTimings* timings);
+                              const PaperMotion& paper, RenderTimings* timings);
     RenderedImage readOutput(VkExtent2D extent, RenderTimings* timings);
 };
 

@@ -17,7 +17,10 @@ struct PaperPushConstants {
     vec4 light;  // xyz: unit direction towards the light in paper space (z out of the page); w: relief
     vec4 frame;  // x: paper tiles over the image height, y: render width, z: render height, w: unused
     vec4 height; // the paper's height (alpha) in the normal map: x its mean, y 1 / its standard deviation;
-                 // zw: how far the page has slid with the scene, output pixels (FrameInfo::paperOffset)
+                 // zw: how far the page has slid with the scene, output pixels (PaperMotion::offset)
+    vec4 motion; // the page turned and magnified with the scene about its fixed point (the output's centre
+                 // slid by the offset): x log2 PaperMotion::zoom, y cos and z sin PaperMotion::roll,
+                 // w 1 when the page is neither turned nor magnified (the plain lookup, bit for bit)
 };
 
 CHARCOAL_SHARED_END
