@@ -17,6 +17,7 @@ add_executable(charcoal_tests
     test_engine_rectangles.cpp
     test_hdr_output.cpp
     test_dynamic_paper.cpp
+    test_pipeline_cache_file.cpp
     test_hdr10_output.cpp
     hdr_render.cpp
     test_engine_layers.cpp

@@ -366,6 +366,8 @@ void createHeadlessLogicalDevice(HeadlessDevice& hd, const HeadlessDeviceOptions
     if (options.persistentPipelineCache) hd.pipelineCacheFile = pipelineCachePath(properties);
     const std::vector<char> saved =
         hd.pipelineCacheFile ? readPipelineCache(*hd.pipelineCacheFile, properties) : std::vector<char>{};
+    hd.pipelineCacheReadBytes = saved.size();
+    hd.pipelineCacheReadDigest = pipelineCacheDigest(saved);
     VkPipelineCacheCreateInfo cacheInfo{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
     cacheInfo.initialDataSize = saved.size();
     cacheInfo.pInitialData = saved.empty() ? nullptr : saved.data();
@@ -386,6 +388,7 @@ void savePipelineCache(const HeadlessDevice& hd) {
         VK_SUCCESS)
         return;
     data.resize(size);
+    if (size == hd.pipelineCacheReadBytes && pipelineCacheDigest(data) == hd.pipelineCacheReadDigest) return;
     writePipelineCache(*hd.pipelineCacheFile, data);
 }
 

@@ -63,8 +63,11 @@ struct HeadlessDevice {
     std::unique_ptr<ValidationLog> validationLog;
     std::unique_ptr<std::pair<ValidationLog*, bool>> validationSink; // the callback's user data: log, echo
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
-    // With HeadlessDeviceOptions::persistentPipelineCache: where device.pipelineCache is saved.
+    // With HeadlessDeviceOptions::persistentPipelineCache: where device.pipelineCache is saved, and what was
+    // read from there (its size and pipelineCacheDigest), so an unchanged cache is not written back.
     std::optional<std::filesystem::path> pipelineCacheFile;
+    size_t pipelineCacheReadBytes = 0;
+    uint64_t pipelineCacheReadDigest = 0;
 };
 
 // Opens the Vulkan loader (libvulkan.so.1) and returns its vkGetInstanceProcAddr, the one every device here

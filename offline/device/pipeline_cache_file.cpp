@@ -84,4 +84,11 @@ bool writePipelineCache(const std::filesystem::path& path, const std::vector<cha
     return !error;
 }
 
+uint64_t pipelineCacheDigest(const std::vector<char>& data) {
+    uint64_t hash = 0xcbf29ce484222325ull;
+    for (char c : data)
+        hash = (hash ^ uint8_t(c)) * 0x100000001b3ull;
+    return hash;
+}
+
 } // namespace charcoal::offline

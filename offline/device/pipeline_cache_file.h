@@ -27,4 +27,9 @@ std::vector<char> readPipelineCache(const std::filesystem::path& path,
 // Best effort: creates the directory and replaces the file atomically; returns false on any failure.
 bool writePipelineCache(const std::filesystem::path& path, const std::vector<char>& data);
 
+// A 64-bit FNV-1a digest of the cache's bytes: a run whose driver added nothing to what it read (every
+// pipeline found) leaves the file as it is instead of rewriting it, which on a GPU driver can be megabytes
+// per run, from every job of a CI that shares the directory.
+uint64_t pipelineCacheDigest(const std::vector<char>& data);
+
 } // namespace charcoal::offline

@@ -68,7 +68,11 @@ int main(int argc, char** argv) {
         "  outputs    never one of the command's inputs; written whole or not at all\n"
         "\n"
         "Environment:\n"
-        "  CHARCOAL_DEVICE  device index to use when --device is not given (see 'charcoal devices')\n"
+        "  CHARCOAL_DEVICE          device index to use when --device is not given (see 'charcoal devices')\n"
+        "  CHARCOAL_PIPELINE_CACHE  directory of the Vulkan pipeline cache kept between runs, or 'off'\n"
+        "                           [default $XDG_CACHE_HOME/charcoal, else ~/.cache/charcoal]; one file "
+        "per\n"
+        "                           driver and version, written atomically, only when a run added to it\n"
         "\n"
         "Run 'charcoal COMMAND --help' for the flags of each command.\n");
     std::vector<Command> commands = {
