@@ -14,6 +14,7 @@ add_library(charcoal_device STATIC device/headless_device.cpp device/pipeline_ca
 target_link_libraries(charcoal_device PUBLIC charcoal_internal PRIVATE ${CMAKE_DL_LIBS})
 
 add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp raster/mesh.cpp raster/mesh_stream.cpp
+    raster/paper_follow.cpp
     raster/raster_pass.cpp raster/scene_import.cpp raster/smooth_normals.cpp)
 charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag
     ${PROJECT_SOURCE_DIR}/shaders/gbuffer_resolve.frag)

@@ -159,6 +159,10 @@ if(CHARCOAL_BUILD_VIEWER)
     add_test(NAME viewer_resize
         COMMAND ${CMAKE_COMMAND} -DSIZE=256x256 -DFRAMES=6 -DRESIZE_AT=2,320x200
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-resize ${viewer_test})
+    # The page following the camera (--dynamic-paper), close up so the page is magnified: as render draws it.
+    add_test(NAME viewer_dynamic_paper
+        COMMAND ${CMAKE_COMMAND} -DSIZE=256x256 -DFRAMES=3 -DEXTRA=--dynamic-paper,--distance,2.2
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-dynamic-paper ${viewer_test})
     # The panel, by scripted input, on EXR G-buffers (tests/viewer/run_viewer_panel_test.cmake): the Blender
     # fixture with three parameters changed, and a sequence scrubbed to its third frame; each drawing must
     # equal charcoal composite's with those parameters, its copied command line's and its preset's, bit for bit.
@@ -170,7 +174,7 @@ if(CHARCOAL_BUILD_VIEWER)
                     -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_panel_test.cmake)
     endforeach()
     # One X server at a time: parallel `xvfb-run -a` can pick the same display number.
-    set_tests_properties(viewer_screenshot viewer_resize viewer_panel_blender viewer_panel_sequence PROPERTIES
+    set_tests_properties(viewer_screenshot viewer_resize viewer_dynamic_paper viewer_panel_blender viewer_panel_sequence PROPERTIES
         SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
 endif()
 

@@ -213,6 +213,27 @@ TEST(DynamicPaperCli, ADollyMagnifiesThePage) {
     EXPECT_GT(shiftedDifference(a, b, 0).mean, 1.0);
 }
 
+// `charcoal render --dynamic-paper` anchors the page on the orbit's centre: the quad's is the world origin,
+// so the G-buffer of the same view composited with --dynamic-paper (anchor 0,0,0) draws the same bytes.
+TEST(DynamicPaperCli, RenderFollowsTheOrbitsCentreAsCompositeDoes) {
+    TempDir dir;
+    const std::string quad = std::string(CHARCOAL_TEST_DATA_DIR) + "/meshes/quad.obj";
+    const std::vector<std::string> view = {"--size", "96x64", "--distance", "3", "--validate", "-q"};
+    auto run = [&](std::vector<std::string> args) {
+        args.insert(args.end(), view.begin(), view.end());
+        return runCli(args);
+    };
+    ASSERT_EQ(run({"render", quad, "-o", (dir / "render.png").string(), "--dynamic-paper"}).exitCode, 0);
+    ASSERT_EQ(run({"render", quad, "-o", (dir / "fixed.png").string()}).exitCode, 0);
+    ASSERT_EQ(run({"gbuffer", quad, "-o", (dir / "quad.exr").string()}).exitCode, 0);
+    CliResult composite = runCli({"composite", (dir / "quad.exr").string(), "-o",
+                                  (dir / "composite.png").string(), "--dynamic-paper", "--validate", "-q"});
+    ASSERT_EQ(composite.exitCode, 0) << composite.err;
+    const io::ImageRgba8 rendered = io::readPng(dir / "render.png");
+    EXPECT_EQ(rendered.pixels, io::readPng(dir / "composite.png").pixels);
+    EXPECT_NE(rendered.pixels, io::readPng(dir / "fixed.png").pixels) << "the page did not move";
+}
+
 TEST(DynamicPaperCli, RefusesWhatItCannotFollowAndWritesNothing) {
     TempDir dir;
     writeFrame(dir / "f.exr", panCamera(0));

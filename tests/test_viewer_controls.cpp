@@ -119,6 +119,10 @@ TEST(ViewerControls, RenderCommandNamesTheViewAndOnlyChangedParams) {
               "--ratio 0.65 --seed 2");
     EXPECT_EQ(renderCommand("bunny.obj", false, 1, 640, 480, ViewSettings{}),
               "charcoal render bunny.obj -o charcoal.png --size 640x480 --samples 1 --yaw 30 --pitch 15");
+    ViewSettings following;
+    following.dynamicPaper = true;
+    EXPECT_EQ(renderCommand("bunny.obj", false, 4, 640, 480, following),
+              "charcoal render bunny.obj -o charcoal.png --size 640x480 --yaw 30 --pitch 15 --dynamic-paper");
 }
 
 TEST(ViewerControls, ParamsLineHasEveryFieldOfTheTables) {

@@ -2,6 +2,7 @@
 
 #include "charcoal/error.h"
 #include "charcoal/version.h"
+#include "offline/raster/paper_follow.h"
 #include "offline/raster/raster_pass.h"
 
 #include <ImfStandardAttributes.h>
@@ -36,13 +37,7 @@ Imath::M44f exrWorldToCamera(const raster::Camera& camera) {
 }
 
 Imath::M44f exrWorldToNDC(const raster::Camera& camera) {
-    // Vulkan clip space has x right and y down in [-1, 1] (the projection flips y); OpenEXR's NDC is [0, 1].
-    glm::mat4 toUnit(1.0f);
-    toUnit[0][0] = 0.5f;
-    toUnit[1][1] = 0.5f;
-    toUnit[3][0] = 0.5f;
-    toUnit[3][1] = 0.5f;
-    return toImath(toUnit * camera.projection * camera.view);
+    return toImath(raster::worldToNdc(camera)); // OpenEXR's NDC is ours: (0, 0) top-left, (1, 1) bottom-right
 }
 
 void writeGBufferExr(const std::filesystem::path& path, const render::HostGBuffer& gbuffer,

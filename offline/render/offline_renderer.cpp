@@ -3,6 +3,7 @@
 #include "core/barriers.h"
 #include "core/transfer.h"
 #include "core/vk_check.h"
+#include "offline/raster/paper_follow.h"
 
 #include <glm/gtc/packing.hpp>
 
@@ -121,7 +122,7 @@ void OfflineRenderer::ensureOutput(VkExtent2D extent) {
 }
 
 RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::CameraSettings& camera,
-                                          const Params& params, RenderTimings* timings) {
+                                          const Params& params, RenderTimings* timings, bool dynamicPaper) {
     if (!meshBuffers_.indexCount) throw Error("renderMesh: no mesh was set");
     if (std::string problem = validateParams(params); !problem.empty()) throw Error(problem);
     ensureOutput(extent);
@@ -144,7 +145,16 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
     inputs.images[0] = inputImage(gbuffer_.normalCoverage, kRasterUsage, imageStates::colorAttachmentWritten);
     inputs.images[1] = inputImage(gbuffer_.intensityUv, kRasterUsage, imageStates::colorAttachmentWritten);
     inputs.hasIntensity = true;
-    return runCharcoal(inputs, extent, params, {}, timings);
+    PaperMotion paper;
+    if (dynamicPaper) {
+        const raster::PaperFollow follow =
+            raster::followPaper(glm::dmat4(raster::worldToNdc(view)), glm::dvec3(meshBounds_.center), extent);
+        if (follow.problem != raster::PaperFollowProblem::None)
+            throw Error("the dynamic paper cannot follow the model's centre from this camera (shown at " +
+                        std::to_string(follow.pixelsPerUnit) + " pixels per unit)");
+        paper = follow.motion;
+    }
+    return runCharcoal(inputs, extent, params, paper, timings);
 }
 
 HostGBuffer OfflineRenderer::readGBuffer() {

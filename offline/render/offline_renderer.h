@@ -60,9 +60,11 @@ public:
     // Uploads the mesh that renderMesh draws (replacing any earlier one).
     void setMesh(const raster::Mesh& mesh);
 
-    // Rasterizes the mesh into the G-buffer (light: params.light) and runs the charcoal pass over it.
+    // Rasterizes the mesh into the G-buffer (light: params.light) and runs the charcoal pass over it; with
+    // `dynamicPaper` the page follows the orbit's centre (raster/paper_follow.h: magnified with the camera's
+    // distance and lens), as `charcoal composite --dynamic-paper` of the same view anchored there draws it.
     RenderedImage renderMesh(VkExtent2D extent, const raster::CameraSettings& camera, const Params& params,
-                             RenderTimings* timings = nullptr);
+                             RenderTimings* timings = nullptr, bool dynamicPaper = false);
 
     // Reads back the G-buffer the last renderMesh produced, in the HostGBuffer encodings.
     HostGBuffer readGBuffer();

@@ -1,10 +1,11 @@
 # One charcoal_viewer test (tests/CMakeLists.txt), run by ctest as
 #   cmake -DVIEWER=<charcoal_viewer> -DCHARCOAL=<charcoal> -DMODEL=<mesh> -DSIZE=<WxH> -DFRAMES=<N>
-#         -DFAIL=<T> -DWORK_DIR=<dir> [-DRESIZE_AT=<N>,<WxH>] -P run_viewer_test.cmake
+#         -DFAIL=<T> -DWORK_DIR=<dir> [-DRESIZE_AT=<N>,<WxH>] [-DEXTRA=<flag,flag,...>] -P run_viewer_test.cmake
 # The viewer presents FRAMES frames in a window under validation (xvfb-run, as the engine sample's window
 # test: tests/window_command.cmake) and writes its last frame, read back from the swapchain image. Exit 0,
 # no validation message, FRAMES presented. Then `charcoal render` draws the same model, camera and Params at
-# the size the window ended at (RESIZE_AT's after a resize) and `charcoal diff` compares the two: any pixel
+# the size the window ended at (RESIZE_AT's after a resize), both with the EXTRA flags (commas between them),
+# and `charcoal diff` compares the two: any pixel
 # off by more than FAIL fails; a smaller difference passes with the report's WARNING.
 # Skipped ("SKIPPED: ", SKIP_REGULAR_EXPRESSION) when no X server can be had.
 cmake_minimum_required(VERSION 3.21)
@@ -31,7 +32,8 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(shot "${WORK_DIR}/viewer.png")
 set(reference "${WORK_DIR}/render.png")
-set(viewer_args "${MODEL}" --validate --size ${SIZE} --frames ${FRAMES} --screenshot "${shot}")
+string(REPLACE "," ";" extra "${EXTRA}")
+set(viewer_args "${MODEL}" --validate --size ${SIZE} --frames ${FRAMES} --screenshot "${shot}" ${extra})
 set(final_size ${SIZE})
 if(RESIZE_AT)
     string(REPLACE "," ";" resize "${RESIZE_AT}")
@@ -45,7 +47,7 @@ if(output STREQUAL "SKIPPED")
     return()
 endif()
 
-run("the same view, offline" "${CHARCOAL}" render "${MODEL}" -o "${reference}" --size ${final_size} --validate -q)
+run("the same view, offline" "${CHARCOAL}" render "${MODEL}" -o "${reference}" --size ${final_size} --validate -q ${extra})
 if(NOT status EQUAL 0 OR NOT EXISTS "${reference}")
     message(FATAL_ERROR "charcoal render failed (exit status ${status})")
 endif()

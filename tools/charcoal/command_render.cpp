@@ -25,6 +25,7 @@ struct RenderOptions {
     CameraOptions camera; // --size, --up and the orbit, as `charcoal gbuffer` and the viewer have them
     ParamOptions params;
     std::string paper = "drawn"; // --paper: the drawing, or its ink alone (tools/charcoal/paper_option.h)
+    bool dynamicPaper = false;   // the page follows the orbit's centre (offline/raster/paper_follow.h)
     DeviceOptions device;
     bool timings = false;
     bool quiet = false;
@@ -74,7 +75,8 @@ int runRender(const RenderOptions& options) {
     double startupMs = millisecondsSince(deviceStart);
 
     render::RenderTimings timings;
-    render::RenderedImage image = renderer->renderMesh(extent, options.camera.camera, params, &timings);
+    render::RenderedImage image =
+        renderer->renderMesh(extent, options.camera.camera, params, &timings, options.dynamicPaper);
     renderer.reset();
 
     auto writeStart = std::chrono::steady_clock::now();
@@ -119,6 +121,12 @@ Command addRenderCommand(CLI::App& root) {
         ->option_text("FILE");
     addCameraOptions(*app, options->camera);
     addPaperOption(*app, options->paper, "Output");
+    app->add_flag("--dynamic-paper", options->dynamicPaper,
+                  "magnify the page with the camera: it follows the orbit's centre, so --distance and --fov "
+                  "zoom the page as they do the model while its tooth keeps its size on screen (frames of "
+                  "a dolly then match; 'charcoal composite --dynamic-paper' of the same view anchored there "
+                  "draws the same) [default: the page is fixed to the screen]")
+        ->group("Output");
     addParamOptions(*app, options->params);
     addDeviceOptions(*app, options->device);
     app->add_flag("--timings", options->timings,

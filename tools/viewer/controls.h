@@ -31,7 +31,8 @@ struct InputEvents {
 struct ViewSettings {
     raster::CameraSettings camera;
     Params params;
-    size_t frame = 0; // index into the scene's frames (scene.h)
+    size_t frame = 0;          // index into the scene's frames (scene.h)
+    bool dynamicPaper = false; // the page follows the orbit's centre, as `charcoal render --dynamic-paper`
 };
 
 struct ControlResult {

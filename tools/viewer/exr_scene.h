@@ -43,6 +43,7 @@ public:
     std::string description() const override;
     const std::vector<int>& frames() const override { return frames_; }
     std::string commandLine(const ViewSettings& view, VkExtent2D window) const override;
+    bool followsCamera() const override { return false; }
 
 private:
     offline::WindowDevice& device_;

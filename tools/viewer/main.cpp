@@ -43,6 +43,7 @@ struct ViewerOptions {
     std::optional<int> frame;
     std::string screenshot, windowScreenshot, script;
     bool hidePanel = false;
+    bool dynamicPaper = false;
     std::vector<std::string> resizeAt; // N WxH
     CLI::App* app = nullptr;
 };
@@ -86,6 +87,9 @@ int runViewer(const ViewerOptions& options) {
     if (options.frames && *options.frames == 0)
         throw tools::UsageError("--frames 0: give at least one frame");
     if (options.frame && !exr) throw tools::UsageError("--frame picks a frame of an EXR sequence");
+    if (options.dynamicPaper && exr)
+        throw tools::UsageError("--dynamic-paper follows a model's orbit camera; EXR files carry their own "
+                                "cameras: 'charcoal composite --dynamic-paper' moves their pages");
     const tools::ResolvedParams params = tools::resolveParams(options.params);
     for (const std::string& output : {options.screenshot, options.windowScreenshot})
         if (!output.empty()) {
@@ -121,6 +125,7 @@ int runViewer(const ViewerOptions& options) {
     std::string deviceName = device.base.info.name;
 
     ViewSettings view{options.camera.camera, params.params};
+    view.dynamicPaper = options.dynamicPaper;
     FrameStats stats;
     {
         const VkSurfaceFormatKHR format = chooseSurfaceFormat(device.base.device, device.surface);
@@ -183,6 +188,10 @@ int main(int argc, char** argv) {
                    "the frame of an EXR sequence shown first [default: the first found]")
         ->option_text("N");
     app.add_flag("--hide-panel", options.hidePanel, "start with the panel hidden (F1 shows it)");
+    app.add_flag(
+        "--dynamic-paper", options.dynamicPaper,
+        "a model's page follows its centre, so zooming magnifies the page with it (as 'charcoal render "
+        "--dynamic-paper'; the panel's box toggles it)");
     const char* scripting = "Scripts and tests";
     app.add_option("--frames", options.frames, "present this many frames, then exit")
         ->option_text("N")

@@ -3,6 +3,7 @@
 #include "command_line.h"
 #include "core/vk_check.h"
 #include "offline/raster/camera.h"
+#include "offline/raster/paper_follow.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -112,6 +113,12 @@ ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarg
     frame.extent = extent;
     frame.frameIndex = uint32_t(target.frameIndex); // the Context's slot is the frame loop's
     frame.params = view.params;
+    if (view.dynamicPaper) {
+        // The orbit's centre is always in front of the camera and on the picture: nothing to refuse.
+        const raster::PaperFollow follow =
+            raster::followPaper(glm::dmat4(raster::worldToNdc(camera)), glm::dvec3(bounds_.center), extent);
+        if (follow.problem == raster::PaperFollowProblem::None) frame.paperMotion = follow.motion;
+    }
     if (timestamps_) {
         d_.vk.vkCmdResetQueryPool(cmd, timestamps_, 2 * slot, 2);
         d_.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, timestamps_, 2 * slot);

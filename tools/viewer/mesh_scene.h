@@ -39,6 +39,7 @@ public:
     std::string description() const override;
     const std::vector<int>& frames() const override { return noFrames_; }
     std::string commandLine(const ViewSettings& view, VkExtent2D window) const override;
+    bool followsCamera() const override { return true; }
 
 private:
     offline::WindowDevice& device_;

@@ -168,6 +168,12 @@ void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, cons
         view.params = before; // e.g. paper-light.z dragged to 0: the pass would refuse it
         message_ = "refused: " + problem;
     }
+    if (scene.followsCamera()) {
+        ImGui::Checkbox("dynamic paper", &view.dynamicPaper);
+        remember("dynamic paper");
+        tooltip("the page follows the model's centre: zooming magnifies the page with the model, its tooth "
+                "keeping its size (charcoal render --dynamic-paper)");
+    }
     ImGui::Separator();
     actions(view, scene, window);
     ImGui::TextDisabled("F1 hides this panel; H prints the keys");

@@ -1,0 +1,61 @@
+#include "offline/raster/paper_follow.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace charcoal::raster {
+
+PaperFollow followPaper(const glm::dmat4& m, glm::dvec3 anchor, VkExtent2D extent) {
+    PaperFollow out;
+    const glm::dvec4 n = m * glm::dvec4(anchor, 1.0);
+    // The projective w grows with the distance in front of the camera.
+    if (!(n.w > 1e-12)) {
+        out.problem = PaperFollowProblem::BehindCamera;
+        return out;
+    }
+    const double width = extent.width, height = extent.height;
+    const double x = n.x / n.w * width - 0.5 * width, y = n.y / n.w * height - 0.5 * height;
+    if (!(std::abs(x) <= kMaxPaperOffset && std::abs(y) <= kMaxPaperOffset)) {
+        out.problem = PaperFollowProblem::OffsetTooLarge;
+        return out;
+    }
+    out.motion.offset = {float(x), float(y)};
+
+    // The projection's derivative at the anchor, pixels per world unit along each world axis k:
+    // d(n.x / n.w) / d a_k = (m[k][0] n.w - n.x m[k][3]) / n.w^2 (glm's m[column][row]), and the same for y,
+    // restricted to steps parallel to the image plane (those that keep n.w, the depth: w's gradient is the
+    // view axis), so a pan, which keeps the anchor's depth, keeps the zoom wherever the anchor is on the
+    // picture. Its two singular values are then the scales across the view; an orthographic camera (w
+    // constant) has no depth direction to remove.
+    glm::dvec3 jx, jy, g;
+    for (int k = 0; k < 3; ++k) {
+        jx[k] = width * (m[k][0] * n.w - n.x * m[k][3]) / (n.w * n.w);
+        jy[k] = height * (m[k][1] * n.w - n.y * m[k][3]) / (n.w * n.w);
+        g[k] = m[k][3];
+    }
+    if (const double gg = glm::dot(g, g); gg > 0) {
+        jx -= glm::dot(jx, g) / gg * g;
+        jy -= glm::dot(jy, g) / gg * g;
+    }
+    const double xx = glm::dot(jx, jx), yy = glm::dot(jy, jy), xy = glm::dot(jx, jy);
+    out.pixelsPerUnit = std::sqrt(std::sqrt(std::max(xx * yy - xy * xy, 0.0)));
+    const double zoom = out.pixelsPerUnit / height;
+    if (!(zoom >= 1.0 / kMaxPaperZoom && zoom <= kMaxPaperZoom)) {
+        out.problem = PaperFollowProblem::ZoomOutOfRange;
+        return out;
+    }
+    out.motion.zoom = float(zoom);
+    return out;
+}
+
+glm::mat4 worldToNdc(const Camera& camera) {
+    // Vulkan clip space has x right and y down in [-1, 1] (the projection flips y); NDC here is [0, 1].
+    glm::mat4 toUnit(1.0f);
+    toUnit[0][0] = 0.5f;
+    toUnit[1][1] = 0.5f;
+    toUnit[3][0] = 0.5f;
+    toUnit[3][1] = 0.5f;
+    return toUnit * camera.projection * camera.view;
+}
+
+} // namespace charcoal::raster
