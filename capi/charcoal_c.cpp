@@ -19,6 +19,7 @@ static_assert(sizeof(charcoal_params) == sizeof(charcoal::Params),
               "charcoal_params mirrors charcoal::Params");
 static_assert(sizeof(charcoal_image_state) == sizeof(charcoal::ImageState));
 static_assert(CHARCOAL_MAX_GBUFFER_IMAGES == charcoal::kMaxGBufferImages);
+static_assert(CHARCOAL_PAPER_PATTERN_LAID == uint32_t(charcoal::PaperPattern::Laid));
 // The structures without arrays, field by field (capi/field_count.h).
 using charcoal::capi::fieldCount;
 static_assert(fieldCount<charcoal_gbuffer_layout>() == fieldCount<charcoal::GBufferLayout>());
@@ -75,6 +76,7 @@ Params toCpp(const charcoal_params& p) {
     q.paperScale = p.paper_scale;
     q.paperLight = toCpp(p.paper_light);
     q.paperRelief = p.paper_relief;
+    q.paperPattern = PaperPattern(p.paper_pattern);
     q.inkColor = toCpp(p.ink_color);
     q.paperColor = toCpp(p.paper_color);
     q.medium = Medium(p.medium);
@@ -101,6 +103,7 @@ charcoal_params toC(const Params& q) {
     p.paper_scale = q.paperScale;
     p.paper_light = toC(q.paperLight);
     p.paper_relief = q.paperRelief;
+    p.paper_pattern = charcoal_paper_pattern(q.paperPattern);
     p.ink_color = toC(q.inkColor);
     p.paper_color = toC(q.paperColor);
     p.medium = charcoal_medium(q.medium);

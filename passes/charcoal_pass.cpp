@@ -47,7 +47,7 @@ std::string extentText(VkExtent2D e) {
 
 // A frame samples its grain model's textures only (shaders/charcoal.frag specializes on the model).
 textures::TextureNeeds texturesFor(const Params& params) {
-    return {params.grain == GrainModel::Classic, params.grain == GrainModel::Coherent};
+    return {params.grain == GrainModel::Classic, params.grain == GrainModel::Coherent, params.paperPattern};
 }
 
 } // namespace

@@ -38,7 +38,9 @@ void checkPaperMotion(const PaperMotion& motion) {
 }
 
 PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, const PaperMotion& motion) {
-    return {extent, params.paperScale, params.paperLight, params.paperRelief, params.seed, motion};
+    return {
+        extent, params.paperScale, params.paperLight, params.paperRelief, params.seed, params.paperPattern,
+        motion};
 }
 
 PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint32_t framesInFlight,

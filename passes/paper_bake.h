@@ -21,11 +21,13 @@ struct PaperBakeKey {
     Vec3 light{0, 0, 0};
     float relief = 0;
     uint32_t seed = 0; // of the paper normal map
+    PaperPattern pattern = PaperPattern::Wove;
     PaperMotion motion;
 
     friend bool operator==(const PaperBakeKey& a, const PaperBakeKey& b) {
         return a.extent.width == b.extent.width && a.extent.height == b.extent.height && a.scale == b.scale &&
-               a.light == b.light && a.relief == b.relief && a.seed == b.seed && a.motion == b.motion;
+               a.light == b.light && a.relief == b.relief && a.seed == b.seed && a.pattern == b.pattern &&
+               a.motion == b.motion;
     }
 };
 

@@ -57,8 +57,9 @@ constexpr const char* kDebugViews[] = {"none",  "intensity",    "enhanced", "gra
                                        "paper", "paper-height", "coverage", "normal", "anchor"};
 
 constexpr const char* kMedia[] = {"dark", "light"};
+constexpr const char* kPaperPatterns[] = {"wove", "laid"};
 
-const std::array<ParamChoice, 3> kChoices{{
+const std::array<ParamChoice, 4> kChoices{{
     {"grain",
      "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
      kGrainModels, [](const Params& p) { return uint32_t(p.grain); },
@@ -73,6 +74,12 @@ const std::array<ParamChoice, 3> kChoices{{
      "shadows left as paper (white chalk on toned paper, with --ink-color lighter than --paper-color)",
      kMedia, [](const Params& p) { return uint32_t(p.medium); },
      [](Params& p, uint32_t value) { p.medium = Medium(value); }},
+    {"paper-pattern",
+     "the paper's make: wove (an even tooth) or laid (the fine parallel ribs and chain lines of Ingres "
+     "paper, "
+     "which streak the charcoal)",
+     kPaperPatterns, [](const Params& p) { return uint32_t(p.paperPattern); },
+     [](Params& p, uint32_t value) { p.paperPattern = PaperPattern(value); }},
 }};
 
 float length(const Vec3& v) {

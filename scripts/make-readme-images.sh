@@ -11,6 +11,7 @@ $charcoal render $models/bunny.obj -o $out/bunny_sharp.png --size 400x300 --rati
 $charcoal render $models/bunny.obj -o $out/bunny_smudged.png --size 400x300 --ratio 0.9 -q
 $charcoal render $models/bunny.obj -o $out/bunny_sepia.png --size 400x300 --alpha 3 \
     --ink-color 0.17,0.1,0.06 --paper-color 0.97,0.93,0.84 -q
+$charcoal render $models/bunny.obj -o $out/bunny_laid.png --size 400x300 --paper-pattern laid -q
 $charcoal textures --alpha 4.5 -o $out/textures -q
 $charcoal render $models/horse.3ds -o $out/horse.png --size 400x300 --yaw 60 -q
 $charcoal render $models/bunny.obj -o $out/bunny_classic.png --size 400x300 --grain classic -q

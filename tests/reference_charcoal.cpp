@@ -60,7 +60,7 @@ void normalize3(float& x, float& y, float& z) {
 ReferenceTextures makeReferenceTextures(const Params& params) {
     return {textures::makeRandomNoise(params.seed),
             textures::makeContrastEnhancedNoise(params.seed, params.alpha),
-            textures::makePaperNormalMap(params.seed)};
+            textures::makePaperNormalMap(params.seed, textures::kPaperSize, params.paperPattern)};
 }
 
 std::array<float, 3> referencePixel(const render::HostGBuffer& g, const Params& p, const ReferenceTextures& t,

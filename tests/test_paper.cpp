@@ -96,5 +96,39 @@ TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
     }
 }
 
+// A laid page streaks the charcoal along its ribs: in the mid-tones the ink's row means (across the ribs)
+// vary far more than its column means (along them), where on the wove page the two are alike.
+TEST_F(Paper, LaidPaperStreaksTheInkAlongItsRibs) {
+    const Params defaults;
+    const float intensity =
+        std::pow(0.5f, 1.0f / defaults.alpha) / defaults.oversaturation - defaults.ambient;
+    auto spread = [](const std::vector<double>& means) {
+        double sum = 0, squares = 0;
+        for (double m : means)
+            sum += m, squares += m * m;
+        const double mean = sum / double(means.size());
+        return squares / double(means.size()) - mean * mean;
+    };
+    double ratio[2] = {0, 0};
+    for (PaperPattern pattern : {PaperPattern::Wove, PaperPattern::Laid}) {
+        Params params;
+        params.paperPattern = pattern;
+        params.paperRelief = 0;                    // the ink alone: no shading of the page on top
+        params.paperScale = float(kSide) / 512.0f; // a texel a pixel: the 8-texel ribs 8 pixels apart
+        const render::RenderedImage drawing = draw(litSurface(intensity), params);
+        std::vector<double> rows(kSide, 0.0), columns(kSide, 0.0);
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x) {
+                const double ink = 255.0 - drawing.rgba8[(size_t(y) * kSide + x) * 4];
+                rows[y] += ink / kSide, columns[x] += ink / kSide;
+            }
+        ratio[uint32_t(pattern)] = spread(rows) / spread(columns);
+        std::printf("%s paper: variance of the ink's row means / its column means %.2f\n",
+                    pattern == PaperPattern::Laid ? "laid" : "wove", ratio[uint32_t(pattern)]);
+    }
+    EXPECT_LT(ratio[0], 2.0) << "the wove page has no direction";
+    EXPECT_GT(ratio[1], 4.0) << "the laid page's ribs run along the rows";
+}
+
 } // namespace
 } // namespace charcoal::testing

@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 using namespace charcoal::textures;
+using charcoal::PaperPattern;
 
 namespace {
 
@@ -71,6 +73,7 @@ const std::vector<std::function<TextureImage(uint32_t)>>& generators() {
         [](uint32_t seed) { return makeRandomNoise(seed); },
         [](uint32_t seed) { return makeContrastEnhancedNoise(seed, 1.5f); },
         [](uint32_t seed) { return makePaperNormalMap(seed); },
+        [](uint32_t seed) { return makePaperNormalMap(seed, kPaperSize, PaperPattern::Laid); },
     };
     return all;
 }
@@ -250,28 +253,72 @@ TEST(Textures, ContrastNoiseTilesInU) {
 }
 
 TEST(Textures, PaperTilesInBothDirections) {
-    const MipLevel level = makePaperNormalMap(7).levels[0];
-    const uint32_t n = level.width;
-    // Mean absolute difference of RGBA between texel pairs (x, y) and (x + dx, y + dy), wrapped, over all
-    // texels whose first coordinate is `at` along the stepped axis (or all texels when at < 0).
-    auto difference = [&](int32_t at, bool horizontal) {
-        double sum = 0;
-        size_t count = 0;
-        for (uint32_t a = 0; a < n; ++a) {
-            for (uint32_t b = 0; b < n; ++b) {
-                if (at >= 0 && b != uint32_t(at)) continue;
-                const uint32_t x = horizontal ? b : a, y = horizontal ? a : b;
-                const uint32_t x1 = horizontal ? (x + 1) % n : x, y1 = horizontal ? y : (y + 1) % n;
-                for (uint32_t c = 0; c < 4; ++c)
-                    sum += std::abs(texel(level, x, y, c) - texel(level, x1, y1, c));
-                ++count;
+    for (PaperPattern pattern : {PaperPattern::Wove, PaperPattern::Laid}) {
+        const MipLevel level = makePaperNormalMap(7, kPaperSize, pattern).levels[0];
+        const uint32_t n = level.width;
+        // Mean absolute difference of RGBA between texel pairs (x, y) and (x + dx, y + dy), wrapped, over all
+        // texels whose first coordinate is `at` along the stepped axis (or all texels when at < 0).
+        auto difference = [&](int32_t at, bool horizontal) {
+            double sum = 0;
+            size_t count = 0;
+            for (uint32_t a = 0; a < n; ++a) {
+                for (uint32_t b = 0; b < n; ++b) {
+                    if (at >= 0 && b != uint32_t(at)) continue;
+                    const uint32_t x = horizontal ? b : a, y = horizontal ? a : b;
+                    const uint32_t x1 = horizontal ? (x + 1) % n : x, y1 = horizontal ? y : (y + 1) % n;
+                    for (uint32_t c = 0; c < 4; ++c)
+                        sum += std::abs(texel(level, x, y, c) - texel(level, x1, y1, c));
+                    ++count;
+                }
             }
-        }
-        return sum / double(count);
+            return sum / double(count);
+        };
+        const double typicalX = difference(-1, true), typicalY = difference(-1, false);
+        EXPECT_LT(difference(int32_t(n - 1), true), typicalX * 1.3);
+        EXPECT_LT(difference(int32_t(n - 1), false), typicalY * 1.3);
+    }
+}
+
+// The laid page is the same seed's wove page with the mould's lines raised on it: its height correlates
+// with the wove one's, and its row means (across the ribs) repeat every kLaidPeriod rows, rib against
+// groove half a period apart, which the wove page's do not.
+TEST(Textures, LaidPaperIsTheWovePageWithRibsEveryLaidPeriodRows) {
+    const MipLevel wove = makePaperNormalMap(3).levels[0];
+    const MipLevel laid = makePaperNormalMap(3, kPaperSize, PaperPattern::Laid).levels[0];
+    const uint32_t n = wove.width;
+    auto rowMeans = [&](const MipLevel& level) {
+        std::vector<double> means(n, 0.0);
+        for (uint32_t y = 0; y < n; ++y)
+            for (uint32_t x = 0; x < n; ++x)
+                means[y] += texel(level, x, y, 3) / n;
+        return means;
     };
-    const double typicalX = difference(-1, true), typicalY = difference(-1, false);
-    EXPECT_LT(difference(int32_t(n - 1), true), typicalX * 1.3);
-    EXPECT_LT(difference(int32_t(n - 1), false), typicalY * 1.3);
+    // Autocorrelation of the row means at a lag, wrapped (the page tiles).
+    auto autocorrelation = [&](const std::vector<double>& m, uint32_t lag) {
+        double mean = 0;
+        for (double v : m)
+            mean += v / n;
+        double num = 0, den = 0;
+        for (uint32_t y = 0; y < n; ++y)
+            num += (m[y] - mean) * (m[(y + lag) % n] - mean), den += (m[y] - mean) * (m[y] - mean);
+        return num / den;
+    };
+    const std::vector<double> woveRows = rowMeans(wove), laidRows = rowMeans(laid);
+    std::printf("row means' autocorrelation at %u and %u rows: laid %.2f, %.2f; wove %.2f, %.2f\n",
+                kLaidPeriod, kLaidPeriod / 2, autocorrelation(laidRows, kLaidPeriod),
+                autocorrelation(laidRows, kLaidPeriod / 2), autocorrelation(woveRows, kLaidPeriod),
+                autocorrelation(woveRows, kLaidPeriod / 2));
+    EXPECT_GT(autocorrelation(laidRows, kLaidPeriod), 0.6);
+    EXPECT_LT(autocorrelation(laidRows, kLaidPeriod / 2), -0.3); // half a period: rib against groove
+    // The wove page's rows vary with its coarse octaves only: smooth, no alternation between rows 4 apart.
+    EXPECT_GT(autocorrelation(woveRows, kLaidPeriod / 2), 0.0);
+
+    std::vector<double> woveHeights, laidHeights;
+    for (uint32_t y = 0; y < n; ++y)
+        for (uint32_t x = 0; x < n; ++x)
+            woveHeights.push_back(texel(wove, x, y, 3)), laidHeights.push_back(texel(laid, x, y, 3));
+    const double r = pearson(woveHeights, laidHeights);
+    EXPECT_GT(r, 0.5) << "the same fibres and tooth under the ribs";
 }
 
 TEST(Textures, PaperNormalsAreUnitAndMostlyFlat) {

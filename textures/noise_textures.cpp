@@ -26,6 +26,7 @@ namespace {
 constexpr uint64_t kRandomNoiseStream = 0x52414E444F4D4E5Aull;   // "RANDOMNZ"
 constexpr uint64_t kContrastNoiseStream = 0x434F4E5452415354ull; // "CONTRAST"
 constexpr uint64_t kPaperStream = 0x5041504552475231ull;         // "PAPERGR1"
+constexpr uint64_t kLaidStream = 0x4C4149444D4F4C44ull;          // "LAIDMOLD"
 
 // Fixed-point conventions: Q16 = 1/65536 units for weights and tones, 1/256 texel for sub-texel positions.
 constexpr int64_t kOne16 = 65536;
@@ -249,7 +250,41 @@ TextureImage makeContrastEnhancedNoise(uint32_t seed, float alpha, uint32_t size
     return image;
 }
 
-TextureImage makePaperNormalMap(uint32_t seed, uint32_t size) {
+namespace {
+
+// The ribs and chain lines of a laid mould, raised on `height` (Q16 units times the weights below): a rib is
+// a smoothstepped triangle wave across the rows, its rows bent by up to half a texel by value noise along
+// them (a hand-made mould is not ruled), and a chain line a two-texel ridge down the page. Periods smaller
+// than the tile are clamped to it, so a small tile still tiles.
+void addLaidLines(std::vector<int32_t>& height, uint32_t size, uint32_t seed) {
+    Pcg32 rng(seed, kLaidStream);
+    constexpr int64_t kRibWeight = 5, kChainWeight = 3;
+    const uint32_t ribPeriod = std::min(kLaidPeriod, size), chainPeriod = std::min(kChainPeriod, size);
+    const uint32_t wavePeriod = std::min(64u, size);
+    std::vector<uint16_t> wave(size / wavePeriod);
+    for (uint16_t& value : wave)
+        value = uint16_t(rng.nextU32() >> 16);
+    const NoiseAxis waveAxis = makeNoiseAxis(size, wavePeriod);
+    const int64_t period = int64_t(ribPeriod) * kOne16;
+    for (uint32_t y = 0; y < size; ++y)
+        for (uint32_t x = 0; x < size; ++x) {
+            const int64_t a = wave[waveAxis.cell[x]], b = wave[waveAxis.next[x]];
+            const int64_t bend = a + (((b - a) * waveAxis.weight[x]) >> 16) - kOne16 / 2; // +-half a texel
+            const int64_t row = int64_t(y) * kOne16 + bend;
+            const int64_t phase = ((row % period) + period) % period * kOne16 / period;
+            const int64_t triangle = phase < kOne16 / 2 ? 2 * phase : 2 * (kOne16 - phase);
+            int64_t raised = smoothQ16(triangle) * kRibWeight;
+            // Chain lines midway between multiples of the period, so none lies on the tile's seam.
+            const int64_t along = (x + chainPeriod / 2) % chainPeriod;
+            const int64_t fromChain = std::min<int64_t>(along, chainPeriod - along);
+            if (fromChain < 2) raised += smoothQ16(kOne16 - fromChain * kOne16 / 2) * kChainWeight;
+            height[size_t(y) * size + x] += int32_t(raised);
+        }
+}
+
+} // namespace
+
+TextureImage makePaperNormalMap(uint32_t seed, uint32_t size, PaperPattern pattern) {
     requireSize("makePaperNormalMap", size);
     Pcg32 rng(seed, kPaperStream);
     const size_t texels = static_cast<size_t>(size) * size;
@@ -285,6 +320,13 @@ TextureImage makePaperNormalMap(uint32_t seed, uint32_t size) {
             }
         }
     }
+
+    // From a stream of their own: a laid page is the same seed's wove page with the mould's lines on it.
+    if (pattern == PaperPattern::Laid)
+        addLaidLines(height, size, seed);
+    else if (pattern != PaperPattern::Wove)
+        throw std::invalid_argument("makePaperNormalMap: pattern " + std::to_string(uint32_t(pattern)) +
+                                    " is neither wove (0) nor laid (1)");
 
     // Fibres: short thin raised segments in random directions, one per 64 texels, deposited as
     // anti-aliased lines (bilinear splats every half texel) that wrap around the tile edges.

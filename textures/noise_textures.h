@@ -11,6 +11,8 @@
 // arithmetic only. Each texture draws from its own random stream, so the same seed gives unrelated images.
 #pragma once
 
+#include "charcoal/params.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -52,8 +54,14 @@ TextureImage makeContrastEnhancedNoise(uint32_t seed, float alpha, uint32_t size
 // (c) Tileable paper: RGB = unit normal encoded as n * 0.5 + 0.5 (x right, y up, z out of the page),
 // A = height in [0, 255]. The height is multi-octave tileable value noise plus short thin fibres; the normal
 // comes from wrapped central differences, and is mostly flat (mean normal close to (0, 0, 1)) so a page lit
-// from near the viewer is near-white with visible grain. size: power of two in [4, 4096].
-TextureImage makePaperNormalMap(uint32_t seed, uint32_t size = kPaperSize);
+// from near the viewer is near-white with visible grain. size: power of two in [4, 4096]. A laid page
+// (PaperPattern::Laid) adds the ribs of a laid mould across it, slightly wavy, every kLaidPeriod texels,
+// and its chain lines down it every kChainPeriod texels (both whole divisors of the tile, so it tiles); a
+// wove page is the same seed's texels without them, bit for bit as before the pattern existed.
+inline constexpr uint32_t kLaidPeriod = 8;
+inline constexpr uint32_t kChainPeriod = 128;
+TextureImage makePaperNormalMap(uint32_t seed, uint32_t size = kPaperSize,
+                                PaperPattern pattern = PaperPattern::Wove);
 
 // The mean and standard deviation of the height (alpha, in [0, 1]) of a paper map's full-resolution level.
 struct HeightStatistics {

@@ -31,10 +31,12 @@ template <typename Make> void generateIfMissing(std::shared_ptr<const TextureIma
 Texels TexelCache::lookup(uint32_t seed, float alpha, TextureNeeds needs) const {
     Texels texels;
     if (const BySeed* hit = find(bySeed_, [&](const BySeed& e) { return e.seed == seed; })) {
-        texels.paperNormals = hit->paperNormals;
         if (needs.classicGrain) texels.randomNoise = hit->randomNoise;
         if (needs.coherentGrain) texels.grainNoise = hit->grainNoise;
     }
+    if (const ByPaper* hit =
+            find(byPaper_, [&](const ByPaper& e) { return e.seed == seed && e.pattern == needs.paper; }))
+        texels.paperNormals = hit->paperNormals;
     if (needs.classicGrain)
         if (const ByAlpha* hit =
                 find(byAlpha_, [&](const ByAlpha& e) { return e.seed == seed && e.alpha == alpha; }))
@@ -56,7 +58,8 @@ Texels TexelCache::get(uint32_t seed, float alpha, TextureNeeds needs) {
     if (complete(texels, needs)) return texels;
     // Generated outside the lock, so a prepare() on a loading thread never stalls a record().
     const bool contrastMissing = needs.classicGrain && !texels.contrastNoise;
-    generateIfMissing(texels.paperNormals, [&] { return makePaperNormalMap(seed); });
+    const bool paperMissing = !texels.paperNormals;
+    generateIfMissing(texels.paperNormals, [&] { return makePaperNormalMap(seed, kPaperSize, needs.paper); });
     if (needs.classicGrain) {
         generateIfMissing(texels.randomNoise, [&] { return makeRandomNoise(seed); });
         generateIfMissing(texels.contrastNoise, [&] { return makeContrastEnhancedNoise(seed, alpha); });
@@ -66,12 +69,14 @@ Texels TexelCache::get(uint32_t seed, float alpha, TextureNeeds needs) {
     std::lock_guard lock(mutex_);
     // Another thread may have added the seed meanwhile: fill in what its entry lacks (the same bytes).
     if (BySeed* hit = find(bySeed_, [&](const BySeed& e) { return e.seed == seed; })) {
-        if (!hit->paperNormals) hit->paperNormals = texels.paperNormals;
         if (!hit->randomNoise) hit->randomNoise = texels.randomNoise;
         if (!hit->grainNoise) hit->grainNoise = texels.grainNoise;
     } else {
-        keepRecent(bySeed_, BySeed{seed, texels.randomNoise, texels.paperNormals, texels.grainNoise}, kKeep);
+        keepRecent(bySeed_, BySeed{seed, texels.randomNoise, texels.grainNoise}, kKeep);
     }
+    if (paperMissing &&
+        !find(byPaper_, [&](const ByPaper& e) { return e.seed == seed && e.pattern == needs.paper; }))
+        keepRecent(byPaper_, ByPaper{seed, needs.paper, texels.paperNormals}, kKeep);
     if (contrastMissing) keepRecent(byAlpha_, ByAlpha{seed, alpha, texels.contrastNoise}, kKeep);
     return texels;
 }

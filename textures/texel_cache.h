@@ -1,5 +1,5 @@
-// The generated textures' texels on the CPU, by what they depend on: the random noise, the paper and the
-// grain noise by the seed, the contrast-enhanced noise by seed and alpha. Generation takes ~20 ms of CPU;
+// The generated textures' texels on the CPU, by what they depend on: the random noise and the grain noise by
+// the seed, the paper by seed and pattern, the contrast-enhanced noise by seed and alpha. Generation takes ~20 ms of CPU;
 // Context::prepare() fills this cache from any thread so that record() only copies texels into its staging
 // buffer.
 #pragma once
@@ -25,6 +25,7 @@ struct Texels {
 struct TextureNeeds {
     bool classicGrain = true;
     bool coherentGrain = true;
+    PaperPattern paper = PaperPattern::Wove; // which page the paper normals are (Params::paperPattern)
 };
 
 class TexelCache {
@@ -39,7 +40,12 @@ public:
 private:
     struct BySeed { // a grain's textures stay null until a get() needs them
         uint32_t seed;
-        std::shared_ptr<const TextureImage> randomNoise, paperNormals, grainNoise;
+        std::shared_ptr<const TextureImage> randomNoise, grainNoise;
+    };
+    struct ByPaper {
+        uint32_t seed;
+        PaperPattern pattern;
+        std::shared_ptr<const TextureImage> paperNormals;
     };
     struct ByAlpha {
         uint32_t seed;
@@ -50,6 +56,7 @@ private:
     static constexpr size_t kKeep = 4;
     mutable std::mutex mutex_;
     std::deque<BySeed> bySeed_;
+    std::deque<ByPaper> byPaper_;
     std::deque<ByAlpha> byAlpha_;
 
     // What the cache holds of `needs` for (seed, alpha); the caller holds mutex_.

@@ -112,15 +112,17 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
         TextureSet::Contents& held;
         bool needed;
         bool byAlpha;
+        bool byPattern;
     };
     const std::array<Texture, 4> all{{
-        {set.randomNoise, set.randomHeld, needs.classicGrain, false},
-        {set.contrastNoise, set.contrastHeld, needs.classicGrain, true},
-        {set.paperNormals, set.paperHeld, true, false},
-        {set.grainNoise, set.grainHeld, needs.coherentGrain, false},
+        {set.randomNoise, set.randomHeld, needs.classicGrain, false, false},
+        {set.contrastNoise, set.contrastHeld, needs.classicGrain, true, false},
+        {set.paperNormals, set.paperHeld, true, false, true},
+        {set.grainNoise, set.grainHeld, needs.coherentGrain, false, false},
     }};
     auto stale = [&](const Texture& t) {
-        return t.needed && (t.held.seed != seed || (t.byAlpha && t.held.alpha != alpha));
+        return t.needed && (t.held.seed != seed || (t.byAlpha && t.held.alpha != alpha) ||
+                            (t.byPattern && t.held.pattern != needs.paper));
     };
     if (set.initialised && std::none_of(all.begin(), all.end(), stale)) return;
 
@@ -162,6 +164,7 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
     for (size_t i : uploads) {
         all[i].held.seed = seed;
         if (all[i].byAlpha) all[i].held.alpha = alpha;
+        if (all[i].byPattern) all[i].held.pattern = needs.paper;
     }
     set.initialised = true;
 }

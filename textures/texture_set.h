@@ -28,7 +28,8 @@ struct TextureSet {
     // textures wait for a frame that draws that grain).
     struct Contents {
         std::optional<uint32_t> seed;
-        std::optional<float> alpha; // the contrast-enhanced noise's only
+        std::optional<float> alpha;          // the contrast-enhanced noise's only
+        std::optional<PaperPattern> pattern; // the paper's only
     };
     Contents randomHeld, contrastHeld, paperHeld, grainHeld;
     // Whether the images have left the undefined layout: the descriptors name all four whatever the grain,

@@ -105,6 +105,12 @@ typedef enum charcoal_output_layer {
 /* charcoal::Medium: dark (charcoal, laid in the shadows) or light (white chalk, laid where the light falls). */
 typedef enum charcoal_medium { CHARCOAL_MEDIUM_DARK = 0, CHARCOAL_MEDIUM_LIGHT = 1 } charcoal_medium;
 
+/* charcoal::PaperPattern: an even wove page, or a laid one (the ribs of Ingres paper). */
+typedef enum charcoal_paper_pattern {
+    CHARCOAL_PAPER_PATTERN_WOVE = 0,
+    CHARCOAL_PAPER_PATTERN_LAID = 1
+} charcoal_paper_pattern;
+
 typedef struct charcoal_vec2 {
     float x, y;
 } charcoal_vec2;
@@ -132,6 +138,7 @@ typedef struct charcoal_params {
     float paper_scale;
     charcoal_vec3 paper_light;
     float paper_relief;
+    charcoal_paper_pattern paper_pattern;
     charcoal_vec3 ink_color;
     charcoal_vec3 paper_color;
     charcoal_medium medium;

@@ -48,6 +48,13 @@ enum class Medium : uint32_t {
     Light, // white chalk on toned paper: laid where the light falls, the shadows left as bare paper
 };
 
+// The paper's make, as papermakers name it: what its relief is, and so where the ink catches first.
+enum class PaperPattern : uint32_t {
+    Wove, // an even felt of fibres and tooth, no direction (drawing cartridge, most charcoal papers)
+    Laid, // wove with the fine parallel ribs of a laid mould (8 a tile-texel period, across the page) and
+          // its chain lines (every 128 texels, down the page): Ingres papers, whose ribs streak the charcoal
+};
+
 // The picture record() draws: the drawing, or one of its stages (docs/figures.md). The stages show what the
 // article's figures show, and let an integrator check the G-buffer it hands over.
 enum class DebugView : uint32_t {
@@ -127,6 +134,8 @@ struct Params {
     // Height of the paper's relief: 0 is a flat page, 1 the generated fibre/grain normals as they are.
     // Range [0, 4].
     float paperRelief = 0.6f;
+    // The paper's make: an even wove page, or a laid one whose ribs the charcoal catches on (PaperPattern).
+    PaperPattern paperPattern = PaperPattern::Wove;
     // Colours of full charcoal (tone 0) and of bare paper (tone 1), display-referred sRGB in [0, 1].
     // Black on white gives the article's output exactly. The paper's relief shades the paper, not the
     // medium laid over it: colour = mix(inkColor, paperColor * paperShade, tone).

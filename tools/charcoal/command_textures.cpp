@@ -16,6 +16,7 @@ namespace {
 struct TexturesOptions {
     float alpha = Params{}.alpha;
     uint32_t seed = Params{}.seed;
+    std::string paperPattern = "wove";
     std::string directory;
     bool quiet = false;
 };
@@ -40,7 +41,9 @@ int runTextures(const TexturesOptions& options) {
     outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
     outputs.push_back(
         {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
-    outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed)});
+    const PaperPattern pattern = options.paperPattern == "laid" ? PaperPattern::Laid : PaperPattern::Wove;
+    outputs.push_back(
+        {"paper_normals.png", textures::makePaperNormalMap(options.seed, textures::kPaperSize, pattern)});
     // All three or none: a full disk on the last must not leave the first two behind.
     std::vector<io::AtomicWrite> writes;
     for (Named& named : outputs) {
@@ -81,6 +84,10 @@ Command addTexturesCommand(CLI::App& root) {
         ->option_text("A");
     app->add_option("--seed", options->seed, "texture seed [default " + std::to_string(Params{}.seed) + "]")
         ->option_text("N");
+    app->add_option("--paper-pattern", options->paperPattern,
+                    "the paper's make, wove or laid (the ribs of Ingres paper) [default wove]")
+        ->check(CLI::IsMember({"wove", "laid"}))
+        ->option_text("NAME");
     app->add_option("-o,--output", options->directory, "output directory (created with its missing parents)")
         ->required()
         ->option_text("DIR");
