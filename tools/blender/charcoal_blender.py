@@ -46,7 +46,7 @@ COLOR_PARAMS = [
     ("ink_color", "ink-color", (0.0, 0.0, 0.0), "colour of full charcoal (sRGB)"),
     ("paper_color", "paper-color", (1.0, 1.0, 1.0), "colour of bare paper (sRGB)"),
 ]
-BUILTIN_PRESETS = ["", "sepia-conte", "toned-paper", "white-chalk"]
+BUILTIN_PRESETS = ["", "sepia-conte", "ingres", "toned-paper", "white-chalk"]
 
 
 def _float_property(name, default, low, high, description):
