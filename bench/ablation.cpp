@@ -80,7 +80,8 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     frame.params.grain = ablation.grain;
     if (!ablation.abstraction) frame.params.abstraction = 0;
     const bool abstracts = passes::abstractsTone(frame.params);
-    textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha);
+    textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha,
+                             {true, true, frame.params.paperPattern});
     passes::updatePaperBake(d, paper_, cmd, 0,
                             passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion), textures_);
     passes::updateToneCurve(d, toneCurve_, cmd, 0, frame.params);

@@ -26,6 +26,8 @@ static_assert(fieldCount<charcoal_gbuffer_layout>() == fieldCount<charcoal::GBuf
 static_assert(fieldCount<charcoal_input_image>() == fieldCount<charcoal::InputImage>());
 static_assert(fieldCount<charcoal_output_image>() == fieldCount<charcoal::OutputImage>());
 static_assert(fieldCount<charcoal_frame_info>() == fieldCount<charcoal::FrameInfo>());
+static_assert(fieldCount<charcoal_paper_motion>() == fieldCount<charcoal::PaperMotion>());
+static_assert(sizeof(charcoal_paper_motion) == sizeof(charcoal::PaperMotion));
 static_assert(fieldCount<charcoal_context_create_info>() == fieldCount<charcoal::ContextCreateInfo>() + 1,
               "the C mirror spells ContextCreateInfo::layouts (a span) as a pointer and a count");
 

@@ -67,8 +67,9 @@ void main() {
         float norm = 1.0 / sqrt(w0 * w0 + w1 * w1);
         height = (w0 * s0.height + w1 * s1.height) * norm;
         vec2 slope = (w0 * s0.slope + w1 * s1.slope) * norm;
-        // The page's slopes in screen axes: turned back by the roll, as the page is.
-        slope = vec2(pc.motion.y * slope.x - pc.motion.z * slope.y, pc.motion.z * slope.x + pc.motion.y * slope.y);
+        // The page's slopes turned with it. They are in the normal map's axes, y up, where a turn clockwise
+        // on the screen (y down) is the rotation by -roll.
+        slope = vec2(pc.motion.y * slope.x + pc.motion.z * slope.y, -pc.motion.z * slope.x + pc.motion.y * slope.y);
         paperNormal = normalize(vec3(slope, 1.0));
     }
     paperNormal = normalize(vec3(paperNormal.xy * pc.light.w, max(paperNormal.z, 1e-3)));

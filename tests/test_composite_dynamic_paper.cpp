@@ -6,8 +6,10 @@
 
 #include "cli_runner.h"
 #include "exr_test_files.h"
+#include "gpu_test.h"
 #include "offline/io/png.h"
 #include "offline/raster/camera.h"
+#include "offline/render/offline_renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -189,8 +191,13 @@ TEST(DynamicPaperCli, AnAnchorOffTheMiddleSlidesThePage) {
     EXPECT_GT(shiftedDifference(page, slid, 0).mean, 2.0) << "the page did not slide";
 }
 
-// A dolly towards the anchor: the page is magnified as the scene is, about the anchor.
-TEST(DynamicPaperCli, ADollyMagnifiesThePage) {
+// A dolly towards the anchor: the zoom grows as the scene does, and each frame's page is the page the
+// library draws for that frame's motion (computed here from glm's projection, not from the file): the
+// command line hands the frame's own zoom to the pass. PaperZoomAndRoll (tests/test_dynamic_paper.cpp)
+// checks that a zoom magnifies the page.
+class DynamicPaperDolly : public GpuTest {};
+
+TEST_F(DynamicPaperDolly, EachFrameIsDrawnWithItsOwnZoom) {
     TempDir dir;
     auto dolly = [](float distance) {
         raster::CameraSettings settings;
@@ -199,18 +206,41 @@ TEST(DynamicPaperCli, ADollyMagnifiesThePage) {
         settings.distance = distance;
         return raster::frameCamera(glm::vec3(0), 1.0f, settings, float(kWidth) / float(kHeight));
     };
-    writeFrame(dir / "d.0001.exr", dolly(4));
-    writeFrame(dir / "d.0002.exr", dolly(3.2f)); // 1.25 times nearer
-    const std::string input = (dir / "d.####.exr").string();
-    CliResult run = compositeOnGreyPaper(input, dir / "d.####.png", {"--dynamic-paper"});
+    const raster::Camera cameras[] = {dolly(4), dolly(3.2f)}; // 1.25 times nearer
+    writeFrame(dir / "d.0001.exr", cameras[0]);
+    writeFrame(dir / "d.0002.exr", cameras[1]);
+    CliResult run =
+        compositeOnGreyPaper((dir / "d.####.exr").string(), dir / "d.####.png", {"--dynamic-paper"});
     ASSERT_EQ(run.exitCode, 0) << run.err;
-    io::ExrFile first(dir / "d.0001.exr", 1), second(dir / "d.0002.exr", 1);
-    const float z1 = exr::paperMotionFromCamera(first, 0, {0, 0, 0}).zoom;
-    const float z2 = exr::paperMotionFromCamera(second, 0, {0, 0, 0}).zoom;
-    EXPECT_NEAR(z2 / z1, 1.25f, 1e-3f);
-    // The two frames' pages differ (the page is not fixed to the screen) ...
-    const io::ImageRgba8 a = io::readPng(dir / "d.0001.png"), b = io::readPng(dir / "d.0002.png");
-    EXPECT_GT(shiftedDifference(a, b, 0).mean, 1.0);
+    Params params; // as compositeOnGreyPaper's flags set them
+    params.paperRelief = 4;
+    params.paperColor = {0.6f, 0.6f, 0.6f};
+    render::OfflineRenderer renderer(device(), {kWidth, kHeight}, render::OutputEncoding::Srgb8);
+    float zooms[2];
+    for (int i = 0; i < 2; ++i) {
+        // Image heights per world unit at the anchor: |P[1][1]| / 2 over its depth (docs/integration.md).
+        const glm::vec4 clip = cameras[i].projection * cameras[i].view * glm::vec4(0, 0, 0, 1);
+        zooms[i] = std::abs(cameras[i].projection[1][1]) * 0.5f / clip.w;
+        const render::RenderedImage expected =
+            renderer.renderGBuffer(emptyGBuffer(), params, PaperMotion{{0, 0}, zooms[i], 0});
+        const char* name = i == 0 ? "d.0001.png" : "d.0002.png";
+        EXPECT_EQ(io::readPng(dir / name).pixels, expected.rgba8) << name;
+    }
+    EXPECT_NEAR(zooms[1] / zooms[0], 1.25f, 1e-4f);
+    EXPECT_NE(io::readPng(dir / "d.0001.png").pixels, io::readPng(dir / "d.0002.png").pixels);
+}
+
+// A sequence whose later frame the page cannot follow (no worldToNDC) fails before any frame is written.
+TEST(DynamicPaperCli, ASequenceIsCheckedWholeBeforeAnythingIsWritten) {
+    TempDir dir;
+    writeFrame(dir / "s.0001.exr", panCamera(0));
+    writeTestExr(dir / "s.0002.exr", {blenderPart({"ViewLayer"}, true)});
+    CliResult run = runCli({"composite", (dir / "s.####.exr").string(), "-o", (dir / "out.####.png").string(),
+                            "--dynamic-paper", "-q"});
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.err.find("s.0002.exr"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("worldToNDC"), std::string::npos) << run.err;
+    EXPECT_EQ(dir.files().size(), 2u) << "no frame written";
 }
 
 // `charcoal render --dynamic-paper` anchors the page on the orbit's centre: the quad's is the world origin,

@@ -246,5 +246,25 @@ TEST_F(PaperZoomAndRoll, AQuarterTurnTurnsThePageClockwise) {
     EXPECT_LE(largest, 1);
     EXPECT_GT(varied, kSize * kSize / 4) << "the page has relief, so a wrong turn would show";
 }
+
+// The relief turns with the page: a turned page lit from L shades as the unturned one lit from L turned
+// the other way, (-L.y, L.x) in the paper's y-up axes for a quarter turn clockwise on the screen.
+TEST_F(PaperZoomAndRoll, AQuarterTurnTurnsTheReliefWithThePage) {
+    Params lit = greyPage(), counterLit = greyPage();
+    lit.paperLight = {-0.5f, 0.4f, 1.0f};
+    counterLit.paperLight = {-0.4f, -0.5f, 1.0f};
+    const std::vector<uint8_t> turned = page({{0, 0}, 1.0f, 1.5707963f}, lit);
+    const std::vector<uint8_t> still = page({}, counterLit), stillSameLight = page({}, lit);
+    int largest = 0, largestSameLight = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const int shown = int(grey(turned, x, y));
+            largest = std::max(largest, std::abs(shown - int(grey(still, y, kSize - 1 - x))));
+            largestSameLight =
+                std::max(largestSameLight, std::abs(shown - int(grey(stillSameLight, y, kSize - 1 - x))));
+        }
+    EXPECT_LE(largest, 1);
+    EXPECT_GT(largestSameLight, 8) << "a relief that did not turn would be lit as the unturned page is";
+}
 } // namespace
 } // namespace charcoal::testing

@@ -284,6 +284,23 @@ TEST_P(Look, SwitchingTheGrainOnOneContextDrawsWhatAFreshContextDraws) {
     }
 }
 
+// The paper by (seed, pattern) (textures/texel_cache.h, the paper bake's key): switching wove and laid on
+// one Context, there and back, draws what a fresh Context draws with each.
+TEST_P(Look, SwitchingThePaperPatternOnOneContextDrawsWhatAFreshContextDraws) {
+    Params laid = base();
+    laid.paperPattern = PaperPattern::Laid;
+    const Frame freshWove = render(base()), freshLaid = render(laid);
+    EXPECT_NE(freshWove.image.rgba8, freshLaid.image.rgba8);
+    render::OfflineRenderer renderer(device(), {kSize, kSize}, render::OutputEncoding::Srgb8);
+    renderer.setMesh(mesh());
+    for (int round = 0; round < 2; ++round) {
+        EXPECT_EQ(renderer.renderMesh({kSize, kSize}, {}, laid).rgba8, freshLaid.image.rgba8)
+            << "round " << round;
+        EXPECT_EQ(renderer.renderMesh({kSize, kSize}, {}, base()).rgba8, freshWove.image.rgba8)
+            << "round " << round;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(GrainModels, Look, ::testing::Values(GrainModel::Coherent, GrainModel::Classic),
                          [](const ::testing::TestParamInfo<GrainModel>& model) {
                              return model.param == GrainModel::Classic ? "Classic" : "Coherent";

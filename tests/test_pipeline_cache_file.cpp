@@ -1,7 +1,6 @@
 // The command line's VkPipelineCache on disk (offline/device/pipeline_cache_file.h): where it lives, that
 // only this driver's file is handed to the driver, that writes are atomic, and that a run which added
-// nothing leaves the file alone. Each test runs in its own process (gtest_discover_tests), so setting the
-// environment here changes no other test.
+// nothing leaves the file alone. The environment each test sets is put back when it ends (ScopedEnv).
 #include "offline/device/pipeline_cache_file.h"
 
 #include "cli_runner.h"
@@ -29,6 +28,23 @@ VkPhysicalDeviceProperties someDriver() {
     return p;
 }
 
+// Sets (or with nullptr unsets) an environment variable for its lifetime and puts back what was there, so
+// running the binary's tests in one process leaves the others the environment they started with.
+class ScopedEnv {
+public:
+    ScopedEnv(const char* name, const char* value) : name_(name) {
+        if (const char* old = std::getenv(name)) saved_ = old;
+        value ? setenv(name, value, 1) : unsetenv(name);
+    }
+    ~ScopedEnv() { saved_ ? setenv(name_, saved_->c_str(), 1) : unsetenv(name_); }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+private:
+    const char* name_;
+    std::optional<std::string> saved_;
+};
+
 // A cache as a driver would return it: its header, then `payload` bytes.
 std::vector<char> cacheFor(const VkPhysicalDeviceProperties& p, size_t payload) {
     VkPipelineCacheHeaderVersionOne header{};
@@ -48,7 +64,8 @@ void writeBytes(const std::filesystem::path& path, const std::vector<char>& data
 
 TEST(PipelineCacheFile, LivesWhereTheEnvironmentSays) {
     const VkPhysicalDeviceProperties p = someDriver();
-    setenv("CHARCOAL_PIPELINE_CACHE", "/tmp/ours", 1);
+    ScopedEnv xdg("XDG_CACHE_HOME", nullptr), home("HOME", nullptr);
+    std::optional<ScopedEnv> ours(std::in_place, "CHARCOAL_PIPELINE_CACHE", "/tmp/ours");
     std::optional<std::filesystem::path> path = offline::pipelineCachePath(p);
     ASSERT_TRUE(path);
     EXPECT_EQ(path->parent_path(), "/tmp/ours");
@@ -56,16 +73,20 @@ TEST(PipelineCacheFile, LivesWhereTheEnvironmentSays) {
     EXPECT_EQ(name.rfind("pipelines-10005-2a-1234-00112233", 0), 0u) << name; // vendor, device, driver, UUID
     EXPECT_NE(name.find("-charcoal"), std::string::npos) << name;             // and our version
 
-    setenv("CHARCOAL_PIPELINE_CACHE", "off", 1);
-    EXPECT_FALSE(offline::pipelineCachePath(p));
-
-    unsetenv("CHARCOAL_PIPELINE_CACHE");
-    setenv("XDG_CACHE_HOME", "/tmp/xdg", 1);
-    EXPECT_EQ(offline::pipelineCachePath(p)->parent_path(), "/tmp/xdg/charcoal");
-    unsetenv("XDG_CACHE_HOME");
-    setenv("HOME", "/tmp/home", 1);
-    EXPECT_EQ(offline::pipelineCachePath(p)->parent_path(), "/tmp/home/.cache/charcoal");
-    unsetenv("HOME");
+    ours.reset();
+    {
+        ScopedEnv off("CHARCOAL_PIPELINE_CACHE", "off");
+        EXPECT_FALSE(offline::pipelineCachePath(p));
+    }
+    ScopedEnv unset("CHARCOAL_PIPELINE_CACHE", nullptr);
+    {
+        ScopedEnv inXdg("XDG_CACHE_HOME", "/tmp/xdg"), alsoHome("HOME", "/tmp/home");
+        EXPECT_EQ(offline::pipelineCachePath(p)->parent_path(), "/tmp/xdg/charcoal");
+    }
+    {
+        ScopedEnv inHome("HOME", "/tmp/home");
+        EXPECT_EQ(offline::pipelineCachePath(p)->parent_path(), "/tmp/home/.cache/charcoal");
+    }
     EXPECT_FALSE(offline::pipelineCachePath(p)) << "no directory to keep it in: no cache";
 }
 
@@ -106,7 +127,7 @@ TEST(PipelineCacheFile, WritesAtomicallyIntoANewDirectory) {
 // it is (same inode, same time): nothing rewritten.
 TEST(PipelineCacheFile, ASecondRunThatAddsNothingLeavesTheFile) {
     TempDir dir;
-    setenv("CHARCOAL_PIPELINE_CACHE", dir.path().c_str(), 1);
+    ScopedEnv inDir("CHARCOAL_PIPELINE_CACHE", dir.path().c_str());
     const std::string cube = "/usr/share/glmark2/models/cube.3ds";
     auto render = [&] {
         return runCli({"render", cube, "-o", (dir / "out.png").string(), "--size", "32x24", "-q"});

@@ -254,8 +254,8 @@ namespace {
 
 // The ribs and chain lines of a laid mould, raised on `height` (Q16 units times the weights below): a rib is
 // a smoothstepped triangle wave across the rows, its rows bent by up to half a texel by value noise along
-// them (a hand-made mould is not ruled), and a chain line a two-texel ridge down the page. Periods smaller
-// than the tile are clamped to it, so a small tile still tiles.
+// them (a hand-made mould is not ruled), and a chain line a ridge three texels wide (1/2, 1, 1/2) down the
+// page. Periods larger than the tile are clamped to it, so a small tile still tiles.
 void addLaidLines(std::vector<int32_t>& height, uint32_t size, uint32_t seed) {
     Pcg32 rng(seed, kLaidStream);
     constexpr int64_t kRibWeight = 5, kChainWeight = 3;

@@ -213,7 +213,7 @@ struct ContextCreateInfo {
 // space, so the figure sits on the page and the page runs on unbroken across silhouettes; but a camera that
 // moves then leaves the drawing sliding over a still page (the shower-door effect). Following the screen
 // motion of a point of the scene keeps the page under it (docs/integration.md, "Dynamic paper", computes
-// all three from the camera). A change of any of them rebakes the paper in record() (one fullscreen pass on
+// the offset and the zoom from the camera). A change of any of them rebakes the paper in record() (one fullscreen pass on
 // the GPU); the defaults are the page as it is, bit for bit.
 struct PaperMotion {
     // How far the page has slid, in output pixels (+x right, +y down). Finite, within +-kMaxPaperOffset.
@@ -231,7 +231,7 @@ struct PaperMotion {
 };
 
 // PaperMotion's ranges: 2^20 pixels, where a float still holds an eighth of a pixel; a magnification of
-// 2^20 either way; 1024 radians, where a float still holds a thousandth of a degree.
+// 2^20 either way; 1024 radians, where a float still holds a hundredth of a degree.
 inline constexpr float kMaxPaperOffset = 1048576.0f;
 inline constexpr float kMaxPaperZoom = 1048576.0f;
 inline constexpr float kMaxPaperRoll = 1024.0f;

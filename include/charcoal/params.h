@@ -51,8 +51,9 @@ enum class Medium : uint32_t {
 // The paper's make, as papermakers name it: what its relief is, and so where the ink catches first.
 enum class PaperPattern : uint32_t {
     Wove, // an even felt of fibres and tooth, no direction (drawing cartridge, most charcoal papers)
-    Laid, // wove with the fine parallel ribs of a laid mould (8 a tile-texel period, across the page) and
-          // its chain lines (every 128 texels, down the page): Ingres papers, whose ribs streak the charcoal
+    Laid, // wove with the fine parallel ribs of a laid mould across the page (one every 8 texels of the
+          // paper tile) and its chain lines down it (every 128): Ingres papers, whose ribs streak the
+          // charcoal
 };
 
 // The picture record() draws: the drawing, or one of its stages (docs/figures.md). The stages show what the

@@ -127,6 +127,13 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
     return text;
 }
 
+void checkPaperMotion(const std::filesystem::path& input, const CompositeSettings& settings) {
+    if (!settings.paperAnchor) return;
+    io::ExrFile file(input, settings.threads);
+    exr::paperMotionFromCamera(file, exr::mapChannels(file, settings.profile).primaryPart(),
+                               *settings.paperAnchor);
+}
+
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings) {
     io::ExrFile file(input, settings.threads);
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);

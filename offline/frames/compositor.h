@@ -77,6 +77,9 @@ DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSett
 // before starting the GPU. Returns the mapping's one-line description, e.g. "blender profile, view layer
 // 'ViewLayer', intensity from beauty" (and ", grain on depth+fov" when the grain is not on the UV).
 std::string checkInput(const std::filesystem::path& input, const CompositeSettings& settings);
+// With settings.paperAnchor: reads the header of `input` and throws what decodeFrame would (a missing
+// worldToNDC, an anchor behind the camera...), so a sequence fails before its first frame is written.
+void checkPaperMotion(const std::filesystem::path& input, const CompositeSettings& settings);
 // The warning for a beauty whose file says it is not linear Rec. 709 while no OpenColorIO config is in use
 // (exr::colourWarning); empty when there is none or the intensity does not come from the beauty.
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings);

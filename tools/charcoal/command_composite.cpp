@@ -229,6 +229,10 @@ int runComposite(const CompositeOptions& options) {
         if (std::string warning = frames::colourWarning(input.path(todo.front().frame), settings);
             !warning.empty())
             std::fprintf(stderr, "charcoal composite: warning: %s\n", warning.c_str());
+        // Every frame's camera, not only the first's: one that the page cannot follow fails the run
+        // before anything is written (headers only; --keep-going fails such frames one by one instead).
+        for (size_t i = 1; i < todo.size(); ++i)
+            frames::checkPaperMotion(input.path(todo[i].frame), settings);
     }
     const std::string created = createdNotes(prepareOutputDirectories(plan));
 

@@ -8,6 +8,9 @@
 
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace charcoal::tools {
 
@@ -21,10 +24,20 @@ struct TexturesOptions {
     bool quiet = false;
 };
 
+// The paper patterns' names, from the table the library checks them with (charcoal::paramChoices()).
+const ParamChoice& paperPatternChoice() {
+    for (const ParamChoice& choice : paramChoices())
+        if (std::string(choice.name) == "paper-pattern") return choice;
+    throw std::logic_error("paramChoices() has no paper-pattern row");
+}
+
 int runTextures(const TexturesOptions& options) {
     // Checked as `render` checks it, so the message names the flag and its range, not a function.
     Params params;
     params.alpha = options.alpha;
+    const ParamChoice& patterns = paperPatternChoice();
+    for (uint32_t i = 0; i < patterns.values.size(); ++i)
+        if (options.paperPattern == patterns.values[i]) patterns.set(params, i);
     if (std::string problem = validateParams(params); !problem.empty()) throw UsageError("--" + problem);
     std::filesystem::path directory = options.directory;
     if (std::filesystem::exists(directory) && !std::filesystem::is_directory(directory))
@@ -41,9 +54,8 @@ int runTextures(const TexturesOptions& options) {
     outputs.push_back({"random_noise.png", textures::makeRandomNoise(options.seed)});
     outputs.push_back(
         {"contrast_noise.png", textures::makeContrastEnhancedNoise(options.seed, options.alpha)});
-    const PaperPattern pattern = options.paperPattern == "laid" ? PaperPattern::Laid : PaperPattern::Wove;
-    outputs.push_back(
-        {"paper_normals.png", textures::makePaperNormalMap(options.seed, textures::kPaperSize, pattern)});
+    outputs.push_back({"paper_normals.png", textures::makePaperNormalMap(options.seed, textures::kPaperSize,
+                                                                         params.paperPattern)});
     // All three or none: a full disk on the last must not leave the first two behind.
     std::vector<io::AtomicWrite> writes;
     for (Named& named : outputs) {
@@ -86,7 +98,8 @@ Command addTexturesCommand(CLI::App& root) {
         ->option_text("N");
     app->add_option("--paper-pattern", options->paperPattern,
                     "the paper's make, wove or laid (the ribs of Ingres paper) [default wove]")
-        ->check(CLI::IsMember({"wove", "laid"}))
+        ->check(CLI::IsMember(
+            std::vector<std::string>(paperPatternChoice().values.begin(), paperPatternChoice().values.end())))
         ->option_text("NAME");
     app->add_option("-o,--output", options->directory, "output directory (created with its missing parents)")
         ->required()

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
+#include <utility>
 
 namespace charcoal::viewer {
 
@@ -114,10 +116,16 @@ ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarg
     frame.frameIndex = uint32_t(target.frameIndex); // the Context's slot is the frame loop's
     frame.params = view.params;
     if (view.dynamicPaper) {
-        // The orbit's centre is always in front of the camera and on the picture: nothing to refuse.
+        // The orbit's centre is in front of the camera and in the middle of the picture; only a model of
+        // extreme size (a zoom beyond 2^20 image heights per unit either way) leaves the page behind, where
+        // `charcoal render --dynamic-paper` refuses the view: said once, and the page stays fixed.
         const raster::PaperFollow follow =
             raster::followPaper(glm::dmat4(raster::worldToNdc(camera)), glm::dvec3(bounds_.center), extent);
-        if (follow.problem == raster::PaperFollowProblem::None) frame.paperMotion = follow.motion;
+        if (follow.problem == raster::PaperFollowProblem::None)
+            frame.paperMotion = follow.motion;
+        else if (!std::exchange(toldPaperCannotFollow_, true))
+            std::cerr << "charcoal_viewer: warning: the dynamic paper cannot follow this model (shown at "
+                      << follow.pixelsPerUnit << " pixels per unit); the page stays fixed\n";
     }
     if (timestamps_) {
         d_.vk.vkCmdResetQueryPool(cmd, timestamps_, 2 * slot, 2);

@@ -59,6 +59,7 @@ private:
     std::array<bool, kSlots> timed_{};        // the slot's queries were written by a submitted frame
     double timestampPeriodNs_ = 0;
     double passMs_ = 0;
+    bool toldPaperCannotFollow_ = false; // said once: the view is kept, with the page fixed
     std::vector<int> noFrames_;
 
     void release();
