@@ -1,4 +1,5 @@
-// The pass's four generated textures on the GPU, kept current for the (seed, alpha) each frame asks for.
+// The pass's four generated textures on the GPU, kept current for the seed, alpha and paper pattern each
+// frame asks for.
 //
 // Generation happens on the CPU (bit-exact on every machine, textures/texel_cache.h); record() copies the
 // texels into the frame slot's staging buffer and records the upload into the caller's command buffer, so
@@ -24,7 +25,7 @@ struct TextureSet {
     VkSampler curveSampler = VK_NULL_HANDLE; // bilinear, clamp to edge, level 0: lookup tables
     std::vector<core::Buffer> staging;      // one per frame in flight, each large enough for all the textures
     textures::HeightStatistics paperHeight; // of paperNormals' alpha, as uploaded
-    // What an image holds now: the (seed, alpha) of its texels; empty before its first upload (a grain's
+    // What an image holds now: the seed (alpha, pattern) of its texels; empty before its first upload (a grain's
     // textures wait for a frame that draws that grain).
     struct Contents {
         std::optional<uint32_t> seed;
@@ -40,7 +41,7 @@ struct TextureSet {
 TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight);
 void destroyTextureSet(const core::Device& device, TextureSet& set);
 
-// Records the upload of whichever textures `needs` names that are stale for (seed, alpha), through the
+// Records the upload of whichever textures `needs` names that are stale for (seed, alpha, needs.paper), through the
 // staging buffer of `slot`, taking their texels from `cache` (which generates them when not prepared);
 // records nothing when all are current. The images end in the fragment-sampled state; one not needed yet is
 // cleared on the first call, so every descriptor names a defined image.
