@@ -9,6 +9,7 @@
 #include "gpu_test.h"
 #include "hdr_render.h"
 #include "offline/render/offline_renderer.h"
+#include "pearson.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -171,15 +172,14 @@ protected:
     template <typename Expected>
     static double correlation(const std::vector<uint8_t>& image, Expected expected, glm::dvec2 fixed,
                               double inner) {
-        double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, n = 0;
+        std::vector<double> shown, wanted;
         for (uint32_t y = 4; y + 4 < kSize; ++y)
             for (uint32_t x = 4; x + 4 < kSize; ++x) {
                 if (glm::length(glm::dvec2(x + 0.5, y + 0.5) - fixed) < inner) continue;
-                const double a = grey(image, x, y), b = expected(x + 0.5, y + 0.5);
-                sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b, n += 1;
+                shown.push_back(grey(image, x, y));
+                wanted.push_back(expected(x + 0.5, y + 0.5));
             }
-        const double cov = sab / n - sa / n * sb / n;
-        return cov / std::sqrt((saa / n - sa * sa / n / n) * (sbb / n - sb * sb / n / n));
+        return pearson(shown, wanted);
     }
 
 private:

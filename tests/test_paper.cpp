@@ -3,9 +3,11 @@
 // grain's ignores the page.
 #include "gpu_test.h"
 #include "offline/render/offline_renderer.h"
+#include "pearson.h"
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace charcoal::testing {
 namespace {
@@ -80,13 +82,12 @@ TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
         params.grain = model;
         params.paperRelief = 0; // the ink alone: no shading of the page on top
         render::RenderedImage drawing = draw(litSurface(intensity), params);
-        double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-        const double n = double(kSide) * kSide;
+        std::vector<double> ink, ridge;
         for (size_t i = 0; i < drawing.rgba8.size(); i += 4) {
-            const double ink = 255.0 - drawing.rgba8[i], ridge = height.rgba8[i];
-            sx += ink, sy += ridge, sxx += ink * ink, syy += ridge * ridge, sxy += ink * ridge;
+            ink.push_back(255.0 - drawing.rgba8[i]);
+            ridge.push_back(height.rgba8[i]);
         }
-        const double r = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+        const double r = pearson(ink, ridge);
         std::printf("%s: correlation of ink with the paper's height %.3f\n",
                     model == GrainModel::Classic ? "classic" : "coherent", r);
         if (model == GrainModel::Coherent)

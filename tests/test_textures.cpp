@@ -2,6 +2,8 @@
 #include "textures/noise_textures.h"
 #include "textures/random.h"
 
+#include "pearson.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,28 +17,13 @@
 
 using namespace charcoal::textures;
 using charcoal::PaperPattern;
+using charcoal::testing::pearson;
 
 namespace {
 
 // Channel c of texel (x, y) of a level, in [0, 1].
 double texel(const MipLevel& level, uint32_t x, uint32_t y, uint32_t c) {
     return level.rgba[(size_t(y) * level.width + x) * 4 + c] / 255.0;
-}
-
-// Pearson correlation of two equally long sample vectors.
-double pearson(const std::vector<double>& a, const std::vector<double>& b) {
-    const double n = double(a.size());
-    double ma = 0, mb = 0;
-    for (size_t i = 0; i < a.size(); ++i)
-        ma += a[i], mb += b[i];
-    ma /= n, mb /= n;
-    double sab = 0, saa = 0, sbb = 0;
-    for (size_t i = 0; i < a.size(); ++i) {
-        sab += (a[i] - ma) * (b[i] - mb);
-        saa += (a[i] - ma) * (a[i] - ma);
-        sbb += (b[i] - mb) * (b[i] - mb);
-    }
-    return sab / std::sqrt(saa * sbb);
 }
 
 // Mean of channel 0 over `count` rows starting at `firstRow`.
