@@ -31,6 +31,7 @@ target_link_libraries(charcoal_render PUBLIC charcoal_device charcoal_raster cha
 # EXR channels as G-buffer roles: the profile table, Blender's names, our own profile, the decoding.
 add_library(charcoal_exr STATIC
     exr/blender_names.cpp
+    exr/camera_track.cpp
     exr/channel_index.cpp
     exr/channel_profiles.cpp
     exr/charcoal_profile.cpp
@@ -41,7 +42,8 @@ add_library(charcoal_exr STATIC
     exr/surface_position.cpp
     exr/roles.cpp)
 # OpenColorIO: the beauty's colour space (exr/colour_space.h), privately: its types stay in the .cpp.
-target_link_libraries(charcoal_exr PUBLIC charcoal_render PRIVATE PkgConfig::OCIO)
+# nlohmann-json: the camera track files (exr/camera_track.h).
+target_link_libraries(charcoal_exr PUBLIC charcoal_render PRIVATE PkgConfig::OCIO nlohmann_json::nlohmann_json)
 
 # Frame sequences: patterns and lists, the bounded decode/GPU/encode pipeline, compositing one frame.
 add_library(charcoal_frames STATIC frames/compositor.cpp frames/frame_sequence.cpp)

@@ -58,6 +58,7 @@ gtest_discover_tests(charcoal_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT 
 add_executable(charcoal_composite_tests
     cli_runner.cpp
     exr_test_files.cpp
+    test_camera_track.cpp
     test_colour_space.cpp
     test_composite_blender.cpp
     test_composite_cli.cpp

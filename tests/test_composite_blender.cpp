@@ -7,6 +7,7 @@
 #include "offline/exr/gbuffer_from_exr.h"
 #include "offline/io/png.h"
 #include <cmath>
+#include <fstream>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -110,6 +111,20 @@ TEST_F(CompositeCli, RealBlenderFileWithoutItsUvPassCompositesWithNoFlags) {
     EXPECT_NEAR(meanA, meanB, 8.0) << "the same tones";
     EXPECT_GT(varA, 0.5 * varB) << "grain as strong as on the UV";
     EXPECT_NE(a.pixels, b.pixels) << "another anchor, other grains";
+
+    // With the camera from a track (as the add-on writes it) the positions come from that camera: no
+    // approximation, no warning. A pinhole at the origin looking along +z, 1.39 focal lengths per image
+    // width (Blender's 50 mm on 36 mm), as OpenEXR's row-vector matrices.
+    std::ofstream(dir / "track.json") << R"({"charcoal_camera_track": 1, "frames": [{"frame": 1,
+              "worldToCamera": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1],
+              "worldToNDC": [1.3889,0,0,0, 0,-1.8519,0,0, 0.5,0.5,0,1, 0,0,1,0]}]})";
+    CliResult tracked =
+        runCli({"composite", (dir / "no_uv.exr").string(), "-o", (dir / "tracked.png").string(),
+                "--camera-track", (dir / "track.json").string(), "--validate"});
+    ASSERT_EQ(tracked.exitCode, 0) << tracked.err;
+    EXPECT_TRUE(contains(tracked.out, "grain on depth+camera")) << tracked.out;
+    EXPECT_TRUE(contains(tracked.out, "camera from the track")) << tracked.out;
+    EXPECT_EQ(tracked.err, "");
 }
 
 // Issue 13: a Blender render lacking a pass is refused with where Blender enables it, not only the names.

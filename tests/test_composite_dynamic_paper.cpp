@@ -50,6 +50,11 @@ render::HostGBuffer emptyGBuffer() {
     return g;
 }
 
+// The page's motion through the file's own camera, the page's up the default +Y.
+PaperMotion motionOf(const io::ExrFile& file, Vec3 anchor) {
+    return exr::paperMotionFromCamera(file, exr::headerCamera(file, 0), exr::PaperFollowSettings{anchor});
+}
+
 void writeFrame(const std::filesystem::path& path, const raster::Camera& camera) {
     exr::writeGBufferExr(path, emptyGBuffer(), camera, Vec3{0, 0, 1}, {});
 }
@@ -92,7 +97,7 @@ TEST(DynamicPaperMotion, IsWhereTheAnchorLandsAndHowLargeItIsShown) {
     writeFrame(dir / "f.exr", camera);
     io::ExrFile file(dir / "f.exr", 1);
     for (glm::vec3 anchor : {glm::vec3(0), glm::vec3(0.2f, -0.3f, 0.5f), glm::vec3(-1, 1, -2)}) {
-        const PaperMotion motion = exr::paperMotionFromCamera(file, 0, Vec3{anchor.x, anchor.y, anchor.z});
+        const PaperMotion motion = motionOf(file, Vec3{anchor.x, anchor.y, anchor.z});
         const glm::vec2 expected = fromCentre(camera, anchor);
         EXPECT_NEAR(motion.offset.x, expected.x, 1e-3);
         EXPECT_NEAR(motion.offset.y, expected.y, 1e-3);
@@ -104,11 +109,11 @@ TEST(DynamicPaperMotion, IsWhereTheAnchorLandsAndHowLargeItIsShown) {
         EXPECT_NEAR(motion.zoom, perUnit / float(kHeight), 0.02 * perUnit / float(kHeight));
     }
     // The camera looks at its centre: that point is the middle of the picture, so its page does not slide.
-    const PaperMotion middle = exr::paperMotionFromCamera(file, 0, Vec3{0.37f, 0, 0});
+    const PaperMotion middle = motionOf(file, Vec3{0.37f, 0, 0});
     EXPECT_NEAR(middle.offset.x, 0.0f, 1e-3);
     EXPECT_NEAR(middle.offset.y, 0.0f, 1e-3);
     // Twice as far along the view, half as large.
-    const PaperMotion far = exr::paperMotionFromCamera(file, 0, Vec3{0.37f, 0, -4});
+    const PaperMotion far = motionOf(file, Vec3{0.37f, 0, -4});
     EXPECT_NEAR(far.zoom, middle.zoom / 2, 1e-3 * middle.zoom);
 }
 
@@ -117,7 +122,7 @@ TEST(DynamicPaperMotion, RefusesAnchorsBehindTheCameraAndFilesWithoutOne) {
     writeFrame(dir / "f.exr", panCamera(0));
     io::ExrFile file(dir / "f.exr", 1);
     try {
-        exr::paperMotionFromCamera(file, 0, Vec3{0, 0, 10}); // the camera is at z = 4, looking at -z
+        motionOf(file, Vec3{0, 0, 10}); // the camera is at z = 4, looking at -z
         FAIL() << "an anchor behind the camera was accepted";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("behind the camera"), std::string::npos) << e.what();
@@ -126,7 +131,7 @@ TEST(DynamicPaperMotion, RefusesAnchorsBehindTheCameraAndFilesWithoutOne) {
     writeTestExr(dir / "blender.exr", {blenderPart({"ViewLayer"}, true)});
     io::ExrFile blender(dir / "blender.exr", 1);
     try {
-        exr::paperMotionFromCamera(blender, 0, Vec3{0, 0, 0});
+        motionOf(blender, Vec3{0, 0, 0});
         FAIL() << "a file without worldToNDC was accepted";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("worldToNDC"), std::string::npos) << e.what();

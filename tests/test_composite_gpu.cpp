@@ -36,7 +36,8 @@ TEST_F(CompositeGpu, OwnProfileDrawsLikeTheHostGBuffer) {
         for (frames::OutputFormat format : {frames::OutputFormat::Png8, frames::OutputFormat::ExrHalf}) {
             frames::CompositeSettings settings;
             settings.format = format;
-            frames::DecodedFrame decoded = frames::decodeFrame(sceneFile(type), settings);
+            frames::DecodedFrame decoded =
+                frames::decodeFrame(sceneFile(type), exr::CameraTrack::kSingleFileFrame, settings);
             frames::FrameRenderer renderer(device(), frames::drawingEncoding(settings));
             frames::RenderedFrame drawn = renderer.render(decoded, settings.params);
 
@@ -54,7 +55,8 @@ TEST_F(CompositeGpu, OwnProfileDrawsLikeTheHostGBuffer) {
 TEST_F(CompositeGpu, BlenderFileDrawsTheSphereOnPaper) {
     writeTestExr(dir / "b.exr", {blenderPart({"ViewLayer"}, true)});
     frames::CompositeSettings settings;
-    frames::DecodedFrame decoded = frames::decodeFrame(dir / "b.exr", settings);
+    frames::DecodedFrame decoded =
+        frames::decodeFrame(dir / "b.exr", exr::CameraTrack::kSingleFileFrame, settings);
     frames::FrameRenderer renderer(device(), frames::drawingEncoding(settings));
     frames::RenderedFrame drawn = renderer.render(decoded, settings.params);
     ASSERT_EQ(drawn.image.width, uint32_t(kExrWidth));
@@ -101,7 +103,8 @@ TEST_F(CompositeGpu, CameraSpaceNormalsDrawLikeWorldSpace) {
         frames::CompositeSettings settings;
         settings.interpretation.normalSpace = space;
         settings.interpretation.light = sceneLight();
-        frames::DecodedFrame decoded = frames::decodeFrame(path, settings);
+        frames::DecodedFrame decoded =
+            frames::decodeFrame(path, exr::CameraTrack::kSingleFileFrame, settings);
         EXPECT_FALSE(decoded.gbuffer.gbuffer.hasIntensity); // no intensity, no beauty: the pass's Lambert
         frames::FrameRenderer renderer(device(), frames::drawingEncoding(settings));
         return renderer.render(decoded, settings.params).image.rgba8;

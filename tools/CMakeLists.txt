@@ -1,7 +1,6 @@
 # The tools: the `charcoal` command line (tools/charcoal) and the interactive viewer (tools/viewer).
 # What every command-line front end shares: exit codes, the Params, device and camera flags.
 # presets.cpp reads and writes the preset files (nlohmann-json, Debian's nlohmann-json3-dev).
-find_package(nlohmann_json 3.10 REQUIRED)
 add_library(charcoal_cli_common STATIC
     charcoal/camera_options.cpp
     charcoal/cli_common.cpp

@@ -33,12 +33,13 @@ float saturate(float v) {
 
 Matrix44 cameraMatrix(const io::ExrFile& file, int part, const Interpretation& how) {
     if (how.worldToCamera) return *how.worldToCamera;
+    if (how.camera && how.camera->worldToCamera) return *how.camera->worldToCamera;
     const Imf::Header& header = file.header(part);
     if (!Imf::hasWorldToCamera(header))
         throw Error(
             "input '" + file.path().string() +
             "': --normal-space camera needs the camera: the file has no worldToCamera attribute, give "
-            "its 16 values with --camera M00,M01,...,M33");
+            "its 16 values with --camera M00,M01,...,M33 or the shot's camera with --camera-track FILE");
     const Imath::M44f& m = Imf::worldToCamera(header);
     Matrix44 out;
     for (int row = 0; row < 4; ++row)
@@ -130,7 +131,8 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
     DecodedExr out;
     out.intensity = resolveIntensity(mapping, how.intensity);
     const int anchorPart = mapping.primaryPart();
-    out.anchor = resolveAnchor(file, mapping, anchorPart);
+    const CameraMatrices camera = how.camera ? *how.camera : headerCamera(file, anchorPart);
+    out.anchor = resolveAnchor(mapping, camera);
     out.light = how.light ? *how.light : fileLight(file).value_or(Params{}.light);
     const size_t width = size_t(file.width()), height = size_t(file.height()), pixels = width * height;
     io::BufferPool local(0);
@@ -242,15 +244,10 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
             break;
         }
     }
-    if (depthAnchor) {
-        std::optional<Matrix44> worldToCamera, worldToNdc;
-        if (out.anchor == AnchorSource::DepthAndCamera) {
-            worldToCamera = headerMatrix(file, anchorPart, "worldToCamera");
-            worldToNdc = headerMatrix(file, anchorPart, "worldToNDC");
-        }
-        g.position = positionsFromDepth(scratch.depth, int(width), int(height), worldToCamera, worldToNdc,
-                                        how.fovDegrees);
-    }
+    if (depthAnchor)
+        g.position = positionsFromDepth(
+            scratch.depth, int(width), int(height),
+            out.anchor == AnchorSource::DepthAndCamera ? camera : CameraMatrices{}, how.fovDegrees);
     buffers.give(std::move(scratch.beauty));
     buffers.give(std::move(scratch.albedo));
     buffers.give(std::move(scratch.depth));

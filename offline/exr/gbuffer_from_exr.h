@@ -38,12 +38,12 @@ const char* intensitySourceName(IntensitySource source); // "auto", "channel", "
 IntensitySource parseIntensitySource(const std::string& name);
 NormalSpace parseNormalSpace(const std::string& name); // "world", or "camera" (View); throws charcoal::Error
 
-// A 4x4 matrix as OpenEXR stores it: row-major, row vectors (p' = p * M).
-using Matrix44 = std::array<float, 16>;
-
 struct Interpretation {
     NormalSpace normalSpace = NormalSpace::World;
     std::optional<Matrix44> worldToCamera; // --camera: used instead of the file's attribute
+    // The frame's camera from a camera track (--camera-track, camera_track.h): used instead of the file's
+    // attributes, for camera-space normals (after --camera) and positions from depth.
+    std::optional<CameraMatrices> camera;
     IntensitySource intensity = IntensitySource::Auto;
     float exposure = 0; // stops applied to the beauty before its luminance is taken
     // Direction towards the light for Lambert. Unset: the file's charcoal.light attribute, else Params{}.

@@ -18,24 +18,43 @@ std::string describe(Vec3 p) {
     return text;
 }
 
+// OpenEXR's row vectors, p' = p * M, read row by row, are the column-major matrix of the same map on
+// column vectors.
+glm::dmat4 columnVectorMatrix(const Matrix44& m) {
+    return glm::dmat4(glm::make_mat4(m.data()));
+}
+
 } // namespace
 
-PaperMotion paperMotionFromCamera(const io::ExrFile& file, int part, Vec3 anchor) {
+PaperMotion paperMotionFromCamera(const io::ExrFile& file, const CameraMatrices& camera,
+                                  const PaperFollowSettings& follow) {
     const std::string name = "'" + file.path().string().append("'");
-    const auto worldToNdc = headerMatrix(file, part, "worldToNDC");
-    if (!worldToNdc)
+    const Vec3 anchor = follow.anchor;
+    if (!camera.worldToNdc)
         throw Error(name + ": --dynamic-paper follows the camera, and the file has no worldToNDC attribute "
-                           "(OpenEXR's standard camera matrix; Blender 3.4 writes none, our own "
-                           "'charcoal gbuffer' and most renderers do)");
-    // OpenEXR's row vectors, p' = p * M, read row by row, are the column-major matrix of the same map on
-    // column vectors.
-    const glm::dmat4 m = glm::dmat4(glm::make_mat4(worldToNdc->data()));
+                           "(OpenEXR's standard camera matrix; our own 'charcoal gbuffer' and most renderers "
+                           "write it, Blender 3.4 does not: give the shot's camera with --camera-track, "
+                           "which the Blender add-on writes)");
+    const glm::dmat4 m = columnVectorMatrix(*camera.worldToNdc);
     const int width = file.width(), height = file.height();
-    const raster::PaperFollow follow = raster::followPaper(m, glm::dvec3(anchor.x, anchor.y, anchor.z),
-                                                           VkExtent2D{uint32_t(width), uint32_t(height)});
-    switch (follow.problem) {
-    case raster::PaperFollowProblem::None:
-        return follow.motion;
+    const raster::PaperFollow followed = raster::followPaper(m, glm::dvec3(anchor.x, anchor.y, anchor.z),
+                                                             VkExtent2D{uint32_t(width), uint32_t(height)});
+    switch (followed.problem) {
+    case raster::PaperFollowProblem::None: {
+        PaperMotion motion = followed.motion;
+        if (follow.up && camera.worldToCamera) {
+            const Vec3 up = *follow.up;
+            const std::optional<float> roll =
+                raster::followRoll(columnVectorMatrix(*camera.worldToCamera), glm::dvec3(up.x, up.y, up.z));
+            if (!roll)
+                throw Error(name + ": the camera looks along the paper's up " + describe(up) +
+                            " in this frame, so it has no roll for the page to follow; give --paper-up a "
+                            "direction across the view (a horizontal one for an overhead shot), or "
+                            "--paper-up none to keep the page unturned");
+            motion.roll = *roll;
+        }
+        return motion;
+    }
     case raster::PaperFollowProblem::BehindCamera:
         throw Error(name + ": the paper's anchor " + describe(anchor) +
                     " is behind the camera in this frame; give --paper-anchor a world point in front of "
@@ -49,7 +68,7 @@ PaperMotion paperMotionFromCamera(const io::ExrFile& file, int part, Vec3 anchor
         break;
     }
     throw Error(name + ": the camera shows the paper's anchor " + describe(anchor) + " at " +
-                std::to_string(follow.pixelsPerUnit) +
+                std::to_string(followed.pixelsPerUnit) +
                 " pixels per world unit, beyond the magnifications the page can follow (2^-20..2^20 of the "
                 "image height per unit); give --paper-anchor a point at the figure's distance");
 }

@@ -50,28 +50,29 @@ const char* anchorSourceName(AnchorSource source) {
     return "none";
 }
 
-std::optional<std::array<float, 16>> headerMatrix(const io::ExrFile& file, int part, const char* name) {
-    const auto* attribute = file.header(part).findTypedAttribute<Imf::M44fAttribute>(name);
-    if (!attribute) return std::nullopt;
-    std::array<float, 16> m;
-    for (int i = 0; i < 16; ++i)
-        m[size_t(i)] = attribute->value()[i / 4][i % 4];
-    return m;
+CameraMatrices headerCamera(const io::ExrFile& file, int part) {
+    auto matrix = [&](const char* name) -> std::optional<Matrix44> {
+        const auto* attribute = file.header(part).findTypedAttribute<Imf::M44fAttribute>(name);
+        if (!attribute) return std::nullopt;
+        Matrix44 m;
+        for (int i = 0; i < 16; ++i)
+            m[size_t(i)] = attribute->value()[i / 4][i % 4];
+        return m;
+    };
+    return {matrix("worldToCamera"), matrix("worldToNDC")};
 }
 
-AnchorSource resolveAnchor(const io::ExrFile& file, const ChannelMapping& mapping, int part) {
+AnchorSource resolveAnchor(const ChannelMapping& mapping, const CameraMatrices& camera) {
     if (mapping.has(Role::Uv)) return AnchorSource::Uv;
     if (mapping.has(Role::Position)) return AnchorSource::Position;
     if (!mapping.has(Role::Depth)) return AnchorSource::None;
-    if (headerMatrix(file, part, "worldToCamera") && headerMatrix(file, part, "worldToNDC"))
-        return AnchorSource::DepthAndCamera;
+    if (camera.worldToCamera && camera.worldToNdc) return AnchorSource::DepthAndCamera;
     return AnchorSource::DepthAndFov;
 }
 
 std::vector<float> positionsFromDepth(const std::vector<float>& depth, int width, int height,
-                                      const std::optional<std::array<float, 16>>& worldToCamera,
-                                      const std::optional<std::array<float, 16>>& worldToNdc,
-                                      float fovDegrees) {
+                                      const CameraMatrices& camera, float fovDegrees) {
+    const std::optional<Matrix44>&worldToCamera = camera.worldToCamera, &worldToNdc = camera.worldToNdc;
     std::vector<float> out(size_t(width) * size_t(height) * 4, 0.0f);
     // With the camera: camera space is OpenEXR's (+z along the view), NDC = camera point * cameraToNDC.
     std::optional<Matrix> cameraToWorld, cameraToNdc;

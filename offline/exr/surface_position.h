@@ -22,22 +22,30 @@ enum class AnchorSource { None, Uv, Position, DepthAndCamera, DepthAndFov };
 
 const char* anchorSourceName(AnchorSource source); // "uv", "position", "depth+camera", "depth+fov"
 
-// The first the file can give: uv, position, depth with the camera matrices of `part`, depth alone.
-AnchorSource resolveAnchor(const io::ExrFile& file, const ChannelMapping& mapping, int part);
+// A 4x4 matrix as OpenEXR stores it: row-major, row vectors (p' = p * M).
+using Matrix44 = std::array<float, 16>;
+
+// The camera matrices of OpenEXR's standard attributes, each when known: a file's header, or a camera
+// track's frame (camera_track.h), which wins.
+struct CameraMatrices {
+    std::optional<Matrix44> worldToCamera; // camera space +x right, +y up, +z the view direction
+    std::optional<Matrix44> worldToNdc;    // (0, 0) the display window's top-left, (1, 1) its bottom-right
+};
+
+// The header's worldToCamera and worldToNDC attributes of part `part`, when present.
+CameraMatrices headerCamera(const io::ExrFile& file, int part);
+
+// The first the file can give: uv, position, depth with both camera matrices, depth alone.
+AnchorSource resolveAnchor(const ChannelMapping& mapping, const CameraMatrices& camera);
 
 // Blender's default camera: a 50 mm lens on a 36 mm sensor, 39.6 degrees across.
 inline constexpr float kBlenderDefaultFovDegrees = 39.5978f;
 
 // Positions (xyz, w 0; 4 floats a pixel) from per-pixel depths (row-major, display window), for
-// DepthAndCamera with the header's matrices (row-vector, OpenEXR's) or DepthAndFov with the horizontal
+// DepthAndCamera with both of `camera`'s matrices, or DepthAndFov (either missing) with the horizontal
 // field of view. NDC follows OpenEXR: (0, 0) is the display window's top-left corner, (1, 1) its
 // bottom-right, at pixel centres. Pixels whose depth is not a finite positive number get 0.
 std::vector<float> positionsFromDepth(const std::vector<float>& depth, int width, int height,
-                                      const std::optional<std::array<float, 16>>& worldToCamera,
-                                      const std::optional<std::array<float, 16>>& worldToNdc,
-                                      float fovDegrees);
-
-// The header's worldToCamera and worldToNDC, row by row, when present.
-std::optional<std::array<float, 16>> headerMatrix(const io::ExrFile& file, int part, const char* name);
+                                      const CameraMatrices& camera, float fovDegrees);
 
 } // namespace charcoal::exr

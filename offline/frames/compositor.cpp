@@ -105,16 +105,28 @@ bool isExr(OutputFormat format) {
     return format == OutputFormat::ExrHalf || format == OutputFormat::ExrFloat;
 }
 
-std::string checkInput(const std::filesystem::path& input, const CompositeSettings& settings) {
+namespace {
+
+// The frame's camera: the track's when there is one, else its file's attributes.
+exr::CameraMatrices frameCamera(const io::ExrFile& file, const exr::ChannelMapping& mapping, int frame,
+                                const CompositeSettings& settings) {
+    return settings.cameraTrack ? settings.cameraTrack->at(frame)
+                                : exr::headerCamera(file, mapping.primaryPart());
+}
+
+} // namespace
+
+std::string checkInput(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
     io::ExrFile file(input, settings.threads);
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
     exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
                       "roles the charcoal pass needs");
     const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
-    std::string text = describe(mapping, intensity, exr::resolveAnchor(file, mapping, mapping.primaryPart()));
-    if (settings.paperAnchor) {
-        exr::paperMotionFromCamera(file, mapping.primaryPart(),
-                                   *settings.paperAnchor); // fails here, not later
+    const exr::CameraMatrices camera = frameCamera(file, mapping, frame, settings);
+    std::string text = describe(mapping, intensity, exr::resolveAnchor(mapping, camera));
+    if (settings.cameraTrack) text += ", camera from the track";
+    if (settings.paperFollow) {
+        exr::paperMotionFromCamera(file, camera, *settings.paperFollow); // fails here, not later
         text += ", dynamic paper";
     }
     if (intensity == exr::IntensitySource::Beauty || intensity == exr::IntensitySource::Lighting) {
@@ -127,11 +139,12 @@ std::string checkInput(const std::filesystem::path& input, const CompositeSettin
     return text;
 }
 
-void checkPaperMotion(const std::filesystem::path& input, const CompositeSettings& settings) {
-    if (!settings.paperAnchor) return;
+void checkCamera(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
+    if (!settings.cameraTrack && !settings.paperFollow) return;
     io::ExrFile file(input, settings.threads);
-    exr::paperMotionFromCamera(file, exr::mapChannels(file, settings.profile).primaryPart(),
-                               *settings.paperAnchor);
+    const exr::CameraMatrices camera =
+        frameCamera(file, exr::mapChannels(file, settings.profile), frame, settings);
+    if (settings.paperFollow) exr::paperMotionFromCamera(file, camera, *settings.paperFollow);
 }
 
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings) {
@@ -143,14 +156,17 @@ std::string colourWarning(const std::filesystem::path& input, const CompositeSet
                               settings.interpretation.colour);
 }
 
-DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSettings& settings,
-                         io::BufferPool* pool) {
+DecodedFrame decodeFrame(const std::filesystem::path& input, int frameNumber,
+                         const CompositeSettings& settings, io::BufferPool* pool) {
     io::ExrFile file(input, settings.threads);
     exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    const exr::CameraMatrices camera = frameCamera(file, mapping, frameNumber, settings);
     DecodedFrame frame;
-    if (settings.paperAnchor)
-        frame.paperMotion = exr::paperMotionFromCamera(file, mapping.primaryPart(), *settings.paperAnchor);
-    frame.gbuffer = exr::decodeGBuffer(file, mapping, settings.interpretation, pool);
+    if (settings.paperFollow)
+        frame.paperMotion = exr::paperMotionFromCamera(file, camera, *settings.paperFollow);
+    exr::Interpretation how = settings.interpretation;
+    if (settings.cameraTrack) how.camera = camera;
+    frame.gbuffer = exr::decodeGBuffer(file, mapping, how, pool);
     if (isExr(settings.format)) {
         frame.header = file.header(mapping.primaryPart());
         if (settings.passthrough) frame.passthrough = readPassthrough(file);

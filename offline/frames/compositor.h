@@ -8,8 +8,10 @@
 
 #include "charcoal/params.h"
 #include "offline/device/headless_device.h"
+#include "offline/exr/camera_track.h"
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/gbuffer_from_exr.h"
+#include "offline/exr/paper_motion.h"
 #include "offline/io/exr_writer.h"
 #include "offline/render/offline_renderer.h"
 
@@ -42,9 +44,11 @@ struct CompositeSettings {
     bool passthrough = false; // EXR outputs: copy every input channel next to the drawing
     // The colour space (EXR) or display/view (PNG, EXR) written; none: linear Rec. 709 EXR, sRGB PNG.
     exr::OutputColour outputColour;
-    // Dynamic paper: the world point the page follows, from each file's worldToNDC (exr/paper_motion.h);
-    // none, the default: the page is fixed to the screen.
-    std::optional<Vec3> paperAnchor;
+    // Dynamic paper: the world point the page follows and the up its roll is measured from, through each
+    // frame's camera (exr/paper_motion.h); none, the default: the page is fixed to the screen.
+    std::optional<exr::PaperFollowSettings> paperFollow;
+    // The shot's camera frame by frame (--camera-track): wins over each file's camera attributes.
+    std::shared_ptr<const exr::CameraTrack> cameraTrack;
     int threads = 1; // OpenEXR threads per file
 };
 
@@ -59,7 +63,7 @@ struct DecodedFrame {
     exr::DecodedExr gbuffer;
     std::optional<Imf::Header> header; // EXR outputs: the input part whose attributes are kept
     std::vector<PassthroughPlane> passthrough;
-    PaperMotion paperMotion; // FrameInfo::paperMotion: from the file's camera with a paperAnchor
+    PaperMotion paperMotion; // FrameInfo::paperMotion: from the frame's camera with paperFollow
 };
 
 struct RenderedFrame {
@@ -68,18 +72,23 @@ struct RenderedFrame {
     std::vector<PassthroughPlane> passthrough;
 };
 
+// `frame` is the input's frame number, which picks its camera from settings.cameraTrack
+// (exr::CameraTrack::kSingleFileFrame for an input that is one file).
+//
 // Throws charcoal::Error naming the file for anything wrong with it (see ExrFile, mapChannels,
-// decodeGBuffer). Buffers come from `pool` when given; FrameRenderer::render hands them back.
-DecodedFrame decodeFrame(const std::filesystem::path& input, const CompositeSettings& settings,
+// decodeGBuffer), or naming the track when it has no camera for the frame. Buffers come from `pool` when
+// given; FrameRenderer::render hands them back.
+DecodedFrame decodeFrame(const std::filesystem::path& input, int frame, const CompositeSettings& settings,
                          io::BufferPool* pool = nullptr);
 
 // Maps the input's channels and checks the roles without decoding pixels: the early check a command makes
 // before starting the GPU. Returns the mapping's one-line description, e.g. "blender profile, view layer
 // 'ViewLayer', intensity from beauty" (and ", grain on depth+fov" when the grain is not on the UV).
-std::string checkInput(const std::filesystem::path& input, const CompositeSettings& settings);
-// With settings.paperAnchor: reads the header of `input` and throws what decodeFrame would (a missing
-// worldToNDC, an anchor behind the camera...), so a sequence fails before its first frame is written.
-void checkPaperMotion(const std::filesystem::path& input, const CompositeSettings& settings);
+std::string checkInput(const std::filesystem::path& input, int frame, const CompositeSettings& settings);
+// Reads the header of `input` and throws what decodeFrame would about its camera (the track has no camera
+// for the frame; with settings.paperFollow, a missing worldToNDC, an anchor behind the camera...), so a
+// sequence fails before its first frame is written.
+void checkCamera(const std::filesystem::path& input, int frame, const CompositeSettings& settings);
 // The warning for a beauty whose file says it is not linear Rec. 709 while no OpenColorIO config is in use
 // (exr::colourWarning); empty when there is none or the intensity does not come from the beauty.
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings);

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
 namespace charcoal::raster {
 
 PaperFollow followPaper(const glm::dmat4& m, glm::dvec3 anchor, VkExtent2D extent) {
@@ -46,6 +49,17 @@ PaperFollow followPaper(const glm::dmat4& m, glm::dvec3 anchor, VkExtent2D exten
     }
     out.motion.zoom = float(zoom);
     return out;
+}
+
+std::optional<float> followRoll(const glm::dmat4& worldToCamera, glm::dvec3 up) {
+    const glm::dvec3 u = glm::dmat3(worldToCamera) * up;
+    const double across = std::hypot(u.x, u.y), length = glm::length(u);
+    // sin(0.5 degrees): nearer the view axis, a tiny wobble of the camera would spin the page.
+    if (!(length > 0) || !(across > 0.0087 * length)) return std::nullopt;
+    const double roll = std::atan2(u.x, u.y);
+    // A level camera's matrix, rounded to floats, leaves a roll of a few 1e-8: it keeps the unturned page
+    // (bit for bit the page of a fixed roll of 0). 1e-6 radians turn a point 2^20 pixels out by one pixel.
+    return std::abs(roll) < 1e-6 ? 0.0f : float(roll);
 }
 
 glm::mat4 worldToNdc(const Camera& camera) {

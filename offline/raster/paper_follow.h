@@ -8,7 +8,9 @@
 //           image plane (the geometric mean of the projection's two scales), per pixel of image height, so
 //           a dolly or a longer lens magnifies the page as it does the scene, a pan leaves it as it is, and
 //           the same view at another resolution gets the same page;
-//   roll    0: a projection alone does not say which way is up.
+//   roll    how far the camera has turned about its view axis, from its camera matrix and a world
+//           direction called up (followRoll): the page turns as the picture does. A projection alone does
+//           not say which way is up, so without a camera matrix the page does not turn.
 // Each depends on this view alone, not on earlier frames, so any subset of a sequence's frames gets the
 // pages the whole sequence gets.
 #pragma once
@@ -18,6 +20,8 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+
+#include <optional>
 
 namespace charcoal::raster {
 
@@ -37,6 +41,15 @@ struct PaperFollow {
 // `worldToNdc` maps world points (column vectors) to NDC (0, 0) at the picture's top-left corner, (1, 1)
 // at its bottom-right, after the division by w; `extent` is the picture's size in pixels.
 PaperFollow followPaper(const glm::dmat4& worldToNdc, glm::dvec3 anchor, VkExtent2D extent);
+
+// The roll that keeps the page turned with the picture: the angle, clockwise on the screen, from the
+// picture's up to where the world's `up` points on it, atan2(u.x, u.y) for u = up in camera space.
+// `worldToCamera` maps world points (column vectors) to a camera space with +x right and +y up (the view
+// axis either way: only x and y are read). A pan or a tilt keeps it; a roll changes it by the roll.
+// Empty when the camera looks along `up` within half a degree, where the angle is undefined (an
+// overhead camera: measure the roll from a horizontal direction instead). Below 1e-6 radians it is 0, so
+// a level camera's page is the unturned one bit for bit.
+std::optional<float> followRoll(const glm::dmat4& worldToCamera, glm::dvec3 up);
 
 // The camera's world-to-NDC in that convention (its Vulkan clip space mapped to [0, 1]).
 glm::mat4 worldToNdc(const Camera& camera);

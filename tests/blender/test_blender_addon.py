@@ -8,14 +8,18 @@
 # frames and draws them with a preset and a parameter changed by hand; its frames must be byte-identical to
 # `charcoal composite` of the EXRs it rendered with the same flags, those EXRs must carry the UV pass (the
 # grain on the surfaces, not on depth), the user's output settings must be as they were, and charcoal's
-# error (a bad flag) must come back as the operator's.
+# error (a bad flag) must come back as the operator's. The camera track it writes must project the scene's
+# points where Blender does; with dynamic paper (the camera dollies and rolls) its frames must again be
+# `charcoal composite`'s with the track, and differ from the fixed page's.
 import filecmp
+import json
 import math
 import os
 import subprocess
 import sys
 
 import bpy
+from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Vector
 
 
@@ -49,6 +53,13 @@ def build_scene(work):
     bpy.ops.object.camera_add(location=(0.0, -4.5, 2.0))
     camera = bpy.context.active_object
     look_at(camera, (0, 0, 0.6))
+    camera.keyframe_insert("location", frame=1)
+    camera.keyframe_insert("rotation_euler", frame=1)
+    camera.location = (0.0, -3.8, 1.7)  # a dolly in and a roll: the page has something to follow
+    look_at(camera, (0, 0, 0.6))
+    camera.rotation_euler.rotate_axis("Z", math.radians(12))
+    camera.keyframe_insert("location", frame=3)
+    camera.keyframe_insert("rotation_euler", frame=3)
     scene.camera = camera
     scene.frame_start, scene.frame_end = 1, 3
     scene.render.engine = "CYCLES"
@@ -62,6 +73,61 @@ def build_scene(work):
     layer = bpy.context.view_layer
     check(not layer.use_pass_normal and not layer.use_pass_uv, "a factory scene already has the passes")
     return scene
+
+
+def row_vector_product(point, numbers):
+    """(x, y, z, 1) times OpenEXR's row-vector matrix, given row by row; then divided by w."""
+    p = (point[0], point[1], point[2], 1.0)
+    out = [sum(p[row] * numbers[row * 4 + column] for row in range(4)) for column in range(4)]
+    return [out[0] / out[3], out[1] / out[3], out[2] / out[3]], out
+
+
+def check_camera_track(scene, path):
+    """Every frame's worldToNDC puts the scene's points where Blender's own projection does, and its
+    worldToCamera is OpenEXR's camera space: +x right, +y up, +z the distance along the view."""
+    check(os.path.exists(path), "the add-on wrote no camera track " + path)
+    with open(path) as f:
+        track = json.load(f)
+    check(track["charcoal_camera_track"] == 1 and [e["frame"] for e in track["frames"]] == [1, 2, 3],
+          "camera track: %s" % track)
+    points = [Vector((0.9, 0.0, 0.6)), Vector((-0.9, 0.3, 1.2)), Vector((0.2, -0.5, 0.0))]
+    for entry in track["frames"]:
+        scene.frame_set(entry["frame"])
+        for point in points:
+            expected = world_to_camera_view(scene, scene.camera, point)  # x right, y up in [0, 1]; z depth
+            ndc, _ = row_vector_product(point, entry["worldToNDC"])
+            check(abs(ndc[0] - expected.x) < 1e-4 and abs(ndc[1] - (1.0 - expected.y)) < 1e-4,
+                  "frame %d: the track puts %s at NDC %s, Blender at %s" % (entry["frame"], point, ndc, expected))
+            camera_point, _ = row_vector_product(point, entry["worldToCamera"])
+            check(abs(camera_point[2] - expected.z) < 1e-4, "frame %d: camera z %s, depth %s" %
+                  (entry["frame"], camera_point[2], expected.z))
+            check((camera_point[0] > 0) == (expected.x > 0.5) and (camera_point[1] > 0) == (expected.y > 0.5),
+                  "frame %d: camera space is not +x right, +y up" % entry["frame"])
+    scene.frame_set(1)
+
+
+def check_dynamic_paper(scene, charcoal, work):
+    """With dynamic paper the add-on's frames are charcoal composite's with its track, and not the fixed
+    page's."""
+    settings = scene.charcoal
+    fixed = [open(os.path.join(work, "out", "shot_%04d.png" % f), "rb").read() for f in (1, 3)]
+    settings.dynamic_paper = True
+    settings.paper_anchor = (0.0, 0.0, 0.6)
+    check(bpy.ops.charcoal.render_animation() == {"FINISHED"}, "render_animation with dynamic paper did not finish")
+    reference = os.path.join(work, "reference_dynamic", "shot_####.png")
+    done = subprocess.run([charcoal, "composite", os.path.join(work, "gb", "gbuffer.####.exr"), "--frames", "1-3",
+                           "-o", reference, "--progress", "none", "--camera-track",
+                           os.path.join(work, "gb", "camera_track.json"), "--dynamic-paper", "--paper-anchor",
+                           "0,0,0.6", "--paper-up", "0,0,1", "--preset", "sepia-conte", "--ratio", "0.5"],
+                          capture_output=True, text=True, timeout=120)
+    check(done.returncode == 0, "charcoal composite with the camera track failed: " + done.stderr)
+    check("dynamic paper" in done.stdout and "camera from the track" in done.stdout, done.stdout)
+    for frame, still in zip((1, 3), fixed):
+        ours = os.path.join(work, "out", "shot_%04d.png" % frame)
+        check(filecmp.cmp(ours, reference.replace("####", "%04d" % frame), shallow=False),
+              "dynamic paper: frame %d differs from charcoal composite's" % frame)
+        check(open(ours, "rb").read() != still, "dynamic paper: frame %d is the fixed page's" % frame)
+    settings.dynamic_paper = False
 
 
 def main():
@@ -104,6 +170,9 @@ def main():
               "frame %d differs from charcoal composite's" % frame)
     check(not filecmp.cmp(os.path.join(work, "out", "shot_0001.png"), os.path.join(work, "out", "shot_0003.png"),
                           shallow=False), "frames 1 and 3 are the same: the animation was not rendered")
+
+    check_camera_track(scene, os.path.join(work, "gb", "camera_track.json"))
+    check_dynamic_paper(scene, charcoal, work)
 
     # charcoal's own error reaches Blender: an operator reporting ERROR raises in a script.
     settings.extra = "--alpha 99"

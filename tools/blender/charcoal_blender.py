@@ -9,14 +9,18 @@
 #       "import bpy; bpy.ops.charcoal.render_animation()"
 #
 # The drawing is made by the charcoal executable (its path is a setting), not re-implemented here: the
-# add-on's frames are exactly `charcoal composite` of the same EXRs.
+# add-on's frames are exactly `charcoal composite` of the same EXRs. Blender 3.4 writes no camera matrix
+# into them, so the add-on writes the camera of every frame beside them (camera_track.json, passed as
+# `--camera-track`): with "Dynamic paper" the page follows the scene as the camera moves.
+import json
 import os
 import shlex
 import subprocess
 
 import bpy
-from bpy.props import (EnumProperty, FloatProperty, FloatVectorProperty, IntProperty, PointerProperty,
-                       StringProperty)
+from bpy.props import (BoolProperty, EnumProperty, FloatProperty, FloatVectorProperty, IntProperty,
+                       PointerProperty, StringProperty)
+from mathutils import Matrix
 
 bl_info = {
     "name": "Charcoal",
@@ -71,6 +75,13 @@ class CharcoalSettings(bpy.types.PropertyGroup):
                                                     "the ink alone with alpha, to lay over a plate")],
                               default="drawn"),
         "seed": IntProperty(name="Seed", default=1, min=0, description="seed of the noise and paper"),
+        "dynamic_paper": BoolProperty(name="Dynamic Paper", default=False,
+                                      description="the page moves with the scene as the camera pans, dollies "
+                                      "and rolls, following the paper anchor (off: the page is fixed to the "
+                                      "screen)"),
+        "paper_anchor": FloatVectorProperty(name="Paper Anchor", subtype="XYZ", size=3, default=(0.0, 0.0, 0.0),
+                                            description="the world point the page stays under with dynamic "
+                                            "paper: in front of the camera in every frame"),
         "extra": StringProperty(name="Extra flags", default="",
                                 description="more charcoal composite flags, as on its command line"),
     }
@@ -114,6 +125,69 @@ def output_pattern(scene, extension):
 
 def gbuffer_pattern(settings):
     return os.path.join(bpy.path.abspath(settings.gbuffer_path), "gbuffer.####.exr")
+
+
+def camera_track_path(settings):
+    return os.path.join(bpy.path.abspath(settings.gbuffer_path), "camera_track.json")
+
+
+# Blender's camera looks down -Z with +Y up; OpenEXR's camera space looks down +Z.
+FLIP_Z = Matrix.Diagonal((1.0, 1.0, -1.0, 1.0))
+# Blender's clip space (x right, y up, [-1, 1]) to OpenEXR's NDC: (0, 0) top-left, (1, 1) bottom-right.
+CLIP_TO_NDC = Matrix(((0.5, 0.0, 0.0, 0.5), (0.0, -0.5, 0.0, 0.5), (0.0, 0.0, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0)))
+
+
+def openexr_numbers(matrix):
+    """A column-vector mathutils Matrix as OpenEXR stores it: the row-vector matrix (its transpose), row by
+    row."""
+    return [matrix[row][column] for column in range(4) for row in range(4)]
+
+
+def camera_track(scene, frames):
+    """The scene camera's worldToCamera and worldToNDC at each frame, in OpenEXR's conventions, as
+    `charcoal composite --camera-track` reads them (docs/composite.md). The projection is Blender's own for
+    the render's resolution and pixel aspect (sensor fit and lens shift included)."""
+    render = scene.render
+    width = max(1, round(render.resolution_x * render.resolution_percentage / 100))
+    height = max(1, round(render.resolution_y * render.resolution_percentage / 100))
+    current = scene.frame_current
+    entries = []
+    try:
+        for frame in frames:
+            scene.frame_set(frame)
+            camera = scene.camera
+            if camera is None:
+                raise RuntimeError("frame %d has no scene camera" % frame)
+            depsgraph = bpy.context.evaluated_depsgraph_get()
+            world_to_camera = camera.matrix_world.inverted()
+            projection = camera.calc_matrix_camera(depsgraph, x=width, y=height,
+                                                   scale_x=render.pixel_aspect_x, scale_y=render.pixel_aspect_y)
+            entries.append({"frame": frame,
+                            "worldToCamera": openexr_numbers(FLIP_Z @ world_to_camera),
+                            "worldToNDC": openexr_numbers(CLIP_TO_NDC @ projection @ world_to_camera)})
+    finally:
+        scene.frame_set(current)
+    return {"charcoal_camera_track": 1,
+            "source": "Blender %s, scene '%s'" % (bpy.app.version_string, scene.name),
+            "frames": entries}
+
+
+def write_camera_track(scene, frames, path):
+    """Written whole then renamed, so charcoal never reads half a track."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    temporary = path + ".tmp-%d" % os.getpid()
+    with open(temporary, "w") as out:
+        json.dump(camera_track(scene, frames), out, indent=1)
+    os.replace(temporary, path)
+
+
+def camera_flags(settings):
+    """The camera track, and dynamic paper in Blender's Z-up world when it is on."""
+    flags = ["--camera-track", camera_track_path(settings)]
+    if settings.dynamic_paper:
+        flags += ["--dynamic-paper", "--paper-anchor", ",".join("%.9g" % v for v in settings.paper_anchor),
+                  "--paper-up", "0,0,1"]
+    return flags
 
 
 def enable_passes(scene, view_layer):
@@ -160,11 +234,13 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
         output = output_pattern(scene, settings.output_format)
         try:
             self.render_gbuffers(scene, gbuffers)
-        except RuntimeError as error:
+            write_camera_track(scene, range(scene.frame_start, scene.frame_end + 1, scene.frame_step),
+                               camera_track_path(settings))
+        except (RuntimeError, OSError) as error:
             self.report({"ERROR"}, "charcoal: rendering the G-buffers failed: %s" % error)
             return {"CANCELLED"}
         command = [bpy.path.abspath(settings.executable), "composite", gbuffers, "--frames", frames, "-o", output,
-                   "--progress", "lines", *composite_flags(settings)]
+                   "--progress", "lines", *camera_flags(settings), *composite_flags(settings)]
         print("charcoal: " + " ".join(shlex.quote(word) for word in command), flush=True)
         code, errors = self.run_with_progress(context, command)
         if code != 0:
@@ -235,6 +311,10 @@ class CHARCOAL_PT_panel(bpy.types.Panel):
             layout.prop(settings, name)
         layout.prop(settings, "seed")
         layout.prop(settings, "paper")
+        layout.prop(settings, "dynamic_paper")
+        row = layout.row()
+        row.enabled = settings.dynamic_paper
+        row.prop(settings, "paper_anchor")
         layout.prop(settings, "output_format")
         layout.prop(settings, "gbuffer_path")
         layout.prop(settings, "extra")

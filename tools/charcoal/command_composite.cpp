@@ -39,7 +39,7 @@ struct CompositeOptions {
     bool passthrough = false;
     std::string paper = "drawn";
     bool dynamicPaper = false;
-    std::string paperAnchor;
+    std::string paperAnchor, paperUp, cameraTrack;
     bool timings = false;
     ParamOptions params;
     DeviceOptions device;
@@ -106,12 +106,24 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     s.params = params.params;
     applyPaperOption(o.paper, frames::isExr(s.format), s.params);
     if (o.dynamicPaper) {
-        s.paperAnchor = Vec3{0.0f, 0.0f, 0.0f};
+        exr::PaperFollowSettings& follow = s.paperFollow.emplace();
         if (!o.paperAnchor.empty()) {
             const std::vector<float> p = parseNumbers("paper-anchor", o.paperAnchor, 3);
-            s.paperAnchor = Vec3{p[0], p[1], p[2]};
+            follow.anchor = Vec3{p[0], p[1], p[2]};
+        }
+        if (o.paperUp == "none") {
+            follow.up.reset();
+        } else if (!o.paperUp.empty()) {
+            const std::vector<float> p = parseNumbers("paper-up", o.paperUp, 3);
+            if (!(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] > 1e-12f))
+                throw UsageError("--paper-up " + o.paperUp +
+                                 ": expected a direction, not a zero vector (or none)");
+            follow.up = Vec3{p[0], p[1], p[2]};
         }
     }
+    // A file, so bad input (1), not a usage error.
+    if (!o.cameraTrack.empty())
+        s.cameraTrack = std::make_shared<const exr::CameraTrack>(exr::CameraTrack::load(o.cameraTrack));
     s.passthrough = o.passthrough;
     if (!o.outputColorspace.empty() && !frames::isExr(s.format))
         throw UsageError("--output-colorspace converts an EXR output; '" + o.output +
@@ -139,8 +151,10 @@ void warnAboutIgnoredFlags(const CompositeOptions& o, const frames::CompositeSet
         warn("--compression applies to EXR outputs; '" + o.output + "' is PNG");
     if (given("--camera") && o.normalSpace != "camera")
         warn("--camera is used only with --normal-space camera");
-    if (given("--paper-anchor") && !o.dynamicPaper)
-        warn("--paper-anchor is used only with --dynamic-paper; the page stays fixed to the screen");
+    for (const char* flag : {"--paper-anchor", "--paper-up"})
+        if (given(flag) && !o.dynamicPaper)
+            warn(std::string(flag) +
+                 " is used only with --dynamic-paper; the page stays fixed to the screen");
 }
 
 // Frames found on disk with gaps between them are usually a render that has not finished or a frame that
@@ -221,18 +235,23 @@ int runComposite(const CompositeOptions& options) {
 
     SequenceRun run("charcoal composite", plan, options.sequence, input.hasPlaceholder());
     const std::vector<PlannedFrame>& todo = run.todo();
+    // The frame number that picks a camera from the track: a single file takes the track's only one.
+    auto frameOf = [&](size_t i) {
+        return input.hasPlaceholder() ? todo[i].frame : exr::CameraTrack::kSingleFileFrame;
+    };
     std::string description;
     if (!todo.empty() && !options.sequence.keepGoing) {
-        description = frames::checkInput(input.path(todo.front().frame), settings);
+        description = frames::checkInput(input.path(todo.front().frame), frameOf(0), settings);
         if (const std::string& through = settings.outputColour.description(); !through.empty())
             description += ", output through " + through;
         if (std::string warning = frames::colourWarning(input.path(todo.front().frame), settings);
             !warning.empty())
             std::fprintf(stderr, "charcoal composite: warning: %s\n", warning.c_str());
-        // Every frame's camera, not only the first's: one that the page cannot follow fails the run
-        // before anything is written (headers only; --keep-going fails such frames one by one instead).
+        // Every frame's camera, not only the first's: one that the track lacks or the page cannot follow
+        // fails the run before anything is written (headers only; --keep-going fails such frames one by
+        // one instead).
         for (size_t i = 1; i < todo.size(); ++i)
-            frames::checkPaperMotion(input.path(todo[i].frame), settings);
+            frames::checkCamera(input.path(todo[i].frame), frameOf(i), settings);
     }
     const std::string created = createdNotes(prepareOutputDirectories(plan));
 
@@ -251,7 +270,7 @@ int runComposite(const CompositeOptions& options) {
     StageTimes times;
     stages.decode = [&](size_t i) {
         StageTimes::Scope scope(times, times.decode);
-        return frames::decodeFrame(input.path(todo[i].frame), settings, &pool);
+        return frames::decodeFrame(input.path(todo[i].frame), frameOf(i), settings, &pool);
     };
     std::atomic<bool> toldAboutAnchor{false};
     stages.render = [&](size_t i, frames::DecodedFrame& frame) {
@@ -262,7 +281,9 @@ int runComposite(const CompositeOptions& options) {
                         "'" + input.path(todo[i].frame).string() +
                             "' has no UV or position pass and no camera matrices: the grain is anchored on "
                             "positions from its depth seen through an assumed " +
-                            fov + " degree lens (--fov; Blender's default camera), so it follows the camera");
+                            fov +
+                            " degree lens (--fov; Blender's default camera), so it follows the camera; "
+                            "--camera-track gives the real camera");
         }
         if (uint64_t bad = frame.gbuffer.nonFinitePixels)
             run.warning(
@@ -426,16 +447,28 @@ Command addCompositeCommand(CLI::App& root) {
         ->group(outputGroup);
     addPaperOption(*app, options->paper, outputGroup);
     app->add_flag("--dynamic-paper", options->dynamicPaper,
-                  "slide the page with the scene: each frame's page follows the --paper-anchor point, seen "
-                  "through the file's worldToNDC (removes the drawing's sliding over a still page when the "
-                  "camera pans; a camera orbiting the anchor keeps the page still) [default: the page is "
-                  "fixed to the screen]")
+                  "move the page with the scene: each frame's page follows the --paper-anchor point, seen "
+                  "through the frame's worldToNDC, and turns with the camera's roll (its worldToCamera); "
+                  "removes the drawing's sliding over a still page when the camera pans, dollies or rolls "
+                  "[default: the page is fixed to the screen]")
         ->group(outputGroup);
     app->add_option("--paper-anchor", options->paperAnchor,
                     "the world-space point the page follows with --dynamic-paper; in front of the camera in "
                     "every frame [default 0,0,0]")
         ->option_text("X,Y,Z")
         ->group(outputGroup);
+    app->add_option("--paper-up", options->paperUp,
+                    "the world direction the page's roll is measured from with --dynamic-paper, or none "
+                    "for a page that never turns; a camera looking along it has no roll (an overhead "
+                    "shot: give a horizontal one) [default 0,1,0; Blender's world: 0,0,1]")
+        ->option_text("X,Y,Z|none")
+        ->group(outputGroup);
+    app->add_option("--camera-track", options->cameraTrack,
+                    "the shot's camera frame by frame, for files whose headers have none (Blender 3.4's): "
+                    "JSON with each frame's worldToCamera and worldToNDC (docs/composite.md; the Blender "
+                    "add-on writes it); wins over the files' attributes")
+        ->option_text("FILE")
+        ->group(meaning);
     app->add_flag(
         "--timings", options->timings,
         "print the time spent decoding, on the GPU and encoding, summed over frames, and the wall time");
@@ -451,6 +484,9 @@ Command addCompositeCommand(CLI::App& root) {
         "Standard\n"
         "  charcoal composite 'gb/walk.####.exr' -o 'out/walk.####.png' --dynamic-paper --paper-anchor "
         "0,1,-4\n"
+        "  charcoal composite 'blend/gbuffer.####.exr' -o 'out/####.png' --camera-track "
+        "blend/camera_track.json "
+        "\\\n      --dynamic-paper --paper-up 0,0,1\n"
         "Farms: split --frames into chunks (one process each); --skip-existing resumes a partial run.\n"
         "Progress lines: 'progress: 37% (89/240) frame 89 done out/shot.0089.png'.\n"
         "\n" +

@@ -75,7 +75,8 @@ std::vector<SheetCell> drawCells(const SweepOptions& options, const std::vector<
         frames::CompositeSettings settings;
         settings.params = cells.front().params;
         if (lightGiven) settings.interpretation.light = settings.params.light;
-        frames::DecodedFrame frame = frames::decodeFrame(options.input, settings);
+        frames::DecodedFrame frame =
+            frames::decodeFrame(options.input, exr::CameraTrack::kSingleFileFrame, settings);
         offline::HeadlessDevice device = openDevice(options.device);
         DeviceGuard guard{device};
         {

@@ -45,7 +45,8 @@ ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::option
     } else if (startFrame) {
         throw Error("--frame given but '" + input_ + "' is one file, not a frame pattern");
     }
-    mapping_ = frames::checkInput(framePath(startIndex_), settings_); // the roles, before any window work
+    mapping_ = frames::checkInput(framePath(startIndex_), frameNumber(startIndex_),
+                                  settings_); // the roles, before any window work
 }
 
 ExrScene::~ExrScene() {
@@ -57,8 +58,12 @@ std::filesystem::path ExrScene::framePath(size_t index) const {
     return frames_.empty() ? std::filesystem::path(input_) : pattern_.path(frames_.at(index));
 }
 
+int ExrScene::frameNumber(size_t index) const {
+    return frames_.empty() ? exr::CameraTrack::kSingleFileFrame : frames_.at(index);
+}
+
 void ExrScene::decode(size_t index, ViewSettings& view) {
-    frame_ = frames::decodeFrame(framePath(index), settings_);
+    frame_ = frames::decodeFrame(framePath(index), frameNumber(index), settings_);
     const Vec3 previousFileLight = fileLight_;
     fileLight_ = frame_->gbuffer.light; // settings_ name no light: this is the file's own
     const render::HostGBuffer& g = frame_->gbuffer.gbuffer;

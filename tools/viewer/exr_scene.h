@@ -66,6 +66,7 @@ private:
     double passMs_ = 0;
 
     std::filesystem::path framePath(size_t index) const;
+    int frameNumber(size_t index) const; // the sequence's, or CameraTrack::kSingleFileFrame
     void decode(size_t index, ViewSettings& view);
     void redraw(const ViewSettings& view, VkExtent2D extent);
 };
