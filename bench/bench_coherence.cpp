@@ -5,8 +5,9 @@
 //     flat surfaces moves by 1/255;
 //   * the grain's dominant wavelength in pixels on the evenly lit quad at a distance and at five times it
 //     (the spectral centroid of the high-passed interior), and their ratio;
-//   * the page under a dolly: how far the bare paper around the bunny is from moving with the scene when
-//     the camera comes 2 % nearer, fixed to the screen and with dynamic paper (FrameInfo::paperMotion).
+//   * the page under a dolly and a roll: how far the bare paper around the bunny is from moving with the
+//     scene when the camera comes 2 % nearer or rolls 2 degrees, fixed to the screen and with dynamic
+//     paper (FrameInfo::paperMotion).
 // docs/grain.md explains the figures; the goals are <= 3 % on the floor, <= 2 % under the tone change and
 // a near/far ratio within 0.8-1.25 for the coherent grain.
 #include "charcoal/error.h"
@@ -34,8 +35,9 @@ const char* const kUsage =
     "\n"
     "Renders the coherence scenes with both grain models and prints how many figure pixels change under a\n"
     "0.05 degree camera yaw and under a light change of 1/255 in tone, and the grain's wavelength near and\n"
-    "five times as far, and how far the bare page is from moving with the scene under a 2 % dolly, fixed to\n"
-    "the screen and with dynamic paper. --size: the square frames' side (default 512); --data: the folder\n"
+    "five times as far, and how far the bare page is from moving with the scene under a 2 % dolly and a 2\n"
+    "degree roll, fixed to the screen and with dynamic paper. --size: the square frames' side (default 512); "
+    "--data: the folder\n"
     "holding quad.obj and floor.obj (default: the source tree's tests/data/meshes).\n";
 
 constexpr float kPi = 3.14159265f;
@@ -150,20 +152,20 @@ double wavelength(render::OfflineRenderer& renderer, const Scene& quad, Params p
     return imagediff::grainWavelength(grayOf(image), figureMask(renderer.readGBuffer()), 128);
 }
 
-// The bare page around the bunny under a dolly 2 % nearer: the second frame against the first magnified
-// about the picture's centre by what the dolly magnifies the orbit's centre (its distances' ratio), over
-// the pixels that are paper in both (background eroded 3 px). A page that moves with the scene matches
-// (mean near 0); one fixed to the screen does not grow, and its texture lands elsewhere.
+// The bare page around the bunny from camera `first` to camera `second`: the second frame against the
+// first turned by `roll` (clockwise on the screen) and magnified by `magnification` about the picture's
+// centre, as the camera change turns and magnifies the orbit's centre, over the pixels that are paper in
+// both (background eroded 3 px). A page that moves with the scene matches (mean near 0); one fixed to
+// the screen does not turn or grow, and its texture lands elsewhere.
 struct PageMismatch {
     double mean = 0;    // |difference|, 8-bit codes
     double changed = 0; // fraction differing by more than 8 codes
 };
 
-PageMismatch dollyMismatch(render::OfflineRenderer& renderer, Params params, VkExtent2D extent,
-                           bool dynamic) {
-    raster::CameraSettings first{30, 15, 3.0f, 30}, second = first;
-    second.distance = 2.94f;
-    const double magnification = double(first.distance) / second.distance;
+PageMismatch pageMismatch(render::OfflineRenderer& renderer, VkExtent2D extent, bool dynamic,
+                          const raster::CameraSettings& first, const raster::CameraSettings& second,
+                          double magnification, double roll) {
+    const Params params;
     auto background = [&](const render::HostGBuffer& g) {
         imagediff::Mask mask(size_t(g.width) * g.height);
         for (size_t i = 0; i < mask.size(); ++i)
@@ -175,13 +177,15 @@ PageMismatch dollyMismatch(render::OfflineRenderer& renderer, Params params, VkE
     const imagediff::GrayImage b = grayOf(renderer.renderMesh(extent, second, params, nullptr, dynamic));
     const imagediff::Mask paperB = background(renderer.readGBuffer());
     const double cx = extent.width / 2.0, cy = extent.height / 2.0;
+    const double c = std::cos(roll), s = std::sin(roll);
     PageMismatch m;
     size_t count = 0;
     for (uint32_t y = 0; y < extent.height; ++y)
         for (uint32_t x = 0; x < extent.width; ++x) {
-            // Where this pixel's point of the page was in the first frame, bilinear between pixel centres.
-            const double fx = cx + (x + 0.5 - cx) / magnification - 0.5,
-                         fy = cy + (y + 0.5 - cy) / magnification - 0.5;
+            // Where this pixel's point of the page was in the first frame (turned back, shrunk back),
+            // bilinear between pixel centres.
+            const double dx = (x + 0.5 - cx) / magnification, dy = (y + 0.5 - cy) / magnification;
+            const double fx = cx + c * dx + s * dy - 0.5, fy = cy - s * dx + c * dy - 0.5;
             const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
             if (x0 < 0 || y0 < 0 || x0 + 1 >= int(extent.width) || y0 + 1 >= int(extent.height)) continue;
             const size_t at = size_t(y) * extent.width + x, from = size_t(y0) * extent.width + size_t(x0);
@@ -199,6 +203,21 @@ PageMismatch dollyMismatch(render::OfflineRenderer& renderer, Params params, VkE
         }
     if (count) m.mean /= double(count), m.changed /= double(count);
     return m;
+}
+
+// A dolly 2 % nearer: the orbit's centre is magnified by the distances' ratio.
+PageMismatch dollyMismatch(render::OfflineRenderer& renderer, VkExtent2D extent, bool dynamic) {
+    raster::CameraSettings first{30, 15, 3.0f, 30}, second = first;
+    second.distance = 2.94f;
+    return pageMismatch(renderer, extent, dynamic, first, second, double(first.distance) / second.distance,
+                        0.0);
+}
+
+// A roll of 2 degrees: the picture turns about its centre, where the orbit's centre is.
+PageMismatch rollMismatch(render::OfflineRenderer& renderer, VkExtent2D extent, bool dynamic) {
+    raster::CameraSettings first{30, 15, 3.0f, 30}, second = first;
+    second.rollDegrees = 2.0f;
+    return pageMismatch(renderer, extent, dynamic, first, second, 1.0, 2.0 * 3.14159265358979 / 180.0);
 }
 
 const char* modelName(GrainModel model) {
@@ -262,17 +281,18 @@ int main(int argc, char** argv) {
                 std::printf("  %-9s %12.2f %14.2f %12.2f\n", modelName(model), near, far,
                             far > 0 ? near / far : 0.0);
             }
-            std::printf("\nThe bare page around the bunny under a dolly 2 %% nearer, against the first frame "
-                        "magnified "
-                        "as the scene is:\n");
-            std::printf("  %-28s %22s %24s\n", "page", "mean |difference|", "pixels changing > 8/255");
+            std::printf("\nThe bare page around the bunny under a dolly 2 %% nearer and a roll of 2 degrees, "
+                        "against the first frame magnified or turned as the scene is:\n");
+            std::printf("  %-34s %22s %24s\n", "page", "mean |difference|", "pixels changing > 8/255");
             renderer.setMesh(raster::loadMesh(scenes[3].mesh));
-            for (bool dynamic : {false, true}) {
-                const PageMismatch m = dollyMismatch(renderer, Params{}, extent, dynamic);
-                std::printf("  %-28s %18.2f/255 %23.2f%%\n",
-                            dynamic ? "dynamic (--dynamic-paper)" : "fixed to the screen", m.mean,
-                            100 * m.changed);
-            }
+            for (bool roll : {false, true})
+                for (bool dynamic : {false, true}) {
+                    const PageMismatch m = roll ? rollMismatch(renderer, extent, dynamic)
+                                                : dollyMismatch(renderer, extent, dynamic);
+                    const std::string name = std::string(roll ? "roll: " : "dolly: ") +
+                                             (dynamic ? "dynamic (--dynamic-paper)" : "fixed to the screen");
+                    std::printf("  %-34s %18.2f/255 %23.2f%%\n", name.c_str(), m.mean, 100 * m.changed);
+                }
         }
         offline::destroyHeadlessDevice(device);
         return 0;

@@ -43,6 +43,7 @@ set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds)
 charcoal_add_fuzzer(fuzz_exr_gbuffer LIBRARIES charcoal_exr MAX_LEN 4096 SEEDS ${seeds}/exr_gbuffer)
 charcoal_add_fuzzer(fuzz_diff_image LIBRARIES charcoal_imagediff MAX_LEN 4096 SEEDS ${seeds}/diff_image)
 charcoal_add_fuzzer(fuzz_frame_sequence LIBRARIES charcoal_frames MAX_LEN 256 SEEDS ${seeds}/frame_sequence)
+charcoal_add_fuzzer(fuzz_camera_track LIBRARIES charcoal_exr MAX_LEN 4096 SEEDS ${seeds}/camera_track)
 # Seeds: tests/data/meshes' spheres and small files of the other formats, each behind its selector byte.
 # Every execution forks the importer (36 ms measured under ASan): a quarter of the runs keeps ctest short.
 charcoal_add_fuzzer(fuzz_mesh_import LIBRARIES charcoal_raster MAX_LEN 16384 SEEDS ${seeds}/mesh_import RUNS 500)

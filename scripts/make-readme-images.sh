@@ -30,21 +30,30 @@ for grain in classic coherent; do
     $charcoal animate "$turn/$grain.####.png" --frames 0-23 --fps 12 -o $out/turntable_$grain.png -q
 done
 rm -rf "$turn"
-# Dynamic paper (docs/composite.md): a dolly towards the bunny, 24 G-buffers from 3.6 to 2.4 radii, drawn on
-# a page fixed to the screen and on one that moves with the camera (--dynamic-paper), in higher relief so
-# the page shows at this size.
-dolly=$(mktemp -d)
-for i in $(seq 0 23); do
-    distance=$(awk -v i="$i" 'BEGIN { printf "%.4f", 3.6 * (2 / 3) ^ (i / 23) }')
-    $charcoal gbuffer $models/bunny.obj -o "$dolly/gb.$(printf %04d "$i").exr" --size 256x192 --distance "$distance" -q
-done
-for page in fixed dynamic; do
-    flag=()
-    [ $page = dynamic ] && flag=(--dynamic-paper)
-    $charcoal composite "$dolly/gb.####.exr" -o "$dolly/$page.####.png" --paper-relief 1.5 "${flag[@]}" -q
-    $charcoal animate "$dolly/$page.####.png" --frames 0-23 --fps 12 -o $out/dolly_paper_$page.png -q
-done
-rm -rf "$dolly"
+# Dynamic paper (docs/composite.md): 24 G-buffers of the bunny, frame i made with the camera flags `$1 i`
+# prints, drawn on a page fixed to the screen and on one that moves with the camera (--dynamic-paper), in
+# higher relief so the page shows at this size: $out/$2_paper_fixed.png and $out/$2_paper_dynamic.png.
+paper_motion() {
+    local camera_flags=$1 name=$2 frames i page
+    frames=$(mktemp -d)
+    for i in $(seq 0 23); do
+        # shellcheck disable=SC2046 # the flags are words
+        $charcoal gbuffer $models/bunny.obj -o "$frames/gb.$(printf %04d "$i").exr" --size 256x192 \
+            $($camera_flags "$i") -q
+    done
+    for page in fixed dynamic; do
+        flag=()
+        [ $page = dynamic ] && flag=(--dynamic-paper)
+        $charcoal composite "$frames/gb.####.exr" -o "$frames/$page.####.png" --paper-relief 1.5 "${flag[@]}" -q
+        $charcoal animate "$frames/$page.####.png" --frames 0-23 --fps 12 -o "$out/${name}_paper_$page.png" -q
+    done
+    rm -rf "$frames"
+}
+# A dolly towards the bunny from 3.6 to 2.4 radii, and a camera roll from 0 to 30 degrees.
+dolly_flags() { awk -v i="$1" 'BEGIN { printf "--distance %.4f", 3.6 * (2 / 3) ^ (i / 23) }'; }
+roll_flags() { awk -v i="$1" 'BEGIN { printf "--roll %.4f", 30 * i / 23 }'; }
+paper_motion dolly_flags dolly
+paper_motion roll_flags roll
 # The quad fills a 1024x1024 frame at 1.6 radii and a fifth of it at 8: the middle 256x256 of each, 1:1.
 quad=$(mktemp -d)
 for grain in classic coherent; do

@@ -19,7 +19,7 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export LD_PRELOAD="$PWD/build-asan/tests/libcharcoal_no_dlclose.so"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 cpu='AtomicFileTest|MeshTest|IsolatedImport|MeshStream|SmoothNormals|BoundingSphere|Camera|PngTest|ExrInputs'
-cpu+='|ExrProfiles|FrameSequence|Flip|ImageDiff|ImageFiles|HeatMap|PassMath|Textures|DiffCli|HostileHeaders'
+cpu+='|ExrProfiles|CameraTrack|FrameSequence|Flip|ImageDiff|ImageFiles|HeatMap|PassMath|Textures|DiffCli|HostileHeaders'
 gpu='NoDataLoss|CompositeGpu|CliRender'
 cd build-asan
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900 \

@@ -164,6 +164,10 @@ if(CHARCOAL_BUILD_VIEWER)
     add_test(NAME viewer_dynamic_paper
         COMMAND ${CMAKE_COMMAND} -DSIZE=256x256 -DFRAMES=3 -DEXTRA=--dynamic-paper,--distance,2.2
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-dynamic-paper ${viewer_test})
+    # The same for an EXR whose camera is rolled: its page follows the file's camera as composite's does.
+    add_test(NAME viewer_dynamic_paper_exr
+        COMMAND ${CMAKE_COMMAND} -DSIZE=256x256 -DFRAMES=3 -DEXTRA=--dynamic-paper -DGBUFFER=--distance,2.2,--roll,20
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-dynamic-paper-exr ${viewer_test})
     # The panel, by scripted input, on EXR G-buffers (tests/viewer/run_viewer_panel_test.cmake): the Blender
     # fixture with three parameters changed, and a sequence scrubbed to its third frame; each drawing must
     # equal charcoal composite's with those parameters, its copied command line's and its preset's, bit for bit.
@@ -175,7 +179,8 @@ if(CHARCOAL_BUILD_VIEWER)
                     -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_panel_test.cmake)
     endforeach()
     # One X server at a time: parallel `xvfb-run -a` can pick the same display number.
-    set_tests_properties(viewer_screenshot viewer_resize viewer_dynamic_paper viewer_panel_blender viewer_panel_sequence PROPERTIES
+    set_tests_properties(viewer_screenshot viewer_resize viewer_dynamic_paper viewer_dynamic_paper_exr
+        viewer_panel_blender viewer_panel_sequence PROPERTIES
         SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
 endif()
 

@@ -247,6 +247,15 @@ TestPart blenderPart(const std::vector<std::string>& layers, bool composite,
     return part;
 }
 
+render::HostGBuffer emptyGBuffer(uint32_t width, uint32_t height) {
+    render::HostGBuffer g;
+    g.width = width;
+    g.height = height;
+    g.normalCoverage.assign(size_t(width) * height * 4, 0.0f);
+    g.intensityUv.assign(size_t(width) * height * 4, 0.0f);
+    return g;
+}
+
 void makeDataWindowEmpty(const std::filesystem::path& path) {
     std::string bytes = readFile(path);
     const std::string key("dataWindow\0box2i\0", 17);

@@ -73,6 +73,9 @@ std::vector<TestChannel> blenderLayerChannels(const std::string& layer,
 TestPart blenderPart(const std::vector<std::string>& layers, bool composite,
                      const std::string& diffuseColorPass = "");
 
+// A G-buffer with nothing covered, `width` x `height`: drawn, it is the bare page.
+render::HostGBuffer emptyGBuffer(uint32_t width, uint32_t height);
+
 // Overwrites the dataWindow attribute's max.x with min.x - 1: a zero-width window OpenEXR cannot write.
 void makeDataWindowEmpty(const std::filesystem::path& path);
 

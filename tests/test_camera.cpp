@@ -106,6 +106,21 @@ TEST(Camera, YawTurnsAboutYFromPlusZAndPitchRaises) {
     EXPECT_GT(raised.position.y, center.y);
 }
 
+// A positive roll turns the picture clockwise (y down on the screen): what was right of the centre goes
+// down, what was above goes right; the centre stays.
+TEST(Camera, RollTurnsThePictureClockwise) {
+    const Camera level = frameCamera(center, radius, {0, 0, 4, 30}, 1.0f);
+    const Camera rolled = frameCamera(center, radius, {0, 0, 4, 30, 90}, 1.0f);
+    const glm::vec3 right = center + glm::vec3(0.5f, 0, 0), up = center + glm::vec3(0, 0.5f, 0);
+    EXPECT_NEAR(project(rolled, center).x, 0.0f, 1e-5f);
+    EXPECT_NEAR(project(rolled, center).y, 0.0f, 1e-5f);
+    EXPECT_NEAR(project(rolled, right).y, project(level, right).x, 1e-5f); // right -> down
+    EXPECT_NEAR(project(rolled, right).x, 0.0f, 1e-5f);
+    EXPECT_NEAR(project(rolled, up).x, -project(level, up).y, 1e-5f); // up (negative y) -> right
+    EXPECT_GT(project(rolled, up).x, 0.0f);
+    EXPECT_THROW(frameCamera(center, radius, {0, 0, 4, 30, NAN}, 1.0f), Error);
+}
+
 TEST(Camera, InvalidSettingsAreRefusedWithTheValue) {
     for (float distance : {0.5f, 1.0f, -3.0f}) {
         const std::string message = errorOf([&] {

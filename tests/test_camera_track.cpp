@@ -61,15 +61,6 @@ raster::Camera rolledCamera(float rollDegrees) {
     return camera;
 }
 
-render::HostGBuffer emptyGBuffer() {
-    render::HostGBuffer g;
-    g.width = kSide;
-    g.height = kSide;
-    g.normalCoverage.assign(size_t(kSide) * kSide * 4, 0.0f);
-    g.intensityUv.assign(size_t(kSide) * kSide * 4, 0.0f);
-    return g;
-}
-
 std::string errorOf(const std::string& json) {
     try {
         exr::CameraTrack::parse(json, "t.json");
@@ -115,6 +106,7 @@ TEST(CameraTrack, RefusesBadTracksNamingWhatIsWrong) {
     } cases[] = {
         {"{", "not JSON"},
         {"[]", "expected a JSON object"},
+        {track({"{\"frame\": 1, \"worldToCamera\": [1e400]}"}), "not JSON: number overflow parsing '1e400'"},
         {"{\"charcoal_camera_track\": 2, \"frames\": []}", "\"charcoal_camera_track\": 1"},
         {"{\"charcoal_camera_track\": 1}", "\"frames\""},
         {"{\"charcoal_camera_track\": 1, \"frames\": []}", "\"frames\""},
@@ -122,6 +114,7 @@ TEST(CameraTrack, RefusesBadTracksNamingWhatIsWrong) {
         {"{\"charcoal_camera_track\": 1, \"source\": 3, \"frames\": [" + good + "]}", "\"source\""},
         {track({"{\"worldToCamera\": []}"}), "\"frame\""},
         {track({"{\"frame\": 1.5}"}), "\"frame\""},
+        {track({"{\"frame\": 18446744073709551615}"}), "got 18446744073709551615"},
         {track({fifteen}), "frame 2) \"worldToCamera\": expected 16 numbers"},
         {track({text}), "\"worldToCamera\"[15] = \"x\": expected a finite number"},
         {track({huge}), "\"worldToCamera\"[0]"},
@@ -182,8 +175,10 @@ double quarterTurnDifference(const io::ImageRgba8& a, const io::ImageRgba8& b, b
 // read from each file's own worldToCamera, or from a track for files that have no camera.
 TEST(DynamicPaperRoll, ThePageTurnsWithTheCamera) {
     TempDir dir;
-    exr::writeGBufferExr(dir / "roll.0001.exr", emptyGBuffer(), rolledCamera(0), Vec3{0, 0, 1}, {});
-    exr::writeGBufferExr(dir / "roll.0002.exr", emptyGBuffer(), rolledCamera(90), Vec3{0, 0, 1}, {});
+    exr::writeGBufferExr(dir / "roll.0001.exr", emptyGBuffer(kSide, kSide), rolledCamera(0), Vec3{0, 0, 1},
+                         {});
+    exr::writeGBufferExr(dir / "roll.0002.exr", emptyGBuffer(kSide, kSide), rolledCamera(90), Vec3{0, 0, 1},
+                         {});
     CliResult run = composite(dir / "roll.####.exr", dir / "roll.####.png", {});
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const io::ImageRgba8 level = io::readPng(dir / "roll.0001.png"),
@@ -204,8 +199,8 @@ TEST(DynamicPaperRoll, ThePageTurnsWithTheCamera) {
     // The same cameras from a track, over files written with another camera entirely: the track wins.
     raster::Camera other = rolledCamera(0);
     other.view = glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, 0.1f, -2.0f)) * other.view;
-    exr::writeGBufferExr(dir / "other.0001.exr", emptyGBuffer(), other, Vec3{0, 0, 1}, {});
-    exr::writeGBufferExr(dir / "other.0002.exr", emptyGBuffer(), other, Vec3{0, 0, 1}, {});
+    exr::writeGBufferExr(dir / "other.0001.exr", emptyGBuffer(kSide, kSide), other, Vec3{0, 0, 1}, {});
+    exr::writeGBufferExr(dir / "other.0002.exr", emptyGBuffer(kSide, kSide), other, Vec3{0, 0, 1}, {});
     writeText(dir / "track.json", track({entry(1, rolledCamera(0)), entry(2, rolledCamera(90))}));
     run = composite(dir / "other.####.exr", dir / "tracked.####.png",
                     {"--camera-track", (dir / "track.json").string()});

@@ -40,23 +40,13 @@ glm::vec2 fromCentre(const raster::Camera& camera, glm::vec3 p) {
     return {clip.x / clip.w * 0.5f * float(kWidth), clip.y / clip.w * 0.5f * float(kHeight)};
 }
 
-// No figure: every pixel is background, so the picture is the bare page.
-render::HostGBuffer emptyGBuffer() {
-    render::HostGBuffer g;
-    g.width = kWidth;
-    g.height = kHeight;
-    g.normalCoverage.assign(size_t(kWidth) * kHeight * 4, 0.0f);
-    g.intensityUv.assign(size_t(kWidth) * kHeight * 4, 0.0f);
-    return g;
-}
-
 // The page's motion through the file's own camera, the page's up the default +Y.
 PaperMotion motionOf(const io::ExrFile& file, Vec3 anchor) {
     return exr::paperMotionFromCamera(file, exr::headerCamera(file, 0), exr::PaperFollowSettings{anchor});
 }
 
 void writeFrame(const std::filesystem::path& path, const raster::Camera& camera) {
-    exr::writeGBufferExr(path, emptyGBuffer(), camera, Vec3{0, 0, 1}, {});
+    exr::writeGBufferExr(path, emptyGBuffer(kWidth, kHeight), camera, Vec3{0, 0, 1}, {});
 }
 
 // Mean and largest absolute difference of the grey channel between a's pixel (x, y) and b's (x + dx, y),
@@ -227,7 +217,7 @@ TEST_F(DynamicPaperDolly, EachFrameIsDrawnWithItsOwnZoom) {
         const glm::vec4 clip = cameras[i].projection * cameras[i].view * glm::vec4(0, 0, 0, 1);
         zooms[i] = std::abs(cameras[i].projection[1][1]) * 0.5f / clip.w;
         const render::RenderedImage expected =
-            renderer.renderGBuffer(emptyGBuffer(), params, PaperMotion{{0, 0}, zooms[i], 0});
+            renderer.renderGBuffer(emptyGBuffer(kWidth, kHeight), params, PaperMotion{{0, 0}, zooms[i], 0});
         const char* name = i == 0 ? "d.0001.png" : "d.0002.png";
         EXPECT_EQ(io::readPng(dir / name).pixels, expected.rgba8) << name;
     }
@@ -267,6 +257,25 @@ TEST(DynamicPaperCli, RenderFollowsTheOrbitsCentreAsCompositeDoes) {
     const io::ImageRgba8 rendered = io::readPng(dir / "render.png");
     EXPECT_EQ(rendered.pixels, io::readPng(dir / "composite.png").pixels);
     EXPECT_NE(rendered.pixels, io::readPng(dir / "fixed.png").pixels) << "the page did not move";
+
+    // A rolled camera (--roll): render turns the page as composite does from the file's worldToCamera.
+    const std::vector<std::string> roll = {"--roll", "20"};
+    auto rolled = [&](std::vector<std::string> args) {
+        args.insert(args.end(), roll.begin(), roll.end());
+        return run(args);
+    };
+    ASSERT_EQ(rolled({"render", quad, "-o", (dir / "render_roll.png").string(), "--dynamic-paper"}).exitCode,
+              0);
+    ASSERT_EQ(rolled({"gbuffer", quad, "-o", (dir / "quad_roll.exr").string()}).exitCode, 0);
+    composite = runCli({"composite", (dir / "quad_roll.exr").string(), "-o",
+                        (dir / "composite_roll.png").string(), "--dynamic-paper", "--validate", "-q"});
+    ASSERT_EQ(composite.exitCode, 0) << composite.err;
+    EXPECT_EQ(io::readPng(dir / "render_roll.png").pixels, io::readPng(dir / "composite_roll.png").pixels);
+    composite = runCli({"composite", (dir / "quad_roll.exr").string(), "-o", (dir / "unturned.png").string(),
+                        "--dynamic-paper", "--paper-up", "none", "--validate", "-q"});
+    ASSERT_EQ(composite.exitCode, 0) << composite.err;
+    EXPECT_NE(io::readPng(dir / "render_roll.png").pixels, io::readPng(dir / "unturned.png").pixels)
+        << "the page did not turn with the roll";
 }
 
 TEST(DynamicPaperCli, RefusesWhatItCannotFollowAndWritesNothing) {

@@ -114,6 +114,10 @@ TEST(Presets, BadFilesNameTheFileTheKeyAndTheValue) {
         {R"({"charcoal_preset": 1, "params": {"ratio": 0.5,}})",
          "preset 'p.json': not JSON: parse error at line 1"},
         {R"([1, 2])", "expected a JSON object"},
+        // A number beyond a double: nlohmann-json throws out_of_range, not parse_error (the fuzzer's find in
+        // the camera track reader, which shares the catch).
+        {R"({"charcoal_preset": 1, "params": {"alpha": 1e400}})",
+         "preset 'p.json': not JSON: number overflow parsing '1e400'"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.json);

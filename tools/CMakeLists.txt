@@ -4,12 +4,13 @@
 add_library(charcoal_cli_common STATIC
     charcoal/camera_options.cpp
     charcoal/cli_common.cpp
+    charcoal/paper_follow_options.cpp
     charcoal/paper_option.cpp
     charcoal/param_options.cpp
     charcoal/parse_errors.cpp
     charcoal/presets.cpp
     charcoal/suggest.cpp)
-target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster charcoal_io CLI11::CLI11
+target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster charcoal_io charcoal_exr CLI11::CLI11
     PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(charcoal_cli

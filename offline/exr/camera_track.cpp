@@ -73,13 +73,16 @@ public:
         Json root;
         try {
             root = Json::parse(text);
-        } catch (const Json::parse_error& e) {
-            fail(std::string("not JSON: ") + e.what());
+        } catch (const Json::exception& e) { // parse_error, and out_of_range for a number like 1e400
+            std::string what = e.what();
+            if (size_t bracket = what.find("] "); bracket != std::string::npos)
+                what = what.substr(bracket + 2);
+            fail("not JSON: " + what);
         }
         if (!root.is_object()) fail("expected a JSON object with \"" + std::string(kFormatKey) + "\": 1");
         const auto version = root.find(kFormatKey);
         if (version == root.end() || !version->is_number_integer() ||
-            version->get<long long>() != kFormatVersion)
+            version->get<double>() != kFormatVersion)
             fail("expected \"" + std::string(kFormatKey) + "\": " + std::to_string(kFormatVersion) +
                  ", got " + (version == root.end() ? std::string("no such key") : version->dump()));
         for (const auto& [key, value] : root.items())
@@ -97,11 +100,12 @@ public:
             std::string at = "frames[" + std::to_string(i) + "]";
             if (!entry.is_object()) fail(at + ": expected an object, got " + entry.dump());
             const auto frame = entry.find("frame");
+            // Compared as a double: an unsigned 2^64 - 1 read as a signed integer would wrap to -1.
             if (frame == entry.end() || !frame->is_number_integer() ||
-                frame->get<long long>() < -1'000'000'000LL || frame->get<long long>() > 1'000'000'000LL)
+                !(std::abs(frame->get<double>()) <= 1e9))
                 fail(at + " \"frame\": expected a whole frame number within +-1e9, got " +
                      (frame == entry.end() ? std::string("no such key") : frame->dump()));
-            const int number = int(frame->get<long long>());
+            const int number = int(frame->get<double>());
             at += " (frame " + std::to_string(number) + ")";
             for (const auto& [key, value] : entry.items())
                 if (key != "frame" && key != "worldToCamera" && key != "worldToNDC")

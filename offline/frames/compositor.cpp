@@ -140,11 +140,17 @@ std::string checkInput(const std::filesystem::path& input, int frame, const Comp
 }
 
 void checkCamera(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
-    if (!settings.cameraTrack && !settings.paperFollow) return;
+    if (settings.paperFollow)
+        framePaperMotion(input, frame, settings, *settings.paperFollow);
+    else if (settings.cameraTrack)
+        settings.cameraTrack->at(frame);
+}
+
+PaperMotion framePaperMotion(const std::filesystem::path& input, int frame, const CompositeSettings& settings,
+                             const exr::PaperFollowSettings& follow) {
     io::ExrFile file(input, settings.threads);
-    const exr::CameraMatrices camera =
-        frameCamera(file, exr::mapChannels(file, settings.profile), frame, settings);
-    if (settings.paperFollow) exr::paperMotionFromCamera(file, camera, *settings.paperFollow);
+    return exr::paperMotionFromCamera(
+        file, frameCamera(file, exr::mapChannels(file, settings.profile), frame, settings), follow);
 }
 
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings) {

@@ -89,6 +89,11 @@ std::string checkInput(const std::filesystem::path& input, int frame, const Comp
 // for the frame; with settings.paperFollow, a missing worldToNDC, an anchor behind the camera...), so a
 // sequence fails before its first frame is written.
 void checkCamera(const std::filesystem::path& input, int frame, const CompositeSettings& settings);
+// The page's motion for `input` under `follow`, through its frame's camera (settings.cameraTrack's, or
+// its file's attributes); throws what decodeFrame would with settings.paperFollow = follow. The viewer's
+// dynamic paper, which it toggles without decoding again.
+PaperMotion framePaperMotion(const std::filesystem::path& input, int frame, const CompositeSettings& settings,
+                             const exr::PaperFollowSettings& follow);
 // The warning for a beauty whose file says it is not linear Rec. 709 while no OpenColorIO config is in use
 // (exr::colourWarning); empty when there is none or the intensity does not come from the beauty.
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings);

@@ -37,6 +37,8 @@ void validate(glm::vec3 center, float radius, const CameraSettings& settings, fl
         throw Error("camera: yaw " + show(settings.yawDegrees) + " degrees is not finite");
     if (!std::isfinite(settings.pitchDegrees))
         throw Error("camera: pitch " + show(settings.pitchDegrees) + " degrees is not finite");
+    if (!std::isfinite(settings.rollDegrees))
+        throw Error("camera: roll " + show(settings.rollDegrees) + " degrees is not finite");
     if (!(settings.fovYDegrees > 1 && settings.fovYDegrees < 170))
         throw Error("camera: vertical field of view " + show(settings.fovYDegrees) +
                     " degrees is out of range, expected between 1 and 170 exclusive");
@@ -74,6 +76,10 @@ Camera frameCamera(glm::vec3 center, float radius, const CameraSettings& setting
     Camera camera;
     camera.position = center + outward * static_cast<float>(distance);
     camera.view = glm::lookAtRH(camera.position, center, up);
+    // Turning the camera anticlockwise about its view axis (-z in view space) turns the picture clockwise.
+    if (settings.rollDegrees != 0)
+        camera.view = glm::rotate(glm::mat4(1.0f), glm::radians(-settings.rollDegrees), glm::vec3(0, 0, 1)) *
+                      camera.view;
     // Computed in double: for a camera just outside the sphere, distance - radius is a small difference.
     const float nearPlane = static_cast<float>((distance - radius) * (1 - depthSlack));
     const float farPlane = static_cast<float>((distance + radius) * (1 + depthSlack));

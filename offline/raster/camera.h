@@ -2,7 +2,7 @@
 //
 // The camera orbits the sphere's centre and looks at it. Yaw turns it about world +Y, starting on +Z
 // (yaw 0 looks down -Z) and moving towards +X for positive yaw; pitch raises it above the horizontal plane
-// (positive pitch looks down at the model). Any pitch works, including +-90: the up vector is the orbit's own
+// (positive pitch looks down at the model); roll then turns it about its view axis. Any pitch works, including +-90: the up vector is the orbit's own
 // tangent, so world +Y stays up on screen for |pitch| < 90.
 //
 // Projection for Vulkan: right-handed view space, depth in [0, 1] (glm::perspectiveRH_ZO), and Y flipped so
@@ -21,6 +21,8 @@ struct CameraSettings {
     // sphere in both axes with about 5% margin, for any aspect.
     float distance = 0;
     float fovYDegrees = 30; // vertical field of view, in (1, 170)
+    // The camera turned about its view axis, degrees: positive turns the picture clockwise (a Dutch angle).
+    float rollDegrees = 0;
 };
 
 struct Camera {

@@ -62,6 +62,12 @@ std::optional<float> followRoll(const glm::dmat4& worldToCamera, glm::dvec3 up) 
     return std::abs(roll) < 1e-6 ? 0.0f : float(roll);
 }
 
+PaperFollow followOrbit(const Camera& camera, glm::vec3 anchor, VkExtent2D extent) {
+    PaperFollow out = followPaper(glm::dmat4(worldToNdc(camera)), glm::dvec3(anchor), extent);
+    out.motion.roll = followRoll(glm::dmat4(camera.view), glm::dvec3(0, 1, 0)).value_or(0.0f);
+    return out;
+}
+
 glm::mat4 worldToNdc(const Camera& camera) {
     // Vulkan clip space has x right and y down in [-1, 1] (the projection flips y); NDC here is [0, 1].
     glm::mat4 toUnit(1.0f);

@@ -51,6 +51,11 @@ PaperFollow followPaper(const glm::dmat4& worldToNdc, glm::dvec3 anchor, VkExten
 // a level camera's page is the unturned one bit for bit.
 std::optional<float> followRoll(const glm::dmat4& worldToCamera, glm::dvec3 up);
 
+// The orbit camera's motion (`charcoal render --dynamic-paper`, the viewer): followPaper anchored on
+// `anchor` (the orbit's centre) through its projection, turned by its roll from world +Y (followRoll; 0
+// looking straight down or up, where an orbit has no up on the screen).
+PaperFollow followOrbit(const Camera& camera, glm::vec3 anchor, VkExtent2D extent);
+
 // The camera's world-to-NDC in that convention (its Vulkan clip space mapped to [0, 1]).
 glm::mat4 worldToNdc(const Camera& camera);
 

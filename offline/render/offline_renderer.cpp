@@ -147,8 +147,7 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
     inputs.hasIntensity = true;
     PaperMotion paper;
     if (dynamicPaper) {
-        const raster::PaperFollow follow =
-            raster::followPaper(glm::dmat4(raster::worldToNdc(view)), glm::dvec3(meshBounds_.center), extent);
+        const raster::PaperFollow follow = raster::followOrbit(view, meshBounds_.center, extent);
         if (follow.problem != raster::PaperFollowProblem::None)
             throw Error("the dynamic paper cannot follow the model's centre from this camera (shown at " +
                         std::to_string(follow.pixelsPerUnit) + " pixels per unit)");

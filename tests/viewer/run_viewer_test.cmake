@@ -7,6 +7,8 @@
 # the size the window ended at (RESIZE_AT's after a resize), both with the EXTRA flags (commas between them),
 # and `charcoal diff` compares the two: any pixel
 # off by more than FAIL fails; a smaller difference passes with the report's WARNING.
+# With -DGBUFFER=<flag,flag,...> the viewer opens an EXR instead: `charcoal gbuffer` writes the model's
+# G-buffer at SIZE with those flags (a camera), and `charcoal composite` of it is the reference.
 # Skipped ("SKIPPED: ", SKIP_REGULAR_EXPRESSION) when no X server can be had.
 cmake_minimum_required(VERSION 3.21)
 
@@ -33,7 +35,16 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 set(shot "${WORK_DIR}/viewer.png")
 set(reference "${WORK_DIR}/render.png")
 string(REPLACE "," ";" extra "${EXTRA}")
-set(viewer_args "${MODEL}" --validate --size ${SIZE} --frames ${FRAMES} --screenshot "${shot}" ${extra})
+set(shown "${MODEL}")
+if(DEFINED GBUFFER)
+    string(REPLACE "," ";" gbuffer_flags "${GBUFFER}")
+    set(shown "${WORK_DIR}/gbuffer.exr")
+    run("the model's G-buffer" "${CHARCOAL}" gbuffer "${MODEL}" -o "${shown}" --size ${SIZE} -q ${gbuffer_flags})
+    if(NOT status EQUAL 0)
+        message(FATAL_ERROR "charcoal gbuffer failed (exit status ${status})")
+    endif()
+endif()
+set(viewer_args "${shown}" --validate --size ${SIZE} --frames ${FRAMES} --screenshot "${shot}" ${extra})
 set(final_size ${SIZE})
 if(RESIZE_AT)
     string(REPLACE "," ";" resize "${RESIZE_AT}")
@@ -47,9 +58,13 @@ if(output STREQUAL "SKIPPED")
     return()
 endif()
 
-run("the same view, offline" "${CHARCOAL}" render "${MODEL}" -o "${reference}" --size ${final_size} --validate -q ${extra})
+if(DEFINED GBUFFER)
+    run("the same files, offline" "${CHARCOAL}" composite "${shown}" -o "${reference}" --validate -q ${extra})
+else()
+    run("the same view, offline" "${CHARCOAL}" render "${MODEL}" -o "${reference}" --size ${final_size} --validate -q ${extra})
+endif()
 if(NOT status EQUAL 0 OR NOT EXISTS "${reference}")
-    message(FATAL_ERROR "charcoal render failed (exit status ${status})")
+    message(FATAL_ERROR "the offline reference failed (exit status ${status})")
 endif()
 
 # Sizes that differ (a resize that did not happen) are diff's exit status 3: a failure like any other.
@@ -59,4 +74,4 @@ if(NOT status EQUAL 0 AND NOT status EQUAL 1)
     message(FATAL_ERROR "the viewer's frame differs from charcoal render's (diff exit status ${status}); "
                         "images kept in ${WORK_DIR}")
 endif()
-message("viewer frame matches charcoal render at ${final_size}")
+message("viewer frame matches the offline drawing at ${final_size}")

@@ -31,6 +31,11 @@ void addCameraOptions(CLI::App& app, CameraOptions& options) {
                    "camera pitch above the horizon, degrees [default 15]")
         ->option_text("DEG")
         ->group(group);
+    app.add_option(
+           "--roll", options.camera.rollDegrees,
+           "camera roll about its view axis, degrees; positive turns the picture clockwise [default 0]")
+        ->option_text("DEG")
+        ->group(group);
     app.add_option("--distance", options.camera.distance,
                    "camera distance from the model's centre in bounding radii, > 1 [default: fit the model]")
         ->option_text("RADII")

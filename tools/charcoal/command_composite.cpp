@@ -6,6 +6,7 @@
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
 #include "offline/io/atomic_file.h"
+#include "tools/charcoal/paper_follow_options.h"
 #include "tools/charcoal/paper_option.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/sequence_options.h"
@@ -39,7 +40,7 @@ struct CompositeOptions {
     bool passthrough = false;
     std::string paper = "drawn";
     bool dynamicPaper = false;
-    std::string paperAnchor, paperUp, cameraTrack;
+    PaperFollowOptions follow;
     bool timings = false;
     ParamOptions params;
     DeviceOptions device;
@@ -76,7 +77,7 @@ exr::Matrix44 parseCamera(const std::string& text) {
 }
 
 // Everything here is read from the arguments alone, so anything wrong is a usage error (64); only the
-// preset, a file, can be bad input.
+// preset and the camera track, files, can be bad input.
 frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     frames::CompositeSettings s;
     if (o.profile != "auto") asUsage([&] { return exr::findProfile(exr::builtinProfiles(), o.profile); });
@@ -105,25 +106,8 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     if (params.lightGiven) s.interpretation.light = params.params.light;
     s.params = params.params;
     applyPaperOption(o.paper, frames::isExr(s.format), s.params);
-    if (o.dynamicPaper) {
-        exr::PaperFollowSettings& follow = s.paperFollow.emplace();
-        if (!o.paperAnchor.empty()) {
-            const std::vector<float> p = parseNumbers("paper-anchor", o.paperAnchor, 3);
-            follow.anchor = Vec3{p[0], p[1], p[2]};
-        }
-        if (o.paperUp == "none") {
-            follow.up.reset();
-        } else if (!o.paperUp.empty()) {
-            const std::vector<float> p = parseNumbers("paper-up", o.paperUp, 3);
-            if (!(p[0] * p[0] + p[1] * p[1] + p[2] * p[2] > 1e-12f))
-                throw UsageError("--paper-up " + o.paperUp +
-                                 ": expected a direction, not a zero vector (or none)");
-            follow.up = Vec3{p[0], p[1], p[2]};
-        }
-    }
-    // A file, so bad input (1), not a usage error.
-    if (!o.cameraTrack.empty())
-        s.cameraTrack = std::make_shared<const exr::CameraTrack>(exr::CameraTrack::load(o.cameraTrack));
+    if (o.dynamicPaper) s.paperFollow = paperFollowSettings(o.follow);
+    s.cameraTrack = loadCameraTrack(o.follow); // a file, so bad input (1), not a usage error
     s.passthrough = o.passthrough;
     if (!o.outputColorspace.empty() && !frames::isExr(s.format))
         throw UsageError("--output-colorspace converts an EXR output; '" + o.output +
@@ -452,23 +436,7 @@ Command addCompositeCommand(CLI::App& root) {
                   "removes the drawing's sliding over a still page when the camera pans, dollies or rolls "
                   "[default: the page is fixed to the screen]")
         ->group(outputGroup);
-    app->add_option("--paper-anchor", options->paperAnchor,
-                    "the world-space point the page follows with --dynamic-paper; in front of the camera in "
-                    "every frame [default 0,0,0]")
-        ->option_text("X,Y,Z")
-        ->group(outputGroup);
-    app->add_option("--paper-up", options->paperUp,
-                    "the world direction the page's roll is measured from with --dynamic-paper, or none "
-                    "for a page that never turns; a camera looking along it has no roll (an overhead "
-                    "shot: give a horizontal one) [default 0,1,0; Blender's world: 0,0,1]")
-        ->option_text("X,Y,Z|none")
-        ->group(outputGroup);
-    app->add_option("--camera-track", options->cameraTrack,
-                    "the shot's camera frame by frame, for files whose headers have none (Blender 3.4's): "
-                    "JSON with each frame's worldToCamera and worldToNDC (docs/composite.md; the Blender "
-                    "add-on writes it); wins over the files' attributes")
-        ->option_text("FILE")
-        ->group(meaning);
+    addPaperFollowOptions(*app, options->follow, outputGroup, meaning);
     app->add_flag(
         "--timings", options->timings,
         "print the time spent decoding, on the GPU and encoding, summed over frames, and the wall time");

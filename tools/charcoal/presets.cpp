@@ -73,7 +73,7 @@ public:
         Json root;
         try {
             root = Json::parse(text);
-        } catch (const Json::parse_error& e) {
+        } catch (const Json::exception& e) { // parse_error, and out_of_range for a number like 1e400
             std::string what = e.what();
             if (size_t bracket = what.find("] "); bracket != std::string::npos)
                 what = what.substr(bracket + 2);

@@ -34,6 +34,8 @@ std::string renderCommand(const std::string& model, bool zUp, uint32_t samples, 
     if (view.camera.distance > 0) command += " --distance " + shortestDecimal(view.camera.distance);
     if (view.camera.fovYDegrees != defaultsCamera.fovYDegrees)
         command += " --fov " + shortestDecimal(view.camera.fovYDegrees);
+    if (view.camera.rollDegrees != defaultsCamera.rollDegrees)
+        command += " --roll " + shortestDecimal(view.camera.rollDegrees);
     if (view.dynamicPaper) command += " --dynamic-paper";
     if (std::string flags = tools::paramFlags(view.params); !flags.empty()) command += " " + flags;
     return command;

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <iostream>
 #include <thread>
+#include <utility>
 
 namespace charcoal::viewer {
 
@@ -27,7 +29,7 @@ frames::CompositeSettings viewerSettings() {
 } // namespace
 
 ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::optional<int> startFrame,
-                   bool lightGiven, VkFormat swapchainFormat)
+                   bool lightGiven, VkFormat swapchainFormat, const ExrCameraOptions& camera)
     : device_(device), d_(device.base.device), input_(std::move(input)), pattern_(input_),
       lightGiven_(lightGiven),
       bgra_(swapchainFormat == VK_FORMAT_B8G8R8A8_SRGB || swapchainFormat == VK_FORMAT_B8G8R8A8_UNORM),
@@ -45,8 +47,17 @@ ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::option
     } else if (startFrame) {
         throw Error("--frame given but '" + input_ + "' is one file, not a frame pattern");
     }
-    mapping_ = frames::checkInput(framePath(startIndex_), frameNumber(startIndex_),
-                                  settings_); // the roles, before any window work
+    settings_.cameraTrack = camera.track;
+    camera_ = camera;
+    // The roles, before any window work.
+    mapping_ = frames::checkInput(framePath(startIndex_), frameNumber(startIndex_), settings_);
+    // Dynamic paper is offered when the first frame shown has a camera the page can follow.
+    try {
+        frames::framePaperMotion(framePath(startIndex_), frameNumber(startIndex_), settings_, camera_.follow);
+        followsCamera_ = true;
+    } catch (const Error& e) {
+        cannotFollow_ = e.what();
+    }
 }
 
 ExrScene::~ExrScene() {
@@ -64,6 +75,18 @@ int ExrScene::frameNumber(size_t index) const {
 
 void ExrScene::decode(size_t index, ViewSettings& view) {
     frame_ = frames::decodeFrame(framePath(index), frameNumber(index), settings_);
+    motion_.reset();
+    if (followsCamera_) {
+        // A later frame the page cannot follow (its camera missing, the anchor behind it) keeps a fixed
+        // page, said once: the viewer scrubs on rather than stopping.
+        try {
+            motion_ =
+                frames::framePaperMotion(framePath(index), frameNumber(index), settings_, camera_.follow);
+        } catch (const Error& e) {
+            if (!std::exchange(toldCannotFollow_, true))
+                std::cerr << "charcoal_viewer: warning: " << e.what() << "; its page stays fixed\n";
+        }
+    }
     const Vec3 previousFileLight = fileLight_;
     fileLight_ = frame_->gbuffer.light; // settings_ name no light: this is the file's own
     const render::HostGBuffer& g = frame_->gbuffer.gbuffer;
@@ -86,6 +109,7 @@ DrawingRect ExrScene::drawing(VkExtent2D window) const {
 void ExrScene::redraw(const ViewSettings& view, VkExtent2D extent) {
     auto start = std::chrono::steady_clock::now();
     frame_->gbuffer.light = view.params.light; // what FrameRenderer lights the frame with
+    frame_->paperMotion = view.dynamicPaper && motion_ ? *motion_ : PaperMotion{};
     frames::RenderedFrame drawn = renderer_.render(*frame_, view.params);
     passMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
@@ -112,6 +136,7 @@ void ExrScene::redraw(const ViewSettings& view, VkExtent2D extent) {
     }
     core::flushBuffer(d_, staging_);
     drawnParams_ = view.params;
+    drawnDynamic_ = view.dynamicPaper;
     drawnExtent_ = extent;
 }
 
@@ -119,8 +144,8 @@ void ExrScene::prepare(ViewSettings& view, VkExtent2D extent) {
     const size_t count = std::max<size_t>(frames_.size(), 1);
     view.frame = std::min(view.frame, count - 1);
     if (decoded_ != view.frame) decode(view.frame, view);
-    if (!drawnParams_ || !(*drawnParams_ == view.params) || drawnExtent_.width != extent.width ||
-        drawnExtent_.height != extent.height)
+    if (!drawnParams_ || !(*drawnParams_ == view.params) || drawnDynamic_ != view.dynamicPaper ||
+        drawnExtent_.width != extent.width || drawnExtent_.height != extent.height)
         redraw(view, extent);
 }
 
@@ -141,7 +166,9 @@ std::string ExrScene::description() const {
 std::string ExrScene::commandLine(const ViewSettings& view, VkExtent2D) const {
     std::optional<int> frame;
     if (!frames_.empty()) frame = frames_.at(std::min(view.frame, frames_.size() - 1));
-    return compositeCommand(input_, frame, view.params, fileLight_);
+    std::string command = compositeCommand(input_, frame, view.params, fileLight_);
+    if (view.dynamicPaper && followsCamera_) command += " --dynamic-paper";
+    return command + camera_.flags;
 }
 
 } // namespace charcoal::viewer

@@ -12,17 +12,28 @@
 #include "offline/frames/frame_sequence.h"
 #include "scene.h"
 
+#include <memory>
 #include <optional>
+#include <string>
 
 namespace charcoal::viewer {
+
+// What an EXR scene's page follows with dynamic paper (composite's --paper-anchor, --paper-up,
+// --camera-track), and those flags as typed, for the command line the panel copies.
+struct ExrCameraOptions {
+    exr::PaperFollowSettings follow;
+    std::shared_ptr<const exr::CameraTrack> track;
+    std::string flags; // e.g. " --paper-anchor 0,1,0 --camera-track cams.json"
+};
 
 class ExrScene : public Scene {
 public:
     // `input` is a file or a frame pattern (its frames are the ones found on disk); `startFrame` picks the
     // first frame shown. `lightGiven`: view.params.light was set on the command line (--light, a preset);
-    // otherwise it follows each file's own light. Throws Error naming the file or the pattern.
+    // otherwise it follows each file's own light. `camera`: what the page follows with dynamic paper, and
+    // the camera track for files without a camera. Throws Error naming the file or the pattern.
     ExrScene(offline::WindowDevice& device, std::string input, std::optional<int> startFrame, bool lightGiven,
-             VkFormat swapchainFormat);
+             VkFormat swapchainFormat, const ExrCameraOptions& camera);
     ~ExrScene() override;
     ExrScene(const ExrScene&) = delete;
     ExrScene& operator=(const ExrScene&) = delete;
@@ -43,7 +54,12 @@ public:
     std::string description() const override;
     const std::vector<int>& frames() const override { return frames_; }
     std::string commandLine(const ViewSettings& view, VkExtent2D window) const override;
-    bool followsCamera() const override { return false; }
+    bool followsCamera() const override { return followsCamera_; }
+    const std::string& whyNotFollowing() const { return cannotFollow_; }
+    const char* followsCameraMeaning() const override {
+        return "the page follows the paper anchor through each frame's camera: it slides, zooms and turns "
+               "with the scene (charcoal composite --dynamic-paper)";
+    }
 
 private:
     offline::WindowDevice& device_;
@@ -60,7 +76,13 @@ private:
     std::optional<size_t> decoded_; // which frame frame_ holds
     Vec3 fileLight_{};              // the light the file itself gives (its attribute, else Params{}'s)
     std::string mapping_;           // "blender profile, view layer 'ViewLayer', intensity from beauty"
+    ExrCameraOptions camera_;
+    bool followsCamera_ = false;        // the start frame has a camera the page can follow
+    std::optional<PaperMotion> motion_; // the decoded frame's page under dynamic paper, when it can follow
+    bool toldCannotFollow_ = false;
+    std::string cannotFollow_; // why the start frame cannot follow, for --dynamic-paper's refusal
     std::optional<Params> drawnParams_;
+    bool drawnDynamic_ = false;
     VkExtent2D drawnExtent_{0, 0}, frameExtent_{0, 0};
     core::Buffer staging_; // the window's pixels, copied into each frame's swapchain image
     double passMs_ = 0;

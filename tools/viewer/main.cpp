@@ -4,11 +4,13 @@
 // main() only parses the command line and wires the pieces: window.h (GLFW, input events),
 // offline/device/window_device.h (the device that presents), mesh_scene.h or exr_scene.h (what is drawn),
 // frame_loop.h (the frames), panel.h (the panel), script.h (scripted input), controls.h (the keys).
+#include "command_line.h"
 #include "exr_scene.h"
 #include "frame_loop.h"
 #include "mesh_scene.h"
 #include "tools/charcoal/camera_options.h"
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/paper_follow_options.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/parse_errors.h"
 #include "window.h"
@@ -25,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace charcoal::viewer {
@@ -44,6 +47,7 @@ struct ViewerOptions {
     std::string screenshot, windowScreenshot, script;
     bool hidePanel = false;
     bool dynamicPaper = false;
+    tools::PaperFollowOptions follow;  // EXR inputs: what the page follows, and the camera track
     std::vector<std::string> resizeAt; // N WxH
     CLI::App* app = nullptr;
 };
@@ -87,9 +91,20 @@ int runViewer(const ViewerOptions& options) {
     if (options.frames && *options.frames == 0)
         throw tools::UsageError("--frames 0: give at least one frame");
     if (options.frame && !exr) throw tools::UsageError("--frame picks a frame of an EXR sequence");
-    if (options.dynamicPaper && exr)
-        throw tools::UsageError("--dynamic-paper follows a model's orbit camera; EXR files carry their own "
-                                "cameras: 'charcoal composite --dynamic-paper' moves their pages");
+    for (const char* flag : {"--paper-anchor", "--paper-up", "--camera-track"})
+        if (!exr && options.app->get_option(flag)->count() > 0)
+            throw tools::UsageError(std::string(flag) +
+                                    " applies to EXR inputs, which carry their own cameras; a model's page "
+                                    "follows its orbit's centre");
+    ExrCameraOptions exrCamera;
+    if (exr) {
+        exrCamera.follow = tools::paperFollowSettings(options.follow);
+        exrCamera.track = tools::loadCameraTrack(options.follow);
+        for (const auto& [flag, value] : {std::pair{"--paper-anchor", &options.follow.anchor},
+                                          std::pair{"--paper-up", &options.follow.up},
+                                          std::pair{"--camera-track", &options.follow.cameraTrack}})
+            if (!value->empty()) exrCamera.flags += std::string(" ") + flag + " " + shellQuoted(*value);
+    }
     const tools::ResolvedParams params = tools::resolveParams(options.params);
     for (const std::string& output : {options.screenshot, options.windowScreenshot})
         if (!output.empty()) {
@@ -132,7 +147,9 @@ int runViewer(const ViewerOptions& options) {
         std::unique_ptr<Scene> scene;
         if (exr) {
             auto files = std::make_unique<ExrScene>(device, options.input, options.frame, params.lightGiven,
-                                                    format.format);
+                                                    format.format, exrCamera);
+            if (options.dynamicPaper && !files->followsCamera())
+                throw Error("--dynamic-paper: " + files->whyNotFollowing());
             view.frame = files->startIndex();
             scene = std::move(files);
         } else {
@@ -191,7 +208,9 @@ int main(int argc, char** argv) {
     app.add_flag(
         "--dynamic-paper", options.dynamicPaper,
         "a model's page follows its centre, so zooming magnifies the page with it (as 'charcoal render "
-        "--dynamic-paper'; the panel's box toggles it)");
+        "--dynamic-paper'); EXR files' pages follow --paper-anchor through each frame's camera (as "
+        "'charcoal composite --dynamic-paper'); the panel's box toggles it");
+    tools::addPaperFollowOptions(app, options.follow, "Dynamic paper (EXR)", "Dynamic paper (EXR)");
     const char* scripting = "Scripts and tests";
     app.add_option("--frames", options.frames, "present this many frames, then exit")
         ->option_text("N")

@@ -119,8 +119,7 @@ ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarg
         // The orbit's centre is in front of the camera and in the middle of the picture; only a model of
         // extreme size (a zoom beyond 2^20 image heights per unit either way) leaves the page behind, where
         // `charcoal render --dynamic-paper` refuses the view: said once, and the page stays fixed.
-        const raster::PaperFollow follow =
-            raster::followPaper(glm::dmat4(raster::worldToNdc(camera)), glm::dvec3(bounds_.center), extent);
+        const raster::PaperFollow follow = raster::followOrbit(camera, bounds_.center, extent);
         if (follow.problem == raster::PaperFollowProblem::None)
             frame.paperMotion = follow.motion;
         else if (!std::exchange(toldPaperCannotFollow_, true))

@@ -171,8 +171,7 @@ void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, cons
     if (scene.followsCamera()) {
         ImGui::Checkbox("dynamic paper", &view.dynamicPaper);
         remember("dynamic paper");
-        tooltip("the page follows the model's centre: zooming magnifies the page with the model, its tooth "
-                "keeping its size (charcoal render --dynamic-paper)");
+        tooltip(scene.followsCameraMeaning());
     }
     ImGui::Separator();
     actions(view, scene, window);

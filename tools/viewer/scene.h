@@ -57,9 +57,10 @@ public:
     virtual const std::vector<int>& frames() const = 0;
     // The `charcoal render` or `charcoal composite` command that draws what is shown at `window`'s size.
     virtual std::string commandLine(const ViewSettings& view, VkExtent2D window) const = 0;
-    // Whether ViewSettings::dynamicPaper means anything here: a mesh's orbit camera, not EXR files (whose
-    // pages `charcoal composite --dynamic-paper` moves from their own cameras).
+    // Whether ViewSettings::dynamicPaper means anything here: a mesh's orbit camera, or EXR files with a
+    // camera (their worldToNDC, or a --camera-track's); and what the page then follows, for the panel.
     virtual bool followsCamera() const = 0;
+    virtual const char* followsCameraMeaning() const = 0;
 };
 
 } // namespace charcoal::viewer
