@@ -7,7 +7,10 @@
 #include "offline/exr/gbuffer_from_exr.h"
 #include "offline/io/png.h"
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+
+#include <glm/glm.hpp>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -138,6 +141,98 @@ TEST_F(CompositeCli, RealBlenderFileWithoutUvAndDepthSaysWhereBlenderEnablesThem
     EXPECT_TRUE(contains(r.err, "in Blender: View Layer Properties > Passes > Data > Normal")) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
+
+// The fixture's camera (tests/data/blender/make_fixture.py: at (0.4, -5.6, 2.4), looking at (0, 0, 0.85)
+// with Blender's up, Z; a 35 mm lens on the 36 mm sensor fitted across the 160x120 picture), in OpenEXR's
+// conventions, as the add-on's camera track gives it.
+exr::CameraMatrices fixtureCamera() {
+    const glm::dvec3 eye(0.4, -5.6, 2.4), target(0.0, 0.0, 0.85);
+    const glm::dvec3 forward = glm::normalize(target - eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0, 0, 1)));
+    const glm::dvec3 up = glm::cross(right, forward);
+    // Camera space +x right, +y up, +z forward; NDC x = 0.5 + f X / Z, y = 0.5 - f a Y / Z with f the focal
+    // length over the sensor width and a the picture's aspect.
+    const double f = 35.0 / 36.0, a = 160.0 / 120.0;
+    exr::Matrix44 worldToCamera{}, worldToNdc{};
+    const glm::dvec3 axes[3] = {right, up, forward};
+    for (int c = 0; c < 3; ++c) { // row-vector matrices: column c holds camera axis c
+        for (int r = 0; r < 3; ++r)
+            worldToCamera[size_t(r * 4 + c)] = float(axes[c][r]);
+        worldToCamera[size_t(12 + c)] = float(-glm::dot(axes[c], eye));
+    }
+    worldToCamera[15] = 1;
+    // NDC columns from camera coordinates (X, Y, Z, 1): x' = f X + 0.5 Z, y' = -f a Y + 0.5 Z, z' = 1, w' = Z.
+    const double toNdc[4][4] = {{f, 0, 0, 0}, {0, -f * a, 0, 0}, {0.5, 0.5, 0, 1}, {0, 0, 1, 0}};
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) {
+            double v = 0;
+            for (int k = 0; k < 4; ++k)
+                v += double(worldToCamera[size_t(r * 4 + k)]) * toNdc[k][c];
+            worldToNdc[size_t(r * 4 + c)] = float(v);
+        }
+    return {worldToCamera, worldToNdc};
+}
+
+// Blender's Depth pass is the camera-space z, not the distance along the ray, in Cycles and in EEVEE: with
+// the true camera, the positions reconstructed from it for the fixture's sphere (radius 1 about
+// (-1.25, 0.3, 1)) lie on the sphere. So a Blender file without UV (EEVEE writes none), given its camera by
+// a track, has its grain on the real surfaces.
+class BlenderDepth : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(BlenderDepth, PositionsFromItAndTheCameraLieOnTheSurfaces) {
+    io::ExrFile file(std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "blender" / GetParam(), 1);
+    exr::ChannelMapping mapping = exr::mapChannels(file, {});
+    mapping.roles[size_t(exr::Role::Uv)].clear(); // as if the UV pass were off
+    exr::Interpretation how;
+    how.camera = fixtureCamera();
+    const exr::DecodedExr decoded = exr::decodeGBuffer(file, mapping, how);
+    ASSERT_EQ(decoded.anchor, exr::AnchorSource::DepthAndCamera);
+    const glm::dvec3 centre(-1.25, 0.3, 1.0);
+    const std::vector<float>& position = decoded.gbuffer.position;
+    double largest = 0, sum = 0;
+    size_t count = 0;
+    for (size_t p = 0; p < position.size() / 4; ++p) {
+        if (decoded.gbuffer.normalCoverage[p * 4 + 3] < 1) continue; // whole pixels only: no silhouette blend
+        const glm::dvec3 at(position[p * 4], position[p * 4 + 1], position[p * 4 + 2]);
+        const double off = std::abs(glm::length(at - centre) - 1.0);
+        if (glm::length(at - centre) > 1.3) continue; // Suzanne and the cube
+        largest = std::max(largest, off), sum += off, ++count;
+    }
+    std::printf("%s: %zu sphere pixels, their positions %.5f from the sphere on average, %.5f at most\n",
+                GetParam(), count, sum / double(count), largest);
+    ASSERT_GT(count, 500u);
+    EXPECT_LT(largest, 0.01);
+}
+
+// EEVEE writes no UV pass: with the scene's camera from a track its grain goes on the positions, no
+// approximation and no warning; without one, on the --fov approximation, said once.
+TEST_F(CompositeCli, RealEeveeFileWithItsCameraTrackAnchorsOnPositions) {
+    const std::filesystem::path eevee =
+        std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "blender" / "eevee_multilayer.exr";
+    const exr::CameraMatrices camera = fixtureCamera();
+    auto list = [](const exr::Matrix44& m) {
+        std::string out;
+        for (float v : m)
+            out += (out.empty() ? "" : ", ") + std::to_string(v);
+        return "[" + out + "]";
+    };
+    std::ofstream(dir / "track.json")
+        << "{\"charcoal_camera_track\": 1, \"frames\": [{\"frame\": 1, \"worldToCamera\": "
+        << list(*camera.worldToCamera) << ", \"worldToNDC\": " << list(*camera.worldToNdc) << "}]}";
+    CliResult tracked = runCli({"composite", eevee.string(), "-o", (dir / "tracked.png").string(),
+                                "--camera-track", (dir / "track.json").string(), "--validate"});
+    ASSERT_EQ(tracked.exitCode, 0) << tracked.err;
+    EXPECT_TRUE(contains(tracked.out, "grain on depth+camera")) << tracked.out;
+    EXPECT_EQ(tracked.err, "");
+    CliResult approximated =
+        runCli({"composite", eevee.string(), "-o", (dir / "fov.png").string(), "--validate"});
+    ASSERT_EQ(approximated.exitCode, 0) << approximated.err;
+    EXPECT_TRUE(contains(approximated.out, "grain on depth+fov")) << approximated.out;
+    EXPECT_TRUE(contains(approximated.err, "--camera-track gives the real camera")) << approximated.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(CyclesAndEevee, BlenderDepth,
+                         ::testing::Values("cycles_multilayer.exr", "eevee_multilayer.exr"));
 
 TEST_F(CompositeCli, RealBlenderFileMapsItsViewLayerPasses) {
     const std::filesystem::path input = blenderFixture();

@@ -198,8 +198,9 @@ def enable_passes(scene, view_layer):
     view_layer.use_pass_uv = True  # a Cycles pass: EEVEE has none
     scene.render.film_transparent = True  # Combined.A is then the coverage
     if scene.render.engine != "CYCLES":
-        return ["the UV pass exists only in Cycles: with %s the grain is anchored on depth and follows the "
-                "camera (Render Engine: Cycles keeps it on the surfaces)" % scene.render.engine]
+        return ["the UV pass exists only in Cycles: with %s the grain is anchored on the positions the depth "
+                "and the camera give, so it stays on the surfaces but does not follow their UV mapping "
+                "(Render Engine: Cycles draws it in UV)" % scene.render.engine]
     return []
 
 

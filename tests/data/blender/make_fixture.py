@@ -16,12 +16,14 @@ import bpy
 from mathutils import Vector
 
 
-def output_path():
+def arguments():
+    """OUT.exr, and the engine: CYCLES (the default), or BLENDER_EEVEE for eevee_multilayer.exr."""
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    if len(argv) != 1:
-        sys.stderr.write("usage: blender -b --factory-startup --python make_fixture.py -- OUT.exr\n")
+    if len(argv) not in (1, 2) or (len(argv) == 2 and argv[1] not in ("CYCLES", "BLENDER_EEVEE")):
+        sys.stderr.write("usage: blender -b --factory-startup --python make_fixture.py -- OUT.exr "
+                         "[CYCLES|BLENDER_EEVEE]\n")
         sys.exit(64)
-    return bpy.path.abspath(argv[0])
+    return bpy.path.abspath(argv[0]), argv[1] if len(argv) == 2 else "CYCLES"
 
 
 def material(name, colour):
@@ -92,8 +94,9 @@ def build_scene():
     return scene
 
 
-def configure(scene, path):
-    scene.render.engine = "CYCLES"
+def configure(scene, path, engine):
+    scene.render.engine = engine  # EEVEE has no UV pass: use_pass_uv below is Cycles' alone
+    scene.eevee.taa_render_samples = 16
     scene.cycles.device = "CPU"
     scene.cycles.samples = 16
     scene.cycles.use_adaptive_sampling = False
@@ -121,12 +124,12 @@ def configure(scene, path):
 
 
 def main():
-    path = output_path()
+    path, engine = arguments()
     scene = build_scene()
-    configure(scene, path)
+    configure(scene, path, engine)
     bpy.ops.render.render(write_still=True)
-    print("make_fixture: wrote %s with Blender %s, view layer '%s'" %
-          (path, bpy.app.version_string, scene.view_layers[0].name))
+    print("make_fixture: wrote %s with Blender %s (%s), view layer '%s'" %
+          (path, bpy.app.version_string, engine, scene.view_layers[0].name))
 
 
 main()
