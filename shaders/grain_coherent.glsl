@@ -17,7 +17,12 @@
 // A standard-normal value of field `channel` (0: R, 1: G) at texel coordinates q (level 0: the octave
 // choice keeps it magnified, so no derivatives or mip selection are needed).
 float gaussianField(vec2 q, float channel) {
-    vec2 texel = textureLod(grainNoise, q * pc.grain.w, 0.0).rg;
+    vec2 t = q - 0.5;
+    vec2 cell = floor(t);
+    vec2 f = t - cell;
+    ivec2 i = ivec2(cell) & 255, j = (i + 1) & 255;
+    vec2 texel = mix(mix(texelFetch(grainNoise, i, 0).rg, texelFetch(grainNoise, ivec2(j.x, i.y), 0).rg, f.x),
+                     mix(texelFetch(grainNoise, ivec2(i.x, j.y), 0).rg, texelFetch(grainNoise, j, 0).rg, f.x), f.y);
     float stored = channel < 0.5 ? texel.r : texel.g;
     return (stored * 255.0 - float(kGrainNoiseZero)) * (1.0 / float(kGrainNoiseStepsPerSigma));
 }
@@ -78,7 +83,13 @@ float grainOfField(float g, float enhanced, ivec2 pixel) {
 #ifdef CHARCOAL_BENCH_WITHOUT_TONE_CURVE
     vec2 curve = vec2(enhanced * 4.0 - 2.0, 1.0 - enhanced);
 #else
-    vec2 curve = textureLod(toneCurve, vec2((enhanced * 255.0 + 0.5) * (1.0 / 256.0), 0.5), 0.0).rg;
+    // Linear between the two texels about the tone, by hand: llvmpipe filters a float texture on its slow
+    // path, and two point fetches and a mix cost 6 ms less at 1080p (docs/performance.md) for the same
+    // curve (one pixel of the bunny at 800x600 moved by one code).
+    float at = clamp(enhanced, 0.0, 1.0) * float(kToneCurveSize - 1u);
+    int i0 = min(int(at), int(kToneCurveSize) - 2);
+    vec2 curve = mix(texelFetch(toneCurve, ivec2(i0, 0), 0).rg, texelFetch(toneCurve, ivec2(i0 + 1, 0), 0).rg,
+                     at - float(i0));
 #endif
     // A soft threshold: at least a pixel's worth of the field's change wide, so grain edges antialias and
     // move smoothly under sub-pixel motion.

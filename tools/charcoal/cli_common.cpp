@@ -13,9 +13,8 @@ namespace charcoal::tools {
 std::string exitStatusHelp() {
     return "Exit status:\n"
            "  0   success\n"
-           "  1   bad input: a model, EXR or preset file that cannot be used, an unwritable output, a size "
-           "the\n"
-           "      device cannot hold, or a Vulkan error; no output was written\n"
+           "  1   bad input: a model, EXR, preset or camera track file that cannot be used, an unwritable\n"
+           "      output, a size the device cannot hold, or a Vulkan error; no output was written\n"
            "  2   no Vulkan driver or no device that can run charcoal (install mesa-vulkan-drivers)\n"
            "  64  malformed argument: unknown flag, missing, unparsable or out-of-range value\n";
 }
