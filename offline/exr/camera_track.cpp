@@ -1,6 +1,7 @@
 #include "offline/exr/camera_track.h"
 
 #include "charcoal/error.h"
+#include "offline/io/json_parse.h"
 
 #include <ImathMatrix.h>
 #include <nlohmann/json.hpp>
@@ -70,15 +71,7 @@ public:
     }
 
     std::map<int, CameraMatrices> read(const std::string& text) const {
-        Json root;
-        try {
-            root = Json::parse(text);
-        } catch (const Json::exception& e) { // parse_error, and out_of_range for a number like 1e400
-            std::string what = e.what();
-            if (size_t bracket = what.find("] "); bracket != std::string::npos)
-                what = what.substr(bracket + 2);
-            fail("not JSON: " + what);
-        }
+        const Json root = io::parseJson<Json>(text, "camera track '" + source_ + "'");
         if (!root.is_object()) fail("expected a JSON object with \"" + std::string(kFormatKey) + "\": 1");
         const auto version = root.find(kFormatKey);
         if (version == root.end() || !version->is_number_integer() ||

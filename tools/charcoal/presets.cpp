@@ -2,6 +2,7 @@
 
 #include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
+#include "offline/io/json_parse.h"
 #include "tools/charcoal/cli_common.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/suggest.h"
@@ -70,15 +71,7 @@ public:
     }
 
     Preset read(const std::string& text) {
-        Json root;
-        try {
-            root = Json::parse(text);
-        } catch (const Json::exception& e) { // parse_error, and out_of_range for a number like 1e400
-            std::string what = e.what();
-            if (size_t bracket = what.find("] "); bracket != std::string::npos)
-                what = what.substr(bracket + 2);
-            fail("not JSON: " + what);
-        }
+        const Json root = io::parseJson<Json>(text, "preset '" + source_ + "'");
         if (!root.is_object()) fail("expected a JSON object {\"charcoal_preset\": 1, \"params\": {...}}");
         const std::vector<std::string> params = paramNames();
         for (const auto& [key, value] : root.items()) {
