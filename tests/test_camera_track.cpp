@@ -8,8 +8,11 @@
 #include "exr_test_files.h"
 #include "offline/io/png.h"
 #include "offline/raster/camera.h"
+#include "offline/raster/paper_follow.h"
 
 #include <gtest/gtest.h>
+
+#include <ImfMatrixAttribute.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -207,6 +210,37 @@ TEST(DynamicPaperRoll, ThePageTurnsWithTheCamera) {
     ASSERT_EQ(run.exitCode, 0) << run.err;
     EXPECT_EQ(io::readPng(dir / "tracked.0001.png").pixels, level.pixels);
     EXPECT_EQ(io::readPng(dir / "tracked.0002.png").pixels, rolled.pixels);
+}
+
+// The roll comes from the projection alone: a file whose header has only worldToNDC turns its page as one
+// with both matrices does, and neither a lens shifted off the centre nor pixels that are not square
+// change the roll (raster::followRoll).
+TEST(DynamicPaperRoll, ComesFromTheProjectionAlone) {
+    TempDir dir;
+    exr::writeGBufferExr(dir / "both.exr", emptyGBuffer(kSide, kSide), rolledCamera(90), Vec3{0, 0, 1}, {});
+    rewriteExr(dir / "both.exr", dir / "ndc_only.exr", {},
+               [](Imf::Header& header) { header.erase("worldToCamera"); });
+    ASSERT_FALSE(io::ExrFile(dir / "ndc_only.exr", 1)
+                     .header(0)
+                     .findTypedAttribute<Imf::M44fAttribute>("worldToCamera"));
+    for (const char* name : {"both", "ndc_only"})
+        ASSERT_EQ(
+            composite(dir / (std::string(name) + ".exr"), dir / (std::string(name) + ".png"), {}).exitCode,
+            0);
+    EXPECT_EQ(io::readPng(dir / "ndc_only.png").pixels, io::readPng(dir / "both.png").pixels);
+
+    for (float degrees : {0.0f, 30.0f, -120.0f}) {
+        raster::Camera camera = rolledCamera(-degrees); // rolledCamera turns the picture anticlockwise
+        const std::optional<float> level =
+            raster::followRoll(glm::dmat4(raster::worldToNdc(camera)), {0, 1, 0});
+        camera.projection[2][0] += 0.3f; // the lens shifted sideways: the principal point off the centre
+        camera.projection[1][1] *= 1.5f; // and stretched vertically
+        const std::optional<float> shifted =
+            raster::followRoll(glm::dmat4(raster::worldToNdc(camera)), {0, 1, 0});
+        ASSERT_TRUE(level && shifted) << degrees;
+        EXPECT_NEAR(*level, glm::radians(degrees), 1e-5) << degrees;
+        EXPECT_NEAR(*shifted, *level, 1e-5) << degrees;
+    }
 }
 
 // Blender 3.4's files have no camera: with the add-on's track they follow it; a frame the track lacks, or

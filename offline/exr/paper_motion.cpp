@@ -42,10 +42,9 @@ PaperMotion paperMotionFromCamera(const io::ExrFile& file, const CameraMatrices&
     switch (followed.problem) {
     case raster::PaperFollowProblem::None: {
         PaperMotion motion = followed.motion;
-        if (follow.up && camera.worldToCamera) {
+        if (follow.up) {
             const Vec3 up = *follow.up;
-            const std::optional<float> roll =
-                raster::followRoll(columnVectorMatrix(*camera.worldToCamera), glm::dvec3(up.x, up.y, up.z));
+            const std::optional<float> roll = raster::followRoll(m, glm::dvec3(up.x, up.y, up.z));
             if (!roll)
                 throw Error(name + ": the camera looks along the paper's up " + describe(up) +
                             " in this frame, so it has no roll for the page to follow; give --paper-up a "

@@ -1,7 +1,7 @@
 // offline/exr/paper_motion.h — dynamic paper for EXR sequences: each frame's page follows a world-space
 // anchor seen through the frame's camera, its file's worldToNDC or a camera track's (`charcoal composite
 // --dynamic-paper`; the computation is offline/raster/paper_follow.h, docs/composite.md "Dynamic paper"),
-// and turns with the camera's roll where its worldToCamera says which way it faces. From the frame's own
+// and turns with the camera's roll. From the frame's own
 // camera alone, so a farm chunk draws every frame as the whole shot does.
 #pragma once
 
@@ -20,8 +20,8 @@ struct PaperFollowSettings {
     std::optional<Vec3> up = Vec3{0.0f, 1.0f, 0.0f};
 };
 
-// The page's motion for `file`'s frame seen through `camera` (its header's, or a camera track's frame).
-// The roll is 0 without a worldToCamera. Throws charcoal::Error naming the file when there is no
+// The page's motion for `file`'s frame seen through `camera` (its header's, or a camera track's frame):
+// all of it from the worldToNDC, the roll too. Throws charcoal::Error naming the file when there is no
 // worldToNDC, when the anchor is behind the camera or on its plane in this frame, when the page cannot
 // follow it (an offset beyond charcoal::kMaxPaperOffset, a zoom beyond kMaxPaperZoom), or when the camera
 // looks along `up`, where its roll is undefined.

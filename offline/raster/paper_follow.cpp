@@ -51,11 +51,24 @@ PaperFollow followPaper(const glm::dmat4& m, glm::dvec3 anchor, VkExtent2D exten
     return out;
 }
 
-std::optional<float> followRoll(const glm::dmat4& worldToCamera, glm::dvec3 up) {
-    const glm::dvec3 u = glm::dmat3(worldToCamera) * up;
-    const double across = std::hypot(u.x, u.y), length = glm::length(u);
+std::optional<float> followRoll(const glm::dmat4& m, glm::dvec3 up) {
+    // Rows of the map on column vectors (glm's m[column][row]): NDC x and y before the divide, and w, which
+    // grows along the view. x = fx right + cx w and y = fy down + cy w in world terms, so removing their
+    // part along w leaves the camera's right and down (an orthographic camera has no w to remove).
+    glm::dvec3 rowX, rowY, rowW;
+    for (int k = 0; k < 3; ++k)
+        rowX[k] = m[k][0], rowY[k] = m[k][1], rowW[k] = m[k][3];
+    if (const double ww = glm::dot(rowW, rowW); ww > 0) {
+        rowX -= glm::dot(rowX, rowW) / ww * rowW;
+        rowY -= glm::dot(rowY, rowW) / ww * rowW;
+    }
+    const double xx = glm::length(rowX), yy = glm::length(rowY), length = glm::length(up);
+    if (!(xx > 0) || !(yy > 0) || !(length > 0)) return std::nullopt;
+    // NDC y grows downwards (OpenEXR's and ours): the picture's up is -rowY.
+    const glm::dvec2 u(glm::dot(up, rowX) / xx, -glm::dot(up, rowY) / yy);
+    const double across = std::hypot(u.x, u.y);
     // sin(0.5 degrees): nearer the view axis, a tiny wobble of the camera would spin the page.
-    if (!(length > 0) || !(across > 0.0087 * length)) return std::nullopt;
+    if (!(across > 0.0087 * length)) return std::nullopt;
     const double roll = std::atan2(u.x, u.y);
     // A level camera's matrix, rounded to floats, leaves a roll of a few 1e-8: it keeps the unturned page
     // (bit for bit the page of a fixed roll of 0). 1e-6 radians turn a point 2^20 pixels out by one pixel.
@@ -63,8 +76,9 @@ std::optional<float> followRoll(const glm::dmat4& worldToCamera, glm::dvec3 up) 
 }
 
 PaperFollow followOrbit(const Camera& camera, glm::vec3 anchor, VkExtent2D extent) {
-    PaperFollow out = followPaper(glm::dmat4(worldToNdc(camera)), glm::dvec3(anchor), extent);
-    out.motion.roll = followRoll(glm::dmat4(camera.view), glm::dvec3(0, 1, 0)).value_or(0.0f);
+    const glm::dmat4 m(worldToNdc(camera));
+    PaperFollow out = followPaper(m, glm::dvec3(anchor), extent);
+    out.motion.roll = followRoll(m, glm::dvec3(0, 1, 0)).value_or(0.0f);
     return out;
 }
 

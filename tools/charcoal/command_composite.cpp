@@ -432,7 +432,8 @@ Command addCompositeCommand(CLI::App& root) {
     addPaperOption(*app, options->paper, outputGroup);
     app->add_flag("--dynamic-paper", options->dynamicPaper,
                   "move the page with the scene: each frame's page follows the --paper-anchor point, seen "
-                  "through the frame's worldToNDC, and turns with the camera's roll (its worldToCamera); "
+                  "through the frame's worldToNDC, and turns with the camera's roll (measured from "
+                  "--paper-up); "
                   "removes the drawing's sliding over a still page when the camera pans, dollies or rolls "
                   "[default: the page is fixed to the screen]")
         ->group(outputGroup);
