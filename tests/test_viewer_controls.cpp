@@ -49,6 +49,22 @@ TEST(ViewerControls, ArrowsOrbitLikeADragAndShiftArrowsMoveTheLight) {
     EXPECT_TRUE(validateParams(lit.params).empty());
 }
 
+// [ and ] roll the camera 5 degrees a press, ] clockwise as --roll is, wrapping at 180.
+TEST(ViewerControls, BracketsRollTheCamera) {
+    ViewSettings view;
+    ControlResult result =
+        apply(keys({{GLFW_KEY_RIGHT_BRACKET, false}, {GLFW_KEY_RIGHT_BRACKET, false}}), view);
+    EXPECT_TRUE(result.cameraChanged);
+    EXPECT_FLOAT_EQ(view.camera.rollDegrees, 10.0f);
+    apply(keys({{GLFW_KEY_LEFT_BRACKET, false}}), view);
+    EXPECT_FLOAT_EQ(view.camera.rollDegrees, 5.0f);
+    view.camera.rollDegrees = 178.0f;
+    apply(keys({{GLFW_KEY_RIGHT_BRACKET, false}}), view);
+    EXPECT_FLOAT_EQ(view.camera.rollDegrees, -177.0f);
+    EXPECT_NE(renderCommand("m.obj", false, 4, 64, 48, view).find("--roll -177"), std::string::npos)
+        << renderCommand("m.obj", false, 4, 64, 48, view);
+}
+
 TEST(ViewerControls, WheelZoomStartsFromTheFittedDistanceAndStaysOutsideTheModel) {
     ViewSettings view;
     InputEvents wheel;

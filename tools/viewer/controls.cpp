@@ -121,6 +121,15 @@ bool applyKey(const KeyPress& press, float aspect, const ViewSettings& initial, 
         return true;
     }
     switch (press.key) {
+    case GLFW_KEY_LEFT_BRACKET: // roll: the picture turns anticlockwise, ] clockwise; kept in [-180, 180]
+    case GLFW_KEY_RIGHT_BRACKET:
+        camera.rollDegrees = quantize(
+            std::remainder(camera.rollDegrees +
+                               (press.key == GLFW_KEY_RIGHT_BRACKET ? kArrowDegrees : -kArrowDegrees),
+                           360.0f),
+            100.0f);
+        result.cameraChanged = true;
+        return true;
     case GLFW_KEY_EQUAL:
     case GLFW_KEY_KP_ADD:
         zoom(camera, 1, aspect);
@@ -185,10 +194,12 @@ ControlResult applyEvents(const InputEvents& events, float aspect, const ViewSet
 }
 
 std::string helpText() {
-    std::string text = "charcoal_viewer controls:\n"
-                       "  left-drag      orbit the camera (yaw, pitch)\n"
-                       "  arrows         orbit the camera by 5 degrees\n"
-                       "  wheel, = / -   zoom (camera distance)\n";
+    std::string text =
+        "charcoal_viewer controls:\n"
+        "  left-drag      orbit the camera (yaw, pitch)\n"
+        "  arrows         orbit the camera by 5 degrees\n"
+        "  [ / ]          roll the camera 5 degrees: the picture turns anticlockwise / clockwise\n"
+        "  wheel, = / -   zoom (camera distance)\n";
     for (size_t i = 0; i + 1 < std::size(kParamKeys); i += 2) {
         const ParamKey& up = kParamKeys[i];
         const ParamKey& down = kParamKeys[i + 1];
