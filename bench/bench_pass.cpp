@@ -25,8 +25,10 @@ const char* const kUsage =
     "\n"
     "Times the charcoal pass against a trivial fullscreen pass over the same G-buffer (the Stanford bunny)\n"
     "and output, alternating them in one loop so machine load affects both alike, and prints median\n"
-    "submit-to-fence times and their ratio; then the pass without each of its stages; then the CPU time of\n"
-    "record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160 --iterations 20\n"
+    "submit-to-fence times and their ratio, with the coherent pass on a page that moves every frame (as\n"
+    "dynamic paper under a moving camera: rebaked each time); then the pass without each of its stages;\n"
+    "then the CPU time of record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160 "
+    "--iterations 20\n"
     "--ablation-size 1920x1080, all three tables, --clock wall. --clock cpu times the process's CPU time\n"
     "instead (lavapipe's threads are the process's): steadier on a machine loaded by other work.\n";
 
@@ -110,12 +112,25 @@ std::function<void(VkCommandBuffer)> contextPass(Context& context, FrameInfo& fr
     };
 }
 
+// The same with a page that moves every frame (dynamic paper under a moving camera: slid, magnified and
+// turned a little each time), so each record() rebakes the paper before the pass.
+std::function<void(VkCommandBuffer)> movingPagePass(Context& context, FrameInfo& frame,
+                                                    uint32_t& frameIndex) {
+    return [&](VkCommandBuffer cmd) {
+        const float step = float(frameIndex % 16);
+        frame.paperMotion = PaperMotion{{0.75f * step, -0.5f * step}, 1.0f + 0.01f * step, 0.002f * step};
+        frame.commandBuffer = cmd;
+        frame.frameIndex = frameIndex++;
+        context.record(frame);
+    };
+}
+
 void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
     std::printf(
         "\nThe pass against the trivial pass (median submit-to-fence %s of %d alternating iterations):\n",
         options.clock == bench::Clock::Wall ? "wall time" : "process CPU time", options.iterations);
-    std::printf("  %-11s %12s %14s %7s %14s %7s\n", "size", "trivial ms", "coherent ms", "ratio",
-                "classic ms", "ratio");
+    std::printf("  %-11s %12s %14s %7s %14s %7s %18s %7s\n", "size", "trivial ms", "coherent ms", "ratio",
+                "classic ms", "ratio", "page moving ms", "ratio");
     for (VkExtent2D extent : options.sizes) {
         bench::BenchScene scene(device, mesh, extent);
         ContextCreateInfo info = offline::borrowedContextInfo(device);
@@ -124,16 +139,19 @@ void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
         info.framesInFlight = 1;
         info.pushDescriptors = device.pushDescriptors;
         Context context(info);
-        FrameInfo coherent = scene.frame(), classic = scene.frame();
+        // Its own Context: on the first one, the still page of the passes it alternates with would rebake too.
+        Context movingContext(info);
+        FrameInfo coherent = scene.frame(), classic = scene.frame(), moving = scene.frame();
         classic.params.grain = GrainModel::Classic;
         uint32_t frameIndex = 0;
         std::vector<double> ms = bench::interleavedMedians(
             device,
             {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); },
-             contextPass(context, coherent, frameIndex), contextPass(context, classic, frameIndex)},
+             contextPass(context, coherent, frameIndex), contextPass(context, classic, frameIndex),
+             movingPagePass(movingContext, moving, frameIndex)},
             options.iterations, options.clock);
-        std::printf("  %5ux%-5u %12.2f %14.2f %7.2f %14.2f %7.2f\n", extent.width, extent.height, ms[0],
-                    ms[1], ms[1] / ms[0], ms[2], ms[2] / ms[0]);
+        std::printf("  %5ux%-5u %12.2f %14.2f %7.2f %14.2f %7.2f %18.2f %7.2f\n", extent.width, extent.height,
+                    ms[0], ms[1], ms[1] / ms[0], ms[2], ms[2] / ms[0], ms[3], ms[3] / ms[0]);
         device.device.vk.vkDeviceWaitIdle(device.device.device);
     }
 }
