@@ -27,10 +27,10 @@ const char* const kUsage =
     "and output, alternating them in one loop so machine load affects both alike, and prints median\n"
     "submit-to-fence times and their ratio, with the coherent pass on a page that moves every frame (as\n"
     "dynamic paper under a moving camera: rebaked each time); then the pass without each of its stages;\n"
-    "then the CPU time of record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160 "
-    "--iterations 20\n"
-    "--ablation-size 1920x1080, all three tables, --clock wall. --clock cpu times the process's CPU time\n"
-    "instead (lavapipe's threads are the process's): steadier on a machine loaded by other work.\n";
+    "then the CPU time of record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160\n"
+    "--iterations 20 --ablation-size 1920x1080, all three tables, --clock wall. --clock cpu times the\n"
+    "process's CPU time instead (lavapipe's threads are the process's): steadier on a machine loaded by\n"
+    "other work.\n";
 
 struct Options {
     std::vector<VkExtent2D> sizes{{1280, 720}, {1920, 1080}, {3840, 2160}};
