@@ -36,9 +36,9 @@ const char* const kUsage =
     "Renders the coherence scenes with both grain models and prints how many figure pixels change under a\n"
     "0.05 degree camera yaw and under a light change of 1/255 in tone, and the grain's wavelength near and\n"
     "five times as far, and how far the bare page is from moving with the scene under a 2 % dolly and a 2\n"
-    "degree roll, fixed to the screen and with dynamic paper. --size: the square frames' side (default 512); "
-    "--data: the folder\n"
-    "holding quad.obj and floor.obj (default: the source tree's tests/data/meshes).\n";
+    "degree roll, fixed to the screen and with dynamic paper. --size: the square frames' side (default\n"
+    "512); --data: the folder holding quad.obj and floor.obj (default: the source tree's "
+    "tests/data/meshes).\n";
 
 constexpr float kPi = 3.14159265f;
 constexpr float kTargetTone = 0.35f; // the flat surfaces' enhanced tone: well inside the grain's range
@@ -217,7 +217,7 @@ PageMismatch dollyMismatch(render::OfflineRenderer& renderer, VkExtent2D extent,
 PageMismatch rollMismatch(render::OfflineRenderer& renderer, VkExtent2D extent, bool dynamic) {
     raster::CameraSettings first{30, 15, 3.0f, 30}, second = first;
     second.rollDegrees = 2.0f;
-    return pageMismatch(renderer, extent, dynamic, first, second, 1.0, 2.0 * 3.14159265358979 / 180.0);
+    return pageMismatch(renderer, extent, dynamic, first, second, 1.0, double(kPi) / 90.0);
 }
 
 const char* modelName(GrainModel model) {

@@ -69,7 +69,7 @@ CharcoalPushConstants packPushConstants(const FrameInfo& frame) {
     const float grainPixels = p.grainSize * float(frame.extent.height) / 1080.0f;
     const float texelPixels = grainPixels / kGrainTexels;
     pc.grain = glm::vec4(p.grainScale * float(textures::kGrainNoiseSize), texelPixels * texelPixels,
-                         kMaxOctave, 1.0f / float(textures::kGrainNoiseSize));
+                         kMaxOctave, 0.0f);
     pc.inkColor = glm::vec4(toVec3(p.inkColor), p.medium == Medium::Light ? 1.0f : 0.0f);
     // a: the paper white in scRGB units (1.0 is 80 nits), the factor on a linear output and, times 80, HDR10's
     // nits; exactly 1 for SDR, so SDR is unchanged.

@@ -15,12 +15,14 @@
 //    (shaders/tone_curve.frag): their mean is the classic grain's, so both models draw the same tones.
 
 // A standard-normal value of field `channel` (0: R, 1: G) at texel coordinates q (level 0: the octave
-// choice keeps it magnified, so no derivatives or mip selection are needed).
+// choice keeps it magnified, so no derivatives or mip selection are needed), bilinear between its four
+// texels by hand and wrapped as the field tiles: llvmpipe's filtered lookup costs more (docs/performance.md).
 float gaussianField(vec2 q, float channel) {
     vec2 t = q - 0.5;
     vec2 cell = floor(t);
     vec2 f = t - cell;
-    ivec2 i = ivec2(cell) & 255, j = (i + 1) & 255;
+    const int wrap = int(kGrainNoiseSize) - 1;
+    ivec2 i = ivec2(cell) & wrap, j = (i + 1) & wrap;
     vec2 texel = mix(mix(texelFetch(grainNoise, i, 0).rg, texelFetch(grainNoise, ivec2(j.x, i.y), 0).rg, f.x),
                      mix(texelFetch(grainNoise, ivec2(i.x, j.y), 0).rg, texelFetch(grainNoise, j, 0).rg, f.x), f.y);
     float stored = channel < 0.5 ? texel.r : texel.g;

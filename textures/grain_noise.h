@@ -8,14 +8,17 @@
 // variance normalisation), so the bytes are the same on every platform. Tileable; one mip level.
 #pragma once
 
+#include "shaders/shared/charcoal_params.h"
 #include "textures/noise_textures.h"
 
 namespace charcoal::textures {
 
-constexpr uint32_t kGrainNoiseSize = 256;
+// The shader's constants (shaders/shared/charcoal_params.h): the one definition of the size and encoding.
+constexpr uint32_t kGrainNoiseSize = shader::kGrainNoiseSize;
 // Encoding of the fields: value = (byte - kGrainNoiseZero) / kGrainNoiseStepsPerSigma.
-constexpr int kGrainNoiseZero = 128;
-constexpr int kGrainNoiseStepsPerSigma = 32;
+constexpr int kGrainNoiseZero = int(shader::kGrainNoiseZero);
+constexpr int kGrainNoiseStepsPerSigma = int(shader::kGrainNoiseStepsPerSigma);
+static_assert((kGrainNoiseSize & (kGrainNoiseSize - 1)) == 0, "the shader wraps the field with a mask");
 
 // R, G: the two fields; B, A: 0. size: power of two in [4, 4096].
 TextureImage makeGrainNoise(uint32_t seed, uint32_t size = kGrainNoiseSize);

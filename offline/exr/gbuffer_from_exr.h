@@ -41,8 +41,9 @@ NormalSpace parseNormalSpace(const std::string& name); // "world", or "camera" (
 struct Interpretation {
     NormalSpace normalSpace = NormalSpace::World;
     std::optional<Matrix44> worldToCamera; // --camera: used instead of the file's attribute
-    // The frame's camera from a camera track (--camera-track, camera_track.h): used instead of the file's
-    // attributes, for camera-space normals (after --camera) and positions from depth.
+    // The frame's camera as the caller resolved it (a --camera-track's frame, camera_track.h, or the
+    // file's own attributes): used instead of reading the header, for camera-space normals (after
+    // --camera) and positions from depth. Unset: the header's.
     std::optional<CameraMatrices> camera;
     IntensitySource intensity = IntensitySource::Auto;
     float exposure = 0; // stops applied to the beauty before its luminance is taken

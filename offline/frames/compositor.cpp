@@ -171,7 +171,7 @@ DecodedFrame decodeFrame(const std::filesystem::path& input, int frameNumber,
     if (settings.paperFollow)
         frame.paperMotion = exr::paperMotionFromCamera(file, camera, *settings.paperFollow);
     exr::Interpretation how = settings.interpretation;
-    if (settings.cameraTrack) how.camera = camera;
+    how.camera = camera; // resolved once: decodeGBuffer need not read the header's again
     frame.gbuffer = exr::decodeGBuffer(file, mapping, how, pool);
     if (isExr(settings.format)) {
         frame.header = file.header(mapping.primaryPart());

@@ -79,7 +79,9 @@ CHARCOAL_SHARED_CONST kCoverageChannel = 0u;
 CHARCOAL_SHARED_CONST kCoverageDepth = 1u;         // standard Z: covered where depth < 1
 CHARCOAL_SHARED_CONST kCoverageDepthReversed = 2u; // reversed Z: covered where depth > 0
 
-// The coherent grain's noise encoding (textures/grain_noise.h): value = (byte - zero) / steps per sigma.
+// The coherent grain's noise (textures/grain_noise.h): its side in texels (a power of two: the shader
+// wraps its texel fetches with a mask) and its encoding, value = (byte - zero) / steps per sigma.
+CHARCOAL_SHARED_CONST kGrainNoiseSize = 256u;
 CHARCOAL_SHARED_CONST kGrainNoiseZero = 128u;
 CHARCOAL_SHARED_CONST kGrainNoiseStepsPerSigma = 32u;
 
@@ -92,7 +94,7 @@ struct CharcoalPushConstants {
     vec4 noise;       // x: u scale, y: v scale, z: random-noise repeats per UV unit, w: 1 / the flat paper's
                       // shade (coherent: bare flat paper is exactly the paper colour)
     vec4 grain;       // coherent: x grain-noise texels per UV unit, y squared screen pixels per grain-noise
-                      // texel, z the octaves' limit either way, w 1 / the grain noise's size
+                      // texel, z the octaves' limit either way, w unused
     vec4 inkColor;    // rgb: colour of full charcoal, display-referred (sRGB-encoded); a: 1 for a light
                       // medium (Params::medium), else 0
     vec4 paperColor;  // rgb: colour of bare paper, display-referred (sRGB-encoded); a: the paper white in
