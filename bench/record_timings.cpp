@@ -63,6 +63,11 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     Params paper = alpha;
     paper.paperRelief = alpha.paperRelief + 0.1f;
     out.push_back({"paper change (rebakes the paper on the GPU)", recordMs(paper)});
+    frame.paperMotion.zoom = 1.01f;
+    out.push_back({"first turned or magnified page (compiles the moving page's bake)", recordMs(paper)});
+    frame.paperMotion.zoom = 1.02f;
+    out.push_back({"the page moving on (rebakes it)", recordMs(paper)});
+    frame.paperMotion = {};
     frame.gbuffer.hasIntensity = false;
     out.push_back({"a G-buffer layout not declared at creation (compiles its pipeline)", recordMs(paper)});
     frame.gbuffer.hasIntensity = true;

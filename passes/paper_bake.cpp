@@ -4,6 +4,7 @@
 
 #include "shaders/paper_bake.frag.h"
 #include "shaders/shared/paper_params.h"
+#include "textures/noise_textures.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -15,11 +16,49 @@ namespace charcoal::passes {
 namespace {
 
 using shader::PaperPushConstants;
-static_assert(sizeof(PaperPushConstants) == 64);
+static_assert(sizeof(PaperPushConstants) == 112);
 
 // The shade in R32F, so the charcoal pass sees the very float it would have computed itself; the height in
 // R16F, plenty for a threshold.
 constexpr VkFormat kPaperFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R16_SFLOAT};
+
+// The moving page's two octaves (PaperPushConstants::turn, octave0, octave1, blend), worked out here once,
+// in double, rather than per pixel: the page is turned by the roll and magnified by the zoom about its fixed
+// point, the output's centre slid by the offset. Of log2 zoom = k0 + t, octave j (0 or 1) shows the page
+// 2^(j - t) times as large as the unzoomed page, shifted by its own fixed amount (the R2 sequence at k0 + j,
+// in image heights) so the two are independent and an octave keeps its tooth as the blend moves.
+void setMovingPage(PaperPushConstants& pc, const PaperBakeKey& key) {
+    const PaperMotion& motion = key.motion;
+    const double width = key.extent.width, height = key.extent.height;
+    const double log2Zoom = std::log2(double(motion.zoom)), k0 = std::floor(log2Zoom), t = log2Zoom - k0;
+    const double c = std::cos(double(motion.roll)), s = std::sin(double(motion.roll));
+    const double tilesPerPixel = double(key.scale) / height;
+    const double fixedX = 0.5 * width + motion.offset.x, fixedY = 0.5 * height + motion.offset.y;
+    const auto octave = [&](double j) {
+        const double size = std::exp2(j - t) * tilesPerPixel; // the map's tiles per output pixel
+        const double a = c * size, b = s * size;
+        // A fragment at f shows the page's point centre + shift + 2^(j-t) R (f - fixed), R the turn.
+        const double shiftX = (0.7548776662 * (k0 + j) - std::floor(0.7548776662 * (k0 + j))) * height;
+        const double shiftY = (0.5698402910 * (k0 + j) - std::floor(0.5698402910 * (k0 + j))) * height;
+        const double x = (0.5 * width + shiftX) * tilesPerPixel - (a * fixedX + b * fixedY);
+        const double y = (0.5 * height + shiftY) * tilesPerPixel - (-b * fixedX + a * fixedY);
+        return glm::vec4(float(a), float(b), float(x), float(y));
+    };
+    pc.octave0 = octave(0.0);
+    pc.octave1 = octave(1.0);
+    const double lod0 = std::log2(tilesPerPixel * textures::kPaperSize) - t;
+    pc.turn = glm::vec4(float(c), float(s), float(lod0), 0.0f);
+    const double norm = 1.0 / std::sqrt((1.0 - t) * (1.0 - t) + t * t);
+    pc.blend = glm::vec4(float((1.0 - t) * norm), float(t * norm), 0.0f, 0.0f);
+}
+
+VkPipeline createMovingPagePipeline(const core::Device& device, const core::BakedImage& bake) {
+    const uint32_t moving = 1;
+    const VkSpecializationMapEntry entry{shader::kPaperSpecMovingPage, 0, sizeof(moving)};
+    const VkSpecializationInfo specialization{1, &entry, sizeof(moving), &moving};
+    return core::createFullscreenPipeline(device, bake.pass, paper_bake_frag_spirv, kPaperFormats,
+                                          &specialization);
+}
 
 } // namespace
 
@@ -53,6 +92,8 @@ PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint
 }
 
 void destroyPaperBake(const core::Device& device, PaperBake& paper) {
+    if (paper.movingPage) device.vk.vkDestroyPipeline(device.device, paper.movingPage, device.allocator);
+    paper.movingPage = VK_NULL_HANDLE;
     core::destroyBakedImage(device, paper.bake);
     paper.baked.reset();
 }
@@ -67,13 +108,15 @@ void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuff
     const PaperMotion& motion = key.motion;
     pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, motion.offset.x,
                           motion.offset.y);
-    // Computed here, once, so every driver turns the page by the same cosine and sine.
-    const bool plain = motion.zoom == 1.0f && motion.roll == 0.0f;
-    pc.motion =
-        glm::vec4(std::log2(motion.zoom), std::cos(motion.roll), std::sin(motion.roll), plain ? 1.0f : 0.0f);
+    const bool moving = motion.zoom != 1.0f || motion.roll != 0.0f;
+    if (moving) {
+        setMovingPage(pc, key);
+        if (!paper.movingPage) paper.movingPage = createMovingPagePipeline(device, paper.bake);
+    }
     const VkDescriptorImageInfo normals{textures.repeatSampler, textures.paperNormals.view,
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    core::recordBake(device, paper.bake, cmd, key.extent, {&normals, 1}, &pc, slot);
+    core::recordBake(device, paper.bake, cmd, key.extent, {&normals, 1}, &pc, slot,
+                     moving ? paper.movingPage : VK_NULL_HANDLE);
     paper.baked = key;
 }
 

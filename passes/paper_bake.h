@@ -37,8 +37,10 @@ void checkPaperMotion(const PaperMotion& motion);
 PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, const PaperMotion& motion = {});
 
 struct PaperBake {
-    core::BakedImage bake;             // the shade (R32_SFLOAT) and the height (R16_SFLOAT), maxExtent
-    std::optional<PaperBakeKey> baked; // what the image holds; empty before the first bake
+    core::BakedImage bake; // the shade (R32_SFLOAT) and the height (R16_SFLOAT), maxExtent; its pipeline
+                           // is the plain lookup's (a page neither turned nor magnified)
+    VkPipeline movingPage = VK_NULL_HANDLE; // the turned or magnified page's, made at its first bake
+    std::optional<PaperBakeKey> baked;      // what the image holds; empty before the first bake
 };
 
 PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint32_t framesInFlight,

@@ -3,6 +3,7 @@
 #include "offline/exr/camera_track.h"
 #include "offline/exr/charcoal_profile.h"
 
+#include "byte_difference.h"
 #include "charcoal/error.h"
 #include "cli_runner.h"
 #include "exr_test_files.h"
@@ -194,10 +195,13 @@ TEST(DynamicPaperRoll, ThePageTurnsWithTheCamera) {
     EXPECT_LT(with, 1.0);
     EXPECT_GT(against, 10 * with + 2.0) << "the page turned the wrong way, or not at all";
 
-    // --paper-up none: the page slides and zooms but does not turn.
+    // --paper-up none: the page slides and zooms but does not turn. The rolled camera's zoom, from its own
+    // float matrix, is an ulp or so from the level one's: a few pixels where the filter rounds the other way.
     run = composite(dir / "roll.####.exr", dir / "still.####.png", {"--paper-up", "none"});
     ASSERT_EQ(run.exitCode, 0) << run.err;
-    EXPECT_EQ(io::readPng(dir / "still.0002.png").pixels, level.pixels);
+    const ByteDifference unturned = byteDifference(io::readPng(dir / "still.0002.png").pixels, level.pixels);
+    EXPECT_LE(unturned.largest, 2);
+    EXPECT_LT(unturned.differing, level.pixels.size() / 200);
 
     // The same cameras from a track, over files written with another camera entirely: the track wins.
     raster::Camera other = rolledCamera(0);

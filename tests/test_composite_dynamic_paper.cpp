@@ -4,6 +4,7 @@
 #include "offline/exr/charcoal_profile.h"
 #include "offline/exr/paper_motion.h"
 
+#include "byte_difference.h"
 #include "cli_runner.h"
 #include "exr_test_files.h"
 #include "gpu_test.h"
@@ -219,7 +220,11 @@ TEST_F(DynamicPaperDolly, EachFrameIsDrawnWithItsOwnZoom) {
         const render::RenderedImage expected =
             renderer.renderGBuffer(emptyGBuffer(kWidth, kHeight), params, PaperMotion{{0, 0}, zooms[i], 0});
         const char* name = i == 0 ? "d.0001.png" : "d.0002.png";
-        EXPECT_EQ(io::readPng(dir / name).pixels, expected.rgba8) << name;
+        // The command's zoom comes from the file's float matrices, this one from glm's: they may be an ulp
+        // apart, which moves a few pixels by a code or two where the filter rounds the other way.
+        const ByteDifference d = byteDifference(io::readPng(dir / name).pixels, expected.rgba8);
+        EXPECT_LE(d.largest, 2) << name;
+        EXPECT_LT(d.differing, expected.rgba8.size() / 200) << name;
     }
     EXPECT_NEAR(zooms[1] / zooms[0], 1.25f, 1e-4f);
     EXPECT_NE(io::readPng(dir / "d.0001.png").pixels, io::readPng(dir / "d.0002.png").pixels);
