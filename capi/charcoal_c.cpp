@@ -8,9 +8,12 @@
 
 #include <algorithm>
 #include <cstring>
+#include <mutex>
 #include <new>
 #include <optional>
 #include <string>
+#include <thread>
+#include <unordered_map>
 #include <vector>
 
 // The mirrors must hold the same fields as the C++ structures: a field added on one side and not the other
@@ -33,7 +36,16 @@ static_assert(fieldCount<charcoal_context_create_info>() == fieldCount<charcoal:
 
 struct charcoal_context_T {
     charcoal::Context context;
-    std::string lastError;
+    // Each thread's last message: prepare may run on a loading thread while record runs on the render
+    // thread (charcoal::Context::prepare), and neither may write the string the other is reading. A thread
+    // only ever touches its own entry, and the map's elements stay where they are as it grows.
+    std::mutex errorsMutex;
+    std::unordered_map<std::thread::id, std::string> errors;
+
+    std::string& lastError() {
+        std::lock_guard lock(errorsMutex);
+        return errors[std::this_thread::get_id()];
+    }
 };
 
 namespace {
@@ -308,7 +320,7 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
         c.debugLabels = info->debug_labels != VK_FALSE;
         c.layouts = layouts;
         c.params = toCpp(info->params);
-        *context = new charcoal_context_T{Context(c), {}};
+        *context = new charcoal_context_T{Context(c), {}, {}};
     });
     copyMessage(message, error_message, error_message_size);
     return result;
@@ -316,7 +328,7 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
 
 charcoal_result charcoal_context_record(charcoal_context context, const charcoal_frame_info* frame) {
     if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT; // no context to keep the message in
-    return guarded(context->lastError, [&] {
+    return guarded(context->lastError(), [&] {
         if (!frame) throw Error("charcoal_context_record: frame is NULL");
         context->context.record(toCpp(*frame));
     });
@@ -324,14 +336,14 @@ charcoal_result charcoal_context_record(charcoal_context context, const charcoal
 
 charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params) {
     if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
-    return guarded(context->lastError, [&] {
+    return guarded(context->lastError(), [&] {
         if (!params) throw Error("charcoal_context_prepare: params is NULL");
         context->context.prepare(toCpp(*params));
     });
 }
 
 const char* charcoal_context_last_error(charcoal_context context) {
-    return context ? context->lastError.c_str() : "charcoal_context_last_error: context is NULL";
+    return context ? context->lastError().c_str() : "charcoal_context_last_error: context is NULL";
 }
 
 void charcoal_context_destroy(charcoal_context context) {

@@ -272,9 +272,15 @@ Context::~Context() = default;
 Context::Context(Context&&) noexcept = default;
 Context& Context::operator=(Context&&) noexcept = default;
 
+Context::Impl& Context::impl(const char* call) const {
+    if (!impl_) throw Error(std::string("Context::") + call + ": this Context was moved from");
+    return *impl_;
+}
+
 void Context::prepare(const Params& params) {
+    Impl& s = impl("prepare");
     if (std::string problem = validateParams(params); !problem.empty()) throw Error("prepare: " + problem);
-    impl_->texels.get(params.seed, params.alpha, texturesFor(params));
+    s.texels.get(params.seed, params.alpha, texturesFor(params));
 }
 
 PassRequirements Context::requirements() {
@@ -286,27 +292,34 @@ std::span<const VkFormat> Context::supportedOutputFormats() {
 }
 
 void Context::record(const FrameInfo& frame) {
-    Impl& s = *impl_;
+    Impl& s = impl("record");
     s.checkFrame(frame);
     VkCommandBuffer cmd = frame.commandBuffer;
     const uint32_t slot = s.slotOf(frame);
-    // Opened after the checks, so a refused record() leaves the command buffer as it was given.
-    s.beginMarkers(cmd, frame);
 
-    // The pass's own resources first: its textures for (seed, alpha), the paper for the extent and paper
-    // parameters, and the pipeline for this layout. Each records or compiles only when stale.
-    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha,
-                             texturesFor(frame.params));
-    passes::updatePaperBake(s.device, s.paper, cmd, slot,
-                            passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion), s.textures);
-    passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
+    // Everything that can fail before the first command, so a throw leaves the command buffer as it was
+    // given and the Context's account of its images untouched: the textures for (seed, alpha) generated
+    // (a cache hit when prepared), and every pipeline this frame draws with compiled when it is new.
+    const textures::TextureNeeds needs = texturesFor(frame.params);
+    s.texels.get(frame.params.seed, frame.params.alpha, needs);
     const bool abstracts = passes::abstractsTone(frame.params);
     VkPipeline pipeline = passes::pipelineFor(
         s.device, s.pass, s.pipelines,
         {frame.gbuffer, frame.params.grain, frame.params.debugView, abstracts, frame.params.layer});
+    if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, frame.gbuffer);
+    const passes::PaperBakeKey paperKey = passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion);
+    passes::preparePaperBake(s.device, s.paper, paperKey);
+    const CharcoalPushConstants pc = passes::packPushConstants(frame);
+
+    s.beginMarkers(cmd, frame);
+    // The pass's own images: its textures, the paper for the extent and paper parameters, the tone curve.
+    // Each records only when stale.
+    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha,
+                             needs);
+    passes::updatePaperBake(s.device, s.paper, cmd, slot, paperKey, s.textures);
+    passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
-    const CharcoalPushConstants pc = passes::packPushConstants(frame);
     if (abstracts) {
         // The G-buffer is read twice: by the abstraction's rows pass, then by the charcoal pass.
         const passes::CharcoalDescriptors gbuffer = passes::charcoalDescriptors(

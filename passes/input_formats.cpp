@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <string>
 
 namespace charcoal::passes {
 
@@ -120,11 +122,29 @@ void requireChannels(const GBufferInput& g, const char* role, ChannelRef ref, ui
         throw Error(std::string("gbuffer.") + role + " refers to image " + std::to_string(ref.image) +
                     " but only " + std::to_string(g.imageCount) + " images are given");
     FormatInfo info = describeFormat(g.images[ref.image].format);
-    if (ref.channel + count > info.channels)
+    // Written so a huge channel number cannot wrap around the sum and pass.
+    if (ref.channel >= info.channels || count > info.channels - ref.channel)
         throw Error(std::string("gbuffer.") + role + " needs " + std::to_string(count) +
                     " channel(s) from channel " + std::to_string(ref.channel) + " of " +
                     imageName(ref.image) + ", whose format " + formatName(g.images[ref.image].format) +
                     " has " + std::to_string(info.channels));
+}
+
+// View-space normals are lit by the light turned with worldToView: it must be finite and turn a direction
+// into a direction (a rigid map's 3x3 part is a rotation; anything singular would send a NaN light).
+void checkWorldToView(const float (&m)[16]) {
+    for (int i = 0; i < 16; ++i)
+        if (!std::isfinite(m[i]))
+            throw Error("gbuffer.worldToView[" + std::to_string(i) + "] is " + std::to_string(m[i]) +
+                        ": the matrix must be finite");
+    // Column-major: the 3x3 part's columns are m[0..2], m[4..6], m[8..10].
+    const double det = double(m[0]) * (double(m[5]) * m[10] - double(m[9]) * m[6]) -
+                       double(m[4]) * (double(m[1]) * m[10] - double(m[9]) * m[2]) +
+                       double(m[8]) * (double(m[1]) * m[6] - double(m[5]) * m[2]);
+    if (!(std::abs(det) > 1e-6))
+        throw Error("gbuffer.worldToView's rotation part has determinant " + std::to_string(det) +
+                    ": expected the world-to-view transform (rigid, determinant 1) of the camera that drew "
+                    "the view-space normals");
 }
 
 bool signedEncoding(NormalEncoding e) {
@@ -217,6 +237,21 @@ std::span<const VkFormat> outputFormats() {
 }
 
 void checkGBuffer(const GBufferInput& g) {
+    // The layout's enums first: an out-of-range value would reach the shader as a specialization constant
+    // none of its branches expects (GBufferInput is plain data, so a C caller can hand over anything).
+    if (uint32_t(g.normalEncoding) > uint32_t(NormalEncoding::UnormOctahedral))
+        throw Error("gbuffer.normalEncoding is " + std::to_string(uint32_t(g.normalEncoding)) +
+                    ": expected a NormalEncoding, 0 to 3");
+    if (uint32_t(g.normalSpace) > uint32_t(NormalSpace::View))
+        throw Error("gbuffer.normalSpace is " + std::to_string(uint32_t(g.normalSpace)) +
+                    ": expected a NormalSpace, 0 (world) or 1 (view)");
+    if (uint32_t(g.coverageSource) > uint32_t(CoverageSource::DepthReversed))
+        throw Error("gbuffer.coverageSource is " + std::to_string(uint32_t(g.coverageSource)) +
+                    ": expected a CoverageSource, 0 to 2");
+    if (uint32_t(g.anchor) > uint32_t(GrainAnchor::Position))
+        throw Error("gbuffer.anchor is " + std::to_string(uint32_t(g.anchor)) +
+                    ": expected a GrainAnchor, 0 (UV) or 1 (position)");
+    if (g.normalSpace == NormalSpace::View) checkWorldToView(g.worldToView);
     if (g.imageCount < 1 || g.imageCount > kMaxGBufferImages)
         throw Error("gbuffer.imageCount is " + std::to_string(g.imageCount) + ": expected 1 to " +
                     std::to_string(kMaxGBufferImages));

@@ -52,6 +52,11 @@ void setMovingPage(PaperPushConstants& pc, const PaperBakeKey& key) {
     pc.blend = glm::vec4(float((1.0 - t) * norm), float(t * norm), 0.0f, 0.0f);
 }
 
+// A page turned or magnified is drawn by the moving page's pipeline; one only slid, by the plain lookup.
+bool movesPage(const PaperMotion& motion) {
+    return motion.zoom != 1.0f || motion.roll != 0.0f;
+}
+
 VkPipeline createMovingPagePipeline(const core::Device& device, const core::BakedImage& bake) {
     const uint32_t moving = 1;
     const VkSpecializationMapEntry entry{shader::kPaperSpecMovingPage, 0, sizeof(moving)};
@@ -98,6 +103,11 @@ void destroyPaperBake(const core::Device& device, PaperBake& paper) {
     paper.baked.reset();
 }
 
+void preparePaperBake(const core::Device& device, PaperBake& paper, const PaperBakeKey& key) {
+    if (movesPage(key.motion) && !paper.movingPage)
+        paper.movingPage = createMovingPagePipeline(device, paper.bake);
+}
+
 void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuffer cmd, uint32_t slot,
                      const PaperBakeKey& key, const textures::TextureSet& textures) {
     if (paper.baked == key) return;
@@ -108,10 +118,10 @@ void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuff
     const PaperMotion& motion = key.motion;
     pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, motion.offset.x,
                           motion.offset.y);
-    const bool moving = motion.zoom != 1.0f || motion.roll != 0.0f;
+    const bool moving = movesPage(motion);
     if (moving) {
         setMovingPage(pc, key);
-        if (!paper.movingPage) paper.movingPage = createMovingPagePipeline(device, paper.bake);
+        preparePaperBake(device, paper, key);
     }
     const VkDescriptorImageInfo normals{textures.repeatSampler, textures.paperNormals.view,
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};

@@ -47,6 +47,10 @@ PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint
                           bool pushDescriptors);
 void destroyPaperBake(const core::Device& device, PaperBake& bake);
 
+// Creates what a bake of `key` needs that does not exist yet (the moving page's pipeline, at the first page
+// turned or magnified), so record() can fail before it records anything. Throws Error when Vulkan fails.
+void preparePaperBake(const core::Device& device, PaperBake& bake, const PaperBakeKey& key);
+
 // Records the bake when `key` is not what the images hold (reading the textures' paper normal map and its
 // height statistics, in slot `slot`'s descriptors), after a barrier that waits for earlier frames' reads of
 // the images; records nothing otherwise. The images are left in the fragment-sampled state.

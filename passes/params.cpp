@@ -117,9 +117,13 @@ std::string validateParams(const Params& params) {
     if (uint32_t(params.layer) > uint32_t(OutputLayer::InkLinear))
         return "layer = " + std::to_string(uint32_t(params.layer)) + " is not one of its 3 values";
     if (length(params.light) < 1e-6f) return "light = 0,0,0 has no direction: give a non-zero vector";
-    if (params.paperLight.z <= 0.0f)
-        return "paper-light.z = " + formatNumber(params.paperLight.z) +
-               " must be > 0: the light must shine onto the page";
+    // The flat page's shade is the paper light's normalised z, and bare paper is divided by it: at least
+    // 1e-3 (a light 0.06 degrees above the page) keeps that factor finite.
+    if (!(params.paperLight.z / length(params.paperLight) >= 1e-3f))
+        return "paper-light = " + formatNumber(params.paperLight.x) + "," +
+               formatNumber(params.paperLight.y) + "," + formatNumber(params.paperLight.z) +
+               ": z must be > 0 and at least a thousandth of the vector's length: the light must shine onto "
+               "the page";
     return {};
 }
 

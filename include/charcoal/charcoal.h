@@ -292,7 +292,10 @@ public:
     // range, the extent is zero or larger than maxExtent, a handle is missing, an image's format does not
     // fit its role (the output's: not the Context's outputFormat) or its usage lacks what the pass needs,
     // the view is not below viewsPerFrame, or this (frameIndex, view) was recorded before; the message
-    // names the image or field and the problem.
+    // names the image or field and the problem. A Vulkan failure (a pipeline this frame needs first) also
+    // throws before anything is recorded.
+    // What the Context keeps of its own images follows what it recorded: every command buffer recorded
+    // into must be submitted, in the order of the record()s, on one queue (docs/integration.md).
     void record(const FrameInfo& frame);
 
     // Generates, on the calling thread, the textures `params` needs (they depend on the grain model, seed
@@ -314,6 +317,7 @@ public:
 
 private:
     struct Impl;
+    Impl& impl(const char* call) const; // throws Error on a moved-from Context
     std::unique_ptr<Impl> impl_;
 };
 

@@ -265,8 +265,9 @@ charcoal_result charcoal_context_record(charcoal_context context, const charcoal
 /* charcoal::Context::prepare: generates the textures `params` needs ahead of a record(). */
 charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params);
 
-/* The message of the last failure of a call on `context` ("" after a success). Valid until the next call
- * on the same context. */
+/* The message of the calling thread's last failed call on `context` ("" after a success), so a prepare on a
+ * loading thread and a record on the render thread each read their own. Valid until that thread's next
+ * call on the same context. */
 const char* charcoal_context_last_error(charcoal_context context);
 
 /* Destroys the context once the GPU no longer uses anything it recorded. NULL is ignored. */

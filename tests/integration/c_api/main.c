@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
 
 static int failures = 0;
 
@@ -26,6 +27,23 @@ static void expect(int condition, const char* what) {
     if (condition) return;
     fprintf(stderr, "FAILED: %s\n", what);
     ++failures;
+}
+
+/* A prepare on a loading thread, refused: its message is that thread's own. */
+struct prepare_job {
+    charcoal_context context;
+    charcoal_result result;
+    char message[256];
+};
+
+static int prepare_on_thread(void* arg) {
+    struct prepare_job* job = (struct prepare_job*)arg;
+    charcoal_params params;
+    charcoal_params_defaults(&params);
+    params.alpha = 1000.0f; /* out of range */
+    job->result = charcoal_context_prepare(job->context, &params);
+    strncpy(job->message, charcoal_context_last_error(job->context), sizeof job->message - 1);
+    return 0;
 }
 
 static VKAPI_ATTR VkBool32 VKAPI_CALL countMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -308,6 +326,15 @@ int main(void) {
                strstr(charcoal_context_last_error(context), "FrameInfo::frameIndex 0 with view 0 was already "
                                                             "recorded") != NULL,
            "a slot recorded twice is refused by name");
+    /* Messages are per thread: a prepare refused on another thread leaves this thread's message alone. */
+    struct prepare_job job = {context, CHARCOAL_SUCCESS, {0}};
+    thrd_t loader;
+    expect(thrd_create(&loader, prepare_on_thread, &job) == thrd_success, "a loading thread starts");
+    thrd_join(loader, NULL);
+    expect(job.result == CHARCOAL_ERROR_INVALID_ARGUMENT && strstr(job.message, "alpha") != NULL,
+           "the loading thread's prepare is refused, naming alpha, in its own message");
+    expect(strstr(charcoal_context_last_error(context), "was already recorded") != NULL,
+           "this thread's message is still its own");
 
     VkBufferImageCopy region = {0};
     region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
