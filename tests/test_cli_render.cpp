@@ -136,6 +136,46 @@ TEST(CliRender, PaperNoneIsTheInkThatOverTheBarePaperIsTheDrawing) {
     EXPECT_GT(bare, ink.pixels.size() / 4 / 10) << "the background is no ink at all";
 }
 
+// Camera flags are checked as flags: a usage error (64) naming the flag, its value and its range, before
+// the model is read (they were a "camera: ..." exit 1 from deep inside the run).
+TEST(CliRender, OutOfRangeCameraFlagsAreUsageErrorsNamingTheFlagAndItsRange) {
+    TempDir dir;
+    const std::string out = (dir / "o.png").string();
+    struct Case {
+        const char* command;
+        const char* flag;
+        const char* value;
+        const char* message;
+    } cases[] = {
+        {"render", "--fov", "180",
+         "--fov 180: the vertical field of view must be between 1 and 170 degrees, "
+         "exclusive"},
+        {"render", "--fov", "0", "--fov 0: the vertical field of view must be between 1 and 170"},
+        {"render", "--yaw", "nan", "--yaw nan: not a finite number; the camera's yaw must be between"},
+        {"render", "--roll", "inf", "--roll inf: not a finite number"},
+        {"render", "--pitch", "200000",
+         "--pitch 200000: the camera's pitch must be between -100000 and 100000"},
+        {"render", "--distance", "0.5",
+         "--distance 0.5: expected 0 (fit the model) or a finite distance > 1"},
+        {"gbuffer", "--fov", "180", "--fov 180: the vertical field of view"},
+        {"sweep", "--distance", "0.5", "--distance 0.5: expected 0"},
+    };
+    for (const Case& c : cases) {
+        std::vector<std::string> args = {c.command, kBunny, "-o", out, c.flag, c.value};
+        if (std::string(c.command) == "gbuffer") args[3] = (dir / "o.exr").string();
+        if (std::string(c.command) == "sweep") args.insert(args.end(), {"--vary", "ratio=0..1"});
+        CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 64) << c.command << " " << c.flag << " " << c.value << ": " << r.err;
+        EXPECT_NE(r.err.find(std::string("charcoal ") + c.command + ": error: " + c.message),
+                  std::string::npos)
+            << r.err;
+    }
+    EXPECT_TRUE(dir.files().empty());
+    CliResult help = runCli({"render", "--help"});
+    EXPECT_TRUE(help.out.find("between 1 and 170 exclusive") != std::string::npos) << help.out;
+    EXPECT_TRUE(help.out.find("finite and > 1") != std::string::npos) << help.out;
+}
+
 TEST(CliRender, FailedRunLeavesAnExistingOutputUntouched) {
     TempDir dir;
     writeFile(dir / "out.png", "previous frame");

@@ -144,6 +144,39 @@ TEST(CliHelp, DevicesHelpSaysWhatDevicesCanReturn) {
     EXPECT_FALSE(contains(help.out, "bad input")) << "devices reads no input: " << help.out;
 }
 
+// `charcoal devices` marks the device a command would open: CHARCOAL_DEVICE's when set; one that names no
+// device is reported (exit 1), as render would fail on it, after the list.
+TEST(CliDevices, TheMarkFollowsCharcoalDeviceAndABadOneIsReported) {
+    const char* before = std::getenv("CHARCOAL_DEVICE");
+    const std::string saved = before ? before : "";
+    auto marked = [](const std::string& out) {
+        std::vector<std::string> rows;
+        std::stringstream in(out);
+        for (std::string line; std::getline(in, line);)
+            if (line.size() > 6 && line[6] == '*') rows.push_back(line.substr(0, line.find(' ')));
+        return rows;
+    };
+    setenv("CHARCOAL_DEVICE", "0", 1);
+    CliResult zero = runCli({"devices"});
+    setenv("CHARCOAL_DEVICE", "99", 1);
+    CliResult missing = runCli({"devices"});
+    setenv("CHARCOAL_DEVICE", "gpu", 1);
+    CliResult malformed = runCli({"devices"});
+    if (before)
+        setenv("CHARCOAL_DEVICE", saved.c_str(), 1);
+    else
+        unsetenv("CHARCOAL_DEVICE");
+    EXPECT_EQ(zero.exitCode, 0) << zero.err;
+    EXPECT_EQ(marked(zero.out), std::vector<std::string>{"0"}) << zero.out;
+    EXPECT_EQ(missing.exitCode, 1) << missing.err;
+    EXPECT_TRUE(contains(missing.err, "charcoal devices: error: CHARCOAL_DEVICE=99 names no device"))
+        << missing.err;
+    EXPECT_TRUE(marked(missing.out).empty()) << "no device is the one used: " << missing.out;
+    EXPECT_TRUE(contains(missing.out, "INDEX")) << "the list is still printed: " << missing.out;
+    EXPECT_EQ(malformed.exitCode, 1) << malformed.err;
+    EXPECT_TRUE(contains(malformed.err, "CHARCOAL_DEVICE='gpu' is not a device index")) << malformed.err;
+}
+
 TEST(CliHelp, UnknownFlagsGetTheNearestFlag) {
     CliResult r = runCli({"render", kBunny, "-o", "x.png", "--sise", "512x512"});
     EXPECT_EQ(r.exitCode, 64);

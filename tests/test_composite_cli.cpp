@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <future>
 #include <limits>
 
@@ -148,6 +149,104 @@ TEST_F(CompositeCli, MissingFrameFailsUpFrontOrWithKeepGoing) {
     EXPECT_FALSE(std::filesystem::exists(dir / "o.0002.png"));
     EXPECT_TRUE(contains(r.out, "frame 2 failed")) << r.out;
     EXPECT_TRUE(contains(r.out, "3 frames: 2 done, 0 skipped, 1 failed")) << r.out;
+}
+
+// The audit's repro: a frame on disk but broken (truncated) in the middle of a sequence. Without
+// --keep-going the run stops there: the frames before it are written, none after it (an existing output of a
+// later frame stays as it was), whatever order the pipeline's stages finished them in.
+TEST_F(CompositeCli, WithoutKeepGoingABrokenFrameStopsTheRunWithOnlyTheFramesBeforeIt) {
+    writeFrames("s.%04d.exr", {1, 2, 3, 4, 5});
+    std::filesystem::resize_file(dir / "s.0003.exr", std::filesystem::file_size(dir / "s.0003.exr") / 2);
+    writeFile(dir / "o.0005.png", "sentinel");
+    const std::string in = (dir / "s.####.exr").string(), out = (dir / "o.####.png").string();
+    CliResult r = composite({in, "-o", out, "--threads", "2"});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "error: frame 3: ")) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "o.0001.png"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "o.0002.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.0003.png"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.0004.png")) << "a frame after the failure was written";
+    EXPECT_EQ(readFile(dir / "o.0005.png"), "sentinel") << "a failed run replaced a later frame's output";
+    EXPECT_TRUE(contains(r.out, "5 frames: 2 done, 0 skipped, 1 failed, 2 not started")) << r.out;
+    for (const std::string& name : dir.files())
+        EXPECT_FALSE(contains(name, ".tmp-")) << name;
+    // --keep-going is what continues past it.
+    r = composite({in, "-o", out, "--threads", "2", "--keep-going"});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(contains(r.out, "5 frames: 4 done, 0 skipped, 1 failed")) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(dir / "o.0004.png"));
+    EXPECT_NE(readFile(dir / "o.0005.png"), "sentinel");
+}
+
+// Values that are malformed are refused (64) whatever the output type and whether or not the flag applies;
+// only a valid value that does not apply is a warning.
+TEST_F(CompositeCli, MalformedValuesAreRefusedEvenWhereTheyWouldNotApply) {
+    writeFrames("n.%04d.exr", {1});
+    const std::string in = (dir / "n.0001.exr").string();
+    const std::string singular = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0";
+    const std::string repeatedRow = "1,0,0,0,1,0,0,0,0,0,1,0,0,0,0,1";
+    struct Case {
+        std::vector<std::string> flags;
+        const char* message;
+    } cases[] = {
+        {{"-o", (dir / "q.exr").string(), "--bit-depth", "12"}, "--bit-depth 12: expected 8 or 16"},
+        {{"-o", (dir / "q.png").string(), "--paper-anchor", "1,2"}, "--paper-anchor '1,2': expected 3"},
+        {{"-o", (dir / "q.png").string(), "--fov", "nan"}, "--fov nan: not a finite number"},
+        {{"-o", (dir / "q.png").string(), "--fov", "inf"}, "--fov inf: not a finite number"},
+        {{"-o", (dir / "q.png").string(), "--normal-space", "camera", "--camera", singular}, "is singular"},
+        {{"-o", (dir / "q.png").string(), "--normal-space", "camera", "--camera", repeatedRow},
+         "is singular"},
+    };
+    for (const Case& c : cases) {
+        std::vector<std::string> args = {"composite", in};
+        args.insert(args.end(), c.flags.begin(), c.flags.end());
+        CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 64) << c.flags[2] << " " << c.flags[3] << ": " << r.err;
+        EXPECT_TRUE(contains(r.err, c.message)) << "stderr lacks \"" << c.message << "\": " << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "q.exr"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "q.png"));
+}
+
+// A file without a beauty, our own G-buffer: --colorspace without any config is still an error (exit 1,
+// nothing written), and --normal-space contradicting the file's charcoal.normalSpace is said once.
+TEST_F(CompositeCli, ColorspaceWithoutAConfigAndAContradictedNormalSpaceAreSaid) {
+    const std::string gb = (dir / "gb.exr").string();
+    CliResult g = runCli({"gbuffer", kBunny, "--size", "48x32", "-o", gb, "-q"});
+    ASSERT_EQ(g.exitCode, 0) << g.err;
+    const char* ocio = std::getenv("OCIO");
+    const std::string saved = ocio ? ocio : "";
+    unsetenv("OCIO");
+    CliResult r = composite({gb, "-o", (dir / "keep.png").string(), "--colorspace", "ACEScg"});
+    if (ocio) setenv("OCIO", saved.c_str(), 1);
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "--colorspace ACEScg needs an OpenColorIO config")) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "keep.png"));
+
+    r = composite({gb, "-o", (dir / "camera.png").string(), "--normal-space", "camera"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    const std::string warning = "--normal-space camera contradicts '" + gb +
+                                "', whose charcoal.normalSpace attribute says its normals are in world space";
+    EXPECT_TRUE(contains(r.err, warning)) << r.err;
+    EXPECT_EQ(r.err.find(warning), r.err.rfind(warning)) << "said once: " << r.err;
+    r = composite({gb, "-o", (dir / "world.png").string(), "--normal-space", "world"});
+    EXPECT_FALSE(contains(r.err, "contradicts")) << r.err;
+}
+
+// --turntable-period 0 is refused like -4 (not taken as the default), and the turntable flags without
+// --turntable are said to do nothing.
+TEST_F(CompositeCli, GBufferTurntableFlagsAreCheckedAndWarnedAbout) {
+    const std::string out = (dir / "t.####.exr").string();
+    CliResult r = runCli({"gbuffer", kBunny, "--size", "16x16", "--frames", "1-2", "--turntable",
+                          "--turntable-period", "0", "-o", out});
+    EXPECT_EQ(r.exitCode, 64) << r.err;
+    EXPECT_TRUE(contains(r.err, "--turntable-period 0: expected at least 1 frame per turn")) << r.err;
+    EXPECT_TRUE(dir.files().empty());
+    r = runCli({"gbuffer", kBunny, "--size", "16x16", "--frames", "1-2", "--turntable-origin", "5",
+                "--turntable-period", "8", "-o", out, "-q"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "warning: --turntable-period is used only with --turntable")) << r.err;
+    EXPECT_TRUE(contains(r.err, "warning: --turntable-origin is used only with --turntable")) << r.err;
 }
 
 TEST_F(CompositeCli, BadInputsAreRefusedWithoutTouchingTheOutput) {

@@ -121,6 +121,14 @@ TEST_F(DiffCli, UsageErrorsExitSixtyFourNeverAVerdict) {
     EXPECT_EQ(diff({path("golden.png"), path("same.png"), "--metric", "ssim"}).exitCode, 64);
     EXPECT_EQ(diff({path("golden.png"), path("same.png"), "--channels", "R,,G"}).exitCode, 64);
     EXPECT_EQ(diff({path("golden.png"), path("same.png"), "--frobnicate"}).exitCode, 64);
+    // A heat map that cannot be a PNG is known from the command line alone: 64, as a wrong output
+    // extension is for every command, not 4 (a file error).
+    CliResult jpg = diff({path("golden.png"), path("one.png"), "--diff", path("dh.jpg")});
+    EXPECT_EQ(jpg.exitCode, 64) << jpg.err;
+    EXPECT_NE(jpg.err.find("--diff '" + path("dh.jpg") + "': the heat map is a PNG, expected a .png file"),
+              std::string::npos)
+        << jpg.err;
+    EXPECT_FALSE(std::filesystem::exists(path("dh.jpg")));
 }
 
 TEST_F(DiffCli, JsonCarriesTheFiguresAndTheDriver) {

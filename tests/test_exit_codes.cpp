@@ -63,6 +63,7 @@ void runMatrix(const std::string& programPath, const std::vector<Case>& cases) {
 
 TEST(ExitCodes, MalformedArgumentsAreSixtyFour) {
     const std::string out = "{dir}/o.png", exr = "{dir}/o.exr", in = "{dir}/in.####.exr";
+    const std::string zeros = "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0", seq = "{dir}/g.####.exr";
     runMatrix(CHARCOAL_CLI_PATH,
               {
                   {{}, 64},
@@ -80,6 +81,15 @@ TEST(ExitCodes, MalformedArgumentsAreSixtyFour) {
                   {{"render", kBunny, "-o", out, "--seed", "-1"}, 64},
                   {{"render", kBunny, "-o", out, "--up", "x"}, 64},
                   {{"render", kBunny, "-o", out, "--yaw", "left"}, 64},
+                  {{"render", kBunny, "-o", out, "--yaw", "nan"}, 64},
+                  {{"render", kBunny, "-o", out, "--pitch", "1e6"}, 64},
+                  {{"render", kBunny, "-o", out, "--roll", "inf"}, 64},
+                  {{"render", kBunny, "-o", out, "--fov", "0"}, 64},
+                  {{"render", kBunny, "-o", out, "--fov", "180"}, 64},
+                  {{"render", kBunny, "-o", out, "--distance", "0.5"}, 64},
+                  {{"gbuffer", kBunny, "-o", exr, "--fov", "nan"}, 64},
+                  {{"gbuffer", kBunny, "-o", seq, "--frames", "1-2", "--turntable-period", "0"}, 64},
+                  {{"sweep", kBunny, "-o", out, "--vary", "ratio=0..1", "--distance", "-3"}, 64},
                   {{"render", kBunny, "-o", out, "--device", "first"}, 64},
                   {{"render", kBunny, "-o", "{dir}/o.jpg"}, 64},
                   {{"render", kBunny}, 64},
@@ -100,6 +110,11 @@ TEST(ExitCodes, MalformedArgumentsAreSixtyFour) {
                   {{"composite", in, "-o", "{dir}/o.####.png", "--passthrough"}, 64},
                   {{"composite", in, "-o", "{dir}/o.####.png", "--exposure", "nan"}, 64},
                   {{"composite", in, "-o", "{dir}/o.####.png", "--fov", "0"}, 64},
+                  {{"composite", in, "-o", "{dir}/o.####.png", "--fov", "nan"}, 64},
+                  {{"composite", in, "-o", "{dir}/o.####.exr", "--bit-depth", "12"}, 64},
+                  {{"composite", in, "-o", "{dir}/o.####.png", "--paper-anchor", "1,2"}, 64},
+                  {{"composite", in, "-o", "{dir}/o.####.png", "--camera", zeros}, 64},
+                  {{"animate", "{dir}/f.####.png", "-o", out, "--fps", "23.976"}, 64},
                   {{"composite", in, "-o", "{dir}/o.####.png", "--ratio", "2"}, 64},
                   {{"composite", "{dir}/in.exr", "-o", out, "--frames", "1-3"}, 64},
                   {{"composite", "{dir}/in.exr", "-o", "{dir}/o.####.png"}, 64},
@@ -125,6 +140,7 @@ TEST(ExitCodes, MalformedArgumentsAreSixtyFour) {
                   {{"diff", "{dir}/a.png", "{dir}/b.png", "--metric", "ssim"}, 64},
                   {{"diff", "{dir}/a.png", "{dir}/b.png", "-p"}, 64},
                   {{"diff", "{dir}/a.png"}, 64},
+                  {{"diff", "{dir}/a.png", "{dir}/b.png", "--diff", "{dir}/dh.jpg"}, 64},
                   {{"textures", "--alpha", "0", "-o", "{dir}/t"}, 64},
                   {{"textures", "--seed", "x", "-o", "{dir}/t"}, 64},
                   {{"textures"}, 64},
@@ -171,6 +187,8 @@ TEST(ExitCodes, TheViewersMalformedArgumentsAreSixtyFourBeforeAnyWindow) {
                                         {{"--frames", "0"}, 64},
                                         {{"--alpha", "abc"}, 64},
                                         {{"--ratio", "3"}, 64},
+                                        {{"--fov", "180"}, 64},
+                                        {{"--yaw", "nan"}, 64},
                                         {{"--resize-at", "x", "10x10"}, 64},
                                         {{"--preset", "{dir}/bad.json"}, 1},
                                     });

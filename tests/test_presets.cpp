@@ -156,6 +156,34 @@ TEST(PresetsCli, APresetDrawsWhatItsFlagsDraw) {
     EXPECT_EQ(render("printed.png", {"--preset", (dir / "printed.json").string()}), builtin);
 }
 
+// `charcoal presets NAME` prints every field but the light, which no built-in sets: a printed light would
+// override each EXR's own in composite, so the file would not draw what the preset draws.
+TEST(PresetsCli, APrintedBuiltinPresetLeavesTheLightOutAndCompositesTheSame) {
+    for (const tools::BuiltinPreset& builtin : tools::builtinPresets()) {
+        SCOPED_TRACE(builtin.name);
+        CliResult printed = runCli({"presets", builtin.name});
+        ASSERT_EQ(printed.exitCode, 0) << printed.err;
+        nlohmann::json file = nlohmann::json::parse(printed.out);
+        EXPECT_FALSE(file["params"].contains("light")) << printed.out;
+        Preset back = parsePreset(printed.out, "printed");
+        EXPECT_EQ(tools::presetJson(back.params, ""),
+                  tools::presetJson(tools::loadPreset(builtin.name).params, ""));
+    }
+    TempDir dir;
+    const std::string gb = (dir / "lit.exr").string();
+    CliResult g = runCli({"gbuffer", kBunny, "--size", "64x48", "--light", "1,0.2,0.3", "-o", gb, "-q"});
+    ASSERT_EQ(g.exitCode, 0) << g.err;
+    CliResult printed = runCli({"presets", "sepia-conte"});
+    ASSERT_EQ(printed.exitCode, 0) << printed.err;
+    writeFile(dir / "mine.json", printed.out);
+    auto composite = [&](const std::string& name, const std::string& preset) {
+        CliResult r = runCli({"composite", gb, "-o", (dir / name).string(), "--preset", preset, "-q"});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return readFile(dir / name);
+    };
+    EXPECT_EQ(composite("mine.png", (dir / "mine.json").string()), composite("builtin.png", "sepia-conte"));
+}
+
 TEST(PresetsCli, BadPresetsAreBadInputNamingTheFile) {
     TempDir dir;
     writeFile(dir / "bad.json", R"({"charcoal_preset": 1, "params": {"paper-relief": 9}})");

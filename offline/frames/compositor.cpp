@@ -162,6 +162,16 @@ std::string colourWarning(const std::filesystem::path& input, const CompositeSet
                               settings.interpretation.colour);
 }
 
+std::string declaredNormalSpace(const std::filesystem::path& input, const CompositeSettings& settings) {
+    io::ExrFile file(input, settings.threads);
+    exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    const int part =
+        mapping[exr::Role::Normal].empty() ? mapping.primaryPart() : mapping[exr::Role::Normal].front()->part;
+    const auto* attribute =
+        file.header(part).findTypedAttribute<Imf::StringAttribute>(exr::kNormalSpaceAttribute);
+    return attribute ? attribute->value() : std::string();
+}
+
 DecodedFrame decodeFrame(const std::filesystem::path& input, int frameNumber,
                          const CompositeSettings& settings, io::BufferPool* pool) {
     io::ExrFile file(input, settings.threads);
@@ -217,11 +227,11 @@ RenderedFrame FrameRenderer::render(DecodedFrame& frame, const Params& params, i
     return out;
 }
 
-void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
-                 const CompositeSettings& settings) {
+void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame, const CompositeSettings& settings,
+                 const std::function<void()>& beforeCommit) {
     render::RenderedImage& image = frame.image;
     const size_t pixels = size_t(image.width) * image.height;
-    io::writeAtomically(output, [&](const std::filesystem::path& temp) {
+    auto write = [&](const std::filesystem::path& temp) {
         if (!isExr(settings.format) && settings.outputColour.displayReferred()) {
             if (settings.format == OutputFormat::Png8)
                 io::writePng(temp, displayPng<io::ImageRgba8>(image, settings.outputColour));
@@ -271,6 +281,10 @@ void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
             break;
         }
         }
+    };
+    io::writeAtomically(output, [&](const std::filesystem::path& temp) {
+        write(temp);
+        if (beforeCommit) beforeCommit();
     });
 }
 

@@ -16,6 +16,7 @@
 #include "offline/render/offline_renderer.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -94,6 +95,9 @@ void checkCamera(const std::filesystem::path& input, int frame, const CompositeS
 // dynamic paper, which it toggles without decoding again.
 PaperMotion framePaperMotion(const std::filesystem::path& input, int frame, const CompositeSettings& settings,
                              const exr::PaperFollowSettings& follow);
+// What the input's header says its normals are (the charcoal.normalSpace attribute our G-buffers carry:
+// "world"), read from the part holding the normals; empty when the file does not say.
+std::string declaredNormalSpace(const std::filesystem::path& input, const CompositeSettings& settings);
 // The warning for a beauty whose file says it is not linear Rec. 709 while no OpenColorIO config is in use
 // (exr::colourWarning); empty when there is none or the intensity does not come from the beauty.
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings);
@@ -120,7 +124,9 @@ private:
 };
 
 // Writes the output atomically (temporary file, then rename). Throws charcoal::Error naming the file.
-void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame,
-                 const CompositeSettings& settings);
+// `beforeCommit`, when given, runs once the temporary file is complete and before the rename; whatever it
+// throws removes the temporary file and leaves any existing output untouched.
+void encodeFrame(const std::filesystem::path& output, RenderedFrame& frame, const CompositeSettings& settings,
+                 const std::function<void()>& beforeCommit = {});
 
 } // namespace charcoal::frames

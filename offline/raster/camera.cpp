@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -39,6 +40,13 @@ void validate(glm::vec3 center, float radius, const CameraSettings& settings, fl
         throw Error("camera: pitch " + show(settings.pitchDegrees) + " degrees is not finite");
     if (!std::isfinite(settings.rollDegrees))
         throw Error("camera: roll " + show(settings.rollDegrees) + " degrees is not finite");
+    for (auto [name, degrees] :
+         {std::pair{"yaw", settings.yawDegrees}, std::pair{"pitch", settings.pitchDegrees},
+          std::pair{"roll", settings.rollDegrees}})
+        if (std::abs(degrees) > kMaxCameraAngleDegrees)
+            throw Error(std::string("camera: ") + name + " " + show(degrees) +
+                        " degrees is out of range, expected " + "at most " + show(kMaxCameraAngleDegrees) +
+                        " in magnitude");
     if (!(settings.fovYDegrees > 1 && settings.fovYDegrees < 170))
         throw Error("camera: vertical field of view " + show(settings.fovYDegrees) +
                     " degrees is out of range, expected between 1 and 170 exclusive");

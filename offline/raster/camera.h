@@ -14,6 +14,10 @@
 
 namespace charcoal::raster {
 
+// The largest |yaw|, |pitch| or |roll| accepted, in degrees: past it a float's spacing exceeds a hundredth
+// of a degree, so the angle asked for is no longer the angle drawn.
+inline constexpr float kMaxCameraAngleDegrees = 1e5f;
+
 struct CameraSettings {
     float yawDegrees = 30;
     float pitchDegrees = 15;

@@ -31,6 +31,18 @@ std::optional<float> parseFloat(const std::string& text) {
     return value;
 }
 
+CLI::Validator finiteIn(const std::string& flag, double low, double high, bool exclusive,
+                        const std::string& expected) {
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            std::optional<float> value = parseFloat(text);
+            if (!value) return flag + " " + text + ": not a finite number; " + expected;
+            const bool inside = exclusive ? *value > low && *value < high : *value >= low && *value <= high;
+            return inside ? std::string() : flag + " " + text + ": " + expected;
+        },
+        "NUMBER");
+}
+
 std::vector<float> parseNumbers(const std::string& flag, const std::string& text, int expected) {
     std::vector<float> values;
     std::stringstream in(text);

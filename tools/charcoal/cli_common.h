@@ -98,6 +98,13 @@ VkExtent2D parseSize(const std::string& flag, const std::string& text);
 // The whole of `text` as a finite float, strictly (no trailing junk, no NaN or infinity), else nothing.
 std::optional<float> parseFloat(const std::string& text);
 
+// A CLI11 check for a floating-point flag: the whole value a finite number in [low, high] (in (low, high)
+// when `exclusive`), else the message "FLAG VALUE: `expected`" (e.g. "--fov 180: the vertical field of view
+// must be between 1 and 170 degrees, exclusive"). NaN and infinities are refused by name: a range check
+// written `x < low || x > high` lets NaN through.
+CLI::Validator finiteIn(const std::string& flag, double low, double high, bool exclusive,
+                        const std::string& expected);
+
 // "X,Y,Z" (or one number, or any count) -> exactly `expected` finite floats, strictly: no trailing junk.
 // Throws UsageError naming --flag, the value, and what was expected.
 std::vector<float> parseNumbers(const std::string& flag, const std::string& text, int expected);

@@ -3,6 +3,7 @@
 #include "tools/charcoal/cli_common.h"
 
 #include "charcoal/error.h"
+#include "offline/exr/charcoal_profile.h"
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
 #include "offline/io/atomic_file.h"
@@ -13,6 +14,7 @@
 
 #include <ImfThreading.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -20,6 +22,7 @@
 #include <cstdlib>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 namespace charcoal::tools {
@@ -69,10 +72,49 @@ struct StageTimes {
     };
 };
 
+// The determinant of the n x n matrix at `m` (row stride 4), by Gaussian elimination with partial
+// pivoting, in double.
+double determinant(const exr::Matrix44& m, int n) {
+    double a[4][4] = {};
+    for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c)
+            a[r][c] = m[size_t(r * 4 + c)];
+    double det = 1;
+    for (int c = 0; c < n; ++c) {
+        int pivot = c;
+        for (int r = c + 1; r < n; ++r)
+            if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
+        if (a[pivot][c] == 0) return 0;
+        if (pivot != c) {
+            std::swap(a[pivot], a[c]);
+            det = -det;
+        }
+        det *= a[c][c];
+        for (int r = c + 1; r < n; ++r)
+            for (int k = c + 1; k < n; ++k)
+                a[r][k] -= a[r][c] / a[c][c] * a[c][k];
+    }
+    return det;
+}
+
 exr::Matrix44 parseCamera(const std::string& text) {
     std::vector<float> values = parseNumbers("camera", text, 16); // M00,M01,...,M33, OpenEXR's row vectors
     exr::Matrix44 m{};
     std::copy(values.begin(), values.end(), m.begin());
+    // Normals are turned by the upper 3x3 and the whole matrix must invert: a singular one (all zeros, a
+    // repeated row) would draw garbage, not fail. The 3x3's rows are scaled to unit size first, so a scale
+    // in the transform is not mistaken for singularity; the translation row does not enter it.
+    exr::Matrix44 rows = m;
+    for (int r = 0; r < 3; ++r) {
+        float length = std::hypot(rows[size_t(r * 4)], rows[size_t(r * 4 + 1)], rows[size_t(r * 4 + 2)]);
+        for (int c = 0; c < 3 && length > 0; ++c)
+            rows[size_t(r * 4 + c)] /= length;
+    }
+    const double whole = determinant(m, 4);
+    if (!(std::abs(determinant(rows, 3)) > 1e-6) || whole == 0 || !std::isfinite(whole))
+        throw UsageError("--camera '" + text +
+                         "': the matrix is singular (it does not invert), expected a worldToCamera "
+                         "transform: 16 numbers row by row, a rotation and translation");
     return m;
 }
 
@@ -93,6 +135,10 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     s.interpretation.fovDegrees = o.fov;
     s.interpretation.colour.colorspace = o.colorspace;
     s.interpretation.colour.config = o.ocioConfig;
+    // Checked for every output type, so a malformed value is refused even where it would not apply (then
+    // warnAboutIgnoredFlags says it does not).
+    if (o.bitDepth != 8 && o.bitDepth != 16)
+        throw UsageError("--bit-depth " + std::to_string(o.bitDepth) + ": expected 8 or 16 bits per sample");
     if (o.exrType != "half" && o.exrType != "float")
         throw UsageError("--exr-type '" + o.exrType + "': expected half or float");
     s.format = asUsage([&] {
@@ -106,7 +152,9 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     if (params.lightGiven) s.interpretation.light = params.params.light;
     s.params = params.params;
     applyPaperOption(o.paper, frames::isExr(s.format), s.params);
-    if (o.dynamicPaper) s.paperFollow = paperFollowSettings(o.follow);
+    // Parsed with or without --dynamic-paper, for the same reason as --bit-depth.
+    const exr::PaperFollowSettings follow = paperFollowSettings(o.follow);
+    if (o.dynamicPaper) s.paperFollow = follow;
     s.cameraTrack = loadCameraTrack(o.follow); // a file, so bad input (1), not a usage error
     s.passthrough = o.passthrough;
     if (!o.outputColorspace.empty() && !frames::isExr(s.format))
@@ -163,6 +211,25 @@ void warnAboutHoles(const frames::FramePattern& input, const std::vector<int>& f
                  input.text().c_str(), found.front(), found.back(), list.c_str(), found.size());
 }
 
+// --normal-space against what the first file says of itself: a contradiction is most likely a wrong flag
+// (our G-buffers are world-space), said once; the flag still wins.
+void warnAboutNormalSpace(const CompositeOptions& o, const frames::FramePattern& input,
+                          const std::vector<PlannedFrame>& todo, const frames::CompositeSettings& s) {
+    if (todo.empty() || o.app->get_option("--normal-space")->count() == 0) return;
+    std::string declared;
+    try {
+        declared = frames::declaredNormalSpace(input.path(todo.front().frame), s);
+    } catch (const std::exception&) {
+        return; // an unreadable first frame fails on its own, with --keep-going
+    }
+    if (!declared.empty() && declared != o.normalSpace)
+        std::fprintf(stderr,
+                     "charcoal composite: warning: --normal-space %s contradicts '%s', whose %s attribute "
+                     "says its normals are in %s space; using %s as asked\n",
+                     o.normalSpace.c_str(), input.path(todo.front().frame).string().c_str(),
+                     exr::kNormalSpaceAttribute, declared.c_str(), o.normalSpace.c_str());
+}
+
 std::vector<int> inputFrames(const frames::FramePattern& input, const std::string& frames) {
     if (!input.hasPlaceholder()) {
         if (!frames.empty())
@@ -200,6 +267,13 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
 int runComposite(const CompositeOptions& options) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
+    // Whatever the file: a --colorspace that could only be honoured by a beauty with a config must not
+    // pass silently on a file without one (exit 1, as when the file has a beauty: the environment, not
+    // the command line, lacks the config).
+    if (const char* ocio = std::getenv("OCIO");
+        !options.colorspace.empty() && options.ocioConfig.empty() && !(ocio && *ocio))
+        throw Error("--colorspace " + options.colorspace +
+                    " needs an OpenColorIO config to convert from: set $OCIO or give --ocio-config");
     if (!options.outputColorspace.empty())
         settings.outputColour = exr::resolveOutputColour(options.ocioConfig, options.outputColorspace);
     if (!options.display.empty() || !options.view.empty())
@@ -237,6 +311,7 @@ int runComposite(const CompositeOptions& options) {
         for (size_t i = 1; i < todo.size(); ++i)
             frames::checkCamera(input.path(todo[i].frame), frameOf(i), settings);
     }
+    warnAboutNormalSpace(options, input, todo, settings);
     const std::string created = createdNotes(prepareOutputDirectories(plan));
 
     offline::HeadlessDevice device = openDevice(options.device);
@@ -276,10 +351,17 @@ int runComposite(const CompositeOptions& options) {
         StageTimes::Scope scope(times, times.render);
         return renderer.render(frame, settings.params, &pool);
     };
+    // Without --keep-going the run stops at the first failed frame, and outputs are renamed into place in
+    // frame order: what a failed run leaves is every frame before the failure, each complete, and nothing
+    // of the frames after it (docs/composite.md, "Failures").
+    std::optional<frames::CommitOrder> commits;
+    if (!options.sequence.keepGoing) commits.emplace(todo.size());
     stages.encode = [&](size_t i, frames::RenderedFrame& frame) {
         {
             StageTimes::Scope scope(times, times.encode);
-            frames::encodeFrame(todo[i].output, frame, settings);
+            frames::encodeFrame(todo[i].output, frame, settings, [&] {
+                if (commits && !commits->waitForTurn(i)) throw frames::FrameAbandoned{};
+            });
         }
         run.done(i);
     };
@@ -289,6 +371,7 @@ int runComposite(const CompositeOptions& options) {
     frames::PipelineOptions pipeline;
     pipeline.decodeThreads = std::min(threads, 2);
     pipeline.encodeThreads = std::max(1, std::min(threads, 4) / 2 + 1);
+    pipeline.commits = commits ? &*commits : nullptr;
     frames::runPipeline(todo.size(), stages, pipeline);
     int exitCode = run.finish();
     if (options.timings)
@@ -365,10 +448,12 @@ Command addCompositeCommand(CLI::App& root) {
            "(beauty / albedo), lambert (normals and --light) [default auto]")
         ->option_text("SOURCE")
         ->group(meaning);
-    app->add_option("--fov", options->fov,
-                    "without UV, position and camera matrices: the horizontal field of view, in degrees, to "
-                    "reconstruct positions from depth for the grain [default 39.6, Blender's 50 mm lens]")
-        ->check(CLI::Range(1.0f, 179.0f))
+    app->add_option(
+           "--fov", options->fov,
+           "without UV, position and camera matrices: the horizontal field of view, in degrees, to "
+           "reconstruct positions from depth for the grain, 1..179 [default 39.6, Blender's 50 mm lens]")
+        ->check(finiteIn("--fov", 1, 179, false,
+                         "the horizontal field of view must be between 1 and 179 degrees"))
         ->option_text("DEGREES")
         ->group(meaning);
     app->add_option("--exposure", options->exposure,

@@ -5,9 +5,12 @@
 #include "offline/imagediff/diff.h"
 #include "offline/io/atomic_file.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -127,6 +130,15 @@ int runDiff(const DiffCommandOptions& options) {
     } catch (const std::exception& e) {
         return report(options, kExitUsage, e.what(), nullptr);
     }
+    // The heat map's type is known from the command line alone: a usage error, as a wrong output
+    // extension is for every command, and said before any image is read.
+    std::string extension = std::filesystem::path(options.heatMap).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (!options.heatMap.empty() && extension != ".png")
+        return report(options, kExitUsage,
+                      "--diff '" + options.heatMap + "': the heat map is a PNG, expected a .png file",
+                      nullptr);
     diff.actual = options.actual;
     diff.golden = options.golden;
     diff.metric = options.metric == "flip" ? imagediff::Metric::Flip : imagediff::Metric::Numeric;

@@ -16,6 +16,8 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <utility>
 
 namespace charcoal::tools {
 
@@ -26,7 +28,7 @@ struct GBufferOptions {
     CameraOptions camera;
     SequenceOptions sequence;
     bool turntable = false;
-    int turntablePeriod = 0;            // frames per revolution; 0: the number of frames listed
+    std::optional<int> turntablePeriod; // frames per revolution; unset: the number of frames listed
     std::optional<int> turntableOrigin; // the frame at --yaw; unset: the first frame listed
     std::string pixelType = "half", compression = "zip";
     ParamOptions params;
@@ -61,10 +63,22 @@ int runGBuffer(const GBufferOptions& options) {
     exr.compression = asUsage([&] { return io::parseCompression(options.compression); });
     exr.threads = threads;
     VkExtent2D extent = parseSize("size", options.camera.size);
-    const int period = options.turntablePeriod ? options.turntablePeriod : int(frames.size());
+    // 0 is refused, not read as "the default": a farm's unset variable must not change the angles.
+    if (options.turntablePeriod && *options.turntablePeriod <= 0)
+        throw UsageError("--turntable-period " + std::to_string(*options.turntablePeriod) +
+                         ": expected at least 1 frame per turn (omit it for the number of frames listed)");
+    const int period = options.turntablePeriod.value_or(int(frames.size()));
     const int origin = options.turntableOrigin.value_or(frames.front());
-    if (options.turntable && period <= 0)
-        throw UsageError("--turntable-period " + std::to_string(period) + " must be at least 1");
+    // As composite says of --camera without --normal-space camera: a flag that changed nothing is said.
+    const std::pair<const char*, bool> turntableFlags[] = {
+        {"--turntable-period", options.turntablePeriod.has_value()},
+        {"--turntable-origin", options.turntableOrigin.has_value()}};
+    for (auto [flag, given] : turntableFlags)
+        if (given && !options.turntable)
+            std::fprintf(stderr,
+                         "charcoal gbuffer: warning: %s is used only with --turntable; every frame is seen "
+                         "from --yaw\n",
+                         flag);
     const Params params = resolveParams(options.params).params;
     Imf::setGlobalThreadCount(threads);
 
@@ -86,7 +100,9 @@ int runGBuffer(const GBufferOptions& options) {
     stages.decode = [&](size_t i) {
         raster::CameraSettings camera = options.camera.camera;
         // A function of the frame number alone, so farm chunks agree on every frame's angle.
-        if (options.turntable) camera.yawDegrees += 360.0f * float(todo[i].frame - origin) / float(period);
+        // Whole turns dropped, so a long sequence keeps a yaw the camera accepts (and a float resolves).
+        if (options.turntable)
+            camera.yawDegrees += 360.0f * float((todo[i].frame - int64_t(origin)) % period) / float(period);
         return camera;
     };
     stages.render = [&](size_t, raster::CameraSettings& camera) {
@@ -95,9 +111,13 @@ int runGBuffer(const GBufferOptions& options) {
         return GBufferFrame{renderer.readGBuffer(),
                             raster::frameCamera(mesh.boundsCenter, mesh.boundsRadius, camera, aspect)};
     };
+    // As in composite: without --keep-going, outputs appear in frame order and none after a failed frame.
+    std::optional<frames::CommitOrder> commits;
+    if (!options.sequence.keepGoing) commits.emplace(todo.size());
     stages.encode = [&](size_t i, GBufferFrame& frame) {
         io::writeAtomically(todo[i].output, [&](const std::filesystem::path& temp) {
             exr::writeGBufferExr(temp, frame.gbuffer, frame.camera, params.light, exr);
+            if (commits && !commits->waitForTurn(i)) throw frames::FrameAbandoned{};
         });
         run.done(i);
     };
@@ -106,6 +126,7 @@ int runGBuffer(const GBufferOptions& options) {
     };
     frames::PipelineOptions pipeline;
     pipeline.encodeThreads = std::max(1, std::min(threads, 4) / 2);
+    pipeline.commits = commits ? &*commits : nullptr;
     frames::runPipeline(todo.size(), stages, pipeline);
     int exitCode = run.finish();
     checkValidation(device);
@@ -138,7 +159,7 @@ Command addGBufferCommand(CLI::App& root) {
     app->add_flag("--turntable", options->turntable, "one full turn of the camera over the frames")
         ->group("Camera");
     app->add_option("--turntable-period", options->turntablePeriod,
-                    "frames per turn [default: the number of frames in --frames]")
+                    "frames per turn, at least 1 [default: the number of frames in --frames]")
         ->option_text("FRAMES")
         ->group("Camera");
     app->add_option("--turntable-origin", options->turntableOrigin,

@@ -17,9 +17,12 @@ int runPresets(const std::string& which) {
         }
         return kExitOk;
     }
-    // Every field written, so the file shows what each value is and can be edited from there.
+    // Every field written, so the file shows what each value is and can be edited from there; but the
+    // light only when the preset sets it: a printed light would override each EXR's own, and the file
+    // would no longer draw what the preset draws.
     Preset preset = loadPreset(which);
-    std::fputs(presetJson(preset.params, preset.description).c_str(), stdout);
+    const bool withLight = preset.keys.count("light") > 0;
+    std::fputs(presetJson(preset.params, preset.description, withLight).c_str(), stdout);
     return kExitOk;
 }
 

@@ -74,7 +74,16 @@ std::string parseErrorMessage(const CLI::App& app, const CLI::ParseError& error)
             list += (list.empty() ? "" : ", ") + name;
         return "a command is required: " + list + " (see --help)";
     }
-    return error.what();
+    std::string message = error.what();
+    // CLI11 puts the option's name before a check's message; ours (finiteIn) start with the flag and its
+    // value already: "--fov: --fov 180: ..." is said once.
+    if (dynamic_cast<const CLI::ValidationError*>(&error)) {
+        const size_t colon = message.find(": ");
+        if (colon != std::string::npos && message.compare(colon + 2, colon, message, 0, colon) == 0 &&
+            message.size() > 2 * colon + 2 && message[2 * colon + 2] == ' ')
+            message.erase(0, colon + 2);
+    }
+    return message;
 }
 
 int reportParseError(const std::string& program, const CLI::App& app, const CLI::ParseError& error) {

@@ -14,6 +14,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace charcoal::tools {
@@ -185,13 +186,14 @@ Preset loadPreset(const std::string& nameOrFile) {
     return parsePreset(readWholeFile(nameOrFile), nameOrFile);
 }
 
-std::string presetJson(const Params& params, const std::string& description) {
+std::string presetJson(const Params& params, const std::string& description, bool withLight) {
     Json root;
     root[kFormatKey] = kFormatVersion;
     if (!description.empty()) root["description"] = description;
     Json values = Json::object();
     Params copy = params;
     for (const ParamField& field : paramFields()) {
+        if (!withLight && std::string_view(field.name) == "light") continue;
         const float* v = field.get(copy);
         if (field.components == 1) {
             values[field.name] = number(v[0]);

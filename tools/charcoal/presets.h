@@ -43,8 +43,9 @@ Preset parsePreset(const std::string& json, const std::string& source);
 Preset loadPreset(const std::string& nameOrFile);
 
 // The file for `params`, every field written, numbers in their shortest exact decimal form (a float read
-// back is the same float).
-std::string presetJson(const Params& params, const std::string& description);
+// back is the same float). Without `withLight` the light is left out, so the file keeps each scene's own
+// light as the built-in presets do (a preset's light overrides an EXR's).
+std::string presetJson(const Params& params, const std::string& description, bool withLight = true);
 
 // Writes presetJson atomically. Throws Error naming the file.
 void savePreset(const std::filesystem::path& path, const Params& params, const std::string& description);

@@ -29,7 +29,9 @@ void addSequenceOptions(CLI::App& app, SequenceOptions& options) {
            "a partial run, removing the .NAME.tmp-PID-N files a killed run left (when PID is gone)")
         ->group("Sequence");
     app.add_flag("--keep-going", options.keepGoing,
-                 "continue past a failed frame; the exit status is still 1 when any frame failed")
+                 "continue past a failed frame; the exit status is still 1 when any frame failed "
+                 "(without it the run stops at the first failed frame: the frames before it are "
+                 "written, none after it)")
         ->group("Sequence");
     app.add_option(
            "--progress", options.progress,
