@@ -130,6 +130,13 @@ void requireChannels(const GBufferInput& g, const char* role, ChannelRef ref, ui
                     " has " + std::to_string(info.channels));
 }
 
+// A layout enum within its values (0 to `last`).
+template <typename Enum> void requireEnum(const char* field, Enum value, Enum last, const char* expected) {
+    if (uint32_t(value) > uint32_t(last))
+        throw Error(std::string("gbuffer.") + field + " is " + std::to_string(uint32_t(value)) +
+                    ": expected " + expected);
+}
+
 // View-space normals are lit by the light turned with worldToView: it must be finite and turn a direction
 // into a direction (a rigid map's 3x3 part is a rotation; anything singular would send a NaN light).
 void checkWorldToView(const float (&m)[16]) {
@@ -239,18 +246,12 @@ std::span<const VkFormat> outputFormats() {
 void checkGBuffer(const GBufferInput& g) {
     // The layout's enums first: an out-of-range value would reach the shader as a specialization constant
     // none of its branches expects (GBufferInput is plain data, so a C caller can hand over anything).
-    if (uint32_t(g.normalEncoding) > uint32_t(NormalEncoding::UnormOctahedral))
-        throw Error("gbuffer.normalEncoding is " + std::to_string(uint32_t(g.normalEncoding)) +
-                    ": expected a NormalEncoding, 0 to 3");
-    if (uint32_t(g.normalSpace) > uint32_t(NormalSpace::View))
-        throw Error("gbuffer.normalSpace is " + std::to_string(uint32_t(g.normalSpace)) +
-                    ": expected a NormalSpace, 0 (world) or 1 (view)");
-    if (uint32_t(g.coverageSource) > uint32_t(CoverageSource::DepthReversed))
-        throw Error("gbuffer.coverageSource is " + std::to_string(uint32_t(g.coverageSource)) +
-                    ": expected a CoverageSource, 0 to 2");
-    if (uint32_t(g.anchor) > uint32_t(GrainAnchor::Position))
-        throw Error("gbuffer.anchor is " + std::to_string(uint32_t(g.anchor)) +
-                    ": expected a GrainAnchor, 0 (UV) or 1 (position)");
+    requireEnum("normalEncoding", g.normalEncoding, NormalEncoding::UnormOctahedral,
+                "a NormalEncoding, 0 to 3");
+    requireEnum("normalSpace", g.normalSpace, NormalSpace::View, "a NormalSpace, 0 (world) or 1 (view)");
+    requireEnum("coverageSource", g.coverageSource, CoverageSource::DepthReversed,
+                "a CoverageSource, 0 to 2");
+    requireEnum("anchor", g.anchor, GrainAnchor::Position, "a GrainAnchor, 0 (UV) or 1 (position)");
     if (g.normalSpace == NormalSpace::View) checkWorldToView(g.worldToView);
     if (g.imageCount < 1 || g.imageCount > kMaxGBufferImages)
         throw Error("gbuffer.imageCount is " + std::to_string(g.imageCount) + ": expected 1 to " +
