@@ -538,7 +538,10 @@ TEST_F(EngineFrames, ARecordThatThrowsRecordsNothing) {
                  f.paperMotion.zoom = 1.5f;
              }},
         };
-        for (const auto& [what, change] : changes) {
+        for (const auto& entry : changes) {
+            // Named, not a structured binding: a lambda cannot capture those before Clang 16.
+            const char* what = entry.first;
+            const std::function<void(FrameInfo&)>& change = entry.second;
             offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
                 FailingDriver::failPipelines = true;
                 FailingDriver::commands = 0;
