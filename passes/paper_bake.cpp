@@ -4,6 +4,7 @@
 
 #include "shaders/paper_bake.frag.h"
 #include "shaders/shared/paper_params.h"
+#include "shaders/shared/r2_sequence.h"
 #include "textures/noise_textures.h"
 
 #include <glm/geometric.hpp>
@@ -25,8 +26,8 @@ constexpr VkFormat kPaperFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R16_SFLOAT
 // The moving page's two octaves (PaperPushConstants::turn, octave0, octave1, blend), worked out here once,
 // in double, rather than per pixel: the page is turned by the roll and magnified by the zoom about its fixed
 // point, the output's centre slid by the offset. Of log2 zoom = k0 + t, octave j (0 or 1) shows the page
-// 2^(j - t) times as large as the unzoomed page, shifted by its own fixed amount (the R2 sequence at k0 + j,
-// in image heights) so the two are independent and an octave keeps its tooth as the blend moves.
+// 2^(j - t) times as large as the unzoomed page, shifted by its own fixed amount (the R2 sequence's point
+// k0 + j, shared/r2_sequence.h, in image heights) so the two are independent and an octave keeps its tooth as the blend moves.
 void setMovingPage(PaperPushConstants& pc, const PaperBakeKey& key) {
     const PaperMotion& motion = key.motion;
     const double width = key.extent.width, height = key.extent.height;
@@ -38,8 +39,8 @@ void setMovingPage(PaperPushConstants& pc, const PaperBakeKey& key) {
         const double size = std::exp2(j - t) * tilesPerPixel; // the map's tiles per output pixel
         const double a = c * size, b = s * size;
         // A fragment at f shows the page's point centre + shift + 2^(j-t) R (f - fixed), R the turn.
-        const double shiftX = (0.7548776662 * (k0 + j) - std::floor(0.7548776662 * (k0 + j))) * height;
-        const double shiftY = (0.5698402910 * (k0 + j) - std::floor(0.5698402910 * (k0 + j))) * height;
+        const double r2X = shader::kR2StepX * (k0 + j), r2Y = shader::kR2StepY * (k0 + j);
+        const double shiftX = (r2X - std::floor(r2X)) * height, shiftY = (r2Y - std::floor(r2Y)) * height;
         const double x = (0.5 * width + shiftX) * tilesPerPixel - (a * fixedX + b * fixedY);
         const double y = (0.5 * height + shiftY) * tilesPerPixel - (-b * fixedX + a * fixedY);
         return glm::vec4(float(a), float(b), float(x), float(y));

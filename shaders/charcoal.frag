@@ -6,6 +6,7 @@
 #include "shared/abstraction_params.h"
 #include "shared/charcoal_params.h"
 #include "shared/output_encoding.h"
+#include "shared/r2_sequence.h"
 #include "shared/tone_curve_params.h"
 
 layout(set = 0, binding = kBindingRandomNoise) uniform sampler2D randomNoise;

@@ -65,8 +65,8 @@ Octaves octavesFor(float footprint2) {
 // the octave only, so an octave keeps its grains as the blend moves between octaves.
 float octaveField(vec2 p, Octaves o) {
     float c0 = mod(o.k0, 2.0), c1 = 1.0 - c0;
-    vec2 q0 = p * o.s0 + fract(vec2(0.7548776662, 0.5698402910) * o.k0) * 256.0;
-    vec2 q1 = p * (0.5 * o.s0) + fract(vec2(0.7548776662, 0.5698402910) * (o.k0 + 1.0)) * 256.0;
+    vec2 q0 = p * o.s0 + fract(vec2(kR2StepX, kR2StepY) * o.k0) * 256.0;
+    vec2 q1 = p * (0.5 * o.s0) + fract(vec2(kR2StepX, kR2StepY) * (o.k0 + 1.0)) * 256.0;
     float w0 = 1.0 - o.t, w1 = o.t;
     return (w0 * gaussianField(q0, c0) + w1 * gaussianField(q1, c1)) * inversesqrt(w0 * w0 + w1 * w1);
 }
