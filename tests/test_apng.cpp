@@ -11,6 +11,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <utility>
 
 namespace charcoal::testing {
 namespace {
@@ -22,6 +24,9 @@ struct Chunk {
 
 uint32_t get32(const uint8_t* p) {
     return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | uint32_t(p[3]);
+}
+uint32_t get16(const uint8_t* p) {
+    return uint32_t(p[0]) << 8 | uint32_t(p[1]);
 }
 
 // Every chunk after the signature, its CRC checked.
@@ -76,6 +81,33 @@ std::vector<uint8_t> unfiltered(const std::vector<uint8_t>& deflated, uint32_t w
         }
     }
     return out;
+}
+
+// Whole rates are 1/N s; the video rates as typed are exact fractions; anything else the nearest fraction
+// of 16-bit terms; and what is written is what a player reads back from each fcTL.
+TEST(Apng, FrameDelaysAreExactFractionsOfASecond) {
+    const std::pair<double, io::FrameDelay> cases[] = {
+        {12, {1, 12}},         {1, {1, 1}},          {1000, {1, 1000}},   {7.5, {2, 15}},
+        {23.976, {125, 2997}}, {29.97, {100, 2997}}, {59.94, {50, 2997}}, {24000.0 / 1001.0, {1001, 24000}},
+    };
+    for (const auto& [fps, delay] : cases) {
+        const io::FrameDelay got = io::frameDelay(fps);
+        EXPECT_EQ(got, delay) << fps << " fps gave " << got.numerator << "/" << got.denominator;
+    }
+    // An irrational rate: the simplest fraction within a float's precision (a part in 10^7).
+    const io::FrameDelay pi = io::frameDelay(3.14159265358979);
+    EXPECT_NEAR(double(pi.numerator) / pi.denominator, 1 / 3.14159265358979, 1e-7 / 3.14159265358979);
+    EXPECT_THROW(io::frameDelay(0.5), Error);
+    EXPECT_THROW(io::frameDelay(std::numeric_limits<double>::quiet_NaN()), Error);
+
+    TempDir dir;
+    std::vector<io::ImageRgba8> frames = {frame(3, 2, 1, true), frame(3, 2, 2, true)};
+    io::writeApng(dir / "ntsc.png", frames, {29.97, 0});
+    for (const Chunk& c : chunksOf(dir / "ntsc.png"))
+        if (c.type == "fcTL") {
+            EXPECT_EQ(get16(c.data.data() + 20), 100u);
+            EXPECT_EQ(get16(c.data.data() + 22), 2997u);
+        }
 }
 
 TEST(Apng, FramesInOrderFirstFrameForEveryReaderGreyStoredAsGrey) {

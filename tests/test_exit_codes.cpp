@@ -114,7 +114,7 @@ TEST(ExitCodes, MalformedArgumentsAreSixtyFour) {
                   {{"composite", in, "-o", "{dir}/o.####.exr", "--bit-depth", "12"}, 64},
                   {{"composite", in, "-o", "{dir}/o.####.png", "--paper-anchor", "1,2"}, 64},
                   {{"composite", in, "-o", "{dir}/o.####.png", "--camera", zeros}, 64},
-                  {{"animate", "{dir}/f.####.png", "-o", out, "--fps", "23.976"}, 64},
+                  {{"animate", "{dir}/f.####.png", "-o", out, "--fps", "0.5"}, 64},
                   {{"composite", in, "-o", "{dir}/o.####.png", "--ratio", "2"}, 64},
                   {{"composite", "{dir}/in.exr", "-o", out, "--frames", "1-3"}, 64},
                   {{"composite", "{dir}/in.exr", "-o", "{dir}/o.####.png"}, 64},

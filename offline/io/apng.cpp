@@ -5,6 +5,7 @@
 #include <zlib.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -78,15 +79,41 @@ Bytes compressedImage(const ImageRgba8& frame, bool grey, const std::string& whe
 
 } // namespace
 
+FrameDelay frameDelay(double framesPerSecond) {
+    if (!(framesPerSecond >= 1 && framesPerSecond <= 1000))
+        throw Error("an animation at " + std::to_string(framesPerSecond) +
+                    " frames per second: expected 1 to 1000");
+    // The convergents h/k of the continued fraction of x = 1 / fps, simplest first; the first within a
+    // float's precision of x is the fraction meant (a rate typed as 23.976 is 2997/125 exactly), and the
+    // last with 16-bit terms the nearest one there is.
+    const double x = 1.0 / framesPerSecond;
+    uint64_t h0 = 0, h1 = 1, k0 = 1, k1 = 0; // the two convergents before the first: 0/1 and 1/0
+    double rest = x;
+    FrameDelay best{1, uint16_t(std::lround(framesPerSecond))};
+    for (int term = 0; term < 64; ++term) {
+        const double a = std::floor(rest);
+        const uint64_t h = uint64_t(a) * h1 + h0, k = uint64_t(a) * k1 + k0;
+        if (h > 65535 || k > 65535) break;
+        h0 = h1, h1 = h, k0 = k1, k1 = k;
+        if (h > 0) best = {uint16_t(h), uint16_t(k)};
+        if (h > 0 && std::abs(double(h) / double(k) - x) <= 1e-7 * x) break;
+        const double fraction = rest - a;
+        if (fraction <= 0) break;
+        rest = 1.0 / fraction;
+    }
+    return best;
+}
+
 void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>& frames,
                const ApngOptions& options) {
     std::string where = "'"; // appended: GCC 12 warns falsely (-Wrestrict) about "'" + string
     where += path.string();
     where += "'";
     if (frames.empty()) throw Error("cannot write animation " + where + ": no frames");
-    if (options.framesPerSecond < 1 || options.framesPerSecond > 1000)
+    if (!(options.framesPerSecond >= 1 && options.framesPerSecond <= 1000))
         throw Error("cannot write animation " + where + ": " + std::to_string(options.framesPerSecond) +
                     " frames per second, expected 1 to 1000");
+    const FrameDelay delay = frameDelay(options.framesPerSecond);
     const uint32_t width = frames[0].width, height = frames[0].height;
     for (size_t i = 0; i < frames.size(); ++i)
         if (frames[i].width != width || frames[i].height != height ||
@@ -114,10 +141,10 @@ void writeApng(const std::filesystem::path& path, const std::vector<ImageRgba8>&
         put32(frameControl, sequence++);
         put32(frameControl, width);
         put32(frameControl, height);
-        put32(frameControl, 0); // x offset
-        put32(frameControl, 0); // y offset
-        put16(frameControl, 1); // delay: 1 / framesPerSecond seconds
-        put16(frameControl, uint16_t(options.framesPerSecond));
+        put32(frameControl, 0);               // x offset
+        put32(frameControl, 0);               // y offset
+        put16(frameControl, delay.numerator); // delay: numerator / denominator seconds
+        put16(frameControl, delay.denominator);
         frameControl.insert(frameControl.end(),
                             {0, 0}); // dispose: none; blend: source (every pixel replaced)
         chunk(out, "fcTL", frameControl);

@@ -8,10 +8,8 @@
 #include "offline/io/atomic_file.h"
 #include "offline/io/png.h"
 
-#include <cmath>
 #include <cstdio>
 #include <memory>
-#include <optional>
 
 namespace charcoal::tools {
 
@@ -19,7 +17,7 @@ namespace {
 
 struct AnimateOptions {
     std::string input, output, frames;
-    float fps = 12; // a whole number, checked by --fps's validator
+    double fps = 12; // 1..1000, checked by --fps's validator
     unsigned loops = 0;
     bool quiet = false;
 };
@@ -44,11 +42,11 @@ int runAnimate(const AnimateOptions& options) {
         images.push_back(io::readPng(input.path(frame)));
     const std::string created = createdNote(prepareOutputDirectory(output)); // as every command's output
     io::writeAtomically(output, [&](const std::filesystem::path& temp) {
-        io::writeApng(temp, images, {unsigned(options.fps), options.loops});
+        io::writeApng(temp, images, {options.fps, options.loops});
     });
     if (!options.quiet)
-        std::printf("wrote %s (%zu frames, %ux%u, %u fps)%s\n", options.output.c_str(), images.size(),
-                    images[0].width, images[0].height, unsigned(options.fps), created.c_str());
+        std::printf("wrote %s (%zu frames, %ux%u, %g fps)%s\n", options.output.c_str(), images.size(),
+                    images[0].width, images[0].height, options.fps, created.c_str());
     return kExitOk;
 }
 
@@ -70,23 +68,11 @@ Command addAnimateCommand(CLI::App& root) {
         ->option_text("OUTPUT");
     app->add_option("--frames", options->frames, "which frames, e.g. 1-36 or 1-72x2 [default: those on disk]")
         ->option_text("LIST");
-    app->add_option("--fps", options->fps, "frames per second, a whole number 1..1000 [default 12]")
-        ->check(CLI::Validator(
-            [](std::string& text) -> std::string {
-                std::optional<float> fps = parseFloat(text);
-                if (!fps || *fps < 1 || *fps > 1000)
-                    return "--fps " + text + ": expected a whole number of frames per second, 1..1000";
-                // io::writeApng stores each frame's delay as 1/fps s: a fractional rate (23.976) would
-                // need a num/den delay, so it is refused, not silently rounded.
-                if (*fps != std::floor(*fps))
-                    return "--fps " + text +
-                           ": expected a whole number of frames per second (fractional rates such as "
-                           "23.976 are not supported; give the nearest whole rate, e.g. " +
-                           std::to_string(long(std::lround(*fps))) + ")";
-                return {};
-            },
-            "N"))
-        ->option_text("N");
+    app->add_option(
+           "--fps", options->fps,
+           "frames per second, 1..1000; fractional rates (23.976, 29.97) are kept exact [default 12]")
+        ->check(finiteIn("--fps", 1, 1000, false, "expected 1 to 1000 frames per second"))
+        ->option_text("FPS");
     app->add_option("--loops", options->loops, "times to play, 0 for ever [default 0]")->option_text("N");
     app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
     app->footer(
