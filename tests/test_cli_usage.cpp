@@ -9,6 +9,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace charcoal::testing {
 namespace {
@@ -185,6 +188,26 @@ TEST(CliHelp, UnknownFlagsGetTheNearestFlag) {
     EXPECT_EQ(r.err, "charcoal composite: error: unknown flag --frame (did you mean --frames?)\n");
     r = runCli({"rendr", kBunny});
     EXPECT_EQ(r.err, "charcoal: error: unknown command 'rendr' (did you mean render?)\n");
+}
+
+// A value of the wrong type or outside a whole-number range is said as every refusal is: the flag, its
+// value and what it takes (CLI11 alone says "Could not convert: --seed = -1").
+TEST(CliHelp, WrongNumbersNameTheFlagTheValueAndWhatItTakes) {
+    const std::pair<std::vector<std::string>, std::string> cases[] = {
+        {{"render", kBunny, "-o", "x.png", "--seed", "-1"},
+         "charcoal render: error: --seed -1: expected a whole number from 0 to 4294967295\n"},
+        {{"render", kBunny, "-o", "x.png", "--seed", "4294967296"},
+         "charcoal render: error: --seed 4294967296: expected a whole number from 0 to 4294967295\n"},
+        {{"animate", "f.####.png", "-o", "x.png", "--loops", "-1"},
+         "charcoal animate: error: --loops -1: expected a whole number from 0 to 4294967295\n"},
+        {{"composite", "in.exr", "-o", "x.png", "--threads", "2.5"},
+         "charcoal composite: error: --threads 2.5: expected a whole number from 1 to 256\n"},
+    };
+    for (const auto& [args, message] : cases) {
+        CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 64) << r.err;
+        EXPECT_EQ(r.err, message);
+    }
 }
 
 #ifdef CHARCOAL_BENCH_COMPOSITE_PATH

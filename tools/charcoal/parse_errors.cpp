@@ -62,6 +62,48 @@ std::string describeExtras(const CLI::App& app, const std::vector<std::string>& 
     return message.empty() ? "unexpected arguments" : message;
 }
 
+// What a flag of CLI11's type name `type` ("UINT", "INT", "FLOAT": what CLI11 calls the C++ type) takes, for
+// the messages in which CLI11 names no type or range; empty for the others.
+std::string expectedForType(const std::string& type) {
+    if (type == "UINT") return "a whole number from 0 to 4294967295"; // every unsigned flag is 32-bit
+    if (type == "INT") return "a whole number";
+    if (type == "FLOAT") return "a number";
+    return {};
+}
+
+// CLI11's own wording for a value of the wrong type, "Could not convert: --seed = -1", and for an integer
+// out of a CLI::Range, "--threads: Value 2.5 not in range 1 to 256", said as every other refusal is: the
+// flag, its value, and what it takes. Anything else is returned as it came.
+std::string withTypeAndRange(const CLI::App& app, const CLI::ParseError& error, const std::string& message) {
+    std::string name, value, range;
+    if (dynamic_cast<const CLI::ConversionError*>(&error)) {
+        const std::string prefix = "Could not convert: ";
+        const size_t equals = message.find(" = ");
+        if (message.rfind(prefix, 0) != 0 || equals == std::string::npos) return message;
+        name = message.substr(prefix.size(), equals - prefix.size());
+        value = message.substr(equals + 3);
+    } else if (dynamic_cast<const CLI::ValidationError*>(&error)) {
+        const size_t colon = message.find(": Value "), notIn = message.find(" not in range ");
+        if (colon == std::string::npos || notIn == std::string::npos || notIn < colon) return message;
+        name = message.substr(0, colon);
+        value = message.substr(colon + 8, notIn - colon - 8);
+        range = message.substr(notIn + 14);
+        const size_t to = range.find(" to ");
+        if (to == std::string::npos) return message;
+        range = " from " + range.substr(0, to) + " to " + range.substr(to + 4);
+    } else {
+        return message;
+    }
+    const CLI::Option* option = app.get_option_no_throw(name);
+    if (!option) return message;
+    const std::string typeName = option->get_type_name();
+    std::string expected = expectedForType(typeName.substr(0, typeName.find(':')));
+    if (expected.empty()) return message;
+    // In a range the bounds say the sign: "a whole number from 1 to 256".
+    if (!range.empty()) expected = (expected == "a number" ? "a number" : "a whole number") + range;
+    return name + " " + value + ": expected " + expected;
+}
+
 } // namespace
 
 std::string parseErrorMessage(const CLI::App& app, const CLI::ParseError& error) {
@@ -83,7 +125,7 @@ std::string parseErrorMessage(const CLI::App& app, const CLI::ParseError& error)
             message.size() > 2 * colon + 2 && message[2 * colon + 2] == ' ')
             message.erase(0, colon + 2);
     }
-    return message;
+    return withTypeAndRange(app, error, message);
 }
 
 int reportParseError(const std::string& program, const CLI::App& app, const CLI::ParseError& error) {
