@@ -10,6 +10,12 @@
 
 namespace charcoal::testing {
 
+// The usage an engine gives its G-buffer images (sampled by the pass, filled by copies in the tests) and its
+// outputs (drawn by the pass, read back by the tests).
+inline constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+inline constexpr VkImageUsageFlags kOutputUsage =
+    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
 struct EngineImage {
     core::Image image;
     VkImageUsageFlags usage = 0;

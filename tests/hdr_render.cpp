@@ -9,10 +9,6 @@
 namespace charcoal::testing {
 namespace {
 
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-
 // RGBA16F texels, four halves each.
 std::vector<uint8_t> halves(const std::vector<HdrTexel>& gbuffer, bool normalImage) {
     std::vector<uint8_t> bytes(gbuffer.size() * 8);

@@ -16,10 +16,7 @@ namespace {
 
 constexpr uint32_t kSize = 16;
 constexpr VkExtent2D kExtent{kSize, kSize};
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 constexpr VkImageUsageFlags kDepthUsage = kInputUsage | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 // A normal image facing the viewer, and a D32 depth buffer whose left half is covered (0.5) and whose
 // right half is the cleared background (1, standard Z).

@@ -73,8 +73,6 @@ TEST_F(DynamicPaper, ASubPixelOffsetMovesThePageSmoothly) {
 }
 
 TEST_F(DynamicPaper, MotionsOutOfRangeAreRefusedByName) {
-    constexpr VkImageUsageFlags kOutputUsage =
-        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
     EngineImage gbuffer =
         createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kHdrExtent, VK_IMAGE_USAGE_SAMPLED_BIT);
     EngineImage output = createEngineImage(device(), kUnorm8.format, kHdrExtent, kOutputUsage);

@@ -16,10 +16,8 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <initializer_list>
 #include <limits>
 #include <string>
-#include <string_view>
 #include <utility>
 
 namespace charcoal::testing {
@@ -27,9 +25,6 @@ namespace {
 
 constexpr VkExtent2D kMaxExtent{64, 48};
 constexpr uint32_t kFramesInFlight = 2;
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 // A small engine: a G-buffer it rewrites every frame (a copy, standing in for its G-buffer pass), one
 // output per frame in flight, its own command buffers and fences.
@@ -391,189 +386,6 @@ TEST_F(EngineFrames, CreateRefusalsNameTheFieldAndValue) {
         EXPECT_NE(got.find(message), std::string::npos)
             << "expected \"" << message << "\", got \"" << got << "\"";
     }
-}
-
-// An engine's dispatch that resolves only what a borrowed device must provide: no queue, fence, semaphore or
-// command-pool entry point reaches the pass, and it still creates, records and draws.
-PFN_vkGetDeviceProcAddr realGetDeviceProcAddr = nullptr; // set by the test before use
-
-PFN_vkVoidFunction VKAPI_CALL withoutOwnerFunctions(VkDevice device, const char* name) {
-#define CHARCOAL_HIDE(entry)                                                                                 \
-    if (std::string_view(name) == #entry) return nullptr;
-    CHARCOAL_OWNER_DEVICE_FUNCTIONS(CHARCOAL_HIDE)
-#undef CHARCOAL_HIDE
-    return realGetDeviceProcAddr(device, name);
-}
-
-TEST_F(EngineFrames, ThePassNeedsNoQueueFenceOrCommandPoolEntryPoint) {
-    realGetDeviceProcAddr = device().device.vki.vkGetDeviceProcAddr;
-    ContextCreateInfo info = contextInfoFor(device(), {64, 48}, VK_FORMAT_R8G8B8A8_UNORM);
-    info.getDeviceProcAddr = withoutOwnerFunctions;
-    EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, {64, 48}, kInputUsage);
-    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, {64, 48}, kOutputUsage);
-    {
-        Context context(info);
-        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-            context.record(singleImageFrame(cmd, normal, imageStates::discard, output, {64, 48}));
-        });
-    }
-    destroyEngineImage(device(), normal);
-    destroyEngineImage(device(), output);
-}
-
-// A driver that runs out of memory compiling pipelines, on demand, and counts the commands recorded into
-// command buffers: what a record() that throws leaves behind.
-struct FailingDriver {
-    static inline bool failPipelines = false;
-    static inline int commands = 0;
-    static inline PFN_vkCreateGraphicsPipelines createGraphicsPipelines = nullptr;
-#define CHARCOAL_COUNTED(entry) static inline PFN_##entry entry = nullptr;
-    CHARCOAL_COUNTED(vkCmdPipelineBarrier2)
-    CHARCOAL_COUNTED(vkCmdCopyBufferToImage)
-    CHARCOAL_COUNTED(vkCmdBeginRendering)
-    CHARCOAL_COUNTED(vkCmdBindPipeline)
-    CHARCOAL_COUNTED(vkCmdPushConstants)
-    CHARCOAL_COUNTED(vkCmdDraw)
-#undef CHARCOAL_COUNTED
-
-    static VkResult VKAPI_CALL failingCreate(VkDevice d, VkPipelineCache c, uint32_t n,
-                                             const VkGraphicsPipelineCreateInfo* infos,
-                                             const VkAllocationCallbacks* a, VkPipeline* out) {
-        if (failPipelines) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
-        return createGraphicsPipelines(d, c, n, infos, a, out);
-    }
-    static PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddr(VkDevice device, const char* name) {
-        const std::string_view entry(name);
-        PFN_vkVoidFunction real = realGetDeviceProcAddr(device, name);
-        if (entry == "vkCreateGraphicsPipelines") {
-            createGraphicsPipelines = reinterpret_cast<PFN_vkCreateGraphicsPipelines>(real);
-            return reinterpret_cast<PFN_vkVoidFunction>(failingCreate);
-        }
-        // Each counted command: the driver's kept, one that counts and forwards handed out.
-        if (entry == "vkCmdPipelineBarrier2") {
-            vkCmdPipelineBarrier2 = reinterpret_cast<PFN_vkCmdPipelineBarrier2>(real);
-            return reinterpret_cast<PFN_vkVoidFunction>(
-                +[](VkCommandBuffer cmd, const VkDependencyInfo* info) {
-                    ++commands;
-                    vkCmdPipelineBarrier2(cmd, info);
-                });
-        }
-        if (entry == "vkCmdCopyBufferToImage") {
-            vkCmdCopyBufferToImage = reinterpret_cast<PFN_vkCmdCopyBufferToImage>(real);
-            return reinterpret_cast<PFN_vkVoidFunction>(+[](VkCommandBuffer cmd, VkBuffer b, VkImage i,
-                                                            VkImageLayout l, uint32_t n,
-                                                            const VkBufferImageCopy* r) {
-                ++commands;
-                vkCmdCopyBufferToImage(cmd, b, i, l, n, r);
-            });
-        }
-        if (entry == "vkCmdBeginRendering") {
-            vkCmdBeginRendering = reinterpret_cast<PFN_vkCmdBeginRendering>(real);
-            return reinterpret_cast<PFN_vkVoidFunction>(
-                +[](VkCommandBuffer cmd, const VkRenderingInfo* info) {
-                    ++commands;
-                    vkCmdBeginRendering(cmd, info);
-                });
-        }
-        if (entry == "vkCmdBindPipeline") {
-            vkCmdBindPipeline = reinterpret_cast<PFN_vkCmdBindPipeline>(real);
-            return reinterpret_cast<PFN_vkVoidFunction>(
-                +[](VkCommandBuffer cmd, VkPipelineBindPoint point, VkPipeline pipeline) {
-                    ++commands;
-                    vkCmdBindPipeline(cmd, point, pipeline);
-                });
-        }
-        if (entry == "vkCmdPushConstants") {
-            vkCmdPushConstants = reinterpret_cast<PFN_vkCmdPushConstants>(real);
-            return reinterpret_cast<PFN_vkVoidFunction>(+[](VkCommandBuffer cmd, VkPipelineLayout layout,
-                                                            VkShaderStageFlags stages, uint32_t offset,
-                                                            uint32_t size, const void* values) {
-                ++commands;
-                vkCmdPushConstants(cmd, layout, stages, offset, size, values);
-            });
-        }
-        if (entry == "vkCmdDraw") {
-            vkCmdDraw = reinterpret_cast<PFN_vkCmdDraw>(real);
-            return reinterpret_cast<PFN_vkVoidFunction>(+[](VkCommandBuffer cmd, uint32_t vertices,
-                                                            uint32_t instances, uint32_t first,
-                                                            uint32_t base) {
-                ++commands;
-                vkCmdDraw(cmd, vertices, instances, first, base);
-            });
-        }
-        return real;
-    }
-};
-
-// record()'s promise: when it throws, nothing was recorded, and the Context draws on as if the call never
-// happened. Here the throw comes from the driver, in the middle of what record() must prepare: textures
-// for a new seed to upload, a pipeline never compiled (a debug view), a page that starts to zoom (the
-// moving page's own pipeline).
-TEST_F(EngineFrames, ARecordThatThrowsRecordsNothing) {
-    realGetDeviceProcAddr = device().device.vki.vkGetDeviceProcAddr;
-    ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
-    info.getDeviceProcAddr = FailingDriver::getDeviceProcAddr;
-    EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kMaxExtent, kInputUsage);
-    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, kMaxExtent, kOutputUsage);
-    {
-        Context context(info);
-        uint32_t frameIndex = 0;
-        auto frameWith = [&](VkCommandBuffer cmd, const std::function<void(FrameInfo&)>& change) {
-            FrameInfo frame = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
-            frame.frameIndex = frameIndex;
-            if (change) change(frame);
-            return frame;
-        };
-        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) { context.record(frameWith(cmd, {})); });
-        ++frameIndex;
-        const std::pair<const char*, std::function<void(FrameInfo&)>> changes[] = {
-            {"a new seed and a debug view",
-             [](FrameInfo& f) {
-                 f.params.seed = 7;
-                 f.params.debugView = DebugView::Normal;
-             }},
-            {"a new seed and a zooming page",
-             [](FrameInfo& f) {
-                 f.params.seed = 8;
-                 f.paperMotion.zoom = 1.5f;
-             }},
-        };
-        for (const auto& entry : changes) {
-            // Named, not a structured binding: a lambda cannot capture those before Clang 16.
-            const char* what = entry.first;
-            const std::function<void(FrameInfo&)>& change = entry.second;
-            offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-                FailingDriver::failPipelines = true;
-                FailingDriver::commands = 0;
-                EXPECT_THROW(context.record(frameWith(cmd, change)), Error) << what;
-                EXPECT_EQ(FailingDriver::commands, 0) << what << ": commands recorded before the throw";
-                FailingDriver::failPipelines = false;
-                // The same frame again, the driver recovered: it draws, under validation, from where it was.
-                context.record(frameWith(cmd, change));
-                EXPECT_GT(FailingDriver::commands, 0) << what;
-            });
-            ++frameIndex;
-        }
-    }
-    destroyEngineImage(device(), normal);
-    destroyEngineImage(device(), output);
-}
-
-// A Context moved from says so, as every other misuse is reported, instead of dereferencing nothing.
-TEST_F(EngineFrames, AMovedFromContextThrowsInsteadOfCrashing) {
-    Context from(contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM));
-    Context to(std::move(from));
-    for (const auto& call : std::initializer_list<std::function<void()>>{[&] { from.record(FrameInfo{}); },
-                                                                         [&] { from.prepare(Params{}); }}) {
-        try {
-            call();
-            ADD_FAILURE() << "a moved-from Context was used without an error";
-        } catch (const Error& e) {
-            EXPECT_NE(std::string(e.what()).find("this Context was moved from"), std::string::npos)
-                << e.what();
-        }
-    }
-    to.prepare(Params{}); // the Context it moved to works
 }
 
 // Counts the host allocations the driver and layers make through our callbacks.

@@ -17,9 +17,6 @@ namespace charcoal::testing {
 namespace {
 
 constexpr uint32_t kSize = 32;
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 // --- texel packing, as an engine's shaders would store the values --------------------------------------
 

@@ -20,9 +20,6 @@ constexpr uint32_t kSize = 32;
 constexpr VkExtent2D kExtent{kSize, kSize};
 constexpr uint32_t kLayers = 2;
 constexpr VkFormat kFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 // One role's array image: two layers, a 2D view of each, layer l filled with texels[l].
 class LayeredImage {

@@ -17,9 +17,6 @@ namespace charcoal::testing {
 namespace {
 
 constexpr VkExtent2D kExtent{32, 24};
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 // A G-buffer image and an output, and the frame that draws one into the other.
 struct Images {

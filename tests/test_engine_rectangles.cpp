@@ -16,9 +16,6 @@ namespace {
 constexpr uint32_t kSize = 32; // one view: kSize x kSize; two side by side: 2 kSize x kSize
 constexpr VkExtent2D kView{kSize, kSize};
 constexpr VkExtent2D kPair{2 * kSize, kSize};
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 // The two channels-images of a synthetic scene (normal + coverage, intensity + UV), RGBA32F texels.
 struct Scene {

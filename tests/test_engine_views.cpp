@@ -16,9 +16,6 @@ namespace {
 
 constexpr uint32_t kSize = 32;
 constexpr VkExtent2D kExtent{kSize, kSize};
-constexpr VkImageUsageFlags kInputUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 // Two looks whose textures differ (seed and alpha), so a view given the other's textures would show.
 Params look(int which) {

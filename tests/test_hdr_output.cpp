@@ -14,9 +14,6 @@
 namespace charcoal::testing {
 namespace {
 
-constexpr VkImageUsageFlags kOutputUsage =
-    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-
 class HdrOutput : public GpuTest {
 protected:
     // The smallest and largest red of a picture of bare paper (nothing covered), on a flat page so every

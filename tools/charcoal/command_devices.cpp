@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace charcoal::tools {
@@ -16,7 +17,8 @@ int runDevices() {
     // The device a command without --device would open: CHARCOAL_DEVICE's when set (as
     // offline::createHeadlessDevice reads it), else the preferred one.
     // As an index or -1 (none), not an optional: GCC 12 warns falsely of an uninitialized optional here.
-    long long chosen = offline::preferredDevice(devices) ? (long long)*offline::preferredDevice(devices) : -1;
+    const std::optional<uint32_t> preferred = offline::preferredDevice(devices);
+    long long chosen = preferred ? (long long)*preferred : -1;
     std::string environmentProblem;
     if (const char* value = std::getenv("CHARCOAL_DEVICE"); value && *value) {
         const std::string text = value;

@@ -1,0 +1,174 @@
+// The pass through an engine's own dispatch (ContextCreateInfo::getDeviceProcAddr): it needs no queue,
+// fence or command-pool entry point; a driver failure inside record() leaves the command buffer as it was
+// given; a moved-from Context says so. All under synchronization validation, through the public API.
+#include "engine_frame.h"
+#include "gpu_test.h"
+
+#include "core/vk_functions.h"
+
+#include <functional>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace charcoal::testing {
+namespace {
+
+constexpr VkExtent2D kMaxExtent{64, 48};
+
+class EngineDispatch : public GpuTest {};
+
+// An engine's dispatch that resolves only what a borrowed device must provide: no queue, fence, semaphore or
+// command-pool entry point reaches the pass, and it still creates, records and draws.
+PFN_vkGetDeviceProcAddr realGetDeviceProcAddr = nullptr; // set by the test before use
+
+PFN_vkVoidFunction VKAPI_CALL withoutOwnerFunctions(VkDevice device, const char* name) {
+#define CHARCOAL_HIDE(entry)                                                                                 \
+    if (std::string_view(name) == #entry) return nullptr;
+    CHARCOAL_OWNER_DEVICE_FUNCTIONS(CHARCOAL_HIDE)
+#undef CHARCOAL_HIDE
+    return realGetDeviceProcAddr(device, name);
+}
+
+TEST_F(EngineDispatch, ThePassNeedsNoQueueFenceOrCommandPoolEntryPoint) {
+    realGetDeviceProcAddr = device().device.vki.vkGetDeviceProcAddr;
+    ContextCreateInfo info = contextInfoFor(device(), {64, 48}, VK_FORMAT_R8G8B8A8_UNORM);
+    info.getDeviceProcAddr = withoutOwnerFunctions;
+    EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, {64, 48}, kInputUsage);
+    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, {64, 48}, kOutputUsage);
+    {
+        Context context(info);
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            context.record(singleImageFrame(cmd, normal, imageStates::discard, output, {64, 48}));
+        });
+    }
+    destroyEngineImage(device(), normal);
+    destroyEngineImage(device(), output);
+}
+
+// A driver that runs out of memory compiling pipelines, on demand, and counts the commands recorded into
+// command buffers: what a record() that throws leaves behind.
+struct FailingDriver {
+    static inline bool failPipelines = false;
+    static inline int commands = 0;
+    static inline PFN_vkCreateGraphicsPipelines createGraphicsPipelines = nullptr;
+// The commands counted: enough to see any of record()'s barriers, uploads, passes and draws.
+#define CHARCOAL_COUNTED_COMMANDS(X)                                                                         \
+    X(vkCmdPipelineBarrier2)                                                                                 \
+    X(vkCmdCopyBufferToImage)                                                                                \
+    X(vkCmdBeginRendering)                                                                                   \
+    X(vkCmdBindPipeline)                                                                                     \
+    X(vkCmdPushConstants)                                                                                    \
+    X(vkCmdDraw)
+#define CHARCOAL_DRIVERS(command) static inline PFN_##command command = nullptr;
+    CHARCOAL_COUNTED_COMMANDS(CHARCOAL_DRIVERS)
+#undef CHARCOAL_DRIVERS
+
+    static VkResult VKAPI_CALL failingCreate(VkDevice d, VkPipelineCache c, uint32_t n,
+                                             const VkGraphicsPipelineCreateInfo* infos,
+                                             const VkAllocationCallbacks* a, VkPipeline* out) {
+        if (failPipelines) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+        return createGraphicsPipelines(d, c, n, infos, a, out);
+    }
+    // A command that counts itself, then runs the driver's (*real): one per counted entry point.
+    template <auto* real, typename... Args> static PFN_vkVoidFunction counting(void(VKAPI_PTR*)(Args...)) {
+        return reinterpret_cast<PFN_vkVoidFunction>(+[](Args... args) {
+            ++commands;
+            (*real)(args...);
+        });
+    }
+
+    static PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddr(VkDevice device, const char* name) {
+        const std::string_view entry(name);
+        PFN_vkVoidFunction real = realGetDeviceProcAddr(device, name);
+        if (entry == "vkCreateGraphicsPipelines") {
+            createGraphicsPipelines = reinterpret_cast<PFN_vkCreateGraphicsPipelines>(real);
+            return reinterpret_cast<PFN_vkVoidFunction>(failingCreate);
+        }
+        // Each counted command: the driver's kept, one that counts and forwards handed out.
+#define CHARCOAL_COUNT(command)                                                                              \
+    if (entry == #command) {                                                                                 \
+        FailingDriver::command = reinterpret_cast<PFN_##command>(real);                                      \
+        return counting<&FailingDriver::command>(FailingDriver::command);                                    \
+    }
+        CHARCOAL_COUNTED_COMMANDS(CHARCOAL_COUNT)
+#undef CHARCOAL_COUNT
+#undef CHARCOAL_COUNTED_COMMANDS
+        return real;
+    }
+};
+
+// record()'s promise: when it throws, nothing was recorded, and the Context draws on as if the call never
+// happened. Here the throw comes from the driver, in the middle of what record() must prepare: textures
+// for a new seed to upload, a pipeline never compiled (a debug view), a page that starts to zoom (the
+// moving page's own pipeline).
+TEST_F(EngineDispatch, ARecordThatThrowsRecordsNothing) {
+    realGetDeviceProcAddr = device().device.vki.vkGetDeviceProcAddr;
+    ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
+    info.getDeviceProcAddr = FailingDriver::getDeviceProcAddr;
+    EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kMaxExtent, kInputUsage);
+    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, kMaxExtent, kOutputUsage);
+    {
+        Context context(info);
+        uint32_t frameIndex = 0;
+        auto frameWith = [&](VkCommandBuffer cmd, const std::function<void(FrameInfo&)>& change) {
+            FrameInfo frame = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
+            frame.frameIndex = frameIndex;
+            if (change) change(frame);
+            return frame;
+        };
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) { context.record(frameWith(cmd, {})); });
+        ++frameIndex;
+        const std::pair<const char*, std::function<void(FrameInfo&)>> changes[] = {
+            {"a new seed and a debug view",
+             [](FrameInfo& f) {
+                 f.params.seed = 7;
+                 f.params.debugView = DebugView::Normal;
+             }},
+            {"a new seed and a zooming page",
+             [](FrameInfo& f) {
+                 f.params.seed = 8;
+                 f.paperMotion.zoom = 1.5f;
+             }},
+        };
+        for (const auto& entry : changes) {
+            // Named, not a structured binding: a lambda cannot capture those before Clang 16.
+            const char* what = entry.first;
+            const std::function<void(FrameInfo&)>& change = entry.second;
+            offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+                FailingDriver::failPipelines = true;
+                FailingDriver::commands = 0;
+                EXPECT_THROW(context.record(frameWith(cmd, change)), Error) << what;
+                EXPECT_EQ(FailingDriver::commands, 0) << what << ": commands recorded before the throw";
+                FailingDriver::failPipelines = false;
+                // The same frame again, the driver recovered: it draws, under validation, from where it was.
+                context.record(frameWith(cmd, change));
+                EXPECT_GT(FailingDriver::commands, 0) << what;
+            });
+            ++frameIndex;
+        }
+    }
+    destroyEngineImage(device(), normal);
+    destroyEngineImage(device(), output);
+}
+
+// A Context moved from says so, as every other misuse is reported, instead of dereferencing nothing.
+TEST_F(EngineDispatch, AMovedFromContextThrowsInsteadOfCrashing) {
+    Context from(contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM));
+    Context to(std::move(from));
+    for (const auto& call : std::initializer_list<std::function<void()>>{[&] { from.record(FrameInfo{}); },
+                                                                         [&] { from.prepare(Params{}); }}) {
+        try {
+            call();
+            ADD_FAILURE() << "a moved-from Context was used without an error";
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find("this Context was moved from"), std::string::npos)
+                << e.what();
+        }
+    }
+    to.prepare(Params{}); // the Context it moved to works
+}
+
+} // namespace
+} // namespace charcoal::testing
