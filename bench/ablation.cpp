@@ -16,6 +16,8 @@
 #include "shaders/charcoal_without_tone_curve.h"
 #include "shaders/shared/output_encoding.h"
 
+#include <utility>
+
 namespace charcoal::bench {
 
 std::span<const AblationVariant> ablationVariants() {
@@ -52,7 +54,7 @@ AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) 
         pipelines.fragmentSpirv = variant.spirv;
         pipelines.outputFormat = kOutputFormat;
         pipelines.outputEncoding = shader::kOutputLinear; // the sRGB target decodes
-        pipelines_.push_back(pipelines);
+        pipelines_.push_back(std::move(pipelines));
     }
     textures_ = textures::createTextureSet(d, 1);
     paper_ = passes::createPaperBake(d, maxExtent, 1, false);

@@ -68,6 +68,16 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     frame.paperMotion.zoom = 1.02f;
     out.push_back({"the page moving on (rebakes it)", recordMs(paper)});
     frame.paperMotion = {};
+    Params look = paper;
+    look.debugView = DebugView::Normal;
+    out.push_back({"a debug view, not prepared (compiles its pipeline)", recordMs(look)});
+    look = paper;
+    look.grain = GrainModel::Classic;
+    start = std::chrono::steady_clock::now();
+    context.prepare(look);
+    prepareMs = msSince(start);
+    out.push_back({"  prepare() of the other grain model, on any thread", prepareMs});
+    out.push_back({"grain model change after prepare()", recordMs(look)});
     frame.gbuffer.hasIntensity = false;
     out.push_back({"a G-buffer layout not declared at creation (compiles its pipeline)", recordMs(paper)});
     frame.gbuffer.hasIntensity = true;

@@ -342,6 +342,11 @@ charcoal_result charcoal_context_prepare(charcoal_context context, const charcoa
     });
 }
 
+charcoal_result charcoal_context_discard_recorded(charcoal_context context) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] { context->context.discardRecorded(); });
+}
+
 const char* charcoal_context_last_error(charcoal_context context) {
     return context ? context->lastError().c_str() : "charcoal_context_last_error: context is NULL";
 }

@@ -34,7 +34,7 @@ void destroyBakedImage(const Device& device, BakedImage& bake) {
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
                 std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot,
                 VkPipeline pipeline) {
-    const ImageState previous = bake.written ? imageStates::fragmentShaderSampled : imageStates::discard;
+    const ImageState previous = bake.written ? imageStates::fragmentShaderSampled : kRewrittenAfterSampling;
     ImageBarrierBatch<kMaxFullscreenTargets> toWrite, toRead;
     for (const Image& image : bake.images) {
         toWrite.add(imageBarrier(image.image, previous, imageStates::colorAttachmentWritten));

@@ -16,7 +16,7 @@ struct BakedImage {
     std::vector<VkImageView> views;
     FullscreenPass pass;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    bool written = false; // false until the first bake: nothing to wait for, nothing to keep
+    bool written = false; // false until the first bake (or after Context::discardRecorded): nothing to keep
 };
 
 // Empty `fragmentSpirv`: no pipeline of its own; the caller keeps pipelines for bake.pass (specialized

@@ -11,6 +11,12 @@
 
 namespace charcoal::core {
 
+// An image the pass rewrites whole whose contents it does not know (before its first write, or after
+// Context::discardRecorded): the old contents go, but earlier submissions' fragment reads of it, if any,
+// still come first (the write-after-read an undefined layout alone would not order).
+inline constexpr ImageState kRewrittenAfterSampling{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_NONE,
+                                                    VK_IMAGE_LAYOUT_UNDEFINED};
+
 VkImageMemoryBarrier2 imageBarrier(VkImage image, const ImageState& from, const ImageState& to,
                                    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT,
                                    uint32_t mipLevels = VK_REMAINING_MIP_LEVELS, uint32_t arrayLayer = 0);

@@ -281,6 +281,26 @@ void Context::prepare(const Params& params) {
     Impl& s = impl("prepare");
     if (std::string problem = validateParams(params); !problem.empty()) throw Error("prepare: " + problem);
     s.texels.get(params.seed, params.alpha, texturesFor(params));
+    // The pipelines these Params draw with, for every layout the Context draws (declared at creation or
+    // seen since): a look change (grain model, debug view, layer, abstraction on) then compiles nothing on
+    // the render thread.
+    const bool abstracts = passes::abstractsTone(params);
+    for (const GBufferLayout& layout : passes::compiledLayouts(s.pipelines)) {
+        passes::pipelineFor(s.device, s.pass, s.pipelines,
+                            {layout, params.grain, params.debugView, abstracts, params.layer});
+        if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, layout);
+    }
+}
+
+void Context::discardRecorded() {
+    Impl& s = impl("discardRecorded");
+    textures::forgetContents(s.textures);
+    s.paper.baked.reset();
+    s.toneCurve.baked.reset();
+    for (core::BakedImage* bake :
+         {&s.paper.bake, &s.toneCurve.bake, &s.abstraction.rows, &s.abstraction.columns})
+        bake->written = false;
+    s.recordedFrame = {};
 }
 
 PassRequirements Context::requirements() {

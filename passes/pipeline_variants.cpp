@@ -3,6 +3,7 @@
 #include "shaders/charcoal.frag.h"
 #include "shaders/shared/charcoal_params.h"
 
+#include <algorithm>
 #include <array>
 
 namespace charcoal::passes {
@@ -60,12 +61,39 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
 
 VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass,
                        PipelineVariants& variants, const PipelineKey& key) {
-    for (const PipelineVariant& variant : variants.variants)
-        if (variant.key == key) return variant.pipeline;
-    variants.variants.reserve(variants.variants.size() + 1); // so the push_back below cannot throw
+    auto find = [&]() -> VkPipeline {
+        for (const PipelineVariant& variant : variants.variants)
+            if (variant.key == key) return variant.pipeline;
+        return VK_NULL_HANDLE;
+    };
+    {
+        std::lock_guard lock(*variants.guard);
+        if (VkPipeline kept = find()) return kept;
+    }
     VkPipeline pipeline = compile(device, pass, variants, key);
-    variants.variants.push_back({key, pipeline});
-    return pipeline;
+    std::lock_guard lock(*variants.guard);
+    // Another thread may have compiled the same key meanwhile: keep one, so each key has one pipeline.
+    VkPipeline kept = find();
+    if (!kept) {
+        try {
+            variants.variants.push_back({key, pipeline});
+            return pipeline;
+        } catch (...) {
+            device.vk.vkDestroyPipeline(device.device, pipeline, device.allocator);
+            throw;
+        }
+    }
+    device.vk.vkDestroyPipeline(device.device, pipeline, device.allocator);
+    return kept;
+}
+
+std::vector<GBufferLayout> compiledLayouts(const PipelineVariants& variants) {
+    std::lock_guard lock(*variants.guard);
+    std::vector<GBufferLayout> layouts;
+    for (const PipelineVariant& variant : variants.variants)
+        if (std::find(layouts.begin(), layouts.end(), variant.key.layout) == layouts.end())
+            layouts.push_back(variant.key.layout);
+    return layouts;
 }
 
 void destroyPipelineVariants(const core::Device& device, PipelineVariants& variants) {

@@ -6,6 +6,8 @@
 #include "charcoal/charcoal.h"
 #include "core/fullscreen_pass.h"
 
+#include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -33,12 +35,17 @@ struct PipelineVariants {
     // kOutput* of shaders/shared/output_encoding.h: display-referred, linear (SRGB, float, scRGB) or PQ (HDR10).
     uint32_t outputEncoding = 0;
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
-    std::vector<PipelineVariant> variants;
+    std::vector<PipelineVariant> variants; // under *guard
+    std::unique_ptr<std::mutex> guard = std::make_unique<std::mutex>();
 };
 
-// The pipeline for `key`, compiled and kept when it is not there yet.
+// The pipeline for `key`, compiled and kept when it is not there yet. Thread-safe (Context::prepare compiles
+// on a loading thread while record() draws): the compile runs outside the lock, so a record() that finds
+// its pipeline never waits for another thread's compile.
 VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass,
                        PipelineVariants& variants, const PipelineKey& key);
+// The G-buffer layouts that have a pipeline, each once, in the order they were first compiled.
+std::vector<GBufferLayout> compiledLayouts(const PipelineVariants& variants);
 void destroyPipelineVariants(const core::Device& device, PipelineVariants& variants);
 
 } // namespace charcoal::passes

@@ -1,6 +1,7 @@
 // The pass through an engine's own dispatch (ContextCreateInfo::getDeviceProcAddr): it needs no queue,
 // fence or command-pool entry point; a driver failure inside record() leaves the command buffer as it was
-// given; a moved-from Context says so. All under synchronization validation, through the public API.
+// given; a look change prepare()d on a loading thread compiles nothing in record(); a moved-from Context
+// says so. All under synchronization validation, through the public API.
 #include "engine_frame.h"
 #include "gpu_test.h"
 
@@ -10,7 +11,9 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
+#include <vector>
 
 namespace charcoal::testing {
 namespace {
@@ -148,6 +151,55 @@ TEST_F(EngineDispatch, ARecordThatThrowsRecordsNothing) {
             });
             ++frameIndex;
         }
+    }
+    destroyEngineImage(device(), normal);
+    destroyEngineImage(device(), output);
+}
+
+// prepare()'s promise: a look change prepared on a loading thread (while the render thread records on)
+// compiles nothing inside record(). The driver refuses every compile once the looks are prepared: each
+// prepared look still records, and one that was not prepared fails, which proves the refusal bites.
+TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
+    realGetDeviceProcAddr = device().device.vki.vkGetDeviceProcAddr;
+    ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
+    info.getDeviceProcAddr = FailingDriver::getDeviceProcAddr;
+    EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kMaxExtent, kInputUsage);
+    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, kMaxExtent, kOutputUsage);
+    {
+        Context context(info);
+        uint32_t frameIndex = 0;
+        auto draw = [&](const Params& params) {
+            offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+                FrameInfo frame = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
+                frame.frameIndex = frameIndex++;
+                frame.params = params;
+                context.record(frame);
+            });
+        };
+        std::vector<std::pair<const char*, Params>> looks(4);
+        looks[0].first = "the classic grain";
+        looks[0].second.grain = GrainModel::Classic;
+        looks[1].first = "a debug view";
+        looks[1].second.debugView = DebugView::Normal;
+        looks[2].first = "the ink layer";
+        looks[2].second.layer = OutputLayer::Ink;
+        looks[3].first = "the abstraction off, a new seed";
+        looks[3].second.abstraction = 0.0f;
+        looks[3].second.seed = 11;
+        std::thread loading([&] {
+            for (const auto& look : looks)
+                context.prepare(look.second);
+        });
+        for (int i = 0; i < 3; ++i)
+            draw(Params{}); // the render thread draws on meanwhile
+        loading.join();
+        FailingDriver::failPipelines = true;
+        for (const auto& look : looks)
+            EXPECT_NO_THROW(draw(look.second)) << look.first << " was prepared but record() compiled";
+        Params unprepared;
+        unprepared.debugView = DebugView::Coverage;
+        EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared look's compile";
+        FailingDriver::failPipelines = false;
     }
     destroyEngineImage(device(), normal);
     destroyEngineImage(device(), output);

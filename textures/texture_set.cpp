@@ -105,6 +105,11 @@ void destroyTextureSet(const core::Device& device, TextureSet& set) {
     set = {};
 }
 
+void forgetContents(TextureSet& set) {
+    set.randomHeld = set.contrastHeld = set.paperHeld = set.grainHeld = {};
+    set.initialised = false;
+}
+
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
                     TexelCache& cache, uint32_t seed, float alpha, TextureNeeds needs) {
     struct Texture {
@@ -134,7 +139,8 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
     // sampled one: the descriptors name all four, and the pipeline's grain never reads the other's.
     std::vector<VkImageMemoryBarrier2> toCopy, toSampled, unfilled;
     std::vector<size_t> uploads;
-    const ImageState previous = set.initialised ? imageStates::fragmentShaderSampled : imageStates::discard;
+    const ImageState previous =
+        set.initialised ? imageStates::fragmentShaderSampled : core::kRewrittenAfterSampling;
     for (size_t i = 0; i < all.size(); ++i) {
         const VkImage image = all[i].image.image;
         if (stale(all[i])) {
@@ -144,7 +150,7 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
                 core::imageBarrier(image, imageStates::copyDestination, imageStates::fragmentShaderSampled));
         } else if (!set.initialised) {
             unfilled.push_back(
-                core::imageBarrier(image, imageStates::discard, imageStates::fragmentShaderSampled));
+                core::imageBarrier(image, core::kRewrittenAfterSampling, imageStates::fragmentShaderSampled));
         }
     }
     core::pipelineBarrier(device, cmd, toCopy);

@@ -41,6 +41,10 @@ struct TextureSet {
 TextureSet createTextureSet(const core::Device& device, uint32_t framesInFlight);
 void destroyTextureSet(const core::Device& device, TextureSet& set);
 
+// Forgets what the images hold, so the next update uploads (and leaves the undefined layout) as the first
+// did: for recordings that were never submitted (Context::discardRecorded).
+void forgetContents(TextureSet& set);
+
 // Records the upload of whichever textures `needs` names that are stale for (seed, alpha, needs.paper), through the
 // staging buffer of `slot`, taking their texels from `cache` (which generates them when not prepared);
 // records nothing when all are current. The images end in the fragment-sampled state; one not needed yet is

@@ -298,13 +298,26 @@ public:
     // into must be submitted, in the order of the record()s, on one queue (docs/integration.md).
     void record(const FrameInfo& frame);
 
-    // Generates, on the calling thread, the textures `params` needs (they depend on the grain model, seed
-    // and alpha; ~10-20 ms of CPU), so that a later record() with those Params only uploads them (well
-    // under a millisecond).
-    // Call it from a loading or worker thread ahead of a look change; record() with Params that were not
-    // prepared generates them itself, on the render thread. Thread-safe: it may run while record() runs
-    // on another thread, but not concurrently with the Context's destruction or move. The few most recent
-    // (seed, alpha) pairs are kept. Throws Error when the Params are out of range.
+    // For command buffers record() recorded into that will never be submitted (reset or freed instead: a
+    // frame abandoned after an error of yours, a swapchain lost mid-frame). The Context's own images
+    // (textures, baked paper, tone curve, abstraction) are kept current by what it recorded, so those
+    // recordings would leave it believing in uploads and bakes that never ran. This forgets them: the
+    // next record() uploads and bakes from nothing, as the first did (about a millisecond plus any
+    // generation), and every (frameIndex, view) may be recorded again. Submitted work still running is
+    // not disturbed (the rebuild waits for its reads). Not concurrently with record().
+    void discardRecorded();
+
+    // Does on the calling thread what a record() with these Params would otherwise do on the render thread:
+    // generates the textures they need (they depend on the grain model, seed and alpha; ~10-20 ms of CPU)
+    // and compiles the pipelines they draw with (grain, debugView, layer, abstraction on or off: ~15 ms
+    // each on a CPU driver), for every G-buffer layout the Context has drawn or was created with. A later
+    // record() with those Params then only uploads (well under a millisecond) and compiles nothing.
+    // Call it from a loading or worker thread ahead of a look change. Thread-safe: it may run while
+    // record() runs on another thread (a record() never waits for its compiles), but not concurrently with
+    // the Context's destruction or move, and, when ContextCreateInfo::pipelineCache was created
+    // VK_PIPELINE_CACHE_CREATE_EXTERNALLY_SYNCHRONIZED_BIT, not concurrently with record() at all. The few
+    // most recent (seed, alpha) pairs are kept. Throws Error when the Params are out of range or a
+    // pipeline fails to compile.
     void prepare(const Params& params);
 
     // The image states the pass works in (for BarrierMode::Caller; library mode transitions to them).

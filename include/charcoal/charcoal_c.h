@@ -262,8 +262,13 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
  * charcoal_context_last_error(context). */
 charcoal_result charcoal_context_record(charcoal_context context, const charcoal_frame_info* frame);
 
-/* charcoal::Context::prepare: generates the textures `params` needs ahead of a record(). */
+/* charcoal::Context::prepare: generates the textures `params` needs and compiles the pipelines they draw
+ * with, ahead of a record(), on the calling thread. */
 charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params);
+
+/* charcoal::Context::discardRecorded: the command buffers recorded into so far that were not submitted never
+ * will be; the next record() rebuilds the context's own images. */
+charcoal_result charcoal_context_discard_recorded(charcoal_context context);
 
 /* The message of the calling thread's last failed call on `context` ("" after a success), so a prepare on a
  * loading thread and a record on the render thread each read their own. Valid until that thread's next

@@ -374,6 +374,11 @@ int main(void) {
     printf("charcoal drew %ux%u through the C API: mean %.1f\n", size.width, size.height, mean);
     expect(mean < 128, "the surface is drawn (not bare paper): the G-buffer was read");
 
+    /* Forgetting what was recorded (for command buffers never submitted) is reachable from C too. */
+    expect(charcoal_context_discard_recorded(context) == CHARCOAL_SUCCESS, "discard_recorded succeeds");
+    expect(charcoal_context_discard_recorded(NULL) == CHARCOAL_ERROR_INVALID_ARGUMENT,
+           "discard_recorded refuses NULL");
+
     vkDestroyCommandPool(device, pool, NULL);
     charcoal_context_destroy(context); /* the GPU is idle */
     charcoal_context_destroy(NULL);    /* ignored */
