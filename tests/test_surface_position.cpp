@@ -111,6 +111,24 @@ TEST_F(SurfacePosition, DepthAloneIsSeenThroughTheAssumedLens) {
     EXPECT_FLOAT_EQ(got[2], -4.0f);
 }
 
+// Blender's Auto sensor fit: the lens's field of view spans the larger side, so a portrait frame's lens
+// is the same lens turned, its height as wide as a landscape frame's width. Points at one depth then have
+// the same spread on the larger side whichever way the frame is turned.
+TEST_F(SurfacePosition, TheAssumedLensSpansThePortraitFramesHeight) {
+    const int w = 30, h = 60;
+    const std::vector<float> depth(size_t(w) * h, 2.0f);
+    const std::vector<float> portrait = exr::positionsFromDepth(depth, w, h, {}, 90.0f);
+    const std::vector<float> landscape = exr::positionsFromDepth(depth, h, w, {}, 90.0f);
+    auto at = [](const std::vector<float>& p, int width, int x, int y) {
+        return &p[(size_t(y) * width + x) * 4];
+    };
+    // tan 45 = 1: at depth 2 the larger side spans -2..2 at its edges.
+    EXPECT_NEAR(at(portrait, w, 0, 0)[1], (1.0f - 1.0f / h) * 2.0f, 1e-5f) << "the top row, down the height";
+    EXPECT_NEAR(at(portrait, w, 0, 0)[0], -(1.0f - 1.0f / w) * 2.0f * float(w) / h, 1e-5f) << "across";
+    EXPECT_NEAR(at(landscape, h, 0, 0)[0], -(1.0f - 1.0f / h) * 2.0f, 1e-5f) << "the left column, across";
+    EXPECT_NEAR(at(landscape, h, 0, 0)[1], (1.0f - 1.0f / w) * 2.0f * float(w) / h, 1e-5f) << "down";
+}
+
 TEST_F(SurfacePosition, NoUvPositionOrDepthNamesAllThree) {
     writeTestExr(dir / "none.exr", {{"", withoutUv()}});
     io::ExrFile file(dir / "none.exr", 1);

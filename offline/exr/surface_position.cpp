@@ -89,6 +89,7 @@ std::vector<float> positionsFromDepth(const std::vector<float>& depth, int width
         }
     }
     const float tanHalf = std::tan(fovDegrees * 3.14159265f / 360.0f);
+    const bool portrait = height > width;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const size_t p = size_t(y) * size_t(width) + size_t(x);
@@ -109,9 +110,14 @@ std::vector<float> positionsFromDepth(const std::vector<float>& depth, int width
                 const std::array<float, 3> world = transformPoint(*cameraToWorld, cx, cy, z);
                 pos[0] = world[0], pos[1] = world[1], pos[2] = world[2];
             } else {
-                // A pinhole camera of the assumed horizontal field of view, square pixels.
+                // A pinhole camera whose assumed field of view spans the image's larger side (Blender's
+                // Auto sensor fit: across a landscape frame, down a portrait one), square pixels.
                 pos[0] = (2.0f * sx - 1.0f) * tanHalf * z;
-                pos[1] = (1.0f - 2.0f * sy) * tanHalf * z * float(height) / float(width);
+                pos[1] = (1.0f - 2.0f * sy) * tanHalf * z;
+                if (portrait)
+                    pos[0] = pos[0] * float(width) / float(height);
+                else
+                    pos[1] = pos[1] * float(height) / float(width);
                 pos[2] = -z;
             }
         }

@@ -42,8 +42,8 @@ AnchorSource resolveAnchor(const ChannelMapping& mapping, const CameraMatrices& 
 inline constexpr float kBlenderDefaultFovDegrees = 39.5978f;
 
 // Positions (xyz, w 0; 4 floats a pixel) from per-pixel depths (row-major, display window), for
-// DepthAndCamera with both of `camera`'s matrices, or DepthAndFov (either missing) with the horizontal
-// field of view. NDC follows OpenEXR: (0, 0) is the display window's top-left corner, (1, 1) its
+// DepthAndCamera with both of `camera`'s matrices, or DepthAndFov (either missing) with the field of view
+// across the image's larger side (Blender's Auto sensor fit). NDC follows OpenEXR: (0, 0) is the display window's top-left corner, (1, 1) its
 // bottom-right, at pixel centres. Pixels whose depth is not a finite positive number get 0.
 std::vector<float> positionsFromDepth(const std::vector<float>& depth, int width, int height,
                                       const CameraMatrices& camera, float fovDegrees);
