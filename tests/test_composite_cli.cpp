@@ -23,6 +23,8 @@
 #include <cstdlib>
 #include <future>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace charcoal::testing {
 namespace {
@@ -344,6 +346,30 @@ TEST_F(CompositeCli, ExrOutputKeepsAttributesAndPassesChannelsThrough) {
     r = composite({(dir / "b.exr").string(), "-o", (dir / "x.png").string(), "--passthrough"});
     EXPECT_EQ(r.exitCode, 64);
     EXPECT_TRUE(contains(r.err, "--passthrough copies channels into an EXR output")) << r.err;
+}
+
+// gbuffer calls the EXR sample type --pixel-type (OpenEXR's name) and composite --exr-type: each takes
+// the other's name too, so a pipeline's scripts need not remember which is which.
+TEST_F(CompositeCli, EitherCommandTakesEitherNameOfTheSampleType) {
+    auto types = [](const std::filesystem::path& file) {
+        std::vector<std::string> found;
+        for (const io::ExrChannel& c : io::ExrFile(file, 1).channels())
+            found.push_back(io::sampleTypeName(c.type));
+        std::sort(found.begin(), found.end());
+        found.erase(std::unique(found.begin(), found.end()), found.end());
+        return found;
+    };
+    const std::vector<std::string> floats{"float"};
+    CliResult r = runCli(
+        {"gbuffer", kBunny, "--size", "16x16", "-o", (dir / "g.exr").string(), "--exr-type", "float", "-q"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(types(dir / "g.exr"), floats);
+    r = composite({(dir / "g.exr").string(), "-o", (dir / "c.exr").string(), "--pixel-type", "float"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(types(dir / "c.exr"), floats);
+    r = runCli({"gbuffer", kBunny, "-o", (dir / "h.exr").string(), "--exr-type", "double"});
+    EXPECT_EQ(r.exitCode, 64);
+    EXPECT_TRUE(contains(r.err, "--pixel-type/--exr-type 'double': expected half or float")) << r.err;
 }
 
 TEST_F(CompositeCli, ExrOutputDropsTheInputsColourEncoding) {

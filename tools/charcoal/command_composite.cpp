@@ -140,7 +140,7 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     if (o.bitDepth != 8 && o.bitDepth != 16)
         throw UsageError("--bit-depth " + std::to_string(o.bitDepth) + ": expected 8 or 16 bits per sample");
     if (o.exrType != "half" && o.exrType != "float")
-        throw UsageError("--exr-type '" + o.exrType + "': expected half or float");
+        throw UsageError("--exr-type/--pixel-type '" + o.exrType + "': expected half or float");
     s.format = asUsage([&] {
         return frames::outputFormat(o.output, o.bitDepth,
                                     o.exrType == "float" ? io::SampleType::Float : io::SampleType::Half);
@@ -488,7 +488,9 @@ Command addCompositeCommand(CLI::App& root) {
                     "[default 8]")
         ->option_text("BITS")
         ->group(outputGroup);
-    app->add_option("--exr-type", options->exrType, "EXR sample type, half or float (linear) [default half]")
+    // Also under gbuffer's name for it (OpenEXR's), so either command takes either.
+    app->add_option("--exr-type,--pixel-type", options->exrType,
+                    "EXR sample type, half or float (linear) [default half]")
         ->option_text("TYPE")
         ->group(outputGroup);
     app->add_option("--compression", options->compression,

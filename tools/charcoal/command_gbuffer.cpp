@@ -57,7 +57,7 @@ int runGBuffer(const GBufferOptions& options) {
         throw UsageError("output '" + options.output +
                          "' must be an .exr file (the charcoal G-buffer profile)");
     if (options.pixelType != "half" && options.pixelType != "float")
-        throw UsageError("--pixel-type '" + options.pixelType + "': expected half or float");
+        throw UsageError("--pixel-type/--exr-type '" + options.pixelType + "': expected half or float");
     exr::GBufferExrOptions exr;
     exr.sampleType = options.pixelType == "float" ? io::SampleType::Float : io::SampleType::Half;
     exr.compression = asUsage([&] { return io::parseCompression(options.compression); });
@@ -167,7 +167,8 @@ Command addGBufferCommand(CLI::App& root) {
         ->option_text("FRAME")
         ->group("Camera");
     addSequenceOptions(*app, options->sequence);
-    app->add_option("--pixel-type", options->pixelType,
+    // Also under composite's name for it, so either command takes either.
+    app->add_option("--pixel-type,--exr-type", options->pixelType,
                     "half (exact for our RGBA16F G-buffer, half the size) or float [default half]")
         ->option_text("TYPE")
         ->group("Output");
