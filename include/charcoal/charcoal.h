@@ -18,11 +18,14 @@
 // What it does and never does:
 //   * records commands into your command buffer: in BarrierMode::Library, barriers on the images you pass
 //     (from the state you declare to the state you ask for; none in BarrierMode::Caller), uploads of its
-//     own textures when the seed or alpha changes, one draw;
+//     own textures when the seed or alpha changes, bakes of its paper and tone curve when they change, the
+//     tone abstraction's two passes (coherent grain), one draw;
 //   * never creates devices or queues, never submits, never waits, never touches images you did not pass;
 //   * owns a few small resources (pipeline, samplers, descriptor sets unless push descriptors are used,
-//     three noise textures, the baked paper term at maxExtent, one staging buffer per frame in flight), all
-//     created by the constructor and freed by the destructor; nothing is allocated per frame.
+//     four noise textures, the baked paper term at maxExtent, the tone abstraction's images, one staging
+//     buffer per frame in flight), all created by the constructor and freed by the destructor (pipelines
+//     for looks and layouts not known at creation are added by prepare() or record()); nothing is
+//     allocated per frame.
 //
 // Frames in flight and views: record() uses the resources of slot (frameIndex % framesInFlight, view). The
 // caller guarantees the GPU has finished the command buffer previously recorded with the same slot (the
@@ -295,7 +298,8 @@ public:
     // names the image or field and the problem. A Vulkan failure (a pipeline this frame needs first) also
     // throws before anything is recorded.
     // What the Context keeps of its own images follows what it recorded: every command buffer recorded
-    // into must be submitted, in the order of the record()s, on one queue (docs/integration.md).
+    // into must be submitted, in the order of the record()s, on one queue, or forgotten with
+    // discardRecorded() (docs/integration.md).
     void record(const FrameInfo& frame);
 
     // For command buffers record() recorded into that will never be submitted (reset or freed instead: a

@@ -400,7 +400,8 @@ Command addCompositeCommand(CLI::App& root) {
         "\n"
         "Profiles (detected; --profile overrides):\n" +
         exr::profileHelp(exr::builtinProfiles()) +
-        "Roles: normal, uv, intensity, coverage (alpha; else finite depth), beauty, depth, albedo.\n"
+        "Roles: normal, uv, position, intensity, coverage (alpha; else finite depth), beauty, depth, "
+        "albedo.\n"
         "Intensity: the intensity channel, else the beauty's Rec. 709 luminance, else Lambert from normals "
         "and\n"
         "--light. NaN/Inf pixels become paper, with one warning per frame. Outputs are written atomically;\n"
