@@ -180,9 +180,15 @@ if(CHARCOAL_BUILD_VIEWER)
                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-panel-${mode}
                     -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_panel_test.cmake)
     endforeach()
+    # Scripts refused before the window opens, steps the panel refuses failing the run, a small window's
+    # panel scrolled, an unreadable frame scrubbed past (tests/viewer/run_viewer_script_checks.cmake).
+    add_test(NAME viewer_script_checks
+        COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:charcoal_viewer> -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+                -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-script-checks
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_script_checks.cmake)
     # One X server at a time: parallel `xvfb-run -a` can pick the same display number.
     set_tests_properties(viewer_screenshot viewer_resize viewer_dynamic_paper viewer_dynamic_paper_exr
-        viewer_panel_blender viewer_panel_sequence PROPERTIES
+        viewer_panel_blender viewer_panel_sequence viewer_script_checks PROPERTIES
         SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
 endif()
 

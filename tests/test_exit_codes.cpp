@@ -190,6 +190,9 @@ TEST(ExitCodes, TheViewersMalformedArgumentsAreSixtyFourBeforeAnyWindow) {
                                         {{"--fov", "180"}, 64},
                                         {{"--yaw", "nan"}, 64},
                                         {{"--resize-at", "x", "10x10"}, 64},
+                                        {{kBunny, "--screenshot", ""}, 64},
+                                        {{kBunny, "--screenshot", "{dir}/shot.jpg"}, 64},
+                                        {{kBunny, "--window-screenshot", "{dir}/window.exr"}, 64},
                                         {{"--preset", "{dir}/bad.json"}, 1},
                                     });
 }

@@ -74,16 +74,32 @@ int ExrScene::frameNumber(size_t index) const {
 }
 
 void ExrScene::decode(size_t index, ViewSettings& view) {
-    frame_ = frames::decodeFrame(framePath(index), frameNumber(index), settings_);
+    // The new frame is read whole before the shown one is replaced: a frame that cannot be read (truncated,
+    // a pass missing) leaves the last good one on screen, said in the panel and once on stderr, and the
+    // viewer scrubs on. Only the first frame shown must be readable.
+    std::string mapping;
+    std::optional<frames::DecodedFrame> frame;
+    try {
+        mapping = frames::checkInput(framePath(index), frameNumber(index), settings_);
+        frame = frames::decodeFrame(framePath(index), frameNumber(index), settings_);
+    } catch (const Error& e) {
+        if (!decoded_) throw;
+        unreadable_[index] = e.what();
+        std::cerr << "charcoal_viewer: warning: " << e.what() << "; frame " << frameNumber(index)
+                  << " is not shown (frame " << frameNumber(*decoded_) << " stays)\n";
+        return;
+    }
+    frame_ = std::move(frame);
+    mapping_ = std::move(mapping); // a sequence may mix profiles: each frame says its own
     motion_.reset();
     if (followsCamera_) {
         // A later frame the page cannot follow (its camera missing, the anchor behind it) keeps a fixed
-        // page, said once: the viewer scrubs on rather than stopping.
+        // page, said once when dynamic paper is on: the viewer scrubs on rather than stopping.
         try {
             motion_ =
                 frames::framePaperMotion(framePath(index), frameNumber(index), settings_, camera_.follow);
         } catch (const Error& e) {
-            if (!std::exchange(toldCannotFollow_, true))
+            if (view.dynamicPaper && !std::exchange(toldCannotFollow_, true))
                 std::cerr << "charcoal_viewer: warning: " << e.what() << "; its page stays fixed\n";
         }
     }
@@ -143,7 +159,8 @@ void ExrScene::redraw(const ViewSettings& view, VkExtent2D extent) {
 void ExrScene::prepare(ViewSettings& view, VkExtent2D extent) {
     const size_t count = std::max<size_t>(frames_.size(), 1);
     view.frame = std::min(view.frame, count - 1);
-    if (decoded_ != view.frame) decode(view.frame, view);
+    requested_ = view.frame;
+    if (decoded_ != view.frame && !unreadable_.count(view.frame)) decode(view.frame, view);
     if (!drawnParams_ || !(*drawnParams_ == view.params) || drawnDynamic_ != view.dynamicPaper ||
         drawnExtent_.width != extent.width || drawnExtent_.height != extent.height)
         redraw(view, extent);
@@ -159,6 +176,9 @@ ImageState ExrScene::record(VkCommandBuffer cmd, uint32_t, const FrameTarget& ta
 
 std::string ExrScene::description() const {
     std::string shown = framePath(decoded_.value_or(startIndex_)).filename().string();
+    if (auto bad = unreadable_.find(requested_); bad != unreadable_.end() && decoded_ != requested_)
+        return framePath(requested_).filename().string() + " cannot be read (" + bad->second + "); showing " +
+               shown;
     return shown + ", " + std::to_string(frameExtent_.width) + "x" + std::to_string(frameExtent_.height) +
            ", " + mapping_;
 }

@@ -12,6 +12,7 @@
 #include "offline/frames/frame_sequence.h"
 #include "scene.h"
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -73,9 +74,11 @@ private:
     frames::CompositeSettings settings_;
     frames::FrameRenderer renderer_;
     std::optional<frames::DecodedFrame> frame_;
-    std::optional<size_t> decoded_; // which frame frame_ holds
-    Vec3 fileLight_{};              // the light the file itself gives (its attribute, else Params{}'s)
-    std::string mapping_;           // "blender profile, view layer 'ViewLayer', intensity from beauty"
+    std::optional<size_t> decoded_;            // which frame frame_ holds
+    size_t requested_ = 0;                     // which frame the view asks for
+    std::map<size_t, std::string> unreadable_; // frames that could not be read, and why: not read again
+    Vec3 fileLight_{};    // the light the file itself gives (its attribute, else Params{}'s)
+    std::string mapping_; // "blender profile, view layer 'ViewLayer', intensity from beauty"
     ExrCameraOptions camera_;
     bool followsCamera_ = false;        // the start frame has a camera the page can follow
     std::optional<PaperMotion> motion_; // the decoded frame's page under dynamic paper, when it can follow

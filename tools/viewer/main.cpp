@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -106,6 +107,15 @@ int runViewer(const ViewerOptions& options) {
             if (!value->empty()) exrCamera.flags += std::string(" ") + flag + " " + shellQuoted(*value);
     }
     const tools::ResolvedParams params = tools::resolveParams(options.params);
+    // The screenshots are PNGs: a path that says otherwise (or none at all) is refused, not written as one.
+    for (const auto& [flag, output] : {std::pair{"--screenshot", &options.screenshot},
+                                       std::pair{"--window-screenshot", &options.windowScreenshot}}) {
+        std::string extension = std::filesystem::path(*output).extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char c) { return char(std::tolower(c)); });
+        if (options.app->get_option(flag)->count() > 0 && extension != ".png")
+            throw tools::UsageError(std::string(flag) + " '" + *output + "': expected a .png file");
+    }
     for (const std::string& output : {options.screenshot, options.windowScreenshot})
         if (!output.empty()) {
             io::checkNotAnInput(output, {options.input});

@@ -5,6 +5,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
+#include <cfloat>
 #include <iostream>
 
 namespace charcoal::viewer {
@@ -37,6 +39,18 @@ Panel::Panel(std::string presetPath) : presetPath_(std::move(presetPath)) {
 void Panel::remember(const std::string& label) {
     ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
     widgets_[label] = {min.x, min.y, max.x, max.y};
+    if (label == scrollTo_) {
+        ImGui::SetScrollFromPosY(min.y - ImGui::GetWindowPos().y, 0.5f);
+        scrollTo_.clear();
+    }
+}
+
+void Panel::fail(const std::string& message) {
+    // Said once while it repeats (a drag that keeps hitting the same refusal, frame after frame).
+    if (message != lastFailure_) std::cerr << "charcoal_viewer: " << message << std::endl;
+    message_ = message;
+    lastFailure_ = message;
+    ++failures_;
 }
 
 std::optional<WidgetRect> Panel::find(const std::string& label) const {
@@ -106,10 +120,10 @@ void Panel::actions(ViewSettings& view, const Scene& scene, VkExtent2D window) {
         try {
             tools::savePreset(presetPath_, view.params, "saved by charcoal_viewer");
             message_ = "saved " + presetPath_;
+            std::cout << "preset: " << message_ << std::endl;
         } catch (const std::exception& e) {
-            message_ = e.what();
+            fail(std::string("preset not saved: ") + e.what());
         }
-        std::cout << "preset: " << message_ << std::endl;
     }
     remember("Save preset");
     ImGui::SameLine();
@@ -121,10 +135,10 @@ void Panel::actions(ViewSettings& view, const Scene& scene, VkExtent2D window) {
             if (!preset.keys.count("light"))
                 view.params.light = light; // a look, not a scene: the light stays
             message_ = "loaded " + preset.source;
+            std::cout << "preset: " << message_ << std::endl;
         } catch (const std::exception& e) {
-            message_ = e.what();
+            fail(std::string("preset not loaded: ") + e.what());
         }
-        std::cout << "preset: " << message_ << std::endl;
     };
     if (ImGui::Button("Load preset")) load(presetPath_);
     remember("Load preset");
@@ -147,7 +161,12 @@ void Panel::actions(ViewSettings& view, const Scene& scene, VkExtent2D window) {
 void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, const PanelStats& stats) {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0), ImGuiCond_FirstUseEver);
+    // No taller than the window, so a small window scrolls the panel instead of hiding its lower widgets.
+    const float room = std::max(100.0f, ImGui::GetIO().DisplaySize.y - 16);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, room));
     ImGui::Begin("charcoal", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    visibleTop_ = ImGui::GetWindowPos().y + ImGui::GetStyle().WindowPadding.y;
+    visibleBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y - ImGui::GetStyle().WindowPadding.y;
     ImGui::TextWrapped("%s", scene.description().c_str());
     ImGui::Text("%.1f fps  %.2f ms/frame  pass %.2f ms", stats.fps, stats.frameMs, scene.passMs());
     tooltip(scene.passMsMeaning());
@@ -166,7 +185,7 @@ void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, cons
     ImGui::PopItemWidth();
     if (std::string problem = validateParams(view.params); !problem.empty()) {
         view.params = before; // e.g. paper-light.z dragged to 0: the pass would refuse it
-        message_ = "refused: " + problem;
+        fail("refused: " + problem);
     }
     if (scene.followsCamera()) {
         ImGui::Checkbox("dynamic paper", &view.dynamicPaper);

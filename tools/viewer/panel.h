@@ -35,14 +35,29 @@ public:
     // Where the widget labelled `label` was drawn in the last frame ("ratio", "light.y", "grain/classic" for
     // a combo's item once open, "Save preset"...).
     std::optional<WidgetRect> find(const std::string& label) const;
+    // Whether a widget of the panel (not of an open list) lies inside the panel's visible part: the panel
+    // is no taller than the window, and scrolls.
+    bool visible(const WidgetRect& rect) const { return rect.y0 >= visibleTop_ && rect.y1 <= visibleBottom_; }
+    // Scrolls the panel in the next frame so that the widget labelled `label` is in view (scripts).
+    void scrollTo(const std::string& label) { scrollTo_ = label; }
+
+    // How many edits the panel refused and actions that failed so far, and the last one's message: a
+    // script step that causes one fails (script.h).
+    size_t failures() const { return failures_; }
+    const std::string& lastFailure() const { return lastFailure_; }
 
 private:
     std::map<std::string, WidgetRect> widgets_;
     std::string presetPath_;
     int builtin_ = 0;
     std::string message_; // the last action's outcome, under the buttons
+    size_t failures_ = 0;
+    float visibleTop_ = 0, visibleBottom_ = 0; // the panel's inner rectangle, last frame, in y
+    std::string scrollTo_;
+    std::string lastFailure_;
 
     void remember(const std::string& label);
+    void fail(const std::string& message); // said in the panel and on stderr, and counted
     void parameters(Params& params);
     void actions(ViewSettings& view, const Scene& scene, VkExtent2D window);
 };

@@ -23,12 +23,13 @@ namespace charcoal::viewer {
 
 class InputScript {
 public:
-    // Throws Error naming the file and line of a malformed step.
+    // Throws Error naming the file and line of a malformed step, or of one the panel could not take (a
+    // value outside its widget's range, a list set instead of chosen, an item it does not have).
     static InputScript load(const std::filesystem::path& path);
 
     // One frame's input, between ImGui_ImplGlfw_NewFrame and ImGui::NewFrame. Throws Error naming the step
     // when its widget is not in the panel.
-    void inject(const Panel& panel);
+    void inject(Panel& panel);
     bool quitRequested() const { return quit_; }
     bool finished() const { return step_ >= steps_.size(); }
 
@@ -45,11 +46,13 @@ private:
     float x_ = -1, y_ = -1;
     bool quit_ = false;
     int misses_ = 0; // frames the aimed-at widget has not been drawn yet (the panel's first frame, a popup)
+    size_t failuresBefore_ = 0; // the panel's failures when the step began
 
     // Moves the mouse over the widget; false while it has not been drawn yet (the phase is then played again
     // next frame, a few times at most).
-    bool aim(const Panel& panel, const std::string& label);
-    void next();
+    bool aim(Panel& panel, const std::string& label);
+    // The next step; throws Error when the panel refused or failed something during this one.
+    void next(const Panel& panel);
 };
 
 } // namespace charcoal::viewer
