@@ -202,6 +202,8 @@ TEST(CliHelp, WrongNumbersNameTheFlagTheValueAndWhatItTakes) {
          "charcoal animate: error: --loops -1: expected a whole number from 0 to 4294967295\n"},
         {{"composite", "in.exr", "-o", "x.png", "--threads", "2.5"},
          "charcoal composite: error: --threads 2.5: expected a whole number from 1 to 256\n"},
+        {{"render", kBunny, "-o", "x.png", "--ratio", "0.1", "--ratio", "0.2"},
+         "charcoal render: error: --ratio given 2 times: give it once\n"},
     };
     for (const auto& [args, message] : cases) {
         CliResult r = runCli(args);

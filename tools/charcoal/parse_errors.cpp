@@ -104,6 +104,15 @@ std::string withTypeAndRange(const CLI::App& app, const CLI::ParseError& error, 
     return name + " " + value + ": expected " + expected;
 }
 
+// CLI11's "--ratio: At Most 1 required but received 2", for a flag given more than once: which value was
+// meant is not for the parser to guess, and the message says so plainly.
+std::string givenTwice(const std::string& message) {
+    const size_t colon = message.find(": At Most 1 required but received ");
+    if (colon == std::string::npos) return message;
+    const std::string times = message.substr(colon + 34);
+    return message.substr(0, colon) + " given " + times + " times: give it once";
+}
+
 } // namespace
 
 std::string parseErrorMessage(const CLI::App& app, const CLI::ParseError& error) {
@@ -117,6 +126,7 @@ std::string parseErrorMessage(const CLI::App& app, const CLI::ParseError& error)
         return "a command is required: " + list + " (see --help)";
     }
     std::string message = error.what();
+    if (dynamic_cast<const CLI::ArgumentMismatch*>(&error)) return givenTwice(message);
     // CLI11 puts the option's name before a check's message; ours (finiteIn) start with the flag and its
     // value already: "--fov: --fov 180: ..." is said once.
     if (dynamic_cast<const CLI::ValidationError*>(&error)) {
