@@ -190,6 +190,7 @@ TEST(ExitCodes, TheViewersMalformedArgumentsAreSixtyFourBeforeAnyWindow) {
                                         {{"--fov", "180"}, 64},
                                         {{"--yaw", "nan"}, 64},
                                         {{"--resize-at", "x", "10x10"}, 64},
+                                        {{"{dir}/corrupt.exr", "--yaw", "90"}, 64},
                                         {{kBunny, "--screenshot", ""}, 64},
                                         {{kBunny, "--screenshot", "{dir}/shot.jpg"}, 64},
                                         {{kBunny, "--window-screenshot", "{dir}/window.exr"}, 64},

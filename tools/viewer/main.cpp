@@ -97,6 +97,12 @@ int runViewer(const ViewerOptions& options) {
             throw tools::UsageError(std::string(flag) +
                                     " applies to EXR inputs, which carry their own cameras; a model's page "
                                     "follows its orbit's centre");
+    // And the reverse: an EXR file carries its camera and its samples, so the model's camera flags would
+    // change nothing (the window's --size still applies).
+    for (const char* flag : {"--yaw", "--pitch", "--roll", "--distance", "--fov", "--up", "--samples"})
+        if (exr && options.app->get_option(flag)->count() > 0)
+            throw tools::UsageError(std::string(flag) +
+                                    " applies to models; an EXR G-buffer was rendered with its own camera");
     ExrCameraOptions exrCamera;
     if (exr) {
         exrCamera.follow = tools::paperFollowSettings(options.follow);
