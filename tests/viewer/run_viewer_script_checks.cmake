@@ -1,7 +1,8 @@
 # charcoal_viewer's scripted input as a script's author relies on it (tests/CMakeLists.txt), run by ctest as
 #   cmake -DVIEWER=<charcoal_viewer> -DCHARCOAL=<charcoal> -DWORK_DIR=<dir> -P run_viewer_script_checks.cmake
 # A step the panel cannot take is refused before the window opens, naming the line; a step the panel
-# refuses while playing fails the run; a widget below a small window's edge is scrolled to; a frame of a
+# refuses while playing fails the run; steps the run ends before are said; a widget below a small window's
+# edge is scrolled to; a frame of a
 # sequence that cannot be read is said and scrubbed past, the last good frame kept. Each run in a virtual
 # X server of its own (tests/window_command.cmake).
 cmake_minimum_required(VERSION 3.21)
@@ -53,6 +54,8 @@ expect("a list set instead of chosen" 1 "line 1: 'grain' is a list: choose grain
 expect("a combination the pass refuses" 1
        "script step 'set paper-light.z -1' failed: refused: paper-light = -0.2,0.25,-1: z must be > 0"
        "set paper-light.z -1\nquit\n" ${cube} --validate)
+expect("steps the run ends before" 0 "the script's steps from 'wait 100' on were not played: the run ended after 3 frames"
+       "wait 100\nquit\n" ${cube} --validate --frames 3)
 expect("a widget below the window's edge" 0 "command: charcoal render [^\n]*--size 320x200"
        "click \"Copy command line\"\nwait 2\nquit\n" ${cube} --validate --size 320x200)
 

@@ -156,6 +156,10 @@ FrameStats FrameLoop::run(ViewSettings& view) {
     }
     CHARCOAL_VK_CHECK(d_.vk.vkDeviceWaitIdle(d_.device));
     stats.totalMs = msSince(start);
+    if (options_.script && !options_.script->finished())
+        std::cerr << "charcoal_viewer: warning: the script's steps from '" << options_.script->currentStep()
+                  << "' on were not played: the run ended after " << stats.frames
+                  << " frames (--frames, Esc, or the window closed)\n";
     return stats;
 }
 

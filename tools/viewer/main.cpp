@@ -92,6 +92,10 @@ int runViewer(const ViewerOptions& options) {
     if (options.frames && *options.frames == 0)
         throw tools::UsageError("--frames 0: give at least one frame");
     if (options.frame && !exr) throw tools::UsageError("--frame picks a frame of an EXR sequence");
+    if (resizeAt && options.frames && resizeAt->afterFrames >= *options.frames)
+        throw tools::UsageError("--resize-at " + std::to_string(resizeAt->afterFrames) +
+                                ": the run ends after --frames " + std::to_string(*options.frames) +
+                                ", so the window would never be resized");
     for (const char* flag : {"--paper-anchor", "--paper-up", "--camera-track"})
         if (!exr && options.app->get_option(flag)->count() > 0)
             throw tools::UsageError(std::string(flag) +

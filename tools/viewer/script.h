@@ -32,6 +32,8 @@ public:
     void inject(Panel& panel);
     bool quitRequested() const { return quit_; }
     bool finished() const { return step_ >= steps_.size(); }
+    // The line of the step playing now (empty once finished).
+    std::string currentStep() const { return finished() ? std::string() : steps_[step_].text; }
 
 private:
     enum class Kind { Set, Choose, Click, Wait, Quit };
