@@ -2,9 +2,8 @@
 #   cmake -DVIEWER=<charcoal_viewer> -DCHARCOAL=<charcoal> -DWORK_DIR=<dir> -P run_viewer_script_checks.cmake
 # A step the panel cannot take is refused before the window opens, naming the line; a step the panel
 # refuses while playing fails the run; steps the run ends before are said; a widget below a small window's
-# edge is scrolled to; a frame of a
-# sequence that cannot be read is said and scrubbed past, the last good frame kept. Each run in a virtual
-# X server of its own (tests/window_command.cmake).
+# edge is scrolled to; a frame of a sequence that cannot be read is said and scrubbed past, the last good
+# frame kept. Each run in a virtual X server of its own (tests/window_command.cmake).
 cmake_minimum_required(VERSION 3.21)
 
 foreach(name VIEWER CHARCOAL WORK_DIR)
