@@ -45,8 +45,8 @@ FrameLoop::FrameLoop(offline::WindowDevice& device, Window& window, Scene& scene
                      FrameLoopOptions options)
     : device_(device), d_(device.base.device), window_(window), scene_(scene), options_(std::move(options)),
       format_(format), usage_(swapchainUsage(scene, options_)),
-      overlay_(device, window.handle(), format.format, kFramesInFlight), panel_(options_.presetPath),
-      panelVisible_(!options_.panelHidden) {
+      overlay_(device, window.handle(), format.format, kFramesInFlight),
+      panel_(options_.presetPath, options_.startPreset), panelVisible_(!options_.panelHidden) {
     try {
         checkSurfaceUsage(d_, device_.surface, usage_, "COLOR_ATTACHMENT, TRANSFER_SRC and TRANSFER_DST",
                           "the viewer");

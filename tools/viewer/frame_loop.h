@@ -37,6 +37,7 @@ struct FrameLoopOptions {
     std::optional<InputScript> script;
     bool panelHidden = false;
     std::string presetPath = "charcoal-preset.json";
+    std::string startPreset;         // --preset FILE|NAME, shown in the panel's preset widgets
     bool drawingScreenshots = false; // --screenshot: keep a copy of each frame's drawing
     bool windowScreenshots = false;  // --window-screenshot: and of the window as presented
 };

@@ -136,6 +136,7 @@ int runViewer(const ViewerOptions& options) {
     loopOptions.resizeAt = resizeAt;
     if (!options.script.empty()) loopOptions.script = InputScript::load(options.script);
     loopOptions.panelHidden = options.hidePanel;
+    loopOptions.startPreset = options.params.preset;
     loopOptions.drawingScreenshots = !options.screenshot.empty();
     loopOptions.windowScreenshots = !options.windowScreenshot.empty();
     if (exr && options.app->get_option("--size")->count() == 0) size = exrWindowSize(options.input);

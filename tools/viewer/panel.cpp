@@ -33,7 +33,17 @@ void tooltip(const char* text) {
 
 } // namespace
 
-Panel::Panel(std::string presetPath) : presetPath_(std::move(presetPath)) {
+Panel::Panel(std::string presetPath, const std::string& startPreset) : presetPath_(std::move(presetPath)) {
+    // The preset the viewer started from, shown where it would be loaded again: a built-in in the list, a
+    // file in the path box.
+    if (startPreset.empty()) return;
+    const auto builtins = tools::builtinPresets();
+    for (size_t i = 0; i < builtins.size(); ++i)
+        if (startPreset == builtins[i].name) {
+            builtin_ = int(i);
+            return;
+        }
+    presetPath_ = startPreset;
 }
 
 void Panel::remember(const std::string& label) {

@@ -24,8 +24,9 @@ struct PanelStats {
 
 class Panel {
 public:
-    // `presetPath`: the preset file the Save and Load buttons start with.
-    explicit Panel(std::string presetPath);
+    // `presetPath`: the preset file the Save and Load buttons start with; `startPreset`: --preset's value
+    // (a built-in's name selects it in the list, a file replaces `presetPath`), or empty.
+    Panel(std::string presetPath, const std::string& startPreset);
 
     // Draws the panel inside an ImGui frame and applies its edits to `view`. A combination the pass refuses
     // (validateParams) is put back and said in the panel. Copying the command line prints it on stdout as
