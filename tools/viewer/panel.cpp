@@ -178,7 +178,10 @@ void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, cons
     visibleTop_ = ImGui::GetWindowPos().y + ImGui::GetStyle().WindowPadding.y;
     visibleBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y - ImGui::GetStyle().WindowPadding.y;
     ImGui::TextWrapped("%s", scene.description().c_str());
-    ImGui::Text("%.1f fps  %.2f ms/frame  pass %.2f ms", stats.fps, stats.frameMs, scene.passMs());
+    if (stats.fps > 0)
+        ImGui::Text("%.1f fps  %.2f ms/frame  pass %.2f ms", stats.fps, stats.frameMs, scene.passMs());
+    else // the rate is measured over the first half second
+        ImGui::Text("fps: measuring  pass %.2f ms", scene.passMs());
     tooltip(scene.passMsMeaning());
     const std::vector<int>& frames = scene.frames();
     if (!frames.empty()) {
