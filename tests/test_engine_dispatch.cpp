@@ -102,107 +102,113 @@ struct FailingDriver {
     }
 };
 
+// What the failing driver's tests draw with: the Context's description on that driver, the one G-buffer
+// image and the output. Declare the Context after it, so the Context goes first.
+struct OnFailingDriver {
+    explicit OnFailingDriver(offline::HeadlessDevice& d)
+        : device(d), info(contextInfoFor(d, kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM)),
+          normal(createEngineImage(d, VK_FORMAT_R16G16B16A16_SFLOAT, kMaxExtent, kInputUsage)),
+          output(createEngineImage(d, VK_FORMAT_R8G8B8A8_UNORM, kMaxExtent, kOutputUsage)) {
+        realGetDeviceProcAddr = d.device.vki.vkGetDeviceProcAddr;
+        info.getDeviceProcAddr = FailingDriver::getDeviceProcAddr;
+    }
+    ~OnFailingDriver() {
+        destroyEngineImage(device, normal);
+        destroyEngineImage(device, output);
+    }
+    FrameInfo frame(VkCommandBuffer cmd, uint32_t frameIndex) const {
+        FrameInfo f = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
+        f.frameIndex = frameIndex;
+        return f;
+    }
+    offline::HeadlessDevice& device;
+    ContextCreateInfo info;
+    EngineImage normal, output;
+};
+
 // record()'s promise: when it throws, nothing was recorded, and the Context draws on as if the call never
 // happened. Here the throw comes from the driver, in the middle of what record() must prepare: textures
 // for a new seed to upload, a pipeline never compiled (a debug view), a page that starts to zoom (the
 // moving page's own pipeline).
 TEST_F(EngineDispatch, ARecordThatThrowsRecordsNothing) {
-    realGetDeviceProcAddr = device().device.vki.vkGetDeviceProcAddr;
-    ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
-    info.getDeviceProcAddr = FailingDriver::getDeviceProcAddr;
-    EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kMaxExtent, kInputUsage);
-    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, kMaxExtent, kOutputUsage);
-    {
-        Context context(info);
-        uint32_t frameIndex = 0;
-        auto frameWith = [&](VkCommandBuffer cmd, const std::function<void(FrameInfo&)>& change) {
-            FrameInfo frame = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
-            frame.frameIndex = frameIndex;
-            if (change) change(frame);
-            return frame;
-        };
-        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) { context.record(frameWith(cmd, {})); });
+    OnFailingDriver on(device());
+    Context context(on.info);
+    uint32_t frameIndex = 0;
+    auto frameWith = [&](VkCommandBuffer cmd, const std::function<void(FrameInfo&)>& change) {
+        FrameInfo frame = on.frame(cmd, frameIndex);
+        if (change) change(frame);
+        return frame;
+    };
+    offline::submitAndWait(device(), [&](VkCommandBuffer cmd) { context.record(frameWith(cmd, {})); });
+    ++frameIndex;
+    const std::pair<const char*, std::function<void(FrameInfo&)>> changes[] = {
+        {"a new seed and a debug view",
+         [](FrameInfo& f) {
+             f.params.seed = 7;
+             f.params.debugView = DebugView::Normal;
+         }},
+        {"a new seed and a zooming page",
+         [](FrameInfo& f) {
+             f.params.seed = 8;
+             f.paperMotion.zoom = 1.5f;
+         }},
+    };
+    for (const auto& entry : changes) {
+        // Named, not a structured binding: a lambda cannot capture those before Clang 16.
+        const char* what = entry.first;
+        const std::function<void(FrameInfo&)>& change = entry.second;
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            FailingDriver::failPipelines = true;
+            FailingDriver::commands = 0;
+            EXPECT_THROW(context.record(frameWith(cmd, change)), Error) << what;
+            EXPECT_EQ(FailingDriver::commands, 0) << what << ": commands recorded before the throw";
+            FailingDriver::failPipelines = false;
+            // The same frame again, the driver recovered: it draws, under validation, from where it was.
+            context.record(frameWith(cmd, change));
+            EXPECT_GT(FailingDriver::commands, 0) << what;
+        });
         ++frameIndex;
-        const std::pair<const char*, std::function<void(FrameInfo&)>> changes[] = {
-            {"a new seed and a debug view",
-             [](FrameInfo& f) {
-                 f.params.seed = 7;
-                 f.params.debugView = DebugView::Normal;
-             }},
-            {"a new seed and a zooming page",
-             [](FrameInfo& f) {
-                 f.params.seed = 8;
-                 f.paperMotion.zoom = 1.5f;
-             }},
-        };
-        for (const auto& entry : changes) {
-            // Named, not a structured binding: a lambda cannot capture those before Clang 16.
-            const char* what = entry.first;
-            const std::function<void(FrameInfo&)>& change = entry.second;
-            offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-                FailingDriver::failPipelines = true;
-                FailingDriver::commands = 0;
-                EXPECT_THROW(context.record(frameWith(cmd, change)), Error) << what;
-                EXPECT_EQ(FailingDriver::commands, 0) << what << ": commands recorded before the throw";
-                FailingDriver::failPipelines = false;
-                // The same frame again, the driver recovered: it draws, under validation, from where it was.
-                context.record(frameWith(cmd, change));
-                EXPECT_GT(FailingDriver::commands, 0) << what;
-            });
-            ++frameIndex;
-        }
     }
-    destroyEngineImage(device(), normal);
-    destroyEngineImage(device(), output);
 }
 
 // prepare()'s promise: a look change prepared on a loading thread (while the render thread records on)
 // compiles nothing inside record(). The driver refuses every compile once the looks are prepared: each
 // prepared look still records, and one that was not prepared fails, which proves the refusal bites.
 TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
-    realGetDeviceProcAddr = device().device.vki.vkGetDeviceProcAddr;
-    ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
-    info.getDeviceProcAddr = FailingDriver::getDeviceProcAddr;
-    EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, kMaxExtent, kInputUsage);
-    EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, kMaxExtent, kOutputUsage);
-    {
-        Context context(info);
-        uint32_t frameIndex = 0;
-        auto draw = [&](const Params& params) {
-            offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
-                FrameInfo frame = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
-                frame.frameIndex = frameIndex++;
-                frame.params = params;
-                context.record(frame);
-            });
-        };
-        std::vector<std::pair<const char*, Params>> looks(4);
-        looks[0].first = "the classic grain";
-        looks[0].second.grain = GrainModel::Classic;
-        looks[1].first = "a debug view";
-        looks[1].second.debugView = DebugView::Normal;
-        looks[2].first = "the ink layer";
-        looks[2].second.layer = OutputLayer::Ink;
-        looks[3].first = "the abstraction off, a new seed";
-        looks[3].second.abstraction = 0.0f;
-        looks[3].second.seed = 11;
-        std::thread loading([&] {
-            for (const auto& look : looks)
-                context.prepare(look.second);
+    OnFailingDriver on(device());
+    Context context(on.info);
+    uint32_t frameIndex = 0;
+    auto draw = [&](const Params& params) {
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            FrameInfo frame = on.frame(cmd, frameIndex++);
+            frame.params = params;
+            context.record(frame);
         });
-        for (int i = 0; i < 3; ++i)
-            draw(Params{}); // the render thread draws on meanwhile
-        loading.join();
-        FailingDriver::failPipelines = true;
+    };
+    std::vector<std::pair<const char*, Params>> looks(4);
+    looks[0].first = "the classic grain";
+    looks[0].second.grain = GrainModel::Classic;
+    looks[1].first = "a debug view";
+    looks[1].second.debugView = DebugView::Normal;
+    looks[2].first = "the ink layer";
+    looks[2].second.layer = OutputLayer::Ink;
+    looks[3].first = "the abstraction off, a new seed";
+    looks[3].second.abstraction = 0.0f;
+    looks[3].second.seed = 11;
+    std::thread loading([&] {
         for (const auto& look : looks)
-            EXPECT_NO_THROW(draw(look.second)) << look.first << " was prepared but record() compiled";
-        Params unprepared;
-        unprepared.debugView = DebugView::Coverage;
-        EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared look's compile";
-        FailingDriver::failPipelines = false;
-    }
-    destroyEngineImage(device(), normal);
-    destroyEngineImage(device(), output);
+            context.prepare(look.second);
+    });
+    for (int i = 0; i < 3; ++i)
+        draw(Params{}); // the render thread draws on meanwhile
+    loading.join();
+    FailingDriver::failPipelines = true;
+    for (const auto& look : looks)
+        EXPECT_NO_THROW(draw(look.second)) << look.first << " was prepared but record() compiled";
+    Params unprepared;
+    unprepared.debugView = DebugView::Coverage;
+    EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared look's compile";
+    FailingDriver::failPipelines = false;
 }
 
 // A Context moved from says so, as every other misuse is reported, instead of dereferencing nothing.
