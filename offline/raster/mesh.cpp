@@ -22,18 +22,6 @@ std::string quoted(const std::filesystem::path& path) {
     throw Error("cannot read model " + quoted(path) + ": " + what);
 }
 
-// Fails early with a message of our own: assimp's answer to a missing or empty file is a vague one.
-void checkReadable(const std::filesystem::path& path) {
-    std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (status.type() == std::filesystem::file_type::not_found) fail(path, "no such file");
-    if (error) fail(path, error.message());
-    if (std::filesystem::is_directory(status)) fail(path, "it is a directory, expected a model file");
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) fail(path, "the file cannot be opened (permission denied?)");
-    if (std::filesystem::file_size(path, error) == 0 && !error) fail(path, "the file is empty");
-}
-
 // Normals the file got wrong (zero, NaN, or lost to a singular transform) fall back to the area-weighted
 // normal of the triangles around the vertex, then to +Z, so the raster pass can rely on unit normals.
 void repairNormals(Mesh& mesh) {
@@ -100,6 +88,17 @@ glm::dvec3 ritterCenter(std::span<const Vertex> vertices) {
 
 } // namespace
 
+void checkModelFile(const std::filesystem::path& path) {
+    std::error_code error;
+    const auto status = std::filesystem::status(path, error);
+    if (status.type() == std::filesystem::file_type::not_found) fail(path, "no such file");
+    if (error) fail(path, error.message());
+    if (std::filesystem::is_directory(status)) fail(path, "it is a directory, expected a model file");
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) fail(path, "the file cannot be opened (permission denied?)");
+    if (std::filesystem::file_size(path, error) == 0 && !error) fail(path, "the file is empty");
+}
+
 BoundingSphere boundingSphere(std::span<const Vertex> vertices) {
     if (vertices.empty()) return {};
     glm::dvec3 low(vertices[0].position), high(vertices[0].position);
@@ -131,7 +130,7 @@ void generateUvs(Mesh& mesh) {
 }
 
 Mesh loadMesh(const std::filesystem::path& path, UpAxis up, const ImportLimits& limits) {
-    checkReadable(path);
+    checkModelFile(path);
     Mesh mesh = importIsolated(
         path, [&] { return importScene(path, up); }, limits);
     if (mesh.indices.empty()) fail(path, "the file holds no triangles, expected a triangle mesh");

@@ -66,6 +66,11 @@ struct ImportLimits {
     uint64_t memoryBytes = 0; // the importer's address space; 0: 2 GiB + 16 bytes per byte of the file
 };
 
+// Throws charcoal::Error "cannot read model 'PATH': ..." when the file is missing, a directory, unreadable or
+// empty: a message of our own, early (assimp's answer to those is a vague one), for a tool to say before
+// anything slower (loadMesh checks it first too).
+void checkModelFile(const std::filesystem::path& path);
+
 // Reads the file at `path`. Throws charcoal::Error naming the file when it is missing, unreadable, corrupt
 // or of an unsupported format (with assimp's message), holds no triangle, or has a non-finite position;
 // and when the importer crashed, did not finish within limits.timeout or ran out of memory.

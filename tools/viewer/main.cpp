@@ -141,8 +141,11 @@ int runViewer(const ViewerOptions& options) {
     loopOptions.windowScreenshots = !options.windowScreenshot.empty();
     if (exr && options.app->get_option("--size")->count() == 0) size = exrWindowSize(options.input);
 
+    // A model that is not there is said before the display is looked for, as a missing EXR or script is;
+    // its import (slower) waits until the display is known to be there.
+    if (!exr) raster::checkModelFile(options.input);
     PFN_vkGetInstanceProcAddr loader = offline::loadVulkanLoader();
-    GlfwSession glfw(loader); // before the model: no display is the likelier failure, and it is instant
+    GlfwSession glfw(loader); // before the import: no display is the likelier failure, and it is instant
     std::optional<raster::Mesh> mesh;
     if (!exr) mesh = raster::loadMesh(options.input, tools::upAxis(options.camera));
 
