@@ -191,6 +191,8 @@ TEST(ExitCodes, TheViewersMalformedArgumentsAreSixtyFourBeforeAnyWindow) {
                                         {{"--yaw", "nan"}, 64},
                                         {{"--resize-at", "x", "10x10"}, 64},
                                         {{"{dir}/corrupt.exr", "--yaw", "90"}, 64},
+                                        {{"{dir}/corrupt.exr", "--frame", "3"}, 64},
+                                        {{kBunny, "--frames", "-3"}, 64},
                                         {{kBunny, "--resize-at", "10", "300x300", "--frames", "3"}, 64},
                                         {{kBunny, "--screenshot", ""}, 64},
                                         {{kBunny, "--screenshot", "{dir}/shot.jpg"}, 64},

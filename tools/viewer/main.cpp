@@ -16,6 +16,7 @@
 #include "window.h"
 
 #include "offline/device/window_device.h"
+#include "offline/frames/frame_sequence.h"
 #include "offline/io/atomic_file.h"
 #include "offline/io/exr_channels.h"
 #include "offline/raster/mesh.h"
@@ -89,9 +90,9 @@ int runViewer(const ViewerOptions& options) {
     const bool exr = isExrInput(options.input);
     VkExtent2D size = tools::parseSize("size", options.camera.size);
     std::optional<ResizeRequest> resizeAt = parseResizeAt(options.resizeAt);
-    if (options.frames && *options.frames == 0)
-        throw tools::UsageError("--frames 0: give at least one frame");
-    if (options.frame && !exr) throw tools::UsageError("--frame picks a frame of an EXR sequence");
+    if (options.frame && (!exr || !frames::FramePattern(options.input).hasPlaceholder()))
+        throw tools::UsageError("--frame picks a frame of an EXR sequence: '" + options.input +
+                                "' is not a frame pattern (shot.####.exr)");
     if (resizeAt && options.frames && resizeAt->afterFrames >= *options.frames)
         throw tools::UsageError("--resize-at " + std::to_string(resizeAt->afterFrames) +
                                 ": the run ends after --frames " + std::to_string(*options.frames) +
@@ -194,9 +195,13 @@ int runViewer(const ViewerOptions& options) {
     tools::checkValidation(device.base);
     if (stats.frames > 0) {
         double steady = stats.frames > 1 ? (stats.totalMs - stats.firstFrameMs) / (stats.frames - 1) : 0;
-        std::printf(
-            "presented %u frames on %s: first %.1f ms (texture upload), then %.1f ms/frame; total %.1f ms\n",
-            stats.frames, deviceName.c_str(), stats.firstFrameMs, steady, stats.totalMs);
+        if (stats.frames == 1)
+            std::printf("presented 1 frame on %s: %.1f ms (texture upload included)\n", deviceName.c_str(),
+                        stats.firstFrameMs);
+        else
+            std::printf("presented %u frames on %s: first %.1f ms (texture upload), then %.1f ms/frame; "
+                        "total %.1f ms\n",
+                        stats.frames, deviceName.c_str(), stats.firstFrameMs, steady, stats.totalMs);
     }
     for (const std::string& output : {options.screenshot, options.windowScreenshot})
         if (!output.empty()) std::printf("wrote %s\n", output.c_str());
@@ -237,6 +242,7 @@ int main(int argc, char** argv) {
     tools::addPaperFollowOptions(app, options.follow, "Dynamic paper (EXR)", "Dynamic paper (EXR)");
     const char* scripting = "Scripts and tests";
     app.add_option("--frames", options.frames, "present this many frames, then exit")
+        ->check(CLI::Range(1u, 4294967295u))
         ->option_text("N")
         ->group(scripting);
     app.add_option("--screenshot", options.screenshot,
