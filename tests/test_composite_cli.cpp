@@ -138,9 +138,14 @@ TEST_F(CompositeCli, MissingFrameFailsUpFrontOrWithKeepGoing) {
     std::string in = (dir / "s.####.exr").string(), out = (dir / "o.####.png").string();
     CliResult r = composite({in, "--frames", "1-3", "-o", out});
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_TRUE(contains(r.err, "input frame 2 ('" + (dir / "s.0002.exr").string() + "') is missing"))
+    EXPECT_TRUE(contains(r.err, "input frame 2 ('" + (dir / "s.0002.exr").string() +
+                                    "') is missing; on disk: 2 frames, 1 to 3"))
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "o.0001.png"));
+    // With the wrong padding the message names the pattern that matches the files.
+    r = composite({(dir / "s.###.exr").string(), "--frames", "1-3", "-o", out});
+    EXPECT_TRUE(contains(r.err, "'" + (dir / "s.####.exr").string() + "' matches 2 files, frames 1 to 3"))
+        << r.err;
     r = composite({in, "--frames", "1-3", "-o", out, "--keep-going"});
     EXPECT_EQ(r.exitCode, 1) << "a failed frame must still fail the run";
     EXPECT_TRUE(

@@ -112,5 +112,20 @@ TEST(FrameSequence, FindFramesListsTheDirectory) {
               std::string::npos);
 }
 
+// A pattern whose padding is not the files' finds nothing; the message then names the padding that would.
+TEST(FrameSequence, ANoMatchNamesThePaddingThatWouldMatch) {
+    charcoal::testing::TempDir dir;
+    for (const char* name : {"s.0003.exr", "s.0001.exr", "s.0010.exr", "t.7.exr"})
+        charcoal::testing::writeFile(dir / name, "x");
+    const std::string base = (dir / "").string();
+    EXPECT_EQ(FramePattern(base + "s.%03d.exr").withPadding(4), base + "s.####.exr");
+    EXPECT_EQ(otherPaddingHint(FramePattern(base + "s.###.exr")),
+              "; '" + base + "s.####.exr' matches 3 files, frames 1 to 10");
+    EXPECT_EQ(otherPaddingHint(FramePattern(base + "t.####.exr")),
+              "; '" + base + "t.#.exr' matches 1 file, frame 7");
+    EXPECT_EQ(otherPaddingHint(FramePattern(base + "u.####.exr")), "");
+    EXPECT_EQ(otherPaddingHint(FramePattern(base + "s.0001.exr")), "") << "no placeholder, no hint";
+}
+
 } // namespace
 } // namespace charcoal::frames

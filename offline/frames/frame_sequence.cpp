@@ -136,6 +136,13 @@ std::optional<int> FramePattern::match(const std::string& path) const {
     return frame;
 }
 
+std::string FramePattern::withPadding(int width) const {
+    std::string out = segments_[0];
+    for (size_t i = 1; i < segments_.size(); ++i)
+        out += std::string(size_t(width), '#') + segments_[i];
+    return out;
+}
+
 std::vector<int> parseFrameList(const std::string& text) {
     std::vector<int> frames;
     std::set<int> seen;
@@ -207,6 +214,23 @@ std::vector<int> findFrames(const FramePattern& pattern) {
         if (frames.size() > kMaxFramesInList) break;
     }
     return {frames.begin(), frames.end()};
+}
+
+std::string otherPaddingHint(const FramePattern& pattern) {
+    if (!pattern.hasPlaceholder()) return {};
+    std::string best;
+    std::vector<int> bestFrames;
+    for (int width = 1; width <= kMaxPadding; ++width) {
+        const std::string text = pattern.withPadding(width);
+        if (text == pattern.text()) continue;
+        std::vector<int> found = findFrames(FramePattern(text));
+        if (found.size() > bestFrames.size()) best = text, bestFrames = std::move(found);
+    }
+    if (bestFrames.empty()) return {};
+    return "; '" + best + "' matches " + std::to_string(bestFrames.size()) +
+           (bestFrames.size() == 1 ? " file, frame " + std::to_string(bestFrames.front())
+                                   : " files, frames " + std::to_string(bestFrames.front()) + " to " +
+                                         std::to_string(bestFrames.back()));
 }
 
 } // namespace charcoal::frames

@@ -42,6 +42,8 @@ public:
     std::filesystem::path path(int frame) const;
     // The frame whose path is `path`, if it matches the pattern (every placeholder the same frame).
     std::optional<int> match(const std::string& path) const;
+    // The same pattern with every placeholder written as `width` #s ("shot.###.exr" at 4: "shot.####.exr").
+    std::string withPadding(int width) const;
 
 private:
     struct Placeholder {
@@ -60,5 +62,10 @@ std::vector<int> parseFrameList(const std::string& text);
 // Every frame whose file exists, found by listing the pattern's directory (placeholders in the directory
 // part are not expanded), in increasing order. Throws charcoal::Error when the directory cannot be read.
 std::vector<int> findFrames(const FramePattern& pattern);
+
+// For the message of a search that found no frame: the files beside the pattern that the same pattern with
+// another padding would match ("; 'shot.####.exr' matches 24 files, frames 1 to 24"), the padding that
+// matches most; empty when no padding matches any.
+std::string otherPaddingHint(const FramePattern& pattern);
 
 } // namespace charcoal::frames

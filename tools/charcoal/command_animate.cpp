@@ -30,7 +30,9 @@ int runAnimate(const AnimateOptions& options) {
     std::vector<int> list = options.frames.empty()
                                 ? frames::findFrames(input)
                                 : asUsage([&] { return frames::parseFrameList(options.frames); });
-    if (list.empty()) throw Error("no file matches the input pattern '" + options.input + "'; give --frames");
+    if (list.empty())
+        throw Error("no file matches the input pattern '" + options.input + "'" +
+                    frames::otherPaddingHint(input));
     const std::filesystem::path output = options.output;
     for (int frame : list)
         if (std::filesystem::exists(input.path(frame)) &&

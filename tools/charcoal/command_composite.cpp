@@ -239,7 +239,9 @@ std::vector<int> inputFrames(const frames::FramePattern& input, const std::strin
     }
     std::vector<int> list =
         frames.empty() ? frames::findFrames(input) : asUsage([&] { return frames::parseFrameList(frames); });
-    if (list.empty()) throw Error("no file matches the input pattern '" + input.text() + "'; give --frames");
+    if (list.empty())
+        throw Error("no file matches the input pattern '" + input.text() + "'" +
+                    frames::otherPaddingHint(input));
     if (frames.empty()) warnAboutHoles(input, list);
     return list;
 }
@@ -260,8 +262,15 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
     for (size_t i = 1; i < missing.size() && i < 10; ++i)
         list += ", " + missing[i];
     if (missing.size() > 10) list += " and " + std::to_string(missing.size() - 10) + " more";
-    throw Error("input " + list + (missing.size() == 1 ? " is" : " are") +
-                " missing; nothing was written (--keep-going renders the others)");
+    // What is there instead, so a wrong --frames or padding shows at once.
+    const std::vector<int> onDisk = frames::findFrames(input);
+    const std::string there = !onDisk.empty() ? "; on disk: " + std::to_string(onDisk.size()) +
+                                                    (onDisk.size() == 1 ? " frame, " : " frames, ") +
+                                                    std::to_string(onDisk.front()) + " to " +
+                                                    std::to_string(onDisk.back())
+                                              : frames::otherPaddingHint(input);
+    throw Error("input " + list + (missing.size() == 1 ? " is" : " are") + " missing" + there +
+                "; nothing was written (--keep-going renders the others)");
 }
 
 int runComposite(const CompositeOptions& options) {

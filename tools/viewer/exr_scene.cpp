@@ -36,7 +36,9 @@ ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::option
       settings_(viewerSettings()), renderer_(device.base, frames::drawingEncoding(settings_)) {
     if (pattern_.hasPlaceholder()) {
         frames_ = frames::findFrames(pattern_);
-        if (frames_.empty()) throw Error("no file matches the input pattern '" + input_ + "'");
+        if (frames_.empty())
+            throw Error("no file matches the input pattern '" + input_ + "'" +
+                        frames::otherPaddingHint(pattern_));
         if (startFrame) {
             auto at = std::find(frames_.begin(), frames_.end(), *startFrame);
             if (at == frames_.end())

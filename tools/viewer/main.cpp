@@ -77,7 +77,9 @@ VkExtent2D exrWindowSize(const std::string& input) {
     std::filesystem::path first = input;
     if (pattern.hasPlaceholder()) {
         std::vector<int> found = frames::findFrames(pattern);
-        if (found.empty()) throw Error("no file matches the input pattern '" + input + "'");
+        if (found.empty())
+            throw Error("no file matches the input pattern '" + input + "'" +
+                        frames::otherPaddingHint(pattern));
         first = pattern.path(found.front());
     }
     io::ExrFile file(first, 1);
