@@ -68,7 +68,7 @@ execute_process(COMMAND head -c 2000 "${WORK_DIR}/seq/g.0002.exr" OUTPUT_FILE "$
 file(RENAME "${WORK_DIR}/cut.exr" "${WORK_DIR}/seq/g.0002.exr")
 expect("a frame that cannot be read" 0
        "g.0002.exr'[^\n]*; frame 2 is not shown \\(frame 1 stays\\).*presented [0-9]+ frames"
-       "set frame 1\nwait 2\nset frame 2\nwait 2\nquit\n" "${WORK_DIR}/seq/g.####.exr" --validate
+       "set frame 2\nwait 2\nset frame 3\nwait 2\nquit\n" "${WORK_DIR}/seq/g.####.exr" --validate
        --screenshot "${WORK_DIR}/last.png")
 # The last step shows frame 3, read as if frame 2 had never been there.
 execute_process(COMMAND "${CHARCOAL}" composite "${WORK_DIR}/seq/g.####.exr" --frames 3 -q

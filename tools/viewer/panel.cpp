@@ -185,10 +185,15 @@ void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, cons
     tooltip(scene.passMsMeaning());
     const std::vector<int>& frames = scene.frames();
     if (!frames.empty()) {
-        int index = int(view.frame);
-        const std::string shown = "frame " + std::to_string(frames.at(view.frame));
-        if (ImGui::SliderInt("##frame", &index, 0, int(frames.size()) - 1, shown.c_str()))
-            view.frame = size_t(index);
+        // Over the frame numbers, as the files name them (what a typed value means too); a number between
+        // two frames on disk (a sequence with holes) goes to the nearer one.
+        int number = frames.at(view.frame);
+        if (ImGui::SliderInt("##frame", &number, frames.front(), frames.back(), "frame %d", kClamp)) {
+            auto next = std::lower_bound(frames.begin(), frames.end(), number);
+            if (next == frames.end() || (next != frames.begin() && number - *(next - 1) < *next - number))
+                --next;
+            view.frame = size_t(next - frames.begin());
+        }
         remember("frame");
     }
     ImGui::Separator();

@@ -64,11 +64,14 @@ std::string problemOf(const std::string& verb, const std::string& label, const s
         return !value.empty() && end == value.c_str() + value.size() && std::isfinite(out);
     };
     double v = 0;
-    if (label == "seed" || label == "frame") {
-        const double top = label == "seed" ? 4294967295.0 : 1e9;
-        if (!number(v) || v < 0 || v > top || v != std::floor(v))
-            return "set " + label + " " + value + ": expected a whole number from 0" +
-                   (label == "seed" ? std::string(" to 4294967295") : std::string());
+    if (label == "seed") {
+        if (!number(v) || v < 0 || v > 4294967295.0 || v != std::floor(v))
+            return "set seed " + value + ": expected a whole number from 0 to 4294967295";
+        return {};
+    }
+    if (label == "frame") { // a frame number, as the files name them (the slider goes to the nearest on disk)
+        if (!number(v) || std::abs(v) > 2147483647.0 || v != std::floor(v))
+            return "set frame " + value + ": expected a frame number (a whole number)";
         return {};
     }
     for (const ParamField& field : paramFields()) {
