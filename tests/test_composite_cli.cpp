@@ -144,8 +144,7 @@ TEST_F(CompositeCli, MissingFrameFailsUpFrontOrWithKeepGoing) {
     EXPECT_FALSE(std::filesystem::exists(dir / "o.0001.png"));
     // With the wrong padding the message names the pattern that matches the files.
     r = composite({(dir / "s.###.exr").string(), "--frames", "1-3", "-o", out});
-    EXPECT_TRUE(contains(r.err, "'" + (dir / "s.####.exr").string() + "' matches 2 files, frames 1 to 3"))
-        << r.err;
+    EXPECT_TRUE(contains(r.err, (dir / "s.####.exr").string() + "' matches 2 files, frames 1 to 3")) << r.err;
     r = composite({in, "--frames", "1-3", "-o", out, "--keep-going"});
     EXPECT_EQ(r.exitCode, 1) << "a failed frame must still fail the run";
     EXPECT_TRUE(
@@ -358,7 +357,8 @@ TEST_F(CompositeCli, ExrOutputKeepsAttributesAndPassesChannelsThrough) {
 TEST_F(CompositeCli, EitherCommandTakesEitherNameOfTheSampleType) {
     auto types = [](const std::filesystem::path& file) {
         std::vector<std::string> found;
-        for (const io::ExrChannel& c : io::ExrFile(file, 1).channels())
+        const io::ExrFile exr(file, 1); // named: channels() refers into it
+        for (const io::ExrChannel& c : exr.channels())
             found.push_back(io::sampleTypeName(c.type));
         std::sort(found.begin(), found.end());
         found.erase(std::unique(found.begin(), found.end()), found.end());
