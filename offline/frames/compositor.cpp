@@ -4,6 +4,7 @@
 #include "offline/exr/charcoal_profile.h"
 #include "offline/exr/paper_motion.h"
 #include "offline/io/atomic_file.h"
+#include "offline/io/file_names.h"
 #include "offline/io/png.h"
 
 #include <ImfStringAttribute.h>
@@ -85,9 +86,7 @@ std::string describe(const exr::ChannelMapping& mapping, exr::IntensitySource in
 } // namespace
 
 OutputFormat outputFormat(const std::filesystem::path& output, int bitDepth, io::SampleType exrType) {
-    std::string extension = output.extension().string();
-    for (char& c : extension)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string extension = io::lowercaseExtension(output);
     if (extension == ".png") {
         if (bitDepth != 8 && bitDepth != 16)
             throw Error("--bit-depth " + std::to_string(bitDepth) + ": PNG outputs are 8 or 16 bits");

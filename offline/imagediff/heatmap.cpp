@@ -2,6 +2,7 @@
 
 #include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
+#include "offline/io/file_names.h"
 #include "offline/io/png.h"
 
 #include <algorithm>
@@ -60,10 +61,7 @@ std::vector<uint8_t> heatMap(std::span<const float> errors, const Image& golden,
 
 void writeHeatMap(const std::filesystem::path& path, std::span<const float> errors, const Image& golden,
                   const Thresholds& thresholds) {
-    std::string extension = path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    if (extension != ".png")
+    if (io::lowercaseExtension(path) != ".png")
         throw Error("--diff '" + path.string() +
                     "': the heat map is written as PNG, so the name must end in .png");
     io::checkOutputWritable(path);

@@ -4,9 +4,8 @@
 #include "charcoal/error.h"
 #include "offline/imagediff/diff.h"
 #include "offline/io/atomic_file.h"
+#include "offline/io/file_names.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -132,10 +131,7 @@ int runDiff(const DiffCommandOptions& options) {
     }
     // The heat map's type is known from the command line alone: a usage error, as a wrong output
     // extension is for every command, and said before any image is read.
-    std::string extension = std::filesystem::path(options.heatMap).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    if (!options.heatMap.empty() && extension != ".png")
+    if (!options.heatMap.empty() && io::lowercaseExtension(options.heatMap) != ".png")
         return report(options, kExitUsage,
                       "--diff '" + options.heatMap + "': the heat map is a PNG, expected a .png file",
                       nullptr);

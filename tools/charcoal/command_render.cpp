@@ -7,6 +7,7 @@
 #include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
 #include "offline/io/exr_image.h"
+#include "offline/io/file_names.h"
 #include "offline/io/png.h"
 #include "offline/render/offline_renderer.h"
 
@@ -34,9 +35,7 @@ struct RenderOptions {
 enum class OutputType { Png, Exr };
 
 OutputType outputType(const std::filesystem::path& path) {
-    std::string extension = path.extension().string();
-    for (char& c : extension)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string extension = io::lowercaseExtension(path);
     if (extension == ".png") return OutputType::Png;
     if (extension == ".exr") return OutputType::Exr;
     throw UsageError(

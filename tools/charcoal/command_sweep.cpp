@@ -8,11 +8,11 @@
 
 #include "offline/frames/compositor.h"
 #include "offline/io/atomic_file.h"
+#include "offline/io/file_names.h"
 #include "offline/io/png.h"
 #include "offline/render/offline_renderer.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <memory>
 
@@ -35,10 +35,7 @@ struct SweepOptions {
 };
 
 bool isExrPath(const std::string& path) {
-    std::string extension = std::filesystem::path(path).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return extension == ".exr";
+    return io::lowercaseExtension(path) == ".exr";
 }
 
 struct Cell {
@@ -119,10 +116,7 @@ int runSweep(const SweepOptions& options) {
     if (axes.size() == 2 && axes[0].name == axes[1].name)
         throw UsageError("both --vary name " + axes[0].name + ": a grid needs two parameters");
     std::filesystem::path output = options.output;
-    std::string extension = output.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    if (extension != ".png")
+    if (io::lowercaseExtension(output) != ".png")
         throw UsageError("output '" + options.output + "': a contact sheet is a .png file");
     const bool exr = isExrPath(options.input);
     if (exr && options.app->get_option("--size")->count() > 0)

@@ -19,10 +19,10 @@
 #include "offline/frames/frame_sequence.h"
 #include "offline/io/atomic_file.h"
 #include "offline/io/exr_channels.h"
+#include "offline/io/file_names.h"
 #include "offline/raster/mesh.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -65,10 +65,7 @@ std::optional<ResizeRequest> parseResizeAt(const std::vector<std::string>& value
 }
 
 bool isExrInput(const std::string& input) {
-    std::string extension = std::filesystem::path(input).extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return extension == ".exr";
+    return io::lowercaseExtension(input) == ".exr";
 }
 
 // An EXR's frame at 1:1 with room for the panel, unless --size says otherwise.
@@ -123,10 +120,7 @@ int runViewer(const ViewerOptions& options) {
     // The screenshots are PNGs: a path that says otherwise (or none at all) is refused, not written as one.
     for (const auto& [flag, output] : {std::pair{"--screenshot", &options.screenshot},
                                        std::pair{"--window-screenshot", &options.windowScreenshot}}) {
-        std::string extension = std::filesystem::path(*output).extension().string();
-        std::transform(extension.begin(), extension.end(), extension.begin(),
-                       [](unsigned char c) { return char(std::tolower(c)); });
-        if (options.app->get_option(flag)->count() > 0 && extension != ".png")
+        if (options.app->get_option(flag)->count() > 0 && io::lowercaseExtension(*output) != ".png")
             throw tools::UsageError(std::string(flag) + " '" + *output + "': expected a .png file");
     }
     for (const std::string& output : {options.screenshot, options.windowScreenshot})
