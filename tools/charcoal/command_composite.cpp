@@ -462,9 +462,8 @@ Command addCompositeCommand(CLI::App& root) {
            "--fov", options->fov,
            "without UV, position and camera matrices: the field of view across the image's larger side "
            "(Blender's Auto sensor fit: horizontal for a landscape frame, vertical for a portrait one), in "
-           "degrees, to reconstruct positions from depth for the grain, 1..179 [default 39.6, Blender's 50 "
-           "mm "
-           "lens]")
+           "degrees, to reconstruct positions from depth for the grain, 1..179 "
+           "[default 39.6, Blender's 50 mm lens]")
         ->check(finiteIn("--fov", 1, 179, false, "the field of view must be between 1 and 179 degrees"))
         ->option_text("DEGREES")
         ->group(meaning);
