@@ -28,3 +28,10 @@ target_link_libraries(charcoal_bench_coherence PRIVATE charcoal_render charcoal_
 target_compile_definitions(charcoal_bench_coherence PRIVATE
     CHARCOAL_TEST_MESHES="${PROJECT_SOURCE_DIR}/tests/data/meshes")
 set_target_properties(charcoal_bench_coherence PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The least a program that draws a picture does (one trivial pipeline, one draw, a readback, a PNG): the
+# second floor bench/cold_start.sh times beside `charcoal devices`.
+add_executable(charcoal_bench_draw_floor draw_floor.cpp)
+charcoal_embed_shaders(charcoal_bench_draw_floor draw_floor.frag)
+target_link_libraries(charcoal_bench_draw_floor PRIVATE charcoal_device charcoal_io)
+set_target_properties(charcoal_bench_draw_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
