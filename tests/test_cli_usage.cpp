@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <sstream>
@@ -129,6 +130,22 @@ TEST(CliFrames, BlendersDottedRangeIsAccepted) {
     ASSERT_EQ(c.exitCode, 0) << c.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "c.0001.png"));
     EXPECT_TRUE(std::filesystem::exists(dir / "c.0003.png"));
+}
+
+// gbuffer decides its output's type from the extension whatever its case, as render and composite do
+// (io::lowercaseExtension), and refuses any other type before the GPU, naming the file.
+TEST(CliOutputs, GBufferTakesAnExrExtensionInAnyCase) {
+    TempDir dir;
+    for (const char* name : {"a.EXR", "b.Exr"}) {
+        CliResult g = runCli({"gbuffer", kBunny, "--size", "16x12", "-q", "-o", (dir / name).string()});
+        EXPECT_EQ(g.exitCode, 0) << name << ": " << g.err;
+    }
+    CliResult png = runCli({"gbuffer", kBunny, "--size", "16x12", "-q", "-o", (dir / "c.png").string()});
+    EXPECT_EQ(png.exitCode, 64);
+    EXPECT_TRUE(contains(png.err, "c.png' must be an .exr file")) << png.err;
+    std::vector<std::string> files = dir.files();
+    std::sort(files.begin(), files.end());
+    EXPECT_EQ(files, (std::vector<std::string>{"a.EXR", "b.Exr"}));
 }
 
 TEST(CliDefaults, TexturesDefaultToThePassesAlpha) {

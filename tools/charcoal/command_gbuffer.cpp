@@ -7,6 +7,7 @@
 #include "offline/exr/charcoal_profile.h"
 #include "offline/frames/frame_pipeline.h"
 #include "offline/io/atomic_file.h"
+#include "offline/io/file_names.h"
 #include "offline/render/offline_renderer.h"
 #include "tools/charcoal/camera_options.h"
 #include "tools/charcoal/param_options.h"
@@ -52,8 +53,7 @@ int runGBuffer(const GBufferOptions& options) {
     std::vector<PlannedFrame> plan = planOutputs(frames, output, options.sequence.skipExisting);
     for (const PlannedFrame& p : plan)
         io::checkNotAnInput(p.output, {options.model});
-    std::string extension = std::filesystem::path(options.output).extension().string();
-    if (extension != ".exr" && extension != ".EXR")
+    if (io::lowercaseExtension(options.output) != ".exr")
         throw UsageError("output '" + options.output +
                          "' must be an .exr file (the charcoal G-buffer profile)");
     if (options.pixelType != "half" && options.pixelType != "float")
