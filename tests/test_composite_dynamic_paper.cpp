@@ -3,6 +3,7 @@
 // anchors behind it, are refused by name before anything is written.
 #include "offline/exr/charcoal_profile.h"
 #include "offline/exr/paper_motion.h"
+#include "offline/frames/compositor.h"
 
 #include "byte_difference.h"
 #include "cli_runner.h"
@@ -128,6 +129,32 @@ TEST(DynamicPaperMotion, RefusesAnchorsBehindTheCameraAndFilesWithoutOne) {
         EXPECT_NE(std::string(e.what()).find("worldToNDC"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("blender.exr"), std::string::npos) << e.what();
     }
+}
+
+// The viewer's one reading of a frame (frames::decodeViewedFrame) gives what the three separate readings
+// did: checkInput's description, decodeFrame's pixels, framePaperMotion's page; and a file whose camera
+// the page cannot follow is drawn with the reason kept, not refused.
+TEST(DynamicPaperMotion, OneReadingOfAFrameGivesWhatTheViewerReadThreeTimesFor) {
+    TempDir dir;
+    writeFrame(dir / "f.exr", panCamera(0.25f));
+    frames::CompositeSettings settings;
+    const exr::PaperFollowSettings follow{Vec3{0.1f, 0.2f, -0.5f}};
+    const int frame = exr::CameraTrack::kSingleFileFrame;
+    const frames::ViewedFrame viewed = frames::decodeViewedFrame(dir / "f.exr", frame, settings, follow);
+    EXPECT_EQ(viewed.description, frames::checkInput(dir / "f.exr", frame, settings));
+    const frames::DecodedFrame decoded = frames::decodeFrame(dir / "f.exr", frame, settings);
+    EXPECT_EQ(viewed.decoded.gbuffer.gbuffer.normalCoverage, decoded.gbuffer.gbuffer.normalCoverage);
+    EXPECT_EQ(viewed.decoded.gbuffer.gbuffer.intensityUv, decoded.gbuffer.gbuffer.intensityUv);
+    ASSERT_TRUE(viewed.followed.has_value()) << viewed.cannotFollow;
+    const PaperMotion motion = frames::framePaperMotion(dir / "f.exr", frame, settings, follow);
+    EXPECT_TRUE(*viewed.followed == motion);
+    EXPECT_NE(motion.offset.x, 0.0f) << "the anchor is off the camera's centre: the page slides";
+
+    const frames::ViewedFrame behind =
+        frames::decodeViewedFrame(dir / "f.exr", frame, settings, exr::PaperFollowSettings{Vec3{0, 0, 10}});
+    EXPECT_FALSE(behind.followed.has_value());
+    EXPECT_NE(behind.cannotFollow.find("behind the camera"), std::string::npos) << behind.cannotFollow;
+    EXPECT_EQ(behind.decoded.gbuffer.gbuffer.width, kWidth);
 }
 
 // A camera that pans by 6 pixels' worth at the anchor's depth: with --dynamic-paper the second frame's

@@ -115,9 +115,11 @@ exr::CameraMatrices frameCamera(const io::ExrFile& file, const exr::ChannelMappi
 
 } // namespace
 
-std::string checkInput(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
-    io::ExrFile file(input, settings.threads);
-    exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+namespace {
+
+// checkInput's description, of a file already open and mapped.
+std::string describeInput(const io::ExrFile& file, const exr::ChannelMapping& mapping,
+                          const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
     exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
                       "roles the charcoal pass needs");
     const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
@@ -136,6 +138,30 @@ std::string checkInput(const std::filesystem::path& input, int frame, const Comp
         if (!colour.description().empty()) text += ", " + colour.description();
     }
     return text;
+}
+
+// decodeFrame, of a file already open and mapped.
+DecodedFrame decodeMapped(const io::ExrFile& file, const exr::ChannelMapping& mapping, int frameNumber,
+                          const CompositeSettings& settings, io::BufferPool* pool) {
+    const exr::CameraMatrices camera = frameCamera(file, mapping, frameNumber, settings);
+    DecodedFrame frame;
+    if (settings.paperFollow)
+        frame.paperMotion = exr::paperMotionFromCamera(file, camera, *settings.paperFollow);
+    exr::Interpretation how = settings.interpretation;
+    how.camera = camera; // resolved once: decodeGBuffer need not read the header's again
+    frame.gbuffer = exr::decodeGBuffer(file, mapping, how, pool);
+    if (isExr(settings.format)) {
+        frame.header = file.header(mapping.primaryPart());
+        if (settings.passthrough) frame.passthrough = readPassthrough(file);
+    }
+    return frame;
+}
+
+} // namespace
+
+std::string checkInput(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
+    io::ExrFile file(input, settings.threads);
+    return describeInput(file, exr::mapChannels(file, settings.profile), input, frame, settings);
 }
 
 void checkCamera(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
@@ -174,19 +200,23 @@ std::string declaredNormalSpace(const std::filesystem::path& input, const Compos
 DecodedFrame decodeFrame(const std::filesystem::path& input, int frameNumber,
                          const CompositeSettings& settings, io::BufferPool* pool) {
     io::ExrFile file(input, settings.threads);
-    exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
-    const exr::CameraMatrices camera = frameCamera(file, mapping, frameNumber, settings);
-    DecodedFrame frame;
-    if (settings.paperFollow)
-        frame.paperMotion = exr::paperMotionFromCamera(file, camera, *settings.paperFollow);
-    exr::Interpretation how = settings.interpretation;
-    how.camera = camera; // resolved once: decodeGBuffer need not read the header's again
-    frame.gbuffer = exr::decodeGBuffer(file, mapping, how, pool);
-    if (isExr(settings.format)) {
-        frame.header = file.header(mapping.primaryPart());
-        if (settings.passthrough) frame.passthrough = readPassthrough(file);
+    return decodeMapped(file, exr::mapChannels(file, settings.profile), frameNumber, settings, pool);
+}
+
+ViewedFrame decodeViewedFrame(const std::filesystem::path& input, int frameNumber,
+                              const CompositeSettings& settings, const exr::PaperFollowSettings& follow) {
+    io::ExrFile file(input, settings.threads);
+    const exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    ViewedFrame viewed;
+    viewed.description = describeInput(file, mapping, input, frameNumber, settings);
+    viewed.decoded = decodeMapped(file, mapping, frameNumber, settings, nullptr);
+    try {
+        viewed.followed =
+            exr::paperMotionFromCamera(file, frameCamera(file, mapping, frameNumber, settings), follow);
+    } catch (const Error& e) {
+        viewed.cannotFollow = e.what();
     }
-    return frame;
+    return viewed;
 }
 
 render::OutputEncoding drawingEncoding(const CompositeSettings& settings) {

@@ -91,10 +91,22 @@ std::string checkInput(const std::filesystem::path& input, int frame, const Comp
 // sequence fails before its first frame is written.
 void checkCamera(const std::filesystem::path& input, int frame, const CompositeSettings& settings);
 // The page's motion for `input` under `follow`, through its frame's camera (settings.cameraTrack's, or
-// its file's attributes); throws what decodeFrame would with settings.paperFollow = follow. The viewer's
-// dynamic paper, which it toggles without decoding again.
+// its file's attributes); throws what decodeFrame would with settings.paperFollow = follow.
 PaperMotion framePaperMotion(const std::filesystem::path& input, int frame, const CompositeSettings& settings,
                              const exr::PaperFollowSettings& follow);
+
+// A frame as the viewer shows it, from one reading of its file: what decodeFrame decodes, checkInput's
+// description, and the page's motion under `follow` when the frame's camera lets the page follow it (else
+// why not, in `cannotFollow`), so dynamic paper toggles without reading the file again.
+struct ViewedFrame {
+    DecodedFrame decoded;
+    std::string description;
+    std::optional<PaperMotion> followed;
+    std::string cannotFollow;
+};
+// Throws what checkInput and decodeFrame throw; a camera the page cannot follow is not an error here.
+ViewedFrame decodeViewedFrame(const std::filesystem::path& input, int frame,
+                              const CompositeSettings& settings, const exr::PaperFollowSettings& follow);
 // What the input's header says its normals are (the charcoal.normalSpace attribute our G-buffers carry:
 // "world"), read from the part holding the normals; empty when the file does not say.
 std::string declaredNormalSpace(const std::filesystem::path& input, const CompositeSettings& settings);

@@ -51,15 +51,13 @@ ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::option
     }
     settings_.cameraTrack = camera.track;
     camera_ = camera;
-    // The roles, before any window work.
-    mapping_ = frames::checkInput(framePath(startIndex_), frameNumber(startIndex_), settings_);
+    // The first frame shown is read before any window work, so a file that cannot be drawn is refused
+    // before a window opens; decode() takes it from here instead of reading it again.
+    startFrame_ = read(startIndex_);
+    mapping_ = startFrame_->description;
     // Dynamic paper is offered when the first frame shown has a camera the page can follow.
-    try {
-        frames::framePaperMotion(framePath(startIndex_), frameNumber(startIndex_), settings_, camera_.follow);
-        followsCamera_ = true;
-    } catch (const Error& e) {
-        cannotFollow_ = e.what();
-    }
+    followsCamera_ = startFrame_->followed.has_value();
+    cannotFollow_ = startFrame_->cannotFollow;
 }
 
 ExrScene::~ExrScene() {
@@ -75,36 +73,35 @@ int ExrScene::frameNumber(size_t index) const {
     return frames_.empty() ? exr::CameraTrack::kSingleFileFrame : frames_.at(index);
 }
 
+frames::ViewedFrame ExrScene::read(size_t index) const {
+    return frames::decodeViewedFrame(framePath(index), frameNumber(index), settings_, camera_.follow);
+}
+
 void ExrScene::decode(size_t index, ViewSettings& view) {
     // The new frame is read whole before the shown one is replaced: a frame that cannot be read (truncated,
     // a pass missing) leaves the last good one on screen, said in the panel and once on stderr, and the
-    // viewer scrubs on. Only the first frame shown must be readable.
-    std::string mapping;
-    std::optional<frames::DecodedFrame> frame;
-    try {
-        mapping = frames::checkInput(framePath(index), frameNumber(index), settings_);
-        frame = frames::decodeFrame(framePath(index), frameNumber(index), settings_);
-    } catch (const Error& e) {
-        if (!decoded_) throw;
-        unreadable_[index] = e.what();
-        std::cerr << "charcoal_viewer: warning: " << e.what() << "; frame " << frameNumber(index)
-                  << " is not shown (frame " << frameNumber(*decoded_) << " stays)\n";
-        return;
-    }
-    frame_ = std::move(frame);
-    mapping_ = std::move(mapping); // a sequence may mix profiles: each frame says its own
-    motion_.reset();
-    if (followsCamera_) {
-        // A later frame the page cannot follow (its camera missing, the anchor behind it) keeps a fixed
-        // page, said once when dynamic paper is on: the viewer scrubs on rather than stopping.
+    // viewer scrubs on. Only the first frame shown must be readable. One reading of the file gives the
+    // pixels, the mapping's description and the page's motion.
+    std::optional<frames::ViewedFrame> viewed = std::exchange(startFrame_, std::nullopt);
+    if (index != startIndex_) viewed.reset();
+    if (!viewed) {
         try {
-            motion_ =
-                frames::framePaperMotion(framePath(index), frameNumber(index), settings_, camera_.follow);
+            viewed = read(index);
         } catch (const Error& e) {
-            if (view.dynamicPaper && !std::exchange(toldCannotFollow_, true))
-                std::cerr << "charcoal_viewer: warning: " << e.what() << "; its page stays fixed\n";
+            if (!decoded_) throw;
+            unreadable_[index] = e.what();
+            std::cerr << "charcoal_viewer: warning: " << e.what() << "; frame " << frameNumber(index)
+                      << " is not shown (frame " << frameNumber(*decoded_) << " stays)\n";
+            return;
         }
     }
+    frame_ = std::move(viewed->decoded);
+    mapping_ = std::move(viewed->description); // a sequence may mix profiles: each frame says its own
+    // A later frame the page cannot follow (its camera missing, the anchor behind it) keeps a fixed page,
+    // said once when dynamic paper is on: the viewer scrubs on rather than stopping.
+    motion_ = followsCamera_ ? viewed->followed : std::nullopt;
+    if (followsCamera_ && !motion_ && view.dynamicPaper && !std::exchange(toldCannotFollow_, true))
+        std::cerr << "charcoal_viewer: warning: " << viewed->cannotFollow << "; its page stays fixed\n";
     const Vec3 previousFileLight = fileLight_;
     fileLight_ = frame_->gbuffer.light; // settings_ name no light: this is the file's own
     const render::HostGBuffer& g = frame_->gbuffer.gbuffer;

@@ -1,5 +1,5 @@
 // tools/viewer/exr_scene.h — EXR G-buffers, one file or a frame sequence to scrub, drawn exactly as
-// `charcoal composite` draws them: frames::decodeFrame, then frames::FrameRenderer (render::OfflineRenderer
+// `charcoal composite` draws them: frames::decodeViewedFrame (decodeFrame's pixels), then frames::FrameRenderer (render::OfflineRenderer
 // and the charcoal::Context) on the window's device, into host memory. The drawing is redrawn only when the
 // frame, the parameters or the window size change, and copied each frame, at 1:1 and centred, into the
 // swapchain image (cropped when larger, on a grey ground when smaller). So the viewer's pixels are the
@@ -73,6 +73,7 @@ private:
     bool bgra_; // the swapchain stores blue first: the drawing's RGBA is swizzled once on the host
     frames::CompositeSettings settings_;
     frames::FrameRenderer renderer_;
+    std::optional<frames::ViewedFrame> startFrame_; // read by the constructor, until decode() takes it
     std::optional<frames::DecodedFrame> frame_;
     std::optional<size_t> decoded_;            // which frame frame_ holds
     size_t requested_ = 0;                     // which frame the view asks for
@@ -92,6 +93,7 @@ private:
 
     std::filesystem::path framePath(size_t index) const;
     int frameNumber(size_t index) const; // the sequence's, or CameraTrack::kSingleFileFrame
+    frames::ViewedFrame read(size_t index) const;
     void decode(size_t index, ViewSettings& view);
     void redraw(const ViewSettings& view, VkExtent2D extent);
 };

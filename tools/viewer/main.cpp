@@ -68,8 +68,9 @@ bool isExrInput(const std::string& input) {
     return io::lowercaseExtension(input) == ".exr";
 }
 
-// An EXR's frame at 1:1 with room for the panel, unless --size says otherwise.
-VkExtent2D exrWindowSize(const std::string& input) {
+// An EXR's frame at 1:1 with room for the panel, unless --size says otherwise: the frame shown first
+// (--frame's, else the sequence's first).
+VkExtent2D exrWindowSize(const std::string& input, std::optional<int> startFrame) {
     frames::FramePattern pattern(input);
     std::filesystem::path first = input;
     if (pattern.hasPlaceholder()) {
@@ -77,7 +78,9 @@ VkExtent2D exrWindowSize(const std::string& input) {
         if (found.empty())
             throw Error("no file matches the input pattern '" + input + "'" +
                         frames::otherPaddingHint(pattern));
-        first = pattern.path(found.front());
+        const bool startFound =
+            startFrame && std::find(found.begin(), found.end(), *startFrame) != found.end();
+        first = pattern.path(startFound ? *startFrame : found.front()); // a missing --frame: ExrScene says so
     }
     io::ExrFile file(first, 1);
     return {std::max(uint32_t(file.width()), kSmallestExrWindow.width),
@@ -136,7 +139,8 @@ int runViewer(const ViewerOptions& options) {
     loopOptions.startPreset = options.params.preset;
     loopOptions.drawingScreenshots = !options.screenshot.empty();
     loopOptions.windowScreenshots = !options.windowScreenshot.empty();
-    if (exr && options.app->get_option("--size")->count() == 0) size = exrWindowSize(options.input);
+    if (exr && options.app->get_option("--size")->count() == 0)
+        size = exrWindowSize(options.input, options.frame);
 
     // A model that is not there is said before the display is looked for, as a missing EXR or script is;
     // its import (slower) waits until the display is known to be there.
