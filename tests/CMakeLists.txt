@@ -140,9 +140,10 @@ add_subdirectory(integration)
 # --- charcoal_viewer (docs/viewer.md) ---------------------------------------------------------------------
 if(CHARCOAL_BUILD_VIEWER)
     # The key and mouse mapping, without a window.
-    add_executable(charcoal_viewer_tests test_viewer_controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp
-        ${PROJECT_SOURCE_DIR}/tools/viewer/command_line.cpp)
+    add_executable(charcoal_viewer_tests test_viewer_controls.cpp cli_runner.cpp
+        ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/command_line.cpp)
     target_include_directories(charcoal_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/viewer)
+    target_compile_definitions(charcoal_viewer_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
     target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_cli_common charcoal_raster glfw GTest::gtest
         GTest::gtest_main)
     gtest_discover_tests(charcoal_viewer_tests TEST_PREFIX viewer_controls. DISCOVERY_TIMEOUT 60)

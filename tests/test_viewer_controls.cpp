@@ -1,5 +1,6 @@
 // What charcoal_viewer's mouse and keys do (tools/viewer/controls.h): no window, only the event -> view
 // mapping the frame loop applies once per frame.
+#include "cli_runner.h"
 #include "command_line.h"
 #include "controls.h"
 
@@ -8,6 +9,9 @@
 
 namespace charcoal::viewer {
 namespace {
+
+using testing::TempDir;
+using testing::writeFile;
 
 constexpr float kAspect = 1.0f;
 
@@ -61,8 +65,9 @@ TEST(ViewerControls, BracketsRollTheCamera) {
     view.camera.rollDegrees = 178.0f;
     apply(keys({{GLFW_KEY_RIGHT_BRACKET, false}}), view);
     EXPECT_FLOAT_EQ(view.camera.rollDegrees, -177.0f);
-    EXPECT_NE(renderCommand("m.obj", false, 4, 64, 48, view).find("--roll -177"), std::string::npos)
-        << renderCommand("m.obj", false, 4, 64, 48, view);
+    EXPECT_NE(renderCommand("charcoal", "m.obj", false, 4, 64, 48, view).find("--roll -177"),
+              std::string::npos)
+        << renderCommand("charcoal", "m.obj", false, 4, 64, 48, view);
 }
 
 TEST(ViewerControls, WheelZoomStartsFromTheFittedDistanceAndStaysOutsideTheModel) {
@@ -129,16 +134,44 @@ TEST(ViewerControls, QuitAndHelp) {
 TEST(ViewerControls, RenderCommandNamesTheViewAndOnlyChangedParams) {
     ViewSettings view;
     apply(keys({{GLFW_KEY_R, false}, {GLFW_KEY_S, false}}), view);
-    std::string command = renderCommand("my model.obj", true, 4, 640, 480, view);
+    std::string command = renderCommand("charcoal", "my model.obj", true, 4, 640, 480, view);
     EXPECT_EQ(command,
               "charcoal render 'my model.obj' -o charcoal.png --size 640x480 --up z --yaw 30 --pitch 15 "
               "--ratio 0.65 --seed 2");
-    EXPECT_EQ(renderCommand("bunny.obj", false, 1, 640, 480, ViewSettings{}),
+    EXPECT_EQ(renderCommand("charcoal", "bunny.obj", false, 1, 640, 480, ViewSettings{}),
               "charcoal render bunny.obj -o charcoal.png --size 640x480 --samples 1 --yaw 30 --pitch 15");
     ViewSettings following;
     following.dynamicPaper = true;
-    EXPECT_EQ(renderCommand("bunny.obj", false, 4, 640, 480, following),
+    EXPECT_EQ(renderCommand("charcoal", "bunny.obj", false, 4, 640, 480, following),
               "charcoal render bunny.obj -o charcoal.png --size 640x480 --yaw 30 --pitch 15 --dynamic-paper");
+}
+
+// The copied command runs as pasted, and runs the viewer's own build: bare `charcoal` when PATH finds the
+// charcoal beside the viewer, its path when PATH finds none or another.
+TEST(ViewerControls, TheCopiedCommandNamesTheCharcoalBesideTheViewer) {
+    TempDir dir;
+    auto makeExecutable = [](const std::filesystem::path& file) {
+        std::filesystem::create_directories(file.parent_path());
+        writeFile(file, "#!/bin/sh\n");
+        std::filesystem::permissions(file, std::filesystem::perms::owner_all);
+    };
+    const std::filesystem::path bin = dir / "build tree" / "bin";
+    makeExecutable(bin / "charcoal");
+    makeExecutable(bin / "charcoal_viewer");
+    makeExecutable(dir / "other" / "charcoal");
+    const std::string viewer = (bin / "charcoal_viewer").string();
+    const std::string sibling =
+        std::string("'").append((bin / "charcoal").string()).append("'"); // quoted: a space
+    EXPECT_EQ(charcoalProgram("", viewer), sibling) << "not on PATH: a build tree";
+    EXPECT_EQ(charcoalProgram(nullptr, viewer), sibling);
+    EXPECT_EQ(charcoalProgram(("/nonexistent:" + bin.string()).c_str(), viewer), "charcoal");
+    EXPECT_EQ(charcoalProgram(((dir / "other").string() + ":" + bin.string()).c_str(), viewer), sibling)
+        << "another charcoal comes first on PATH";
+    EXPECT_EQ(charcoalProgram((dir / "other").string().c_str(), (dir / "lone" / "charcoal_viewer").string()),
+              "charcoal")
+        << "no charcoal beside the viewer: the one on PATH";
+    writeFile(dir / "plain" / "charcoal", "not executable");
+    EXPECT_EQ(charcoalProgram((dir / "plain").string().c_str(), viewer), sibling) << "a file that cannot run";
 }
 
 TEST(ViewerControls, ParamsLineHasEveryFieldOfTheTables) {
@@ -159,12 +192,12 @@ TEST(ViewerControls, CompositeCommandGivesTheLightOnlyWhenItIsNotTheFiles) {
     params.ratio = 0.35f;
     const Vec3 fileLight{0.2f, 0.9f, 0.1f};
     params.light = fileLight;
-    EXPECT_EQ(compositeCommand("shot.exr", std::nullopt, params, fileLight),
+    EXPECT_EQ(compositeCommand("charcoal", "shot.exr", std::nullopt, params, fileLight),
               "charcoal composite shot.exr -o charcoal.png --ratio 0.35");
     // Moved back to Params{}'s light, which is not the file's: said, though it is the default.
     params.light = Params{}.light;
     EXPECT_EQ(
-        compositeCommand("renders/shot.####.exr", 12, params, fileLight),
+        compositeCommand("charcoal", "renders/shot.####.exr", 12, params, fileLight),
         "charcoal composite 'renders/shot.####.exr' --frames 12 -o 'charcoal.####.png' --light -1,0.6,0.6 "
         "--ratio 0.35");
 }

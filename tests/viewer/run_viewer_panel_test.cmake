@@ -71,17 +71,22 @@ foreach(step IN LISTS steps)
         message(FATAL_ERROR "the viewer did not play '${step}'")
     endif()
 endforeach()
-if(NOT output MATCHES "command: (charcoal composite [^\n]*)")
+if(NOT output MATCHES "command: ([^\n]* composite [^\n]*)")
     message(FATAL_ERROR "the panel printed no command line")
 endif()
 set(copied "${CMAKE_MATCH_1}")
+# The build tree's bin/ is not on PATH: the copied line names the charcoal beside the viewer.
+get_filename_component(bin "${CHARCOAL}" DIRECTORY)
+string(FIND "${copied}" "${bin}/charcoal" named)
+if(NOT named EQUAL 0 AND NOT named EQUAL 1) # 1: quoted
+    message(FATAL_ERROR "the copied command does not name this build's charcoal (${bin}/charcoal): ${copied}")
+endif()
 
 run("the same parameters, offline" "${CHARCOAL}" composite ${reference_args} --validate -q)
 same_image("viewer against composite" "${drawing}" "${reference}")
 
-# The copied line as a user pastes it: through a shell, `charcoal` on the PATH.
-get_filename_component(bin "${CHARCOAL}" DIRECTORY)
-run("the copied command line" "${CMAKE_COMMAND}" -E env "PATH=${bin}:$ENV{PATH}" sh -c "${copied} -q")
+# The copied line as a user pastes it: through a shell, the PATH as it is.
+run("the copied command line" sh -c "${copied} -q")
 same_image("viewer against its command line" "${drawing}" "${copied_output}")
 
 if(MODE STREQUAL "blender")

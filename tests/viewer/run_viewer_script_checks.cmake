@@ -55,7 +55,7 @@ expect("a combination the pass refuses" 1
        "set paper-light.z -1\nquit\n" ${cube} --validate)
 expect("steps the run ends before" 0 "the script's steps from 'wait 100' on were not played: the run ended after 3 frames"
        "wait 100\nquit\n" ${cube} --validate --frames 3)
-expect("a widget below the window's edge" 0 "command: charcoal render [^\n]*--size 320x200"
+expect("a widget below the window's edge" 0 "command: [^\n]* render [^\n]*--size 320x200"
        "click \"Copy command line\"\nwait 2\nquit\n" ${cube} --validate --size 320x200)
 
 # A three-frame sequence whose second frame is cut short, as an unfinished render leaves it.

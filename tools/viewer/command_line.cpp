@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
+#include <sstream>
 
 namespace charcoal::viewer {
 
@@ -21,11 +23,37 @@ std::string shellQuoted(const std::string& text) {
     return quoted + "'";
 }
 
-std::string renderCommand(const std::string& model, bool zUp, uint32_t samples, unsigned width,
-                          unsigned height, const ViewSettings& view) {
+std::string charcoalProgram(const char* pathVariable, const std::filesystem::path& viewer) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    auto executable = [&](const fs::path& file) {
+        constexpr fs::perms kAnyExec = fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec;
+        return fs::is_regular_file(file, error) &&
+               (fs::status(file, error).permissions() & kAnyExec) != fs::perms::none;
+    };
+    const fs::path sibling = viewer.parent_path() / "charcoal";
+    const bool hasSibling = !viewer.empty() && executable(sibling);
+    std::istringstream directories(pathVariable ? pathVariable : "");
+    for (std::string directory; std::getline(directories, directory, ':');) {
+        const fs::path found = fs::path(directory.empty() ? "." : directory) / "charcoal";
+        if (!executable(found)) continue;
+        // The first one on PATH is what the shell runs.
+        if (!hasSibling || fs::equivalent(found, sibling, error)) return "charcoal";
+        break;
+    }
+    return hasSibling ? shellQuoted(fs::absolute(sibling, error).string()) : "charcoal";
+}
+
+std::string charcoalProgram() {
+    std::error_code error;
+    return charcoalProgram(std::getenv("PATH"), std::filesystem::read_symlink("/proc/self/exe", error));
+}
+
+std::string renderCommand(const std::string& program, const std::string& model, bool zUp, uint32_t samples,
+                          unsigned width, unsigned height, const ViewSettings& view) {
     using tools::shortestDecimal;
     const raster::CameraSettings defaultsCamera{};
-    std::string command = "charcoal render " + shellQuoted(model) + " -o charcoal.png --size " +
+    std::string command = program + " render " + shellQuoted(model) + " -o charcoal.png --size " +
                           std::to_string(width) + "x" + std::to_string(height);
     if (zUp) command += " --up z";
     if (samples != tools::CameraOptions{}.samples) command += " --samples " + std::to_string(samples);
@@ -41,9 +69,9 @@ std::string renderCommand(const std::string& model, bool zUp, uint32_t samples, 
     return command;
 }
 
-std::string compositeCommand(const std::string& input, std::optional<int> frame, const Params& params,
-                             const Vec3& fileLight) {
-    std::string command = "charcoal composite " + shellQuoted(input);
+std::string compositeCommand(const std::string& program, const std::string& input, std::optional<int> frame,
+                             const Params& params, const Vec3& fileLight) {
+    std::string command = program + " composite " + shellQuoted(input);
     if (frame)
         command += " --frames " + std::to_string(*frame) + " -o " + shellQuoted("charcoal.####.png");
     else

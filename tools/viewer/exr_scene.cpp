@@ -185,7 +185,7 @@ std::string ExrScene::description() const {
 std::string ExrScene::commandLine(const ViewSettings& view, VkExtent2D) const {
     std::optional<int> frame;
     if (!frames_.empty()) frame = frames_.at(std::min(view.frame, frames_.size() - 1));
-    std::string command = compositeCommand(input_, frame, view.params, fileLight_);
+    std::string command = compositeCommand(program_, input_, frame, view.params, fileLight_);
     if (view.dynamicPaper && followsCamera_) command += " --dynamic-paper";
     return command + camera_.flags;
 }

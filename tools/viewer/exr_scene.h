@@ -6,6 +6,7 @@
 // composite's bytes, whatever the window.
 #pragma once
 
+#include "command_line.h"
 #include "core/resources.h"
 #include "offline/device/window_device.h"
 #include "offline/frames/compositor.h"
@@ -66,6 +67,7 @@ private:
     offline::WindowDevice& device_;
     const core::Device& d_;
     std::string input_;
+    std::string program_ = charcoalProgram(); // how the copied command names charcoal
     frames::FramePattern pattern_;
     std::vector<int> frames_; // of a pattern; empty for one file
     size_t startIndex_ = 0;

@@ -154,7 +154,7 @@ std::string MeshScene::description() const {
 }
 
 std::string MeshScene::commandLine(const ViewSettings& view, VkExtent2D window) const {
-    return renderCommand(model_, zUp_, samples_, window.width, window.height, view);
+    return renderCommand(program_, model_, zUp_, samples_, window.width, window.height, view);
 }
 
 } // namespace charcoal::viewer

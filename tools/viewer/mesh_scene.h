@@ -7,6 +7,7 @@
 #pragma once
 
 #include "charcoal/charcoal.h"
+#include "command_line.h"
 #include "offline/device/window_device.h"
 #include "offline/raster/mesh.h"
 #include "offline/raster/raster_pass.h"
@@ -56,6 +57,7 @@ private:
     raster::MeshBuffers mesh_;
     raster::BoundingSphere bounds_;
     std::string model_;
+    std::string program_ = charcoalProgram(); // how the copied command names charcoal
     bool zUp_;
     uint32_t samples_;
     size_t triangles_;
