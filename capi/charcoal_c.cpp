@@ -342,6 +342,22 @@ charcoal_result charcoal_context_prepare(charcoal_context context, const charcoa
     });
 }
 
+charcoal_result charcoal_context_prepare_layouts(charcoal_context context, const charcoal_params* params,
+                                                 const charcoal_gbuffer_layout* layouts,
+                                                 uint32_t layout_count) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] {
+        if (!params) throw Error("charcoal_context_prepare_layouts: params is NULL");
+        if (layout_count && !layouts)
+            throw Error("charcoal_context_prepare_layouts: layouts is NULL but layout_count is " +
+                        std::to_string(layout_count));
+        std::vector<GBufferLayout> converted;
+        for (uint32_t i = 0; i < layout_count; ++i)
+            converted.push_back(toCpp(layouts[i]));
+        context->context.prepare(toCpp(*params), converted);
+    });
+}
+
 charcoal_result charcoal_context_discard_recorded(charcoal_context context) {
     if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
     return guarded(context->lastError(), [&] { context->context.discardRecorded(); });

@@ -125,6 +125,8 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
                     "vkCmdPushDescriptorSetKHR: enable VK_KHR_push_descriptor when creating it");
     if (std::string problem = validateParams(info.params); !problem.empty())
         throw Error("ContextCreateInfo::params: " + problem);
+    for (size_t i = 0; i < info.layouts.size(); ++i)
+        passes::checkLayout(info.layouts[i], "ContextCreateInfo::layouts[" + std::to_string(i) + "]");
     maxExtent = info.maxExtent;
     outputFormat = info.outputFormat;
     outputColorSpace = info.outputColorSpace;
@@ -278,14 +280,22 @@ Context::Impl& Context::impl(const char* call) const {
 }
 
 void Context::prepare(const Params& params) {
+    prepare(params, {});
+}
+
+void Context::prepare(const Params& params, std::span<const GBufferLayout> layouts) {
     Impl& s = impl("prepare");
     if (std::string problem = validateParams(params); !problem.empty()) throw Error("prepare: " + problem);
+    for (size_t i = 0; i < layouts.size(); ++i)
+        passes::checkLayout(layouts[i], "prepare: layouts[" + std::to_string(i) + "]");
     s.texels.get(params.seed, params.alpha, texturesFor(params));
-    // The pipelines these Params draw with, for every layout the Context draws (declared at creation or
-    // seen since): a look change (grain model, debug view, layer, abstraction on) then compiles nothing on
-    // the render thread.
+    // The pipelines these Params draw with, for every layout the Context draws (declared at creation,
+    // seen since, or given here): a look or layout change then compiles nothing on the render thread.
+    std::vector<GBufferLayout> all = passes::compiledLayouts(s.pipelines);
+    for (const GBufferLayout& layout : layouts)
+        if (std::find(all.begin(), all.end(), layout) == all.end()) all.push_back(layout);
     const bool abstracts = passes::abstractsTone(params);
-    for (const GBufferLayout& layout : passes::compiledLayouts(s.pipelines)) {
+    for (const GBufferLayout& layout : all) {
         passes::pipelineFor(s.device, s.pass, s.pipelines,
                             {layout, params.grain, params.debugView, abstracts, params.layer});
         if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, layout);

@@ -130,11 +130,22 @@ void requireChannels(const GBufferInput& g, const char* role, ChannelRef ref, ui
                     " has " + std::to_string(info.channels));
 }
 
-// A layout enum within its values (0 to `last`).
-template <typename Enum> void requireEnum(const char* field, Enum value, Enum last, const char* expected) {
+// An enum of `owner` (say "gbuffer") within its values (0 to `last`).
+template <typename Enum>
+void requireEnum(const std::string& owner, const char* field, Enum value, Enum last, const char* expected) {
     if (uint32_t(value) > uint32_t(last))
-        throw Error(std::string("gbuffer.") + field + " is " + std::to_string(uint32_t(value)) +
-                    ": expected " + expected);
+        throw Error(owner + "." + field + " is " + std::to_string(uint32_t(value)) + ": expected " +
+                    expected);
+}
+
+// A reference that can name `count` channels of some G-buffer image: whichever images a frame brings.
+void requireReference(const std::string& owner, const char* role, ChannelRef ref, uint32_t count) {
+    if (ref.image >= kMaxGBufferImages)
+        throw Error(owner + "." + role + " refers to image " + std::to_string(ref.image) +
+                    ": expected 0 to " + std::to_string(kMaxGBufferImages - 1));
+    if (ref.channel >= 4 || count > 4 - ref.channel)
+        throw Error(owner + "." + role + " needs " + std::to_string(count) + " channel(s) from channel " +
+                    std::to_string(ref.channel) + ": an image has at most 4 (channels 0 to 3)");
 }
 
 // View-space normals are lit by the light turned with worldToView: it must be finite and turn a direction
@@ -243,15 +254,34 @@ std::span<const VkFormat> outputFormats() {
     return kOutputFormats;
 }
 
-void checkGBuffer(const GBufferInput& g) {
-    // The layout's enums first: an out-of-range value would reach the shader as a specialization constant
-    // none of its branches expects (GBufferInput is plain data, so a C caller can hand over anything).
-    requireEnum("normalEncoding", g.normalEncoding, NormalEncoding::UnormOctahedral,
+bool octahedral(NormalEncoding encoding) {
+    return encoding == NormalEncoding::SignedOctahedral || encoding == NormalEncoding::UnormOctahedral;
+}
+
+void checkLayout(const GBufferLayout& layout, const std::string& owner) {
+    // The enums first: an out-of-range value would reach the shader as a specialization constant none of
+    // its branches expects (the layout is plain data, so a C caller can hand over anything).
+    requireEnum(owner, "normalEncoding", layout.normalEncoding, NormalEncoding::UnormOctahedral,
                 "a NormalEncoding, 0 to 3");
-    requireEnum("normalSpace", g.normalSpace, NormalSpace::View, "a NormalSpace, 0 (world) or 1 (view)");
-    requireEnum("coverageSource", g.coverageSource, CoverageSource::DepthReversed,
+    requireEnum(owner, "coverageSource", layout.coverageSource, CoverageSource::DepthReversed,
                 "a CoverageSource, 0 to 2");
-    requireEnum("anchor", g.anchor, GrainAnchor::Position, "a GrainAnchor, 0 (UV) or 1 (position)");
+    requireEnum(owner, "anchor", layout.anchor, GrainAnchor::Position,
+                "a GrainAnchor, 0 (UV) or 1 (position)");
+    // Then the references the pipeline reads, which are specialization constants too.
+    requireReference(owner, "normal", layout.normal, octahedral(layout.normalEncoding) ? 2 : 3);
+    if (layout.hasIntensity) requireReference(owner, "intensity", layout.intensity, 1);
+    if (layout.anchor == GrainAnchor::Uv)
+        requireReference(owner, "uv", layout.uv, 2);
+    else
+        requireReference(owner, "position", layout.position, 3);
+    if (layout.coverageSource == CoverageSource::Channel)
+        requireReference(owner, "coverage", layout.coverage, 1);
+}
+
+void checkGBuffer(const GBufferInput& g) {
+    checkLayout(g, "gbuffer");
+    requireEnum("gbuffer", "normalSpace", g.normalSpace, NormalSpace::View,
+                "a NormalSpace, 0 (world) or 1 (view)");
     if (g.normalSpace == NormalSpace::View) checkWorldToView(g.worldToView);
     if (g.imageCount < 1 || g.imageCount > kMaxGBufferImages)
         throw Error("gbuffer.imageCount is " + std::to_string(g.imageCount) + ": expected 1 to " +
@@ -263,9 +293,7 @@ void checkGBuffer(const GBufferInput& g) {
             throw Error(imageName(i) + " has format " + formatName(g.images[i].format) +
                         ", which is not a G-buffer colour format (see docs/integration.md for the table)");
     }
-    bool octahedral = g.normalEncoding == NormalEncoding::SignedOctahedral ||
-                      g.normalEncoding == NormalEncoding::UnormOctahedral;
-    requireChannels(g, "normal", g.normal, octahedral ? 2 : 3);
+    requireChannels(g, "normal", g.normal, octahedral(g.normalEncoding) ? 2 : 3);
     FormatKind normalKind = describeFormat(g.images[g.normal.image].format).kind;
     bool signedStorage = normalKind == FormatKind::Float || normalKind == FormatKind::Snorm;
     if (signedEncoding(g.normalEncoding) != signedStorage)

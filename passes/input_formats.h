@@ -22,6 +22,10 @@ const char* formatName(VkFormat format);
 // Output formats (what the pass writes into each: passes/output_encoding.h).
 std::span<const VkFormat> outputFormats();
 
+// Throws charcoal::Error naming the field (`owner`.normalEncoding, say "ContextCreateInfo::layouts[1]")
+// when the layout could not describe any G-buffer: an enum out of its range, or a reference past four
+// images of four channels.
+void checkLayout(const GBufferLayout& layout, const std::string& owner);
 // Throws charcoal::Error naming the image ("gbuffer.images[1]", "output") and what is wrong with it.
 void checkGBuffer(const GBufferInput& gbuffer);
 // FrameInfo::inputOffset and outputOffset: non-negative, below 65536, and with the extent inside every image

@@ -211,6 +211,66 @@ TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
     FailingDriver::failPipelines = false;
 }
 
+// prepare(params, layouts)'s promise: a G-buffer layout the Context has not drawn, prepared on a loading
+// thread, compiles nothing inside the record() that first draws it. As above, the driver refuses every
+// compile once it is prepared; a layout that was not prepared fails.
+TEST_F(EngineDispatch, APreparedLayoutCompilesNothingInRecord) {
+    OnFailingDriver on(device());
+    Context context(on.info); // the default layout only
+    uint32_t frameIndex = 0;
+    auto draw = [&](const GBufferLayout& layout) {
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            FrameInfo frame = on.frame(cmd, frameIndex++);
+            static_cast<GBufferLayout&>(frame.gbuffer) = layout;
+            context.record(frame);
+        });
+    };
+    std::vector<GBufferLayout> layouts(2);
+    layouts[0].normalEncoding = NormalEncoding::SignedOctahedral; // the same image read another way
+    layouts[1].hasIntensity = false;                              // lit from the normal
+    std::thread loading([&] { context.prepare(Params{}, layouts); });
+    for (int i = 0; i < 3; ++i)
+        draw(GBufferLayout{}); // the render thread draws on meanwhile
+    loading.join();
+    FailingDriver::failPipelines = true;
+    for (const GBufferLayout& layout : layouts)
+        EXPECT_NO_THROW(draw(layout)) << "a prepared layout compiled in record()";
+    GBufferLayout unprepared;
+    unprepared.coverage = {0, 2};
+    EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared layout's compile";
+    FailingDriver::failPipelines = false;
+}
+
+// A layout that could describe no G-buffer is refused where it is given, naming the field: at creation,
+// in prepare() (before anything is generated or compiled) and in a frame.
+TEST_F(EngineDispatch, AnImpossibleLayoutIsRefusedWhereItIsGiven) {
+    GBufferLayout layouts[2];
+    layouts[1].normal = {7, 0};
+    ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
+    info.layouts = layouts;
+    auto message = [](const std::function<void()>& call) {
+        try {
+            call();
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message([&] { Context refused(info); }),
+              "ContextCreateInfo::layouts[1].normal refers to image 7: expected 0 to 3");
+    info.layouts = {};
+    Context context(info);
+    GBufferLayout badChannel;
+    badChannel.uv = {1, 3}; // two channels from the last
+    EXPECT_EQ(
+        message([&] { context.prepare(Params{}, std::span(&badChannel, 1)); }),
+        "prepare: layouts[0].uv needs 2 channel(s) from channel 3: an image has at most 4 (channels 0 to 3)");
+    GBufferLayout badEnum;
+    badEnum.anchor = GrainAnchor(5);
+    EXPECT_EQ(message([&] { context.prepare(Params{}, std::span(&badEnum, 1)); }),
+              "prepare: layouts[0].anchor is 5: expected a GrainAnchor, 0 (UV) or 1 (position)");
+}
+
 // A Context moved from says so, as every other misuse is reported, instead of dereferencing nothing.
 TEST_F(EngineDispatch, AMovedFromContextThrowsInsteadOfCrashing) {
     Context from(contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM));

@@ -117,7 +117,7 @@ inline constexpr uint32_t kMaxGBufferImages = 4;
 
 // Where each value of the G-buffer is and how it is encoded: fixed for a renderer, so the pass compiles a
 // pipeline for it (specialization constants: no per-pixel branch on the layout). Declare the layouts you
-// will use in ContextCreateInfo::layouts to compile them up front.
+// will use in ContextCreateInfo::layouts to compile them up front, or later in Context::prepare.
 struct GBufferLayout {
     ChannelRef normal{0, 0};
     NormalEncoding normalEncoding = NormalEncoding::SignedXyz;
@@ -204,7 +204,7 @@ struct ContextCreateInfo {
     // The G-buffer layouts record() will be given, each compiled into a pipeline by the constructor (only
     // read during construction). Empty: the default GBufferLayout{}. A frame with a layout not declared
     // here still draws: its pipeline is compiled inside that record(), once (tens of milliseconds on a CPU
-    // driver), and kept.
+    // driver), and kept; prepare(params, layouts) compiles one ahead, on any thread.
     std::span<const GBufferLayout> layouts;
     // The Params the first frames will use: the constructor generates their textures, so the first
     // record() only uploads them (see Context::prepare for later changes).
@@ -323,6 +323,11 @@ public:
     // most recent (seed, alpha) pairs are kept. Throws Error when the Params are out of range or a
     // pipeline fails to compile.
     void prepare(const Params& params);
+    // The same, and for `layouts` too: G-buffer layouts the Context has not drawn yet (an engine about to
+    // switch its normal encoding or add a position image), so the first record() with one compiles
+    // nothing. A layout that could describe no G-buffer (an enum out of range, a reference past four
+    // images of four channels) throws Error naming it, as ContextCreateInfo::layouts do.
+    void prepare(const Params& params, std::span<const GBufferLayout> layouts);
 
     // The image states the pass works in (for BarrierMode::Caller; library mode transitions to them).
     static PassRequirements requirements();

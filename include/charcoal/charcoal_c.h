@@ -266,6 +266,12 @@ charcoal_result charcoal_context_record(charcoal_context context, const charcoal
  * with, ahead of a record(), on the calling thread. */
 charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params);
 
+/* charcoal::Context::prepare(params, layouts): the same, and for `layouts` too (layout_count of them, read
+ * only during the call): G-buffer layouts the context has not drawn yet. */
+charcoal_result charcoal_context_prepare_layouts(charcoal_context context, const charcoal_params* params,
+                                                 const charcoal_gbuffer_layout* layouts,
+                                                 uint32_t layout_count);
+
 /* charcoal::Context::discardRecorded: the command buffers recorded into so far that were not submitted never
  * will be; the next record() rebuilds the context's own images. */
 charcoal_result charcoal_context_discard_recorded(charcoal_context context);

@@ -374,6 +374,27 @@ int main(void) {
     printf("charcoal drew %ux%u through the C API: mean %.1f\n", size.width, size.height, mean);
     expect(mean < 128, "the surface is drawn (not bare paper): the G-buffer was read");
 
+    /* A layout not drawn yet is prepared from C; an impossible one is refused by name, a missing array too. */
+    charcoal_params params;
+    charcoal_params_defaults(&params);
+    charcoal_gbuffer_layout layouts[2];
+    layouts[0] = frame.gbuffer.layout;
+    layouts[0].has_intensity = VK_FALSE;
+    layouts[1] = frame.gbuffer.layout;
+    expect(charcoal_context_prepare_layouts(context, &params, layouts, 2) == CHARCOAL_SUCCESS,
+           "prepare_layouts compiles a layout ahead");
+    layouts[1].coverage.channel = 4;
+    result = charcoal_context_prepare_layouts(context, &params, layouts, 2);
+    expect(result == CHARCOAL_ERROR_INVALID_ARGUMENT &&
+               strstr(charcoal_context_last_error(context),
+                      "prepare: layouts[1].coverage needs 1 channel(s) from "
+                      "channel 4") != NULL,
+           "prepare_layouts refuses an impossible layout by name");
+    result = charcoal_context_prepare_layouts(context, &params, NULL, 1);
+    expect(result == CHARCOAL_ERROR_INVALID_ARGUMENT &&
+               strstr(charcoal_context_last_error(context), "layouts is NULL but layout_count is 1") != NULL,
+           "prepare_layouts refuses a NULL array with a count");
+
     /* Forgetting what was recorded (for command buffers never submitted) is reachable from C too. */
     expect(charcoal_context_discard_recorded(context) == CHARCOAL_SUCCESS, "discard_recorded succeeds");
     expect(charcoal_context_discard_recorded(NULL) == CHARCOAL_ERROR_INVALID_ARGUMENT,
