@@ -10,6 +10,11 @@ foreach(stage GBUFFER RANDOM_NOISE CONTRAST_NOISE GRAIN_NOISE TONE_CURVE PAPER O
     charcoal_embed_shader_variant(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag
         charcoal_without_${name} DEFINES CHARCOAL_BENCH_WITHOUT_${stage})
 endforeach()
+# Every stage replaced at once: what is left is the pass's own arithmetic and its output write.
+charcoal_embed_shader_variant(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag
+    charcoal_without_every_stage DEFINES CHARCOAL_BENCH_WITHOUT_GBUFFER CHARCOAL_BENCH_WITHOUT_RANDOM_NOISE
+    CHARCOAL_BENCH_WITHOUT_CONTRAST_NOISE CHARCOAL_BENCH_WITHOUT_GRAIN_NOISE CHARCOAL_BENCH_WITHOUT_TONE_CURVE
+    CHARCOAL_BENCH_WITHOUT_PAPER CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE)
 # The library's own charcoal.frag.h (the whole pass, for the ablation table's first row).
 charcoal_embed_shaders(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag)
 target_link_libraries(charcoal_bench_pass PRIVATE charcoal_raster charcoal_device)

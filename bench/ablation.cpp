@@ -8,6 +8,7 @@
 
 #include "shaders/charcoal.frag.h"
 #include "shaders/charcoal_without_contrast_noise.h"
+#include "shaders/charcoal_without_every_stage.h"
 #include "shaders/charcoal_without_gbuffer.h"
 #include "shaders/charcoal_without_grain_noise.h"
 #include "shaders/charcoal_without_output_decode.h"
@@ -30,6 +31,7 @@ std::span<const AblationVariant> ablationVariants() {
         {"  without the tone-curve lookup", coherent, charcoal_without_tone_curve_spirv, true},
         {"  without the baked-paper fetch", coherent, charcoal_without_paper_spirv, true},
         {"  without the sRGB-to-linear output decode", coherent, charcoal_without_output_decode_spirv, true},
+        {"  without every stage above at once", coherent, charcoal_without_every_stage_spirv, false},
         {"  the abstraction's rows pass alone", coherent, charcoal_frag_spirv, true,
          AblationVariant::Alone::AbstractionRows},
         {"  the abstraction's two passes alone", coherent, charcoal_frag_spirv, true,
@@ -40,6 +42,7 @@ std::span<const AblationVariant> ablationVariants() {
         {"  without the contrast-noise lookup", classic, charcoal_without_contrast_noise_spirv},
         {"  without the baked-paper fetch", classic, charcoal_without_paper_spirv},
         {"  without the sRGB-to-linear output decode", classic, charcoal_without_output_decode_spirv},
+        {"  without every stage above at once", classic, charcoal_without_every_stage_spirv},
     };
     return variants;
 }
