@@ -81,6 +81,14 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     frame.gbuffer.hasIntensity = false;
     out.push_back({"a G-buffer layout not declared at creation (compiles its pipeline)", recordMs(paper)});
     frame.gbuffer.hasIntensity = true;
+    GBufferLayout octahedral = frame.gbuffer;
+    octahedral.normalEncoding = NormalEncoding::SignedOctahedral;
+    start = std::chrono::steady_clock::now();
+    context.prepare(paper, std::span(&octahedral, 1));
+    prepareMs = msSince(start);
+    out.push_back({"  prepare() of another layout, on any thread", prepareMs});
+    static_cast<GBufferLayout&>(frame.gbuffer) = octahedral;
+    out.push_back({"that layout's first record() after prepare()", recordMs(paper)});
     return out;
 }
 

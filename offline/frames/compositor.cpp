@@ -117,13 +117,13 @@ exr::CameraMatrices frameCamera(const io::ExrFile& file, const exr::ChannelMappi
 
 namespace {
 
-// checkInput's description, of a file already open and mapped.
+// checkInput's description, of a file already open and mapped, through its frame's camera.
 std::string describeInput(const io::ExrFile& file, const exr::ChannelMapping& mapping,
-                          const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
+                          const exr::CameraMatrices& camera, const std::filesystem::path& input,
+                          const CompositeSettings& settings) {
     exr::requireRoles(file, mapping, exr::requiredRoles(mapping, settings.interpretation),
                       "roles the charcoal pass needs");
     const exr::IntensitySource intensity = exr::resolveIntensity(mapping, settings.interpretation.intensity);
-    const exr::CameraMatrices camera = frameCamera(file, mapping, frame, settings);
     std::string text = describe(mapping, intensity, exr::resolveAnchor(mapping, camera));
     if (settings.cameraTrack) text += ", camera from the track";
     if (settings.paperFollow) {
@@ -140,10 +140,10 @@ std::string describeInput(const io::ExrFile& file, const exr::ChannelMapping& ma
     return text;
 }
 
-// decodeFrame, of a file already open and mapped.
-DecodedFrame decodeMapped(const io::ExrFile& file, const exr::ChannelMapping& mapping, int frameNumber,
-                          const CompositeSettings& settings, io::BufferPool* pool) {
-    const exr::CameraMatrices camera = frameCamera(file, mapping, frameNumber, settings);
+// decodeFrame, of a file already open and mapped, through its frame's camera.
+DecodedFrame decodeMapped(const io::ExrFile& file, const exr::ChannelMapping& mapping,
+                          const exr::CameraMatrices& camera, const CompositeSettings& settings,
+                          io::BufferPool* pool) {
     DecodedFrame frame;
     if (settings.paperFollow)
         frame.paperMotion = exr::paperMotionFromCamera(file, camera, *settings.paperFollow);
@@ -161,7 +161,8 @@ DecodedFrame decodeMapped(const io::ExrFile& file, const exr::ChannelMapping& ma
 
 std::string checkInput(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
     io::ExrFile file(input, settings.threads);
-    return describeInput(file, exr::mapChannels(file, settings.profile), input, frame, settings);
+    const exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    return describeInput(file, mapping, frameCamera(file, mapping, frame, settings), input, settings);
 }
 
 void checkCamera(const std::filesystem::path& input, int frame, const CompositeSettings& settings) {
@@ -200,19 +201,20 @@ std::string declaredNormalSpace(const std::filesystem::path& input, const Compos
 DecodedFrame decodeFrame(const std::filesystem::path& input, int frameNumber,
                          const CompositeSettings& settings, io::BufferPool* pool) {
     io::ExrFile file(input, settings.threads);
-    return decodeMapped(file, exr::mapChannels(file, settings.profile), frameNumber, settings, pool);
+    const exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    return decodeMapped(file, mapping, frameCamera(file, mapping, frameNumber, settings), settings, pool);
 }
 
 ViewedFrame decodeViewedFrame(const std::filesystem::path& input, int frameNumber,
                               const CompositeSettings& settings, const exr::PaperFollowSettings& follow) {
     io::ExrFile file(input, settings.threads);
     const exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    const exr::CameraMatrices camera = frameCamera(file, mapping, frameNumber, settings);
     ViewedFrame viewed;
-    viewed.description = describeInput(file, mapping, input, frameNumber, settings);
-    viewed.decoded = decodeMapped(file, mapping, frameNumber, settings, nullptr);
+    viewed.description = describeInput(file, mapping, camera, input, settings);
+    viewed.decoded = decodeMapped(file, mapping, camera, settings, nullptr);
     try {
-        viewed.followed =
-            exr::paperMotionFromCamera(file, frameCamera(file, mapping, frameNumber, settings), follow);
+        viewed.followed = exr::paperMotionFromCamera(file, camera, follow);
     } catch (const Error& e) {
         viewed.cannotFollow = e.what();
     }
