@@ -51,8 +51,8 @@ ExrScene::ExrScene(offline::WindowDevice& device, std::string input, std::option
     }
     settings_.cameraTrack = camera.track;
     camera_ = camera;
-    // The first frame shown is read before any window work, so a file that cannot be drawn is refused
-    // before a window opens; decode() takes it from here instead of reading it again.
+    // The first frame shown is read whole here, before the frame loop, so a file that cannot be drawn is
+    // refused before anything is shown; decode() takes it from here instead of reading it again.
     startFrame_ = read(startIndex_);
     mapping_ = startFrame_->description;
     // Dynamic paper is offered when the first frame shown has a camera the page can follow.
