@@ -25,24 +25,31 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     FrameInfo frame = scene.frame();
     uint32_t frameIndex = 0;
     // record() alone is timed; the submission and the wait are the GPU's.
-    auto recordMs = [&](const Params& params) {
+    auto recordOnMs = [&](Context& on, const Params& params) {
         double ms = 0;
         frame.params = params;
         offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
             frame.commandBuffer = cmd;
             frame.frameIndex = frameIndex++;
             auto begin = std::chrono::steady_clock::now();
-            context.record(frame);
+            on.record(frame);
             ms = msSince(begin);
         });
         return ms;
     };
+    auto recordMs = [&](const Params& params) { return recordOnMs(context, params); };
     Params params;
     out.push_back({"first record() (uploads the textures, bakes the paper)", recordMs(params)});
     std::vector<double> steady;
     for (int i = 0; i < 20; ++i)
         steady.push_back(recordMs(params));
     out.push_back({"steady state (median of 20)", median(steady)});
+    frame.paperMotion.zoom = 1.01f;
+    out.push_back({"first turned or magnified page, not prepared (compiles its bake)", recordMs(params)});
+    frame.paperMotion.zoom = 1.02f;
+    out.push_back({"the page moving on (rebakes it)", recordMs(params)});
+    frame.paperMotion = {};
+    recordMs(params); // the still page again
 
     Params seed = params;
     seed.seed = params.seed + 1;
@@ -63,11 +70,6 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     Params paper = alpha;
     paper.paperRelief = alpha.paperRelief + 0.1f;
     out.push_back({"paper change (rebakes the paper on the GPU)", recordMs(paper)});
-    frame.paperMotion.zoom = 1.01f;
-    out.push_back({"first turned or magnified page (compiles the moving page's bake)", recordMs(paper)});
-    frame.paperMotion.zoom = 1.02f;
-    out.push_back({"the page moving on (rebakes it)", recordMs(paper)});
-    frame.paperMotion = {};
     Params look = paper;
     look.debugView = DebugView::Normal;
     out.push_back({"a debug view, not prepared (compiles its pipeline)", recordMs(look)});
@@ -89,6 +91,16 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     out.push_back({"  prepare() of another layout, on any thread", prepareMs});
     static_cast<GBufferLayout&>(frame.gbuffer) = octahedral;
     out.push_back({"that layout's first record() after prepare()", recordMs(paper)});
+    static_cast<GBufferLayout&>(frame.gbuffer) = GBufferLayout{};
+
+    // A Context whose prepare() ran before its page first moves: prepare() makes the moving page's bake.
+    Context prepared(info);
+    prepared.prepare(params);
+    recordOnMs(prepared, params);
+    frame.paperMotion.zoom = 1.01f;
+    out.push_back(
+        {"first turned or magnified page after prepare() (on a new Context)", recordOnMs(prepared, params)});
+    frame.paperMotion = {};
     return out;
 }
 

@@ -300,6 +300,9 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
                             {layout, params.grain, params.debugView, abstracts, params.layer});
         if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, layout);
     }
+    // And the moving page's bake (any Params: dynamic paper is the frame's, not theirs), so a page that
+    // starts to turn or zoom compiles nothing in record() either.
+    passes::prepareMovingPage(s.device, s.paper);
 }
 
 void Context::discardRecorded() {

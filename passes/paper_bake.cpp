@@ -104,9 +104,22 @@ void destroyPaperBake(const core::Device& device, PaperBake& paper) {
     paper.baked.reset();
 }
 
+void prepareMovingPage(const core::Device& device, PaperBake& paper) {
+    {
+        std::lock_guard lock(*paper.movingPageGuard);
+        if (paper.movingPage) return;
+    }
+    VkPipeline made = createMovingPagePipeline(device, paper.bake);
+    std::lock_guard lock(*paper.movingPageGuard);
+    if (!paper.movingPage) {
+        paper.movingPage = made;
+        return;
+    }
+    device.vk.vkDestroyPipeline(device.device, made, device.allocator); // another thread made it first
+}
+
 void preparePaperBake(const core::Device& device, PaperBake& paper, const PaperBakeKey& key) {
-    if (movesPage(key.motion) && !paper.movingPage)
-        paper.movingPage = createMovingPagePipeline(device, paper.bake);
+    if (movesPage(key.motion)) prepareMovingPage(device, paper);
 }
 
 void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuffer cmd, uint32_t slot,
@@ -120,14 +133,16 @@ void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuff
     pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, motion.offset.x,
                           motion.offset.y);
     const bool moving = movesPage(motion);
+    VkPipeline movingPage = VK_NULL_HANDLE;
     if (moving) {
         setMovingPage(pc, key);
         preparePaperBake(device, paper, key);
+        std::lock_guard lock(*paper.movingPageGuard);
+        movingPage = paper.movingPage;
     }
     const VkDescriptorImageInfo normals{textures.repeatSampler, textures.paperNormals.view,
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    core::recordBake(device, paper.bake, cmd, key.extent, {&normals, 1}, &pc, slot,
-                     moving ? paper.movingPage : VK_NULL_HANDLE);
+    core::recordBake(device, paper.bake, cmd, key.extent, {&normals, 1}, &pc, slot, movingPage);
     paper.baked = key;
 }
 

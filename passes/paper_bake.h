@@ -10,6 +10,8 @@
 #include "core/baked_image.h"
 #include "textures/texture_set.h"
 
+#include <memory>
+#include <mutex>
 #include <optional>
 
 namespace charcoal::passes {
@@ -39,14 +41,20 @@ PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, const PaperMo
 struct PaperBake {
     core::BakedImage bake; // the shade (R32_SFLOAT) and the height (R16_SFLOAT), maxExtent; its pipeline
                            // is the plain lookup's (a page neither turned nor magnified)
-    VkPipeline movingPage = VK_NULL_HANDLE; // the turned or magnified page's, made at its first bake
-    std::optional<PaperBakeKey> baked;      // what the image holds; empty before the first bake
+    // The turned or magnified page's, made by Context::prepare or at its first bake, whichever comes
+    // first; read and set under `movingPageGuard`, since prepare() may run beside record().
+    VkPipeline movingPage = VK_NULL_HANDLE;
+    std::unique_ptr<std::mutex> movingPageGuard = std::make_unique<std::mutex>();
+    std::optional<PaperBakeKey> baked; // what the image holds; empty before the first bake
 };
 
 PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint32_t framesInFlight,
                           bool pushDescriptors);
 void destroyPaperBake(const core::Device& device, PaperBake& bake);
 
+// Creates the moving page's pipeline if it does not exist yet; thread-safe, and compiles outside the
+// guard, so a record() on another thread never waits for it. Throws Error when Vulkan fails.
+void prepareMovingPage(const core::Device& device, PaperBake& bake);
 // Creates what a bake of `key` needs that does not exist yet (the moving page's pipeline, at the first page
 // turned or magnified), so record() can fail before it records anything. Throws Error when Vulkan fails.
 void preparePaperBake(const core::Device& device, PaperBake& bake, const PaperBakeKey& key);

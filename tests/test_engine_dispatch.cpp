@@ -172,16 +172,18 @@ TEST_F(EngineDispatch, ARecordThatThrowsRecordsNothing) {
 }
 
 // prepare()'s promise: a look change prepared on a loading thread (while the render thread records on)
-// compiles nothing inside record(). The driver refuses every compile once the looks are prepared: each
-// prepared look still records, and one that was not prepared fails, which proves the refusal bites.
+// compiles nothing inside record(), nor does a page that starts to zoom (dynamic paper). The driver
+// refuses every compile once the looks are prepared: each prepared look still records, and one that was
+// not prepared fails, which proves the refusal bites.
 TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
     OnFailingDriver on(device());
     Context context(on.info);
     uint32_t frameIndex = 0;
-    auto draw = [&](const Params& params) {
+    auto draw = [&](const Params& params, float pageZoom = 1.0f) {
         offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
             FrameInfo frame = on.frame(cmd, frameIndex++);
             frame.params = params;
+            frame.paperMotion.zoom = pageZoom;
             context.record(frame);
         });
     };
@@ -205,6 +207,7 @@ TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
     FailingDriver::failPipelines = true;
     for (const auto& look : looks)
         EXPECT_NO_THROW(draw(look.second)) << look.first << " was prepared but record() compiled";
+    EXPECT_NO_THROW(draw(Params{}, 1.5f)) << "the moving page's bake was compiled in record()";
     Params unprepared;
     unprepared.debugView = DebugView::Coverage;
     EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared look's compile";

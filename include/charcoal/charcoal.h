@@ -314,7 +314,8 @@ public:
     // Does on the calling thread what a record() with these Params would otherwise do on the render thread:
     // generates the textures they need (they depend on the grain model, seed and alpha; ~10-20 ms of CPU)
     // and compiles the pipelines they draw with (grain, debugView, layer, abstraction on or off: ~15 ms
-    // each on a CPU driver), for every G-buffer layout the Context has drawn or was created with. A later
+    // each on a CPU driver), for every G-buffer layout the Context has drawn or was created with, and,
+    // once, the bake of a page that turns or zooms (dynamic paper, FrameInfo::paperMotion). A later
     // record() with those Params then only uploads (well under a millisecond) and compiles nothing.
     // Call it from a loading or worker thread ahead of a look change. Thread-safe: it may run while
     // record() runs on another thread (a record() never waits for its compiles), but not concurrently with
