@@ -272,6 +272,14 @@ TEST_F(EngineDispatch, AnImpossibleLayoutIsRefusedWhereItIsGiven) {
     badEnum.anchor = GrainAnchor(5);
     EXPECT_EQ(message([&] { context.prepare(Params{}, std::span(&badEnum, 1)); }),
               "prepare: layouts[0].anchor is 5: expected a GrainAnchor, 0 (UV) or 1 (position)");
+    OnFailingDriver on(device()); // for its images; the driver refuses nothing here
+    Context drawing(on.info);
+    offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+        FrameInfo frame = on.frame(cmd, 0);
+        frame.gbuffer.normal = {7, 0};
+        EXPECT_EQ(message([&] { drawing.record(frame); }),
+                  "gbuffer.normal refers to image 7: expected 0 to 3");
+    });
 }
 
 // A Context moved from says so, as every other misuse is reported, instead of dereferencing nothing.
