@@ -61,6 +61,7 @@ add_library(charcoal STATIC
     core/vk_functions.cpp
     passes/charcoal_descriptors.cpp
     passes/charcoal_pass.cpp
+    passes/drawing_uniforms.cpp
     passes/input_formats.cpp
     passes/output_encoding.cpp
     passes/paper_bake.cpp
@@ -69,6 +70,7 @@ add_library(charcoal STATIC
     passes/push_constants.cpp
     passes/tone_abstraction.cpp
     passes/tone_curve.cpp
+    passes/tone_key.cpp
     passes/version.cpp
     textures/grain_noise.cpp
     textures/noise_textures.cpp
@@ -76,7 +78,7 @@ add_library(charcoal STATIC
     textures/texture_set.cpp)
 add_library(charcoal::charcoal ALIAS charcoal)
 charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag shaders/paper_bake.frag shaders/tone_curve.frag
-    shaders/tone_abstraction_rows.frag shaders/tone_abstraction_columns.frag)
+    shaders/tone_abstraction_rows.frag shaders/tone_abstraction_columns.frag shaders/tone_key.frag)
 target_include_directories(charcoal
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

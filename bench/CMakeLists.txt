@@ -5,7 +5,7 @@
 add_executable(charcoal_bench_pass ablation.cpp bench_pass.cpp bench_scene.cpp record_timings.cpp)
 charcoal_embed_shaders(charcoal_bench_pass trivial_pass.frag)
 # The pass with one stage replaced at a time (CHARCOAL_BENCH_WITHOUT_* in shaders/charcoal.frag).
-foreach(stage GBUFFER RANDOM_NOISE CONTRAST_NOISE GRAIN_NOISE TONE_CURVE PAPER OUTPUT_DECODE)
+foreach(stage GBUFFER RANDOM_NOISE CONTRAST_NOISE GRAIN_NOISE TONE_CURVE PAPER OUTPUT_DECODE MARKS LINES)
     string(TOLOWER "${stage}" name)
     charcoal_embed_shader_variant(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag
         charcoal_without_${name} DEFINES CHARCOAL_BENCH_WITHOUT_${stage})
@@ -14,7 +14,8 @@ endforeach()
 charcoal_embed_shader_variant(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag
     charcoal_without_every_stage DEFINES CHARCOAL_BENCH_WITHOUT_GBUFFER CHARCOAL_BENCH_WITHOUT_RANDOM_NOISE
     CHARCOAL_BENCH_WITHOUT_CONTRAST_NOISE CHARCOAL_BENCH_WITHOUT_GRAIN_NOISE CHARCOAL_BENCH_WITHOUT_TONE_CURVE
-    CHARCOAL_BENCH_WITHOUT_PAPER CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE)
+    CHARCOAL_BENCH_WITHOUT_PAPER CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE CHARCOAL_BENCH_WITHOUT_MARKS
+    CHARCOAL_BENCH_WITHOUT_LINES)
 # The library's own charcoal.frag.h (the whole pass, for the ablation table's first row).
 charcoal_embed_shaders(charcoal_bench_pass ${PROJECT_SOURCE_DIR}/shaders/charcoal.frag)
 target_link_libraries(charcoal_bench_pass PRIVATE charcoal_raster charcoal_device)
@@ -40,3 +41,12 @@ add_executable(charcoal_bench_draw_floor draw_floor.cpp)
 charcoal_embed_shaders(charcoal_bench_draw_floor draw_floor.frag)
 target_link_libraries(charcoal_bench_draw_floor PRIVATE charcoal_device charcoal_io)
 set_target_properties(charcoal_bench_draw_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Does the picture read as a drawing of its scene: edges, marks, figure and ground, the value structure,
+# beside ImageMagick's and G'MIC's filters, on the Blender scenes of bench/scenes (bench/drawing.sh).
+add_executable(charcoal_bench_drawing bench_drawing.cpp)
+target_link_libraries(charcoal_bench_drawing PRIVATE charcoal_frames charcoal_imagediff charcoal_io
+    charcoal_settings)
+target_compile_definitions(charcoal_bench_drawing PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
+add_dependencies(charcoal_bench_drawing charcoal_cli)
+set_target_properties(charcoal_bench_drawing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -4,6 +4,7 @@
 #include "core/barriers.h"
 #include "core/samplers.h"
 #include "passes/charcoal_descriptors.h"
+#include "passes/drawing_uniforms.h"
 #include "passes/push_constants.h"
 
 #include "shaders/charcoal.frag.h"
@@ -11,6 +12,8 @@
 #include "shaders/charcoal_without_every_stage.h"
 #include "shaders/charcoal_without_gbuffer.h"
 #include "shaders/charcoal_without_grain_noise.h"
+#include "shaders/charcoal_without_lines.h"
+#include "shaders/charcoal_without_marks.h"
 #include "shaders/charcoal_without_output_decode.h"
 #include "shaders/charcoal_without_paper.h"
 #include "shaders/charcoal_without_random_noise.h"
@@ -28,6 +31,8 @@ std::span<const AblationVariant> ablationVariants() {
         {"  without the tone abstraction", coherent, charcoal_frag_spirv, false},
         {"  without the G-buffer fetch and decode", coherent, charcoal_without_gbuffer_spirv, false},
         {"  without the grain-noise octaves", coherent, charcoal_without_grain_noise_spirv, true},
+        {"  without the marks", coherent, charcoal_without_marks_spirv, true},
+        {"  without the lines", coherent, charcoal_without_lines_spirv, true},
         {"  without the tone-curve lookup", coherent, charcoal_without_tone_curve_spirv, true},
         {"  without the baked-paper fetch", coherent, charcoal_without_paper_spirv, true},
         {"  without the sRGB-to-linear output decode", coherent, charcoal_without_output_decode_spirv, true},
@@ -51,7 +56,7 @@ AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) 
     const core::Device& d = device.device;
     pointSampler_ = core::createSampler(d, core::kPointClampSampler);
     pass_ = core::createFullscreenPass(
-        d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false});
+        d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false, 1});
     for (const AblationVariant& variant : ablationVariants()) {
         passes::PipelineVariants pipelines;
         pipelines.fragmentSpirv = variant.spirv;
@@ -63,12 +68,16 @@ AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) 
     paper_ = passes::createPaperBake(d, maxExtent, 1, false);
     toneCurve_ = passes::createToneCurve(d, 1);
     abstraction_ = passes::createToneAbstraction(d, maxExtent, 1, false);
+    toneKey_ = passes::createToneKey(d, 1, false);
+    drawing_ = passes::createDrawingBuffer(d, 1);
 }
 
 AblatedPass::~AblatedPass() {
     const core::Device& d = device_.device;
     d.vk.vkDeviceWaitIdle(d.device);
     passes::destroyToneAbstraction(d, abstraction_);
+    passes::destroyToneKey(d, toneKey_);
+    passes::destroyDrawingBuffer(d, drawing_);
     passes::destroyToneCurve(d, toneCurve_);
     passes::destroyPaperBake(d, paper_);
     textures::destroyTextureSet(d, textures_);
@@ -104,16 +113,27 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     after.add(
         core::imageBarrier(frame.output.image, imageStates::colorAttachmentWritten, frame.output.after));
     const shader::CharcoalPushConstants pc = passes::packPushConstants(frame);
+    const VkDescriptorBufferInfo drawing =
+        passes::writeDrawingUniforms(d, drawing_, 0, passes::packDrawingUniforms(frame));
     before.record(d, cmd);
+    const bool keys = passes::keysFromFrame(frame.params);
+    const VkImageView key = keys ? toneKey_.bake.views[0] : VK_NULL_HANDLE;
+    if (keys)
+        passes::recordToneKey(d, toneKey_, cmd, 0, frame.gbuffer,
+                              passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_,
+                                                          toneCurve_, VK_NULL_HANDLE, VK_NULL_HANDLE),
+                              drawing, pc);
     const passes::CharcoalDescriptors gbufferOnly = passes::charcoalDescriptors(
-        frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_, VK_NULL_HANDLE);
+        frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_, VK_NULL_HANDLE, key);
     if (ablation.alone == AblationVariant::Alone::AbstractionRows) {
         core::recordBake(d, abstraction_.rows, cmd, passes::abstractionExtent(frame.extent), gbufferOnly, &pc,
                          0,
                          passes::pipelineFor(d, abstraction_.rows.pass, abstraction_.rowsPipelines,
-                                             {frame.gbuffer, GrainModel::Coherent, DebugView::None, false}));
+                                             {frame.gbuffer, GrainModel::Coherent, DebugView::None, false}),
+                         {&drawing, 1});
     } else if (abstracts) {
-        passes::recordToneAbstraction(d, abstraction_, cmd, 0, frame.gbuffer, frame.extent, gbufferOnly, pc);
+        passes::recordToneAbstraction(d, abstraction_, cmd, 0, frame.gbuffer, frame.extent, gbufferOnly,
+                                      drawing, pc);
     }
     if (ablation.alone != AblationVariant::Alone::No) {
         after.record(d, cmd);
@@ -121,9 +141,10 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     }
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_,
-                                    abstracts ? abstraction_.columns.views[0] : VK_NULL_HANDLE);
-    core::recordFullscreenDraw(d, cmd, pass_,
-                               {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, 0});
+                                    abstracts ? abstraction_.columns.views[0] : VK_NULL_HANDLE, key);
+    core::recordFullscreenDraw(
+        d, cmd, pass_,
+        {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, 0, {0, 0}, {&drawing, 1}});
     after.record(d, cmd);
 }
 

@@ -6,10 +6,12 @@
 #include "charcoal/charcoal.h"
 #include "core/fullscreen_pass.h"
 #include "offline/device/headless_device.h"
+#include "passes/drawing_uniforms.h"
 #include "passes/paper_bake.h"
 #include "passes/pipeline_variants.h"
 #include "passes/tone_abstraction.h"
 #include "passes/tone_curve.h"
+#include "passes/tone_key.h"
 #include "textures/texel_cache.h"
 #include "textures/texture_set.h"
 
@@ -50,6 +52,8 @@ private:
     passes::PaperBake paper_;
     passes::ToneCurve toneCurve_;
     passes::ToneAbstraction abstraction_;
+    passes::ToneKey toneKey_;
+    passes::DrawingBuffer drawing_;
 };
 
 } // namespace charcoal::bench

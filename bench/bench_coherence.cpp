@@ -12,6 +12,7 @@
 // a near/far ratio within 0.8-1.25 for the coherent grain.
 #include "charcoal/error.h"
 #include "offline/device/headless_device.h"
+#include "offline/imagediff/drawing_metrics.h"
 #include "offline/imagediff/grain_metrics.h"
 #include "offline/render/figure_views.h"
 #include "offline/render/offline_renderer.h"
@@ -51,6 +52,16 @@ struct Scene {
 };
 
 using render::figureMask;
+
+// The tone as the article's formula sets it (the intensity keyed as lit: white 1, black 0, a linear
+// curve), so the flat scenes' light gives them their target tone under every model.
+Params asLit(Params p) {
+    p.key = KeyMode::Manual;
+    p.whitePoint = 1.0f;
+    p.blackPoint = 0.0f;
+    p.keyGamma = 1.0f;
+    return p;
+}
 using render::grayOf;
 
 imagediff::Mask both(const imagediff::Mask& a, const imagediff::Mask& b) {
@@ -109,6 +120,7 @@ double motionPixels(const render::HostGBuffer& a, const render::HostGBuffer& b, 
 }
 
 Coherence measure(render::OfflineRenderer& renderer, const Scene& scene, Params params, VkExtent2D extent) {
+    params = asLit(params);
     float angle = 0, turn = 0;
     lightAngles(params, angle, turn);
     // A flat surface gets the light that gives it the target tone; a model keeps the default light, and
@@ -142,6 +154,7 @@ Coherence measure(render::OfflineRenderer& renderer, const Scene& scene, Params 
 
 double wavelength(render::OfflineRenderer& renderer, const Scene& quad, Params params, float distance,
                   VkExtent2D extent) {
+    params = asLit(params);
     float angle = 0, turn = 0;
     lightAngles(params, angle, turn);
     params.light = lightAt(quad.normal, angle);
@@ -165,7 +178,8 @@ struct PageMismatch {
 PageMismatch pageMismatch(render::OfflineRenderer& renderer, VkExtent2D extent, bool dynamic,
                           const raster::CameraSettings& first, const raster::CameraSettings& second,
                           double magnification, double roll) {
-    const Params params;
+    Params params;
+    params.paperEmboss = 1.0f; // the page's lit relief: the default flat page shows nothing of its motion
     auto background = [&](const render::HostGBuffer& g) {
         imagediff::Mask mask(size_t(g.width) * g.height);
         for (size_t i = 0; i < mask.size(); ++i)
@@ -224,6 +238,122 @@ const char* modelName(GrainModel model) {
     return model == GrainModel::Classic ? "classic" : "coherent";
 }
 
+// Does the texture follow the surface or stick to the screen? The quad face on, then turned `degrees` about
+// its vertical axis: each pixel of the second frame predicted from the first by following the surface
+// (the first frame's pixel with the same UV, found by Newton's method on its UV field and read bilinearly,
+// both frames blurred by a pixel)
+// and by the picture staying put (the same pixel). The mean |residual| of each, over the pixels both
+// frames cover (eroded 3 px), and their ratio: 1 for a texture that stays on the screen, near 0 for one
+// that moves with the surface.
+struct Following {
+    double surface = 0, screen = 0;
+};
+
+Following surfaceFollowing(render::OfflineRenderer& renderer, const Scene& quad, const Params& params,
+                           VkExtent2D extent, float degrees) {
+    // Both frames blurred by a Gaussian of a pixel, so the bilinear reading of the first frame at a point
+    // between pixels is not itself an error on strokes a few pixels wide: the prediction's error is then the
+    // texture's motion, not the resampling's.
+    auto blurred = [&](const render::RenderedImage& image) {
+        imagediff::GrayImage g = grayOf(image);
+        std::vector<float> v(g.values.begin(), g.values.end());
+        v = imagediff::gaussianBlur(v, g.width, g.height, 1.0f);
+        for (size_t i = 0; i < v.size(); ++i)
+            g.values[i] = uint8_t(std::lround(std::clamp(v[i], 0.0f, 255.0f)));
+        return g;
+    };
+    const imagediff::GrayImage a = blurred(renderer.renderMesh(extent, quad.camera, params));
+    const render::HostGBuffer ga = renderer.readGBuffer();
+    raster::CameraSettings turned = quad.camera;
+    turned.yawDegrees += degrees;
+    const imagediff::GrayImage b = blurred(renderer.renderMesh(extent, turned, params));
+    const render::HostGBuffer gb = renderer.readGBuffer();
+    const imagediff::Mask ma = figureMask(ga), mb = figureMask(gb);
+    const uint32_t w = extent.width, h = extent.height;
+    auto uvAt = [&](const render::HostGBuffer& g, int x, int y) {
+        const size_t i = size_t(y) * w + size_t(x);
+        return glm::vec2(g.intensityUv[i * 4 + 1], g.intensityUv[i * 4 + 2]);
+    };
+    Following f;
+    size_t count = 0;
+    for (uint32_t y = 2; y + 2 < h; ++y)
+        for (uint32_t x = 2; x + 2 < w; ++x) {
+            const size_t i = size_t(y) * w + x;
+            if (!mb[i] || !ma[i]) continue;
+            const glm::vec2 target = uvAt(gb, int(x), int(y));
+            glm::vec2 q{float(x), float(y)};
+            bool found = true;
+            for (int step = 0; step < 6 && found; ++step) {
+                const int qx = int(std::floor(q.x)), qy = int(std::floor(q.y));
+                if (qx < 1 || qy < 1 || qx + 2 >= int(w) || qy + 2 >= int(h) ||
+                    !ma[size_t(qy) * w + size_t(qx)]) {
+                    found = false;
+                    break;
+                }
+                const glm::vec2 here = uvAt(ga, qx, qy);
+                const glm::vec2 dx = uvAt(ga, qx + 1, qy) - here, dy = uvAt(ga, qx, qy + 1) - here;
+                const float det = dx.x * dy.y - dx.y * dy.x;
+                if (std::abs(det) < 1e-20f) {
+                    found = false;
+                    break;
+                }
+                const glm::vec2 d = target - here;
+                q = glm::vec2(float(qx), float(qy)) +
+                    glm::vec2((d.x * dy.y - d.y * dy.x) / det, (dx.x * d.y - dx.y * d.x) / det);
+            }
+            const int qx = int(std::floor(q.x)), qy = int(std::floor(q.y));
+            if (!found || qx < 0 || qy < 0 || qx + 1 >= int(w) || qy + 1 >= int(h)) continue;
+            const size_t at = size_t(qy) * w + size_t(qx);
+            if (!ma[at] || !ma[at + 1] || !ma[at + w] || !ma[at + w + 1]) continue;
+            const float tx = q.x - float(qx), ty = q.y - float(qy);
+            const auto v = [&](size_t j) { return double(a.values[j]); };
+            const double followed = (1 - ty) * ((1 - tx) * v(at) + tx * v(at + 1)) +
+                                    ty * ((1 - tx) * v(at + w) + tx * v(at + w + 1));
+            f.surface += std::abs(double(b.values[i]) - followed);
+            f.screen += std::abs(double(b.values[i]) - v(i));
+            ++count;
+        }
+    if (count) f.surface /= double(count), f.screen /= double(count);
+    return f;
+}
+
+// Do the lines flicker more than the rest of the drawing under a sub-pixel camera motion? The bunny under
+// the 0.05 degree yaw: the lines alone (their debug view), % of the pixels either frame inks changing by
+// more than 32/255; the drawing, % of the figure's pixels (eroded 3 px) changing so.
+struct Flicker {
+    double lines = 0, drawing = 0;
+    double interiorLines = 0; // the lines 3 px or more inside the silhouette: creases, occlusions
+    double grainThere = 0;    // the drawing without its lines, over the lines' pixels
+};
+
+Flicker lineFlicker(render::OfflineRenderer& renderer, const Scene& bunny, Params params, VkExtent2D extent) {
+    raster::CameraSettings yawed = bunny.camera;
+    yawed.yawDegrees += 0.05f;
+    Flicker f;
+    const imagediff::GrayImage a = grayOf(renderer.renderMesh(extent, bunny.camera, params));
+    const imagediff::Mask figure = figureMask(renderer.readGBuffer());
+    const imagediff::GrayImage b = grayOf(renderer.renderMesh(extent, yawed, params));
+    f.drawing = imagediff::changedFraction(a, b, both(figure, figureMask(renderer.readGBuffer())), 32);
+    params.debugView = DebugView::Lines;
+    const imagediff::GrayImage la = grayOf(renderer.renderMesh(extent, bunny.camera, params));
+    const imagediff::GrayImage lb = grayOf(renderer.renderMesh(extent, yawed, params));
+    imagediff::Mask inked(la.values.size()), inside(la.values.size());
+    const imagediff::Mask interior = imagediff::erode(figure, extent.width, extent.height, 3);
+    for (size_t i = 0; i < inked.size(); ++i) {
+        inked[i] = la.values[i] < 230 || lb.values[i] < 230;
+        inside[i] = inked[i] && interior[i];
+    }
+    f.lines = imagediff::changedFraction(la, lb, inked, 32);
+    f.interiorLines = imagediff::changedFraction(la, lb, inside, 32);
+    // The drawing without its lines, over the same pixels: what the rest of the drawing does there.
+    params.debugView = DebugView::None;
+    params.lineWeight = 0;
+    const imagediff::GrayImage ga = grayOf(renderer.renderMesh(extent, bunny.camera, params));
+    const imagediff::GrayImage gb = grayOf(renderer.renderMesh(extent, yawed, params));
+    f.grainThere = imagediff::changedFraction(ga, gb, inked, 32);
+    return f;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -280,6 +410,39 @@ int main(int argc, char** argv) {
                 double far = wavelength(renderer, scenes[0], params, 8.0f, large);
                 std::printf("  %-9s %12.2f %14.2f %12.2f\n", modelName(model), near, far,
                             far > 0 ? near / far : 0.0);
+            }
+            std::printf(
+                "\nFollowing the surface: the quad turned 6 degrees, each pixel predicted by following the "
+                "surface or by the picture staying put (mean |residual|, 8-bit codes):\n");
+            std::printf("  %-9s %18s %16s %10s\n", "grain", "follow the surface", "stay put", "ratio");
+            renderer.setMesh(raster::loadMesh(scenes[0].mesh));
+            for (GrainModel model : {GrainModel::Classic, GrainModel::Coherent}) {
+                Params params;
+                params.grain = model;
+                const Following f = surfaceFollowing(renderer, scenes[0], asLit(params), extent, 6.0f);
+                std::printf("  %-9s %18.2f %16.2f %10.2f\n", modelName(model), f.surface, f.screen,
+                            f.screen > 0 ? f.surface / f.screen : 0.0);
+                if (model == GrainModel::Coherent) {
+                    params.tooth = 0;
+                    const Following g = surfaceFollowing(renderer, scenes[0], asLit(params), extent, 6.0f);
+                    std::printf("  %-9s %18.2f %16.2f %10.2f   (--tooth 0: no part of the page's)\n",
+                                modelName(model), g.surface, g.screen,
+                                g.screen > 0 ? g.surface / g.screen : 0.0);
+                }
+            }
+            std::printf(
+                "\nThe lines under the 0.05 degree yaw on the bunny: %% of the inked pixels changing by "
+                "more than 32/255, beside the drawing's figure:\n");
+            for (uint32_t samples : {1u, 4u}) { // every Vulkan device offers both
+                // The G-buffer's samples per pixel: the lines follow its coverage and depth, which one sample
+                // quantizes to whole pixels; `charcoal render` takes 4.
+                render::OfflineRenderer sampled(device, extent, render::OutputEncoding::Srgb8, samples);
+                sampled.setMesh(raster::loadMesh(scenes[3].mesh));
+                const Flicker f = lineFlicker(sampled, scenes[3], Params{}, extent);
+                std::printf("  %2u sample(s) a pixel: ", samples);
+                std::printf("lines %5.2f%% (inside the silhouette %5.2f%%), the drawing without lines on the "
+                            "lines' pixels %5.2f%%, the drawing's figure %5.2f%%\n",
+                            100 * f.lines, 100 * f.interiorLines, 100 * f.grainThere, 100 * f.drawing);
             }
             std::printf("\nThe bare page around the bunny under a dolly 2 %% nearer and a roll of 2 degrees, "
                         "against the first frame magnified or turned as the scene is:\n");

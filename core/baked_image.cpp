@@ -33,7 +33,7 @@ void destroyBakedImage(const Device& device, BakedImage& bake) {
 
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
                 std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot,
-                VkPipeline pipeline) {
+                VkPipeline pipeline, std::span<const VkDescriptorBufferInfo> uniformBuffers) {
     const ImageState previous = bake.written ? imageStates::fragmentShaderSampled : kRewrittenAfterSampling;
     ImageBarrierBatch<kMaxFullscreenTargets> toWrite, toRead;
     for (const Image& image : bake.images) {
@@ -42,9 +42,15 @@ void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkE
                                 imageStates::fragmentShaderSampled));
     }
     toWrite.record(device, cmd);
-    recordFullscreenDraw(
-        device, cmd, bake.pass,
-        {pipeline ? pipeline : bake.pipeline, bake.views, extent, images, pushConstants, slot});
+    recordFullscreenDraw(device, cmd, bake.pass,
+                         {pipeline ? pipeline : bake.pipeline,
+                          bake.views,
+                          extent,
+                          images,
+                          pushConstants,
+                          slot,
+                          {0, 0},
+                          uniformBuffers});
     toRead.record(device, cmd);
     bake.written = true;
 }

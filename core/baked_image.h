@@ -28,8 +28,10 @@ void destroyBakedImage(const Device& device, BakedImage& bake);
 // Records the draw into the images' top-left `extent`: a barrier that waits for earlier frames' fragment
 // reads of them (the queue's earlier submissions included), the draw, and a barrier to the fragment-sampled
 // state the reading pass expects. `pipeline`: one made for bake.pass; null draws with the bake's own.
+// `uniformBuffers`: the pass's uniform buffers, when its desc has any.
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
                 std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot,
-                VkPipeline pipeline = VK_NULL_HANDLE);
+                VkPipeline pipeline = VK_NULL_HANDLE,
+                std::span<const VkDescriptorBufferInfo> uniformBuffers = {});
 
 } // namespace charcoal::core

@@ -15,17 +15,24 @@ FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDe
     if (desc.bindingCount > kMaxFullscreenBindings)
         throw Error("a fullscreen pass has at most " + std::to_string(kMaxFullscreenBindings) +
                     " bindings, not " + std::to_string(desc.bindingCount));
+    if (desc.uniformBufferCount > kMaxFullscreenUniformBuffers)
+        throw Error("a fullscreen pass has at most " + std::to_string(kMaxFullscreenUniformBuffers) +
+                    " uniform buffers, not " + std::to_string(desc.uniformBufferCount));
+    const uint32_t totalBindings = desc.bindingCount + desc.uniformBufferCount;
     const DeviceFunctions& vk = device.vk;
     FullscreenPass pass;
     pass.desc = desc;
     try {
-        std::array<VkDescriptorSetLayoutBinding, kMaxFullscreenBindings> bindings{};
-        for (uint32_t i = 0; i < desc.bindingCount; ++i)
-            bindings[i] = {i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-                           nullptr};
+        std::array<VkDescriptorSetLayoutBinding, kMaxFullscreenBindings + kMaxFullscreenUniformBuffers>
+            bindings{};
+        for (uint32_t i = 0; i < totalBindings; ++i)
+            bindings[i] = {i,
+                           i < desc.bindingCount ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                                 : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                           1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
         VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
         layoutInfo.flags = desc.pushDescriptors ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
-        layoutInfo.bindingCount = desc.bindingCount;
+        layoutInfo.bindingCount = totalBindings;
         layoutInfo.pBindings = bindings.data();
         CHARCOAL_VK_CHECK(
             vk.vkCreateDescriptorSetLayout(device.device, &layoutInfo, device.allocator, &pass.setLayout));
@@ -38,16 +45,22 @@ FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDe
         pipelineLayoutInfo.pPushConstantRanges = &pushRange;
         CHARCOAL_VK_CHECK(
             vk.vkCreatePipelineLayout(device.device, &pipelineLayoutInfo, device.allocator, &pass.layout));
-        if (desc.pushDescriptors || desc.bindingCount == 0) return pass;
+        if (desc.pushDescriptors || totalBindings == 0) return pass;
 
         // Without push descriptors: one set per frame in flight, rewritten when its slot comes round, so the
         // descriptor use is bounded by framesInFlight whatever the number of frames.
-        VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                      desc.bindingCount * desc.framesInFlight};
+        std::array<VkDescriptorPoolSize, 2> poolSizes{};
+        uint32_t poolSizeCount = 0;
+        if (desc.bindingCount)
+            poolSizes[poolSizeCount++] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                          desc.bindingCount * desc.framesInFlight};
+        if (desc.uniformBufferCount)
+            poolSizes[poolSizeCount++] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                                          desc.uniformBufferCount * desc.framesInFlight};
         VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
         poolInfo.maxSets = desc.framesInFlight;
-        poolInfo.poolSizeCount = 1;
-        poolInfo.pPoolSizes = &poolSize;
+        poolInfo.poolSizeCount = poolSizeCount;
+        poolInfo.pPoolSizes = poolSizes.data();
         CHARCOAL_VK_CHECK(vk.vkCreateDescriptorPool(device.device, &poolInfo, device.allocator, &pass.pool));
         std::vector<VkDescriptorSetLayout> layouts(desc.framesInFlight, pass.setLayout);
         VkDescriptorSetAllocateInfo allocInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -90,6 +103,9 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
     if (draw.images.size() != pass.desc.bindingCount)
         throw Error("recordFullscreenDraw: " + std::to_string(draw.images.size()) + " images for " +
                     std::to_string(pass.desc.bindingCount) + " bindings");
+    if (draw.uniformBuffers.size() != pass.desc.uniformBufferCount)
+        throw Error("recordFullscreenDraw: " + std::to_string(draw.uniformBuffers.size()) +
+                    " uniform buffers for " + std::to_string(pass.desc.uniformBufferCount) + " bindings");
     if (draw.targets.empty() || draw.targets.size() > kMaxFullscreenTargets)
         throw Error("recordFullscreenDraw: " + std::to_string(draw.targets.size()) +
                     " targets, expected 1 to " + std::to_string(kMaxFullscreenTargets));
@@ -110,22 +126,28 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
     setViewportAndScissor(device, cmd, draw.extent, draw.offset);
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
 
-    if (pass.desc.bindingCount > 0) {
-        std::array<VkWriteDescriptorSet, kMaxFullscreenBindings> writes{};
+    const uint32_t totalBindings = pass.desc.bindingCount + pass.desc.uniformBufferCount;
+    if (totalBindings > 0) {
+        std::array<VkWriteDescriptorSet, kMaxFullscreenBindings + kMaxFullscreenUniformBuffers> writes{};
         const VkDescriptorSet set = pass.desc.pushDescriptors ? VK_NULL_HANDLE : pass.sets[draw.slot];
-        for (uint32_t i = 0; i < pass.desc.bindingCount; ++i) {
+        for (uint32_t i = 0; i < totalBindings; ++i) {
             writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
             writes[i].dstSet = set;
             writes[i].dstBinding = i;
             writes[i].descriptorCount = 1;
-            writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            writes[i].pImageInfo = &draw.images[i];
+            if (i < pass.desc.bindingCount) {
+                writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                writes[i].pImageInfo = &draw.images[i];
+            } else {
+                writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+                writes[i].pBufferInfo = &draw.uniformBuffers[i - pass.desc.bindingCount];
+            }
         }
         if (pass.desc.pushDescriptors) {
-            vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0,
-                                         pass.desc.bindingCount, writes.data());
+            vk.vkCmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, totalBindings,
+                                         writes.data());
         } else {
-            vk.vkUpdateDescriptorSets(device.device, pass.desc.bindingCount, writes.data(), 0, nullptr);
+            vk.vkUpdateDescriptorSets(device.device, totalBindings, writes.data(), 0, nullptr);
             vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.layout, 0, 1, &set, 0,
                                        nullptr);
         }

@@ -1,5 +1,6 @@
 // A fullscreen pass: one generated triangle (shaders/fullscreen.vert), a fragment shader that reads
-// combined image samplers at bindings 0..n-1 and a push-constant block, one or a few colour targets.
+// combined image samplers at bindings 0..n-1, optionally uniform buffers after them, and a push-constant
+// block, one or a few colour targets.
 //
 // What every such pass would otherwise repeat lives here: the descriptor set layout, one descriptor set per
 // frame in flight (rewritten when its slot comes round) or push descriptors, the pipeline layout, pipelines
@@ -15,6 +16,7 @@
 namespace charcoal::core {
 
 inline constexpr uint32_t kMaxFullscreenBindings = 16;
+inline constexpr uint32_t kMaxFullscreenUniformBuffers = 2;
 inline constexpr uint32_t kMaxFullscreenTargets = 4;
 
 struct FullscreenPassDesc {
@@ -22,6 +24,9 @@ struct FullscreenPassDesc {
     uint32_t pushConstantBytes = 0; // fragment stage, offset 0; 0 for none
     uint32_t framesInFlight = 1;    // descriptor sets to rotate through; none are made with push descriptors
     bool pushDescriptors = false;   // VK_KHR_push_descriptor: descriptors go into the command buffer
+    // Uniform buffers at bindings bindingCount..bindingCount+uniformBufferCount-1 (at most 2): parameters
+    // that do not fit the 128 bytes of push constants every device offers.
+    uint32_t uniformBufferCount = 0;
 };
 
 struct FullscreenPass {
@@ -57,6 +62,7 @@ struct FullscreenDraw {
     const void* pushConstants = nullptr;           // desc.pushConstantBytes bytes
     uint32_t slot = 0;                             // frame slot: which descriptor set (ignored when pushed)
     VkOffset2D offset{0, 0};                       // where in the targets the drawn rectangle starts
+    std::span<const VkDescriptorBufferInfo> uniformBuffers; // exactly desc.uniformBufferCount of them
 };
 
 // Begins rendering into the targets, binds the pipeline and descriptors, pushes the constants, draws the

@@ -36,13 +36,15 @@ add_library(charcoal_exr STATIC
     exr/channel_profiles.cpp
     exr/charcoal_profile.cpp
     exr/colour_space.cpp
+    exr/cryptomatte.cpp
+    exr/figure_ground.cpp
     exr/gbuffer_from_exr.cpp
     exr/profile_table.cpp
     exr/paper_motion.cpp
     exr/surface_position.cpp
     exr/roles.cpp)
 # OpenColorIO: the beauty's colour space (exr/colour_space.h), privately: its types stay in the .cpp.
-# nlohmann-json: the camera track files (exr/camera_track.h).
+# nlohmann-json: the camera track files (exr/camera_track.h) and Cryptomatte manifests (exr/cryptomatte.h).
 target_link_libraries(charcoal_exr PUBLIC charcoal_render PRIVATE PkgConfig::OCIO nlohmann_json::nlohmann_json)
 
 # Frame sequences: patterns and lists, the bounded decode/GPU/encode pipeline, compositing one frame.
@@ -53,6 +55,7 @@ target_link_libraries(charcoal_frames PUBLIC charcoal_exr Threads::Threads)
 add_library(charcoal_imagediff STATIC
     imagediff/diff.cpp
     imagediff/flip.cpp
+    imagediff/drawing_metrics.cpp
     imagediff/grain_metrics.cpp
     imagediff/heatmap.cpp
     imagediff/image.cpp

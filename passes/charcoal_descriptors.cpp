@@ -8,7 +8,8 @@ bool usesDepth(const GBufferLayout& layout) {
 
 CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSampler,
                                         const textures::TextureSet& textures, const PaperBake& paper,
-                                        const ToneCurve& toneCurve, VkImageView abstractTone) {
+                                        const ToneCurve& toneCurve, VkImageView abstractTone,
+                                        VkImageView key) {
     constexpr VkImageLayout kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     CharcoalDescriptors images{};
     // Unused G-buffer bindings repeat image 0: every binding must hold a valid view, and the shader only
@@ -28,6 +29,7 @@ CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSa
     // Without abstraction the binding is not read; the paper shade, always valid, stands in.
     images[shader::kBindingAbstractTone] = {pointSampler, abstractTone ? abstractTone : paper.bake.views[0],
                                             kRead};
+    images[shader::kBindingKey] = {pointSampler, key ? key : paper.bake.views[0], kRead};
     return images;
 }
 

@@ -23,9 +23,11 @@ inline constexpr VkImageLayout kDepthReadLayout = VK_IMAGE_LAYOUT_SHADER_READ_ON
 bool usesDepth(const GBufferLayout& layout);
 
 // `pointSampler` reads the frame-sized images (G-buffer, depth, baked paper, abstracted tone) texel by
-// texel. `abstractTone`: the tone abstraction's output, or null when the frame does not read it.
+// texel. `abstractTone`: the tone abstraction's output, or null when the frame does not read it; `key`
+// the frame's key (passes/tone_key.h), or null when it does not read it or is writing it.
 CharcoalDescriptors charcoalDescriptors(const GBufferInput& gbuffer, VkSampler pointSampler,
                                         const textures::TextureSet& textures, const PaperBake& paper,
-                                        const ToneCurve& toneCurve, VkImageView abstractTone);
+                                        const ToneCurve& toneCurve, VkImageView abstractTone,
+                                        VkImageView key);
 
 } // namespace charcoal::passes

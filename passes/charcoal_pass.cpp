@@ -7,12 +7,14 @@
 #include "core/samplers.h"
 #include "core/vk_check.h"
 #include "passes/charcoal_descriptors.h"
+#include "passes/drawing_uniforms.h"
 #include "passes/input_formats.h"
 #include "passes/output_encoding.h"
 #include "passes/paper_bake.h"
 #include "passes/pipeline_variants.h"
 #include "passes/push_constants.h"
 #include "passes/tone_abstraction.h"
+#include "passes/tone_key.h"
 #include "textures/texture_set.h"
 
 #include "shaders/shared/charcoal_params.h"
@@ -71,6 +73,8 @@ struct Context::Impl {
     passes::PaperBake paper;
     passes::ToneCurve toneCurve;
     passes::ToneAbstraction abstraction;
+    passes::ToneKey toneKey;
+    passes::DrawingBuffer drawingBuffer;
     textures::TextureSet textures;
     textures::TexelCache texels; // prepare() fills it from any thread; record() uploads from it
 
@@ -147,18 +151,22 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         });
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
         pass = core::createFullscreenPass(
-            device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors});
+            device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors, 1});
         pipelines.outputFormat = outputFormat;
         pipelines.outputEncoding = encoding;
         const GBufferLayout defaultLayout;
         abstraction = passes::createToneAbstraction(device, maxExtent, slots, info.pushDescriptors);
+        toneKey = passes::createToneKey(device, slots, info.pushDescriptors);
+        drawingBuffer = passes::createDrawingBuffer(device, slots);
         const bool abstracts = passes::abstractsTone(info.params);
+        const bool keys = passes::keysFromFrame(info.params);
         for (const GBufferLayout& layout :
              info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
             passes::pipelineFor(
                 device, pass, pipelines,
                 {layout, info.params.grain, info.params.debugView, abstracts, info.params.layer});
             if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
+            if (keys) passes::prepareToneKey(device, toneKey, layout);
         }
         paper = passes::createPaperBake(device, maxExtent, slots, info.pushDescriptors);
         toneCurve = passes::createToneCurve(device, slots);
@@ -180,6 +188,8 @@ void Context::Impl::destroy() {
     textures::destroyTextureSet(device, textures);
     passes::destroyToneCurve(device, toneCurve);
     passes::destroyToneAbstraction(device, abstraction);
+    passes::destroyToneKey(device, toneKey);
+    passes::destroyDrawingBuffer(device, drawingBuffer);
     passes::destroyPaperBake(device, paper);
     passes::destroyPipelineVariants(device, pipelines);
     core::destroyFullscreenPass(device, pass);
@@ -295,10 +305,12 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
     for (const GBufferLayout& layout : layouts)
         if (std::find(all.begin(), all.end(), layout) == all.end()) all.push_back(layout);
     const bool abstracts = passes::abstractsTone(params);
+    const bool keys = passes::keysFromFrame(params);
     for (const GBufferLayout& layout : all) {
         passes::pipelineFor(s.device, s.pass, s.pipelines,
                             {layout, params.grain, params.debugView, abstracts, params.layer});
         if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, layout);
+        if (keys) passes::prepareToneKey(s.device, s.toneKey, layout);
     }
     // And the moving page's bake (any Params: dynamic paper is the frame's, not theirs), so a page that
     // starts to turn or zoom compiles nothing in record() either.
@@ -311,7 +323,7 @@ void Context::discardRecorded() {
     s.paper.baked.reset();
     s.toneCurve.baked.reset();
     for (core::BakedImage* bake :
-         {&s.paper.bake, &s.toneCurve.bake, &s.abstraction.rows, &s.abstraction.columns})
+         {&s.paper.bake, &s.toneCurve.bake, &s.abstraction.rows, &s.abstraction.columns, &s.toneKey.bake})
         bake->written = false;
     s.recordedFrame = {};
 }
@@ -340,6 +352,8 @@ void Context::record(const FrameInfo& frame) {
         s.device, s.pass, s.pipelines,
         {frame.gbuffer, frame.params.grain, frame.params.debugView, abstracts, frame.params.layer});
     if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, frame.gbuffer);
+    const bool keys = passes::keysFromFrame(frame.params);
+    if (keys) passes::prepareToneKey(s.device, s.toneKey, frame.gbuffer);
     const passes::PaperBakeKey paperKey = passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion);
     passes::preparePaperBake(s.device, s.paper, paperKey);
     const CharcoalPushConstants pc = passes::packPushConstants(frame);
@@ -351,21 +365,36 @@ void Context::record(const FrameInfo& frame) {
                              needs);
     passes::updatePaperBake(s.device, s.paper, cmd, slot, paperKey, s.textures);
     passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
+    const VkDescriptorBufferInfo drawing =
+        passes::writeDrawingUniforms(s.device, s.drawingBuffer, slot, passes::packDrawingUniforms(frame));
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
 
+    // The G-buffer is read by the key, the abstraction's rows pass and the charcoal pass, in that order.
+    const VkImageView key = keys ? s.toneKey.bake.views[0] : VK_NULL_HANDLE;
+    if (keys) {
+        const passes::CharcoalDescriptors gbuffer =
+            passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve,
+                                        VK_NULL_HANDLE, VK_NULL_HANDLE);
+        passes::recordToneKey(s.device, s.toneKey, cmd, slot, frame.gbuffer, gbuffer, drawing, pc);
+    }
     if (abstracts) {
-        // The G-buffer is read twice: by the abstraction's rows pass, then by the charcoal pass.
         const passes::CharcoalDescriptors gbuffer = passes::charcoalDescriptors(
-            frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve, VK_NULL_HANDLE);
+            frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve, VK_NULL_HANDLE, key);
         passes::recordToneAbstraction(s.device, s.abstraction, cmd, slot, frame.gbuffer, frame.extent,
-                                      gbuffer, pc);
+                                      gbuffer, drawing, pc);
     }
     const passes::CharcoalDescriptors images =
         passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve,
-                                    abstracts ? s.abstraction.columns.views[0] : VK_NULL_HANDLE);
-    core::recordFullscreenDraw(
-        s.device, cmd, s.pass,
-        {pipeline, {&frame.output.view, 1}, frame.extent, images, &pc, slot, frame.outputOffset});
+                                    abstracts ? s.abstraction.columns.views[0] : VK_NULL_HANDLE, key);
+    core::recordFullscreenDraw(s.device, cmd, s.pass,
+                               {pipeline,
+                                {&frame.output.view, 1},
+                                frame.extent,
+                                images,
+                                &pc,
+                                slot,
+                                frame.outputOffset,
+                                {&drawing, 1}});
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
     s.endMarkers(cmd, frame);

@@ -276,6 +276,9 @@ void checkLayout(const GBufferLayout& layout, const std::string& owner) {
         requireReference(owner, "position", layout.position, 3);
     if (layout.coverageSource == CoverageSource::Channel)
         requireReference(owner, "coverage", layout.coverage, 1);
+    if (layout.hasViewDepth) requireReference(owner, "viewDepth", layout.viewDepth, 1);
+    if (layout.hasObjectId) requireReference(owner, "objectId", layout.objectId, 1);
+    if (layout.hasGround) requireReference(owner, "ground", layout.ground, 1);
 }
 
 void checkGBuffer(const GBufferInput& g) {
@@ -313,6 +316,16 @@ void checkGBuffer(const GBufferInput& g) {
                         ", expected a float format (R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT): positions are "
                         "not in [0, 1]");
     }
+    if (g.hasViewDepth) {
+        requireChannels(g, "viewDepth", g.viewDepth, 1);
+        if (describeFormat(g.images[g.viewDepth.image].format).kind != FormatKind::Float)
+            throw Error("gbuffer.viewDepth is in " + imageName(g.viewDepth.image) + " of format " +
+                        formatName(g.images[g.viewDepth.image].format) +
+                        ", expected a float format (R16_SFLOAT, R32_SFLOAT, or one with more channels): "
+                        "depths are not in [0, 1]");
+    }
+    if (g.hasObjectId) requireChannels(g, "objectId", g.objectId, 1);
+    if (g.hasGround) requireChannels(g, "ground", g.ground, 1);
     if (g.coverageSource == CoverageSource::Channel) {
         requireChannels(g, "coverage", g.coverage, 1);
     } else {

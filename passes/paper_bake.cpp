@@ -130,8 +130,7 @@ void updatePaperBake(const core::Device& device, PaperBake& paper, VkCommandBuff
     pc.light = glm::vec4(light, key.relief);
     pc.frame = glm::vec4(key.scale, float(key.extent.width), float(key.extent.height), 0.0f);
     const PaperMotion& motion = key.motion;
-    pc.height = glm::vec4(textures.paperHeight.mean, 1.0f / textures.paperHeight.deviation, motion.offset.x,
-                          motion.offset.y);
+    pc.height = glm::vec4(0.0f, 1.0f / textures.paperHeight.fineDeviation, motion.offset.x, motion.offset.y);
     const bool moving = movesPage(motion);
     VkPipeline movingPage = VK_NULL_HANDLE;
     if (moving) {

@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 16> kFields{{
+const std::array<ParamField, 35> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -40,12 +40,55 @@ const std::array<ParamField, 16> kFields{{
      "coherent: tone abstraction, the edge-aware blur of the shading, sigma in pixels of a 1080-line image "
      "(0: off)",
      1, 0.0f, 32.0f, 2.0f, [](Params& p) { return &p.abstraction; }, kAffectsCoherent},
+    {"exposure", "stops applied to the G-buffer's intensity first (+1 doubles it)", 1, -16.0f, 16.0f, 0.25f,
+     [](Params& p) { return &p.exposure; }},
+    {"white-point", "coherent, --key manual: the intensity (after exposure) drawn as full light", 1, 1e-4f,
+     65504.0f, 0.1f, [](Params& p) { return &p.whitePoint; }, kAffectsCoherent},
+    {"black-point", "coherent, --key manual: the intensity (after exposure) drawn as full dark", 1, 0.0f,
+     65504.0f, 0.05f, [](Params& p) { return &p.blackPoint; }, kAffectsCoherent},
+    {"key-gamma", "coherent: the value curve between the key's points, value = x^(1/gamma)", 1, 0.25f, 4.0f,
+     0.25f, [](Params& p) { return &p.keyGamma; }, kAffectsCoherent},
+    {"line-weight", "coherent: the lines' darkness (0: no lines, 1: a contour in shadow in full ink)", 1,
+     0.0f, 2.0f, 0.2f, [](Params& p) { return &p.lineWeight; }, kAffectsCoherent},
+    {"line-width", "coherent: the lines' width in the darks, pixels of a 1080-line image", 1, 0.5f, 16.0f,
+     1.0f, [](Params& p) { return &p.lineWidth; }, kAffectsCoherent},
+    {"line-breaks", "coherent: how much the lines break up toward the light, 0 to 1", 1, 0.0f, 1.0f, 0.2f,
+     [](Params& p) { return &p.lineBreaks; }, kAffectsCoherent},
+    {"line-wobble", "coherent: how far a line strays from the edge, pixels of a 1080-line image", 1, 0.0f,
+     8.0f, 1.0f, [](Params& p) { return &p.lineWobble; }, kAffectsCoherent},
+    {"creases", "coherent: the creases' weight beside the contours', 0 to 1", 1, 0.0f, 1.0f, 0.2f,
+     [](Params& p) { return &p.creases; }, kAffectsCoherent},
+    {"marks", "coherent: how much of the tone is laid in directional marks (0: the isotropic grain)", 1, 0.0f,
+     1.0f, 0.2f, [](Params& p) { return &p.marks; }, kAffectsCoherent},
+    {"stroke-angle", "coherent: the strokes' angle on screen, degrees counter-clockwise from the right", 1,
+     -180.0f, 180.0f, 15.0f, [](Params& p) { return &p.strokeAngle; }, kAffectsCoherent},
+    {"stroke-jitter", "coherent: how far each patch of strokes turns from the angle, degrees either way", 1,
+     0.0f, 30.0f, 5.0f, [](Params& p) { return &p.strokeJitter; }, kAffectsCoherent},
+    {"stroke-spacing", "coherent: the strokes' spacing, pixels of a 1080-line image", 1, 2.0f, 32.0f, 1.0f,
+     [](Params& p) { return &p.strokeSpacing; }, kAffectsCoherent},
+    {"stroke-length", "coherent: the strokes' length, pixels of a 1080-line image", 1, 4.0f, 128.0f, 6.0f,
+     [](Params& p) { return &p.strokeLength; }, kAffectsCoherent},
+    {"stroke-follow", "coherent: how much the strokes follow the form instead of the hand's angle, 0 to 1", 1,
+     0.0f, 1.0f, 0.25f, [](Params& p) { return &p.strokeFollow; }, kAffectsCoherent},
+    {"ground-lift", "coherent: how much lighter and looser the ground is drawn, 0 to 1", 1, 0.0f, 1.0f, 0.1f,
+     [](Params& p) { return &p.groundLift; }, kAffectsCoherent},
+    {"focus", "coherent: the subject's view depth without a ground mask (0: the frame centre's)", 1, 0.0f,
+     1e9f, 0.5f, [](Params& p) { return &p.focus; }, kAffectsCoherent},
+    {"focus-range", "coherent: how far from the focus the subject reaches, stops of depth", 1, 0.05f, 8.0f,
+     0.2f, [](Params& p) { return &p.focusRange; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
-    {"paper-light", "direction towards the light in paper space (x right, y up, z out of the page)", 3, -1e3f,
-     1e3f, 0.4f, [](Params& p) { return &p.paperLight.x; }},
-    {"paper-relief", "height of the paper's relief: 0 flat page, 1 as generated", 1, 0.0f, 4.0f, 0.2f,
-     [](Params& p) { return &p.paperRelief; }},
+    {"paper-light",
+     "direction towards the light in paper space (x right, y up, z out of the page), lighting the relief "
+     "(coherent: shown with --paper-emboss)",
+     3, -1e3f, 1e3f, 0.4f, [](Params& p) { return &p.paperLight.x; }},
+    {"paper-relief",
+     "height of the paper's lit relief: 0 flat page, 1 as generated (coherent: shown with --paper-emboss; "
+     "the "
+     "tooth is the relief's own shape at any height)",
+     1, 0.0f, 4.0f, 0.2f, [](Params& p) { return &p.paperRelief; }},
+    {"paper-emboss", "coherent: how much of the relief's light and shade shows on the page (0: flat)", 1,
+     0.0f, 1.0f, 0.2f, [](Params& p) { return &p.paperEmboss; }, kAffectsCoherent},
     {"ink-color", "display-referred sRGB colour of full charcoal", 3, 0.0f, 1.0f, 0.05f,
      [](Params& p) { return &p.inkColor.x; }},
     {"paper-color", "display-referred sRGB colour of bare paper", 3, 0.0f, 1.0f, 0.05f,
@@ -54,19 +97,27 @@ const std::array<ParamField, 16> kFields{{
 
 constexpr const char* kGrainModels[] = {"coherent", "classic"};
 constexpr const char* kDebugViews[] = {"none",  "intensity",    "enhanced", "grain",  "smudged",
-                                       "paper", "paper-height", "coverage", "normal", "anchor"};
+                                       "paper", "paper-height", "coverage", "normal", "anchor",
+                                       "lines", "marks",        "ground"};
+constexpr const char* kKeyModes[] = {"auto", "manual"};
 
 constexpr const char* kMedia[] = {"dark", "light"};
 constexpr const char* kPaperPatterns[] = {"wove", "laid"};
 
-const std::array<ParamChoice, 4> kChoices{{
+const std::array<ParamChoice, 5> kChoices{{
     {"grain",
      "grain model: coherent (on the surface, constant on screen, nested by tone) or classic (the article's)",
      kGrainModels, [](const Params& p) { return uint32_t(p.grain); },
      [](Params& p, uint32_t value) { p.grain = GrainModel(value); }},
+    {"key",
+     "coherent: where the key's white and black points come from: auto (percentiles of the frame's "
+     "intensity) or "
+     "manual (--white-point, --black-point)",
+     kKeyModes, [](const Params& p) { return uint32_t(p.key); },
+     [](Params& p, uint32_t value) { p.key = KeyMode(value); }},
     {"debug-view",
      "draw one stage instead of the drawing (docs/figures.md): intensity, enhanced, grain, smudged, "
-     "paper, paper-height, coverage, normal, anchor",
+     "paper, paper-height, coverage, normal, anchor, lines, marks, ground",
      kDebugViews, [](const Params& p) { return uint32_t(p.debugView); },
      [](Params& p, uint32_t value) { p.debugView = DebugView(value); }},
     {"medium",
@@ -117,6 +168,10 @@ std::string validateParams(const Params& params) {
     if (uint32_t(params.layer) > uint32_t(OutputLayer::InkLinear))
         return "layer = " + std::to_string(uint32_t(params.layer)) + " is not one of its 3 values";
     if (length(params.light) < 1e-6f) return "light = 0,0,0 has no direction: give a non-zero vector";
+    if (!(params.blackPoint < params.whitePoint))
+        return "black-point = " + formatNumber(params.blackPoint) +
+               " is not below white-point = " + formatNumber(params.whitePoint) +
+               ": the key needs full dark below full light";
     // The flat page's shade is the paper light's normalised z, and bare paper is divided by it: at least
     // 1e-3 (a light 0.06 degrees above the page) keeps that factor finite.
     if (!(params.paperLight.z / length(params.paperLight) >= 1e-3f))

@@ -17,7 +17,9 @@ static_assert(uint32_t(GrainModel::Coherent) == shader::kGrainCoherent &&
               uint32_t(GrainModel::Classic) == shader::kGrainClassic);
 static_assert(uint32_t(DebugView::None) == shader::kDebugNone &&
               uint32_t(DebugView::Anchor) == shader::kDebugAnchor &&
-              uint32_t(DebugView::PaperHeight) == shader::kDebugPaperHeight);
+              uint32_t(DebugView::PaperHeight) == shader::kDebugPaperHeight &&
+              uint32_t(DebugView::Lines) == shader::kDebugLines &&
+              uint32_t(DebugView::Ground) == shader::kDebugGround);
 static_assert(uint32_t(GrainAnchor::Uv) == shader::kAnchorUv &&
               uint32_t(GrainAnchor::Position) == shader::kAnchorPosition);
 static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
@@ -26,6 +28,10 @@ static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
 
 uint32_t channelRef(ChannelRef ref) {
     return ref.image * shader::kChannelsPerImage + ref.channel;
+}
+
+uint32_t optionalChannelRef(bool present, ChannelRef ref) {
+    return present ? channelRef(ref) : shader::kNoChannel;
 }
 
 VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
@@ -47,6 +53,9 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     values[shader::kSpecDebugView] = uint32_t(key.debugView);
     values[shader::kSpecAbstraction] = key.abstraction ? 1u : 0u;
     values[shader::kSpecOutputLayer] = uint32_t(key.layer);
+    values[shader::kSpecViewDepthRef] = optionalChannelRef(layout.hasViewDepth, layout.viewDepth);
+    values[shader::kSpecObjectIdRef] = optionalChannelRef(layout.hasObjectId, layout.objectId);
+    values[shader::kSpecGroundRef] = optionalChannelRef(layout.hasGround, layout.ground);
     std::array<VkSpecializationMapEntry, shader::kSpecCount> entries{};
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};

@@ -10,8 +10,10 @@ namespace {
 using shader::AbstractionPushConstants;
 static_assert(sizeof(AbstractionPushConstants) == 32);
 
-constexpr VkFormat kRowsFormat = VK_FORMAT_R16G16_SFLOAT;
-constexpr VkFormat kToneFormat = VK_FORMAT_R16G16_SFLOAT;
+// (intensity, own intensity, octahedral normal): the normal carries the form's edge-stop to the columns
+// pass and the upsampling.
+constexpr VkFormat kRowsFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+constexpr VkFormat kToneFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 
 // The rows pass reads only the G-buffer, whatever the frame's grain model or debug view: one pipeline per
 // layout.
@@ -35,9 +37,9 @@ ToneAbstraction createToneAbstraction(const core::Device& device, VkExtent2D max
     ToneAbstraction a;
     const VkExtent2D size = abstractionExtent(maxExtent);
     try {
-        a.rows = core::createBakedImage(
-            device, size, {&kRowsFormat, 1}, {},
-            {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), framesInFlight, pushDescriptors});
+        a.rows = core::createBakedImage(device, size, {&kRowsFormat, 1}, {},
+                                        {shader::kBindingCount, sizeof(shader::CharcoalPushConstants),
+                                         framesInFlight, pushDescriptors, 1});
         a.rowsPipelines.fragmentSpirv = tone_abstraction_rows_frag_spirv;
         a.rowsPipelines.outputFormat = kRowsFormat;
         a.columns =
@@ -64,10 +66,10 @@ void prepareToneAbstraction(const core::Device& device, ToneAbstraction& a, cons
 void recordToneAbstraction(const core::Device& device, ToneAbstraction& a, VkCommandBuffer cmd, uint32_t slot,
                            const GBufferLayout& layout, VkExtent2D extent,
                            std::span<const VkDescriptorImageInfo> gbuffer,
-                           const shader::CharcoalPushConstants& pc) {
+                           const VkDescriptorBufferInfo& drawing, const shader::CharcoalPushConstants& pc) {
     VkPipeline rowsPipeline = pipelineFor(device, a.rows.pass, a.rowsPipelines, rowsKey(layout));
     const VkExtent2D half = abstractionExtent(extent);
-    core::recordBake(device, a.rows, cmd, half, gbuffer, &pc, slot, rowsPipeline);
+    core::recordBake(device, a.rows, cmd, half, gbuffer, &pc, slot, rowsPipeline, {&drawing, 1});
     AbstractionPushConstants columnsPc{pc.abstraction, glm::uvec4(0u, half.width, half.height, 0u)};
     const VkDescriptorImageInfo rows{gbuffer[shader::kBindingGBuffer0].sampler, a.rows.views[0],
                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};

@@ -20,10 +20,12 @@
 namespace charcoal::passes {
 
 struct ToneAbstraction {
-    // Both R16G16_SFLOAT at abstractionExtent(maxExtent), and -1 in g where nothing is covered:
-    core::BakedImage rows;          // (row-filtered oversaturated intensity, own saturated intensity)
+    // Both R16G16B16A16_SFLOAT at abstractionExtent(maxExtent), and -1 in g where nothing is covered:
+    core::BakedImage
+        rows; // (row-filtered oversaturated intensity, own saturated intensity, octahedral normal)
     PipelineVariants rowsPipelines; // the rows pass per G-buffer layout, on rows.pass (the charcoal bindings)
-    core::BakedImage columns;       // (abstracted intensity, own saturated intensity): the upsampling's guide
+    core::BakedImage
+        columns; // (abstracted intensity, own saturated intensity, octahedral normal): the upsampling's guide
 };
 
 // The abstraction's images' size for an output of `extent`: divided by kAbstractionDownsample, rounded up.
@@ -41,11 +43,11 @@ void prepareToneAbstraction(const core::Device& device, ToneAbstraction& abstrac
                             const GBufferLayout& layout);
 
 // Records both passes over `extent`. `gbuffer` holds the charcoal pass's descriptors (only the G-buffer ones
-// are read) and the G-buffer images are in the fragment-sampled state; `pc` is the frame's charcoal push
-// block. The abstracted intensity ends in the fragment-sampled state.
+// are read) and the G-buffer images are in the fragment-sampled state; `drawing` and `pc` are the frame's
+// drawing uniforms and charcoal push block. The abstracted intensity ends in the fragment-sampled state.
 void recordToneAbstraction(const core::Device& device, ToneAbstraction& abstraction, VkCommandBuffer cmd,
                            uint32_t slot, const GBufferLayout& layout, VkExtent2D extent,
                            std::span<const VkDescriptorImageInfo> gbuffer,
-                           const shader::CharcoalPushConstants& pc);
+                           const VkDescriptorBufferInfo& drawing, const shader::CharcoalPushConstants& pc);
 
 } // namespace charcoal::passes

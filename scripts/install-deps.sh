@@ -14,8 +14,11 @@ packages=(
     libopencolorio-dev
     # the viewer's panel (Dear ImGui 1.86 with its GLFW and Vulkan backends) and the preset files
     libimgui-dev nlohmann-json3-dev
-    # test and demo assets and helpers: the Stanford bunny and friends, a display server, idiff, ImageMagick
+    # test and demo assets and helpers: the Stanford bunny and friends, a display server, idiff
     glmark2-data xvfb xauth openimageio-tools
+    # what a user would pick instead, beside the drawing in its benchmark (bench/drawing.sh, docs/drawing.md):
+    # ImageMagick's convert -charcoal and G'MIC's pencilbw
+    imagemagick gmic
     # GNU parallel: docs/composite.md's farm recipe, run by the documentation's test like every other command
     parallel
     # the Dask farm driver (docs/farm.md) and its test: dask-scheduler, dask-worker, for /usr/bin/python3

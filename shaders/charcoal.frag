@@ -25,7 +25,10 @@ layout(constant_id = kSpecAbstraction) const uint kAbstraction = 0u;
 layout(constant_id = kSpecOutputLayer) const uint kOutputLayer = kLayerDrawing;
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
+#include "drawing_uniforms.glsl"
 
+// The article's intensity for the classic grain; the key's (key.glsl) for the drawing.
+const bool kClassicTone = kGrainModel == kGrainClassic;
 #include "gbuffer_decode.glsl"
 #include "edge_stop.glsl"
 #include "abstract_tone.glsl"
@@ -34,6 +37,11 @@ layout(location = 0) out vec4 outColor;
 
 #include "grain_classic.glsl"
 #include "grain_coherent.glsl"
+#include "hash.glsl"
+#include "surface_frame.glsl"
+#include "marks.glsl"
+#include "lines.glsl"
+#include "figure_ground.glsl"
 
 vec3 srgbToLinear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
@@ -41,10 +49,76 @@ vec3 srgbToLinear(vec3 c) {
 
 #include "ink_layer.glsl"
 
+// The drawing's layers over the article's tone (the coherent model; docs/drawing.md): the ground drawn
+// lighter, the tone laid in marks, the lines over both.
+struct Drawn {
+    float tone;   // the tone after the ground's lift, before the marks
+    float marks;  // the marks' tone (1: no ink), blended with the coherent grain by Params::marks
+    float lines;  // the lines' ink
+    float ground; // how much the pixel is ground
+};
+
+// The strokes' direction on screen (pixels, y down): the hand's, turned toward the form's isophote (the
+// direction along which the tone does not change: strokes that wrap round a sphere and run down a
+// cylinder lit from the side) where the abstracted tone has a gradient to follow, by
+// Params::strokeFollow.
+vec2 strokeDirection(vec2 gradient) {
+    vec2 hand = vec2(drawing.hand.x, -drawing.hand.y);
+    if (drawing.marks.w <= 0.0) return hand;
+    // Followed fully where the tone turns by a tenth over 15 pixels of a 1080-line image, not at all where
+    // it turns by less than a tenth over 60 (a flat face, whose gradient is its noise).
+    float strength = smoothstep(0.25, 1.0, length(gradient) * 150.0 * drawing.hand.w) * drawing.marks.w;
+    if (strength <= 0.0) return hand;
+    vec2 isophote = normalize(vec2(-gradient.y, gradient.x));
+    // Directions, not vectors: blend in the doubled angle, where +d and -d are the same stroke.
+    vec2 h2 = vec2(hand.x * hand.x - hand.y * hand.y, 2.0 * hand.x * hand.y);
+    vec2 i2 = vec2(isophote.x * isophote.x - isophote.y * isophote.y, 2.0 * isophote.x * isophote.y);
+    vec2 m = mix(h2, i2, strength);
+    float len = length(m);
+    if (len < 1e-4) return hand;
+    m /= len;
+    vec2 d = normalize(vec2(sqrt(max(0.5 * (1.0 + m.x), 0.0)), sqrt(max(0.5 * (1.0 - m.x), 0.0)) * (m.y < 0.0 ? -1.0 : 1.0)));
+    return dot(d, hand) < 0.0 ? -d : d;
+}
+
+// The smooth tone as charcoal rubbed into the page shows it: the ridges of the tooth darker, the valleys
+// lighter, by Params::tooth, about the same mean.
+float rubbedTone(float tone, float paperHeight) {
+    return clamp(1.0 - (1.0 - tone) * (1.0 + 0.1 * drawing.page.y * clamp(paperHeight, -3.0, 3.0)), 0.0, 1.0);
+}
+
+Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, vec2 surfaceUv, vec3 surfacePosition,
+                   ivec2 pixel, float paperHeight, vec2 toneGradient) {
+    Drawn d;
+    d.ground = groundness(pixel);
+    // The ground's lights and half-tones lifted toward the paper, its darks (a cast shadow on the floor,
+    // which sets the object on it) kept.
+    d.tone = mix(enhanced, 1.0, drawing.ground.x * d.ground * smoothstep(0.0, 0.6, enhanced));
+    SurfaceFrame f = anchorFrame(surfaceUv, surfacePosition, coverage);
+#ifdef CHARCOAL_BENCH_WITHOUT_MARKS
+    float marked = d.tone;
+#else
+    // Nothing is drawn off the surface (the paper there is the paper): the marks are not made for it.
+    vec2 direction = strokeDirection(toneGradient);
+    float marked = drawing.marks.x > 0.0 && coverage > 0.0
+                       ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, paperHeight)
+                       : 1.0;
+#endif
+    // The ground is drawn looser: mostly the rubbed tone, a few of the marks.
+    d.marks = mix(isotropicGrain, marked, drawing.marks.x);
+    d.marks = mix(d.marks, 1.0 - (1.0 - d.marks) * 0.3, d.ground);
+#ifdef CHARCOAL_BENCH_WITHOUT_LINES
+    d.lines = 0.0;
+#else
+    d.lines = lineInk(pixel, f, d.tone, d.ground, paperHeight);
+#endif
+    return d;
+}
+
 // One stage of the drawing, as grey (or the normal and the anchor in colour), for docs/figures.md and for
 // checking a G-buffer's inputs. The tone stages are white where nothing is covered, as on the page.
 vec3 debugColor(float coverage, float intensity, float enhanced, float grain, float smudged, float paper,
-                ivec2 pixel, vec2 surfaceUv) {
+                ivec2 pixel, vec2 surfaceUv, Drawn drawn) {
     bool covered = coverage > 0.0;
     switch (kDebugView) {
     case kDebugIntensity: return vec3(covered ? mix(1.0, intensity, coverage) : 1.0);
@@ -55,6 +129,9 @@ vec3 debugColor(float coverage, float intensity, float enhanced, float grain, fl
     case kDebugPaperHeight: return vec3(clamp(0.5 + texelFetch(paperHeight, pixel, 0).r / 6.0, 0.0, 1.0));
     case kDebugCoverage: return vec3(coverage);
     case kDebugNormal: return covered ? decodeNormal(pixel) * 0.5 + 0.5 : vec3(0.0);
+    case kDebugLines: return vec3(1.0 - drawn.lines);
+    case kDebugMarks: return vec3(covered ? mix(1.0, drawn.marks, coverage) : 1.0);
+    case kDebugGround: return vec3(covered ? mix(1.0, 1.0 - 0.6 * drawn.ground, coverage) : 1.0);
     default: return covered ? vec3(fract(surfaceUv), 0.0) : vec3(0.0);
     }
 }
@@ -65,6 +142,7 @@ vec3 debugColor(float coverage, float intensity, float enhanced, float grain, fl
 void main() {
     // From the rectangle's corner (FrameInfo::outputOffset): the G-buffer, paper and abstraction agree on it.
     ivec2 pixel = ivec2(gl_FragCoord.xy) - ivec2(pc.frame.w & 0xffffu, pc.frame.w >> 16u);
+    vec2 toneGradient = vec2(0.0); // the abstracted tone's, for the marks' direction
 #ifdef CHARCOAL_BENCH_WITHOUT_GBUFFER
     float coverage = 1.0;
     vec2 surfaceUv = gl_FragCoord.xy * 0.01;
@@ -79,16 +157,33 @@ void main() {
     // 1. Intensity: ambient plus Lambert, oversaturated to whiten the lit side (closure); or, with tone
     // abstraction, the same simplified the way an artist would (tone_abstraction_columns.frag).
     float intensity = litIntensity(pixel);
-    if (kAbstraction != 0u) intensity = abstractedIntensity(pixel, intensity);
+    if (kAbstraction != 0u) {
+        AbstractTone abstracted = abstractedTone(pixel, intensity, decodeNormal(pixel));
+        intensity = abstracted.intensity;
+        toneGradient = abstracted.gradient;
+    }
 #endif
     // 2. Contrast enhancement y = x^alpha.
     float enhanced = pow(intensity, pc.tone.y);
     // 3-4. The grain tone at the enhanced intensity (grain_classic.glsl, grain_coherent.glsl).
     float grain = kGrainModel == kGrainClassic  ? classicGrain(surfaceUv, enhanced)
+                  : drawing.marks.x >= 1.0      ? 1.0
                   : kAnchor == kAnchorPosition ? coherentGrainOnPosition(surfacePosition, enhanced, coverage, pixel)
                                                : coherentGrain(surfaceUv, enhanced, coverage, pixel);
-    // 5. Smudge between the sharp enhanced intensity and the grain.
-    float smudged = mix(enhanced, grain, pc.tone.z);
+    // 4b. The drawing (coherent): the ground lighter, the tone laid in marks along a direction, the lines
+    // (figure_ground.glsl, marks.glsl, lines.glsl).
+    Drawn drawn = Drawn(enhanced, grain, 0.0, 0.0);
+    if (kGrainModel == kGrainCoherent) {
+        drawn = drawOverTone(enhanced, grain, coverage, surfaceUv, surfacePosition, pixel,
+                             texelFetch(paperHeight, pixel, 0).r, toneGradient);
+        enhanced = drawn.tone;
+        grain = drawn.marks;
+    }
+    // 5. Smudge between the sharp enhanced intensity and the grain (the marks), then the lines over both.
+    // The drawing's smooth tone is charcoal rubbed into the page: its ridges hold more of it.
+    if (kGrainModel == kGrainCoherent) enhanced = rubbedTone(enhanced, texelFetch(paperHeight, pixel, 0).r);
+    float smudge = pc.tone.z;
+    float smudged = mix(enhanced, grain, smudge) * (1.0 - drawn.lines);
     // 6. Paper: the screen-space bump, baked per extent and paper setting (shaders/paper_bake.frag).
 #ifdef CHARCOAL_BENCH_WITHOUT_PAPER
     float paper = 1.0;
@@ -96,8 +191,9 @@ void main() {
     float paper = texelFetch(paperShade, pixel, 0).r;
 #endif
     // The coherent model draws bare flat paper in exactly the paper colour, the relief around it (the
-    // article's bump leaves even a flat page at the light's z, 243/255 by default).
-    if (kGrainModel == kGrainCoherent) paper *= pc.noise.w;
+    // article's bump leaves even a flat page at the light's z, 243/255 by default), and by default none of
+    // it: the page flat, its tooth showing only where the medium skips (Params::paperEmboss).
+    if (kGrainModel == kGrainCoherent) paper = mix(1.0, paper * pc.noise.w, drawing.page.x);
 
     // A select, not only the mix: garbage (even NaN) under zero coverage must not reach the picture.
     float tone = coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0;
@@ -109,7 +205,7 @@ void main() {
     // mix(ink, paper, tone * shade); a light medium is not darkened in the paper's valleys.
     vec3 color = kDebugView == kDebugNone ? mix(pc.inkColor.rgb, pc.paperColor.rgb * paper, tone)
                                           : debugColor(coverage, intensity, enhanced, grain, smudged, paper, pixel,
-                                                       surfaceUv);
+                                                       surfaceUv, drawn);
     // The tone is display-referred; a linear target gets its decode so it displays the same (scaled to the
     // paper white in scRGB), an HDR10 one that decode in BT.2020 nits, PQ-encoded (shared/output_encoding.h).
 #ifndef CHARCOAL_BENCH_WITHOUT_OUTPUT_DECODE

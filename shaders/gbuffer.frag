@@ -15,5 +15,7 @@ void main() {
     vec3 n = normalize(worldNormal) * (gl_FrontFacing ? 1.0 : -1.0);
     float lambert = clamp(dot(n, pc.light.xyz), 0.0, 1.0);
     outNormalCoverage = vec4(n, 1.0);
-    outIntensityUv = vec4(lambert, surfaceUv, 0.0);
+    // w: the view depth (clip w of a perspective projection is the distance along the view axis), for the
+    // drawing's lines (shaders/lines.glsl).
+    outIntensityUv = vec4(lambert, surfaceUv, 1.0 / gl_FragCoord.w);
 }

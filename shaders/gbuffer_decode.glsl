@@ -1,12 +1,14 @@
 // The G-buffer as the contract describes it (docs/gbuffer.md), decoded per pixel: the one reading of it,
 // shared by the charcoal pass (charcoal.frag) and the tone abstraction's first pass (tone_abstraction_rows.frag).
-// The includer declares the push block `pc` (CharcoalPushConstants) before including this file.
+// The includer declares the push block `pc` (CharcoalPushConstants), the drawing's block
+// (drawing_uniforms.glsl) and `kClassicTone` (the article's intensity, unkeyed) before including this file.
 
 layout(set = 0, binding = kBindingGBuffer0 + 0) uniform sampler2D gbuffer0;
 layout(set = 0, binding = kBindingGBuffer0 + 1) uniform sampler2D gbuffer1;
 layout(set = 0, binding = kBindingGBuffer0 + 2) uniform sampler2D gbuffer2;
 layout(set = 0, binding = kBindingGBuffer0 + 3) uniform sampler2D gbuffer3;
 layout(set = 0, binding = kBindingDepth) uniform sampler2D gbufferDepth;
+layout(set = 0, binding = kBindingKey) uniform sampler2D keyImage; // the frame's key (tone_key.frag)
 
 // The G-buffer layout (ContextCreateInfo / GBufferLayout): every branch on it below is decided when the
 // pipeline is specialized.
@@ -19,6 +21,12 @@ layout(constant_id = kSpecCoverageSource) const uint kCoverageSource = kCoverage
 layout(constant_id = kSpecCoverageRef) const uint kCoverageRef = 3u;
 layout(constant_id = kSpecAnchor) const uint kAnchor = kAnchorUv;
 layout(constant_id = kSpecPositionRef) const uint kPositionRef = 8u;
+layout(constant_id = kSpecViewDepthRef) const uint kViewDepthRef = kNoChannel;
+layout(constant_id = kSpecObjectIdRef) const uint kObjectIdRef = kNoChannel;
+layout(constant_id = kSpecGroundRef) const uint kGroundRef = kNoChannel;
+const bool kHasViewDepth = kViewDepthRef != kNoChannel;
+const bool kHasObjectId = kObjectIdRef != kNoChannel;
+const bool kHasGround = kGroundRef != kNoChannel;
 
 // The G-buffer images are separate bindings (not an array) so no descriptor-indexing feature is needed;
 // the image index is a specialization constant, so only one case survives compilation.
@@ -66,6 +74,19 @@ float decodeCoverage(ivec2 pixel) {
     return (kCoverageSource == kCoverageDepthReversed ? depth > 0.0 : depth < 1.0) ? 1.0 : 0.0;
 }
 
+// The view depth (the distance along the view axis, any unit, > 0 on a surface), the object ID (equal over
+// one object, different between two) and the ground mask (1: ground, 0: subject), where the layout has them.
+float decodeViewDepth(ivec2 pixel) {
+    return kHasViewDepth ? fetchChannels(kViewDepthRef, 1u, pixel).x : 0.0;
+}
+float decodeObjectId(ivec2 pixel) {
+    return kHasObjectId ? fetchChannels(kObjectIdRef, 1u, pixel).x : 0.0;
+}
+float decodeGround(ivec2 pixel) {
+    return kHasGround ? clamp(fetchChannels(kGroundRef, 1u, pixel).x, 0.0, 1.0) : 0.0;
+}
+
+#include "key.glsl"
 
 // The surface's intensity before the contrast enhancement: ambient plus Lambert (the G-buffer's, or the
 // normal's under Params::light), oversaturated to whiten the lit side (the closure effect). Unsaturated
@@ -74,9 +95,14 @@ float decodeCoverage(ivec2 pixel) {
 // A light medium (Params::medium, white chalk on toned paper; pc.inkColor.a = 1) is laid where the light
 // falls: the shadow's darkness 1 - (ambient + Lambert) is what it sees as light, oversaturated the same
 // way, so closure leaves the shadows as bare paper as it leaves a dark medium's highlights.
+// The intensity as the G-buffer has it: its own channel, else Lambert from the normal and the light.
+float storedIntensity(ivec2 pixel) {
+    return kHasIntensity != 0u ? fetchChannels(kIntensityRef, 1u, pixel).x
+                               : clamp(dot(decodeNormal(pixel), pc.lightAmbient.xyz), 0.0, 1.0);
+}
+
 float oversaturatedIntensity(ivec2 pixel) {
-    float lambert = kHasIntensity != 0u ? clamp(fetchChannels(kIntensityRef, 1u, pixel).x, 0.0, 1.0)
-                                        : clamp(dot(decodeNormal(pixel), pc.lightAmbient.xyz), 0.0, 1.0);
+    float lambert = keyedIntensity(storedIntensity(pixel), kClassicTone);
     float light = pc.lightAmbient.w + lambert;
     return (pc.inkColor.a != 0.0 ? 1.0 - light : light) * pc.tone.x;
 }

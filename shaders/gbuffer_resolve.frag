@@ -4,7 +4,8 @@
 // are the mean of the covered samples alone (the normal renormalised), so an edge pixel blends the
 // surface's own shading with the paper by its coverage and no background value leaks in (no halo). The UV
 // is one covered sample's, not a mean: it anchors the grain to a point of the surface, and a mean across a
-// UV seam would be a point of no triangle.
+// UV seam would be a point of no triangle; so is the view depth (a mean across a silhouette is a depth of
+// neither surface).
 #extension GL_GOOGLE_include_directive : require
 #include "shared/gbuffer_params.h"
 
@@ -21,12 +22,16 @@ void main() {
     vec3 normal = vec3(0.0);
     float intensity = 0.0;
     vec2 uv = vec2(0.0);
+    float depth = 0.0;
     float covered = 0.0;
     for (int s = 0; s < kSamples; ++s) {
         vec4 nc = texelFetch(normalCoverage, pixel, s);
         if (nc.w > 0.0) { // the mesh's samples: coverage 1; the background's: cleared to 0
             vec4 iuv = texelFetch(intensityUv, pixel, s);
-            if (covered == 0.0) uv = iuv.yz;
+            if (covered == 0.0) {
+                uv = iuv.yz;
+                depth = iuv.w;
+            }
             normal += nc.xyz;
             intensity += iuv.x;
             covered += 1.0;
@@ -39,5 +44,5 @@ void main() {
     }
     float len = length(normal);
     outNormalCoverage = vec4(len > 0.0 ? normal / len : vec3(0.0), covered / float(kSamples));
-    outIntensityUv = vec4(intensity / covered, uv, 0.0);
+    outIntensityUv = vec4(intensity / covered, uv, depth);
 }

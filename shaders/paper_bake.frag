@@ -19,11 +19,18 @@ struct PageSample {
     vec2 slope;
 };
 
+// The tooth: the height less its mean over 8x8 texels (three levels coarser), in standard deviations of
+// that fine height, so the ink catches on the page's grain and not on its slow undulation (which would
+// blot a dark tone with white patches).
+float fineHeight(float height, float coarse) {
+    return (height - coarse) * pc.height.y;
+}
+
 PageSample pageAt(vec2 uv, float lod) {
     vec4 texel = textureLod(paperNormals, uv, lod);
     vec3 n = texel.xyz * 2.0 - 1.0;
     PageSample s;
-    s.height = (texel.a - pc.height.x) * pc.height.y;
+    s.height = fineHeight(texel.a, textureLod(paperNormals, uv, lod + 3.0).a);
     s.slope = n.xy / max(n.z, 1e-3);
     return s;
 }
@@ -42,7 +49,7 @@ void main() {
         vec2 paperUv = vec2(screenUv.x * extent.x / extent.y, screenUv.y) * pc.frame.x;
         vec4 texel = texture(paperNormals, paperUv);
         paperNormal = texel.xyz * 2.0 - 1.0;
-        height = (texel.a - pc.height.x) * pc.height.y;
+        height = fineHeight(texel.a, texture(paperNormals, paperUv, 3.0).a);
     } else {
         // The page turned by the roll and magnified by the zoom about its fixed point, and fractal so that
         // its tooth keeps its size on screen at any zoom (Cunzi et al.'s dynamic canvas; the infinite zoom
@@ -64,6 +71,6 @@ void main() {
     }
     paperNormal = normalize(vec3(paperNormal.xy * pc.light.w, max(paperNormal.z, 1e-3)));
     outPaper = clamp(dot(pc.light.xyz, paperNormal), 0.0, 1.0);
-    // The paper's tooth for the coherent grain: its height in standard deviations around its mean.
+    // The paper's tooth for the coherent grain: its fine height in standard deviations around its mean.
     outHeight = height;
 }

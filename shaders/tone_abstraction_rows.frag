@@ -9,28 +9,34 @@
 //     (a Gaussian of sigma_range on the saturated intensities the picture shows, edge_stop.glsl), so a cast
 //     shadow's or an occlusion's step stays a step.
 // What is averaged is the oversaturated intensity before its saturation, so highlights past 1 stay bare
-// paper (the closure) and only the mid-tones' ripples go. Writes (filtered oversaturated intensity, this
-// pixel's own saturated intensity), or (0, -1) where nothing is covered: the column pass needs both.
+// paper (the closure) and only the mid-tones' ripples go. The form's own edges stop it too: a neighbour
+// whose normal has turned, or whose depth has stepped, takes little part (edge_stop.glsl), so the features
+// of a face survive. Writes (filtered oversaturated intensity, this pixel's own saturated intensity, its
+// normal octahedral), or (0, -1, 0, 0) where nothing is covered: the column pass needs them all.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/abstraction_params.h"
 #include "shared/charcoal_params.h"
 
 layout(push_constant) uniform Push { CharcoalPushConstants pc; };
+#include "drawing_uniforms.glsl"
 
+const bool kClassicTone = false; // the abstraction is the coherent model's
 #include "gbuffer_decode.glsl"
 #include "edge_stop.glsl"
 
-layout(location = 0) out vec2 outRows;
+layout(location = 0) out vec4 outRows;
 
 void main() {
     // One texel per block of kAbstractionDownsample^2 pixels of the output (passes/tone_abstraction.h):
     // this texel filters the row of its block's first pixel, at the full resolution's tap positions.
     ivec2 pixel = ivec2(gl_FragCoord.xy) * int(kAbstractionDownsample);
     if (decodeCoverage(pixel) <= 0.0) {
-        outRows = vec2(0.0, -1.0);
+        outRows = vec4(0.0, -1.0, 0.0, 0.0);
         return;
     }
     float own = litIntensity(pixel);
+    vec3 normal = decodeNormal(pixel);
+    float depth = decodeViewDepth(pixel);
     int lastColumn = int(pc.frame.y) - 1, taps = int(pc.abstraction.z);
     float sum = 0.0, weights = 0.0;
     for (int k = -taps; k <= taps; ++k) {
@@ -39,9 +45,11 @@ void main() {
         float coverage = decodeCoverage(q);
         if (coverage <= 0.0) continue;
         float intensity = oversaturatedIntensity(q), step = clamp(intensity, 0.0, 1.0) - own;
-        float w = exp(-d * d * pc.abstraction.x) * rangeWeight(step, pc.abstraction.w) * coverage;
+        float w = exp(-d * d * pc.abstraction.x) * rangeWeight(step, pc.abstraction.w) * coverage *
+                  normalWeight(normal, decodeNormal(q)) * depthWeight(depth, decodeViewDepth(q));
         sum += w * intensity;
         weights += w;
     }
-    outRows = vec2(sum / weights, own); // weights > 0: k = 0 is this covered pixel
+    // weights > 0: k = 0 is this covered pixel. A zero normal (Lambert from no normal) encodes as (0, 0).
+    outRows = vec4(sum / weights, own, dot(normal, normal) > 0.0 ? encodeOctahedral(normal) : vec2(0.0));
 }

@@ -8,6 +8,7 @@ add_executable(charcoal_tests
     engine_frame.cpp
     test_camera.cpp
     test_coherent_grain.cpp
+    test_drawing.cpp
     test_determinism.cpp
     test_engine_dispatch.cpp
     test_engine_dropped_frames.cpp
@@ -70,6 +71,7 @@ add_executable(charcoal_composite_tests
     test_exr_inputs.cpp
     test_exr_profiles.cpp
     test_exr_profile_table.cpp
+    test_figure_ground.cpp
     test_frame_sequence.cpp
     test_hostile_headers.cpp
     test_ink_layer.cpp
@@ -218,8 +220,21 @@ target_compile_definitions(charcoal_docs_tests PRIVATE
     # Lists joined with '|': a ';' would split the definition itself.
     CHARCOAL_DOC_FLAGS="$<JOIN:$<TARGET_PROPERTY:charcoal_settings,INTERFACE_COMPILE_OPTIONS>,|>"
     CHARCOAL_DOC_INCLUDES="${PROJECT_SOURCE_DIR}/include|${CMAKE_CURRENT_SOURCE_DIR}/docs|${PROJECT_SOURCE_DIR}/samples/engine_integration/src|$<JOIN:$<TARGET_PROPERTY:Vulkan::Headers,INTERFACE_INCLUDE_DIRECTORIES>,|>|$<JOIN:$<TARGET_PROPERTY:glm::glm,INTERFACE_INCLUDE_DIRECTORIES>,|>")
-add_test(NAME doc_commands COMMAND charcoal_docs_tests --gtest_filter=-DocCode.*)
-set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS docs)
+# In three processes by page, each page's blocks in order within one (the pages do not share files), so
+# ctest runs them side by side: the README and the viewer's page, which open windows, hold the lock.
+set(doc_block "Pages/DocCommands.RunsAsWritten")
+set(doc_heavy "${doc_block}/docs_composite_md_*:${doc_block}/docs_grain_md_*")
+set(doc_windows "${doc_block}/README_md_*:${doc_block}/docs_viewer_md_*")
+add_test(NAME doc_commands COMMAND charcoal_docs_tests "--gtest_filter=DocBlocks.*:DocSandboxRunner.*:${doc_windows}")
+set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS docs
+    ENVIRONMENT CHARCOAL_DOC_SCRATCH=doc-commands)
+add_test(NAME doc_commands_composite_and_grain COMMAND charcoal_docs_tests "--gtest_filter=${doc_heavy}")
+set_tests_properties(doc_commands_composite_and_grain PROPERTIES TIMEOUT 900 LABELS docs
+    ENVIRONMENT CHARCOAL_DOC_SCRATCH=doc-commands-composite-and-grain)
+add_test(NAME doc_commands_other_pages COMMAND charcoal_docs_tests
+    "--gtest_filter=${doc_block}/*-${doc_heavy}:${doc_windows}")
+set_tests_properties(doc_commands_other_pages PROPERTIES TIMEOUT 900 LABELS docs
+    ENVIRONMENT CHARCOAL_DOC_SCRATCH=doc-commands-other-pages)
 add_test(NAME doc_code_compiles COMMAND charcoal_docs_tests --gtest_filter=DocCode.*)
 set_tests_properties(doc_code_compiles PROPERTIES TIMEOUT 300 LABELS docs)
 

@@ -16,6 +16,7 @@
 #include <half.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -102,6 +103,7 @@ Vec3 sceneLight() {
 
 ScenePixel scenePixel(int x, int y) {
     ScenePixel p{};
+    p.x = x, p.y = y;
     float dx = (float(x) - kCenterX) / kRadius, dy = (float(y) - kCenterY) / kRadius;
     float r2 = dx * dx + dy * dy;
     p.depth = std::numeric_limits<float>::infinity();
@@ -254,6 +256,37 @@ render::HostGBuffer emptyGBuffer(uint32_t width, uint32_t height) {
     g.normalCoverage.assign(size_t(width) * height * 4, 0.0f);
     g.intensityUv.assign(size_t(width) * height * 4, 0.0f);
     return g;
+}
+
+void writeObjectsExr(const std::filesystem::path& path, const std::string& manifest) {
+    enum Object { Ball, Wall, Floor };
+    const auto objectAt = [](const ScenePixel& p) {
+        return p.coverage > 0.5f ? Ball : p.y < kExrHeight / 2 ? Wall : Floor;
+    };
+    std::vector<TestChannel> channels;
+    const char* n[] = {"N.X", "N.Y", "N.Z"};
+    for (int c = 0; c < 3; ++c)
+        channels.push_back({n[c], Imf::FLOAT, [c, objectAt](const ScenePixel& p) {
+                                return objectAt(p) == Ball ? p.normal[c] : c == 2 ? 1.0f : 0.0f;
+                            }});
+    channels.push_back({"A", Imf::HALF, [](const ScenePixel&) { return 1.0f; }});
+    channels.push_back({"intensity", Imf::HALF, [objectAt](const ScenePixel& p) {
+                            const Object o = objectAt(p);
+                            return o == Ball ? p.intensity : o == Wall ? 0.3f : 0.4f;
+                        }});
+    channels.push_back({"uv.U", Imf::FLOAT, [](const ScenePixel& p) { return float(p.x) / kExrWidth; }});
+    channels.push_back({"uv.V", Imf::FLOAT, [](const ScenePixel& p) { return float(p.y) / kExrHeight; }});
+    channels.push_back({"crypto_object00.r", Imf::FLOAT, [objectAt](const ScenePixel& p) {
+                            const uint32_t hashes[] = {kBallHash, kWallHash, kFloorHash};
+                            return std::bit_cast<float>(hashes[objectAt(p)]);
+                        }});
+    TestPart part{"", channels};
+    part.attributes = [manifest](Imf::Header& h) {
+        h.insert("cryptomatte/0123456/name", Imf::StringAttribute("crypto_object"));
+        h.insert("cryptomatte/0123456/hash", Imf::StringAttribute("MurmurHash3_32"));
+        h.insert("cryptomatte/0123456/manifest", Imf::StringAttribute(manifest));
+    };
+    writeTestExr(path, {part});
 }
 
 void makeDataWindowEmpty(const std::filesystem::path& path) {

@@ -23,11 +23,12 @@ inline constexpr int kExrHeight = 48;
 struct ScenePixel {
     float normal[3]; // world space, unit; 0 on background
     float uv[2];
-    float coverage;  // 1 on the sphere, 0 elsewhere
-    float intensity; // Lambert with sceneLight()
-    float depth;     // camera distance; +infinity on background
-    float albedo[3]; // diffuse colour
-    float beauty[4]; // premultiplied RGBA: albedo * intensity, alpha = coverage
+    float coverage;   // 1 on the sphere, 0 elsewhere
+    float intensity;  // Lambert with sceneLight()
+    float depth;      // camera distance; +infinity on background
+    float albedo[3];  // diffuse colour
+    float beauty[4];  // premultiplied RGBA: albedo * intensity, alpha = coverage
+    int x = 0, y = 0; // the pixel it is of
 };
 
 ScenePixel scenePixel(int x, int y);
@@ -72,6 +73,14 @@ std::vector<TestChannel> blenderLayerChannels(const std::string& layer,
                                               const std::string& diffuseColorPass = "");
 TestPart blenderPart(const std::vector<std::string>& layers, bool composite,
                      const std::string& diffuseColorPass = "");
+
+// The scene's sphere before a wall (the upper half of the background) and a floor (the lower half), all
+// covered, Nuke-named (N, A, intensity, uv), with object IDs in a Cryptomatte layer named as Arnold and Nuke
+// name it (crypto_object00.r) and that layer's manifest in the header: `manifest`, by default
+// kObjectsManifest ("Ball", "Wall", "Floor"). The wall's intensity is 0.3, the floor's 0.4.
+inline constexpr uint32_t kBallHash = 0x6a2fb16e, kWallHash = 0x7c388f97, kFloorHash = 0x5e1d3b2a;
+inline constexpr const char* kObjectsManifest = R"({"Ball":"6a2fb16e","Wall":"7c388f97","Floor":"5e1d3b2a"})";
+void writeObjectsExr(const std::filesystem::path& path, const std::string& manifest = kObjectsManifest);
 
 // A G-buffer with nothing covered, `width` x `height`: drawn, it is the bare page.
 render::HostGBuffer emptyGBuffer(uint32_t width, uint32_t height);

@@ -2,6 +2,7 @@
 // grain, where it applies, is shown to break: it holds still under sub-pixel camera motion and under small
 // tone changes, keeps its size on screen with distance, only adds ink as the tone darkens, and draws the
 // same grain anchored on a position as on the UV.
+#include "drawing_params.h"
 #include "gpu_test.h"
 #include "offline/imagediff/grain_metrics.h"
 #include "offline/render/figure_views.h"
@@ -50,7 +51,7 @@ float intensityForTone(float tone) {
 
 class CoherentGrain : public GpuTest {
 protected:
-    render::RenderedImage draw(const render::HostGBuffer& g, Params params = Params{}) {
+    render::RenderedImage draw(const render::HostGBuffer& g, Params params = grainAlone()) {
         render::OfflineRenderer renderer(device(), {g.width, g.height}, render::OutputEncoding::Srgb8);
         params.paperRelief = 0; // the grain alone
         return renderer.renderGBuffer(g, params);
@@ -61,7 +62,7 @@ protected:
                            Vec3 light) {
         render::OfflineRenderer renderer(device(), {256, 256}, render::OutputEncoding::Srgb8);
         renderer.setMesh(mesh);
-        Params params;
+        Params params = grainAlone();
         params.grain = model;
         params.light = light;
         render::RenderedImage a = renderer.renderMesh({256, 256}, camera, params);
@@ -74,7 +75,7 @@ protected:
     double wavelengthAt(const raster::Mesh& mesh, float distance, GrainModel model) {
         render::OfflineRenderer renderer(device(), {768, 768}, render::OutputEncoding::Srgb8);
         renderer.setMesh(mesh);
-        Params params;
+        Params params = grainAlone();
         params.grain = model;
         params.paperRelief = 0;
         params.light = {0.956f, 0, 0.294f}; // a mid tone on the quad facing +z
@@ -117,7 +118,7 @@ TEST_F(CoherentGrain, AToneChangeOf1Of255ChangesAlmostNoPixel) {
     const float dToneDIntensity = p.alpha * p.oversaturation * std::pow(tone, (p.alpha - 1.0f) / p.alpha);
     const imagediff::Mask all(size_t(kSide) * kSide, 1);
     for (GrainModel model : {GrainModel::Coherent, GrainModel::Classic}) {
-        Params params;
+        Params params = grainAlone();
         params.grain = model;
         render::RenderedImage a = draw(flatSurface(intensityForTone(tone), false), params);
         render::RenderedImage b =

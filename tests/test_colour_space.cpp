@@ -73,7 +73,8 @@ TEST(ColourSpace, AcescgBeautyIntensityIsTheLuminanceOfItsRec709Conversion) {
                              g = channel(file, "ViewLayer.Combined.G"),
                              b = channel(file, "ViewLayer.Combined.B"),
                              a = channel(file, "ViewLayer.Combined.A");
-    auto saturate = [](double v) { return v < 0 ? 0 : v > 1 ? 1 : v; };
+    // Passed on scene-linear (the pass's key brings it into range), never negative.
+    auto nonNegative = [](double v) { return v < 0 ? 0 : v; };
     double worstAcescg = 0, worstRec709 = 0, largestChange = 0;
     size_t covered = 0;
     for (size_t p = 0; p < a.size(); ++p) {
@@ -83,7 +84,7 @@ TEST(ColourSpace, AcescgBeautyIntensityIsTheLuminanceOfItsRec709Conversion) {
         double y709 = 0, yAcescg = 0;
         for (int c = 0; c < 3; ++c)
             y709 += kRec709Luma[c] * rgb[c], yAcescg += weights[c] * rgb[c];
-        const double expected709 = saturate(y709 / a[p]), expectedAcescg = saturate(yAcescg / a[p]);
+        const double expected709 = nonNegative(y709 / a[p]), expectedAcescg = nonNegative(yAcescg / a[p]);
         worstRec709 = std::max(worstRec709, std::abs(plain.gbuffer.intensityUv[p * 4] - expected709));
         worstAcescg = std::max(worstAcescg, std::abs(converted.gbuffer.intensityUv[p * 4] - expectedAcescg));
         largestChange = std::max(largestChange, std::abs(expectedAcescg - expected709));

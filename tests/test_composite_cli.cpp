@@ -424,8 +424,8 @@ TEST_F(CompositeCli, MalformedSequenceAndMeaningFlagsAreRefused) {
         {{"--frames", ""}, 64, "an empty frame list"},
         {{"--frames", "1-3x"}, 64, "ends in 'x' without a step"},
         {{"--threads", "0"}, 64, "--threads"},
-        {{"--exposure", "nan"}, 64, "--exposure nan is out of range"},
-        {{"--exposure", "1e30"}, 64, "is out of range, expected -64..64 stops"},
+        {{"--exposure", "nan"}, 64, "--exposure 'nan': 'nan' is not a number"},
+        {{"--exposure", "1e30"}, 64, "--exposure = 1e+30 is out of range [-16, 16]"},
     };
     for (const Case& c : cases) {
         std::vector<std::string> args = {"composite", in, "-o", out};

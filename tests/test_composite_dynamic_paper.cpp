@@ -76,9 +76,18 @@ Difference shiftedDifference(const io::ImageRgba8& a, const io::ImageRgba8& b, i
 // clips its ridges), under the validation layers.
 CliResult compositeOnGreyPaper(const std::string& input, const std::filesystem::path& output,
                                const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {
-        "composite", input,           "-o",         output.string(), "--validate", "-q", "--paper-relief",
-        "4",         "--paper-color", "0.6,0.6,0.6"};
+    std::vector<std::string> args = {"composite",
+                                     input,
+                                     "-o",
+                                     output.string(),
+                                     "--validate",
+                                     "-q",
+                                     "--paper-relief",
+                                     "4",
+                                     "--paper-emboss",
+                                     "1",
+                                     "--paper-color",
+                                     "0.6,0.6,0.6"};
     args.insert(args.end(), extra.begin(), extra.end());
     return runCli(args);
 }
@@ -237,6 +246,7 @@ TEST_F(DynamicPaperDolly, EachFrameIsDrawnWithItsOwnZoom) {
     ASSERT_EQ(run.exitCode, 0) << run.err;
     Params params; // as compositeOnGreyPaper's flags set them
     params.paperRelief = 4;
+    params.paperEmboss = 1;
     params.paperColor = {0.6f, 0.6f, 0.6f};
     render::OfflineRenderer renderer(device(), {kWidth, kHeight}, render::OutputEncoding::Srgb8);
     float zooms[2];

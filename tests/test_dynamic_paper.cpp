@@ -28,12 +28,14 @@ constexpr HdrTarget kUnorm8{VK_FORMAT_R8G8B8A8_UNORM, VK_COLOR_SPACE_SRGB_NONLIN
 
 class DynamicPaper : public GpuTest {
 protected:
-    // A page whose texels are about a pixel each (the largest tile), in high relief, so the small picture
-    // shows its grain rather than its average.
+    // A page whose texels are about a pixel each (the largest tile), in high relief and embossed (its lit
+    // relief shown, not the default flat page), so the small picture shows its grain rather than its
+    // average.
     static Params coarsePaper() {
         Params params;
         params.paperScale = 0.05f;
         params.paperRelief = 2.0f;
+        params.paperEmboss = 1.0f;
         return params;
     }
     std::vector<uint8_t> page(Vec2 offset) {
@@ -123,6 +125,7 @@ protected:
         Params params;
         params.paperScale = float(kSize) / 1024.0f; // the 512-texel tile over 8 image heights: 2 px a texel
         params.paperRelief = 2.0f;
+        params.paperEmboss = 1.0f; // the lit relief shown: the default page is flat
         params.paperColor = {0.6f, 0.6f, 0.6f};
         return params;
     }

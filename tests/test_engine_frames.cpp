@@ -419,18 +419,21 @@ long residentKilobytes() {
     return resident * 4;
 }
 
-TEST_F(EngineFrames, ThousandCreateRecordDestroyCyclesLeakNothing) {
+TEST_F(EngineFrames, HundredsOfCreateRecordDestroyCyclesLeakNothing) {
     AllocationCounter counter;
     VkAllocationCallbacks callbacks = counter.callbacks();
     EngineImage normal = createEngineImage(device(), VK_FORMAT_R16G16B16A16_SFLOAT, {16, 16}, kInputUsage);
     EngineImage output = createEngineImage(device(), VK_FORMAT_R8G8B8A8_UNORM, {16, 16}, kOutputUsage);
     uploadTexels(device(), normal, std::vector<uint8_t>(16 * 16 * 8, 0));
-    // Resident memory is measured from cycle 100 on: the first cycles grow malloc's per-thread arenas (one
-    // per llvmpipe worker) to their working size, which is not a leak and varies with machine load. A leak
-    // of even 10 KiB per cycle would still add 9 MiB over the remaining 900.
-    constexpr int kWarmUpCycles = 100;
+    // Resident memory is measured from cycle kWarmUpCycles on: the first cycles grow malloc's per-thread
+    // arenas (one per llvmpipe worker) to their working size, which is not a leak and varies with machine
+    // load. Each cycle compiles the context's pipelines, about 0.15 s on lavapipe, so 300 cycles is what the
+    // suite's time allows: a leak of 20 KiB a cycle adds 4 MiB over the 200 measured (this machine grows by
+    // about 1 MiB over them). The Vulkan host allocations are counted exactly in every cycle, and smaller
+    // leaks of the library's own memory are LeakSanitizer's (scripts/sanitize.sh).
+    constexpr int kCycles = 300, kWarmUpCycles = 100;
     long residentAfterWarmUp = 0;
-    for (int cycle = 0; cycle < 1000; ++cycle) {
+    for (int cycle = 0; cycle < kCycles; ++cycle) {
         ContextCreateInfo info = contextInfoFor(device(), {16, 16}, VK_FORMAT_R8G8B8A8_UNORM);
         info.allocator = &callbacks;
         {
@@ -445,8 +448,10 @@ TEST_F(EngineFrames, ThousandCreateRecordDestroyCyclesLeakNothing) {
             << "Vulkan host allocations outstanding after destroy, cycle " << cycle;
         if (cycle == kWarmUpCycles - 1) residentAfterWarmUp = residentKilobytes();
     }
-    EXPECT_LT(residentKilobytes() - residentAfterWarmUp, 8 * 1024)
-        << "resident memory grew by over 8 MiB in " << 1000 - kWarmUpCycles << " cycles";
+    const long grown = residentKilobytes() - residentAfterWarmUp;
+    std::printf("resident memory after %d cycles: %+ld KiB\n", kCycles - kWarmUpCycles, grown);
+    EXPECT_LT(grown, 4 * 1024) << "resident memory grew by over 4 MiB in " << kCycles - kWarmUpCycles
+                               << " cycles";
     destroyEngineImage(device(), normal);
     destroyEngineImage(device(), output);
 }

@@ -48,8 +48,12 @@ void expectScene(const exr::DecodedExr& decoded, float tolerance = 0,
         bool same = std::abs(g.intensityUv[p * 4] - want) <= tolerance;
         for (int c = 0; c < 4; ++c)
             same = same && g.normalCoverage[p * 4 + c] == expected.normalCoverage[p * 4 + c];
-        for (int c = 1; c < 4; ++c)
+        for (int c = 1; c < 3; ++c)
             same = same && g.intensityUv[p * 4 + c] == expected.intensityUv[p * 4 + c];
+        // The view depth, where the file has one: the scene's, to the precision of a half-float file; 0 off
+        // the surface.
+        const float depth = g.hasViewDepth && pixel.coverage > 0 ? pixel.depth : 0.0f;
+        same = same && std::abs(g.intensityUv[p * 4 + 3] - depth) <= 4e-3f * depth;
         if (!same) {
             ++mismatches;
             ADD_FAILURE() << "pixel (" << p % g.width << ", " << p / g.width << "): normal/coverage "

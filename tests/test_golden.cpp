@@ -1,13 +1,15 @@
 // The goldens' tolerance, measured for each grain model against its own golden: two renders on one machine
 // pass it (they are bit-identical), and a one-step change of any Params field that changes that model's
 // picture (charcoal::paramFields() with ParamField::models, each Vec3 component on its own) or of the seed
-// fails it. The tolerance is the one golden_bunny_256 and golden_bunny_256_coherent use (tests/CMakeLists.txt).
+// fails it (a field that acts only under other settings: against a render under them, contextOf()). The
+// tolerance is the one golden_bunny_256 and golden_bunny_256_coherent use (tests/CMakeLists.txt).
 #include "cli_runner.h"
 
 #include "charcoal/params.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 #include <sstream>
@@ -28,15 +30,18 @@ const char* goldenOf(GrainModel model) {
 // The same arguments as the golden test's COMMAND (less --validate, which does not change a pixel).
 CliResult render(GrainModel model, const std::filesystem::path& out,
                  const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> args{"render", kBunny, "-o", out.string(), "--size", "256x256", "-q"};
+    std::vector<std::string> args{"render", kBunny, "-o", out.string(), "-q"};
+    if (std::find(extra.begin(), extra.end(), "--size") == extra.end())
+        args.insert(args.end(), {"--size", "256x256"});
     if (model == GrainModel::Classic) args.insert(args.end(), {"--grain", "classic", "--samples", "1"});
     args.insert(args.end(), extra.begin(), extra.end());
     return runCli(args);
 }
 
-CliResult diffWithGoldenTolerance(GrainModel model, const std::filesystem::path& actual) {
-    return runCli({"diff", actual.string(), goldenOf(model), "--fail", CHARCOAL_GOLDEN_FAIL, "--fail-percent",
-                   CHARCOAL_GOLDEN_FAIL_PERCENT, "--json"});
+CliResult diffWithGoldenTolerance(const std::filesystem::path& actual, const std::string& golden,
+                                  const std::string& failPercent = CHARCOAL_GOLDEN_FAIL_PERCENT) {
+    return runCli({"diff", actual.string(), golden, "--fail", CHARCOAL_GOLDEN_FAIL, "--fail-percent",
+                   failPercent, "--json"});
 }
 
 // The number after "key": in charcoal diff's JSON (flat enough not to need a parser).
@@ -62,7 +67,7 @@ TEST_P(GoldenDeterminism, TwoRendersAreBitIdenticalAndPassTheGolden) {
     ASSERT_EQ(render(model, dir / "first.png", {"--validate"}).exitCode, 0);
     ASSERT_EQ(render(model, dir / "second.png").exitCode, 0);
     EXPECT_EQ(readFile(dir / "first.png"), readFile(dir / "second.png")) << "same driver, same parameters";
-    CliResult vsGolden = diffWithGoldenTolerance(model, dir / "first.png");
+    CliResult vsGolden = diffWithGoldenTolerance(dir / "first.png", goldenOf(model));
     // 0 or 1: within the golden's tolerance. A warning (1) is any difference at all: the golden may have
     // been made on another CPU, whose llvmpipe code differs by an 8-bit step here and there
     // (docs/determinism.md); 2 is a failure.
@@ -81,7 +86,37 @@ struct Nudge {
     GrainModel model;              // whose golden it is compared with
     std::string label;             // test name: "classic_ambient", "coherent_light_x", "classic_seed"
     std::vector<std::string> args; // the flag and its value
+    // Where the field acts only under other settings (the manual key's points; the ground, which the
+    // bunny alone has none of; the isotropic grain, which the marks replace; the lit page), the settings
+    // it is stepped under, compared with a render under them instead of the golden.
+    std::vector<std::string> context;
+    // The share of pixels over the threshold that fails (the golden's, or less for a field that changes
+    // only the lines' pixels).
+    std::string failPercent = CHARCOAL_GOLDEN_FAIL_PERCENT;
 };
+
+// The settings under which each such field changes the picture.
+std::vector<std::string> contextOf(const std::string& field) {
+    if (field == "exposure" || field == "white-point" || field == "black-point") return {"--key", "manual"};
+    // The whole bunny is ground beyond a focus this near (its lift shows), and its far side beyond one
+    // nearer its front (where the range decides how much).
+    if (field == "ground-lift") return {"--focus", "2"};
+    if (field == "focus-range") return {"--focus", "3"};
+    if (field == "grain-size") return {"--marks", "0"};
+    // The lines are a pixel or two wide at 256 lines; at 512 a step of their width or wobble moves them.
+    if (field == "line-width" || field == "line-wobble") return {"--size", "512x512"};
+    // The page is flat by default: its light and relief show with the emboss.
+    if (field == "paper-light" || field == "paper-relief") return {"--paper-emboss", "1"};
+    return {};
+}
+
+// A step of the lines' width or wobble changes only the lines' pixels: 0.3 % and 0.7 % of the bunny's
+// frame over the threshold (docs/determinism.md), under the golden's 1 %. A golden guarding the lines'
+// shape needs 0.1 %, which these steps are held to.
+std::string failPercentOf(const std::string& field) {
+    if (field == "line-width" || field == "line-wobble") return "0.1";
+    return CHARCOAL_GOLDEN_FAIL_PERCENT;
+}
 
 std::string joined(const float* values, int components) {
     std::ostringstream out;
@@ -107,7 +142,12 @@ std::vector<Nudge> nudges() {
                 for (char& ch : label)
                     ch = ch == '-' ? '_' : ch;
                 all.push_back(
-                    {model, label, {std::string("--") + field.name, joined(values, field.components)}});
+                    {model,
+                     label,
+                     {std::string("--") + field.name, joined(values, field.components)},
+                     model == GrainModel::Coherent ? contextOf(field.name) : std::vector<std::string>{},
+                     model == GrainModel::Coherent ? failPercentOf(field.name)
+                                                   : std::string(CHARCOAL_GOLDEN_FAIL_PERCENT)});
             }
         }
         all.push_back({model, prefix + "seed", {"--seed", std::to_string(Params{}.seed + 1)}});
@@ -125,9 +165,17 @@ class GoldenSensitivity : public ::testing::TestWithParam<Nudge> {};
 TEST_P(GoldenSensitivity, OneStepFailsTheGolden) {
     TempDir dir;
     const Nudge& nudge = GetParam();
-    CliResult rendered = render(nudge.model, dir / "nudged.png", nudge.args);
+    std::vector<std::string> args = nudge.context;
+    args.insert(args.end(), nudge.args.begin(), nudge.args.end());
+    CliResult rendered = render(nudge.model, dir / "nudged.png", args);
     ASSERT_EQ(rendered.exitCode, 0) << rendered.err;
-    CliResult result = diffWithGoldenTolerance(nudge.model, dir / "nudged.png");
+    std::string reference = goldenOf(nudge.model);
+    if (!nudge.context.empty()) {
+        reference = (dir / "reference.png").string();
+        CliResult base = render(nudge.model, reference, nudge.context);
+        ASSERT_EQ(base.exitCode, 0) << base.err;
+    }
+    CliResult result = diffWithGoldenTolerance(dir / "nudged.png", reference, nudge.failPercent);
     EXPECT_EQ(result.exitCode, 2) << nudge.args[0] << " " << nudge.args[1] << " passed the golden:\n"
                                   << result.out;
     std::printf("%-9s %-16s %-22s %s\n", modelName(nudge.model), nudge.args[0].c_str(), nudge.args[1].c_str(),

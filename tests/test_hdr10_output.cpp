@@ -2,6 +2,7 @@
 // A2B10G10R10 target the PQ code values of BT.2020 colour at absolute luminance, bare white paper at
 // FrameInfo::paperWhiteNits. The expected codes come from shaders/shared/output_encoding.h, the maths the
 // shader itself compiles, checked first against the standards' own numbers. Under synchronization validation.
+#include "drawing_params.h"
 #include "gpu_test.h"
 #include "hdr_render.h"
 
@@ -67,7 +68,10 @@ TEST_F(Hdr10Output, BareWhitePaperReadsThePqCodeOfThePaperWhite) {
 
 TEST_F(Hdr10Output, FullBlackInkReadsThePqCodeOfZeroNits) {
     // Covered, unlit, no ambient and no smudge towards the grain: the tone is 0, the colour the ink, black.
-    Params params;
+    // The intensity as lit (a uniform frame's own key would draw it as its lights) and no tooth (whose
+    // specks of paper break a drawing's darks).
+    Params params = asLit();
+    params.tooth = 0.0f;
     params.ambient = 0.0f;
     params.ratio = 0.0f;
     params.abstraction = 0.0f;

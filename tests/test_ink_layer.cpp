@@ -26,6 +26,9 @@ protected:
     }
     int run(std::vector<std::string> args) {
         args.insert(args.begin(), blenderFixture().string());
+        // The page embossed (its lit relief shown, not the default flat page): the layer must carry the
+        // relief's shade, which a flat page would leave untested.
+        args.insert(args.end(), {"--paper-emboss", "1"});
         CliResult r = composite(args);
         EXPECT_EQ(r.exitCode, 0) << r.err;
         return r.exitCode;
@@ -61,7 +64,15 @@ TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
             const double paperLinear = shade[p * 4 + c];
             ASSERT_NEAR(barePaper(p, c, white), srgbFromLinear(paperLinear), 1e-6);
             const double over = ink[p * 4 + c] + (1.0 - a) * paperLinear;
-            worst = std::max(worst, std::abs(srgbFromLinear(over) - srgbFromLinear(drawing[p * 4 + c])));
+            // Within an 8-bit step, beyond what the layer's half-float alpha can hold: near full ink its
+            // ulp (2^-11 below 1) moves the over's linear value by ulp * paper, which the sRGB curve
+            // magnifies up to 12.92 times in the darks.
+            const double linear = drawing[p * 4 + c];
+            const double slope =
+                linear <= 0.0031308 ? 12.92 : 1.055 / 2.4 * std::pow(linear, 1.0 / 2.4 - 1.0);
+            const double alphaUlp = std::ldexp(1.0, a >= 0.5 ? -11 : -12);
+            const double error = std::abs(srgbFromLinear(over) - srgbFromLinear(linear));
+            worst = std::max(worst, error - slope * paperLinear * alphaUlp);
         }
         inked += a > 0.5;
         // Paper left out: where Cycles drew nothing there is no ink at all.
@@ -70,13 +81,14 @@ TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
             ++clear;
         }
     }
-    EXPECT_LE(worst, kStep8);
+    EXPECT_LE(worst, kStep8) << "beyond the half-float alpha's own precision";
     // Not a vacuous pass: the layer holds ink and clear paper, and the paper has relief above white.
     EXPECT_GT(inked, drawing.size() / 4 / 20);
     EXPECT_GT(clear, drawing.size() / 4 / 20);
     EXPECT_GT(maxShade, 1.0);
-    std::printf("ink layer, EXR: worst |over - drawing| %.5f (1/255 = %.5f), %zu inked pixels\n", worst,
-                kStep8, inked);
+    std::printf("ink layer, EXR: worst |over - drawing| beyond the alpha's half-float step %.5f (1/255 = "
+                "%.5f), %zu inked pixels\n",
+                worst, kStep8, inked);
 }
 
 // 16-bit PNG, coloured ink and paper (sepia-conte): the straight ink over the bare paper, blended on the

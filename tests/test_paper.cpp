@@ -1,6 +1,7 @@
 // Charcoal on paper (issue 10): bare flat paper is exactly the paper colour, the relief modulates around
 // it, and the coherent grain's ink lands on the paper's tooth — the ridges first — where the classic
 // grain's ignores the page.
+#include "drawing_params.h"
 #include "gpu_test.h"
 #include "offline/render/offline_renderer.h"
 #include "pearson.h"
@@ -68,7 +69,8 @@ TEST_F(Paper, BareFlatPaperIsThePaperColourAndTheReliefModulatesAroundIt) {
 }
 
 // In the mid-tone third of a lit surface, where the ink is on the page correlates with the paper's height
-// (drawn by the paper-height debug view): ridges ink first. The classic grain's ink does not follow it.
+// (drawn by the paper-height debug view): the medium skips the valleys, the rubbed tone holds on the
+// ridges. The classic grain's ink does not follow it.
 TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
     const Params defaults;
     const float tone = 0.5f; // the mid-tone third of the enhanced tone
@@ -78,7 +80,7 @@ TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
     heightView.debugView = DebugView::PaperHeight;
     render::RenderedImage height = draw(litSurface(intensity), heightView);
     for (GrainModel model : {GrainModel::Coherent, GrainModel::Classic}) {
-        Params params;
+        Params params = asLit(); // the tone as the article's formula sets it
         params.grain = model;
         params.paperRelief = 0; // the ink alone: no shading of the page on top
         render::RenderedImage drawing = draw(litSurface(intensity), params);
@@ -90,8 +92,10 @@ TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
         const double r = pearson(ink, ridge);
         std::printf("%s: correlation of ink with the paper's height %.3f\n",
                     model == GrainModel::Classic ? "classic" : "coherent", r);
+        // The drawing's ink follows the page less than the coherent grain alone did (r 0.51): its marks are
+        // the surface's, and the page decides only where they skip, and the rubbed tone's grain.
         if (model == GrainModel::Coherent)
-            EXPECT_GE(r, 0.3);
+            EXPECT_GE(r, 0.2);
         else
             EXPECT_LT(std::abs(r), 0.3) << "the classic grain should not follow the page";
     }
@@ -112,7 +116,7 @@ TEST_F(Paper, LaidPaperStreaksTheInkAlongItsRibs) {
     };
     double ratio[2] = {0, 0};
     for (PaperPattern pattern : {PaperPattern::Wove, PaperPattern::Laid}) {
-        Params params;
+        Params params = asLit(); // the tone as the article's formula sets it
         params.paperPattern = pattern;
         params.paperRelief = 0;                    // the ink alone: no shading of the page on top
         params.paperScale = float(kSide) / 512.0f; // a texel a pixel: the 8-texel ribs 8 pixels apart

@@ -395,7 +395,24 @@ HeightStatistics paperHeightStatistics(const TextureImage& paper) {
         sum += rgba[i], squares += uint64_t(rgba[i]) * rgba[i];
     const double mean = double(sum) / double(count);
     const double variance = double(squares) / double(count) - mean * mean;
-    return {float(mean / 255.0), float(std::sqrt(std::max(variance, 1.0)) / 255.0)};
+    // The fine height against level 3, texel by texel (the block of 8x8 a level-3 texel averages).
+    const MipLevel& base = paper.levels.at(0);
+    const MipLevel& coarse = paper.levels.at(std::min<size_t>(3, paper.levels.size() - 1));
+    const uint32_t shift = paper.levels.size() > 3 ? 3 : uint32_t(paper.levels.size() - 1);
+    int64_t fineSum = 0;
+    uint64_t fineSquares = 0;
+    for (uint32_t y = 0; y < base.height; ++y)
+        for (uint32_t x = 0; x < base.width; ++x) {
+            const int64_t h = base.rgba[(size_t(y) * base.width + x) * 4 + 3];
+            const uint32_t cx = std::min(x >> shift, coarse.width - 1),
+                           cy = std::min(y >> shift, coarse.height - 1);
+            const int64_t d = h - int64_t(coarse.rgba[(size_t(cy) * coarse.width + cx) * 4 + 3]);
+            fineSum += d, fineSquares += uint64_t(d * d);
+        }
+    const double fineMean = double(fineSum) / double(count);
+    const double fineVariance = double(fineSquares) / double(count) - fineMean * fineMean;
+    return {float(mean / 255.0), float(std::sqrt(std::max(variance, 1.0)) / 255.0),
+            float(std::sqrt(std::max(fineVariance, 1.0)) / 255.0)};
 }
 
 void buildMipChain(TextureImage& image) {

@@ -63,10 +63,13 @@ inline constexpr uint32_t kChainPeriod = 128;
 TextureImage makePaperNormalMap(uint32_t seed, uint32_t size = kPaperSize,
                                 PaperPattern pattern = PaperPattern::Wove);
 
-// The mean and standard deviation of the height (alpha, in [0, 1]) of a paper map's full-resolution level.
+// The mean and standard deviation of the height (alpha, in [0, 1]) of a paper map's full-resolution level,
+// and the standard deviation of its fine height: the height less its level 3 (its mean over 8x8 texels),
+// the tooth without the page's slow undulation (shaders/paper_bake.frag).
 struct HeightStatistics {
     float mean = 0.5f;
     float deviation = 0.1f;
+    float fineDeviation = 0.05f;
 };
 HeightStatistics paperHeightStatistics(const TextureImage& paper);
 

@@ -130,6 +130,21 @@ struct GBufferLayout {
     // Surface position, three channels of a float image (read with GrainAnchor::Position). The classic
     // grain has no triplanar mapping: with a position anchor it takes the position's x and y as its UV.
     ChannelRef position{2, 0};
+    // Optional, for the drawing's lines and its figure and ground (docs/drawing.md); one channel each.
+    //   viewDepth  the distance along the view axis, > 0 on a surface, in any unit (a float image; 0 or a
+    //              cleared texel off the surface): occluding contours, and the focus without a ground mask
+    //   objectId   equal over an object and different between two (an object or material index, a
+    //              stencil value written to a colour channel; exact in the image's format): where one
+    //              object meets another at the same depth
+    //   ground     1 where the pixel is ground (floor, wall, sky, distance: drawn lighter and looser),
+    //              0 on the subject, in between for a soft edge
+    // Without them the lines come from the coverage and the normals alone, and everything is subject.
+    bool hasViewDepth = false;
+    ChannelRef viewDepth{1, 3};
+    bool hasObjectId = false;
+    ChannelRef objectId{3, 0};
+    bool hasGround = false;
+    ChannelRef ground{3, 1};
 
     friend bool operator==(const GBufferLayout&, const GBufferLayout&) = default;
 };

@@ -90,6 +90,9 @@ typedef enum charcoal_grain_model {
     CHARCOAL_GRAIN_CLASSIC = 1
 } charcoal_grain_model;
 
+/* charcoal::KeyMode: the key's white and black points from the frame, or the manual ones. */
+typedef enum charcoal_key_mode { CHARCOAL_KEY_AUTO = 0, CHARCOAL_KEY_MANUAL = 1 } charcoal_key_mode;
+
 /* charcoal::DebugView: CHARCOAL_DEBUG_VIEW_NONE (0) is the drawing; the others are its stages in the order
  * of charcoal/params.h. */
 typedef uint32_t charcoal_debug_view;
@@ -133,11 +136,31 @@ typedef struct charcoal_params {
     float grain_size;
     float tooth;
     float abstraction;
+    float exposure;
+    charcoal_key_mode key;
+    float white_point;
+    float black_point;
+    float key_gamma;
+    float line_weight;
+    float line_width;
+    float line_breaks;
+    float line_wobble;
+    float creases;
+    float marks;
+    float stroke_angle;
+    float stroke_jitter;
+    float stroke_spacing;
+    float stroke_length;
+    float stroke_follow;
+    float ground_lift;
+    float focus;
+    float focus_range;
     charcoal_debug_view debug_view;
     charcoal_output_layer layer;
     float paper_scale;
     charcoal_vec3 paper_light;
     float paper_relief;
+    float paper_emboss;
     charcoal_paper_pattern paper_pattern;
     charcoal_vec3 ink_color;
     charcoal_vec3 paper_color;
@@ -161,6 +184,12 @@ typedef struct charcoal_gbuffer_layout {
     charcoal_channel_ref coverage;
     charcoal_grain_anchor anchor;
     charcoal_channel_ref position;
+    VkBool32 has_view_depth; /* the drawing's lines and focus (charcoal.h, GBufferLayout) */
+    charcoal_channel_ref view_depth;
+    VkBool32 has_object_id;
+    charcoal_channel_ref object_id;
+    VkBool32 has_ground;
+    charcoal_channel_ref ground;
 } charcoal_gbuffer_layout;
 
 /* charcoal::InputImage. */

@@ -42,6 +42,12 @@ enum class GrainModel : uint32_t {
     Classic,  // the article's exactly: random offsets into the rows of the contrast-enhanced noise
 };
 
+// Where the key's white and black points come from (Params::key).
+enum class KeyMode : uint32_t {
+    Auto,   // from the frame: percentiles of its covered pixels' intensity
+    Manual, // Params::whitePoint and blackPoint
+};
+
 // What is drawn with: the tone decides where the medium is laid.
 enum class Medium : uint32_t {
     Dark,  // charcoal, graphite, conté: laid in the shadows, the light left as bare paper (the article)
@@ -69,6 +75,9 @@ enum class DebugView : uint32_t {
     Coverage,    // the G-buffer's coverage
     Normal,      // the decoded unit normal, n * 0.5 + 0.5
     Anchor,      // the grain's anchor: fract of the UV (of the position's x and y)
+    Lines,       // the lines alone, on white (coherent)
+    Marks,       // the marks alone, before the smudge (coherent)
+    Ground,      // the figure and ground: the subject white, the ground grey (coherent)
 };
 
 // What record() writes: the drawing, or its ink alone with alpha for a compositor to lay over a plate or
@@ -115,13 +124,68 @@ struct Params {
     float grainSize = 3.5f;
     // Coherent: how much the paper's tooth decides where the ink lands, 0 (the surface's grain alone) to 1
     // (the page's height alone): charcoal catches on the ridges first. Range [0, 1].
-    float tooth = 0.45f;
+    float tooth = 0.35f;
     // Coherent: tone abstraction, the shading simplified the way an artist draws the form and not every
     // ripple of the mesh: the intensity I blurred across the surface, edge-aware (not across silhouettes,
     // nor across a large step of tone such as a cast shadow's). The blur's Gaussian sigma, in pixels of a
     // 1080-line image (it scales with the output, as grainSize does); 0 draws the shading as lit, exactly.
     // Range [0, 32].
     float abstraction = 8.0f;
+    // --- The key (docs/drawing.md, "The key"): the intensity brought into the drawable range. ---
+    // Stops applied to the G-buffer's intensity before anything else (every model): +1 doubles it.
+    // Range [-16, 16].
+    float exposure = 0.0f;
+    // Coherent: the key from the frame itself (KeyMode::Auto: the white point at a high percentile of the
+    // covered pixels' intensity, the black point at a low one, computed on the GPU every frame) or from
+    // whitePoint and blackPoint below (Manual).
+    KeyMode key = KeyMode::Auto;
+    // Coherent, manual key: the intensity (after exposure) drawn as full light, and as full dark. A
+    // scene-linear beauty's luminance, an engine's lighting or Lambert: whatever unit the G-buffer holds.
+    // whitePoint range [1e-4, 65504], blackPoint [0, 65504), below the white point.
+    float whitePoint = 1.0f;
+    float blackPoint = 0.0f;
+    // Coherent: the value curve between them, value = x^(1/keyGamma): 1 draws the intensity's linear
+    // steps, 2.2 a scene-linear render's mid-grey near the middle of the scale as a display shows it.
+    // Range [0.25, 4].
+    float keyGamma = 2.2f;
+    // --- The lines (docs/drawing.md, "Lines"): contours and creases from the G-buffer's geometry. ---
+    // Coherent: the lines' darkness, 0 (none) to 2; 1 draws a contour in shadow in full ink.
+    float lineWeight = 1.0f;
+    // Coherent: the lines' width in the darks, pixels of a 1080-line image (a quarter of it in the light,
+    // by tone). Range [0.5, 16].
+    float lineWidth = 4.0f;
+    // Coherent: how much the lines break up toward the light, 0 (unbroken) to 1 (lost in the lights but
+    // at silhouettes).
+    float lineBreaks = 0.6f;
+    // Coherent: how far a line strays from the geometry's edge, pixels of a 1080-line image. Range [0, 8].
+    float lineWobble = 1.0f;
+    // Coherent: the creases' weight (the normal turning by more than 40 degrees) beside a contour's, 0 to 1.
+    float creases = 0.8f;
+    // --- The marks (docs/drawing.md, "Marks"): the tone laid in strokes with a direction. ---
+    // Coherent: how much of the tone is laid in marks, 0 (the coherent grain alone, isotropic) to 1.
+    float marks = 1.0f;
+    // Coherent: the strokes' angle on screen, degrees counter-clockwise from the right (45: a right hand's
+    // hatching, lower left to upper right); darker tones add strokes turned from it. Range [-180, 180].
+    float strokeAngle = 45.0f;
+    // Coherent: how far each patch of strokes turns from that angle, degrees either way. Range [0, 30].
+    float strokeJitter = 12.0f;
+    // Coherent: the strokes' spacing across, and their length, pixels of a 1080-line image. Spacing range
+    // [2, 32], length [4, 128].
+    float strokeSpacing = 10.0f;
+    float strokeLength = 80.0f;
+    // Coherent: how much the strokes turn from the hand's angle to follow the form (along the tone's
+    // isophotes, wrapping round it), 0 to 1.
+    float strokeFollow = 0.8f;
+    // --- Figure and ground (docs/drawing.md, "Figure and ground"). ---
+    // Coherent: how much lighter the ground is drawn (the G-buffer's ground mask, or what is out of focus),
+    // 0 to 1; its lines and marks are also looser.
+    float groundLift = 0.45f;
+    // Coherent: the subject's view depth, in the G-buffer's depth unit; 0: the depth at the frame's centre.
+    // Used without a ground mask. Range [0, 1e9].
+    float focus = 0.0f;
+    // Coherent: how far from the focus the subject reaches, in stops of depth (ground from twice that).
+    // Range [0.05, 8].
+    float focusRange = 0.6f;
     // What to draw: the drawing, or one of its stages.
     DebugView debugView = DebugView::None;
     // The drawing, or its ink alone (OutputLayer above). Not a look: presets and sweeps leave it alone.
@@ -135,6 +199,9 @@ struct Params {
     // Height of the paper's relief: 0 is a flat page, 1 the generated fibre/grain normals as they are.
     // Range [0, 4].
     float paperRelief = 0.6f;
+    // Coherent: how much of the relief's light and shade shows on the page, 0 (flat, in exactly the paper
+    // colour: the tooth shows only where the medium skips it) to 1 (the article's embossed page).
+    float paperEmboss = 0.0f;
     // The paper's make: an even wove page, or a laid one whose ribs the charcoal catches on (PaperPattern).
     PaperPattern paperPattern = PaperPattern::Wove;
     // Colours of full charcoal (tone 0) and of bare paper (tone 1), display-referred sRGB in [0, 1].

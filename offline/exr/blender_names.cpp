@@ -4,7 +4,8 @@ namespace charcoal::exr {
 
 const std::vector<BlenderPass>& blenderPasses() {
     // chan_id per pass: Combined "RGBA", Depth "Z", Normal "XYZ", UV "UVA", Position "XYZ" (world space,
-    // Cycles 3.0 and later), DiffCol / Diffuse Color "RGB".
+    // Cycles 3.0 and later), DiffCol / Diffuse Color "RGB", IndexOB / IndexMA "X", Cryptomatte's
+    // CryptoObject00 "rgba" (rank 0's ID hash and coverage, then rank 1's).
     static const std::vector<BlenderPass> passes = {
         {"Normal", Role::Normal, {"X", "Y", "Z"}},
         {"UV", Role::Uv, {"U", "V"}},
@@ -14,6 +15,13 @@ const std::vector<BlenderPass>& blenderPasses() {
         {"Position", Role::Position, {"X", "Y", "Z"}},
         {"DiffCol", Role::Albedo, {"R", "G", "B"}},
         {"Diffuse Color", Role::Albedo, {"R", "G", "B"}},
+        // Object IDs, the first found: Cryptomatte's object ID of rank 0 (Cycles and EEVEE: one per object
+        // always, and named in its manifest), Cycles' object index (all 0 until the scene sets Pass Index),
+        // Cryptomatte's material ID, the material index.
+        {"CryptoObject00", Role::ObjectId, {"r"}},
+        {"IndexOB", Role::ObjectId, {"X"}},
+        {"CryptoMaterial00", Role::ObjectId, {"r"}},
+        {"IndexMA", Role::ObjectId, {"X"}},
     };
     return passes;
 }

@@ -59,13 +59,19 @@ void writeGBufferExr(const std::filesystem::path& path, const render::HostGBuffe
                                  xStride,
                                  yStride};
     };
-    const io::OutputChannel channels[] = {
+    std::vector<io::OutputChannel> channels = {
         channel("N.X", gbuffer.normalCoverage, 0),    channel("N.Y", gbuffer.normalCoverage, 1),
         channel("N.Z", gbuffer.normalCoverage, 2),    channel("A", gbuffer.normalCoverage, 3),
         channel("intensity", gbuffer.intensityUv, 0), channel("uv.U", gbuffer.intensityUv, 1),
         channel("uv.V", gbuffer.intensityUv, 2),
     };
-    io::writeExr(path, header, channels, options.threads);
+    // The view depth, always as float: half's 11 bits would step a receding floor into visible contours.
+    if (gbuffer.hasViewDepth) {
+        io::OutputChannel z = channel("Z", gbuffer.intensityUv, 3);
+        z.fileType = io::SampleType::Float;
+        channels.push_back(z);
+    }
+    io::writeExr(path, header, std::span<const io::OutputChannel>(channels), options.threads);
 }
 
 } // namespace charcoal::exr

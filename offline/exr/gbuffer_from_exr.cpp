@@ -2,13 +2,16 @@
 
 #include "charcoal/error.h"
 #include "offline/exr/charcoal_profile.h"
+#include "offline/exr/cryptomatte.h"
 #include "offline/exr/surface_position.h"
 
 #include <ImfStandardAttributes.h>
 #include <ImfVecAttribute.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace charcoal::exr {
 namespace {
@@ -21,14 +24,11 @@ struct Scratch {
     std::vector<float> beauty; // RGB
     std::vector<float> albedo; // RGB
     std::vector<float> depth;
+    std::vector<float> ids;
 };
 
 bool finite3(const float* v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-}
-
-float saturate(float v) {
-    return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 
 Matrix44 cameraMatrix(const io::ExrFile& file, int part, const Interpretation& how) {
@@ -54,6 +54,26 @@ void addTargets(std::vector<io::ChannelTarget>& targets, const std::vector<const
     for (size_t i = 0; i < channels.size(); ++i)
         targets.push_back({channels[i], io::SampleType::Float, reinterpret_cast<char*>(base + i),
                            components * sizeof(float), components * sizeof(float) * width, fill});
+}
+
+// Whether the UV read into `g` is one value wherever the coverage (or, without it, the depth) says a surface
+// is: a UV pass that maps nothing.
+bool uvIsConstant(const render::HostGBuffer& g, const float* depthCoverage, size_t pixels) {
+    bool first = true;
+    float u0 = 0, v0 = 0;
+    for (size_t p = 0; p < pixels; ++p) {
+        const float* iuv = &g.intensityUv[p * 4];
+        const bool covered = depthCoverage ? std::isfinite(depthCoverage[p]) && depthCoverage[p] > 0 &&
+                                                 depthCoverage[p] < kBackgroundDepth
+                                           : g.normalCoverage[p * 4 + 3] > 0.0f;
+        if (!covered) continue;
+        if (first) {
+            u0 = iuv[1], v0 = iuv[2], first = false;
+        } else if (iuv[1] != u0 || iuv[2] != v0) {
+            return false;
+        }
+    }
+    return true;
 }
 
 } // namespace
@@ -124,6 +144,20 @@ std::optional<Vec3> fileLight(const io::ExrFile& file) {
     return Vec3{light->value().x, light->value().y, light->value().z};
 }
 
+// The choice with object names (not numbers or hashes) turned into their hashes through the ID pass's
+// Cryptomatte manifest; a name the manifest lacks is kept, matches nothing, and is reported unmatched.
+GroundChoice resolveObjectNames(const io::ExrFile& file, const io::ExrChannel& ids, GroundChoice choice) {
+    std::map<std::string, std::string> manifest;
+    bool read = false;
+    for (auto* names : {&choice.groundIds, &choice.subjectIds})
+        for (std::string& id : *names) {
+            if (!isObjectName(id)) continue;
+            if (!read) manifest = cryptomatteManifest(file, ids), read = true;
+            if (auto it = manifest.find(id); it != manifest.end()) id = hashName(it->second);
+        }
+    return choice;
+}
+
 DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping, const Interpretation& how,
                          io::BufferPool* pool) {
     std::vector<Role> required = requiredRoles(mapping, how);
@@ -149,13 +183,14 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
     const bool useBeauty =
         out.intensity == IntensitySource::Beauty || out.intensity == IntensitySource::Lighting;
     const bool useAlbedo = out.intensity == IntensitySource::Lighting;
-    const bool depthAnchor =
-        out.anchor == AnchorSource::DepthAndCamera || out.anchor == AnchorSource::DepthAndFov;
+    bool depthAnchor = out.anchor == AnchorSource::DepthAndCamera || out.anchor == AnchorSource::DepthAndFov;
     const bool coverageFromDepth = !mapping.has(Role::Coverage);
-    const bool useDepth = coverageFromDepth || depthAnchor;
+    const bool useDepth = coverageFromDepth || depthAnchor || mapping.has(Role::Depth);
+    const bool useIds = mapping.has(Role::ObjectId);
+    g.hasViewDepth = mapping.has(Role::Depth);
     const bool useNormal = mapping.has(Role::Normal);
-    const bool useUv = mapping.has(Role::Uv);
-    const bool usePosition = out.anchor == AnchorSource::Position;
+    bool useUv = mapping.has(Role::Uv);
+    bool usePosition = out.anchor == AnchorSource::Position;
     if (usePosition) g.position = buffers.take(pixels * 4);
     Scratch scratch;
     std::vector<io::ChannelTarget> targets;
@@ -178,7 +213,31 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         addTargets(targets, mapping[Role::Depth], scratch.depth.data(), 1, width,
                    std::numeric_limits<float>::infinity());
     }
+    if (useIds) {
+        scratch.ids = buffers.take(pixels);
+        addTargets(targets, mapping[Role::ObjectId], scratch.ids.data(), 1, width, 0);
+    }
     file.read(targets);
+    // A UV pass of one value over the whole surface (Blender writes zeros for a mesh without a UV map)
+    // anchors nothing: the grain and marks would stand still on the screen. The position, or the depth,
+    // anchors them instead.
+    if (out.anchor == AnchorSource::Uv && (mapping.has(Role::Position) || mapping.has(Role::Depth)) &&
+        uvIsConstant(g, coverageFromDepth ? scratch.depth.data() : nullptr, pixels)) {
+        out.emptyUv = true;
+        useUv = false;
+        if (mapping.has(Role::Position)) {
+            out.anchor = AnchorSource::Position;
+            usePosition = true;
+            g.position = buffers.take(pixels * 4);
+            std::vector<io::ChannelTarget> positions;
+            addTargets(positions, mapping[Role::Position], g.position.data(), 4, width, 0);
+            file.read(positions);
+        } else {
+            out.anchor = camera.worldToCamera && camera.worldToNdc ? AnchorSource::DepthAndCamera
+                                                                   : AnchorSource::DepthAndFov;
+            depthAnchor = true;
+        }
+    }
     // The luminance is a luminance only in the space its coefficients are for: the config's reference.
     BeautyColour colour;
     if (useBeauty) {
@@ -195,7 +254,6 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         g.normalSpace = NormalSpace::View;
         g.worldToView = cameraMatrix(file, mapping[Role::Normal].front()->part, how);
     }
-    const float exposure = std::exp2(how.exposure);
     for (size_t p = 0; p < pixels; ++p) {
         float* nc = &g.normalCoverage[p * 4];
         float* iuv = &g.intensityUv[p * 4];
@@ -211,8 +269,9 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         if (useDepth) {
             const float depth = scratch.depth[p];
             finite = finite && !std::isnan(depth);
-            if (coverageFromDepth)
-                nc[3] = (std::isfinite(depth) && depth > 0 && depth < kBackgroundDepth) ? 1.0f : 0.0f;
+            const bool surface = std::isfinite(depth) && depth > 0 && depth < kBackgroundDepth;
+            if (coverageFromDepth) nc[3] = surface ? 1.0f : 0.0f;
+            if (g.hasViewDepth) iuv[3] = surface ? depth : 0.0f;
         }
         const float* beauty = useBeauty ? &scratch.beauty[p * 3] : nullptr;
         const float* albedo = useAlbedo ? &scratch.albedo[p * 3] : nullptr;
@@ -230,19 +289,38 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         case IntensitySource::Channel:
             break;
         case IntensitySource::Beauty: {
-            float y = colour.luminance(beauty) * exposure;
+            float y = colour.luminance(beauty);
             if (mapping.has(Role::Coverage) && nc[3] > 0) y /= nc[3];
-            iuv[0] = saturate(y);
+            iuv[0] = std::max(y, 0.0f);
             break;
         }
         case IntensitySource::Lighting: {
             float a = colour.luminance(albedo);
-            iuv[0] = saturate(colour.luminance(beauty) * exposure / (a > 1e-6f ? a : 1.0f));
+            iuv[0] = std::max(colour.luminance(beauty) / (a > 1e-6f ? a : 1.0f), 0.0f);
             break;
         }
         default: // Lambert: the pass's
             break;
         }
+    }
+    if (useIds) {
+        std::vector<uint8_t> covered(pixels);
+        for (size_t p = 0; p < pixels; ++p)
+            covered[p] = g.normalCoverage[p * 4 + 3] > 0.0f;
+        FigureGround fg =
+            figureGround(scratch.ids, covered, g.width, g.height,
+                         resolveObjectNames(file, *mapping[Role::ObjectId].front(), how.ground));
+        g.objects = buffers.take(pixels * 4);
+        for (size_t p = 0; p < pixels; ++p) {
+            float* o = &g.objects[p * 4];
+            o[0] = fg.ids[p];
+            o[1] = fg.ground[p];
+            o[2] = o[3] = 0.0f;
+        }
+        out.objects = fg.objects;
+        out.groundObjects = fg.groundObjects;
+        out.hasObjectIds = true;
+        out.unmatchedIds = std::move(fg.unmatched);
     }
     if (depthAnchor)
         g.position = positionsFromDepth(
@@ -251,6 +329,7 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
     buffers.give(std::move(scratch.beauty));
     buffers.give(std::move(scratch.albedo));
     buffers.give(std::move(scratch.depth));
+    buffers.give(std::move(scratch.ids));
     return out;
 }
 

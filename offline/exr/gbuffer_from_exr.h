@@ -8,11 +8,14 @@
 //   coverage   alpha; without alpha, depth: covered where it is finite, > 0 and below 1e10 (Blender fills
 //              uncovered depth with 1e10 or more, Nuke's 1/z depth is 0 there, Arnold's is infinite).
 //   intensity  from the intensity channel; else the beauty's Rec. 709 luminance 0.2126 R + 0.7152 G +
-//              0.0722 B, times 2^exposure, divided by alpha (beauty is premultiplied); else none, and the
+//              0.0722 B, divided by alpha (beauty is premultiplied); else none, and the
 //              pass computes Lambert from the normals and the light, as for an engine. "lighting" divides the beauty's
 //              luminance by the albedo's, leaving the light and shadow without the surface colour.
-//              Computed intensities are clamped to [0, 1]; an intensity channel is passed on as it is (the
-//              pass clamps it), so our own files reproduce `charcoal render` bit for bit.
+//              Intensities are passed on scene-linear, unclamped: the pass's key (Params::exposure, key,
+//              whitePoint...) brings them into the drawable range, and the classic grain clamps them to
+//              [0, 1] as the article does, so our own files reproduce `charcoal render` bit for bit.
+//   depth      camera-space z, the view depth the lines find occluding contours in (intensityUv's w)
+//   id         object IDs, renumbered, and the ground mask made from them (figure_ground.h)
 // NaN or infinity in any channel used (but depth, where infinity means "no surface") makes that pixel
 // background; the pixels are counted so the caller can warn once per frame.
 #pragma once
@@ -20,6 +23,7 @@
 #include "charcoal/charcoal.h"
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/colour_space.h"
+#include "offline/exr/figure_ground.h"
 #include "offline/exr/surface_position.h"
 #include "offline/io/buffer_pool.h"
 #include "offline/render/offline_renderer.h"
@@ -46,7 +50,6 @@ struct Interpretation {
     // --camera) and positions from depth. Unset: the header's.
     std::optional<CameraMatrices> camera;
     IntensitySource intensity = IntensitySource::Auto;
-    float exposure = 0; // stops applied to the beauty before its luminance is taken
     // Direction towards the light for Lambert. Unset: the file's charcoal.light attribute, else Params{}.
     std::optional<Vec3> light;
     // The horizontal field of view assumed to reconstruct positions from depth when a file has neither UV,
@@ -54,6 +57,8 @@ struct Interpretation {
     float fovDegrees = kBlenderDefaultFovDegrees;
     // The beauty's colour space and the OpenColorIO config to convert it with (colour_space.h).
     ColourRequest colour;
+    // Objects named ground or subject over figure_ground.h's rule (--ground-ids, --subject-ids).
+    GroundChoice ground;
 };
 
 // The intensity source `requested` resolves to for this mapping (Auto: channel, beauty, Lambert in that
@@ -65,8 +70,12 @@ struct DecodedExr {
     render::HostGBuffer
         gbuffer; // without intensity (hasIntensity false) when it is Lambert: the pass lights it
     uint64_t nonFinitePixels = 0; // pixels made background because a used channel was NaN or infinite
+    uint32_t objects = 0, groundObjects = 0; // the frame's object IDs, and how many of them are ground
+    bool hasObjectIds = false;             // the file has an object ID pass (Role::ObjectId) and it was read
+    std::vector<std::string> unmatchedIds; // Interpretation::ground names no object in the frame has
     IntensitySource intensity = IntensitySource::Lambert; // the source used
     AnchorSource anchor = AnchorSource::Uv;               // what the grain is anchored on
+    bool emptyUv = false;        // the UV pass held one value over the surface, so the anchor is another
     Vec3 light = Params{}.light; // the light used for Lambert, and the one the pass should get
 };
 

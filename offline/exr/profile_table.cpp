@@ -109,6 +109,15 @@ std::vector<ProfileSpec> makeBuiltinProfiles() {
     nuke.roles[size_t(Role::Albedo)].layers = {"albedo", "Albedo", "diffuse_albedo", "DiffCol",
                                                "diffuse_color"};
     nuke.roles[size_t(Role::Position)].layers = {"P", "Pworld", "P_world", "position", "Position"};
+    // Object IDs: an ID channel, or Arnold's and Nuke's Cryptomatte AOV's rank-0 ID.
+    nuke.roles[size_t(Role::ObjectId)].channels = {{"id"},
+                                                   {"ID"},
+                                                   {"objectId"},
+                                                   {"object_id"},
+                                                   {"crypto_object00.R"},
+                                                   {"crypto_object00.r"},
+                                                   {"CryptoObject00.R"},
+                                                   {"CryptoObject00.r"}};
     table.push_back(std::move(nuke));
     return table;
 }

@@ -11,8 +11,8 @@ struct RoleInfo {
 };
 
 constexpr RoleInfo kRoles[kRoleCount] = {
-    {"normal", 3}, {"uv", 2},    {"intensity", 1}, {"coverage", 1},
-    {"beauty", 3}, {"depth", 1}, {"albedo", 3},    {"position", 3},
+    {"normal", 3}, {"uv", 2},     {"intensity", 1}, {"coverage", 1}, {"beauty", 3},
+    {"depth", 1},  {"albedo", 3}, {"position", 3},  {"id", 1},
 };
 
 using Suffixes = std::vector<std::vector<std::string>>;

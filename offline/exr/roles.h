@@ -3,6 +3,8 @@
 //   normal (3: x y z)  uv (2: u v)  intensity (1)  coverage (1: alpha)  beauty (3: r g b)  depth (1)
 //   albedo (3: r g b, the diffuse colour; only used by --intensity lighting)
 //   position (3: x y z, the surface's position: anchors the grain when there is no UV)
+//   id (1: an object or material ID, or a Cryptomatte rank-0 hash: the lines between objects and the
+//   figure and ground, offline/exr/figure_ground.h)
 #pragma once
 
 #include <cstddef>
@@ -11,8 +13,8 @@
 
 namespace charcoal::exr {
 
-enum class Role { Normal, Uv, Intensity, Coverage, Beauty, Depth, Albedo, Position };
-inline constexpr size_t kRoleCount = 8;
+enum class Role { Normal, Uv, Intensity, Coverage, Beauty, Depth, Albedo, Position, ObjectId };
+inline constexpr size_t kRoleCount = 9;
 
 const char* roleName(Role role);
 int roleComponents(Role role);

@@ -20,7 +20,7 @@ inline constexpr VkImageUsageFlags kGBufferUsage =
 
 struct RasterTargets {
     core::Image normalCoverage; // xyz world normal, w coverage (fractional with several samples)
-    core::Image intensityUv;    // x Lambert intensity, yz surface UV
+    core::Image intensityUv;    // x Lambert intensity, yz surface UV, w view depth (0: background)
     core::Image depth;          // D32, standard Z (1 = far), cleared to 1; multisampled with several samples
     // With several samples: where the mesh is drawn, resolved into the two images above.
     core::Image multisampledNormalCoverage, multisampledIntensityUv;

@@ -58,11 +58,24 @@ void checkExtent(VkExtent2D extent, VkExtent2D maxExtent) {
                     std::to_string(maxExtent.height));
 }
 
-ContextCreateInfo contextInfo(offline::HeadlessDevice& hd, VkExtent2D maxExtent, OutputEncoding encoding) {
+// The layout of the raster pass's G-buffer as renderMesh hands it over: the default two images, with the
+// view depth in the intensity image's w.
+GBufferLayout rasterLayout() {
+    GBufferLayout layout;
+    layout.hasIntensity = true;
+    layout.hasViewDepth = true; // the raster pass writes it to the intensity image's w
+    layout.viewDepth = {1, 3};
+    return layout;
+}
+
+ContextCreateInfo contextInfo(offline::HeadlessDevice& hd, VkExtent2D maxExtent, OutputEncoding encoding,
+                              const Params& firstParams, const GBufferLayout& layout) {
     ContextCreateInfo info = offline::borrowedContextInfo(hd);
     info.maxExtent = maxExtent;
     info.outputFormat = outputFormat(encoding);
     info.framesInFlight = 1; // every frame is waited for before the next is recorded
+    info.params = firstParams;
+    info.layouts = {&layout, 1};
     return info;
 }
 
@@ -78,9 +91,9 @@ std::vector<float> widenHalves(const void* data, size_t count) {
 } // namespace
 
 OfflineRenderer::OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent,
-                                 OutputEncoding encoding, uint32_t samples)
+                                 OutputEncoding encoding, uint32_t samples, const Params& firstParams)
     : device_(device), maxExtent_(maxExtent), encoding_(encoding), samples_(samples),
-      context_(contextInfo(device, maxExtent, encoding)) {
+      context_(contextInfo(device, maxExtent, encoding, firstParams, rasterLayout())) {
     rasterPass_ = raster::createRasterPass(device_.device, samples);
 }
 
@@ -93,6 +106,7 @@ OfflineRenderer::~OfflineRenderer() {
     core::destroyImage(d, uploadedNormal_);
     core::destroyImage(d, uploadedSurface_);
     core::destroyImage(d, uploadedPosition_);
+    core::destroyImage(d, uploadedObjects_);
     core::destroyBuffer(d, uploadStaging_);
     core::destroyImage(d, output_);
     core::destroyBuffer(d, readback_);
@@ -142,9 +156,9 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
     if (timings) timings->gbufferMs = gbufferTime.elapsedMs();
 
     GBufferInput inputs;
+    static_cast<GBufferLayout&>(inputs) = rasterLayout();
     inputs.images[0] = inputImage(gbuffer_.normalCoverage, kRasterUsage, imageStates::colorAttachmentWritten);
     inputs.images[1] = inputImage(gbuffer_.intensityUv, kRasterUsage, imageStates::colorAttachmentWritten);
-    inputs.hasIntensity = true;
     PaperMotion paper;
     if (dynamicPaper) {
         const raster::PaperFollow follow = raster::followOrbit(view, meshBounds_.center, extent);
@@ -183,6 +197,7 @@ HostGBuffer OfflineRenderer::readGBuffer() {
     host.normalCoverage = widenHalves(readback_.mapped, count);
     host.intensityUv = widenHalves(static_cast<const uint8_t*>(readback_.mapped) + imageBytes, count);
     host.hasIntensity = true;
+    host.hasViewDepth = true;
     return host;
 }
 
@@ -191,16 +206,29 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
     VkExtent2D extent{host.width, host.height};
     size_t count = size_t(host.width) * host.height * 4;
     if (host.normalCoverage.size() != count || host.intensityUv.size() != count ||
-        (!host.position.empty() && host.position.size() != count))
+        (!host.position.empty() && host.position.size() != count) ||
+        (!host.objects.empty() && host.objects.size() != count))
         throw Error("host G-buffer of " + std::to_string(host.width) + "x" + std::to_string(host.height) +
                     " needs " + std::to_string(count) + " floats per image");
     if (std::string problem = validateParams(params); !problem.empty()) throw Error(problem);
     ensureOutput(extent);
     const core::Device& d = device_.device;
-    const bool withPosition = !host.position.empty();
-    core::Image* images[] = {&uploadedNormal_, &uploadedSurface_, &uploadedPosition_};
-    const std::vector<float>* planes[] = {&host.normalCoverage, &host.intensityUv, &host.position};
-    const size_t imageCount = withPosition ? 3 : 2;
+    // The images the G-buffer has, in order: normal and coverage, intensity, UV and depth, then the
+    // position and the object IDs when it has them.
+    core::Image* images[4] = {&uploadedNormal_, &uploadedSurface_};
+    const std::vector<float>* planes[4] = {&host.normalCoverage, &host.intensityUv};
+    size_t imageCount = 2;
+    uint32_t positionImage = 0, objectsImage = 0;
+    if (!host.position.empty()) {
+        positionImage = uint32_t(imageCount);
+        images[imageCount] = &uploadedPosition_;
+        planes[imageCount++] = &host.position;
+    }
+    if (!host.objects.empty()) {
+        objectsImage = uint32_t(imageCount);
+        images[imageCount] = &uploadedObjects_;
+        planes[imageCount++] = &host.objects;
+    }
     for (size_t i = 0; i < imageCount; ++i) {
         if (sameExtent(images[i]->extent, extent)) continue;
         core::destroyImage(d, *images[i]);
@@ -217,7 +245,7 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
                     imageBytes);
     core::flushBuffer(d, uploadStaging_);
     offline::submitAndWait(device_, [&](VkCommandBuffer cmd) {
-        VkImageMemoryBarrier2 toCopy[3];
+        VkImageMemoryBarrier2 toCopy[4];
         for (size_t i = 0; i < imageCount; ++i)
             toCopy[i] =
                 core::imageBarrier(images[i]->image, imageStates::discard, imageStates::copyDestination);
@@ -233,9 +261,16 @@ RenderedImage OfflineRenderer::renderGBuffer(const HostGBuffer& host, const Para
     inputs.hasIntensity = host.hasIntensity;
     inputs.normalSpace = host.normalSpace;
     std::copy(host.worldToView.begin(), host.worldToView.end(), inputs.worldToView);
-    if (withPosition) {
+    if (!host.position.empty()) {
         inputs.anchor = GrainAnchor::Position;
-        inputs.position = {2, 0};
+        inputs.position = {positionImage, 0};
+    }
+    inputs.hasViewDepth = host.hasViewDepth;
+    inputs.viewDepth = {1, 3};
+    if (!host.objects.empty()) {
+        inputs.hasObjectId = inputs.hasGround = true;
+        inputs.objectId = {objectsImage, 0};
+        inputs.ground = {objectsImage, 1};
     }
     return runCharcoal(inputs, extent, params, paper, timings);
 }

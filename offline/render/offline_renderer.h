@@ -24,14 +24,18 @@ enum class OutputEncoding {
 struct HostGBuffer {
     uint32_t width = 0, height = 0;
     std::vector<float> normalCoverage; // xyz normal, w coverage
-    std::vector<float> intensityUv;    // x intensity, yz UV, w unused
+    std::vector<float> intensityUv;    // x intensity, yz UV, w the view depth (when hasViewDepth)
     bool hasIntensity = true;          // false: the pass lights the normals with Params::light
+    bool hasViewDepth = false;         // intensityUv's w is the view depth, > 0 on a surface (the lines')
     NormalSpace normalSpace = NormalSpace::World;
     std::array<float, 16> worldToView{1, 0, 0, 0, 0, 1, 0, 0,
                                       0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
     // xyz surface position, w unused; empty: none. With a position the grain is anchored on it
     // (GrainAnchor::Position) and the UV is not read: G-buffers without UV.
     std::vector<float> position;
+    // x the object ID (small whole numbers, 0 off the surface), y the ground mask (1: ground), zw unused;
+    // empty: none (offline/exr/figure_ground.h makes them from a file's IDs).
+    std::vector<float> objects;
 };
 
 struct RenderedImage {
@@ -50,9 +54,11 @@ struct RenderTimings {
 class OfflineRenderer {
 public:
     // maxExtent bounds every later render; the output encoding fixes the pass's output format; `samples`
-    // is the raster G-buffer's (renderMesh): 1, or more for fractional coverage at silhouettes.
+    // is the raster G-buffer's (renderMesh): 1, or more for fractional coverage at silhouettes. The pass's
+    // pipelines for `firstParams` on the raster G-buffer's layout are compiled here (a CPU driver spends
+    // about a tenth of a second on each); other looks and layouts compile at their first frame.
     OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent, OutputEncoding encoding,
-                    uint32_t samples = 1);
+                    uint32_t samples = 1, const Params& firstParams = Params{});
     ~OfflineRenderer();
     OfflineRenderer(const OfflineRenderer&) = delete;
     OfflineRenderer& operator=(const OfflineRenderer&) = delete;
@@ -87,6 +93,7 @@ private:
     core::Image uploadedNormal_;    // host G-buffers as RGBA32F, recreated when the extent changes
     core::Image uploadedSurface_;
     core::Image uploadedPosition_; // only for host G-buffers with a position
+    core::Image uploadedObjects_;  // only for host G-buffers with object IDs
     core::Buffer uploadStaging_;   // reused by every renderGBuffer: a sequence re-allocates nothing
     core::Image output_;
     core::Buffer readback_;

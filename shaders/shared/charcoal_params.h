@@ -21,7 +21,9 @@ CHARCOAL_SHARED_CONST kBindingGrainNoise =
 CHARCOAL_SHARED_CONST kBindingToneCurve = 9; // the coherent grain's thresholds and depths by tone, bilinear
 CHARCOAL_SHARED_CONST kBindingPaperHeight = 10; // the baked paper height, in standard deviations (texelFetch)
 CHARCOAL_SHARED_CONST kBindingAbstractTone = 11; // the abstracted intensity, one texel per pixel (texelFetch)
-CHARCOAL_SHARED_CONST kBindingCount = 12;
+CHARCOAL_SHARED_CONST kBindingKey = 12;          // the frame's key, 1x1 (tone_key.frag; texelFetch)
+CHARCOAL_SHARED_CONST kBindingCount = 13;        // the combined image samplers, bindings 0..12
+CHARCOAL_SHARED_CONST kBindingDrawing = 13; // the drawing's uniform buffer (drawing_params.h), after them
 
 // Specialization constants: the G-buffer layout and the output encoding, fixed per pipeline so the shader
 // has no per-pixel branch on them (a CPU rasterizer runs every side of a branch under masks). One pipeline
@@ -40,8 +42,14 @@ CHARCOAL_SHARED_CONST kSpecPositionRef = 10;
 CHARCOAL_SHARED_CONST kSpecDebugView = 11; // kDebug* below (charcoal::DebugView order)
 CHARCOAL_SHARED_CONST kSpecAbstraction =
     12; // 1: the intensity is the tone abstraction's (kBindingAbstractTone)
-CHARCOAL_SHARED_CONST kSpecOutputLayer = 13; // kLayer* below (charcoal::OutputLayer order)
-CHARCOAL_SHARED_CONST kSpecCount = 14;
+CHARCOAL_SHARED_CONST kSpecOutputLayer = 13;  // kLayer* below (charcoal::OutputLayer order)
+CHARCOAL_SHARED_CONST kSpecViewDepthRef = 14; // the lines' and the focus's view depth, or kNoChannel
+CHARCOAL_SHARED_CONST kSpecObjectIdRef = 15;  // the lines' object ID, or kNoChannel
+CHARCOAL_SHARED_CONST kSpecGroundRef = 16;    // the figure-and-ground mask, or kNoChannel
+CHARCOAL_SHARED_CONST kSpecCount = 17;
+
+// A channel reference that names no channel: the G-buffer has no such value.
+CHARCOAL_SHARED_CONST kNoChannel = 255u;
 
 // Values of kSpecOutputLayer: the drawing, or its ink alone with alpha (shaders/ink_layer.glsl).
 CHARCOAL_SHARED_CONST kLayerDrawing = 0u;
@@ -57,8 +65,11 @@ CHARCOAL_SHARED_CONST kDebugSmudged = 4u;     // the smudge of the two, before t
 CHARCOAL_SHARED_CONST kDebugPaper = 5u;       // the paper's shade
 CHARCOAL_SHARED_CONST kDebugPaperHeight = 6u; // the paper's height: 0.5 + height / 6 standard deviations
 CHARCOAL_SHARED_CONST kDebugCoverage = 7u;
-CHARCOAL_SHARED_CONST kDebugNormal = 8u; // the decoded unit normal, n * 0.5 + 0.5
-CHARCOAL_SHARED_CONST kDebugAnchor = 9u; // the grain's anchor: fract of the UV (or the position's x, y)
+CHARCOAL_SHARED_CONST kDebugNormal = 8u;  // the decoded unit normal, n * 0.5 + 0.5
+CHARCOAL_SHARED_CONST kDebugAnchor = 9u;  // the grain's anchor: fract of the UV (or the position's x, y)
+CHARCOAL_SHARED_CONST kDebugLines = 10u;  // the lines alone, on white
+CHARCOAL_SHARED_CONST kDebugMarks = 11u;  // the marks alone, on white, before the smudge
+CHARCOAL_SHARED_CONST kDebugGround = 12u; // the figure and ground: white subject, grey ground
 
 // Values of kSpecAnchor.
 CHARCOAL_SHARED_CONST kAnchorUv = 0u;

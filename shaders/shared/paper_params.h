@@ -1,7 +1,8 @@
 // The paper pass's parameter block and bindings (shaders/paper_bake.frag, passes/paper_bake.cpp): the paper
 // term of the charcoal pass depends only on the pixel and the paper parameters, so it is computed once per
 // extent and paper setting into images the charcoal pass reads one texel of per pixel: the shade (R32F) and
-// the paper's height there in standard deviations (R16F), where the coherent grain's ink catches first.
+// the paper's fine height there in standard deviations (R16F: the tooth, the height less its mean over 8x8
+// texels), where the coherent grain's ink catches first.
 #ifndef CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_PAPER_PARAMS_H
 
@@ -21,7 +22,8 @@ CHARCOAL_SHARED_CONST kPaperSpecMovingPage = 0;
 struct PaperPushConstants {
     vec4 light;  // xyz: unit direction towards the light in paper space (z out of the page); w: relief
     vec4 frame;  // x: paper tiles over the image height, y: render width, z: render height, w: unused
-    vec4 height; // the paper's height (alpha) in the normal map: x its mean, y 1 / its standard deviation;
+    vec4 height; // the paper's height (alpha) in the normal map: x unused, y 1 / its fine height's standard
+                 // deviation (textures::HeightStatistics::fineDeviation);
                  // zw: how far the page has slid with the scene, output pixels (PaperMotion::offset; the
                  // plain lookup's, the moving page's is in its octaves)
     // The moving page (kPaperSpecMovingPage), turned and magnified about its fixed point, the output's

@@ -63,6 +63,8 @@ DocSandbox::DocSandbox(fs::path scratch) : scratch_(std::move(scratch)), fixture
     mustRun({"render", kBunny, "--size", "64x48", "-q", "-o", (fixtures_ / "bunny.exr").string()});
     writeGlb(fixtures_ / "model.glb");
     writeBeautyAndAovs(fixtures_ / "beauty_and_aovs.exr");
+    // Objects named in a Cryptomatte manifest, a floor and a wall among them: the pages' `still_life.exr`.
+    writeObjectsExr(fixtures_ / "still_life.exr");
     // A render farm's output: the Blender fixture as every frame of a shot.
     const fs::path blender = fs::path(CHARCOAL_TEST_DATA_DIR) / "blender" / "cycles_multilayer.exr";
     for (int frame = 1; frame <= kRenderedFrames; ++frame) {
@@ -90,8 +92,8 @@ fs::path DocSandbox::directoryFor(const std::string& page) {
         link(fixtures_ / "bunny.png", directory / name);
     for (const char* name : {"out.exr", "golden.exr"})
         link(fixtures_ / "bunny.exr", directory / name);
-    for (const char* name :
-         {"model.glb", "beauty_and_aovs.exr", "renders", "cycles_multilayer.exr", "config.ocio"})
+    for (const char* name : {"model.glb", "beauty_and_aovs.exr", "still_life.exr", "renders",
+                             "cycles_multilayer.exr", "config.ocio"})
         link(fixtures_ / name, directory / name);
     return directory;
 }

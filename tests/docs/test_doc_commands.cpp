@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -69,7 +70,8 @@ TEST(DocBlocks, EveryCommandIsInABlockThatIsRunOrSaysWhyNot) {
         }
     }
     EXPECT_GE(run, 15u) << "the pages' command blocks were not found"; // 16 when written
-    EXPECT_LE(optedOut, 8u) << "opt-outs are for what cannot run here, not for what fails";
+    // 9: the last added is the drawing benchmark, which renders three Blender scenes for minutes first.
+    EXPECT_LE(optedOut, 9u) << "opt-outs are for what cannot run here, not for what fails";
 }
 
 TEST(DocSandboxRunner, ABlockThatFailsIsSeenToFail) {
@@ -85,8 +87,11 @@ TEST(DocSandboxRunner, ABlockThatFailsIsSeenToFail) {
 class DocCommands : public ::testing::TestWithParam<DocBlock> {
 protected:
     static void SetUpTestSuite() {
-        state_ =
-            std::make_unique<State>(std::filesystem::path(CHARCOAL_BUILD_DIR) / "tests" / "doc-commands");
+        // ctest runs the pages in several processes side by side (tests/CMakeLists.txt): each names its own
+        // scratch directory, since a sandbox starts by emptying its directory.
+        const char* scratch = std::getenv("CHARCOAL_DOC_SCRATCH");
+        state_ = std::make_unique<State>(std::filesystem::path(CHARCOAL_BUILD_DIR) / "tests" /
+                                         (scratch != nullptr ? scratch : "doc-commands"));
     }
     static void TearDownTestSuite() { state_.reset(); }
 

@@ -45,6 +45,16 @@ FLOAT_PARAMS = [
     ("abstraction", "abstraction", 8.0, 0.0, 32.0, "edge-aware blur of the shading, pixels of 1080 lines"),
     ("paper_scale", "paper-scale", 1.5, 0.05, 64.0, "paper tiles over the image height"),
     ("paper_relief", "paper-relief", 0.6, 0.0, 4.0, "height of the paper's relief"),
+    # The drawing (docs/drawing.md): the key, the lines, the marks, the ground.
+    ("exposure", "exposure", 0.0, -16.0, 16.0, "stops on the render's light before the key"),
+    ("line_weight", "line-weight", 1.0, 0.0, 2.0, "the lines' darkness (0: no lines)"),
+    ("line_width", "line-width", 4.0, 0.5, 16.0, "the lines' width in the darks, pixels of 1080 lines"),
+    ("marks", "marks", 1.0, 0.0, 1.0, "how much of the tone is laid in directional marks"),
+    ("stroke_angle", "stroke-angle", 45.0, -180.0, 180.0, "the strokes' angle on screen, degrees"),
+    ("stroke_spacing", "stroke-spacing", 10.0, 2.0, 32.0, "the strokes' spacing, pixels of 1080 lines"),
+    ("stroke_length", "stroke-length", 80.0, 4.0, 128.0, "the strokes' length, pixels of 1080 lines"),
+    ("stroke_follow", "stroke-follow", 0.8, 0.0, 1.0, "how much the strokes follow the form"),
+    ("ground_lift", "ground-lift", 0.45, 0.0, 1.0, "how much lighter and looser the ground is drawn"),
 ]
 COLOR_PARAMS = [
     ("ink_color", "ink-color", (0.0, 0.0, 0.0), "colour of full charcoal (sRGB)"),

@@ -23,6 +23,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 
 namespace charcoal::tools {
@@ -36,8 +37,8 @@ struct CompositeOptions {
     std::vector<std::string> channels;
     std::string normalSpace = "world", camera, intensity = "auto";
     std::string colorspace, ocioConfig, outputColorspace, display, view;
-    float exposure = 0;
     float fov = exr::kBlenderDefaultFovDegrees;
+    std::vector<std::string> groundIds, subjectIds;
     int bitDepth = 8;
     std::string exrType = "half", compression = "zip";
     bool passthrough = false;
@@ -131,8 +132,16 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     s.interpretation.normalSpace = asUsage([&] { return exr::parseNormalSpace(o.normalSpace); });
     if (!o.camera.empty()) s.interpretation.worldToCamera = parseCamera(o.camera);
     s.interpretation.intensity = asUsage([&] { return exr::parseIntensitySource(o.intensity); });
-    s.interpretation.exposure = o.exposure;
     s.interpretation.fovDegrees = o.fov;
+    for (const std::string& id : o.groundIds)
+        s.interpretation.ground.groundIds.push_back(asUsage([&] { return exr::parseObjectIdName(id); }));
+    for (const std::string& id : o.subjectIds) {
+        std::string name = asUsage([&] { return exr::parseObjectIdName(id); });
+        const auto& ground = s.interpretation.ground.groundIds;
+        if (std::find(ground.begin(), ground.end(), name) != ground.end())
+            throw UsageError("object ID '" + id + "' is given to both --ground-ids and --subject-ids");
+        s.interpretation.ground.subjectIds.push_back(std::move(name));
+    }
     s.interpretation.colour.colorspace = o.colorspace;
     s.interpretation.colour.config = o.ocioConfig;
     // Checked for every output type, so a malformed value is refused even where it would not apply (then
@@ -229,6 +238,41 @@ void warnAboutNormalSpace(const CompositeOptions& o, const frames::FramePattern&
                      o.normalSpace.c_str(), input.path(todo.front().frame).string().c_str(),
                      exr::kNormalSpaceAttribute, declared.c_str(), o.normalSpace.c_str());
 }
+
+// --ground-ids and --subject-ids that cannot take effect: a file without an object pass, or an ID no
+// object in the frame has (a typo, or the object is out of shot). Each is said once a run, not once a
+// frame: an object leaving the shot for part of a sequence is ordinary.
+class GroundChoiceWarnings {
+public:
+    explicit GroundChoiceWarnings(bool given) : given_(given) {}
+
+    void check(SequenceRun& run, size_t index, const std::filesystem::path& file,
+               const exr::DecodedExr& frame) {
+        if (!given_) return;
+        std::vector<std::string> say;
+        {
+            std::lock_guard lock(mutex_);
+            if (!frame.hasObjectIds && told_.insert("").second)
+                say.push_back(
+                    "'" + file.string() +
+                    "' has no object ID pass (IndexOB, IndexMA, CryptoObject00...; docs/gbuffer.md): "
+                    "--ground-ids and --subject-ids have nothing to name");
+            for (const std::string& id : frame.unmatchedIds)
+                if (told_.insert(id).second)
+                    say.push_back(
+                        "'" + file.string() + "': no object in the frame has the ID '" + id +
+                        "' given to --ground-ids or --subject-ids (an IndexOB number, a Cryptomatte "
+                        "hash, or a name in the file's Cryptomatte manifest)");
+        }
+        for (const std::string& text : say)
+            run.warning(index, text);
+    }
+
+private:
+    bool given_;
+    std::mutex mutex_;
+    std::set<std::string> told_; // IDs already warned about; "" for the missing pass
+};
 
 std::vector<int> inputFrames(const frames::FramePattern& input, const std::string& frames) {
     if (!input.hasPlaceholder()) {
@@ -341,6 +385,8 @@ int runComposite(const CompositeOptions& options) {
         return frames::decodeFrame(input.path(todo[i].frame), frameOf(i), settings, &pool);
     };
     std::atomic<bool> toldAboutAnchor{false};
+    GroundChoiceWarnings groundWarnings{!settings.interpretation.ground.groundIds.empty() ||
+                                        !settings.interpretation.ground.subjectIds.empty()};
     stages.render = [&](size_t i, frames::DecodedFrame& frame) {
         if (frame.gbuffer.anchor == exr::AnchorSource::DepthAndFov && !toldAboutAnchor.exchange(true)) {
             char fov[32];
@@ -357,6 +403,7 @@ int runComposite(const CompositeOptions& options) {
             run.warning(
                 i, "'" + input.path(todo[i].frame).string() + "': " + std::to_string(bad) +
                        " pixel(s) with NaN or infinite values in the channels used were made background");
+        groundWarnings.check(run, i, input.path(todo[i].frame), frame.gbuffer);
         StageTimes::Scope scope(times, times.render);
         return renderer.render(frame, settings.params, &pool);
     };
@@ -467,18 +514,6 @@ Command addCompositeCommand(CLI::App& root) {
         ->check(finiteIn("--fov", 1, 179, false, "the field of view must be between 1 and 179 degrees"))
         ->option_text("DEGREES")
         ->group(meaning);
-    app->add_option("--exposure", options->exposure,
-                    "stops added to the beauty before its luminance, -64..64 [default 0]")
-        ->check(CLI::Validator(
-            [](std::string& text) {
-                float stops = std::strtof(text.c_str(), nullptr);
-                return std::isfinite(stops) && stops >= -64 && stops <= 64
-                           ? std::string()
-                           : "--exposure " + text + " is out of range, expected -64..64 stops";
-            },
-            "STOPS"))
-        ->option_text("STOPS")
-        ->group(meaning);
     app->add_option(
            "--colorspace", options->colorspace,
            "the beauty's colour space in the OpenColorIO config, e.g. ACEScg; its luminance is taken "
@@ -490,6 +525,21 @@ Command addCompositeCommand(CLI::App& root) {
                     "OpenColorIO config for --colorspace, --output-colorspace, --display and --view [default "
                     "$OCIO; without one the beauty is linear Rec. 709]")
         ->option_text("FILE")
+        ->group(meaning);
+    app->add_option(
+           "--ground-ids", options->groundIds,
+           "objects drawn as ground, lighter and looser, whatever their size (docs/drawing.md, "
+           "\"Figure and ground\"), comma-separated: their names in the file's Cryptomatte manifest "
+           "(Floor,Wall), their IndexOB numbers, or Cryptomatte hashes as 8 hex digits [default: the "
+           "objects filling the frame's edges]")
+        ->delimiter(',')
+        ->option_text("ID,...")
+        ->group(meaning);
+    app->add_option("--subject-ids", options->subjectIds,
+                    "objects drawn as the subject even where they fill the frame's edges, IDs as for "
+                    "--ground-ids")
+        ->delimiter(',')
+        ->option_text("ID,...")
         ->group(meaning);
     const char* outputGroup = "Output";
     app->add_option("--bit-depth", options->bitDepth,

@@ -69,7 +69,7 @@ int runRender(const RenderOptions& options) {
     auto encoding =
         type == OutputType::Png ? render::OutputEncoding::Srgb8 : render::OutputEncoding::LinearHalf;
     auto renderer =
-        std::make_unique<render::OfflineRenderer>(device, extent, encoding, options.camera.samples);
+        std::make_unique<render::OfflineRenderer>(device, extent, encoding, options.camera.samples, params);
     renderer->setMesh(mesh);
     double startupMs = millisecondsSince(deviceStart);
 

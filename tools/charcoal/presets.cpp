@@ -30,7 +30,8 @@ constexpr int kFormatVersion = 1;
 // checks (a test loads every one) and `charcoal presets NAME` can print one as a starting file.
 constexpr BuiltinPreset kBuiltins[] = {
     {"default",
-     R"json({"charcoal_preset": 1, "description": "the defaults: the article's parameters, coherent grain",
+     R"json({"charcoal_preset": 1,
+        "description": "the defaults: the drawing (a keyed tone, lines, marks with a direction, a lighter ground) on a flat page",
         "params": {}})json"},
     {"article", R"json({"charcoal_preset": 1,
         "description": "the article's pass exactly: classic grain, black on white (Majumder & Gopi, NPAR 2002)",

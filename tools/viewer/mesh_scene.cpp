@@ -110,6 +110,8 @@ ImageState MeshScene::record(VkCommandBuffer cmd, uint32_t slot, const FrameTarg
     frame.commandBuffer = cmd;
     frame.gbuffer.images[0] = gbufferImage(gbuffer_.normalCoverage);
     frame.gbuffer.images[1] = gbufferImage(gbuffer_.intensityUv);
+    frame.gbuffer.hasViewDepth = true; // the raster pass writes it to the intensity image's w, as render's
+    frame.gbuffer.viewDepth = {1, 3};
     frame.output = {target.image, target.view,     target.format,
                     target.usage, target.acquired, imageStates::colorAttachmentWritten};
     frame.extent = extent;

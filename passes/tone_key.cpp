@@ -1,0 +1,52 @@
+#include "passes/tone_key.h"
+
+#include "shaders/tone_key.frag.h"
+
+namespace charcoal::passes {
+namespace {
+
+constexpr VkFormat kKeyFormat = VK_FORMAT_R32G32_SFLOAT;
+
+// The key reads only the G-buffer: one pipeline per layout, whatever the frame's look.
+PipelineKey keyPipelineKey(const GBufferLayout& layout) {
+    return {layout, GrainModel::Coherent, DebugView::None, false};
+}
+
+} // namespace
+
+bool keysFromFrame(const Params& params) {
+    return params.grain == GrainModel::Coherent && params.key == KeyMode::Auto;
+}
+
+ToneKey createToneKey(const core::Device& device, uint32_t framesInFlight, bool pushDescriptors) {
+    ToneKey key;
+    try {
+        key.bake = core::createBakedImage(device, {1, 1}, {&kKeyFormat, 1}, {},
+                                          {shader::kBindingCount, sizeof(shader::CharcoalPushConstants),
+                                           framesInFlight, pushDescriptors, 1});
+        key.pipelines.fragmentSpirv = tone_key_frag_spirv;
+        key.pipelines.outputFormat = kKeyFormat;
+    } catch (...) {
+        destroyToneKey(device, key);
+        throw;
+    }
+    return key;
+}
+
+void destroyToneKey(const core::Device& device, ToneKey& key) {
+    destroyPipelineVariants(device, key.pipelines);
+    core::destroyBakedImage(device, key.bake);
+}
+
+void prepareToneKey(const core::Device& device, ToneKey& key, const GBufferLayout& layout) {
+    pipelineFor(device, key.bake.pass, key.pipelines, keyPipelineKey(layout));
+}
+
+void recordToneKey(const core::Device& device, ToneKey& key, VkCommandBuffer cmd, uint32_t slot,
+                   const GBufferLayout& layout, std::span<const VkDescriptorImageInfo> gbuffer,
+                   const VkDescriptorBufferInfo& drawing, const shader::CharcoalPushConstants& pc) {
+    VkPipeline pipeline = pipelineFor(device, key.bake.pass, key.pipelines, keyPipelineKey(layout));
+    core::recordBake(device, key.bake, cmd, {1, 1}, gbuffer, &pc, slot, pipeline, {&drawing, 1});
+}
+
+} // namespace charcoal::passes

@@ -1,0 +1,43 @@
+// The drawing's parameter block (the coherent model's layers, docs/drawing.md): the key, the lines, the
+// marks, the figure and ground and the page, as a uniform buffer beside the charcoal pass's push constants,
+// which are full at the 128 bytes every device guarantees. One definition for GLSL (shaders/charcoal.frag,
+// shaders/tone_abstraction_rows.frag) and C++ (passes/drawing_uniforms.cpp, which static_asserts it). Plain
+// vec4 rows, so std140 and the C++ layout agree without padding rules.
+#ifndef CHARCOAL_SHADERS_SHARED_DRAWING_PARAMS_H
+#define CHARCOAL_SHADERS_SHARED_DRAWING_PARAMS_H
+
+#include "shared_types.h"
+
+CHARCOAL_SHARED_BEGIN
+
+struct DrawingUniforms {
+    // The key (key.glsl): intensity -> value. x: 2^exposure; y: the value curve's exponent (1 / the key's
+    // gamma); z: 1 when the white and black points are the frame's (the key image, tone_key.frag), 0 for
+    // keyPoints'; w: unused.
+    vec4 key;
+    // The manual key: x the black point, y 1 / (white point - black point), z the white point, w unused.
+    vec4 keyPoints;
+    // The lines (lines.glsl). x: weight (0: none); y: half-width in the darks, z: in the light, output
+    // pixels; w: how much they break up toward the light, 0 to 1.
+    vec4 lines;
+    // x: the wobble's amplitude, output pixels; y: the creases' weight beside the contours'; z: the cosine
+    // of the angle between two normals that makes a crease; w: the depth step, relative to the depth, that
+    // makes an occluding contour.
+    vec4 lineShape;
+    // The marks (marks.glsl). x: how much of the tone they lay (0: the isotropic grain); y: their spacing
+    // across, output pixels; z: their half-length; w: how much they follow the form (0: the hand's angle).
+    vec4 marks;
+    // x, y: the hand's direction on screen (cos, sin of the stroke angle, y up); z: the angle's jitter
+    // from patch to patch, radians; w: output pixels per pixel of a 1080-line image.
+    vec4 hand;
+    // The figure and ground (figure_ground.glsl). x: how much lighter the ground is; y: the focus depth
+    // (0: the depth at the frame's centre); z: 1 / the focus range in stops; w: the ground's lines and
+    // marks, relative to the subject's.
+    vec4 ground;
+    // The page. x: how much of the lit relief shows on bare paper (0: flat in the paper colour); y: how
+    // much the medium skips the paper's valleys (the tooth); z, w: unused.
+    vec4 page;
+};
+
+CHARCOAL_SHARED_END
+#endif

@@ -1,0 +1,367 @@
+// The drawing's own promises (docs/drawing.md), each a property of rendered pictures of G-buffers built
+// here: lines at occluding contours in the light and in the shadow and none at a cast shadow's edge; marks
+// with a direction, nested by tone, their size on screen kept; the ground lighter than the subject; a key
+// that holds still across a sequence; and no cliff in any tone parameter.
+#include "drawing_params.h"
+#include "gpu_test.h"
+#include "offline/imagediff/drawing_metrics.h"
+#include "offline/render/figure_views.h"
+#include "offline/render/offline_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <numbers>
+
+namespace charcoal::testing {
+namespace {
+
+constexpr uint32_t kSide = 192;
+
+// What the G-buffer holds at a pixel.
+struct Surface {
+    bool covered = true;
+    float intensity = 0.5f;
+    float depth = 10.0f;
+    float id = 1.0f;
+    float ground = 0.0f;
+    float nx = 0.0f, ny = 0.0f, nz = 1.0f;
+};
+
+// A kSide x kSide G-buffer from `at(x, y)`, its UV a uniform stretch of the pixel grid (the marks' anchor),
+// its view depth and object IDs always there.
+render::HostGBuffer scene(const std::function<Surface(uint32_t, uint32_t)>& at) {
+    render::HostGBuffer g;
+    g.width = g.height = kSide;
+    const size_t n = size_t(kSide) * kSide;
+    g.normalCoverage.resize(n * 4);
+    g.intensityUv.resize(n * 4);
+    g.objects.resize(n * 4);
+    g.hasViewDepth = true;
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x) {
+            const Surface s = at(x, y);
+            const size_t i = (size_t(y) * kSide + x) * 4;
+            float* nc = &g.normalCoverage[i];
+            float* iuv = &g.intensityUv[i];
+            float* o = &g.objects[i];
+            nc[0] = s.covered ? s.nx : 0, nc[1] = s.covered ? s.ny : 0, nc[2] = s.covered ? s.nz : 0;
+            nc[3] = s.covered ? 1.0f : 0.0f;
+            iuv[0] = s.intensity, iuv[1] = 0.3f + float(x) * 0.004f, iuv[2] = 0.7f + float(y) * 0.004f;
+            iuv[3] = s.covered ? s.depth : 0.0f;
+            o[0] = s.covered ? s.id : 0.0f, o[1] = s.covered ? s.ground : 0.0f, o[2] = o[3] = 0.0f;
+        }
+    return g;
+}
+
+double grey(const render::RenderedImage& image, uint32_t x, uint32_t y) {
+    return image.rgba8[(size_t(y) * image.width + x) * 4] / 255.0;
+}
+
+class Drawing : public GpuTest {
+protected:
+    Drawing() : renderer(device(), {kSide, kSide}, render::OutputEncoding::Srgb8) {}
+    render::RenderedImage draw(const render::HostGBuffer& g, const Params& params) {
+        return renderer.renderGBuffer(g, params);
+    }
+    render::OfflineRenderer renderer;
+};
+
+// A square at depth 5 in front of a wall at depth 10, both lit on the left half of the picture and in
+// shadow on the right: the square's contour is an occluding one in both. The lines alone (their debug
+// view) ink it in both halves, firmer in the shadow, and never lose the lit side: a silhouette in the
+// light keeps a line.
+TEST_F(Drawing, LinesAppearAtOccludingContoursInTheLightAndInTheShadow) {
+    const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
+        Surface s;
+        const bool square = x >= 48 && x < 144 && y >= 48 && y < 144;
+        s.depth = square ? 5.0f : 10.0f;
+        s.id = square ? 2.0f : 1.0f;
+        s.intensity = x < 96 ? 0.95f : 0.12f;
+        return s;
+    });
+    Params params;
+    params.debugView = DebugView::Lines;
+    const render::RenderedImage lines = draw(g, params);
+    auto columnInk = [&](uint32_t x) {
+        double ink = 0;
+        for (uint32_t y = 60; y < 132; ++y)
+            ink += 1.0 - grey(lines, x, y);
+        return ink / 72.0;
+    };
+    // The square's left edge is in the light, its right edge in the shadow; the line is on the near side
+    // (the square's), within a line's width of the edge.
+    const double light = std::max({columnInk(48), columnInk(49), columnInk(50)});
+    const double shadow = std::max({columnInk(143), columnInk(142), columnInk(141)});
+    // Well inside the square and on the open wall, nothing.
+    const double inside = columnInk(70), wall = columnInk(20);
+    std::printf("line ink: contour in the light %.3f, in the shadow %.3f; inside %.3f, open wall %.3f\n",
+                light, shadow, inside, wall);
+    EXPECT_GE(light, 0.2) << "the lit contour is never wholly lost";
+    EXPECT_GE(shadow, 0.5) << "the contour in shadow is firm";
+    EXPECT_GT(shadow, light) << "the line's weight follows the tone";
+    EXPECT_LT(inside, 0.02);
+    EXPECT_LT(wall, 0.02);
+    // And the drawing itself is darker on the contour than the lines-off drawing: the line is drawn.
+    Params drawn;
+    const render::RenderedImage with = draw(g, drawn);
+    drawn.lineWeight = 0;
+    const render::RenderedImage without = draw(g, drawn);
+    double added = 0;
+    for (uint32_t y = 60; y < 132; ++y)
+        added += grey(without, 48, y) - grey(with, 48, y);
+    EXPECT_GT(added / 72.0, 0.1) << "the lit contour's line darkens the drawing";
+}
+
+// One flat wall whose light steps from full to shadow down the middle (a cast shadow's edge): tone, not
+// geometry. The lines draw nothing anywhere; the tone steps.
+TEST_F(Drawing, NoLineAtACastShadowsEdge) {
+    const render::HostGBuffer g = scene([](uint32_t x, uint32_t) {
+        Surface s;
+        s.intensity = x < 96 ? 0.9f : 0.1f;
+        return s;
+    });
+    Params params;
+    params.debugView = DebugView::Lines;
+    const render::RenderedImage lines = draw(g, params);
+    double worst = 0;
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x)
+            worst = std::max(worst, 1.0 - grey(lines, x, y));
+    EXPECT_LT(worst, 1.0 / 255.0) << "a line was drawn where only the light changes";
+    const render::RenderedImage drawing = draw(g, Params{});
+    double lit = 0, shaded = 0;
+    for (uint32_t y = 0; y < kSide; ++y)
+        lit += grey(drawing, 40, y), shaded += grey(drawing, 150, y);
+    EXPECT_GT(lit - shaded, 0.3 * kSide) << "the shadow is drawn as tone";
+}
+
+// A flat surface drawn at one tone and at a darker one: no pixel gets lighter, and the darker tone adds
+// ink: a darker tone only widens, deepens and adds marks (tonal art maps' nesting), never moves one.
+TEST_F(Drawing, DarkeningOnlyAddsMarks) {
+    const Params params = asLit(); // the tone as the article's formula sets it
+    auto surfaceAt = [&](float tone) {
+        const float intensity = std::pow(tone, 1.0f / params.alpha) / params.oversaturation - params.ambient;
+        return scene([intensity](uint32_t, uint32_t) {
+            Surface s;
+            s.intensity = intensity;
+            return s;
+        });
+    };
+    for (auto [lighter, darker] : {std::pair(0.7f, 0.55f), std::pair(0.45f, 0.3f), std::pair(0.25f, 0.1f)}) {
+        const render::RenderedImage a = draw(surfaceAt(lighter), params), b = draw(surfaceAt(darker), params);
+        size_t lightened = 0, darkened = 0;
+        for (size_t i = 0; i < a.rgba8.size(); i += 4) {
+            lightened += b.rgba8[i] > a.rgba8[i] + 1;
+            darkened += b.rgba8[i] + 1 < a.rgba8[i];
+        }
+        std::printf("tone %.2f to %.2f: %zu pixels lighter, %zu darker\n", lighter, darker, lightened,
+                    darkened);
+        EXPECT_EQ(lightened, 0u) << "a pixel got lighter when the tone darkened from " << lighter;
+        EXPECT_GT(darkened, a.rgba8.size() / 4 / 4) << "the darker tone should add ink";
+    }
+}
+
+// The marks have a direction: on a flat mid-tone surface the structure tensor of the drawing is coherent
+// and its strokes run at Params::strokeAngle on screen (45 degrees: lower left to upper right), and at
+// another angle when told.
+TEST_F(Drawing, MarksRunAtTheStrokeAngle) {
+    const Params base = asLit();
+    // A light mid-tone, laid in the first direction alone.
+    const float intensity = std::pow(0.6f, 1.0f / base.alpha) / base.oversaturation - base.ambient;
+    const render::HostGBuffer g = scene([intensity](uint32_t, uint32_t) {
+        Surface s;
+        s.intensity = intensity;
+        return s;
+    });
+    for (float angle : {45.0f, -30.0f}) {
+        Params params = base;
+        params.strokeAngle = angle;
+        params.strokeFollow = 0; // the hand's angle alone: the flat surface has no form to follow
+        params.strokeJitter = 0; // nor its slow drift, which a picture this small sees one stretch of
+        // Strokes as wide as a 1080-line picture's default ones are in this small one's pixels (its sizes are
+        // in 1080-line pixels), and no tooth: the direction of the marks, not of the page's specks.
+        params.strokeSpacing = 32.0f;
+        params.strokeLength = 128.0f;
+        params.tooth = 0.0f;
+        params.debugView = DebugView::Marks;
+        const render::RenderedImage marks = draw(g, params);
+        // The structure tensor of the marks (gradients at a pixel, integrated over a Gaussian of 3 px), its
+        // orientations averaged in the doubled angle weighted by their anisotropy l1 - l2: the gradients run
+        // across the strokes, so the strokes run a quarter turn from them.
+        std::vector<float> v(size_t(kSide) * kSide), gxx(v.size()), gxy(v.size()), gyy(v.size());
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x)
+                v[size_t(y) * kSide + x] = float(grey(marks, x, y));
+        for (uint32_t y = 1; y + 1 < kSide; ++y)
+            for (uint32_t x = 1; x + 1 < kSide; ++x) {
+                // Scharr's kernel, whose gradients keep their angle off the diagonals (central differences
+                // pull a stroke at 30 degrees some 10 degrees towards 45).
+                const size_t i = size_t(y) * kSide + x;
+                auto at = [&](int dx, int dy) { return v[size_t(int(i) + dy * int(kSide) + dx)]; };
+                const float gx = 3.0f * (at(1, -1) - at(-1, -1)) + 10.0f * (at(1, 0) - at(-1, 0)) +
+                                 3.0f * (at(1, 1) - at(-1, 1));
+                const float gy = 3.0f * (at(-1, 1) - at(-1, -1)) + 10.0f * (at(0, 1) - at(0, -1)) +
+                                 3.0f * (at(1, 1) - at(1, -1));
+                gxx[i] = gx * gx, gxy[i] = gx * gy, gyy[i] = gy * gy;
+            }
+        gxx = imagediff::gaussianBlur(gxx, kSide, kSide, 3.0f);
+        gxy = imagediff::gaussianBlur(gxy, kSide, kSide, 3.0f);
+        gyy = imagediff::gaussianBlur(gyy, kSide, kSide, 3.0f);
+        double c2 = 0, s2 = 0, anisotropy = 0, energy = 0;
+        for (size_t i = 0; i < v.size(); ++i) {
+            const double d = double(gxx[i]) - gyy[i], o = 2.0 * double(gxy[i]), t = double(gxx[i]) + gyy[i];
+            const double spread = std::sqrt(d * d + o * o);
+            if (spread <= 0) continue;
+            c2 += d, s2 += o; // spread * (cos 2 theta, sin 2 theta)
+            anisotropy += spread, energy += t;
+        }
+        const double coherence = energy > 0 ? anisotropy / energy : 0.0;
+        const double gradient = 0.5 * std::atan2(s2, c2); // image y down
+        // The strokes' direction, counter-clockwise from +x with y up as Params::strokeAngle is.
+        double strokes = -(gradient + std::numbers::pi / 2) * 180.0 / std::numbers::pi;
+        while (strokes > 90)
+            strokes -= 180;
+        while (strokes < -90)
+            strokes += 180;
+        std::printf("stroke angle %.0f: the marks run at %.1f degrees, coherence %.2f\n", angle, strokes,
+                    coherence);
+        EXPECT_NEAR(strokes, angle, 10.0);
+        EXPECT_GE(coherence, 0.3);
+    }
+}
+
+// The ground (the G-buffer's ground mask) is drawn lighter than the subject at the same tone.
+TEST_F(Drawing, TheGroundIsLighterThanTheSubject) {
+    const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
+        Surface s;
+        // The same intensity gradient on both, the subject a square in the middle.
+        const bool subject = x >= 48 && x < 144 && y >= 48 && y < 144;
+        s.id = subject ? 2.0f : 1.0f;
+        s.depth = subject ? 5.0f : 10.0f;
+        s.ground = subject ? 0.0f : 1.0f;
+        s.intensity = 0.1f + 0.7f * float(y) / float(kSide);
+        return s;
+    });
+    const render::RenderedImage drawing = draw(g, Params{});
+    double subject = 0, ground = 0;
+    for (uint32_t y = 56; y < 136; ++y)
+        for (uint32_t dx = 0; dx < 24; ++dx)
+            subject += 1.0 - grey(drawing, 60 + dx, y), ground += 1.0 - grey(drawing, 12 + dx, y);
+    std::printf("ink on the subject %.1f, on the ground at the same tones %.1f\n", subject, ground);
+    EXPECT_LT(ground, 0.6 * subject);
+}
+
+// The automatic key of a sequence: a lit wall with a small bright ball rolling across it (a few per cent of
+// the frame). The wall's drawing holds still from frame to frame: the key follows the frame's distribution,
+// which a small object hardly moves.
+TEST_F(Drawing, TheAutomaticKeyHoldsStillAcrossASequence) {
+    std::vector<render::RenderedImage> frames;
+    for (int frame = 0; frame < 6; ++frame) {
+        const float cx = 40.0f + 22.0f * float(frame), cy = 100.0f;
+        frames.push_back(draw(scene([&](uint32_t x, uint32_t y) {
+                                  Surface s;
+                                  const float dx = float(x) - cx, dy = float(y) - cy;
+                                  const bool ball = dx * dx + dy * dy < 14.0f * 14.0f;
+                                  s.id = ball ? 2.0f : 1.0f;
+                                  s.depth = ball ? 8.0f : 10.0f;
+                                  // A scene-linear wall, darker at the bottom, and a ball four times brighter.
+                                  s.intensity = ball ? 3.0f : 0.2f + 0.6f * (1.0f - float(y) / float(kSide));
+                                  return s;
+                              }),
+                              Params{}));
+    }
+    // The wall's pixels away from every position of the ball.
+    size_t wall = 0, changed = 0;
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x) {
+            if (y > 70 && y < 130) continue;
+            for (size_t f = 1; f < frames.size(); ++f) {
+                ++wall;
+                const int a = frames[f - 1].rgba8[(size_t(y) * kSide + x) * 4];
+                const int b = frames[f].rgba8[(size_t(y) * kSide + x) * 4];
+                changed += std::abs(a - b) > 2;
+            }
+        }
+    std::printf("automatic key: %.2f %% of the wall's pixels change by more than 2/255 from frame to frame\n",
+                100.0 * double(changed) / double(wall));
+    EXPECT_LE(double(changed) / double(wall), 0.02);
+}
+
+// No cliff: every tone parameter, stepped across its range, moves the picture's mean tone by small steps
+// and never changes a large part of it at once. (Issue 25 found the coherent grain's frame flipping from
+// paper to grey static between an oversaturation of 1.1 and 1.5 on a scene-linear render.)
+TEST_F(Drawing, EveryToneParameterChangesTheToneGradually) {
+    // Mostly a light wall of one scene-linear value (0.6, where the article's closure, at oversaturation
+    // 1.5, turns to bare paper), with a ball shaded from 0 to 2 on it: the frame the issue found flipping
+    // from paper to static as a parameter crossed that value.
+    const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
+        Surface s;
+        const float dx = float(x) - 96.0f, dy = float(y) - 96.0f;
+        const bool ball = dx * dx + dy * dy < 40.0f * 40.0f;
+        s.intensity = ball ? 2.0f * float(x - 56) / 80.0f : 0.6f;
+        s.id = ball ? 2.0f : 1.0f;
+        s.depth = ball ? 8.0f : 10.0f;
+        return s;
+    });
+    struct Sweep {
+        const char* name;
+        float from, to;
+        std::function<void(Params&, float)> set;
+    };
+    const std::vector<Sweep> sweeps = {
+        // The default key takes any exposure in (the manual key's sensitivity is the white point's, below).
+        {"exposure", -4.0f, 4.0f, [](Params& p, float v) { p.exposure = v; }},
+        // From 1 up: below it the lights never reach the paper, and the frame darkens as steeply as the
+        // article's (ambient + I) * oversaturation squared says.
+        {"oversaturation", 1.0f, 3.0f, [](Params& p, float v) { p.oversaturation = v; }},
+        {"ambient", 0.0f, 0.6f, [](Params& p, float v) { p.ambient = v; }},
+        {"alpha", 0.5f, 5.0f, [](Params& p, float v) { p.alpha = v; }},
+        {"white-point", 0.5f, 8.0f,
+         [](Params& p, float v) {
+             p.key = KeyMode::Manual;
+             p.whitePoint = v;
+         }},
+        {"black-point", 0.0f, 0.4f,
+         [](Params& p, float v) {
+             p.key = KeyMode::Manual;
+             p.whitePoint = 2.0f;
+             p.blackPoint = v;
+         }},
+        {"key-gamma", 0.5f, 3.0f, [](Params& p, float v) { p.keyGamma = v; }},
+        {"ground-lift", 0.0f, 1.0f, [](Params& p, float v) { p.groundLift = v; }},
+    };
+    constexpr int kSteps = 24;
+    for (const Sweep& sweep : sweeps) {
+        double largestStep = 0, largestFlip = 0;
+        std::vector<uint8_t> previous;
+        double previousMean = 0;
+        for (int i = 0; i <= kSteps; ++i) {
+            Params params;
+            sweep.set(params, sweep.from + (sweep.to - sweep.from) * float(i) / float(kSteps));
+            const render::RenderedImage image = draw(g, params);
+            double mean = 0;
+            size_t flipped = 0;
+            for (size_t p = 0; p < image.rgba8.size(); p += 4) {
+                mean += image.rgba8[p] / 255.0;
+                if (!previous.empty()) flipped += std::abs(int(image.rgba8[p]) - int(previous[p])) > 64;
+            }
+            mean /= double(kSide) * kSide;
+            if (!previous.empty()) {
+                largestStep = std::max(largestStep, std::abs(mean - previousMean));
+                largestFlip = std::max(largestFlip, double(flipped) / (double(kSide) * kSide));
+            }
+            previous = image.rgba8, previousMean = mean;
+        }
+        std::printf("%-26s largest step of the mean tone %.3f, largest share flipped %.3f\n", sweep.name,
+                    largestStep, largestFlip);
+        // A 24th of each range moves the mean by at most 0.15 and changes at most 2 % of the picture by a
+        // quarter of the range.
+        EXPECT_LE(largestStep, 0.15) << sweep.name;
+        EXPECT_LE(largestFlip, 0.02) << sweep.name;
+    }
+}
+
+} // namespace
+} // namespace charcoal::testing
