@@ -32,7 +32,12 @@ def properties_area():
 
 
 def render_tab():
-    state["area"].spaces.active.context = "RENDER"
+    # The editor lists its tabs once it has drawn: on a loaded machine that can take more than the first
+    # second, so the step waits for them rather than fail (it returns False until then).
+    space = state["area"].spaces.active
+    if "RENDER" not in {item.identifier for item in space.bl_rna.properties["context"].enum_items}:
+        return False
+    space.context = "RENDER"
 
 
 def scroll_down():
@@ -49,5 +54,16 @@ def shoot():
     bpy.ops.wm.quit_blender()
 
 
-for seconds, step in ((1.0, properties_area), (2.0, render_tab), (3.0, scroll_down), (4.5, shoot)):
-    bpy.app.timers.register(step, first_interval=seconds)
+# Each step a second or more after the one before has done its work (a step returning False is tried again
+# half a second later): the editor has to draw between them.
+steps = [properties_area, render_tab, scroll_down, shoot]
+
+
+def next_step():
+    if steps[0]() is False:
+        return 0.5
+    steps.pop(0)
+    return (1.5 if steps[0] is shoot else 1.0) if steps else None
+
+
+bpy.app.timers.register(next_step, first_interval=1.0)

@@ -31,8 +31,9 @@ for grain in classic coherent; do
 done
 rm -rf "$turn"
 # Dynamic paper (docs/composite.md): 24 G-buffers of the bunny, frame i made with the camera flags `$1 i`
-# prints, drawn on a page fixed to the screen and on one that moves with the camera (--dynamic-paper), in
-# higher relief so the page shows at this size: $out/$2_paper_fixed.png and $out/$2_paper_dynamic.png.
+# prints, drawn on a page fixed to the screen and on one that moves with the camera (--dynamic-paper),
+# embossed (the default page is flat) and in higher relief so the page shows at this size:
+# $out/$2_paper_fixed.png and $out/$2_paper_dynamic.png.
 paper_motion() {
     local camera_flags=$1 name=$2 frames i page
     frames=$(mktemp -d)
@@ -44,7 +45,8 @@ paper_motion() {
     for page in fixed dynamic; do
         flag=()
         [ $page = dynamic ] && flag=(--dynamic-paper)
-        $charcoal composite "$frames/gb.####.exr" -o "$frames/$page.####.png" --paper-relief 1.5 "${flag[@]}" -q
+        $charcoal composite "$frames/gb.####.exr" -o "$frames/$page.####.png" --paper-emboss 1 --paper-relief 1.5 \
+            "${flag[@]}" -q
         $charcoal animate "$frames/$page.####.png" --frames 0-23 --fps 12 -o "$out/${name}_paper_$page.png" -q
     done
     rm -rf "$frames"
@@ -54,12 +56,15 @@ dolly_flags() { awk -v i="$1" 'BEGIN { printf "--distance %.4f", 3.6 * (2 / 3) ^
 roll_flags() { awk -v i="$1" 'BEGIN { printf "--roll %.4f", 30 * i / 23 }'; }
 paper_motion dolly_flags dolly
 paper_motion roll_flags roll
-# The quad fills a 1024x1024 frame at 1.6 radii and a fifth of it at 8: the middle 256x256 of each, 1:1.
+# The quad fills a 1024x1024 frame at 1.6 radii and a fifth of it at 8: the middle 256x256 of each, 1:1,
+# keyed as lit (as charcoal_bench_coherence measures it: the default key would lift the grazing light's
+# even tone to bare paper).
 quad=$(mktemp -d)
 for grain in classic coherent; do
     for distance in 1.6 8; do
         $charcoal render tests/data/meshes/quad.obj -o "$quad/frame.png" --size 1024x1024 --yaw 0 --pitch 0 \
-            --distance $distance --light 0.956,0,0.294 --paper-relief 0 --grain $grain -q
+            --distance $distance --light 0.956,0,0.294 --paper-relief 0 --grain $grain \
+            --key manual --white-point 1 --black-point 0 --key-gamma 1 -q
         oiiotool "$quad/frame.png" --cut 256x256+384+384 -o $out/quad_${grain}_$distance.png
     done
 done
@@ -90,6 +95,18 @@ quit
 SCRIPT
 xvfb-run -a -s "-screen 0 1280x1024x24" ./build/bin/charcoal_viewer $blender_exr --size 900x620 \
     --script "$tmp/panel.script" --window-screenshot $out/viewer_panel.png > /dev/null
+# The drawing (docs/drawing.md, README): the drawing benchmark's Blender scenes (bench/scenes/, rendered
+# by bench/drawing.sh and cached), each drawn with no flags, and the still life beside its beauty, the
+# article's grain and ImageMagick's filter; the benchmark writes all of them. (still_life_before.png is
+# not made here: it is the default of the tree before the drawing model, commit bae17fc, kept as it was.)
+bench/drawing.sh --out "$tmp/drawings" > /dev/null
+mkdir -p $out/drawing
+for scene in still_life interior figure; do
+    cp "$tmp/drawings/${scene}_default.png" $out/drawing/$scene.png
+done
+for method in beauty classic imagemagick; do
+    convert "$tmp/drawings/still_life_$method.png" -resize 640x360 $out/drawing/still_life_$method.png
+done
 # The gallery: three models, the article's grain and the coherent default, and three media.
 sepia=(--ink-color 0.24,0.13,0.07 --paper-color 0.96,0.92,0.83)
 chalk=(--medium light --ink-color 0.98,0.97,0.94 --paper-color 0.38,0.40,0.44 --oversaturation 1 --ambient 0)

@@ -1,0 +1,51 @@
+#!/usr/bin/env python3
+"""The blind panel's contact sheets (docs/drawing.md, "The blind panels").
+
+    bench/panel_sheets.py DRAWINGS OUT KEY SEED
+
+DRAWINGS is the folder charcoal_bench_drawing --out wrote (<scene>_default.png, _classic.png,
+_imagemagick.png, _gmic.png, _beauty.png for still_life, interior and figure). For each scene it shuffles
+the five methods with SEED, labels them A to E and tiles them on one sheet, OUT/sheet_<n>.png, with
+ImageMagick's montage; KEY gets which letter is which, for after the verdicts. The judges see the sheets
+only: no file names, no method names, no project.
+"""
+import json
+import os
+import random
+import subprocess
+import sys
+
+SCENES = ["still_life", "interior", "figure"]
+METHODS = ["default", "classic", "imagemagick", "gmic", "beauty"]
+FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"
+
+
+def main():
+    if len(sys.argv) != 5:
+        sys.exit(__doc__)
+    drawings, out, key_file, seed = sys.argv[1:]
+    rng = random.Random(int(seed))
+    os.makedirs(out, exist_ok=True)
+    key = {}
+    for n, scene in enumerate(SCENES, start=1):
+        methods = list(METHODS)
+        rng.shuffle(methods)
+        letters = "ABCDE"
+        args = ["montage"]
+        for letter, method in zip(letters, methods):
+            picture = os.path.join(drawings, f"{scene}_{method}.png")
+            if not os.path.exists(picture):
+                sys.exit(f"panel_sheets.py: {picture} is missing: run bench/drawing.sh --out {drawings} first")
+            args += ["-label", letter, picture]
+        sheet = os.path.join(out, f"sheet_{n}.png")
+        args += ["-font", FONT, "-tile", "3x2", "-geometry", "640x360+10+10", "-pointsize", "30",
+                 "-background", "#e8e8e8", sheet]
+        subprocess.run(args, check=True)
+        key[f"sheet_{n}"] = {"scene": scene, "labels": dict(zip(letters, methods))}
+    with open(key_file, "w") as f:
+        json.dump(key, f, indent=1)
+    print(f"panel_sheets.py: wrote {len(SCENES)} sheets to {out}, the key to {key_file}")
+
+
+if __name__ == "__main__":
+    main()
