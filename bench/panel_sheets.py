@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """The blind panel's contact sheets (docs/drawing.md, "The blind panels").
 
-    bench/panel_sheets.py DRAWINGS OUT KEY SEED
+    bench/panel_sheets.py DRAWINGS OUT KEY SEED [METHOD,...]
 
 DRAWINGS is the folder charcoal_bench_drawing --out wrote (<scene>_default.png, _classic.png,
 _imagemagick.png, _gmic.png, _beauty.png for still_life, interior and figure). For each scene it shuffles
-the five methods with SEED, labels them A to E and tiles them on one sheet, OUT/sheet_<n>.png, with
+the methods (those five, or up to six named, each a <scene>_<method>.png in DRAWINGS: a variant drawn by
+hand beside them) with SEED, labels them A, B, ... and tiles them on one sheet, OUT/sheet_<n>.png, with
 ImageMagick's montage; KEY gets which letter is which, for after the verdicts. The judges see the sheets
 only: no file names, no method names, no project.
 """
@@ -21,16 +22,19 @@ FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"
 
 
 def main():
-    if len(sys.argv) != 5:
+    if len(sys.argv) not in (5, 6):
         sys.exit(__doc__)
-    drawings, out, key_file, seed = sys.argv[1:]
+    drawings, out, key_file, seed = sys.argv[1:5]
+    methods_used = sys.argv[5].split(",") if len(sys.argv) == 6 else METHODS
+    if not 2 <= len(methods_used) <= 6:
+        sys.exit(f"panel_sheets.py: {len(methods_used)} methods given, expected 2 to 6 (a sheet is 3x2)")
     rng = random.Random(int(seed))
     os.makedirs(out, exist_ok=True)
     key = {}
     for n, scene in enumerate(SCENES, start=1):
-        methods = list(METHODS)
+        methods = list(methods_used)
         rng.shuffle(methods)
-        letters = "ABCDE"
+        letters = "ABCDEF"[: len(methods)]
         args = ["montage"]
         for letter, method in zip(letters, methods):
             picture = os.path.join(drawings, f"{scene}_{method}.png")
