@@ -90,6 +90,7 @@ Params toCpp(const charcoal_params& p) {
     q.whitePoint = p.white_point;
     q.blackPoint = p.black_point;
     q.keyGamma = p.key_gamma;
+    q.formShadows = p.form_shadows;
     q.lineWeight = p.line_weight;
     q.lineWidth = p.line_width;
     q.lineBreaks = p.line_breaks;
@@ -137,6 +138,7 @@ charcoal_params toC(const Params& q) {
     p.white_point = q.whitePoint;
     p.black_point = q.blackPoint;
     p.key_gamma = q.keyGamma;
+    p.form_shadows = q.formShadows;
     p.line_weight = q.lineWeight;
     p.line_width = q.lineWidth;
     p.line_breaks = q.lineBreaks;

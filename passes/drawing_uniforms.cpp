@@ -38,7 +38,8 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     // Sizes are in pixels of a 1080-line image: they scale with the output, as the grain and paper do.
     const float scale = float(frame.extent.height) / 1080.0f;
     DrawingUniforms u{};
-    u.key = glm::vec4(std::exp2(p.exposure), 1.0f / p.keyGamma, p.key == KeyMode::Auto ? 1.0f : 0.0f, 0.0f);
+    u.key = glm::vec4(std::exp2(p.exposure), 1.0f / p.keyGamma, p.key == KeyMode::Auto ? 1.0f : 0.0f,
+                      p.formShadows);
     u.keyPoints = glm::vec4(p.blackPoint, 1.0f / (p.whitePoint - p.blackPoint), p.whitePoint, 0.0f);
     const float halfWidth = 0.5f * p.lineWidth * scale;
     u.lines = glm::vec4(p.lineWeight, halfWidth, std::max(0.25f * halfWidth, 0.5f), p.lineBreaks);

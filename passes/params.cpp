@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 35> kFields{{
+const std::array<ParamField, 36> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -48,6 +48,10 @@ const std::array<ParamField, 35> kFields{{
      65504.0f, 0.05f, [](Params& p) { return &p.blackPoint; }, kAffectsCoherent},
     {"key-gamma", "coherent: the value curve between the key's points, value = x^(1/gamma)", 1, 0.25f, 4.0f,
      0.25f, [](Params& p) { return &p.keyGamma; }, kAffectsCoherent},
+    {"form-shadows",
+     "coherent, automatic key: how much a form shadow is held at a half-tone while cast shadows keep their "
+     "dark, 0 to 1",
+     1, 0.0f, 1.0f, 0.25f, [](Params& p) { return &p.formShadows; }, kAffectsCoherent},
     {"line-weight", "coherent: the lines' darkness (0: no lines, 1: a contour in shadow in full ink)", 1,
      0.0f, 2.0f, 0.2f, [](Params& p) { return &p.lineWeight; }, kAffectsCoherent},
     {"line-width", "coherent: the lines' width in the darks, pixels of a 1080-line image", 1, 0.5f, 16.0f,

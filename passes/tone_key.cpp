@@ -5,7 +5,7 @@
 namespace charcoal::passes {
 namespace {
 
-constexpr VkFormat kKeyFormat = VK_FORMAT_R32G32_SFLOAT;
+constexpr VkFormat kKeyFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 
 // The key reads only the G-buffer: one pipeline per layout, whatever the frame's look.
 PipelineKey keyPipelineKey(const GBufferLayout& layout) {
@@ -21,7 +21,7 @@ bool keysFromFrame(const Params& params) {
 ToneKey createToneKey(const core::Device& device, uint32_t framesInFlight, bool pushDescriptors) {
     ToneKey key;
     try {
-        key.bake = core::createBakedImage(device, {1, 1}, {&kKeyFormat, 1}, {},
+        key.bake = core::createBakedImage(device, {2, 1}, {&kKeyFormat, 1}, {},
                                           {shader::kBindingCount, sizeof(shader::CharcoalPushConstants),
                                            framesInFlight, pushDescriptors, 1});
         key.pipelines.fragmentSpirv = tone_key_frag_spirv;
@@ -46,7 +46,7 @@ void recordToneKey(const core::Device& device, ToneKey& key, VkCommandBuffer cmd
                    const GBufferLayout& layout, std::span<const VkDescriptorImageInfo> gbuffer,
                    const VkDescriptorBufferInfo& drawing, const shader::CharcoalPushConstants& pc) {
     VkPipeline pipeline = pipelineFor(device, key.bake.pass, key.pipelines, keyPipelineKey(layout));
-    core::recordBake(device, key.bake, cmd, {1, 1}, gbuffer, &pc, slot, pipeline, {&drawing, 1});
+    core::recordBake(device, key.bake, cmd, {2, 1}, gbuffer, &pc, slot, pipeline, {&drawing, 1});
 }
 
 } // namespace charcoal::passes

@@ -16,7 +16,9 @@
 namespace charcoal::passes {
 
 struct ToneKey {
-    core::BakedImage bake;      // R32G32_SFLOAT, 1x1: (black point, white point)
+    // R32G32B32A32_SFLOAT, 2x1: (black point, white point, 0, 0), then the key light (xyz) and its
+    // confidence (w; tone_key.frag).
+    core::BakedImage bake;
     PipelineVariants pipelines; // per G-buffer layout, on bake.pass (the charcoal bindings)
 };
 

@@ -103,6 +103,7 @@ float storedIntensity(ivec2 pixel) {
 
 float oversaturatedIntensity(ivec2 pixel) {
     float lambert = keyedIntensity(storedIntensity(pixel), kClassicTone);
+    if (!kClassicTone) lambert = formShadowHeld(lambert, decodeNormal(pixel));
     float light = pc.lightAmbient.w + lambert;
     return (pc.inkColor.a != 0.0 ? 1.0 - light : light) * pc.tone.x;
 }

@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <functional>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 namespace charcoal::testing {
 namespace {
@@ -251,6 +253,49 @@ TEST_F(Drawing, TheGroundIsLighterThanTheSubject) {
             subject += 1.0 - grey(drawing, 60 + dx, y), ground += 1.0 - grey(drawing, 12 + dx, y);
     std::printf("ink on the subject %.1f, on the ground at the same tones %.1f\n", subject, ground);
     EXPECT_LT(ground, 0.6 * subject);
+}
+
+// A ball lit from the upper left, its shadow side turned from the light, and a band of cast shadow across
+// its lit side (the light there blocked: the ambient alone, as dark as the shadow side). The key finds the
+// light in the frame (tone_key.frag) and draws the form shadow as a half-tone, lighter than the cast
+// shadow at the same intensity, which keeps its dark; with Params::formShadows = 0 the two are drawn alike.
+TEST_F(Drawing, AFormShadowIsHeldAtAHalfToneACastShadowKeepsItsDark) {
+    const float lx = -0.6f, ly = 0.45f, lz = 0.66f; // unit, towards the light (y up in the normal)
+    enum Region { kNone, kForm, kCast };
+    std::vector<Region> region(size_t(kSide) * kSide, kNone);
+    const render::HostGBuffer g = scene([&](uint32_t x, uint32_t y) {
+        Surface s;
+        const float u = (float(x) + 0.5f - 96.0f) / 90.0f, v = (96.0f - float(y) - 0.5f) / 90.0f;
+        if (u * u + v * v >= 1.0f) {
+            s.covered = false;
+            return s;
+        }
+        s.nx = u, s.ny = v, s.nz = std::sqrt(1.0f - u * u - v * v);
+        const float facing = s.nx * lx + s.ny * ly + s.nz * lz;
+        const bool cast = facing > 0.3f && v > -0.15f && v < 0.15f;
+        s.intensity = 0.05f + (cast ? 0.0f : 0.9f * std::max(facing, 0.0f));
+        region[size_t(y) * kSide + x] = cast ? kCast : facing < -0.3f ? kForm : kNone;
+        return s;
+    });
+    auto means = [&](const render::RenderedImage& image) {
+        double form = 0, cast = 0;
+        int formCount = 0, castCount = 0;
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x) {
+                const Region r = region[size_t(y) * kSide + x];
+                if (r == kForm) form += grey(image, x, y), ++formCount;
+                if (r == kCast) cast += grey(image, x, y), ++castCount;
+            }
+        return std::pair{form / formCount, cast / castCount};
+    };
+    const auto [form, cast] = means(draw(g, Params{}));
+    Params flat;
+    flat.formShadows = 0.0f;
+    const auto [formFlat, castFlat] = means(draw(g, flat));
+    std::printf("form shadow %.3f, cast shadow %.3f; without: %.3f, %.3f\n", form, cast, formFlat, castFlat);
+    EXPECT_GT(form - cast, 0.12) << "the form shadow is drawn lighter than the cast shadow";
+    EXPECT_LT(cast, 0.25) << "the cast shadow keeps its dark";
+    EXPECT_LT(std::abs(formFlat - castFlat), 0.06) << "formShadows 0: both shadows as they are keyed";
 }
 
 // The automatic key of a sequence: a lit wall with a small bright ball rolling across it (a few per cent of

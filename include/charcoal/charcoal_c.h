@@ -141,6 +141,7 @@ typedef struct charcoal_params {
     float white_point;
     float black_point;
     float key_gamma;
+    float form_shadows;
     float line_weight;
     float line_width;
     float line_breaks;

@@ -148,6 +148,11 @@ struct Params {
     // steps, 2.2 a scene-linear render's mid-grey near the middle of the scale as a display shows it.
     // Range [0.25, 4].
     float keyGamma = 2.2f;
+    // Coherent, with the frame's own key (KeyMode::Auto): how much a form shadow - a surface turned from
+    // the light the key finds in the frame - is held at a half-tone, darkest at the terminator and lighter
+    // where the ground's reflected light would reach, while a cast shadow keeps its dark (docs/drawing.md,
+    // "The key"). 0: every shadow as dark as it is keyed. Range [0, 1].
+    float formShadows = 1.0f;
     // --- The lines (docs/drawing.md, "Lines"): contours and creases from the G-buffer's geometry. ---
     // Coherent: the lines' darkness, 0 (none) to 2; 1 draws a contour in shadow in full ink.
     float lineWeight = 1.0f;

@@ -13,7 +13,7 @@ CHARCOAL_SHARED_BEGIN
 struct DrawingUniforms {
     // The key (key.glsl): intensity -> value. x: 2^exposure; y: the value curve's exponent (1 / the key's
     // gamma); z: 1 when the white and black points are the frame's (the key image, tone_key.frag), 0 for
-    // keyPoints'; w: unused.
+    // keyPoints'; w: how much form shadows are held at a half-tone (Params::formShadows).
     vec4 key;
     // The manual key: x the black point, y 1 / (white point - black point), z the white point, w unused.
     vec4 keyPoints;

@@ -25,6 +25,18 @@ CHARCOAL_SHARED_FLOAT kKeyLog2Min = -16.0f;
 CHARCOAL_SHARED_FLOAT kKeyLightsPercentile = 0.85f;
 // The black point: the intensity of the darkest 1 %, drawn as full dark.
 CHARCOAL_SHARED_FLOAT kKeyBlackPercentile = 0.01f;
+// The key light (tone_key.frag) is fitted to the samples above this percentile: the lit side, where the
+// intensity follows the normal; the shadow side's flat ambient would bend the fit.
+CHARCOAL_SHARED_FLOAT kKeyLightFitPercentile = 0.4f;
+// The fit's ridge, added to the normals' second moments (about 1/3 each when unit normals vary): small
+// enough not to bend a well-posed fit, enough to keep a singular one finite.
+CHARCOAL_SHARED_FLOAT kKeyLightRidge = 1e-4f;
+// A form shadow (a surface turned from the key light) is drawn no darker than this tone (0 black, 1 paper,
+// the tone the marks then lay) at the terminator, rising to kFormShadowReflected where it faces away from
+// the light (the light the ground reflects into it), times Params::formShadows and the fit's confidence; a
+// cast shadow is drawn as dark as it is keyed.
+CHARCOAL_SHARED_FLOAT kFormShadowCore = 0.15f;
+CHARCOAL_SHARED_FLOAT kFormShadowReflected = 0.55f;
 // The least light the key takes for light: a frame whose lights are dimmer than 2^-10 of the intensity's
 // unit (an unlit engine frame, a render with its lights off) is drawn dark as it is, not keyed up from its
 // noise. Raise Params::exposure for a frame that is really that dim. (A frame of less than one stop from
