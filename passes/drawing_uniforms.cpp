@@ -49,7 +49,7 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     u.hand = glm::vec4(std::cos(radians(p.strokeAngle)), std::sin(radians(p.strokeAngle)),
                        radians(p.strokeJitter), scale);
     u.ground = glm::vec4(p.groundLift, p.focus, 1.0f / p.focusRange, kGroundLineWeight);
-    u.page = glm::vec4(p.paperEmboss, p.tooth, 0.0f, 0.0f);
+    u.page = glm::vec4(p.paperEmboss, p.tooth, p.paperPattern == PaperPattern::Laid ? 1.0f : 0.0f, 0.0f);
     return u;
 }
 

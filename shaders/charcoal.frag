@@ -101,7 +101,7 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, vec2 su
     // Nothing is drawn off the surface (the paper there is the paper): the marks are not made for it.
     vec2 direction = strokeDirection(toneGradient);
     float marked = drawing.marks.x > 0.0 && coverage > 0.0
-                       ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, paperHeight)
+                       ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, pixel)
                        : 1.0;
 #endif
     // The ground is drawn looser: mostly the rubbed tone, a few of the marks.

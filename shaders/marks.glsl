@@ -38,6 +38,11 @@ float marksDarkness(float darkness) {
 // How far a patch's centre strays from its cell's, in cells.
 const float kPatchJitter = 0.33;
 
+// Where the stick skips the page (its height along the stroke, in the fine height's deviations): the
+// valleys below kToothLow take none, those above kToothHigh all; both rise with the darkness, so a darker
+// tone fills more of them (a speck only ever fills: nesting).
+const float kToothLow = -1.0, kToothHigh = -0.6;
+
 // One stroke's ink at local coordinates (along, across) in screen pixels from its patch's centre, for a
 // patch `halfSize` pixels either side of its centre (along its strokes, and across them) whose strokes are
 // `spacing` apart; `h` is the patch's
@@ -79,7 +84,26 @@ float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPre
 // The ink of the marks at a pixel: `darkness` 1 - the tone to draw, `direction` the strokes' direction on
 // screen (pixels, y down, unit), `ground` how much the pixel is ground (looser marks), `paperHeight` the
 // page's height at the pixel in standard deviations.
-float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, float paperHeight) {
+// The page's height as the stick meets it: on wove paper the mean of the fine height along the stroke
+// (shared/drawing_params.h), so a valley the charcoal skips is a short streak the way the stroke runs, not a
+// round speck of the page's own grain; on laid paper the height at the pixel, whose ribs streak the ink
+// across any stroke (Params::paperPattern).
+float heightAlongStroke(ivec2 pixel, vec2 direction) {
+    // Clamped to the rendered extent, not the image's (a viewer's page is baked for its largest window):
+    // the same pixels read whatever the image around them.
+    ivec2 last = ivec2(pc.frame.yz) - 1;
+    float here = texelFetch(paperHeight, pixel, 0).r;
+    if (drawing.page.z != 0.0) return here;
+    float sum = here;
+    for (int k = 1; k <= kToothAlongHalfTaps; ++k) {
+        ivec2 step = ivec2(round(direction * (kToothAlongStep * float(k))));
+        sum += texelFetch(paperHeight, clamp(pixel + step, ivec2(0), last), 0).r +
+               texelFetch(paperHeight, clamp(pixel - step, ivec2(0), last), 0).r;
+    }
+    return sum / float(2 * kToothAlongHalfTaps + 1);
+}
+
+float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, ivec2 pixel) {
     darkness = marksDarkness(darkness);
     if (darkness <= kLayerStart[0]) return 0.0;
     float loose = 1.0 + 0.6 * ground;
@@ -159,6 +183,7 @@ float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, flo
     // in the darkest - the grain of the paper breaking through the marks, against the densest ink. A
     // valley's speck only fills as the tone darkens (its threshold falls, its strength is fixed), so a darker
     // tone still only adds ink.
-    float valley = 1.0 - smoothstep(-1.9 + 0.5 * darkness, -1.2 + 0.5 * darkness, paperHeight);
-    return ink * (1.0 - min(drawing.page.y * 1.3, 0.9) * valley);
+    float along = heightAlongStroke(pixel, direction);
+    float valley = 1.0 - smoothstep(kToothLow - 0.3 * darkness, kToothHigh - 0.3 * darkness, along);
+    return ink * (1.0 - min(drawing.page.y * 2.6, 1.0) * valley);
 }

@@ -111,10 +111,11 @@ std::vector<std::string> contextOf(const std::string& field) {
 }
 
 // A step of the lines' width or wobble changes only the lines' pixels: 0.3 % and 0.7 % of the bunny's
-// frame over the threshold (docs/determinism.md), under the golden's 1 %. A golden guarding the lines'
-// shape needs 0.1 %, which these steps are held to.
+// frame over the threshold (docs/determinism.md), under the golden's 1 %; a step of the tooth only the
+// streaks the stick skips in the marks, 0.57 %. A golden guarding them needs 0.1 %, which these steps are
+// held to.
 std::string failPercentOf(const std::string& field) {
-    if (field == "line-width" || field == "line-wobble") return "0.1";
+    if (field == "line-width" || field == "line-wobble" || field == "tooth") return "0.1";
     return CHARCOAL_GOLDEN_FAIL_PERCENT;
 }
 

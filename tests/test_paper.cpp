@@ -5,7 +5,9 @@
 #include "gpu_test.h"
 #include "offline/render/offline_renderer.h"
 #include "pearson.h"
+#include "shaders/shared/drawing_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -69,8 +71,10 @@ TEST_F(Paper, BareFlatPaperIsThePaperColourAndTheReliefModulatesAroundIt) {
 }
 
 // In the mid-tone third of a lit surface, where the ink is on the page correlates with the paper's height
-// (drawn by the paper-height debug view): the medium skips the valleys, the rubbed tone holds on the
-// ridges. The classic grain's ink does not follow it.
+// as the stick meets it (drawn by the paper-height debug view, then averaged along the strokes as the marks
+// take it: shared/drawing_params.h): the medium skips the valleys, the rubbed tone holds on the ridges.
+// The strokes are held to the hand's 45° (no jitter, no following), so the test knows their direction. The
+// classic grain's ink does not follow it.
 TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
     const Params defaults;
     const float tone = 0.5f; // the mid-tone third of the enhanced tone
@@ -83,19 +87,33 @@ TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
         Params params = asLit(); // the tone as the article's formula sets it
         params.grain = model;
         params.paperRelief = 0; // the ink alone: no shading of the page on top
+        params.strokeJitter = 0;
+        params.strokeFollow = 0;
         render::RenderedImage drawing = draw(litSurface(intensity), params);
         std::vector<double> ink, ridge;
-        for (size_t i = 0; i < drawing.rgba8.size(); i += 4) {
-            ink.push_back(255.0 - drawing.rgba8[i]);
-            ridge.push_back(height.rgba8[i]);
-        }
+        const int w = int(kSide), h = int(kSide);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                ink.push_back(255.0 - drawing.rgba8[(size_t(y) * w + x) * 4]);
+                // Along the 45° stroke on screen (y down): the marks' own taps.
+                double sum = 0;
+                const int taps = int(shader::kToothAlongHalfTaps);
+                for (int k = -taps; k <= taps; ++k) {
+                    const int step = int(std::lround(std::sqrt(0.5) * shader::kToothAlongStep * std::abs(k)));
+                    const int sx = std::clamp(x + (k < 0 ? -step : step), 0, w - 1);
+                    const int sy = std::clamp(y + (k < 0 ? step : -step), 0, h - 1);
+                    sum += height.rgba8[(size_t(sy) * w + sx) * 4];
+                }
+                ridge.push_back(sum);
+            }
         const double r = pearson(ink, ridge);
         std::printf("%s: correlation of ink with the paper's height %.3f\n",
                     model == GrainModel::Classic ? "classic" : "coherent", r);
-        // The drawing's ink follows the page less than the coherent grain alone did (r 0.51): its marks are
-        // the surface's, and the page decides only where they skip, and the rubbed tone's grain.
+        // The drawing's ink follows the page far less than the coherent grain alone did (r 0.51): its marks
+        // are the surface's, most of the ink's variance is theirs, and the page decides only where they skip
+        // (r 0.10 measured; -0.01 with Params::tooth 0, as for the classic grain) and the rubbed tone's grain.
         if (model == GrainModel::Coherent)
-            EXPECT_GE(r, 0.2);
+            EXPECT_GE(r, 0.06);
         else
             EXPECT_LT(std::abs(r), 0.3) << "the classic grain should not follow the page";
     }

@@ -21,7 +21,7 @@ CHARCOAL_SHARED_CONST kBindingGrainNoise =
 CHARCOAL_SHARED_CONST kBindingToneCurve = 9; // the coherent grain's thresholds and depths by tone, bilinear
 CHARCOAL_SHARED_CONST kBindingPaperHeight = 10; // the baked paper height, in standard deviations (texelFetch)
 CHARCOAL_SHARED_CONST kBindingAbstractTone = 11; // the abstracted intensity, one texel per pixel (texelFetch)
-CHARCOAL_SHARED_CONST kBindingKey = 12;          // the frame's key, 1x1 (tone_key.frag; texelFetch)
+CHARCOAL_SHARED_CONST kBindingKey = 12;          // the frame's key and light, 2x1 (tone_key.frag; texelFetch)
 CHARCOAL_SHARED_CONST kBindingCount = 13;        // the combined image samplers, bindings 0..12
 CHARCOAL_SHARED_CONST kBindingDrawing = 13; // the drawing's uniform buffer (drawing_params.h), after them
 

@@ -10,6 +10,12 @@
 
 CHARCOAL_SHARED_BEGIN
 
+// The tooth as the stick meets it (marks.glsl): the page's fine height averaged over 2 kToothAlongHalfTaps + 1
+// pixels kToothAlongStep apart along the stroke, so the valleys it skips are streaks the way the stroke runs
+// (tests/test_paper.cpp takes the same mean).
+CHARCOAL_SHARED_CONST kToothAlongHalfTaps = 2;
+CHARCOAL_SHARED_FLOAT kToothAlongStep = 2.0f;
+
 struct DrawingUniforms {
     // The key (key.glsl): intensity -> value. x: 2^exposure; y: the value curve's exponent (1 / the key's
     // gamma); z: 1 when the white and black points are the frame's (the key image, tone_key.frag), 0 for
@@ -35,7 +41,8 @@ struct DrawingUniforms {
     // marks, relative to the subject's.
     vec4 ground;
     // The page. x: how much of the lit relief shows on bare paper (0: flat in the paper colour); y: how
-    // much the medium skips the paper's valleys (the tooth); z, w: unused.
+    // much the medium skips the paper's valleys (the tooth); z: 1 on laid paper (its ribs, not the stroke,
+    // decide where the stick skips), 0 on wove; w: unused.
     vec4 page;
 };
 
