@@ -39,8 +39,8 @@ float marksDarkness(float darkness) {
 const float kPatchJitter = 0.33;
 
 // Where the stick skips the page (its height along the stroke, in the fine height's deviations): the
-// valleys below kToothLow take none, those above kToothHigh all; both rise with the darkness, so a darker
-// tone fills more of them (a speck only ever fills: nesting).
+// valleys below kToothLow take none, those above kToothHigh all; both fall as the tone darkens, so a darker
+// tone fills more of them (a skip only ever fills: nesting).
 const float kToothLow = -1.0, kToothHigh = -0.6;
 
 // One stroke's ink at local coordinates (along, across) in screen pixels from its patch's centre, for a
@@ -81,9 +81,6 @@ float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPre
     return caught * (0.1 + 0.9 * press * press) * smoothstep(0.0, 0.35, press);
 }
 
-// The ink of the marks at a pixel: `darkness` 1 - the tone to draw, `direction` the strokes' direction on
-// screen (pixels, y down, unit), `ground` how much the pixel is ground (looser marks), `paperHeight` the
-// page's height at the pixel in standard deviations.
 // The page's height as the stick meets it: on wove paper the mean of the fine height along the stroke
 // (shared/drawing_params.h), so a valley the charcoal skips is a short streak the way the stroke runs, not a
 // round speck of the page's own grain; on laid paper the height at the pixel, whose ribs streak the ink
@@ -103,6 +100,9 @@ float heightAlongStroke(ivec2 pixel, vec2 direction) {
     return sum / float(2 * kToothAlongHalfTaps + 1);
 }
 
+// The ink of the marks at a pixel: `darkness` 1 - the tone to draw, `direction` the strokes' direction on
+// screen (pixels, y down, unit), `ground` how much the pixel is ground (looser marks), `pixel` where the
+// page's height is read (heightAlongStroke).
 float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, ivec2 pixel) {
     darkness = marksDarkness(darkness);
     if (darkness <= kLayerStart[0]) return 0.0;
