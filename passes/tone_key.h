@@ -1,6 +1,7 @@
 // The automatic key (Params::key = KeyMode::Auto; docs/drawing.md, "The key"): the frame's white and black
-// points, baked on the GPU into a 1x1 image every frame the drawing keys itself (shaders/tone_key.frag),
-// before the tone abstraction and the charcoal pass read it. It reads the G-buffer through the charcoal
+// points and the light fitted to its lit side (for the form shadows), baked on the GPU into a 2x1 image every
+// frame the drawing keys itself (shaders/tone_key.frag), before the tone abstraction and the charcoal pass
+// read it. It reads the G-buffer through the charcoal
 // pass's own bindings and decode, as the abstraction's first pass does, so any G-buffer layout keys the
 // same way; its pipeline is specialized per layout.
 #pragma once
