@@ -130,6 +130,16 @@ void requireChannels(const GBufferInput& g, const char* role, ChannelRef ref, ui
                     " has " + std::to_string(info.channels));
 }
 
+// A value that is not in [0, 1] (a position, a view depth) needs a float format: `formats` names them,
+// `why` says what the value is.
+void requireFloatFormat(const GBufferInput& g, const char* role, ChannelRef ref, const char* formats,
+                        const char* why) {
+    if (describeFormat(g.images[ref.image].format).kind != FormatKind::Float)
+        throw Error(std::string("gbuffer.") + role + " is in " + imageName(ref.image) + " of format " +
+                    formatName(g.images[ref.image].format) + ", expected a float format (" + formats +
+                    "): " + why);
+}
+
 // An enum of `owner` (say "gbuffer") within its values (0 to `last`).
 template <typename Enum>
 void requireEnum(const std::string& owner, const char* field, Enum value, Enum last, const char* expected) {
@@ -310,19 +320,13 @@ void checkGBuffer(const GBufferInput& g) {
         requireChannels(g, "uv", g.uv, 2);
     } else {
         requireChannels(g, "position", g.position, 3);
-        if (describeFormat(g.images[g.position.image].format).kind != FormatKind::Float)
-            throw Error("gbuffer.position is in " + imageName(g.position.image) + " of format " +
-                        formatName(g.images[g.position.image].format) +
-                        ", expected a float format (R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT): positions are "
-                        "not in [0, 1]");
+        requireFloatFormat(g, "position", g.position, "R16G16B16A16_SFLOAT, R32G32B32A32_SFLOAT",
+                           "positions are not in [0, 1]");
     }
     if (g.hasViewDepth) {
         requireChannels(g, "viewDepth", g.viewDepth, 1);
-        if (describeFormat(g.images[g.viewDepth.image].format).kind != FormatKind::Float)
-            throw Error("gbuffer.viewDepth is in " + imageName(g.viewDepth.image) + " of format " +
-                        formatName(g.images[g.viewDepth.image].format) +
-                        ", expected a float format (R16_SFLOAT, R32_SFLOAT, or one with more channels): "
-                        "depths are not in [0, 1]");
+        requireFloatFormat(g, "viewDepth", g.viewDepth, "R16_SFLOAT, R32_SFLOAT, or one with more channels",
+                           "depths are not in [0, 1]");
     }
     if (g.hasObjectId) requireChannels(g, "objectId", g.objectId, 1);
     if (g.hasGround) requireChannels(g, "ground", g.ground, 1);
