@@ -14,7 +14,9 @@ double sampleError(float a, float b) {
         if (std::isnan(a) == std::isnan(b) && std::isinf(a) == std::isinf(b)) return 0.0;
         return std::numeric_limits<double>::infinity();
     }
-    return std::fabs(double(a) - double(b));
+    // Subtracted in float, as idiff does: two pixels whose 8-bit values differ by the same steps give
+    // errors that differ in the last bit of their rounding, and the worst pixel must be idiff's.
+    return std::fabs(double(a - b));
 }
 
 } // namespace
