@@ -2,6 +2,11 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED) # test_presets.cpp reads the preset files it checks
 include(GoogleTest)
 
+# GoogleTest's header, glm's and the standard library's parsed once per test executable instead of once per
+# file (-DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON builds without, to check each file's includes).
+set(charcoal_test_precompiled <gtest/gtest.h> <glm/glm.hpp> <algorithm> <cmath> <cstdio> <cstring> <filesystem>
+    <fstream> <functional> <string> <vector>)
+
 add_executable(charcoal_tests
     test_atomic_file.cpp
     cli_runner.cpp
@@ -55,7 +60,13 @@ endif()
 target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(charcoal_tests charcoal_cli)
-gtest_discover_tests(charcoal_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "CHARCOAL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+target_precompile_headers(charcoal_tests PRIVATE ${charcoal_test_precompiled})
+set(charcoal_soak EngineFrames.HundredsOfCreateRecordDestroyCyclesLeakNothing)
+gtest_discover_tests(charcoal_tests DISCOVERY_TIMEOUT 60 TEST_FILTER -${charcoal_soak}
+    PROPERTIES ENVIRONMENT "CHARCOAL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# The leak soak (300 Context lifetimes, a minute on 2 cores) is the extended suite's.
+add_test(NAME ${charcoal_soak} COMMAND charcoal_tests --gtest_filter=${charcoal_soak})
+set_tests_properties(${charcoal_soak} PROPERTIES LABELS extended TIMEOUT 600)
 
 # --- EXR G-buffers: charcoal composite and charcoal gbuffer (docs/gbuffer.md "EXR files", docs/composite.md) ----
 add_executable(charcoal_composite_tests
@@ -82,6 +93,7 @@ target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gt
 target_compile_definitions(charcoal_composite_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(charcoal_composite_tests charcoal_cli)
+target_precompile_headers(charcoal_composite_tests PRIVATE ${charcoal_test_precompiled})
 gtest_discover_tests(charcoal_composite_tests DISCOVERY_TIMEOUT 60)
 
 # --- charcoal diff, FLIP and golden images (docs/image-tests.md, docs/determinism.md) ---------------------
@@ -126,7 +138,11 @@ target_compile_definitions(charcoal_imagediff_tests PRIVATE
     CHARCOAL_GOLDEN_FAIL="${CHARCOAL_GOLDEN_FAIL}"
     CHARCOAL_GOLDEN_FAIL_PERCENT="${CHARCOAL_GOLDEN_FAIL_PERCENT}")
 add_dependencies(charcoal_imagediff_tests charcoal_cli)
-gtest_discover_tests(charcoal_imagediff_tests DISCOVERY_TIMEOUT 60)
+target_precompile_headers(charcoal_imagediff_tests PRIVATE ${charcoal_test_precompiled})
+gtest_discover_tests(charcoal_imagediff_tests DISCOVERY_TIMEOUT 60 TEST_FILTER -EveryParamsField/*)
+# That the goldens fail on a one-step change of every parameter (66 renders): the extended suite's.
+gtest_discover_tests(charcoal_imagediff_tests DISCOVERY_TIMEOUT 60 TEST_FILTER EveryParamsField/*
+    PROPERTIES LABELS extended)
 
 # charcoal_add_image_test from the installed package, in a project of its own (tests/consumer).
 add_test(NAME consumer_package
@@ -134,7 +150,7 @@ add_test(NAME consumer_package
             -DGOLDEN=${CMAKE_CURRENT_SOURCE_DIR}/goldens/bunny_256_coherent.png -DMODEL=/usr/share/glmark2/models/bunny.obj
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-package "-DGENERATOR=${CMAKE_GENERATOR}"
             -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
-set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
+set_tests_properties(consumer_package PROPERTIES TIMEOUT 600 LABELS extended)
 
 # The installed package from outside: the engine sample on goldens, find_package, pkg-config, add_subdirectory.
 add_subdirectory(integration)
@@ -148,6 +164,7 @@ if(CHARCOAL_BUILD_VIEWER)
     target_compile_definitions(charcoal_viewer_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
     target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_cli_common charcoal_raster glfw GTest::gtest
         GTest::gtest_main)
+    target_precompile_headers(charcoal_viewer_tests PRIVATE ${charcoal_test_precompiled})
     gtest_discover_tests(charcoal_viewer_tests TEST_PREFIX viewer_controls. DISCOVERY_TIMEOUT 60)
 
     # The viewer in a window under validation (xvfb-run, tests/window_command.cmake), its last frame read back
@@ -201,6 +218,7 @@ endif()
 # and the fixtures are made once; the viewer's blocks open windows under xvfb-run, hence the lock.
 add_executable(charcoal_docs_tests docs/test_doc_commands.cpp docs/doc_blocks.cpp docs/doc_sandbox.cpp
     docs/test_doc_code.cpp docs/doc_code.cpp cli_runner.cpp exr_test_files.cpp)
+target_precompile_headers(charcoal_docs_tests PRIVATE ${charcoal_test_precompiled})
 target_include_directories(charcoal_docs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(charcoal_docs_tests PRIVATE charcoal_render OpenEXR::OpenEXR assimp::assimp GTest::gtest
     GTest::gtest_main)
@@ -226,17 +244,17 @@ set(doc_block "Pages/DocCommands.RunsAsWritten")
 set(doc_heavy "${doc_block}/docs_composite_md_*:${doc_block}/docs_grain_md_*")
 set(doc_windows "${doc_block}/README_md_*:${doc_block}/docs_viewer_md_*")
 add_test(NAME doc_commands COMMAND charcoal_docs_tests "--gtest_filter=DocBlocks.*:DocSandboxRunner.*:${doc_windows}")
-set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS docs
+set_tests_properties(doc_commands PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 900 LABELS "docs;extended"
     ENVIRONMENT CHARCOAL_DOC_SCRATCH=doc-commands)
 add_test(NAME doc_commands_composite_and_grain COMMAND charcoal_docs_tests "--gtest_filter=${doc_heavy}")
-set_tests_properties(doc_commands_composite_and_grain PROPERTIES TIMEOUT 900 LABELS docs
+set_tests_properties(doc_commands_composite_and_grain PROPERTIES TIMEOUT 900 LABELS "docs;extended"
     ENVIRONMENT CHARCOAL_DOC_SCRATCH=doc-commands-composite-and-grain)
 add_test(NAME doc_commands_other_pages COMMAND charcoal_docs_tests
     "--gtest_filter=${doc_block}/*-${doc_heavy}:${doc_windows}")
-set_tests_properties(doc_commands_other_pages PROPERTIES TIMEOUT 900 LABELS docs
+set_tests_properties(doc_commands_other_pages PROPERTIES TIMEOUT 900 LABELS "docs;extended"
     ENVIRONMENT CHARCOAL_DOC_SCRATCH=doc-commands-other-pages)
 add_test(NAME doc_code_compiles COMMAND charcoal_docs_tests --gtest_filter=DocCode.*)
-set_tests_properties(doc_code_compiles PROPERTIES TIMEOUT 300 LABELS docs)
+set_tests_properties(doc_code_compiles PROPERTIES TIMEOUT 300 LABELS "docs;extended")
 
 # --- the library's boundary (docs/architecture.md) ---------------------------------------------------------
 # An engine linking charcoal::charcoal alone gets no loader, no dlopen, no environment reads.
@@ -253,14 +271,15 @@ add_test(NAME library_boundary
 add_test(NAME default_generator_build
     COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/default-generator
             -P ${CMAKE_CURRENT_SOURCE_DIR}/default_generator_build.cmake)
-set_tests_properties(default_generator_build PROPERTIES TIMEOUT 600)
+set_tests_properties(default_generator_build PROPERTIES TIMEOUT 600 LABELS extended)
 
 # --- hostile inputs: crashes, hangs and memory from tiny files (docs/robustness.md) -------------------------
 add_test(NAME mesh_reproducers
     COMMAND ${CMAKE_COMMAND} -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
             -DREPRODUCERS=${CMAKE_CURRENT_SOURCE_DIR}/data/meshes/reproducers
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesh-reproducers -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_reproducers.cmake)
-set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS robustness)
+# The extended suite's, and the sanitizer job's (scripts/sanitize.sh).
+set_tests_properties(mesh_reproducers PROPERTIES TIMEOUT 120 LABELS "robustness;extended")
 
 # --- the sanitizer job's helper (scripts/sanitize.sh): keeps dlopen'ed modules for LeakSanitizer's reports --
 if(CHARCOAL_SANITIZE)
@@ -276,7 +295,7 @@ if(CHARCOAL_SYSTEM_PYTHON)
         COMMAND ${CHARCOAL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_dask_farm.py
                 $<TARGET_FILE:charcoal_cli> ${PROJECT_SOURCE_DIR}/tools/farm/charcoal_dask.py
                 ${CMAKE_CURRENT_BINARY_DIR}/farm-dask)
-    set_tests_properties(farm_dask PROPERTIES TIMEOUT 240)
+    set_tests_properties(farm_dask PROPERTIES TIMEOUT 240 LABELS extended)
 endif()
 
 # --- the Blender add-on (docs/blender.md), in a real headless Blender 3.4 (Debian's blender) --------------

@@ -82,9 +82,11 @@ set_tests_properties(engine_sample_window PROPERTIES FIXTURES_REQUIRED engine_sa
     SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb) # one `xvfb-run -a` at a time (tests/CMakeLists.txt)
 
 set_tests_properties(integration_install integration_sample_build integration_find_package
-    integration_c_api integration_add_subdirectory engine_sample_golden engine_sample_caller_barriers engine_sample_descriptor_sets
+    integration_c_api engine_sample_golden engine_sample_caller_barriers engine_sample_descriptor_sets
     engine_sample_pass_lighting engine_sample_coherent engine_sample_coherent_caller_barriers engine_sample_window
     PROPERTIES LABELS integration TIMEOUT 300)
+# Builds from outside that compile the library again (scripts/test-extended.sh runs them; CI runs both suites).
+set_tests_properties(integration_add_subdirectory PROPERTIES LABELS "integration;extended" TIMEOUT 300)
 if(CHARCOAL_PKG_CONFIG)
-    set_tests_properties(integration_pkg_config PROPERTIES LABELS integration TIMEOUT 300)
+    set_tests_properties(integration_pkg_config PROPERTIES LABELS "integration;extended" TIMEOUT 300)
 endif()
