@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """The blind panel's contact sheets (docs/drawing.md, "The blind panels").
 
-    bench/panel_sheets.py DRAWINGS OUT KEY SEED [METHOD,...]
+    bench/panel_sheets.py DRAWINGS OUT KEY SEED [METHOD,...] [--scenes SCENE,...]
 
 DRAWINGS is the folder charcoal_bench_drawing --out wrote (<scene>_default.png, _classic.png,
 _imagemagick.png, _gmic.png, _beauty.png for still_life, interior and figure). For each scene it shuffles
 the methods (those five, or up to six named, each a <scene>_<method>.png in DRAWINGS: a variant drawn by
 hand beside them) with SEED, labels them A, B, ... and tiles them on one sheet, OUT/sheet_<n>.png, with
 ImageMagick's montage; KEY gets which letter is which, for after the verdicts. The judges see the sheets
-only: no file names, no method names, no project.
+only: no file names, no method names, no project. --scenes names other scenes than those three (the
+pictures <scene>_<method>.png in DRAWINGS, made by hand: raster renders, say).
 """
 import json
 import os
@@ -22,16 +23,24 @@ FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans-Bold.ttf"
 
 
 def main():
-    if len(sys.argv) not in (5, 6):
+    argv = list(sys.argv)
+    scenes = SCENES
+    if "--scenes" in argv:
+        at = argv.index("--scenes")
+        if at + 1 >= len(argv):
+            sys.exit("panel_sheets.py: --scenes needs a comma-separated list of scenes")
+        scenes = argv[at + 1].split(",")
+        del argv[at : at + 2]
+    if len(argv) not in (5, 6):
         sys.exit(__doc__)
-    drawings, out, key_file, seed = sys.argv[1:5]
-    methods_used = sys.argv[5].split(",") if len(sys.argv) == 6 else METHODS
+    drawings, out, key_file, seed = argv[1:5]
+    methods_used = argv[5].split(",") if len(argv) == 6 else METHODS
     if not 2 <= len(methods_used) <= 6:
         sys.exit(f"panel_sheets.py: {len(methods_used)} methods given, expected 2 to 6 (a sheet is 3x2)")
     rng = random.Random(int(seed))
     os.makedirs(out, exist_ok=True)
     key = {}
-    for n, scene in enumerate(SCENES, start=1):
+    for n, scene in enumerate(scenes, start=1):
         methods = list(methods_used)
         rng.shuffle(methods)
         letters = "ABCDEF"[: len(methods)]
@@ -48,7 +57,7 @@ def main():
         key[f"sheet_{n}"] = {"scene": scene, "labels": dict(zip(letters, methods))}
     with open(key_file, "w") as f:
         json.dump(key, f, indent=1)
-    print(f"panel_sheets.py: wrote {len(SCENES)} sheets to {out}, the key to {key_file}")
+    print(f"panel_sheets.py: wrote {len(scenes)} sheets to {out}, the key to {key_file}")
 
 
 if __name__ == "__main__":

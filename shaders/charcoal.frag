@@ -36,6 +36,7 @@ const bool kClassicTone = kGrainModel == kGrainClassic;
 layout(location = 0) out vec4 outColor;
 
 #include "grain_classic.glsl"
+#include "smooth_uv.glsl"
 #include "grain_coherent.glsl"
 #include "hash.glsl"
 #include "surface_frame.glsl"
@@ -87,14 +88,14 @@ float rubbedTone(float tone, float paperHeight) {
     return clamp(1.0 - (1.0 - tone) * (1.0 + 0.1 * drawing.page.y * clamp(paperHeight, -3.0, 3.0)), 0.0, 1.0);
 }
 
-Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, vec2 surfaceUv, vec3 surfacePosition,
+Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothUv anchorUv, vec3 surfacePosition,
                    ivec2 pixel, float paperHeight, vec2 toneGradient) {
     Drawn d;
     d.ground = groundness(pixel);
     // The ground's lights and half-tones lifted toward the paper, its darks (a cast shadow on the floor,
     // which sets the object on it) kept.
     d.tone = mix(enhanced, 1.0, drawing.ground.x * d.ground * smoothstep(0.0, 0.6, enhanced));
-    SurfaceFrame f = anchorFrame(surfaceUv, surfacePosition, coverage);
+    SurfaceFrame f = anchorFrame(anchorUv, surfacePosition, coverage);
 #ifdef CHARCOAL_BENCH_WITHOUT_MARKS
     float marked = d.tone;
 #else
@@ -163,18 +164,22 @@ void main() {
         toneGradient = abstracted.gradient;
     }
 #endif
+    // The coherent model's UV anchor, read over a few pixels so a half-float UV draws as a float one does
+    // (smooth_uv.glsl).
+    SmoothUv anchorUv = SmoothUv(surfaceUv, vec2(0.0), vec2(0.0));
+    if (kGrainModel == kGrainCoherent && kAnchor == kAnchorUv) anchorUv = smoothUv(pixel, surfaceUv);
     // 2. Contrast enhancement y = x^alpha.
     float enhanced = pow(intensity, pc.tone.y);
     // 3-4. The grain tone at the enhanced intensity (grain_classic.glsl, grain_coherent.glsl).
     float grain = kGrainModel == kGrainClassic  ? classicGrain(surfaceUv, enhanced)
                   : drawing.marks.x >= 1.0      ? 1.0
                   : kAnchor == kAnchorPosition ? coherentGrainOnPosition(surfacePosition, enhanced, coverage, pixel)
-                                               : coherentGrain(surfaceUv, enhanced, coverage, pixel);
+                                               : coherentGrain(anchorUv, enhanced, coverage, pixel);
     // 4b. The drawing (coherent): the ground lighter, the tone laid in marks along a direction, the lines
     // (figure_ground.glsl, marks.glsl, lines.glsl).
     Drawn drawn = Drawn(enhanced, grain, 0.0, 0.0);
     if (kGrainModel == kGrainCoherent) {
-        drawn = drawOverTone(enhanced, grain, coverage, surfaceUv, surfacePosition, pixel,
+        drawn = drawOverTone(enhanced, grain, coverage, anchorUv, surfacePosition, pixel,
                              texelFetch(paperHeight, pixel, 0).r, toneGradient);
         enhanced = drawn.tone;
         grain = drawn.marks;

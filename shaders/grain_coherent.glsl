@@ -1,5 +1,5 @@
 // The coherent grain (GrainModel::Coherent, docs/grain.md): the grain of the article made to hold still.
-// Included by charcoal.frag, which declares grainNoise, toneCurve and the push constants.
+// Included by charcoal.frag, which declares grainNoise, toneCurve and the push constants (smooth_uv.glsl before).
 //
 //  * On the surface: a noise field anchored on the surface UV, so it moves with the surface.
 //  * Its size on screen kept: of the octaves p, p/2, p/4... of the field, the two whose texels are nearest
@@ -99,13 +99,13 @@ float grainOfField(float g, float enhanced, ivec2 pixel) {
     return 1.0 - curve.y * (1.0 - smoothstep(curve.x - softness, curve.x + softness, g));
 }
 
-// The grain anchored on the surface UV.
-float coherentGrain(vec2 surfaceUv, float enhanced, float coverage, ivec2 pixel) {
+// The grain anchored on the surface UV (smooth_uv.glsl).
+float coherentGrain(SmoothUv anchorUv, float enhanced, float coverage, ivec2 pixel) {
 #ifdef CHARCOAL_BENCH_WITHOUT_GRAIN_NOISE
-    float g = fract(surfaceUv.x * 61.0 + surfaceUv.y * 37.0) * 4.0 - 2.0;
+    float g = fract(anchorUv.uv.x * 61.0 + anchorUv.uv.y * 37.0) * 4.0 - 2.0;
 #else
-    vec2 p = surfaceUv * pc.grain.x; // grain-noise texels
-    vec2 dx = dFdxFine(p), dy = dFdyFine(p);
+    vec2 p = anchorUv.uv * pc.grain.x; // grain-noise texels
+    vec2 dx = anchorUv.dx * pc.grain.x, dy = anchorUv.dy * pc.grain.x;
     float g = octaveField(p, octavesFor(squaredFootprint(dot(dx, dx), dot(dy, dy), coverage)));
 #endif
     return grainOfField(g, enhanced, pixel);

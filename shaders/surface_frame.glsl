@@ -1,17 +1,18 @@
 // Where a pixel is on the surface, for the marks and the lines (marks.glsl, lines.glsl): the anchor's
 // coordinates (the UV, or the position's dominant axis plane, in grain-noise texels as the coherent grain
-// takes them) and how they map onto the screen, from their derivatives across the pixel's 2x2 quad. Marks
+// takes them) and how they map onto the screen, from their change per pixel (the UV's over a few pixels:
+// smooth_uv.glsl; the position's across the pixel's 2x2 quad). Marks
 // and the lines' texture are placed at these coordinates, so they move with the surface; their sizes are
 // set in screen pixels through the mapping, so they keep their size on screen at any distance.
-// Needs: grain_coherent.glsl (squaredFootprint), pc.
+// Needs: grain_coherent.glsl (squaredFootprint), smooth_uv.glsl, pc.
 struct SurfaceFrame {
     vec2 s;         // the anchor's coordinates, grain-noise texels
     mat2 toScreen;  // an offset of s to the screen pixels it spans (x right, y down)
     float octave;   // log2 of the texels per screen pixel (the larger axis): the scale of the surface on screen
 };
 
-SurfaceFrame surfaceFrame(vec2 s, float coverage) {
-    vec2 dx = dFdxFine(s), dy = dFdyFine(s);
+// `dx`, `dy`: the change of s per pixel rightward and downward.
+SurfaceFrame surfaceFrame(vec2 s, vec2 dx, vec2 dy, float coverage) {
     SurfaceFrame f;
     f.s = s;
     float footprint2 = squaredFootprint(dot(dx, dx), dot(dy, dy), coverage);
@@ -38,14 +39,16 @@ SurfaceFrame surfaceFrame(vec2 s, float coverage) {
     return f;
 }
 
-// The surface frame of the grain's anchor: the UV, or the position projected on its dominant axis plane
-// (by the position's own geometric normal, as the coherent grain's triplanar mapping weighs its planes).
-SurfaceFrame anchorFrame(vec2 surfaceUv, vec3 surfacePosition, float coverage) {
-    if (kAnchor != kAnchorPosition) return surfaceFrame(surfaceUv * pc.grain.x, coverage);
+// The surface frame of the grain's anchor: the UV (smooth_uv.glsl), or the position projected on its
+// dominant axis plane (by the position's own geometric normal, as the coherent grain's triplanar mapping
+// weighs its planes).
+SurfaceFrame anchorFrame(SmoothUv anchorUv, vec3 surfacePosition, float coverage) {
+    if (kAnchor != kAnchorPosition)
+        return surfaceFrame(anchorUv.uv * pc.grain.x, anchorUv.dx * pc.grain.x, anchorUv.dy * pc.grain.x, coverage);
     vec3 p = surfacePosition * pc.grain.x;
     vec3 n = abs(cross(dFdxFine(p), dFdyFine(p)));
     vec2 planar = n.x >= n.y && n.x >= n.z ? p.yz : n.y >= n.z ? p.zx : p.xy;
-    return surfaceFrame(planar, coverage);
+    return surfaceFrame(planar, dFdxFine(planar), dFdyFine(planar), coverage);
 }
 
 // Value noise on the surface with features about `featurePixels` wide on screen at any distance: the two

@@ -60,11 +60,14 @@ protected:
     // The scene's frames at two camera settings: the figure's changed fraction (eroded 3 px).
     double changedUnderYaw(const raster::Mesh& mesh, raster::CameraSettings camera, GrainModel model,
                            Vec3 light) {
-        render::OfflineRenderer renderer(device(), {256, 256}, render::OutputEncoding::Srgb8);
-        renderer.setMesh(mesh);
         Params params = grainAlone();
         params.grain = model;
         params.light = light;
+        return changedUnderYaw(mesh, camera, params);
+    }
+    double changedUnderYaw(const raster::Mesh& mesh, raster::CameraSettings camera, const Params& params) {
+        render::OfflineRenderer renderer(device(), {256, 256}, render::OutputEncoding::Srgb8);
+        renderer.setMesh(mesh);
         render::RenderedImage a = renderer.renderMesh({256, 256}, camera, params);
         imagediff::Mask mask = figureMask(renderer.readGBuffer());
         camera.yawDegrees += 0.05f;
@@ -145,6 +148,21 @@ TEST_F(CoherentGrain, HoldsStillUnderSubPixelCameraMotionOnAFloor) {
         100 * coherent, 100 * classic);
     EXPECT_LE(coherent, 0.03);
     EXPECT_GT(classic, 0.05) << "the classic grain shimmers here: the test must see it";
+}
+
+// The drawing itself (the default Params: marks and lines over the coherent grain's tone) on the same
+// floor. Our raster G-buffer stores the UV in half floats, whose steps the marks once followed: read as
+// stored, the drawing changed on 0.57 % of the floor under this yaw; 0.11 % now (smooth_uv.glsl).
+TEST_F(CoherentGrain, TheDrawingHoldsStillUnderSubPixelCameraMotionOnAFloor) {
+    raster::Mesh quad =
+        raster::loadMesh(std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "meshes" / "quad.obj");
+    Params params = asLit(); // the light sets the tone: a mid-tone, laid in marks
+    const float lambert = std::pow(0.5f, 1.0f / params.alpha) / params.oversaturation - params.ambient;
+    params.light = {std::sqrt(1.0f - lambert * lambert), 0, lambert}; // the quad faces +z
+    const double drawing = changedUnderYaw(quad, {0, 75, 0, 30}, params);
+    std::printf("0.05 degree yaw: the drawing changes on %.2f %% of the floor by more than 32/255\n",
+                100 * drawing);
+    EXPECT_LE(drawing, 0.003);
 }
 
 TEST_F(CoherentGrain, KeepsItsSizeOnScreenAtFiveTimesTheDistance) {

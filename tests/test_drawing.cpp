@@ -8,6 +8,8 @@
 #include "offline/render/figure_views.h"
 #include "offline/render/offline_renderer.h"
 
+#include <half.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -232,6 +234,66 @@ TEST_F(Drawing, MarksRunAtTheStrokeAngle) {
         EXPECT_NEAR(strokes, angle, 10.0);
         EXPECT_GE(coherence, 0.3);
     }
+}
+
+// A UV stored in half floats (our raster G-buffer's RGBA16F, most engines' G-buffers, a half EXR) changes by
+// less than its step a pixel once a surface spans a few hundred pixels. The marks drawn from it must be the
+// marks drawn from the same UV in float, not broken into the 2x2 quads' grid, which is what derivatives
+// taken across the quad alone drew (uv_slopes.glsl measures the change over a few pixels instead).
+TEST_F(Drawing, HalfFloatUvsDrawTheMarksOfFloatOnes) {
+    Params params = asLit();
+    params.debugView = DebugView::Marks;
+    params.tooth = 0.0f; // the page's specks are the same in both: the marks alone
+    // Strokes as wide as a 1080-line picture's default ones are in this small one's pixels (its sizes are in
+    // 1080-line pixels): a stroke a pixel wide would make any sub-pixel shift a whole pixel's difference.
+    params.strokeSpacing = 32.0f;
+    params.strokeLength = 128.0f;
+    const float intensity = std::pow(0.45f, 1.0f / params.alpha) / params.oversaturation - params.ambient;
+    auto ramp = [intensity](bool stored16) {
+        render::HostGBuffer g = scene([intensity](uint32_t, uint32_t) {
+            Surface s;
+            s.intensity = intensity;
+            return s;
+        });
+        // 0.0003 a pixel about 0.6, where a half's step is 1/2048 (0.00049): the stored UV steps every one
+        // or two pixels, as a 1080-line render's does over a surface 0.3 of its UV range across.
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x) {
+                float* uv = &g.intensityUv[(size_t(y) * kSide + x) * 4 + 1];
+                uv[0] = 0.55f + 0.0003f * float(x), uv[1] = 0.6f + 0.00025f * float(x + y);
+                if (stored16) uv[0] = float(half(uv[0])), uv[1] = float(half(uv[1]));
+            }
+        return g;
+    };
+    auto greys = [](const render::RenderedImage& image) {
+        std::vector<float> v(size_t(kSide) * kSide);
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x)
+                v[size_t(y) * kSide + x] = float(grey(image, x, y));
+        return v;
+    };
+    const std::vector<float> exact = greys(draw(ramp(false), params));
+    const std::vector<float> stored16 = greys(draw(ramp(true), params));
+    // The mean difference, and the share of pixels that differ by over 32/255 once both are blurred by a
+    // pixel: a stroke moved by a fraction of a pixel is the same stroke; a grid of blocks is not.
+    const std::vector<float> exactBlurred = imagediff::gaussianBlur(exact, kSide, kSide, 1.0f);
+    const std::vector<float> storedBlurred = imagediff::gaussianBlur(stored16, kSide, kSide, 1.0f);
+    double sum = 0;
+    size_t off = 0, counted = 0;
+    for (uint32_t y = 8; y + 8 < kSide; ++y)
+        for (uint32_t x = 8; x + 8 < kSide; ++x) {
+            const size_t i = size_t(y) * kSide + x;
+            sum += std::abs(exact[i] - stored16[i]);
+            off += std::abs(exactBlurred[i] - storedBlurred[i]) > 32.0 / 255.0;
+            ++counted;
+        }
+    const double mean = sum / double(counted), offShare = double(off) / double(counted);
+    std::printf("marks from half against float UVs: mean difference %.4f; blurred, %.2f %% of pixels off by "
+                "> 32/255\n",
+                mean, 100.0 * offShare);
+    // Measured: 0.064 and 0.6 %; the quads' derivatives and the stored UV as it is drew 0.20 and 42 %.
+    EXPECT_LT(mean, 0.1);
+    EXPECT_LT(offShare, 0.05);
 }
 
 // The ground (the G-buffer's ground mask) is drawn lighter than the subject at the same tone.
