@@ -1,11 +1,14 @@
 #include "passes/tone_key.h"
 
+#include "shaders/shared/key_params.h"
 #include "shaders/tone_key.frag.h"
 
 namespace charcoal::passes {
 namespace {
 
 constexpr VkFormat kKeyFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+// tone_key.frag keeps a stop's bins in one vec4.
+static_assert(shader::kKeyBinsPerStop == 4 && shader::kKeyBins % shader::kKeyBinsPerStop == 0);
 
 // The key reads only the G-buffer: one pipeline per layout, whatever the frame's look.
 PipelineKey keyPipelineKey(const GBufferLayout& layout) {

@@ -19,14 +19,57 @@ const bool kClassicTone = false;
 // and the fit's confidence (w, 0 to 1): tone_key.h.
 layout(location = 0) out vec4 outKey;
 
-// The intensity below which `share` of the `total` samples lie, from the histogram: the bin where the
-// running count crosses it, and there the mean of the bin's own samples (their log2 summed in `stops`), so
-// a frame whose lights are all one value keys that value exactly, not a point of the bin's range.
-float percentile(uint bins[kKeyBins], float stops[kKeyBins], float total, float share) {
+// The samples' histogram is kept in two levels: a count per stop (kKeyBins / kKeyBinsPerStop of them) as
+// the grid is read, then, for a percentile, its stop's kKeyBinsPerStop bins (counts, and their samples'
+// log2 summed) from a second read of that stop's samples alone. The answer is the 128-bin histogram's to the
+// bit (the same samples summed in the same order), but no array is indexed by a sample's bin: llvmpipe
+// turns each such access into a branch per entry, and the two 128-entry arrays cost 57 ms at every
+// pipeline's creation (docs/performance.md).
+const uint kKeyStops = kKeyBins / kKeyBinsPerStop;
+
+// A sample of the grid: its log2 intensity from kKeyLog2Min (`stop`, clamped to the histogram's range),
+// whether it counts (covered and not NaN).
+struct KeySample {
+    bool counts;
+    float stop;
+    uint bin;
+};
+
+KeySample keySample(uint x, uint y, vec2 extent) {
+    KeySample k;
+    ivec2 pixel = ivec2((vec2(x, y) + 0.5) * extent / vec2(kKeySamplesX, kKeySamplesY));
+    float exposed = storedIntensity(pixel) * drawing.key.x;
+    // NaN (an engine's garbage) lands in no bin: max, clamp and uint() of it are undefined, so it is tested
+    // first.
+    k.counts = decodeCoverage(pixel) >= 0.5 && exposed == exposed;
+    k.stop = k.counts ? clamp(log2(max(exposed, 1e-30)) - kKeyLog2Min, 0.0, float(kKeyBins) / float(kKeyBinsPerStop)) : 0.0;
+    k.bin = min(uint(k.stop * float(kKeyBinsPerStop)), kKeyBins - 1u);
+    return k;
+}
+
+// The intensity below which `share` of the `total` samples lie: the bin where the running count crosses it,
+// and there the mean of the bin's own samples (their log2), so a frame whose lights are all one value keys
+// that value exactly, not a point of the bin's range.
+float percentile(uint perStop[kKeyStops], float total, float share, vec2 extent) {
     float wanted = total * share, below = 0.0;
-    for (uint b = 0u; b < kKeyBins; ++b) {
-        float count = float(bins[b]);
-        if (below + count >= wanted && count > 0.0) return exp2(kKeyLog2Min + stops[b] / count);
+    for (uint s = 0u; s < kKeyStops; ++s) {
+        float count = float(perStop[s]);
+        if (below + count >= wanted && count > 0.0) {
+            // The stop's bins, from its samples.
+            vec4 counts = vec4(0.0), sums = vec4(0.0);
+            for (uint y = 0u; y < kKeySamplesY; ++y)
+                for (uint x = 0u; x < kKeySamplesX; ++x) {
+                    KeySample k = keySample(x, y, extent);
+                    if (!k.counts || k.bin / kKeyBinsPerStop != s) continue;
+                    vec4 one = vec4(equal(uvec4(k.bin % kKeyBinsPerStop), uvec4(0u, 1u, 2u, 3u)));
+                    counts += one;
+                    sums += one * k.stop;
+                }
+            for (int b = 0; b < 4; ++b) {
+                if (below + counts[b] >= wanted && counts[b] > 0.0) return exp2(kKeyLog2Min + sums[b] / counts[b]);
+                below += counts[b];
+            }
+        }
         below += count;
     }
     return exp2(kKeyLog2Min + float(kKeyBins) / float(kKeyBinsPerStop));
@@ -72,26 +115,15 @@ vec4 keyLight(vec2 extent, float threshold, float lights) {
 }
 
 void main() {
-    uint bins[kKeyBins];
-    float stops[kKeyBins];
-    for (uint b = 0u; b < kKeyBins; ++b) {
-        bins[b] = 0u;
-        stops[b] = 0.0;
-    }
+    uint perStop[kKeyStops];
+    for (uint s = 0u; s < kKeyStops; ++s) perStop[s] = 0u;
     vec2 extent = vec2(pc.frame.yz);
     float total = 0.0;
     for (uint y = 0u; y < kKeySamplesY; ++y)
         for (uint x = 0u; x < kKeySamplesX; ++x) {
-            ivec2 pixel = ivec2((vec2(x, y) + 0.5) * extent / vec2(kKeySamplesX, kKeySamplesY));
-            if (decodeCoverage(pixel) < 0.5) continue;
-            float exposed = storedIntensity(pixel) * drawing.key.x;
-            // NaN (an engine's garbage) lands in no bin: max, clamp and uint() of it are undefined, so it is
-            // tested first.
-            if (!(exposed == exposed)) continue;
-            float stop = clamp(log2(max(exposed, 1e-30)) - kKeyLog2Min, 0.0, float(kKeyBins) / float(kKeyBinsPerStop));
-            uint bin = min(uint(stop * float(kKeyBinsPerStop)), kKeyBins - 1u);
-            bins[bin] += 1u;
-            stops[bin] += stop;
+            KeySample k = keySample(x, y, extent);
+            if (!k.counts) continue;
+            perStop[k.bin / kKeyBinsPerStop] += 1u;
             total += 1.0;
         }
     bool lightTexel = gl_FragCoord.x >= 1.0;
@@ -100,10 +132,10 @@ void main() {
         outKey = lightTexel ? vec4(0.0, 0.0, 1.0, 0.0) : vec4(0.0, 1.0, 0.0, 0.0);
         return;
     }
-    float lights = max(percentile(bins, stops, total, kKeyLightsPercentile), kKeyLeastLight);
-    float darks = percentile(bins, stops, total, kKeyBlackPercentile);
+    float lights = max(percentile(perStop, total, kKeyLightsPercentile, extent), kKeyLeastLight);
+    float darks = percentile(perStop, total, kKeyBlackPercentile, extent);
     if (lightTexel) {
-        outKey = keyLight(extent, percentile(bins, stops, total, kKeyLightFitPercentile), lights);
+        outKey = keyLight(extent, percentile(perStop, total, kKeyLightFitPercentile, extent), lights);
         return;
     }
     // The black point at the darkest percentile, but at least two stops below the lights.

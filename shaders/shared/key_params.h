@@ -1,6 +1,6 @@
 // The automatic key (Params::key = KeyMode::Auto; shaders/tone_key.frag, passes/tone_key.cpp): how the
 // frame's intensities are sampled and which of their percentiles become the white and black points. One
-// definition for the shader and for the C++ that checks it (tests/test_key.cpp).
+// definition for the shader and for the C++ beside it (passes/tone_key.cpp checks the histogram's shape).
 #ifndef CHARCOAL_SHADERS_SHARED_KEY_PARAMS_H
 #define CHARCOAL_SHADERS_SHARED_KEY_PARAMS_H
 
