@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace charcoal::testing {
 namespace {
 
@@ -112,6 +114,25 @@ TEST_F(DiffCli, UnreadableInputsExitFour) {
     EXPECT_EQ(diff({path("golden.png"), path("golden.png"), "--channels", "Z"}).exitCode, 4);
     EXPECT_EQ(diff({path("one.png"), path("golden.png"), "--diff", path("no/such/dir/heat.png")}).exitCode,
               4);
+}
+
+// An all-NaN EXR against a real one (issue #27): once "mean error 0, PSNR inf" and a PASS with every pixel
+// allowed to fail. Now a failure whatever the thresholds, its non-finite pixels counted by name.
+TEST_F(DiffCli, NaNAgainstARealImageFailsWhateverTheThresholds) {
+    writeExr(dir / "nan.exr", 8, 6, {"R", "G", "B"}, false,
+             [](uint32_t, uint32_t, size_t) { return std::numeric_limits<float>::quiet_NaN(); });
+    writeExr(dir / "real.exr", 8, 6, {"R", "G", "B"}, false, [](uint32_t, uint32_t, size_t) { return 0.5f; });
+    CliResult r = diff({path("nan.exr"), path("real.exr"), "--fail-percent", "100", "--warn-percent", "100",
+                        "--fail-mean", "0.001"});
+    EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "charcoal diff: FAILURE")) << r.out;
+    EXPECT_TRUE(contains(r.out, "non-finite      48 pixels (100%) with a NaN or infinity in one image only"))
+        << r.out;
+    EXPECT_TRUE(contains(r.out, "mean error      0 (over the finite samples)")) << r.out;
+    CliResult json = diff({path("real.exr"), path("nan.exr"), "--json"});
+    EXPECT_EQ(json.exitCode, 2) << json.out;
+    EXPECT_TRUE(contains(json.out, "\"non_finite_pixels\": 48")) << json.out;
+    EXPECT_EQ(diff({path("nan.exr"), path("nan.exr")}).exitCode, 0); // NaN matches NaN, as in idiff
 }
 
 TEST_F(DiffCli, UsageErrorsExitSixtyFourNeverAVerdict) {

@@ -32,8 +32,8 @@ Image pattern() {
 Verdict verdictOf(const Image& actual, const Image& golden, const imagediff::Thresholds& thresholds) {
     imagediff::NumericStats stats = imagediff::numericStats(actual, golden);
     std::vector<float> errors = imagediff::pixelErrors(actual, golden);
-    return imagediff::decide(imagediff::countThresholds(errors, thresholds), stats.pixels, stats.meanError,
-                             thresholds);
+    return imagediff::decide(imagediff::countThresholds(errors, thresholds), stats.pixels,
+                             stats.nonFinitePixels, stats.meanError, thresholds);
 }
 
 TEST(ImageDiff, IdenticalImagesHaveZeroErrorAndInfinitePsnr) {
@@ -109,6 +109,24 @@ TEST(ImageDiff, NonFiniteValuesFollowIdiff) {
     imagediff::NumericStats stats = imagediff::numericStats(a, b);
     EXPECT_TRUE(std::isinf(stats.worst.error));
     EXPECT_EQ(stats.worst.x, 0u);
+    EXPECT_EQ(stats.nonFinitePixels, 1u);
+    EXPECT_EQ(imagediff::numericStats(a, a).nonFinitePixels, 0u);
+}
+
+// A NaN where the golden has a value fails whatever the thresholds allow: an all-NaN image against a real
+// one once passed with every pixel allowed to fail, its mean error 0 over no finite sample.
+TEST(ImageDiff, ANonFinitePixelFailsWhateverTheThresholdsAllow) {
+    Image nan = makeImage(4, 4, {"R", "G", "B"},
+                          [](uint32_t, uint32_t, size_t) { return std::numeric_limits<float>::quiet_NaN(); });
+    Image real = makeImage(4, 4, {"R", "G", "B"}, [](uint32_t, uint32_t, size_t) { return 0.5f; });
+    imagediff::Thresholds everything;
+    everything.failPercent = 100;
+    everything.warnPercent = 100;
+    everything.failMean = 0.001;
+    EXPECT_EQ(verdictOf(nan, real, everything), Verdict::Fail);
+    EXPECT_EQ(verdictOf(real, nan, everything), Verdict::Fail);
+    EXPECT_EQ(imagediff::numericStats(nan, real).nonFinitePixels, 16u);
+    EXPECT_EQ(verdictOf(nan, nan, imagediff::Thresholds{}), Verdict::Pass); // NaN matches NaN
 }
 
 class ImageFiles : public ::testing::Test {

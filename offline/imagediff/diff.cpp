@@ -31,8 +31,8 @@ DiffReport diffImages(const DiffOptions& options) {
     }
     report.counts = countThresholds(perPixel, options.thresholds);
     const double maxError = report.flip ? report.flip->max : report.numeric.worst.error;
-    report.verdict =
-        decide(report.counts, report.numeric.pixels, report.thresholdMean, options.thresholds, maxError);
+    report.verdict = decide(report.counts, report.numeric.pixels, report.numeric.nonFinitePixels,
+                            report.thresholdMean, options.thresholds, maxError);
     if (options.heatMap) {
         writeHeatMap(*options.heatMap, perPixel, golden, options.thresholds);
         report.heatMap = options.heatMap->string();

@@ -44,6 +44,7 @@ NumericStats numericStats(const Image& actual, const Image& golden) {
         double rowTotal = 0, rowSquares = 0;
         for (uint32_t x = 0; x < actual.width; ++x) {
             size_t base = (size_t(y) * actual.width + x) * channels;
+            bool nonFinite = false;
             for (size_t c = 0; c < channels; ++c) {
                 float a = actual.pixels[base + c], b = golden.pixels[base + c];
                 double e = sampleError(a, b);
@@ -51,6 +52,8 @@ NumericStats numericStats(const Image& actual, const Image& golden) {
                     rowTotal += e;
                     rowSquares += e * e;
                     peak = std::max({peak, double(a), double(b)});
+                } else {
+                    nonFinite = true;
                 }
                 // '!(e <= worst)' so that the first infinite error wins, as in idiff.
                 if (!(e <= stats.worst.error)) {
@@ -60,6 +63,7 @@ NumericStats numericStats(const Image& actual, const Image& golden) {
                     stats.worst.channel = int(c);
                 }
             }
+            stats.nonFinitePixels += nonFinite;
         }
         total += rowTotal;
         totalSquares += rowSquares;
@@ -101,8 +105,11 @@ ThresholdCounts countThresholds(std::span<const float> perPixel, const Threshold
     return {countOver(perPixel, thresholds.fail), countOver(perPixel, thresholds.warn)};
 }
 
-Verdict decide(const ThresholdCounts& counts, uint64_t pixels, double meanError, const Thresholds& thresholds,
-               double maxError) {
+Verdict decide(const ThresholdCounts& counts, uint64_t pixels, uint64_t nonFinitePixels, double meanError,
+               const Thresholds& thresholds, double maxError) {
+    // A NaN or infinity where the golden has a value is a broken image, not a small difference: no
+    // percentage allows it (the mean and RMS, over the finite samples, could not show it).
+    if (nonFinitePixels > 0) return Verdict::Fail;
     if (double(counts.overFail) > thresholds.failPercent / 100.0 * double(pixels)) return Verdict::Fail;
     if (thresholds.failMean && !(meanError <= *thresholds.failMean)) return Verdict::Fail;
     if (thresholds.hardFail && !(maxError <= *thresholds.hardFail)) return Verdict::Fail;

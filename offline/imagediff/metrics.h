@@ -45,7 +45,10 @@ struct WorstPixel {
 struct NumericStats {
     uint64_t pixels = 0;
     size_t channels = 0;
+    // Over the finite samples; a NaN or infinity in one image where the other has none (not the same
+    // NaN or the same infinity) makes its pixel non-finite, which fails whatever the thresholds allow.
     double meanError = 0, rmsError = 0, psnr = 0;
+    uint64_t nonFinitePixels = 0;
     WorstPixel worst;
 };
 
@@ -64,7 +67,8 @@ struct ThresholdCounts {
 ThresholdCounts countThresholds(std::span<const float> perPixel, const Thresholds& thresholds);
 
 // `maxError`: the largest per-pixel error, for the hard limits.
-Verdict decide(const ThresholdCounts& counts, uint64_t pixels, double meanError, const Thresholds& thresholds,
-               double maxError = 0);
+// Fail for any non-finite pixel (NumericStats::nonFinitePixels), then the thresholds in idiff's order.
+Verdict decide(const ThresholdCounts& counts, uint64_t pixels, uint64_t nonFinitePixels, double meanError,
+               const Thresholds& thresholds, double maxError = 0);
 
 } // namespace charcoal::imagediff

@@ -103,9 +103,14 @@ std::string formatText(const DiffReport& r) {
     out << "charcoal diff: " << verdictName(r.verdict) << "\n";
     out << "  actual          " << describe(r.actual) << "\n";
     out << "  golden          " << describe(r.golden) << "\n";
-    out << "  mean error      " << number(n.meanError) << "\n";
-    out << "  RMS error       " << number(n.rmsError) << "\n";
-    out << "  peak SNR        " << number(n.psnr) << " dB\n";
+    const char* finiteOnly = n.nonFinitePixels > 0 ? " (over the finite samples)" : "";
+    out << "  mean error      " << number(n.meanError) << finiteOnly << "\n";
+    out << "  RMS error       " << number(n.rmsError) << finiteOnly << "\n";
+    out << "  peak SNR        " << number(n.psnr) << " dB" << finiteOnly << "\n";
+    if (n.nonFinitePixels > 0)
+        out << "  non-finite      " << n.nonFinitePixels << " pixels ("
+            << percent(n.nonFinitePixels, n.pixels)
+            << ") with a NaN or infinity in one image only: a failure, whatever the thresholds\n";
     out << "  max error       " << number(n.worst.error);
     if (n.worst.error != 0)
         out << " at (" << n.worst.x << ", " << n.worst.y << ") channel " << channels[size_t(n.worst.channel)]
@@ -157,6 +162,7 @@ std::string formatJson(const DiffReport& r) {
     out << "  \"rms_error\": " << jsonNumber(n.rmsError) << ",\n";
     out << "  \"psnr\": " << jsonNumber(n.psnr) << ",\n";
     out << "  \"max_error\": " << jsonNumber(n.worst.error) << ",\n";
+    out << "  \"non_finite_pixels\": " << n.nonFinitePixels << ",\n";
     out << "  \"worst_pixel\": {\"x\": " << n.worst.x << ", \"y\": " << n.worst.y
         << ", \"channel\": " << jsonString(r.golden.channels[size_t(n.worst.channel)])
         << ", \"actual\": " << jsonArray(n.worst.actual) << ", \"golden\": " << jsonArray(n.worst.golden)
