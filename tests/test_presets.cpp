@@ -3,6 +3,7 @@
 // `--preset` draws exactly what the equivalent flags draw.
 #include "cli_runner.h"
 #include "error_message.h"
+#include "offline/exr/camera_track.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/presets.h"
 
@@ -11,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include <set>
+
+#include <sys/stat.h>
 
 namespace charcoal::testing {
 namespace {
@@ -202,6 +205,38 @@ TEST(PresetsCli, BadPresetsAreBadInputNamingTheFile) {
     EXPECT_EQ(missing.exitCode, 1);
     EXPECT_TRUE(contains(missing.err, "no built-in preset of that name (did you mean sepia-conte?)"))
         << missing.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
+}
+
+// Hostile preset and camera-track files (issue #27): each refused by name before it can hang, crash or be
+// read whole. A FIFO with no writer once blocked open() for ever, /dev/zero grew without end, a directory
+// read as "unexpected end of input", and 100,000 nested brackets overflowed the stack (SIGSEGV) while the
+// error about them was formatted.
+TEST(PresetsCli, SpecialHugeAndDeepFilesAreRefusedByName) {
+    TempDir dir;
+    const std::string deep = std::string(R"({"charcoal_preset": 1, "params": )") + std::string(100000, '[') +
+                             std::string(100000, ']') + "}"; // valid JSON: what crashed was the message
+    writeFile(dir / "deep.json", deep);
+    EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset((dir / "deep.json").string()); }),
+                         "deep.json': nested more than 64 arrays and objects deep"));
+    writeFile(dir / "deep_track.json",
+              R"({"frames": )" + std::string(100000, '[') + std::string(100000, ']') + "}");
+    EXPECT_TRUE(contains(errorOf([&] { exr::CameraTrack::load(dir / "deep_track.json"); }),
+                         "nested more than 64 arrays and objects deep"));
+    ASSERT_EQ(mkfifo((dir / "fifo.json").c_str(), 0600), 0);
+    EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset((dir / "fifo.json").string()); }),
+                         "fifo.json': not a regular file"));
+    EXPECT_TRUE(
+        contains(errorOf([&] { tools::loadPreset("/dev/zero"); }), "'/dev/zero': not a regular file"));
+    EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset(dir.path().string()); }), "': not a regular file"));
+    writeFile(dir / "huge.json", std::string(5u << 20, ' '));
+    EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset((dir / "huge.json").string()); }),
+                         "huge.json' is 5242880 bytes, more than the 4 MiB allowed for a preset"));
+    // From the command line: bad input (1), not a crash, and the error names the file.
+    CliResult r =
+        runCli({"render", kBunny, "-o", (dir / "o.png").string(), "--preset", (dir / "deep.json").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, "deep.json': nested more than 64")) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "o.png"));
 }
 

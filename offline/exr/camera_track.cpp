@@ -2,15 +2,12 @@
 
 #include "charcoal/error.h"
 #include "offline/io/json_parse.h"
+#include "offline/io/small_file.h"
 
 #include <ImathMatrix.h>
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 
 namespace charcoal::exr {
 namespace {
@@ -19,25 +16,6 @@ using Json = nlohmann::json;
 
 constexpr const char* kFormatKey = "charcoal_camera_track";
 constexpr int kFormatVersion = 1;
-
-std::string readTrackFile(const std::filesystem::path& path) {
-    const std::string name = "camera track '" + path.string() + "'";
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-        throw Error(name +
-                    (std::filesystem::exists(path, error) ? ": not a regular file" : ": no such file"));
-    const std::uintmax_t size = std::filesystem::file_size(path, error);
-    if (error) throw Error(name + ": " + error.message());
-    if (size > kMaxCameraTrackBytes)
-        throw Error(name + " is " + std::to_string(size) + " bytes, more than the " +
-                    std::to_string(kMaxCameraTrackBytes >> 20) + " MiB a track of a million frames needs");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot open the " + name + ": " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw Error("cannot read the " + name);
-    return text.str();
-}
 
 class TrackReader {
 public:
@@ -117,7 +95,9 @@ private:
 } // namespace
 
 CameraTrack CameraTrack::load(const std::filesystem::path& path) {
-    return parse(readTrackFile(path), path.string());
+    return parse(io::readSmallFile(path, "camera track '" + path.string() + "'", kMaxCameraTrackBytes,
+                                   "a track of a million frames needs"),
+                 path.string());
 }
 
 CameraTrack CameraTrack::parse(const std::string& json, const std::string& source) {

@@ -3,6 +3,7 @@
 #include "charcoal/error.h"
 #include "offline/io/atomic_file.h"
 #include "offline/io/json_parse.h"
+#include "offline/io/small_file.h"
 #include "tools/charcoal/cli_common.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/suggest.h"
@@ -11,15 +12,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
-#include <sstream>
 #include <string_view>
 #include <vector>
 
 namespace charcoal::tools {
 
 namespace {
+
+// A preset with every parameter is about 3 KB: a file a thousand times that is not one.
+constexpr std::uintmax_t kMaxPresetBytes = 4u << 20;
 
 using Json = nlohmann::ordered_json; // keeps the keys in the order written: the table's
 
@@ -151,15 +153,6 @@ private:
     }
 };
 
-std::string readWholeFile(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot open the preset file '" + path.string() + "': " + std::strerror(errno));
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw Error("cannot read the preset file '" + path.string() + "'");
-    return text.str();
-}
-
 } // namespace
 
 std::span<const BuiltinPreset> builtinPresets() {
@@ -184,7 +177,9 @@ Preset loadPreset(const std::string& nameOrFile) {
         throw Error("--preset '" + nameOrFile + "': no such file, and no built-in preset of that name" +
                     didYouMean(nameOrFile, names) + " (built-in: " + list + ")");
     }
-    return parsePreset(readWholeFile(nameOrFile), nameOrFile);
+    return parsePreset(io::readSmallFile(nameOrFile, "preset file '" + nameOrFile + "'", kMaxPresetBytes,
+                                         "allowed for a preset (one with every parameter is 3 KB)"),
+                       nameOrFile);
 }
 
 std::string presetJson(const Params& params, const std::string& description, bool withLight) {
