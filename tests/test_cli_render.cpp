@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <sys/stat.h>
+
 namespace charcoal::testing {
 namespace {
 
@@ -81,6 +83,7 @@ TEST(CliRender, BadInputIsRefusedAndWritesNothing) {
          64,
          "--debug-view shows a stage of it instead"},
         {"textures alpha", {"textures", "--alpha", "9", "-o", "{dir}/t"}, 64, "alpha = 9"},
+        {"device as the model", {"render", "/dev/zero", "-o", "{dir}/out.png"}, 1, "not a regular file"},
     };
     for (const BadInput& c : cases) {
         SCOPED_TRACE(c.name);
@@ -91,6 +94,17 @@ TEST(CliRender, BadInputIsRefusedAndWritesNothing) {
         EXPECT_NE(result.err.find(c.message), std::string::npos) << "stderr: " << result.err;
         EXPECT_EQ(dir.files(), std::vector<std::string>{"corrupt.obj"}) << "an output file appeared";
     }
+}
+
+// A FIFO as the model (issue #27): open() blocked before the importer's child and its time limit existed.
+TEST(CliRender, AFifoModelIsRefusedBeforeItIsOpened) {
+    TempDir dir;
+    ASSERT_EQ(mkfifo((dir / "model.obj").c_str(), 0600), 0);
+    CliResult result = runCli({"render", (dir / "model.obj").string(), "-o", (dir / "out.png").string()});
+    EXPECT_EQ(result.exitCode, 1) << result.err;
+    EXPECT_NE(result.err.find("model.obj"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("not a regular file (a FIFO"), std::string::npos) << result.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
 }
 
 // `render --paper none` as `composite --paper none` (tests/test_ink_layer.cpp): the PNG's straight ink over

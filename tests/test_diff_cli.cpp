@@ -6,6 +6,8 @@
 
 #include <limits>
 
+#include <sys/stat.h>
+
 namespace charcoal::testing {
 namespace {
 
@@ -112,6 +114,13 @@ TEST_F(DiffCli, UnreadableInputsExitFour) {
     EXPECT_EQ(missing.exitCode, 4);
     EXPECT_TRUE(contains(missing.err, "nothing.png")) << missing.err;
     EXPECT_EQ(diff({path("golden.png"), path("golden.png"), "--channels", "Z"}).exitCode, 4);
+    // A FIFO with no writer (issue #27) once hung diff in open(); a directory or a device is no image either.
+    ASSERT_EQ(mkfifo((dir / "fifo.png").c_str(), 0600), 0);
+    for (const std::string& special : {path("fifo.png"), dir.path().string(), std::string("/dev/zero")}) {
+        CliResult r = diff({special, path("golden.png")});
+        EXPECT_EQ(r.exitCode, 4) << special << ": " << r.err;
+        EXPECT_TRUE(contains(r.err, "not a regular file")) << r.err;
+    }
     EXPECT_EQ(diff({path("one.png"), path("golden.png"), "--diff", path("no/such/dir/heat.png")}).exitCode,
               4);
 }

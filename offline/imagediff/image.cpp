@@ -38,6 +38,10 @@ std::string joined(const std::vector<std::string>& names) {
 enum class FileType { Png, Exr, Unknown };
 
 FileType sniff(const std::filesystem::path& path) {
+    // Before it is opened: a FIFO with no writer would block open() for ever, a device read without end.
+    std::error_code error;
+    if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
+        throw Error("cannot read " + quoted(path) + ": not a regular file (a FIFO, a device or a directory)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error("cannot open " + quoted(path) + ": no such file or not readable");
     std::array<unsigned char, 8> magic{};

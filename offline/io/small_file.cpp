@@ -13,7 +13,8 @@ std::string readSmallFile(const std::filesystem::path& path, const std::string& 
                           const std::string& limit) {
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error))
-        throw Error(name + (std::filesystem::exists(path, error) ? ": not a regular file" : ": no such file"));
+        throw Error(name +
+                    (std::filesystem::exists(path, error) ? ": not a regular file" : ": no such file"));
     const std::uintmax_t size = std::filesystem::file_size(path, error);
     if (error) throw Error(name + ": " + error.message());
     if (size > maxBytes)

@@ -94,6 +94,10 @@ void checkModelFile(const std::filesystem::path& path) {
     if (status.type() == std::filesystem::file_type::not_found) fail(path, "no such file");
     if (error) fail(path, error.message());
     if (std::filesystem::is_directory(status)) fail(path, "it is a directory, expected a model file");
+    // Before it is opened: a FIFO with no writer would block open() before the importer's child and its
+    // time limit exist, and a device would read without end.
+    if (!std::filesystem::is_regular_file(status))
+        fail(path, "it is not a regular file (a FIFO, a socket or a device), expected a model file");
     std::ifstream probe(path, std::ios::binary);
     if (!probe) fail(path, "the file cannot be opened (permission denied?)");
     if (std::filesystem::file_size(path, error) == 0 && !error) fail(path, "the file is empty");
