@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -90,6 +91,42 @@ TEST_F(AtomicFileTest, ReplacesAnExistingOutputAndUsesFreshNames) {
     EXPECT_EQ(contentsOf(path), "newer");
     EXPECT_NE(first, second);
     EXPECT_EQ(entries(), std::vector<std::string>{"out.txt"});
+}
+
+// Issue #27: the rename once turned a FIFO, a device or a symlink at the output into a plain file, with
+// exit 0 and no word. A symlink is written through (it stays a link, to the new bytes); a FIFO or a device
+// is refused by name, before anything is written, and left as it was.
+TEST_F(AtomicFileTest, ASymlinkIsWrittenThroughAndAFifoOrDeviceIsRefused) {
+    std::filesystem::create_directory(directory / "renders");
+    writeText(directory / "renders" / "042.png", "old");
+    std::filesystem::create_symlink("renders/042.png", directory / "latest.png");
+    writeAtomically(directory / "latest.png", [&](const std::filesystem::path& tempPath) {
+        EXPECT_EQ(tempPath.parent_path(), directory / "renders") << "beside the link's target";
+        writeText(tempPath, "new");
+    });
+    EXPECT_TRUE(std::filesystem::is_symlink(directory / "latest.png"));
+    EXPECT_EQ(contentsOf(directory / "renders" / "042.png"), "new");
+    // A dangling link makes its target.
+    std::filesystem::create_symlink("renders/043.png", directory / "next.png");
+    writeAtomically(directory / "next.png",
+                    [&](const std::filesystem::path& tempPath) { writeText(tempPath, "made"); });
+    EXPECT_TRUE(std::filesystem::is_symlink(directory / "next.png"));
+    EXPECT_EQ(contentsOf(directory / "renders" / "043.png"), "made");
+
+    ASSERT_EQ(::mkfifo((directory / "pipe.png").c_str(), 0600), 0);
+    bool wrote = false;
+    const std::string fifo = errorOf([&] {
+        writeAtomically(directory / "pipe.png", [&](const std::filesystem::path&) { wrote = true; });
+    });
+    EXPECT_NE(fifo.find("pipe.png': it is a FIFO, not a file"), std::string::npos) << fifo;
+    EXPECT_FALSE(wrote);
+    EXPECT_TRUE(std::filesystem::is_fifo(directory / "pipe.png"));
+    EXPECT_NE(errorOf([&] { checkOutputWritable(directory / "pipe.png"); }).find("is a FIFO"),
+              std::string::npos);
+    std::filesystem::create_symlink("/dev/null", directory / "null.png");
+    const std::string device = errorOf([&] { checkOutputWritable(directory / "null.png"); });
+    EXPECT_NE(device.find("'/dev/null' is a character device, not a file"), std::string::npos) << device;
+    EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
 }
 
 TEST_F(AtomicFileTest, ExceptionLeavesNoTemporaryAndKeepsTheExistingBytes) {

@@ -43,6 +43,34 @@ void requireFileName(const std::filesystem::path& path) {
         throw Error("cannot write " + quoted(path) + ": it names a directory, expected a file path");
 }
 
+// The file an output path writes: `path` itself, or, through symlinks (however many, relative or
+// absolute, dangling too), the file they lead to, so a link to an output is kept and its target
+// replaced. An existing FIFO, device or socket there is refused by name: the rename would silently turn
+// it into a plain file.
+std::filesystem::path outputTarget(const std::filesystem::path& path) {
+    std::filesystem::path target = path;
+    std::error_code error;
+    for (int links = 0; std::filesystem::is_symlink(std::filesystem::symlink_status(target, error));
+         ++links) {
+        if (links == 40) throw Error("cannot write " + quoted(path) + ": too many levels of symbolic links");
+        const std::filesystem::path next = std::filesystem::read_symlink(target, error);
+        if (error) throw Error("cannot write " + quoted(path) + ": cannot read the link: " + error.message());
+        target = next.is_absolute() ? next : directoryOf(target) / next;
+    }
+    const auto status = std::filesystem::status(target, error);
+    using std::filesystem::file_type;
+    const char* special = status.type() == file_type::fifo        ? "a FIFO"
+                          : status.type() == file_type::character ? "a character device"
+                          : status.type() == file_type::block     ? "a block device"
+                          : status.type() == file_type::socket    ? "a socket"
+                                                                  : nullptr;
+    if (special)
+        throw Error("cannot write " + quoted(path) + ": " + (target == path ? "it" : quoted(target)) +
+                    " is " + special +
+                    ", not a file; charcoal writes files (remove it or choose another output)");
+    return target;
+}
+
 // ".NAME.tmp-": what every temporary of `path` starts with, the PID and a number follow. The name is cut to
 // stay under the 255-byte file-name limit however long the output's name is.
 std::string temporaryPrefix(const std::filesystem::path& path) {
@@ -182,12 +210,16 @@ void writeAtomically(const std::filesystem::path& path,
 void writeAllAtomically(const std::vector<AtomicWrite>& writes) {
     for (const AtomicWrite& w : writes)
         requireFileName(w.path);
+    std::vector<std::filesystem::path> targets;
+    for (const AtomicWrite& w : writes)
+        targets.push_back(outputTarget(w.path));
     std::vector<std::filesystem::path> temporaries;
     std::vector<std::unique_ptr<PendingTemporary>> pending;
     size_t renamed = 0;
     try {
-        for (const AtomicWrite& w : writes) {
-            temporaries.push_back(reserveTemporary(w.path));
+        for (size_t i = 0; i < writes.size(); ++i) {
+            const AtomicWrite& w = writes[i];
+            temporaries.push_back(reserveTemporary(targets[i]));
             pending.push_back(std::make_unique<PendingTemporary>(temporaries.back()));
             try {
                 w.write(temporaries.back());
@@ -199,7 +231,7 @@ void writeAllAtomically(const std::vector<AtomicWrite>& writes) {
         }
         // Every file is complete and synced before the first rename: a failure above leaves nothing.
         for (; renamed < writes.size(); ++renamed)
-            if (std::rename(temporaries[renamed].c_str(), writes[renamed].path.c_str()) != 0)
+            if (std::rename(temporaries[renamed].c_str(), targets[renamed].c_str()) != 0)
                 throw Error("cannot write " + quoted(writes[renamed].path) +
                             ": renaming the temporary file over it failed: " + std::strerror(errno));
     } catch (...) {
@@ -209,15 +241,22 @@ void writeAllAtomically(const std::vector<AtomicWrite>& writes) {
         throw;
     }
     std::set<std::filesystem::path> directories;
-    for (const AtomicWrite& w : writes)
-        if (directories.insert(directoryOf(w.path)).second) syncDirectory(directoryOf(w.path));
+    for (const std::filesystem::path& target : targets)
+        if (directories.insert(directoryOf(target)).second) syncDirectory(directoryOf(target));
 }
 
 size_t removeStaleTemporaries(const std::vector<std::filesystem::path>& outputs) {
     // One listing per directory, not one per output: a sequence has thousands of outputs in one place.
     std::map<std::filesystem::path, std::set<std::string>> prefixes;
-    for (const std::filesystem::path& output : outputs)
-        prefixes[directoryOf(output)].insert(temporaryPrefix(output));
+    for (const std::filesystem::path& output : outputs) {
+        std::filesystem::path target = output;
+        try {
+            target = outputTarget(output);
+        } catch (const Error&) {
+            // Not a file to write (a FIFO there): the run will refuse it by name; no temporary of it exists.
+        }
+        prefixes[directoryOf(target)].insert(temporaryPrefix(target));
+    }
     size_t removed = 0;
     for (const auto& [directory, wanted] : prefixes) {
         std::error_code error;
@@ -251,7 +290,7 @@ void checkNotAnInput(const std::filesystem::path& output, const std::vector<std:
 
 void checkOutputWritable(const std::filesystem::path& path) {
     requireFileName(path);
-    const std::filesystem::path directory = directoryOf(path);
+    const std::filesystem::path directory = directoryOf(outputTarget(path));
     std::error_code error;
     const auto status = std::filesystem::status(directory, error);
     if (status.type() == std::filesystem::file_type::not_found)

@@ -17,6 +17,10 @@ namespace charcoal::io {
 // write() may truncate or replace it. Throws charcoal::Error when the temporary file cannot be created,
 // synced or renamed; a charcoal::Error from write() is passed on with the temporary path replaced by
 // `path`, so messages name the file the user asked for.
+//
+// A symlink at `path` is written through: the temporary is made beside the file the link leads to and
+// renamed over that file, so the link stays a link (to the new output). An existing FIFO, device or
+// socket at `path` (or where its links lead) is refused by name: the rename would replace it by a file.
 void writeAtomically(const std::filesystem::path& path,
                      const std::function<void(const std::filesystem::path& tempPath)>& write);
 
@@ -52,7 +56,7 @@ void checkNotAnInput(const std::filesystem::path& output, const std::vector<std:
 
 // Throws charcoal::Error naming the directory when the output's directory does not exist, is not a
 // directory, or is not writable — so tools can fail before doing expensive work. Also throws when `path`
-// itself is an existing directory.
+// itself is an existing directory, or a FIFO, device or socket (through its links, as writeAtomically).
 void checkOutputWritable(const std::filesystem::path& path);
 
 } // namespace charcoal::io
