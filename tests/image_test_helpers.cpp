@@ -8,6 +8,8 @@
 #include <ImfOutputFile.h>
 #include <png.h>
 
+#include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 namespace charcoal::testing {
@@ -71,6 +73,27 @@ void writeRgb8(const std::filesystem::path& path, uint32_t width, uint32_t heigh
             samples.insert(samples.end(), p.begin(), p.begin() + 3);
         }
     writeSimplified(path, width, height, PNG_FORMAT_RGB, samples);
+}
+
+void writeBlankBilevel(const std::filesystem::path& path, uint32_t width, uint32_t height) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"), std::fclose);
+    if (!file) throw std::runtime_error("cannot write test PNG " + path.string());
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        throw std::runtime_error("cannot write test PNG " + path.string());
+    }
+    png_init_io(png, file.get());
+    png_set_compression_level(png, 9);
+    png_set_IHDR(png, info, width, height, 1, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    std::vector<png_byte> row((width + 7) / 8, 0);
+    for (uint32_t y = 0; y < height; ++y)
+        png_write_row(png, row.data());
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
 }
 
 void writeGray8(const std::filesystem::path& path, uint32_t width, uint32_t height,

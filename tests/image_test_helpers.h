@@ -29,6 +29,10 @@ void writeRgb8(const std::filesystem::path& path, uint32_t width, uint32_t heigh
 void writeGray8(const std::filesystem::path& path, uint32_t width, uint32_t height,
                 const std::function<uint8_t(uint32_t, uint32_t)>& value);
 
+// A blank 1-bit grey PNG at deflate's best compression: a valid file of a few KB whose pixels decode to a
+// thousand times more (a decompression bomb, docs/robustness.md).
+void writeBlankBilevel(const std::filesystem::path& path, uint32_t width, uint32_t height);
+
 // An OpenEXR file with the given channels, as half or float samples.
 void writeExr(const std::filesystem::path& path, uint32_t width, uint32_t height,
               const std::vector<std::string>& channels, bool halfFloat,

@@ -144,6 +144,26 @@ TEST_F(DiffCli, NaNAgainstARealImageFailsWhateverTheThresholds) {
     EXPECT_EQ(diff({path("nan.exr"), path("nan.exr")}).exitCode, 0); // NaN matches NaN, as in idiff
 }
 
+// A 1-bit 16384x16384 PNG of a few KB (issue #27) decoded to 4 GB in diff (74 s), and animate over such
+// frames died of bad_alloc after decoding them all. Refused from the header, in a few MB.
+TEST_F(DiffCli, APngBombIsRefusedBeforeItsPixelsAreAllocated) {
+    writeBlankBilevel(dir / "bomb.png", 16384, 16384);
+    ASSERT_LT(std::filesystem::file_size(dir / "bomb.png"), 64u << 10);
+    CliResult r = diff({path("bomb.png"), path("golden.png")});
+    EXPECT_EQ(r.exitCode, 4) << r.err;
+    EXPECT_TRUE(contains(r.err, "bomb.png': its")) << r.err;
+    EXPECT_TRUE(contains(r.err, "a decompression bomb, not a picture")) << r.err;
+    std::printf("peak RSS %ld MiB\n", r.peakRssKb / 1024);
+    EXPECT_LT(r.peakRssKb, 256L << 10);
+    for (int frame = 1; frame <= 3; ++frame)
+        std::filesystem::copy_file(dir / "bomb.png", dir / ("turn." + std::to_string(frame) + ".png"));
+    CliResult animate = runCli({"animate", path("turn.#.png"), "-o", path("turn.png")});
+    EXPECT_EQ(animate.exitCode, 1) << animate.err;
+    EXPECT_TRUE(contains(animate.err, "a decompression bomb")) << animate.err;
+    EXPECT_LT(animate.peakRssKb, 256L << 10);
+    EXPECT_FALSE(std::filesystem::exists(dir / "turn.png"));
+}
+
 TEST_F(DiffCli, UsageErrorsExitSixtyFourNeverAVerdict) {
     EXPECT_EQ(diff({path("golden.png")}).exitCode, 64);
     EXPECT_EQ(diff({path("golden.png"), path("same.png"), "--fail", "x"}).exitCode, 64);

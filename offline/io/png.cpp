@@ -86,6 +86,11 @@ struct Header {
 // Deflate's best ratio: a stream of N bytes inflates to at most about 1032 N (258-byte matches coded in
 // two bits). A file smaller than its image over this cannot hold the image, whatever its header says.
 constexpr uint64_t kMaxDeflateRatio = 1032;
+// And the pixels widen as they are decoded to RGBA: 8 times at most for an 8-bit grey or palette image read
+// as RGBA16. A file that is at deflate's limit and widens more than that (a 1-bit 16384x16384 page of 32 KB
+// decodes to 1 GiB of RGBA8) is a decompression bomb, not a picture: refused before the pixels are
+// allocated, as `diff` and `animate` once spent 4 and 8 GB on one.
+constexpr uint64_t kMaxDecodedRatio = kMaxDeflateRatio * 8;
 
 // Reads the header and sets the transforms to RGBA at `bitDepth` (8 or 16) in host byte order.
 bool readHeader(png_structp png, png_infop info, int bitDepth, Header* header) {
@@ -173,6 +178,13 @@ template <typename Image, typename Sample> Image read(const std::filesystem::pat
         throw Error(quoted(path) + " is not a valid PNG: " + std::to_string(fileBytes) +
                     " bytes cannot hold the " + std::to_string(header.width) + "x" +
                     std::to_string(header.height) + " image its header claims (truncated?)");
+    const uint64_t decodedBytes = uint64_t(header.width) * header.height * 4 * sizeof(Sample);
+    if (!sizeError && decodedBytes > fileBytes * kMaxDecodedRatio)
+        throw Error("cannot read image " + quoted(path) + ": its " + std::to_string(fileBytes) +
+                    " bytes would decode to " + std::to_string(decodedBytes) + " bytes of RGBA" +
+                    std::to_string(bitDepth) + " (" + std::to_string(header.width) + "x" +
+                    std::to_string(header.height) + "), more than " + std::to_string(kMaxDecodedRatio) +
+                    " times the file: a decompression bomb, not a picture");
 
     Image image;
     image.width = header.width;
