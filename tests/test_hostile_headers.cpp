@@ -132,6 +132,33 @@ void putBigEndian(std::string& bytes, size_t at, uint32_t value) {
 }
 
 // A real 4x4 PNG whose IHDR now claims 16384x16384: 2 GiB of RGBA16 that its few bytes cannot hold.
+// Issue #27: a 1x1 data window in an 8192x8192 display window took composite 75 s and 7.5 GB (16384x16384
+// ran out of device memory with a message naming neither the file nor the size). Refused from the header.
+TEST_F(HostileHeaders, AHugeDisplayWindowRoundOnePixelIsRefusedNamingBoth) {
+    Imf::Header header(Imath::Box2i({0, 0}, {8191, 8191}), Imath::Box2i({100, 100}, {100, 100}));
+    std::vector<float> value(kGBufferChannels.size(), 0.5f);
+    Imf::FrameBuffer frame;
+    for (size_t c = 0; c < kGBufferChannels.size(); ++c) {
+        header.channels().insert(kGBufferChannels[c], Imf::Channel(Imf::FLOAT));
+        // The one pixel at (100, 100): OpenEXR addresses base + x * xStride + y * yStride.
+        char* base = reinterpret_cast<char*>(&value[c]) - 100 * sizeof(float) - 100 * sizeof(float);
+        frame.insert(kGBufferChannels[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float)));
+    }
+    {
+        Imf::OutputFile file((dir / "window.exr").c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(1);
+    }
+    CliResult r = runCli({"composite", (dir / "window.exr").string(), "-o", (dir / "out.png").string()});
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_TRUE(contains(r.err, quoted(dir / "window.exr") +
+                                    ": display window 8192x8192 around a data window "
+                                    "of 1x1"))
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+    expectPeakBelow(r, kPeakLimitKb);
+}
+
 TEST_F(HostileHeaders, PngClaiming16kIntoDiff) {
     io::writePng(dir / "small.png", {4, 4, std::vector<uint8_t>(64, 128)});
     std::string bytes = readFile(dir / "small.png");

@@ -97,7 +97,7 @@ const char* sampleTypeName(SampleType type) {
 ExrFile::ExrFile(const std::filesystem::path& path, int threads) : path_(path) {
     checkMagic(path);
     // Headers, windows and chunk table against the file's size, before OpenEXR's C++ library trusts them.
-    precheckExr(path, {kMaxExrSide, kMaxExrDataSide});
+    precheckExr(path, {kMaxExrSide, kMaxExrDataSide, kFreeExrDisplayPixels, kMaxExrDisplayOverData});
     try {
         file_ = std::make_unique<Imf::MultiPartInputFile>(path.c_str(), std::max(threads, 0));
     } catch (const std::exception& e) {

@@ -28,6 +28,10 @@ namespace charcoal::io {
 inline constexpr int kMaxExrSide = 16384;
 // Data windows may overscan the display window, but a side beyond this is refused before any allocation.
 inline constexpr int kMaxExrDataSide = 65536;
+// composite draws the whole display window: beyond 4096x4096 it may be at most 64 times the data window
+// the file holds (a 417-byte file with an 8192x8192 display window round one pixel cost 75 s and 7.5 GB).
+inline constexpr int64_t kFreeExrDisplayPixels = int64_t(4096) * 4096;
+inline constexpr int64_t kMaxExrDisplayOverData = 64;
 
 enum class SampleType { Uint, Half, Float };
 

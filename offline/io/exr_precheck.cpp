@@ -91,6 +91,17 @@ private:
             throw Error("input '" + path_.string() + "': display window " + std::to_string(width) + "x" +
                         std::to_string(height) + " exceeds the limit of " +
                         std::to_string(limits_.maxDisplaySide) + " pixels per side");
+        const int64_t dataPixels = side(data.min.x, data.max.x) * side(data.min.y, data.max.y);
+        if (part == 0 && limits_.maxDisplayOverData > 0 && width * height > limits_.freeDisplayPixels &&
+            width * height > dataPixels * limits_.maxDisplayOverData)
+            throw Error("input '" + path_.string() + "': display window " + std::to_string(width) + "x" +
+                        std::to_string(height) + " around a data window of " +
+                        std::to_string(side(data.min.x, data.max.x)) + "x" +
+                        std::to_string(side(data.min.y, data.max.y)) + ": a frame over " +
+                        std::to_string(limits_.freeDisplayPixels) + " pixels may be at most " +
+                        std::to_string(limits_.maxDisplayOverData) +
+                        " times the data window the file holds (the rest would be blank paper, drawn at the "
+                        "display window's cost)");
         if (side(data.min.x, data.max.x) > limits_.maxDataSide ||
             side(data.min.y, data.max.y) > limits_.maxDataSide)
             throw Error("input '" + path_.string() + "': part " + std::to_string(part) + " data window (" +

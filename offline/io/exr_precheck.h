@@ -16,6 +16,10 @@ namespace charcoal::io {
 struct ExrLimits {
     int64_t maxDisplaySide = 0; // of part 0's display window, the file's
     int64_t maxDataSide = 0;    // of every part's data window
+    // For a reader that works at the display window's size (composite): a display window larger than
+    // `freeDisplayPixels` may be at most `maxDisplayOverData` times part 0's data window, which is all the
+    // file holds (the rest is blank paper, at the display window's cost). 0: no such bound.
+    int64_t freeDisplayPixels = 0, maxDisplayOverData = 0;
 };
 
 // Throws charcoal::Error naming the file when the headers are damaged, a window exceeds `limits`, or a
