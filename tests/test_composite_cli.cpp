@@ -18,6 +18,7 @@
 #include <half.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -75,6 +76,24 @@ TEST_F(CompositeCli, GBufferWritesFractionalCoverageAtSilhouettes) {
         else
             EXPECT_GT(fractional, 100) << "a 96x72 bunny's silhouette is some 250 pixels long";
     }
+}
+
+// Issue #27: `--frames 1-999999` over a directory without one of them took 53 s and 359 MB to say so (a stat
+// and a message line a frame). One listing, the first ten named: 1.3 s here.
+TEST_F(CompositeCli, AMillionMissingFramesAreRefusedAtOnce) {
+    const auto start = std::chrono::steady_clock::now();
+    CliResult r = runCli({"composite", (dir / "in.####.exr").string(), "--frames", "1-999999", "-o",
+                          (dir / "out.####.png").string()});
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("frame 10 ('" + (dir / "in.0010.exr").string() + "') and 999989 more are missing"),
+              std::string::npos)
+        << r.err;
+    std::printf("refused in %.2f s, peak RSS %ld MiB\n", seconds, r.peakRssKb / 1024);
+    // The issue's bounds: 10 s and 1 GB (the plan of a million frames and their paths is most of the 360 MiB).
+    EXPECT_LT(seconds, 10.0);
+    EXPECT_LT(r.peakRssKb, 1L << 20);
+    EXPECT_TRUE(dir.files().empty());
 }
 
 TEST_F(CompositeCli, RangeWithStepWritesOnlyThoseFrames) {

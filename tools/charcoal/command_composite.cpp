@@ -291,21 +291,36 @@ std::vector<int> inputFrames(const frames::FramePattern& input, const std::strin
 }
 
 // Fails before any GPU work when frames are missing, unless --keep-going lets them fail one by one.
+// The frames are looked up in one listing of the input's directory when the placeholders are in the file
+// name (a million frames: one listing, not a million stats), and only the first ten missing are named:
+// `--frames 1-999999` over an empty directory took 53 s and 359 MB to say so.
 void checkInputsExist(const frames::FramePattern& input, const std::vector<PlannedFrame>& plan,
                       bool keepGoing) {
-    std::vector<std::string> missing;
-    for (const PlannedFrame& p : plan) {
-        std::error_code error;
-        if (!p.skip && !std::filesystem::exists(input.path(p.frame), error))
-            missing.push_back("frame " + std::to_string(p.frame) + " ('" + input.path(p.frame).string() +
-                              "')");
+    std::optional<std::set<int>> listed;
+    if (input.hasPlaceholder() && plan.size() > 16) {
+        try {
+            const std::vector<int> onDisk = frames::findFrames(input);
+            listed.emplace(onDisk.begin(), onDisk.end());
+        } catch (const Error&) {
+            // Placeholders in the directory part, or a directory that cannot be listed: one stat a frame.
+        }
     }
-    if (missing.empty() || keepGoing) return;
+    std::string list;
+    size_t missing = 0;
+    for (const PlannedFrame& p : plan) {
+        if (p.skip) continue;
+        std::error_code error;
+        // The listing only rules frames out: one it holds is still looked up by its own path.
+        const bool exists =
+            (!listed || listed->contains(p.frame)) && std::filesystem::exists(input.path(p.frame), error);
+        if (exists) continue;
+        if (++missing <= 10)
+            list += std::string(missing > 1 ? ", " : "") + "frame " + std::to_string(p.frame) + " ('" +
+                    input.path(p.frame).string() + "')";
+    }
+    if (missing == 0 || keepGoing) return;
     if (!input.hasPlaceholder()) throw Error("input '" + input.text() + "' does not exist");
-    std::string list = missing.front();
-    for (size_t i = 1; i < missing.size() && i < 10; ++i)
-        list += ", " + missing[i];
-    if (missing.size() > 10) list += " and " + std::to_string(missing.size() - 10) + " more";
+    if (missing > 10) list += " and " + std::to_string(missing - 10) + " more";
     // What is there instead, so a wrong --frames or padding shows at once.
     const std::vector<int> onDisk = frames::findFrames(input);
     const std::string there = !onDisk.empty() ? "; on disk: " + std::to_string(onDisk.size()) +
@@ -313,7 +328,7 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
                                                     std::to_string(onDisk.front()) + " to " +
                                                     std::to_string(onDisk.back())
                                               : frames::otherPaddingHint(input);
-    throw Error("input " + list + (missing.size() == 1 ? " is" : " are") + " missing" + there +
+    throw Error("input " + list + (missing == 1 ? " is" : " are") + " missing" + there +
                 "; nothing was written (--keep-going renders the others)");
 }
 
@@ -339,9 +354,9 @@ int runComposite(const CompositeOptions& options) {
                          "' has a frame placeholder");
     const std::vector<int> frameList = inputFrames(input, options.sequence.frames);
     std::vector<PlannedFrame> plan = planOutputs(frameList, output, options.sequence.skipExisting);
+    checkInputsExist(input, plan, options.sequence.keepGoing);
     for (const PlannedFrame& p : plan)
         io::checkNotAnInput(p.output, {input.path(p.frame)});
-    checkInputsExist(input, plan, options.sequence.keepGoing);
     Imf::setGlobalThreadCount(threads);
 
     SequenceRun run("charcoal composite", plan, options.sequence, input.hasPlaceholder());
