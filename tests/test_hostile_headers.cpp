@@ -132,10 +132,9 @@ void putBigEndian(std::string& bytes, size_t at, uint32_t value) {
 }
 
 // A real 4x4 PNG whose IHDR now claims 16384x16384: 2 GiB of RGBA16 that its few bytes cannot hold.
-// Issue #27: a 1x1 data window in an 8192x8192 display window took composite 75 s and 7.5 GB (16384x16384
-// ran out of device memory with a message naming neither the file nor the size). Refused from the header.
-TEST_F(HostileHeaders, AHugeDisplayWindowRoundOnePixelIsRefusedNamingBoth) {
-    Imf::Header header(Imath::Box2i({0, 0}, {8191, 8191}), Imath::Box2i({100, 100}, {100, 100}));
+// A G-buffer EXR whose data window is the one pixel (100, 100), in the display window (0, 0)-(maxX, maxY).
+void writeOnePixelExr(const std::filesystem::path& path, int maxX, int maxY) {
+    Imf::Header header(Imath::Box2i({0, 0}, {maxX, maxY}), Imath::Box2i({100, 100}, {100, 100}));
     std::vector<float> value(kGBufferChannels.size(), 0.5f);
     Imf::FrameBuffer frame;
     for (size_t c = 0; c < kGBufferChannels.size(); ++c) {
@@ -144,11 +143,15 @@ TEST_F(HostileHeaders, AHugeDisplayWindowRoundOnePixelIsRefusedNamingBoth) {
         char* base = reinterpret_cast<char*>(&value[c]) - 100 * sizeof(float) - 100 * sizeof(float);
         frame.insert(kGBufferChannels[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float)));
     }
-    {
-        Imf::OutputFile file((dir / "window.exr").c_str(), header);
-        file.setFrameBuffer(frame);
-        file.writePixels(1);
-    }
+    Imf::OutputFile file(path.c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(1);
+}
+
+// Issue #27: a 1x1 data window in an 8192x8192 display window took composite 75 s and 7.5 GB (16384x16384
+// ran out of device memory with a message naming neither the file nor the size). Refused from the header.
+TEST_F(HostileHeaders, AHugeDisplayWindowRoundOnePixelIsRefusedNamingBoth) {
+    writeOnePixelExr(dir / "window.exr", 8191, 8191);
     CliResult r = runCli({"composite", (dir / "window.exr").string(), "-o", (dir / "out.png").string()});
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_TRUE(contains(r.err, quoted(dir / "window.exr") +
@@ -157,6 +160,18 @@ TEST_F(HostileHeaders, AHugeDisplayWindowRoundOnePixelIsRefusedNamingBoth) {
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
     expectPeakBelow(r, kPeakLimitKb);
+}
+
+// Issue #27: a data window wholly outside the display window composited to blank paper, exit 0, no word.
+// Still drawn (a crop set wrong is not damage), but said, with both windows.
+TEST_F(HostileHeaders, ADataWindowOutsideTheDisplayWindowIsSaid) {
+    writeOnePixelExr(dir / "outside.exr", 63, 47);
+    CliResult r = runCli({"composite", (dir / "outside.exr").string(), "-o", (dir / "out.png").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "warning: " + quoted(dir / "outside.exr") +
+                                    " holds no pixel of its picture: its data window (100, 100)-(100, 100), "
+                                    "display window (0, 0)-(63, 47) do not meet"))
+        << r.err;
 }
 
 TEST_F(HostileHeaders, PngClaiming16kIntoDiff) {

@@ -16,6 +16,38 @@
 namespace charcoal::exr {
 namespace {
 
+std::string windowText(const Imath::Box2i& box) {
+    // Appended, not concatenated: GCC 12 warns falsely (-Wrestrict) on "(" + std::to_string(...).
+    std::string text = "(";
+    text += std::to_string(box.min.x);
+    text += ", ";
+    text += std::to_string(box.min.y);
+    text += ")-(";
+    text += std::to_string(box.max.x);
+    text += ", ";
+    text += std::to_string(box.max.y);
+    text += ")";
+    return text;
+}
+
+// The windows, when no part's data window meets the display window (a render's crop region set outside its
+// frame, a header written wrong): the frame holds no pixel of the picture. Empty otherwise.
+std::string dataOutsideDisplay(const io::ExrFile& file) {
+    const Imath::Box2i display = file.header(0).displayWindow();
+    std::string windows;
+    for (int part = 0; part < file.partCount(); ++part) {
+        const Imath::Box2i data = file.header(part).dataWindow();
+        if (data.max.x >= display.min.x && data.min.x <= display.max.x && data.max.y >= display.min.y &&
+            data.min.y <= display.max.y)
+            return {};
+        windows += windows.empty() ? "data window " : ", ";
+        windows += windowText(data);
+    }
+    windows += ", display window ";
+    windows += windowText(display);
+    return windows;
+}
+
 // Depth at or beyond this is "no surface": Blender initialises its depth pass to 10e10, and Cycles writes
 // exactly 1e10 where no sample hit (tests/data/blender/cycles_multilayer.exr).
 constexpr float kBackgroundDepth = 1e10f;
@@ -163,6 +195,7 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
     std::vector<Role> required = requiredRoles(mapping, how);
     requireRoles(file, mapping, required, "roles the charcoal pass needs");
     DecodedExr out;
+    out.dataOutsideDisplay = dataOutsideDisplay(file);
     out.intensity = resolveIntensity(mapping, how.intensity);
     const int anchorPart = mapping.primaryPart();
     const CameraMatrices camera = how.camera ? *how.camera : headerCamera(file, anchorPart);

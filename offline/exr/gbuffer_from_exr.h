@@ -70,6 +70,9 @@ struct DecodedExr {
     render::HostGBuffer
         gbuffer; // without intensity (hasIntensity false) when it is Lambert: the pass lights it
     uint64_t nonFinitePixels = 0; // pixels made background because a used channel was NaN or infinite
+    // When no part's data window meets the display window, so the frame is blank paper: the windows, as
+    // "data window (x0, y0)-(x1, y1), display window (...)", for the caller's warning; else empty.
+    std::string dataOutsideDisplay;
     uint32_t objects = 0, groundObjects = 0; // the frame's object IDs, and how many of them are ground
     bool hasObjectIds = false;             // the file has an object ID pass (Role::ObjectId) and it was read
     std::vector<std::string> unmatchedIds; // Interpretation::ground names no object in the frame has

@@ -414,6 +414,10 @@ int runComposite(const CompositeOptions& options) {
                             " degree lens (--fov; Blender's default camera), so it follows the camera; "
                             "--camera-track gives the real camera");
         }
+        if (!frame.gbuffer.dataOutsideDisplay.empty())
+            run.warning(i, "'" + input.path(todo[i].frame).string() +
+                               "' holds no pixel of its picture: its " + frame.gbuffer.dataOutsideDisplay +
+                               " do not meet, so the frame is blank paper");
         if (uint64_t bad = frame.gbuffer.nonFinitePixels)
             run.warning(
                 i, "'" + input.path(todo[i].frame).string() + "': " + std::to_string(bad) +
