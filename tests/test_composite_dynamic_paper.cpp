@@ -13,6 +13,7 @@
 #include "offline/raster/camera.h"
 #include "offline/render/offline_renderer.h"
 
+#include <ImfStandardAttributes.h>
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 namespace charcoal::testing {
 namespace {
@@ -350,6 +352,38 @@ TEST(DynamicPaperCli, RefusesWhatItCannotFollowAndWritesNothing) {
     EXPECT_EQ(unused.exitCode, 0) << unused.err;
     EXPECT_NE(unused.err.find("--paper-anchor is used only with --dynamic-paper"), std::string::npos)
         << unused.err;
+}
+
+// A NaN in the header's camera is refused as the file's: it once surfaced far from it, as "the paper's
+// anchor 0,0,0 is behind the camera" (--dynamic-paper) or "gbuffer.worldToView[0] is nan" (camera-space
+// normals), neither naming the file.
+TEST(DynamicPaperCli, ANanCameraIsRefusedNamingTheFileAndTheAttribute) {
+    TempDir dir;
+    TestPart part{"",
+                  {normalChannel("N.X", 0), normalChannel("N.Y", 1), normalChannel("N.Z", 2),
+                   uvChannel("uv.U", 0), uvChannel("uv.V", 1), coverageChannel("A")}};
+    Imath::M44f nan;
+    nan[2][1] = std::numeric_limits<float>::quiet_NaN();
+    part.attributes = [nan](Imf::Header& header) {
+        Imf::addWorldToCamera(header, nan);
+        Imf::addWorldToNDC(header, nan);
+    };
+    writeTestExr(dir / "nan.exr", {part});
+    writeFile(dir / "kept.png", "an earlier output");
+    for (const std::vector<std::string>& flags : {std::vector<std::string>{"--dynamic-paper"},
+                                                  std::vector<std::string>{"--normal-space", "camera"}}) {
+        std::vector<std::string> args = {"composite", (dir / "nan.exr").string(), "-o",
+                                         (dir / "kept.png").string(), "-q"};
+        args.insert(args.end(), flags.begin(), flags.end());
+        CliResult r = runCli(args);
+        EXPECT_EQ(r.exitCode, 1) << flags[0] << ": " << r.err;
+        EXPECT_NE(r.err.find("'" + (dir / "nan.exr").string() + "'"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("worldTo"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("row 2, column 1"), std::string::npos) << r.err;
+        EXPECT_EQ(r.err.find("behind the camera"), std::string::npos) << r.err;
+    }
+    EXPECT_EQ(readFile(dir / "kept.png"), "an earlier output");
+    EXPECT_EQ(dir.files().size(), 2u);
 }
 
 } // namespace

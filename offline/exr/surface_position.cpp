@@ -1,8 +1,11 @@
 #include "offline/exr/surface_position.h"
 
+#include "charcoal/error.h"
+
 #include <ImfMatrixAttribute.h>
 
 #include <cmath>
+#include <string>
 
 namespace charcoal::exr {
 namespace {
@@ -55,8 +58,17 @@ CameraMatrices headerCamera(const io::ExrFile& file, int part) {
         const auto* attribute = file.header(part).findTypedAttribute<Imf::M44fAttribute>(name);
         if (!attribute) return std::nullopt;
         Matrix44 m;
-        for (int i = 0; i < 16; ++i)
+        for (int i = 0; i < 16; ++i) {
             m[size_t(i)] = attribute->value()[i / 4][i % 4];
+            // Refused here, where the file is known: a NaN let through surfaced far from it, as "the
+            // paper's anchor 0,0,0 is behind the camera" or "gbuffer.worldToView[0] is nan".
+            if (!std::isfinite(m[size_t(i)]))
+                throw Error("'" + file.path().string() + "': the header's " + name + " attribute holds " +
+                            std::to_string(m[size_t(i)]) + " at row " + std::to_string(i / 4) + ", column " +
+                            std::to_string(i % 4) +
+                            ", where a camera matrix must be finite; repair the file, or give the camera "
+                            "with --camera-track");
+        }
         return m;
     };
     return {matrix("worldToCamera"), matrix("worldToNDC")};

@@ -32,7 +32,8 @@ struct CameraMatrices {
     std::optional<Matrix44> worldToNdc;    // (0, 0) the display window's top-left, (1, 1) its bottom-right
 };
 
-// The header's worldToCamera and worldToNDC attributes of part `part`, when present.
+// The header's worldToCamera and worldToNDC attributes of part `part`, when present. Throws
+// charcoal::Error naming the file, the attribute and the element when one holds a NaN or an infinity.
 CameraMatrices headerCamera(const io::ExrFile& file, int part);
 
 // The first the file can give: uv, position, depth with both camera matrices, depth alone.

@@ -71,7 +71,9 @@ public:
 
     const std::vector<PlannedFrame>& todo() const { return todo_; } // the frames not skipped
     void done(size_t index);                                        // todo()[index] was written
-    // todo()[index] failed: prints "COMMAND: error: frame N: what" and returns whether to go on.
+    // todo()[index] failed: prints "COMMAND: error: frame N: what" and returns whether to go on. `path` is
+    // the frame's own file (composite's input, gbuffer's output): named in front of a message that does
+    // not name it already (out of memory, a Vulkan call's failure).
     bool failed(size_t index, std::exception_ptr error, const std::string& path);
     void warning(size_t index, const std::string& text);
     // Ends the progress, prints the summary (unless quiet) and returns the exit code.
