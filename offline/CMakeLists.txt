@@ -18,10 +18,10 @@ add_library(charcoal_raster STATIC raster/camera.cpp raster/isolated_import.cpp 
     raster/raster_pass.cpp raster/scene_import.cpp raster/smooth_normals.cpp)
 charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.vert ${PROJECT_SOURCE_DIR}/shaders/gbuffer.frag
     ${PROJECT_SOURCE_DIR}/shaders/gbuffer_resolve.frag)
-target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE assimp::assimp)
+target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE charcoal_io assimp::assimp)
 
 add_library(charcoal_io STATIC io/apng.cpp io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp
-    io/exr_precheck.cpp io/exr_writer.cpp io/small_file.cpp)
+    io/exr_precheck.cpp io/exr_writer.cpp io/regular_file.cpp io/small_file.cpp)
 target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE OpenEXR::OpenEXRCore PNG::PNG
     ZLIB::ZLIB)
 

@@ -103,7 +103,7 @@ TEST(CliRender, AFifoModelIsRefusedBeforeItIsOpened) {
     CliResult result = runCli({"render", (dir / "model.obj").string(), "-o", (dir / "out.png").string()});
     EXPECT_EQ(result.exitCode, 1) << result.err;
     EXPECT_NE(result.err.find("model.obj"), std::string::npos) << result.err;
-    EXPECT_NE(result.err.find("not a regular file (a FIFO"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("not a regular file (it is a FIFO)"), std::string::npos) << result.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
 }
 

@@ -200,7 +200,7 @@ TEST_F(MeshTest, MissingFileIsNamed) {
     const auto path = directory / "absent.obj";
     const std::string message = errorOf([&] { loadMesh(path); });
     EXPECT_NE(message.find(path.string()), std::string::npos) << message;
-    EXPECT_NE(message.find("no such file"), std::string::npos) << message;
+    EXPECT_NE(message.find("does not exist"), std::string::npos) << message;
 }
 
 TEST_F(MeshTest, CorruptFileIsNamedWithAssimpsReason) {

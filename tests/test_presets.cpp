@@ -225,10 +225,11 @@ TEST(PresetsCli, SpecialHugeAndDeepFilesAreRefusedByName) {
                          "nested more than 64 arrays and objects deep"));
     ASSERT_EQ(mkfifo((dir / "fifo.json").c_str(), 0600), 0);
     EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset((dir / "fifo.json").string()); }),
-                         "fifo.json': not a regular file"));
-    EXPECT_TRUE(
-        contains(errorOf([&] { tools::loadPreset("/dev/zero"); }), "'/dev/zero': not a regular file"));
-    EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset(dir.path().string()); }), "': not a regular file"));
+                         "fifo.json' is not a regular file (it is a FIFO)"));
+    EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset("/dev/zero"); }),
+                         "'/dev/zero' is not a regular file (it is a character device)"));
+    EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset(dir.path().string()); }),
+                         "' is not a regular file (it is a directory)"));
     writeFile(dir / "huge.json", std::string(5u << 20, ' '));
     EXPECT_TRUE(contains(errorOf([&] { tools::loadPreset((dir / "huge.json").string()); }),
                          "huge.json' is 5242880 bytes, more than the 4 MiB allowed for a preset"));

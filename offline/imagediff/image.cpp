@@ -4,6 +4,7 @@
 #include "offline/io/exr_channels.h"
 #include "offline/io/exr_precheck.h"
 #include "offline/io/png.h"
+#include "offline/io/regular_file.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -13,8 +14,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <csetjmp>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -38,12 +41,9 @@ std::string joined(const std::vector<std::string>& names) {
 enum class FileType { Png, Exr, Unknown };
 
 FileType sniff(const std::filesystem::path& path) {
-    // Before it is opened: a FIFO with no writer would block open() for ever, a device read without end.
-    std::error_code error;
-    if (std::filesystem::exists(path, error) && !std::filesystem::is_regular_file(path, error))
-        throw Error("cannot read " + quoted(path) + ": not a regular file (a FIFO, a device or a directory)");
+    io::requireRegularFile(path, "image " + quoted(path), "a PNG or an OpenEXR image");
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot open " + quoted(path) + ": no such file or not readable");
+    if (!in) throw Error("cannot open " + quoted(path) + ": " + std::strerror(errno));
     std::array<unsigned char, 8> magic{};
     in.read(reinterpret_cast<char*>(magic.data()), magic.size());
     if (in.gcount() == 8 && png_sig_cmp(magic.data(), 0, 8) == 0) return FileType::Png;

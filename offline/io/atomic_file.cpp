@@ -1,6 +1,7 @@
 #include "offline/io/atomic_file.h"
 
 #include "charcoal/error.h"
+#include "offline/io/regular_file.h"
 
 #include <atomic>
 #include <cctype>
@@ -58,12 +59,9 @@ std::filesystem::path outputTarget(const std::filesystem::path& path) {
         target = next.is_absolute() ? next : directoryOf(target) / next;
     }
     const auto status = std::filesystem::status(target, error);
-    using std::filesystem::file_type;
-    const char* special = status.type() == file_type::fifo        ? "a FIFO"
-                          : status.type() == file_type::character ? "a character device"
-                          : status.type() == file_type::block     ? "a block device"
-                          : status.type() == file_type::socket    ? "a socket"
-                                                                  : nullptr;
+    // A directory there is the rename's own error, which names it.
+    const char* special =
+        status.type() == std::filesystem::file_type::directory ? nullptr : specialFileKind(status.type());
     if (special)
         throw Error("cannot write " + quoted(path) + ": " + (target == path ? "it" : quoted(target)) +
                     " is " + special +

@@ -2,6 +2,7 @@
 
 #include "charcoal/error.h"
 #include "offline/io/exr_precheck.h"
+#include "offline/io/regular_file.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -47,10 +48,7 @@ Imf::PixelType pixelType(SampleType type) {
 
 // OpenEXR's own error for a non-EXR file is "Cannot determine image file type": say what was expected.
 void checkMagic(const std::filesystem::path& path) {
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) throw Error("input " + quoted(path) + " does not exist");
-    if (!std::filesystem::is_regular_file(path, error))
-        throw Error("input " + quoted(path) + " is not a regular file, expected an OpenEXR image");
+    requireRegularFile(path, "input " + quoted(path), "an OpenEXR image");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error("cannot open input " + quoted(path) + ": " + std::strerror(errno));
     char magic[4] = {};

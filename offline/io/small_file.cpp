@@ -1,6 +1,7 @@
 #include "offline/io/small_file.h"
 
 #include "charcoal/error.h"
+#include "offline/io/regular_file.h"
 
 #include <cerrno>
 #include <cstring>
@@ -11,10 +12,8 @@ namespace charcoal::io {
 
 std::string readSmallFile(const std::filesystem::path& path, const std::string& name, std::uintmax_t maxBytes,
                           const std::string& limit) {
+    requireRegularFile(path, name, "a JSON file");
     std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-        throw Error(name +
-                    (std::filesystem::exists(path, error) ? ": not a regular file" : ": no such file"));
     const std::uintmax_t size = std::filesystem::file_size(path, error);
     if (error) throw Error(name + ": " + error.message());
     if (size > maxBytes)

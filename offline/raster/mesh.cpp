@@ -1,6 +1,7 @@
 #include "offline/raster/mesh.h"
 
 #include "charcoal/error.h"
+#include "offline/io/regular_file.h"
 #include "offline/raster/isolated_import.h"
 #include "offline/raster/scene_import.h"
 
@@ -89,15 +90,8 @@ glm::dvec3 ritterCenter(std::span<const Vertex> vertices) {
 } // namespace
 
 void checkModelFile(const std::filesystem::path& path) {
+    io::requireRegularFile(path, "model " + quoted(path), "a model file");
     std::error_code error;
-    const auto status = std::filesystem::status(path, error);
-    if (status.type() == std::filesystem::file_type::not_found) fail(path, "no such file");
-    if (error) fail(path, error.message());
-    if (std::filesystem::is_directory(status)) fail(path, "it is a directory, expected a model file");
-    // Before it is opened: a FIFO with no writer would block open() before the importer's child and its
-    // time limit exist, and a device would read without end.
-    if (!std::filesystem::is_regular_file(status))
-        fail(path, "it is not a regular file (a FIFO, a socket or a device), expected a model file");
     std::ifstream probe(path, std::ios::binary);
     if (!probe) fail(path, "the file cannot be opened (permission denied?)");
     if (std::filesystem::file_size(path, error) == 0 && !error) fail(path, "the file is empty");
