@@ -19,9 +19,10 @@ target_link_options(charcoal_settings INTERFACE -fno-sanitize-recover=all)
 add_library(charcoal_fuzz_input STATIC input_file.cpp)
 target_link_libraries(charcoal_fuzz_input PUBLIC charcoal_settings)
 
-# charcoal_add_fuzzer(NAME LIBRARIES libs... SEEDS dirs... MAX_LEN bytes [RUNS n: instead of CHARCOAL_FUZZ_RUNS])
+# charcoal_add_fuzzer(NAME LIBRARIES libs... SEEDS dirs... MAX_LEN bytes [RUNS n: instead of CHARCOAL_FUZZ_RUNS]
+#                     [DICT file: libFuzzer's -dict, tokens it splices into the inputs])
 function(charcoal_add_fuzzer name)
-    cmake_parse_arguments(FUZZ "" "MAX_LEN;RUNS" "LIBRARIES;SEEDS" ${ARGN})
+    cmake_parse_arguments(FUZZ "" "MAX_LEN;RUNS;DICT" "LIBRARIES;SEEDS" ${ARGN})
     if(NOT FUZZ_RUNS)
         set(FUZZ_RUNS ${CHARCOAL_FUZZ_RUNS})
     endif()
@@ -33,7 +34,7 @@ function(charcoal_add_fuzzer name)
     add_test(NAME ${name}
         COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${name}> "-DSEEDS=${FUZZ_SEEDS}"
                 -DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} -DRUNS=${FUZZ_RUNS}
-                -DMAX_LEN=${FUZZ_MAX_LEN} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name}-run
+                -DMAX_LEN=${FUZZ_MAX_LEN} -DDICT=${FUZZ_DICT} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${name}-run
                 -DSUPPRESSIONS=${PROJECT_SOURCE_DIR}/tests/lsan.supp
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
     set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 900)
@@ -43,7 +44,12 @@ set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds)
 charcoal_add_fuzzer(fuzz_exr_gbuffer LIBRARIES charcoal_exr MAX_LEN 4096 SEEDS ${seeds}/exr_gbuffer)
 charcoal_add_fuzzer(fuzz_diff_image LIBRARIES charcoal_imagediff MAX_LEN 4096 SEEDS ${seeds}/diff_image)
 charcoal_add_fuzzer(fuzz_frame_sequence LIBRARIES charcoal_frames MAX_LEN 256 SEEDS ${seeds}/frame_sequence)
-charcoal_add_fuzzer(fuzz_camera_track LIBRARIES charcoal_exr MAX_LEN 4096 SEEDS ${seeds}/camera_track)
+# The JSON readers: tracks and presets, with the dictionary that reaches the depth bound (64) in a few
+# tokens; MAX_LEN past it, so the fuzzer can nest deeper than any file we read.
+set(json_dict ${CMAKE_CURRENT_SOURCE_DIR}/dictionaries/json.dict)
+charcoal_add_fuzzer(fuzz_camera_track LIBRARIES charcoal_exr MAX_LEN 4096 SEEDS ${seeds}/camera_track
+    DICT ${json_dict})
+charcoal_add_fuzzer(fuzz_preset LIBRARIES charcoal_cli_common MAX_LEN 4096 SEEDS ${seeds}/preset DICT ${json_dict})
 # Seeds: tests/data/meshes' spheres and small files of the other formats, each behind its selector byte.
 # Every execution forks the importer (36 ms measured under ASan): a quarter of the runs keeps ctest short.
 charcoal_add_fuzzer(fuzz_mesh_import LIBRARIES charcoal_raster MAX_LEN 16384 SEEDS ${seeds}/mesh_import RUNS 500)

@@ -1,7 +1,8 @@
 # One bounded fuzz run for ctest: replays every input of REGRESSIONS (each once), then fuzzes RUNS
 # executions from a fresh copy of the SEEDS directories (the committed seeds are never modified). Fails
 # on any crash, hang (-timeout), leak or sanitizer report; prints libFuzzer's closing line.
-#   cmake -DFUZZER=... -DSEEDS=a;b -DREGRESSIONS=dir -DRUNS=N -DMAX_LEN=N -DWORK_DIR=dir -DSUPPRESSIONS=f -P ...
+#   cmake -DFUZZER=... -DSEEDS=a;b -DREGRESSIONS=dir -DRUNS=N -DMAX_LEN=N [-DDICT=file] -DWORK_DIR=dir
+#         -DSUPPRESSIONS=f -P ...
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}/corpus" "${WORK_DIR}/artifacts")
 foreach(dir IN LISTS SEEDS)
@@ -26,8 +27,12 @@ if(regressions)
     message(STATUS "replayed ${count} regression input(s)")
 endif()
 
+set(dict_option)
+if(DICT)
+    set(dict_option -dict=${DICT})
+endif()
 execute_process(
-    COMMAND "${FUZZER}" -runs=${RUNS} -max_len=${MAX_LEN} -timeout=30 -rss_limit_mb=2048 -print_final_stats=1
+    COMMAND "${FUZZER}" ${dict_option} -runs=${RUNS} -max_len=${MAX_LEN} -timeout=30 -rss_limit_mb=2048 -print_final_stats=1
             -artifact_prefix=${WORK_DIR}/artifacts/ "${WORK_DIR}/corpus"
     RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE out)
 string(REGEX MATCH "Done [0-9]+ runs in [0-9]+ second\\(s\\)" done "${out}")

@@ -1,7 +1,9 @@
 // Tiny files whose headers claim huge images: each is refused before its pixels are allocated, so the
 // command's peak memory stays far below what the header claims (docs/robustness.md).
 #include "cli_runner.h"
+#include "exr_test_files.h"
 #include "offline/io/png.h"
+#include "offline/raster/isolated_import.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -12,6 +14,8 @@
 #include <half.h>
 
 #include <cstdio>
+#include <limits>
+#include <utility>
 
 namespace charcoal::testing {
 namespace {
@@ -212,6 +216,135 @@ TEST_F(HostileHeaders, DiffReadsOnlyTheChannelsItCompares) {
     EXPECT_EQ(r.exitCode, 0) << r.err;
     // All 303 channels as floats would be 303 * 1024^2 * 4 bytes = 1212 MiB per image.
     expectPeakBelow(r, 300 * 1024);
+}
+
+// --- The largest claims each format allows (issue #27's stress of the memory bound) -------------------
+// For every kind of input, a file far under 1 MB whose header claims the most the format can say: each is
+// refused by name, or handled, in under 1 GiB of peak memory (the child's, wait4's, with the importer's).
+
+void putLittleEndian(std::string& bytes, size_t at, int32_t value) {
+    for (int i = 0; i < 4; ++i)
+        bytes[at + size_t(i)] = char((uint32_t(value) >> (8 * i)) & 0xff);
+}
+
+// Rewrites the box2i attribute `name` of an EXR header in place.
+void patchBox(std::string& bytes, const std::string& name, Imath::Box2i box) {
+    const std::string key = name + std::string(1, '\0') + "box2i" + std::string(1, '\0');
+    const size_t at = bytes.find(key);
+    ASSERT_NE(at, std::string::npos) << name;
+    const size_t value = at + key.size() + 4; // after the attribute's size
+    putLittleEndian(bytes, value, box.min.x);
+    putLittleEndian(bytes, value + 4, box.min.y);
+    putLittleEndian(bytes, value + 8, box.max.x);
+    putLittleEndian(bytes, value + 12, box.max.y);
+}
+
+// OpenEXR's windows are int32 boxes; its core library takes coordinates up to half the range either way.
+TEST_F(HostileHeaders, TheLargestWindowsAnExrCanClaimAreRefusedInLittleMemory) {
+    writeHeaderOnly(dir / "small.exr", 16, 16, kGBufferChannels, Imf::ZIP_COMPRESSION);
+    const std::string original = readFile(dir / "small.exr");
+    const int32_t most = std::numeric_limits<int32_t>::max() / 2 - 1;
+    const Imath::Box2i huge({-most, -most}, {most, most});
+    struct Claim {
+        const char* file;
+        bool data, display;
+    };
+    for (const Claim& claim :
+         {Claim{"data.exr", true, false}, Claim{"display.exr", false, true}, Claim{"both.exr", true, true}}) {
+        std::string bytes = original;
+        if (claim.data) patchBox(bytes, "dataWindow", huge);
+        if (claim.display) patchBox(bytes, "displayWindow", huge);
+        writeFile(dir / claim.file, bytes);
+        ASSERT_LT(bytes.size(), 1u << 20);
+        CliResult composite =
+            runCli({"composite", (dir / claim.file).string(), "-o", (dir / "out.png").string()});
+        EXPECT_EQ(composite.exitCode, 1) << claim.file << ": " << composite.err;
+        EXPECT_TRUE(contains(composite.err, quoted(dir / claim.file))) << composite.err;
+        expectPeakBelow(composite, kPeakLimitKb);
+        CliResult diff = runCli({"diff", (dir / claim.file).string(), (dir / "small.exr").string()});
+        EXPECT_EQ(diff.exitCode, 4) << claim.file << ": " << diff.err;
+        EXPECT_TRUE(contains(diff.err, quoted(dir / claim.file))) << diff.err;
+        expectPeakBelow(diff, kPeakLimitKb);
+    }
+    expectNoOutput();
+}
+
+// PNG's sides are 31-bit: 2^31 - 1 each, 2^62 pixels claimed by a 70-byte file, into diff and animate.
+TEST_F(HostileHeaders, TheLargestImageAPngCanClaimIsRefusedInLittleMemory) {
+    io::writePng(dir / "small.png", {4, 4, std::vector<uint8_t>(64, 128)});
+    std::string bytes = readFile(dir / "small.png");
+    putBigEndian(bytes, 16, 0x7fffffffu);
+    putBigEndian(bytes, 20, 0x7fffffffu);
+    putBigEndian(bytes, 29, crc32(bytes.substr(12, 17)));
+    writeFile(dir / "huge.png", bytes);
+    CliResult diff = runCli({"diff", (dir / "huge.png").string(), (dir / "small.png").string()});
+    EXPECT_EQ(diff.exitCode, 4) << diff.err;
+    EXPECT_TRUE(contains(diff.err, quoted(dir / "huge.png"))) << diff.err;
+    expectPeakBelow(diff, kPeakLimitKb);
+    writeFile(dir / "f.0001.png", readFile(dir / "small.png"));
+    writeFile(dir / "f.0002.png", bytes);
+    CliResult animate = runCli({"animate", (dir / "f.####.png").string(), "-o", (dir / "out.png").string()});
+    EXPECT_EQ(animate.exitCode, 1) << animate.err;
+    EXPECT_TRUE(contains(animate.err, quoted(dir / "f.0002.png"))) << animate.err;
+    expectPeakBelow(animate, kPeakLimitKb);
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
+}
+
+// Each model format's counts at their largest, with a few bytes of body: the importer (in its child, under
+// its address-space limit) must fail on the missing data, not reserve what the counts claim.
+TEST_F(HostileHeaders, TheLargestCountsAModelCanClaimAreRefusedInLittleMemory) {
+    if (!raster::importMemoryLimited()) GTEST_SKIP() << "no address-space limit under AddressSanitizer";
+    std::string stl(80, ' ');
+    stl += std::string("\xff\xff\xff\xff", 4); // 2^32 - 1 triangles
+    stl += std::string(50, '\0');              // and one of them
+    const std::vector<std::pair<std::string, std::string>> models = {
+        {"counts.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4294967295\nproperty float x\n"
+                       "property float y\nproperty float z\nelement face 4294967295\n"
+                       "property list uchar int vertex_indices\nend_header\n" +
+                           std::string(64, '\0')},
+        {"counts_ascii.ply", "ply\nformat ascii 1.0\nelement vertex 4294967295\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 4294967295\n"
+                             "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                             "3 0 1 2\n"},
+        {"counts.off", "OFF\n2147483647 2147483647 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+        {"counts.stl", stl},
+    };
+    for (const auto& [name, bytes] : models) {
+        writeFile(dir / name, bytes);
+        CliResult r = runCli({"render", (dir / name).string(), "-o", (dir / "out.png").string(), "-q"});
+        EXPECT_EQ(r.exitCode, 1) << name << ": " << r.err;
+        EXPECT_TRUE(contains(r.err, quoted(dir / name))) << r.err;
+        expectPeakBelow(r, kPeakLimitKb);
+        EXPECT_FALSE(std::filesystem::exists(dir / "out.png")) << name;
+    }
+}
+
+// JSON claims no sizes, but a megabyte can nest a million deep or hold half a million values: presets and
+// camera tracks both refuse either by name, in little memory.
+TEST_F(HostileHeaders, AMegabyteOfJsonIsRefusedInLittleMemory) {
+    const size_t megabyte = 1u << 20;
+    std::string wide = "[";
+    while (wide.size() < megabyte - 2)
+        wide += "0,";
+    wide += "0]";
+    writeFile(dir / "deep.json", std::string(megabyte, '['));
+    writeFile(dir / "wide.json", wide);
+    writeTestExr(dir / "frame.exr", {TestPart{"",
+                                              {normalChannel("N.X", 0), normalChannel("N.Y", 1),
+                                               normalChannel("N.Z", 2), coverageChannel("A")}}});
+    for (const char* json : {"deep.json", "wide.json"}) {
+        const std::string file = (dir / json).string();
+        for (const std::vector<std::string>& args :
+             {std::vector<std::string>{"presets", file},
+              std::vector<std::string>{"composite", (dir / "frame.exr").string(), "-o",
+                                       (dir / "out.png").string(), "--camera-track", file}}) {
+            CliResult r = runCli(args);
+            EXPECT_EQ(r.exitCode, 1) << args[0] << " " << json << ": " << r.err;
+            EXPECT_TRUE(contains(r.err, quoted(dir / json))) << r.err;
+            expectPeakBelow(r, kPeakLimitKb);
+        }
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.png"));
 }
 
 } // namespace

@@ -100,7 +100,8 @@ TEST(IsolatedImport, MemoryLimitStopsAGreedyImporter) {
                        {10s, uint64_t(256) << 20});
     });
     EXPECT_EQ(message,
-              "cannot read model 'model.ply': the importer ran out of memory (its limit is 256 MiB)");
+              "cannot read model 'model.ply': the importer ran out of memory (its limit is 256 MiB): the "
+              "file's counts claim more than that, or the model is too big for it");
 }
 
 // The parent's reader against streams the child never writes.

@@ -30,8 +30,8 @@ void requireRegularFile(const std::filesystem::path& path, const std::string& su
     if (error) throw Error(subject + ": " + error.message());
     if (status.type() == std::filesystem::file_type::regular) return;
     const char* kind = specialFileKind(status.type());
-    throw Error(subject + " is not a regular file (it is " + (kind ? kind : "neither a file nor a directory") +
-                "), expected " + expected);
+    throw Error(subject + " is not a regular file (it is " +
+                (kind ? kind : "neither a file nor a directory") + "), expected " + expected);
 }
 
 } // namespace charcoal::io

@@ -194,7 +194,8 @@ Mesh importIsolated(const std::filesystem::path& path, const std::function<Mesh(
     case StreamResult::Kind::Error:
         throw Error(result.message);
     case StreamResult::Kind::OutOfMemory:
-        fail(path, "the importer ran out of memory (its limit is " + mebibytesText(budget) + ")");
+        fail(path, "the importer ran out of memory (its limit is " + mebibytesText(budget) +
+                       "): the file's counts claim more than that, or the model is too big for it");
     default:
         break;
     }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <string>
 #include <unordered_map>
 
@@ -63,6 +64,9 @@ const aiScene* readScene(Assimp::Importer& importer, const std::filesystem::path
     } catch (const std::exception& exception) {
         fail(path, std::string("assimp failed: ") + exception.what());
     }
+    // assimp catches the bad_alloc of a count it believed (a PLY's 2^32 - 1 vertices): said as what it is,
+    // the importer's memory limit reached, not as a corrupt file.
+    if (!scene && assimpMessage(importer).find("bad_alloc") != std::string::npos) throw std::bad_alloc();
     if (!scene) fail(path, "corrupt or unsupported file (assimp: " + assimpMessage(importer) + ")");
     // Checked before post-processing, which would silently delete a mesh with NaN positions.
     checkFinitePositions(path, *scene);
