@@ -1,10 +1,14 @@
 // The exit-code matrix (README "The command line", cli_common.h): every malformed argument of every command
 // is 64, every bad input is 1 (diff keeps its own 3 and 4), and every message has the one prefix style
 // "charcoal COMMAND: error: " (the viewer's "charcoal_viewer: error: ").
+#include "charcoal/error.h"
 #include "cli_runner.h"
+#include "tools/charcoal/cli_common.h"
 
 #include <gtest/gtest.h>
 
+#include <exception>
+#include <new>
 #include <regex>
 #include <sstream>
 
@@ -147,6 +151,23 @@ TEST(ExitCodes, MalformedArgumentsAreSixtyFour) {
                   {{"presets", "a", "b"}, 64},
                   {{"devices", "extra"}, 64},
               });
+}
+
+// Issue #27: out-of-memory and Vulkan failures of a frame named no input; every frame's message now names
+// its file, once.
+TEST(ExitCodes, AFramesFailureNamesItsFileOnce) {
+    const std::string file = "/renders/shot.0007.exr";
+    EXPECT_EQ(tools::frameFailureMessage(std::make_exception_ptr(std::bad_alloc()), file),
+              "'/renders/shot.0007.exr': out of memory");
+    EXPECT_EQ(
+        tools::frameFailureMessage(
+            std::make_exception_ptr(Error("vkCreateBuffer failed with VK_ERROR_OUT_OF_DEVICE_MEMORY")), file),
+        "'/renders/shot.0007.exr': vkCreateBuffer failed with VK_ERROR_OUT_OF_DEVICE_MEMORY");
+    EXPECT_EQ(tools::frameFailureMessage(
+                  std::make_exception_ptr(Error("input '/renders/shot.0007.exr' does not exist")), file),
+              "input '/renders/shot.0007.exr' does not exist");
+    EXPECT_EQ(tools::frameFailureMessage(std::make_exception_ptr(42), file),
+              "'/renders/shot.0007.exr': unknown error");
 }
 
 TEST(ExitCodes, BadInputIsOne) {

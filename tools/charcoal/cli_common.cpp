@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 namespace charcoal::tools {
@@ -174,6 +175,20 @@ std::string createdNote(const std::filesystem::path& created) {
     return created.empty() ? std::string() : " (created " + created.string() + "/)";
 }
 
+std::string frameFailureMessage(std::exception_ptr error, const std::string& file) {
+    std::string what = "unknown error";
+    try {
+        std::rethrow_exception(error);
+    } catch (const std::bad_alloc&) {
+        what = "out of memory";
+    } catch (const std::exception& e) {
+        what = e.what();
+    } catch (...) {
+    }
+    if (what.find(file) == std::string::npos) what = "'" + file + "': " + what;
+    return what;
+}
+
 int runGuarded(const std::string& program, const std::function<int()>& body) {
     try {
         return body();
@@ -183,6 +198,9 @@ int runGuarded(const std::string& program, const std::function<int()>& body) {
     } catch (const UsageError& e) {
         std::cerr << program << ": error: " << e.what() << "\n";
         return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        std::cerr << program << ": error: out of memory\n";
+        return kExitFailure;
     } catch (const std::exception& e) {
         std::cerr << program << ": error: " << e.what() << "\n";
         return kExitFailure;

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -119,6 +120,11 @@ std::string shortestDecimal(float value);
 std::filesystem::path prepareOutputDirectory(const std::filesystem::path& output);
 // " (created DIR/)" for a log line, empty when nothing was created.
 std::string createdNote(const std::filesystem::path& created);
+
+// What a failed frame of `file` says: the exception's message ("out of memory" for std::bad_alloc), with
+// "'FILE': " in front unless it names the file already (most do; out of memory or a Vulkan call's failure,
+// raised far from the file, do not).
+std::string frameFailureMessage(std::exception_ptr error, const std::string& file);
 
 // Runs a command body: maps UsageError, charcoal::Error and NoVulkanDevice to one "PROGRAM: error: ..."
 // line on stderr (`program` is "charcoal render", "charcoal_viewer") and the matching exit code.

@@ -5,7 +5,6 @@
 #include "tools/charcoal/cli_common.h"
 
 #include <cstdio>
-#include <new>
 #include <set>
 #include <thread>
 
@@ -141,18 +140,7 @@ void SequenceRun::done(size_t index) {
 }
 
 bool SequenceRun::failed(size_t index, std::exception_ptr error, const std::string& path) {
-    std::string what = "unknown error";
-    try {
-        std::rethrow_exception(error);
-    } catch (const std::bad_alloc&) {
-        what = "out of memory";
-    } catch (const std::exception& e) {
-        what = e.what();
-    } catch (...) {
-    }
-    // Every failure names its input: most messages do already, and those raised far from the file (out
-    // of host or device memory, a Vulkan call) get it in front.
-    if (what.find(path) == std::string::npos) what = "'" + path + "': " + what;
+    const std::string what = frameFailureMessage(error, path);
     std::lock_guard lock(mutex_);
     progress_.message(command_ + ": error: " + framePrefix(index) + what);
     ++result_.failed;
