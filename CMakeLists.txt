@@ -85,8 +85,18 @@ target_include_directories(charcoal
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Threads: Context creation makes the textures on a second thread while the pipelines compile.
 find_package(Threads REQUIRED)
-target_link_libraries(charcoal PUBLIC Vulkan::Headers PRIVATE Threads::Threads $<BUILD_INTERFACE:charcoal_settings>
-    $<BUILD_INTERFACE:glm::glm>)
+target_link_libraries(charcoal PUBLIC Vulkan::Headers PRIVATE Threads::Threads)
+# The public headers are C++20 (designated initializers, std::span): a consumer at its compiler's default
+# (gcc 12: gnu++17) gets -std=gnu++20 from the exported target instead of a dozen errors.
+target_compile_features(charcoal PUBLIC cxx_std_20)
+# Build-only settings and glm (header-only) as usage requirements, not link items: linked PRIVATE, even in
+# $<BUILD_INTERFACE:>, each leaves an empty $<LINK_ONLY:> in the exported link interface.
+foreach(build_only IN ITEMS charcoal_settings glm::glm)
+    target_compile_options(charcoal PRIVATE $<TARGET_PROPERTY:${build_only},INTERFACE_COMPILE_OPTIONS>)
+    target_compile_definitions(charcoal PRIVATE $<TARGET_PROPERTY:${build_only},INTERFACE_COMPILE_DEFINITIONS>)
+    target_include_directories(charcoal SYSTEM PRIVATE
+        $<TARGET_PROPERTY:${build_only},INTERFACE_INCLUDE_DIRECTORIES>)
+endforeach()
 set_target_properties(charcoal PROPERTIES EXPORT_NAME charcoal)
 
 if(CHARCOAL_BUILD_TOOLS)

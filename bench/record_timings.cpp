@@ -89,9 +89,9 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     context.prepare(paper, std::span(&octahedral, 1));
     prepareMs = msSince(start);
     out.push_back({"  prepare() of another layout, on any thread", prepareMs});
-    static_cast<GBufferLayout&>(frame.gbuffer) = octahedral;
+    frame.gbuffer = octahedral;
     out.push_back({"that layout's first record() after prepare()", recordMs(paper)});
-    static_cast<GBufferLayout&>(frame.gbuffer) = GBufferLayout{};
+    frame.gbuffer = GBufferLayout{};
 
     // A Context whose prepare() ran before its page first moves: prepare() makes the moving page's bake.
     Context prepared(info);

@@ -217,7 +217,7 @@ charcoal_input_image toC(const InputImage& i) {
 FrameInfo toCpp(const charcoal_frame_info& f) {
     FrameInfo frame;
     frame.commandBuffer = f.command_buffer;
-    static_cast<GBufferLayout&>(frame.gbuffer) = toCpp(f.gbuffer.layout);
+    frame.gbuffer = toCpp(f.gbuffer.layout);
     for (uint32_t i = 0; i < kMaxGBufferImages; ++i)
         frame.gbuffer.images[i] = toCpp(f.gbuffer.images[i]);
     frame.gbuffer.imageCount = f.gbuffer.image_count;
@@ -320,7 +320,7 @@ void charcoal_frame_info_defaults(charcoal_frame_info* frame) {
     const FrameInfo d;
     *frame = {};
     frame->command_buffer = d.commandBuffer;
-    frame->gbuffer.layout = toC(static_cast<const GBufferLayout&>(d.gbuffer));
+    frame->gbuffer.layout = toC(d.gbuffer.layout());
     for (uint32_t i = 0; i < kMaxGBufferImages; ++i)
         frame->gbuffer.images[i] = toC(d.gbuffer.images[i]);
     frame->gbuffer.image_count = d.gbuffer.imageCount;

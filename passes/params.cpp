@@ -126,7 +126,8 @@ const std::array<ParamChoice, 5> kChoices{{
      [](Params& p, uint32_t value) { p.debugView = DebugView(value); }},
     {"medium",
      "dark: laid in the shadows, the light left as paper (charcoal); light: laid where the light falls, the "
-     "shadows left as paper (white chalk on toned paper, with --ink-color lighter than --paper-color)",
+     "shadows left as paper (white chalk on toned paper: with neither --ink-color nor --paper-color given, "
+     "chalk white on blue-grey)",
      kMedia, [](const Params& p) { return uint32_t(p.medium); },
      [](Params& p, uint32_t value) { p.medium = Medium(value); }},
     {"paper-pattern",

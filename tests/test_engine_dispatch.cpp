@@ -221,10 +221,11 @@ TEST_F(EngineDispatch, APreparedLayoutCompilesNothingInRecord) {
     OnFailingDriver on(device());
     Context context(on.info); // the default layout only
     uint32_t frameIndex = 0;
+    // The layout set with a plain assignment (no cast): the images the frame already holds are kept.
     auto draw = [&](const GBufferLayout& layout) {
         offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
             FrameInfo frame = on.frame(cmd, frameIndex++);
-            static_cast<GBufferLayout&>(frame.gbuffer) = layout;
+            frame.gbuffer = layout;
             context.record(frame);
         });
     };

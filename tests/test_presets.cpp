@@ -130,6 +130,32 @@ TEST(Presets, BadFilesNameTheFileTheKeyAndTheValue) {
     }
 }
 
+// The flags as the command line parses them, resolved.
+Params resolvedFrom(const std::vector<std::string>& flags) {
+    CLI::App app;
+    tools::ParamOptions options;
+    tools::addParamOptions(app, options);
+    std::vector<std::string> reversed(flags.rbegin(), flags.rend()); // CLI11 takes them last first
+    app.parse(reversed);
+    return tools::resolveParams(options).params;
+}
+
+// Issue #28: --medium light with Params{}'s black ink on white paper drew a photographic negative. It gets
+// the chalk's own colours unless a colour was chosen, by a flag or by the preset.
+TEST(Presets, TheLightMediumBringsItsOwnColoursUnlessOneIsChosen) {
+    const Params light = resolvedFrom({"--medium", "light"});
+    EXPECT_EQ(light.inkColor, tools::kChalkInkColor);
+    EXPECT_EQ(light.paperColor, tools::kChalkPaperColor);
+    const Params chosen = resolvedFrom({"--medium", "light", "--ink-color", "0.2,0.1,0"});
+    EXPECT_EQ(chosen.inkColor, (Vec3{0.2f, 0.1f, 0.0f}));
+    EXPECT_EQ(chosen.paperColor, Params{}.paperColor) << "one colour chosen: the other is left as it was";
+    const Params preset = resolvedFrom({"--preset", "toned-paper", "--medium", "light"});
+    const Params toned = tools::loadPreset("toned-paper").params;
+    EXPECT_EQ(preset.paperColor, toned.paperColor) << "the preset's paper colour is a choice";
+    const Params dark = resolvedFrom({"--medium", "dark"});
+    EXPECT_EQ(dark.inkColor, Params{}.inkColor);
+}
+
 TEST(PresetsCli, APresetDrawsWhatItsFlagsDraw) {
     TempDir dir;
     writeFile(dir / "look.json", R"({"charcoal_preset": 1, "description": "test look", "params":

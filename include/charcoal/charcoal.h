@@ -166,6 +166,14 @@ struct GBufferInput : GBufferLayout {
                      0};
     NormalSpace normalSpace = NormalSpace::World;
     float worldToView[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; // column-major, for View
+
+    // The layout declared in ContextCreateInfo::layouts, set on a frame without a cast: the images and the
+    // rest are kept (`frame.gbuffer = layout;`).
+    GBufferInput& operator=(const GBufferLayout& declared) {
+        static_cast<GBufferLayout&>(*this) = declared;
+        return *this;
+    }
+    const GBufferLayout& layout() const { return *this; }
 };
 
 struct OutputImage {

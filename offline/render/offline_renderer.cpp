@@ -156,7 +156,7 @@ RenderedImage OfflineRenderer::renderMesh(VkExtent2D extent, const raster::Camer
     if (timings) timings->gbufferMs = gbufferTime.elapsedMs();
 
     GBufferInput inputs;
-    static_cast<GBufferLayout&>(inputs) = rasterLayout();
+    inputs = rasterLayout();
     inputs.images[0] = inputImage(gbuffer_.normalCoverage, kRasterUsage, imageStates::colorAttachmentWritten);
     inputs.images[1] = inputImage(gbuffer_.intensityUv, kRasterUsage, imageStates::colorAttachmentWritten);
     PaperMotion paper;

@@ -32,10 +32,16 @@ add_test(NAME integration_c_api
 set_tests_properties(integration_c_api PROPERTIES FIXTURES_REQUIRED charcoal_installed)
 
 find_program(CHARCOAL_PKG_CONFIG pkg-config)
+# The C compiler of the C pkg-config build: the project enables only C++, so it is found by name.
+find_program(CHARCOAL_C_COMPILER NAMES cc gcc clang)
 if(CHARCOAL_PKG_CONFIG)
+    set(c_build)
+    if(CHARCOAL_C_COMPILER)
+        set(c_build -DCC=${CHARCOAL_C_COMPILER} -DC_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/c_api/main.c)
+    endif()
     add_test(NAME integration_pkg_config
         COMMAND ${CMAKE_COMMAND} -DSTEP=pkg-config -DPREFIX=${prefix} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
-                -DPKG_CONFIG=${CHARCOAL_PKG_CONFIG} -DCXX=${CMAKE_CXX_COMPILER}
+                -DPKG_CONFIG=${CHARCOAL_PKG_CONFIG} -DCXX=${CMAKE_CXX_COMPILER} ${c_build}
                 -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/find_package/main.cpp -DBINARY=${work}/pkg-config ${step})
     set_tests_properties(integration_pkg_config PROPERTIES FIXTURES_REQUIRED charcoal_installed)
 endif()

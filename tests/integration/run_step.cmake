@@ -4,9 +4,10 @@
 #   build:      SOURCE BINARY GENERATOR [PREFIX] [RUN] [CONFIGURE_ARGS]
 #                                                     a fresh configure + build (Release), then RUN from it;
 #                                                     with PREFIX, charcoal must come from that prefix
-#   pkg-config: PREFIX LIBDIR PKG_CONFIG CXX SOURCE BINARY
+#   pkg-config: PREFIX LIBDIR PKG_CONFIG CXX SOURCE BINARY [CC C_SOURCE]
 #                                                     every installed header compiles alone with pkg-config's
-#                                                     flags, and SOURCE compiles, links and runs with them
+#                                                     flags, and SOURCE compiles, links and runs with them; so
+#                                                     does C_SOURCE with the C compiler CC, the flags alone
 #   window:     PROGRAM ARGS (space-separated)        under xvfb-run (or the current DISPLAY); skipped with a
 #                                                     message when no X server can be had
 cmake_minimum_required(VERSION 3.21)
@@ -80,6 +81,13 @@ elseif(STEP STREQUAL "pkg-config")
     run("compile and link with pkg-config's flags" "${CXX}" -std=c++20 ${cflags} "${SOURCE}" -o "${BINARY}/consumer"
         ${libs})
     run("run the pkg-config build" "${BINARY}/consumer")
+    if(C_SOURCE)
+        # A C program links with the C driver: pkg-config's Libs must name the C++ runtime itself.
+        get_filename_component(c_dir "${C_SOURCE}" DIRECTORY)
+        run("compile and link C with pkg-config's flags" "${CC}" -std=c11 -Wall -Werror -Wno-missing-field-initializers
+            ${cflags} -I${c_dir} "${C_SOURCE}" -o "${BINARY}/consumer_c" ${libs})
+        run("run the C pkg-config build" "${BINARY}/consumer_c")
+    endif()
 
 elseif(STEP STREQUAL "window")
     require(PROGRAM ARGS)

@@ -110,8 +110,18 @@ ResolvedParams resolveParams(const ParamOptions& options) {
     }
     for (const auto& set : options.flags)
         set(resolved.params);
-    resolved.lightGiven = resolved.lightGiven || std::find(options.given.begin(), options.given.end(),
-                                                           "light") != options.given.end();
+    auto given = [&](const char* name) {
+        return std::find(options.given.begin(), options.given.end(), name) != options.given.end() ||
+               (resolved.preset && resolved.preset->keys.count(name) > 0);
+    };
+    resolved.lightGiven = given("light");
+    // The light medium with Params{}'s black ink on white paper would lay black where the light falls: a
+    // photographic negative nobody asked for. Unless a colour was chosen, it gets its own: chalk white on
+    // toned paper.
+    if (resolved.params.medium == Medium::Light && !given("ink-color") && !given("paper-color")) {
+        resolved.params.inkColor = kChalkInkColor;
+        resolved.params.paperColor = kChalkPaperColor;
+    }
     if (std::string problem = validateParams(resolved.params); !problem.empty())
         throw UsageError("--" + problem);
     return resolved;

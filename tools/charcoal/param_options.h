@@ -39,7 +39,11 @@ struct ResolvedParams {
     bool lightGiven = false;
 };
 
-// Params{} + preset + flags. Throws UsageError when the flags alone give an invalid Params (a value out of
+// The light medium's colours when none is given (the white-chalk preset's): chalk white on blue-grey.
+inline constexpr Vec3 kChalkInkColor{0.95f, 0.94f, 0.9f};
+inline constexpr Vec3 kChalkPaperColor{0.16f, 0.19f, 0.24f};
+
+// Params{} + preset + flags, and the light medium's own colours where neither colour was chosen. Throws UsageError when the flags alone give an invalid Params (a value out of
 // range, a zero light), Error when the preset cannot be loaded.
 ResolvedParams resolveParams(const ParamOptions& options);
 

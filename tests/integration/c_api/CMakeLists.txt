@@ -1,9 +1,9 @@
 # A C program that knows charcoal only through charcoal/charcoal_c.h and the installed package
 # (docs/integration.md, "The C interface"). Built by ctest in a fresh tree against a fresh install, and run.
 cmake_minimum_required(VERSION 3.20)
-# C for the program. CXX is enabled only so that CMake can link the C++ runtime libcharcoal.a needs: the
-# exported static library lists CXX among its link languages, and CMake then links with the C++ driver.
-project(c_consumer LANGUAGES C CXX)
+# C alone: the package names the C++ runtime the static library needs when the consumer enables no C++
+# (charcoalConfig.cmake).
+project(c_consumer LANGUAGES C)
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
