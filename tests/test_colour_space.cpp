@@ -184,7 +184,16 @@ TEST_F(CompositeCli, BadColourSettingsAreRefusedNamingWhatIsWrong) {
                    (dir / "broken.ocio").string()});
     EXPECT_EQ(r.exitCode, 1);
     EXPECT_TRUE(contains(r.err, "cannot read the OpenColorIO config '" + (dir / "broken.ocio").string() +
-                                    "' (--ocio-config)"))
+                                    "' (--ocio-config): yaml-cpp: error at line 3"))
+        << r.err;
+    // Issue #28: the file was named twice, OCIO's message repeating ours.
+    const std::string broken = (dir / "broken.ocio").string();
+    EXPECT_EQ(r.err.find(broken, r.err.find(broken) + 1), std::string::npos) << r.err;
+    r = composite({blenderFixture().string(), "-o", (dir / "x.png").string(), "--ocio-config",
+                   (dir / "none.ocio").string()});
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_TRUE(contains(r.err, "error: the OpenColorIO config '" + (dir / "none.ocio").string() +
+                                    "' (--ocio-config) does not exist"))
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }

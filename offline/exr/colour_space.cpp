@@ -1,6 +1,7 @@
 #include "offline/exr/colour_space.h"
 
 #include "charcoal/error.h"
+#include "offline/io/regular_file.h"
 
 #include <ImfChromaticities.h>
 #include <ImfStandardAttributes.h>
@@ -66,13 +67,21 @@ OCIO::ConstConfigRcPtr loadConfig(const std::string& path) {
     static std::map<std::string, OCIO::ConstConfigRcPtr> configs;
     std::lock_guard lock(mutex);
     if (auto it = configs.find(path); it != configs.end()) return it->second;
+    const std::string subject = "the OpenColorIO config '" + path + "' (" +
+                                (path == configPath({}) ? "$OCIO" : "--ocio-config") + ")";
+    io::requireRegularFile(path, subject, "an OCIO config file");
     try {
         OCIO::ConstConfigRcPtr config = OCIO::Config::CreateFromFile(path.c_str());
         configs.emplace(path, config);
         return config;
     } catch (const OCIO::Exception& e) {
-        throw Error("cannot read the OpenColorIO config '" + path + "' (" +
-                    (path == configPath({}) ? "$OCIO" : "--ocio-config") + "): " + e.what());
+        // OCIO's own message names the file again ("Error: Loading the OCIO profile 'X' failed. yaml-cpp:
+        // ..."): only what follows is news.
+        std::string what = e.what();
+        const std::string repeated = "Loading the OCIO profile '" + path + "' failed. ";
+        if (size_t at = what.find(repeated); at != std::string::npos)
+            what = what.substr(at + repeated.size());
+        throw Error("cannot read " + subject + ": " + what);
     }
 }
 
