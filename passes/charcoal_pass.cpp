@@ -61,10 +61,12 @@ struct Context::Impl {
     VkColorSpaceKHR outputColorSpace = VK_COLOR_SPACE_SRGB_NONLINEAR_KHR;
     uint32_t framesInFlight = 0;
     uint32_t viewsPerFrame = 1;
-    // What each resource slot last recorded, as frameIndex + 1 (0: nothing yet). The Context cannot see
-    // the caller's fences, but it can see a (frameIndex, view) come round twice: that second record()
-    // would overwrite the staging texels and descriptors the first one's commands are still to read.
-    std::array<uint64_t, kMaxSlots> recordedFrame{};
+    // The frameIndex each view last recorded, + 1 (0: nothing yet). The Context cannot see the caller's
+    // fences, but it can see one frame recorded twice for a view: that second record() would overwrite the
+    // staging texels and descriptors the first one's commands are still to read. Only the one just before
+    // counts, so a slot-style index (frameIndex = f % framesInFlight, a common engine habit) coming round
+    // is a new frame, as a counter is.
+    std::array<uint64_t, kMaxViewsPerFrame> lastFrameOfView{};
     BarrierMode barrierMode = BarrierMode::Library;
     bool debugLabels = false;
     VkSampler gbufferSampler = VK_NULL_HANDLE;
@@ -210,16 +212,16 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
                     "viewsPerFrame " +
                     std::to_string(viewsPerFrame) + ": views are numbered 0 to " +
                     std::to_string(viewsPerFrame - 1) + "; declare more in ContextCreateInfo::viewsPerFrame");
-    if (recordedFrame[slotOf(frame)] == uint64_t(frame.frameIndex) + 1)
+    if (lastFrameOfView[frame.view] == uint64_t(frame.frameIndex) + 1)
         throw Error("FrameInfo::frameIndex " + std::to_string(frame.frameIndex) + " with view " +
                     std::to_string(frame.view) +
-                    " was already recorded by this Context: its slot's staging "
+                    " was already recorded by this Context (its last record() for that view): its slot's staging "
                     "buffer and descriptors belong to that recording until the GPU has run it. A second "
                     "pass in the same frame (another eye or view) needs a view of its own: create the "
                     "Context with viewsPerFrame = " +
                     std::to_string(viewsPerFrame + 1) +
                     " and give each record() a different FrameInfo::view; a new frame needs a new "
-                    "frameIndex (a counter that advances every frame)");
+                    "frameIndex (a counter, or the frame's slot f % framesInFlight)");
     passes::checkGBuffer(frame.gbuffer);
     passes::checkRectangles(frame);
     passes::checkPaperWhite(frame, outputFormat, outputColorSpace);
@@ -325,7 +327,7 @@ void Context::discardRecorded() {
     for (core::BakedImage* bake :
          {&s.paper.bake, &s.toneCurve.bake, &s.abstraction.rows, &s.abstraction.columns, &s.toneKey.bake})
         bake->written = false;
-    s.recordedFrame = {};
+    s.lastFrameOfView = {};
 }
 
 PassRequirements Context::requirements() {
@@ -398,7 +400,7 @@ void Context::record(const FrameInfo& frame) {
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
     s.endMarkers(cmd, frame);
-    s.recordedFrame[slot] = uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
+    s.lastFrameOfView[frame.view] = uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
 }
 
 } // namespace charcoal

@@ -117,6 +117,21 @@ TEST_F(EngineViews, TwoViewsInOneFrameDrawWhatEachDrawsAlone) {
     }
 }
 
+// Issue #28: frameIndex = f % framesInFlight, a common engine habit, was refused on the third frame (the
+// slot's index came round). Only a view recorded twice in a row with one frameIndex is refused now.
+TEST_F(EngineViews, ASlotStyleFrameIndexComingRoundIsANewFrame) {
+    const std::vector<uint8_t> expected = alone(0, false);
+    ViewsScene scene(device());
+    Context context(info(1, false)); // two frames in flight
+    for (uint32_t f = 0; f < 5; ++f) {
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            EXPECT_NO_THROW(context.record(scene.frame(cmd, f % 2, 0, look(0), 0))) << "frame " << f;
+        });
+        scene.recorded();
+        EXPECT_EQ(scene.read(0), expected) << "frame " << f;
+    }
+}
+
 TEST_F(EngineViews, ASlotRecordedTwiceIsRefusedByNameAndRecordsNothing) {
     const std::vector<uint8_t> expected = alone(0, false);
     ViewsScene scene(device());
@@ -143,6 +158,7 @@ TEST_F(EngineViews, ASlotRecordedTwiceIsRefusedByNameAndRecordsNothing) {
     EXPECT_EQ(scene.read(0), expected) << "a refused record() drew over the picture";
 
     // The next frames (a new frameIndex, the same slot again with frame 2) are accepted.
+    // (EngineViews.ASlotStyleFrameIndexComingRoundIsANewFrame: the slot itself as the index, too.)
     offline::submitAndWait(device(),
                            [&](VkCommandBuffer cmd) { context.record(scene.frame(cmd, 1, 0, look(0), 0)); });
     offline::submitAndWait(device(),

@@ -30,8 +30,10 @@
 // Frames in flight and views: record() uses the resources of slot (frameIndex % framesInFlight, view). The
 // caller guarantees the GPU has finished the command buffer previously recorded with the same slot (the
 // usual fence per frame). Several passes in one frame (two eyes, split screen) each take a view of their
-// own: declare ContextCreateInfo::viewsPerFrame and number them with FrameInfo::view. A (frameIndex, view)
-// recorded twice is refused: the second record() would overwrite resources the first one's commands read.
+// own: declare ContextCreateInfo::viewsPerFrame and number them with FrameInfo::view. frameIndex may be a
+// counter or the slot itself (f % framesInFlight); a view recorded twice in a row with the same frameIndex
+// is refused: the second record() would overwrite resources the first one's commands read. (So with
+// framesInFlight 1, pass a counter: the slot would be 0 every frame.)
 // Lifetime: destroy (or move-assign over) a Context only when the GPU no longer uses anything it recorded,
 // e.g. after vkDeviceWaitIdle.
 // Errors: every function reports failure by throwing charcoal::Error with a message naming the value or
@@ -273,7 +275,7 @@ struct FrameInfo {
     // so a rectangle draws bit for bit what it draws at (0, 0).
     VkOffset2D inputOffset{0, 0};
     VkOffset2D outputOffset{0, 0};
-    uint32_t frameIndex = 0; // a counter that advances every frame; slot = frameIndex % framesInFlight
+    uint32_t frameIndex = 0; // a counter, or the slot; slot = frameIndex % framesInFlight
     uint32_t view = 0;       // which of the frame's ContextCreateInfo::viewsPerFrame record()s this is
     Params params;
     // Optional GPU timing: a VK_QUERY_TYPE_TIMESTAMP pool of yours. record() resets queries
@@ -317,7 +319,7 @@ public:
     // Records the pass into frame.commandBuffer. Throws Error (recording nothing) when Params are out of
     // range, the extent is zero or larger than maxExtent, a handle is missing, an image's format does not
     // fit its role (the output's: not the Context's outputFormat) or its usage lacks what the pass needs,
-    // the view is not below viewsPerFrame, or this (frameIndex, view) was recorded before; the message
+    // the view is not below viewsPerFrame, or this view's last record() had the same frameIndex; the message
     // names the image or field and the problem. A Vulkan failure (a pipeline this frame needs first) also
     // throws before anything is recorded.
     // What the Context keeps of its own images follows what it recorded: every command buffer recorded
