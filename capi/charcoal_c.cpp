@@ -103,6 +103,7 @@ Params toCpp(const charcoal_params& p) {
     q.strokeLength = p.stroke_length;
     q.strokeFollow = p.stroke_follow;
     q.groundLift = p.ground_lift;
+    q.groundTone = p.ground_tone;
     q.focus = p.focus;
     q.focusRange = p.focus_range;
     q.debugView = DebugView(p.debug_view);
@@ -151,6 +152,7 @@ charcoal_params toC(const Params& q) {
     p.stroke_length = q.strokeLength;
     p.stroke_follow = q.strokeFollow;
     p.ground_lift = q.groundLift;
+    p.ground_tone = q.groundTone;
     p.focus = q.focus;
     p.focus_range = q.focusRange;
     p.debug_view = charcoal_debug_view(q.debugView);

@@ -213,15 +213,16 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
                     std::to_string(viewsPerFrame) + ": views are numbered 0 to " +
                     std::to_string(viewsPerFrame - 1) + "; declare more in ContextCreateInfo::viewsPerFrame");
     if (lastFrameOfView[frame.view] == uint64_t(frame.frameIndex) + 1)
-        throw Error("FrameInfo::frameIndex " + std::to_string(frame.frameIndex) + " with view " +
-                    std::to_string(frame.view) +
-                    " was already recorded by this Context (its last record() for that view): its slot's staging "
-                    "buffer and descriptors belong to that recording until the GPU has run it. A second "
-                    "pass in the same frame (another eye or view) needs a view of its own: create the "
-                    "Context with viewsPerFrame = " +
-                    std::to_string(viewsPerFrame + 1) +
-                    " and give each record() a different FrameInfo::view; a new frame needs a new "
-                    "frameIndex (a counter, or the frame's slot f % framesInFlight)");
+        throw Error(
+            "FrameInfo::frameIndex " + std::to_string(frame.frameIndex) + " with view " +
+            std::to_string(frame.view) +
+            " was already recorded by this Context (its last record() for that view): its slot's staging "
+            "buffer and descriptors belong to that recording until the GPU has run it. A second "
+            "pass in the same frame (another eye or view) needs a view of its own: create the "
+            "Context with viewsPerFrame = " +
+            std::to_string(viewsPerFrame + 1) +
+            " and give each record() a different FrameInfo::view; a new frame needs a new "
+            "frameIndex (a counter, or the frame's slot f % framesInFlight)");
     passes::checkGBuffer(frame.gbuffer);
     passes::checkRectangles(frame);
     passes::checkPaperWhite(frame, outputFormat, outputColorSpace);
@@ -400,7 +401,8 @@ void Context::record(const FrameInfo& frame) {
 
     if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
     s.endMarkers(cmd, frame);
-    s.lastFrameOfView[frame.view] = uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
+    s.lastFrameOfView[frame.view] =
+        uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
 }
 
 } // namespace charcoal

@@ -24,8 +24,6 @@ constexpr float kCreaseDegrees = 40.0f;
 // The step back, relative to the depth, that makes an occluding contour where the inverse depth also bends:
 // a hand's width in front of a wall at arm's length.
 constexpr float kContourDepthStep = 0.04f;
-// The ground's lines and marks beside the subject's: lighter, so the floor and wall recede.
-constexpr float kGroundLineWeight = 0.4f;
 
 float radians(float degrees) {
     return degrees * std::numbers::pi_v<float> / 180.0f;
@@ -48,7 +46,7 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     u.marks = glm::vec4(p.marks, p.strokeSpacing * scale, 0.5f * p.strokeLength * scale, p.strokeFollow);
     u.hand = glm::vec4(std::cos(radians(p.strokeAngle)), std::sin(radians(p.strokeAngle)),
                        radians(p.strokeJitter), scale);
-    u.ground = glm::vec4(p.groundLift, p.focus, 1.0f / p.focusRange, kGroundLineWeight);
+    u.ground = glm::vec4(p.groundLift, p.focus, 1.0f / p.focusRange, p.groundTone);
     u.page = glm::vec4(p.paperEmboss, p.tooth, p.paperPattern == PaperPattern::Laid ? 1.0f : 0.0f, 0.0f);
     return u;
 }

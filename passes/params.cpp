@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 36> kFields{{
+const std::array<ParamField, 37> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -76,6 +76,9 @@ const std::array<ParamField, 36> kFields{{
      0.0f, 1.0f, 0.25f, [](Params& p) { return &p.strokeFollow; }, kAffectsCoherent},
     {"ground-lift", "coherent: how much lighter and looser the ground is drawn, 0 to 1", 1, 0.0f, 1.0f, 0.1f,
      [](Params& p) { return &p.groundLift; }, kAffectsCoherent},
+    {"ground-tone",
+     "coherent: how dark the ground's lights are drawn (a toned page behind the subject), 0 to 1", 1, 0.0f,
+     1.0f, 0.05f, [](Params& p) { return &p.groundTone; }, kAffectsCoherent},
     {"focus", "coherent: the subject's view depth without a ground mask (0: the frame centre's)", 1, 0.0f,
      1e9f, 0.5f, [](Params& p) { return &p.focus; }, kAffectsCoherent},
     {"focus-range", "coherent: how far from the focus the subject reaches, stops of depth", 1, 0.05f, 8.0f,

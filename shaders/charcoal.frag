@@ -93,8 +93,10 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
     Drawn d;
     d.ground = groundness(pixel);
     // The ground's lights and half-tones lifted toward the paper, its darks (a cast shadow on the floor,
-    // which sets the object on it) kept.
+    // which sets the object on it) kept; then its lights toned down to the page a draughtsman rubs in
+    // behind the subject (Params::groundTone), so the subject's lit side reads light against it.
     d.tone = mix(enhanced, 1.0, drawing.ground.x * d.ground * smoothstep(0.0, 0.6, enhanced));
+    d.tone = min(d.tone, 1.0 - drawing.ground.w * d.ground);
     SurfaceFrame f = anchorFrame(anchorUv, surfacePosition, coverage);
 #ifdef CHARCOAL_BENCH_WITHOUT_MARKS
     float marked = d.tone;
@@ -105,9 +107,11 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
                        ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, pixel)
                        : 1.0;
 #endif
-    // The ground is drawn looser: mostly the rubbed tone, a few of the marks.
+    // The ground is drawn looser: mostly the rubbed tone, a few of the marks, half taken back into it (a
+    // toned wall hatched as lightly as the panels preferred, docs/drawing.md: panel 11).
     d.marks = mix(isotropicGrain, marked, drawing.marks.x);
     d.marks = mix(d.marks, 1.0 - (1.0 - d.marks) * 0.3, d.ground);
+    d.marks = mix(d.marks, d.tone, 0.5 * d.ground);
 #ifdef CHARCOAL_BENCH_WITHOUT_LINES
     d.lines = 0.0;
 #else

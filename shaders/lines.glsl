@@ -75,6 +75,9 @@ float geometricBreak(Geometry c, Geometry a, Geometry b) {
     return edge * onFigure;
 }
 
+// The ground's lines beside the subject's: lighter, so the floor and wall recede.
+const float kGroundLineWeight = 0.4;
+
 // The lines' ink at a pixel whose tone (after the key, abstraction, enhancement and ground) is `tone`.
 float lineInk(ivec2 pixel, SurfaceFrame f, float tone, float ground, float paperHeight) {
     if (drawing.lines.x <= 0.0) return 0.0;
@@ -111,7 +114,7 @@ float lineInk(ivec2 pixel, SurfaceFrame f, float tone, float ground, float paper
     // 1080-line image), so a line is lost over a stretch and found again, not dashed.
     float broken = smoothstep(0.0, 0.3, 1.0 - abs(2.0 * swell - 1.0) - drawing.lines.w * (1.0 - darkness) * 0.75);
     broken = max(broken, 0.35 * contour);
-    float weight = drawing.lines.x * mix(0.7, 1.0, darkness) * mix(1.0, drawing.ground.w, ground);
+    float weight = drawing.lines.x * mix(0.7, 1.0, darkness) * mix(1.0, kGroundLineWeight, ground);
     // The tooth: the page's deepest valleys are skipped by the line as by the marks.
     float tooth = 1.0 - drawing.page.y * 0.7 * (1.0 - smoothstep(-1.8, -0.9, paperHeight));
     return clamp(found * broken * weight * tooth, 0.0, 1.0);

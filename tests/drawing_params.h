@@ -22,6 +22,7 @@ inline Params grainAlone(Params p = {}) {
     p.marks = 0.0f;
     p.lineWeight = 0.0f;
     p.groundLift = 0.0f;
+    p.groundTone = 0.0f;
     return p;
 }
 

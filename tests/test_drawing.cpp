@@ -297,7 +297,11 @@ TEST_F(Drawing, HalfFloatUvsDrawTheMarksOfFloatOnes) {
 }
 
 // The ground (the G-buffer's ground mask) is drawn lighter than the subject at the same tone.
-TEST_F(Drawing, TheGroundIsLighterThanTheSubject) {
+// The ground (Params::groundLift, groundTone) beside the subject at the same intensities: its half-tones
+// and darks drawn lighter and looser, its lights toned to the page a draughtsman rubs in behind a subject
+// (panel 11 put that first in all six rankings, docs/drawing.md), which the subject's lit side stands out
+// light against; with groundTone 0 those lights are as light as the subject's.
+TEST_F(Drawing, TheGroundIsLighterThanTheSubjectInItsDarksAndTonedInItsLights) {
     const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
         Surface s;
         // The same intensity gradient on both, the subject a square in the middle.
@@ -308,13 +312,34 @@ TEST_F(Drawing, TheGroundIsLighterThanTheSubject) {
         s.intensity = 0.1f + 0.7f * float(y) / float(kSide);
         return s;
     });
+    // Mean ink per pixel of the subject and of the ground over rows [y0, y1), 24 columns of each.
+    struct Ink {
+        double subject = 0, ground = 0;
+    };
+    auto inkOf = [](const render::RenderedImage& drawing, uint32_t y0, uint32_t y1) {
+        Ink ink;
+        for (uint32_t y = y0; y < y1; ++y)
+            for (uint32_t dx = 0; dx < 24; ++dx)
+                ink.subject += 1.0 - grey(drawing, 60 + dx, y), ink.ground += 1.0 - grey(drawing, 12 + dx, y);
+        ink.subject /= 24.0 * (y1 - y0), ink.ground /= 24.0 * (y1 - y0);
+        return ink;
+    };
     const render::RenderedImage drawing = draw(g, Params{});
-    double subject = 0, ground = 0;
-    for (uint32_t y = 56; y < 136; ++y)
-        for (uint32_t dx = 0; dx < 24; ++dx)
-            subject += 1.0 - grey(drawing, 60 + dx, y), ground += 1.0 - grey(drawing, 12 + dx, y);
-    std::printf("ink on the subject %.1f, on the ground at the same tones %.1f\n", subject, ground);
-    EXPECT_LT(ground, 0.6 * subject);
+    const Ink darks = inkOf(drawing, 56, 88), lights = inkOf(drawing, 104, 136);
+    std::printf("darks: subject %.3f, ground %.3f; lights: subject %.3f, ground %.3f\n", darks.subject,
+                darks.ground, lights.subject, lights.ground);
+    EXPECT_LT(darks.ground, 0.6 * darks.subject) << "the ground's darks are drawn lighter";
+    const double tone = Params{}.groundTone;
+    EXPECT_GT(lights.ground, 0.5 * tone) << "the ground's lights carry the toned page";
+    EXPECT_LT(lights.ground, tone) << "no darker than the page's tone";
+    EXPECT_GT(lights.ground, 2.0 * lights.subject) << "the subject's lights read light against the ground";
+    Params bare;
+    bare.groundTone = 0.0f;
+    const Ink untoned = inkOf(draw(g, bare), 104, 136);
+    std::printf("groundTone 0: lights: subject %.3f, ground %.3f\n", untoned.subject, untoned.ground);
+    EXPECT_GT(lights.ground - untoned.ground, 0.25 * tone) << "the page's tone is groundTone's";
+    EXPECT_LE(untoned.ground, untoned.subject + 0.01)
+        << "untoned, the ground's lights are as light as the subject's";
 }
 
 // A ball lit from the upper left, its shadow side turned from the light, and a band of cast shadow across
@@ -438,6 +463,7 @@ TEST_F(Drawing, EveryToneParameterChangesTheToneGradually) {
          }},
         {"key-gamma", 0.5f, 3.0f, [](Params& p, float v) { p.keyGamma = v; }},
         {"ground-lift", 0.0f, 1.0f, [](Params& p, float v) { p.groundLift = v; }},
+        {"ground-tone", 0.0f, 1.0f, [](Params& p, float v) { p.groundTone = v; }},
     };
     constexpr int kSteps = 24;
     for (const Sweep& sweep : sweeps) {

@@ -154,6 +154,7 @@ typedef struct charcoal_params {
     float stroke_length;
     float stroke_follow;
     float ground_lift;
+    float ground_tone;
     float focus;
     float focus_range;
     charcoal_debug_view debug_view;

@@ -185,6 +185,10 @@ struct Params {
     // Coherent: how much lighter the ground is drawn (the G-buffer's ground mask, or what is out of focus),
     // 0 to 1; its lines and marks are also looser.
     float groundLift = 0.45f;
+    // Coherent: how dark the ground's lights are drawn, 0 (bare paper) to 1: the wall and the floor as a
+    // toned page, charcoal rubbed in and lightly hatched, which the subject's lit side stands out against
+    // as a draughtsman tones a background; the ground's darks (a cast shadow) stay as dark as they are.
+    float groundTone = 0.2f;
     // Coherent: the subject's view depth, in the G-buffer's depth unit; 0: the depth at the frame's centre.
     // Used without a ground mask. Range [0, 1e9].
     float focus = 0.0f;

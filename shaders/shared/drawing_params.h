@@ -37,8 +37,8 @@ struct DrawingUniforms {
     // from patch to patch, radians; w: output pixels per pixel of a 1080-line image.
     vec4 hand;
     // The figure and ground (figure_ground.glsl). x: how much lighter the ground is; y: the focus depth
-    // (0: the depth at the frame's centre); z: 1 / the focus range in stops; w: the ground's lines and
-    // marks, relative to the subject's.
+    // (0: the depth at the frame's centre); z: 1 / the focus range in stops; w: how dark the ground's
+    // lights are drawn (the toned page behind the subject).
     vec4 ground;
     // The page. x: how much of the lit relief shows on bare paper (0: flat in the paper colour); y: how
     // much the medium skips the paper's valleys (the tooth); z: 1 on laid paper (its ribs, not the stroke,

@@ -55,6 +55,7 @@ FLOAT_PARAMS = [
     ("stroke_length", "stroke-length", 80.0, 4.0, 128.0, "the strokes' length, pixels of 1080 lines"),
     ("stroke_follow", "stroke-follow", 0.8, 0.0, 1.0, "how much the strokes follow the form"),
     ("ground_lift", "ground-lift", 0.45, 0.0, 1.0, "how much lighter and looser the ground is drawn"),
+    ("ground_tone", "ground-tone", 0.2, 0.0, 1.0, "how dark the ground's lights are drawn (a toned page)"),
     ("form_shadows", "form-shadows", 1.0, 0.0, 1.0, "how much form shadows are held at a half-tone"),
 ]
 COLOR_PARAMS = [
