@@ -35,6 +35,12 @@ inline constexpr ImageState copySource{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2
 // Written by a copy.
 inline constexpr ImageState copyDestination{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                             VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+// Cleared by vkCmdClearColorImage (a G-buffer cleared before its pass draws into part of it).
+inline constexpr ImageState cleared{VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+// Written by a compute shader as a storage image (a compute G-buffer, a deferred resolve).
+inline constexpr ImageState computeStorageWritten{
+    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL};
 // Presented by the swapchain: nothing to wait for after the pass but the layout.
 inline constexpr ImageState present{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                                     VK_IMAGE_LAYOUT_PRESENT_SRC_KHR};

@@ -105,18 +105,13 @@ VkImageMemoryBarrier2 barrier(VkImage image, charcoal::ImageState from, charcoal
     return b;
 }
 
-// What vkCmdClearColorImage writes: the clear stage, not the copy stage of imageStates::copyDestination
-// (synchronization validation tells them apart).
-constexpr charcoal::ImageState kCleared{VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
-
 charcoal::InputImage asInput(const Image& image, VkFormat format) {
     charcoal::InputImage input;
     input.image = image.image;
     input.view = image.view;
     input.format = format;
     input.usage = image.usage;
-    input.before = kCleared; // we filled it with a clear
+    input.before = charcoal::imageStates::cleared; // we filled it with a clear (the clear stage, not copy)
     input.after = charcoal::imageStates::fragmentShaderSampled;
     return input;
 }
@@ -227,8 +222,8 @@ int main() {
 
         // "The engine's G-buffer pass": a surface facing +z over the whole picture, unlit (intensity 0).
         VkImageMemoryBarrier2 toClear[] = {
-            barrier(normalCoverage.image, charcoal::imageStates::discard, kCleared),
-            barrier(intensityUv.image, charcoal::imageStates::discard, kCleared)};
+            barrier(normalCoverage.image, charcoal::imageStates::discard, charcoal::imageStates::cleared),
+            barrier(intensityUv.image, charcoal::imageStates::discard, charcoal::imageStates::cleared)};
         VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
         dependency.imageMemoryBarrierCount = 2;
         dependency.pImageMemoryBarriers = toClear;
