@@ -307,6 +307,12 @@ if(CHARCOAL_BLENDER)
                 -- $<TARGET_FILE:charcoal_cli> ${PROJECT_SOURCE_DIR}/tools/blender
                 ${CMAKE_CURRENT_BINARY_DIR}/blender-addon)
     set_tests_properties(blender_addon PROPERTIES TIMEOUT 300)
+    add_test(NAME blender_addon_install
+        COMMAND ${CMAKE_COMMAND} -DBLENDER=${CHARCOAL_BLENDER}
+                -DSCRIPT=${PROJECT_SOURCE_DIR}/tools/blender/install_addon.py
+                -DWORK=${CMAKE_CURRENT_BINARY_DIR}/blender-addon-install
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_install_addon.cmake)
+    set_tests_properties(blender_addon_install PROPERTIES TIMEOUT 120)
 else()
     message(STATUS "blender not found: the blender_addon test is not added (scripts/install-deps.sh installs it)")
 endif()
