@@ -151,11 +151,17 @@ exec "{charcoal}" "$@"
         check(done.stdout.count("retrying chunk") == 4, f"expected 4 retries:\n{done.stdout}")
         check("progress: 100% (8/8)" in done.stdout, f"no final progress line:\n{done.stdout}")
         check(outputs(work / "farm") == reference, "the farm's frames differ from one process's")
+        # Issue #28: a successful run printed asyncio's "Future exception was never retrieved ...
+        # TimeoutError" as the client closed.
+        for stray in ("never retrieved", "Traceback"):
+            check(stray not in done.stderr, f"a successful run printed '{stray}':\n{done.stderr}")
         print("1. byte-identical to one process, 4 chunks retried", flush=True)
 
         # 2. Resumes: every frame skipped, nothing rewritten.
         stamps = {p.name: p.stat().st_mtime_ns for p in (work / "farm").glob("*.png")}
-        run(farm + ["--chunk", "4", "--charcoal", charcoal, "--", str(gbuffers), "-o", str(out)])
+        done = run(farm + ["--chunk", "4", "--charcoal", charcoal, "--", str(gbuffers), "-o", str(out)])
+        for stray in ("never retrieved", "Traceback"):
+            check(stray not in done.stderr, f"a successful run printed '{stray}':\n{done.stderr}")
         check({p.name: p.stat().st_mtime_ns for p in (work / "farm").glob("*.png")} == stamps,
               "a run over complete outputs rewrote some")
         print("2. a second run skips every frame", flush=True)
