@@ -53,6 +53,10 @@ expect("a list set instead of chosen" 1 "line 1: 'grain' is a list: choose grain
 expect("a combination the pass refuses" 1
        "script step 'set paper-light.z -1' failed: refused: paper-light = -0.2,0.25,-1: z must be > 0"
        "set paper-light.z -1\nquit\n" ${cube} --validate)
+# Issue #28: the panel offered a light direction for files shaded by their own beauty, which ignore it.
+set(blender_exr "${CMAKE_CURRENT_LIST_DIR}/../data/blender/cycles_multilayer.exr")
+expect("a light for a file its beauty shades" 1 "script step 'set light.x 0.5': the panel has no widget 'light.x'"
+       "wait 1\nset light.x 0.5\nquit\n" ${blender_exr} --validate)
 expect("steps the run ends before" 0 "the script's steps from 'wait 100' on were not played: the run ended after 3 frames"
        "wait 100\nquit\n" ${cube} --validate --frames 3)
 expect("a widget below the window's edge" 0 "command: [^\n]* render [^\n]*--size 320x200"

@@ -173,6 +173,12 @@ ImageState ExrScene::record(VkCommandBuffer cmd, uint32_t, const FrameTarget& ta
     return imageStates::copyDestination;
 }
 
+bool ExrScene::usesLight() const {
+    // The frame shown, or before the first decode the one read to check the file.
+    const frames::DecodedFrame* shown = frame_ ? &*frame_ : startFrame_ ? &startFrame_->decoded : nullptr;
+    return !shown || shown->gbuffer.intensity == exr::IntensitySource::Lambert;
+}
+
 std::string ExrScene::description() const {
     std::string shown = framePath(decoded_.value_or(startIndex_)).filename().string();
     if (auto bad = unreadable_.find(requested_); bad != unreadable_.end() && decoded_ != requested_)

@@ -57,6 +57,7 @@ public:
     const std::vector<int>& frames() const override { return frames_; }
     std::string commandLine(const ViewSettings& view, VkExtent2D window) const override;
     bool followsCamera() const override { return followsCamera_; }
+    bool usesLight() const override;
     const std::string& whyNotFollowing() const { return cannotFollow_; }
     const char* followsCameraMeaning() const override {
         return "the page follows the paper anchor through each frame's camera: it slides, zooms and turns "

@@ -41,6 +41,7 @@ public:
     const std::vector<int>& frames() const override { return noFrames_; }
     std::string commandLine(const ViewSettings& view, VkExtent2D window) const override;
     bool followsCamera() const override { return true; }
+    bool usesLight() const override { return true; }
     const char* followsCameraMeaning() const override {
         return "the page follows the model's centre: zooming magnifies the page with the model, its tooth "
                "keeping its size (charcoal render --dynamic-paper)";

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <iostream>
+#include <string_view>
 
 namespace charcoal::viewer {
 
@@ -69,8 +70,12 @@ std::optional<WidgetRect> Panel::find(const std::string& label) const {
     return at->second;
 }
 
-void Panel::parameters(Params& params) {
+void Panel::parameters(Params& params, bool light) {
     for (const ParamField& field : paramFields()) {
+        if (!light && std::string_view(field.name) == "light") {
+            ImGui::TextDisabled("light: the file's own intensity shades it");
+            continue;
+        }
         float* v = field.get(params);
         if (field.components == 1) {
             floatWidget(field.name, field, v);
@@ -199,7 +204,7 @@ void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, cons
     ImGui::Separator();
     ImGui::PushItemWidth(kPanelWidth * 0.55f);
     const Params before = view.params;
-    parameters(view.params);
+    parameters(view.params, scene.usesLight());
     ImGui::PopItemWidth();
     if (std::string problem = validateParams(view.params); !problem.empty()) {
         view.params = before; // e.g. paper-light.z dragged to 0: the pass would refuse it

@@ -59,7 +59,8 @@ private:
 
     void remember(const std::string& label);
     void fail(const std::string& message); // said in the panel and on stderr, and counted
-    void parameters(Params& params);
+    // Every parameter's widget; `light` only when the scene is shaded by it (Scene::usesLight).
+    void parameters(Params& params, bool light);
     void actions(ViewSettings& view, const Scene& scene, VkExtent2D window);
 };
 

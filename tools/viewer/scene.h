@@ -61,6 +61,9 @@ public:
     // camera (their worldToNDC, or a --camera-track's); and what the page then follows, for the panel.
     virtual bool followsCamera() const = 0;
     virtual const char* followsCameraMeaning() const = 0;
+    // Whether Params::light shades the picture: Lambert from the normals (a mesh, or files without an
+    // intensity or beauty). Files whose own intensity shades them ignore it, and the panel does not offer it.
+    virtual bool usesLight() const = 0;
 };
 
 } // namespace charcoal::viewer
