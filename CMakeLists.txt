@@ -97,6 +97,10 @@ foreach(build_only IN ITEMS charcoal_settings glm::glm)
     target_include_directories(charcoal SYSTEM PRIVATE
         $<TARGET_PROPERTY:${build_only},INTERFACE_INCLUDE_DIRECTORIES>)
 endforeach()
+# But a sanitized archive needs the sanitizer's runtime wherever the tree links it (the tests, the
+# boundary probe that links it alone): the settings' link options, for the build tree only.
+target_link_options(charcoal INTERFACE
+    $<BUILD_INTERFACE:$<TARGET_PROPERTY:charcoal_settings,INTERFACE_LINK_OPTIONS>>)
 set_target_properties(charcoal PROPERTIES EXPORT_NAME charcoal)
 
 if(CHARCOAL_BUILD_TOOLS)

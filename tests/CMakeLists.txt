@@ -7,9 +7,19 @@ include(GoogleTest)
 set(charcoal_test_precompiled <gtest/gtest.h> <glm/glm.hpp> <algorithm> <cmath> <cstdio> <cstring> <filesystem>
     <fstream> <functional> <string> <vector>)
 
+# What several test programs share, compiled once: running the CLI (cli_runner.cpp) and the EXR files the
+# tests write (exr_test_files.cpp).
+add_library(charcoal_test_cli STATIC cli_runner.cpp)
+target_compile_definitions(charcoal_test_cli PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
+target_link_libraries(charcoal_test_cli PUBLIC charcoal_settings)
+add_dependencies(charcoal_test_cli charcoal_cli)
+add_library(charcoal_test_exr_files STATIC exr_test_files.cpp)
+target_include_directories(charcoal_test_exr_files PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(charcoal_test_exr_files PUBLIC charcoal_test_cli charcoal_render OpenEXR::OpenEXR
+    charcoal_settings)
+
 add_executable(charcoal_tests
     test_atomic_file.cpp
-    cli_runner.cpp
     engine_frame.cpp
     test_camera.cpp
     test_coherent_grain.cpp
@@ -45,7 +55,7 @@ add_executable(charcoal_tests
     reference_charcoal.cpp
     test_presets.cpp
     test_textures.cpp)
-target_link_libraries(charcoal_tests PRIVATE charcoal_render charcoal_imagediff charcoal_cli_common
+target_link_libraries(charcoal_tests PRIVATE charcoal_test_cli charcoal_render charcoal_imagediff charcoal_cli_common
     nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 if(CHARCOAL_BUILD_VIEWER)
     target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_VIEWER_PATH="$<TARGET_FILE:charcoal_viewer>")
@@ -70,8 +80,6 @@ set_tests_properties(${charcoal_soak} PROPERTIES LABELS extended TIMEOUT 600)
 
 # --- EXR G-buffers: charcoal composite and charcoal gbuffer (docs/gbuffer.md "EXR files", docs/composite.md) ----
 add_executable(charcoal_composite_tests
-    cli_runner.cpp
-    exr_test_files.cpp
     test_camera_track.cpp
     test_colour_space.cpp
     test_composite_blender.cpp
@@ -88,7 +96,8 @@ add_executable(charcoal_composite_tests
     test_ink_layer.cpp
     test_no_data_loss.cpp
     test_surface_position.cpp)
-target_link_libraries(charcoal_composite_tests PRIVATE charcoal_frames GTest::gtest GTest::gtest_main)
+target_link_libraries(charcoal_composite_tests PRIVATE charcoal_test_exr_files charcoal_frames GTest::gtest
+    GTest::gtest_main)
 # tests/data holds files written by other programs (tests/data/blender: a Cycles multilayer render).
 target_compile_definitions(charcoal_composite_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -122,15 +131,14 @@ charcoal_add_image_test(NAME golden_bunny_256_coherent_unabstracted
 # Known-answer pairs, FLIP, the CLI's exit codes; two runs agree, every one-step Params change fails the
 # golden, idiff agrees with charcoal diff.
 add_executable(charcoal_imagediff_tests
-    cli_runner.cpp
     image_test_helpers.cpp
     test_diff_cli.cpp
     test_flip.cpp
     test_golden.cpp
     test_idiff_agreement.cpp
     test_imagediff.cpp)
-target_link_libraries(charcoal_imagediff_tests PRIVATE charcoal_imagediff OpenEXR::OpenEXR PNG::PNG GTest::gtest
-    GTest::gtest_main)
+target_link_libraries(charcoal_imagediff_tests PRIVATE charcoal_test_cli charcoal_imagediff OpenEXR::OpenEXR PNG::PNG
+    GTest::gtest GTest::gtest_main)
 target_compile_definitions(charcoal_imagediff_tests PRIVATE
     CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_GOLDEN_CLASSIC="${CMAKE_CURRENT_SOURCE_DIR}/goldens/bunny_256.png"
@@ -158,12 +166,12 @@ add_subdirectory(integration)
 # --- charcoal_viewer (docs/viewer.md) ---------------------------------------------------------------------
 if(CHARCOAL_BUILD_VIEWER)
     # The key and mouse mapping, without a window.
-    add_executable(charcoal_viewer_tests test_viewer_controls.cpp cli_runner.cpp
+    add_executable(charcoal_viewer_tests test_viewer_controls.cpp
         ${PROJECT_SOURCE_DIR}/tools/viewer/controls.cpp ${PROJECT_SOURCE_DIR}/tools/viewer/command_line.cpp)
     target_include_directories(charcoal_viewer_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools/viewer)
     target_compile_definitions(charcoal_viewer_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>")
-    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_cli_common charcoal_raster glfw GTest::gtest
-        GTest::gtest_main)
+    target_link_libraries(charcoal_viewer_tests PRIVATE charcoal_test_cli charcoal_cli_common charcoal_raster glfw
+        GTest::gtest GTest::gtest_main)
     target_precompile_headers(charcoal_viewer_tests PRIVATE ${charcoal_test_precompiled})
     gtest_discover_tests(charcoal_viewer_tests TEST_PREFIX viewer_controls. DISCOVERY_TIMEOUT 60)
 
@@ -217,11 +225,11 @@ endif()
 # use are files made from the test data; each must exit 0. One process, so a page's blocks run in its order
 # and the fixtures are made once; the viewer's blocks open windows under xvfb-run, hence the lock.
 add_executable(charcoal_docs_tests docs/test_doc_commands.cpp docs/doc_blocks.cpp docs/doc_sandbox.cpp
-    docs/test_doc_code.cpp docs/doc_code.cpp cli_runner.cpp exr_test_files.cpp)
+    docs/test_doc_code.cpp docs/doc_code.cpp)
 target_precompile_headers(charcoal_docs_tests PRIVATE ${charcoal_test_precompiled})
 target_include_directories(charcoal_docs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(charcoal_docs_tests PRIVATE charcoal_render OpenEXR::OpenEXR assimp::assimp GTest::gtest
-    GTest::gtest_main)
+target_link_libraries(charcoal_docs_tests PRIVATE charcoal_test_exr_files charcoal_render OpenEXR::OpenEXR
+    assimp::assimp GTest::gtest GTest::gtest_main)
 target_compile_definitions(charcoal_docs_tests PRIVATE CHARCOAL_CLI_PATH="$<TARGET_FILE:charcoal_cli>"
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" CHARCOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CHARCOAL_BUILD_DIR="${PROJECT_BINARY_DIR}")
