@@ -144,8 +144,11 @@ Params resolvedFrom(const std::vector<std::string>& flags) {
 // the chalk's own colours unless a colour was chosen, by a flag or by the preset.
 TEST(Presets, TheLightMediumBringsItsOwnColoursUnlessOneIsChosen) {
     const Params light = resolvedFrom({"--medium", "light"});
-    EXPECT_EQ(light.inkColor, tools::kChalkInkColor);
-    EXPECT_EQ(light.paperColor, tools::kChalkPaperColor);
+    const Params chalk = tools::loadPreset(tools::kLightMediumColours).params;
+    EXPECT_EQ(light.inkColor, chalk.inkColor);
+    EXPECT_EQ(light.paperColor, chalk.paperColor);
+    EXPECT_EQ(light.inkColor, (Vec3{0.95f, 0.94f, 0.9f})) << "chalk white";
+    EXPECT_EQ(light.paperColor, (Vec3{0.16f, 0.19f, 0.24f})) << "on blue-grey";
     const Params chosen = resolvedFrom({"--medium", "light", "--ink-color", "0.2,0.1,0"});
     EXPECT_EQ(chosen.inkColor, (Vec3{0.2f, 0.1f, 0.0f}));
     EXPECT_EQ(chosen.paperColor, Params{}.paperColor) << "one colour chosen: the other is left as it was";

@@ -116,11 +116,12 @@ ResolvedParams resolveParams(const ParamOptions& options) {
     };
     resolved.lightGiven = given("light");
     // The light medium with Params{}'s black ink on white paper would lay black where the light falls: a
-    // photographic negative nobody asked for. Unless a colour was chosen, it gets its own: chalk white on
-    // toned paper.
+    // photographic negative nobody asked for. Unless a colour was chosen, it gets its own: the white-chalk
+    // preset's, chalk white on toned paper (one definition of them, the preset's).
     if (resolved.params.medium == Medium::Light && !given("ink-color") && !given("paper-color")) {
-        resolved.params.inkColor = kChalkInkColor;
-        resolved.params.paperColor = kChalkPaperColor;
+        const Params chalk = loadPreset(kLightMediumColours).params;
+        resolved.params.inkColor = chalk.inkColor;
+        resolved.params.paperColor = chalk.paperColor;
     }
     if (std::string problem = validateParams(resolved.params); !problem.empty())
         throw UsageError("--" + problem);

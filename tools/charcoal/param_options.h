@@ -39,12 +39,12 @@ struct ResolvedParams {
     bool lightGiven = false;
 };
 
-// The light medium's colours when none is given (the white-chalk preset's): chalk white on blue-grey.
-inline constexpr Vec3 kChalkInkColor{0.95f, 0.94f, 0.9f};
-inline constexpr Vec3 kChalkPaperColor{0.16f, 0.19f, 0.24f};
+// The built-in preset whose colours the light medium takes when none is chosen: chalk white on blue-grey.
+inline constexpr const char* kLightMediumColours = "white-chalk";
 
-// Params{} + preset + flags, and the light medium's own colours where neither colour was chosen. Throws UsageError when the flags alone give an invalid Params (a value out of
-// range, a zero light), Error when the preset cannot be loaded.
+// Params{} + preset + flags, and the light medium's own colours (kLightMediumColours') where neither colour
+// was chosen. Throws UsageError when the flags alone give an invalid Params (a value out of range, a zero
+// light), Error when the preset cannot be loaded.
 ResolvedParams resolveParams(const ParamOptions& options);
 
 // The flags that turn Params{} into `params`: every field, choice and seed that differs, in table order, as
