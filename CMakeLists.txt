@@ -117,6 +117,19 @@ if(CHARCOAL_BUILD_TOOLS)
     find_package(glfw3 3.3 CONFIG QUIET)
     add_subdirectory(offline)
     add_subdirectory(tools)
+    # The Python module (python/, docs/python.md): on by default where pybind11 is installed for Debian's
+    # Python (python3-pybind11, pybind11-dev).
+    # Python's found first, so pybind11 builds for that interpreter (its FindPython mode).
+    find_program(CHARCOAL_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+    set(Python3_EXECUTABLE ${CHARCOAL_PYTHON})
+    find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+    if(Python3_FOUND)
+        find_package(pybind11 2.10 CONFIG QUIET)
+    endif()
+    option(CHARCOAL_BUILD_PYTHON "Build the charcoal Python module (needs pybind11)" ${pybind11_FOUND})
+    if(CHARCOAL_BUILD_PYTHON)
+        add_subdirectory(python)
+    endif()
 endif()
 
 if(CHARCOAL_BUILD_BENCHMARKS AND CHARCOAL_BUILD_TOOLS)

@@ -20,7 +20,7 @@ charcoal_embed_shaders(charcoal_raster ${PROJECT_SOURCE_DIR}/shaders/gbuffer.ver
     ${PROJECT_SOURCE_DIR}/shaders/gbuffer_resolve.frag)
 target_link_libraries(charcoal_raster PUBLIC charcoal_internal PRIVATE charcoal_io assimp::assimp)
 
-add_library(charcoal_io STATIC io/apng.cpp io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp
+add_library(charcoal_io STATIC io/apng.cpp io/atomic_file.cpp io/exr_image.cpp io/png.cpp io/exr_channels.cpp io/exr_memory.cpp io/quoted.cpp
     io/exr_precheck.cpp io/exr_writer.cpp io/regular_file.cpp io/small_file.cpp)
 target_link_libraries(charcoal_io PUBLIC charcoal_internal OpenEXR::OpenEXR PRIVATE OpenEXR::OpenEXRCore PNG::PNG
     ZLIB::ZLIB)

@@ -23,6 +23,9 @@ packages=(
     parallel
     # the Dask farm driver (docs/farm.md) and its test: dask-scheduler, dask-worker, for /usr/bin/python3
     python3-distributed
+    # the Python module (docs/python.md) for /usr/bin/python3: pybind11, the headers, numpy, pytest, and
+    # venv + pip + setuptools for `pip install .` into a virtual environment, offline
+    pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-venv python3-pip python3-setuptools
     # the Blender add-on's test (docs/blender.md): Blender 3.4, headless (about 40 s to install, 300 MB)
     blender
     # robustness (docs/robustness.md): clang and its libFuzzer/sanitizer runtimes for fuzz/ and the sanitizer

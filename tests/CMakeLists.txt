@@ -234,6 +234,10 @@ target_compile_definitions(charcoal_docs_tests PRIVATE CHARCOAL_CLI_PATH="$<TARG
     CHARCOAL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" CHARCOAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CHARCOAL_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(charcoal_docs_tests charcoal_cli)
+if(CHARCOAL_BUILD_PYTHON) # docs/python.md's blocks run with the module
+    target_compile_definitions(charcoal_docs_tests PRIVATE CHARCOAL_PYTHON_PATH="${CHARCOAL_PYTHON}")
+    add_dependencies(charcoal_docs_tests charcoal_python)
+endif()
 foreach(target charcoal_viewer charcoal_bench_coherence)
     if(TARGET ${target})
         add_dependencies(charcoal_docs_tests ${target})
@@ -296,14 +300,29 @@ endif()
 
 # --- the farm on Dask (docs/farm.md): a real dask-scheduler and two dask-worker processes on loopback ------
 # Debian's python3-distributed is installed for /usr/bin/python3 (scripts/install-deps.sh), not for any
-# other interpreter on PATH.
-find_program(CHARCOAL_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
-if(CHARCOAL_SYSTEM_PYTHON)
+# other interpreter on PATH: the one the Python module is built for (CHARCOAL_PYTHON), which the workers of
+# --via module import.
+if(CHARCOAL_BUILD_PYTHON)
     add_test(NAME farm_dask
-        COMMAND ${CHARCOAL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_dask_farm.py
+        COMMAND ${CHARCOAL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/farm/test_dask_farm.py
                 $<TARGET_FILE:charcoal_cli> ${PROJECT_SOURCE_DIR}/tools/farm/charcoal_dask.py
                 ${CMAKE_CURRENT_BINARY_DIR}/farm-dask)
-    set_tests_properties(farm_dask PROPERTIES TIMEOUT 240 LABELS extended)
+    set_tests_properties(farm_dask PROPERTIES TIMEOUT 300 LABELS extended
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()
+
+# --- the Python module (docs/python.md), under pytest with Debian's Python -----------------------------------
+if(CHARCOAL_BUILD_PYTHON)
+    add_test(NAME python_module
+        COMMAND ${CHARCOAL_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python
+                --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python-module)
+    set_tests_properties(python_module PROPERTIES TIMEOUT 180 ENVIRONMENT
+        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CHARCOAL_CLI=$<TARGET_FILE:charcoal_cli>;CHARCOAL_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data;CHARCOAL_VALIDATE=1;PYTHONDONTWRITEBYTECODE=1")
+    # docs/python.md's `pip install .` into a venv: a build of the module from scratch, some five minutes.
+    add_test(NAME python_pip_install
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install.sh ${CHARCOAL_PYTHON} ${PROJECT_SOURCE_DIR}
+                $<TARGET_FILE:charcoal_cli> ${CMAKE_CURRENT_BINARY_DIR}/python-pip-install)
+    set_tests_properties(python_pip_install PROPERTIES TIMEOUT 900 LABELS extended)
 endif()
 
 # --- the Blender add-on (docs/blender.md), in a real headless Blender 3.4 (Debian's blender) --------------

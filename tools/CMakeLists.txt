@@ -4,6 +4,7 @@
 add_library(charcoal_cli_common STATIC
     charcoal/camera_options.cpp
     charcoal/cli_common.cpp
+    charcoal/input_options.cpp
     charcoal/paper_follow_options.cpp
     charcoal/paper_option.cpp
     charcoal/param_options.cpp
@@ -13,14 +14,16 @@ add_library(charcoal_cli_common STATIC
 target_link_libraries(charcoal_cli_common PUBLIC charcoal_device charcoal_raster charcoal_io charcoal_exr CLI11::CLI11
     PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(charcoal_cli
-    charcoal/main.cpp
+# The commands and their dispatch (command_line.h): the executable's main() and the Python module's
+# Renderer.run both run them.
+add_library(charcoal_commands STATIC
     charcoal/bitmap_font.cpp
     charcoal/command_animate.cpp
     charcoal/command_composite.cpp
     charcoal/command_devices.cpp
     charcoal/command_diff.cpp
     charcoal/command_gbuffer.cpp
+    charcoal/command_line.cpp
     charcoal/command_presets.cpp
     charcoal/command_render.cpp
     charcoal/command_sweep.cpp
@@ -29,8 +32,11 @@ add_executable(charcoal_cli
     charcoal/progress.cpp
     charcoal/sequence_options.cpp
     charcoal/sweep_axis.cpp)
-target_link_libraries(charcoal_cli PRIVATE charcoal_cli_common charcoal_render charcoal_frames charcoal_imagediff
+target_link_libraries(charcoal_commands PUBLIC charcoal_cli_common charcoal_render charcoal_frames charcoal_imagediff
     Threads::Threads)
+
+add_executable(charcoal_cli charcoal/main.cpp)
+target_link_libraries(charcoal_cli PRIVATE charcoal_commands)
 set_target_properties(charcoal_cli PROPERTIES OUTPUT_NAME charcoal RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # charcoal::cli names the executable in this tree and in the installed package alike
 # (charcoal_add_image_test runs it).

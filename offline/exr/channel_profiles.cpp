@@ -1,13 +1,12 @@
 #include "offline/exr/channel_profiles.h"
 
 #include "charcoal/error.h"
+#include "offline/io/quoted.h"
 
 namespace charcoal::exr {
 namespace {
 
-std::string quoted(const std::filesystem::path& path) {
-    return quotedName(path.string());
-}
+using io::quoted;
 
 std::string withLayer(const std::string& name, const std::string& layer) {
     const std::string placeholder = "<layer>";

@@ -1,5 +1,7 @@
 #include "offline/frames/compositor.h"
 
+#include <cstdio>
+
 #include "charcoal/error.h"
 #include "offline/exr/charcoal_profile.h"
 #include "offline/exr/paper_motion.h"
@@ -198,11 +200,51 @@ std::string declaredNormalSpace(const std::filesystem::path& input, const Compos
     return attribute ? attribute->value() : std::string();
 }
 
+DecodedFrame decodeOpenFile(const io::ExrFile& file, int frameNumber, const CompositeSettings& settings,
+                            std::string* description, io::BufferPool* pool) {
+    const exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
+    const exr::CameraMatrices camera = frameCamera(file, mapping, frameNumber, settings);
+    if (description) *description = describeInput(file, mapping, camera, file.path(), settings);
+    return decodeMapped(file, mapping, camera, settings, pool);
+}
+
+std::vector<FrameWarning> frameWarnings(const std::filesystem::path& input, const exr::DecodedExr& frame,
+                                        const CompositeSettings& settings) {
+    const std::string file = exr::quotedName(input.string());
+    std::vector<FrameWarning> out;
+    if (frame.anchor == exr::AnchorSource::DepthAndFov) {
+        char fov[32];
+        std::snprintf(fov, sizeof fov, "%.1f", double(settings.interpretation.fovDegrees));
+        out.push_back({"anchor", file +
+                                     " has no UV or position pass and no camera matrices: the grain is "
+                                     "anchored on positions from its depth seen through an assumed " +
+                                     fov +
+                                     " degree lens (--fov; Blender's default camera), so it follows the "
+                                     "camera; --camera-track gives the real camera"});
+    }
+    if (!frame.dataOutsideDisplay.empty())
+        out.push_back({"", file + " holds no pixel of its picture: its " + frame.dataOutsideDisplay +
+                               " do not meet, so the frame is blank paper"});
+    if (uint64_t bad = frame.nonFinitePixels)
+        out.push_back({"", file + ": " + std::to_string(bad) +
+                               " pixel(s) with NaN or infinite values in the channels used were made "
+                               "background"});
+    const exr::GroundChoice& ground = settings.interpretation.ground;
+    if (ground.groundIds.empty() && ground.subjectIds.empty()) return out;
+    if (!frame.hasObjectIds)
+        out.push_back({"ids:", file +
+                                   " has no object ID pass (IndexOB, IndexMA, CryptoObject00...; "
+                                   "docs/gbuffer.md): --ground-ids and --subject-ids have nothing to name"});
+    for (const std::string& id : frame.unmatchedIds)
+        out.push_back({"ids:" + id, file + ": no object in the frame has the ID '" + id +
+                                        "' given to --ground-ids or --subject-ids (an IndexOB number, a "
+                                        "Cryptomatte hash, or a name in the file's Cryptomatte manifest)"});
+    return out;
+}
+
 DecodedFrame decodeFrame(const std::filesystem::path& input, int frameNumber,
                          const CompositeSettings& settings, io::BufferPool* pool) {
-    io::ExrFile file(input, settings.threads);
-    const exr::ChannelMapping mapping = exr::mapChannels(file, settings.profile);
-    return decodeMapped(file, mapping, frameCamera(file, mapping, frameNumber, settings), settings, pool);
+    return decodeOpenFile(io::ExrFile(input, settings.threads), frameNumber, settings, nullptr, pool);
 }
 
 ViewedFrame decodeViewedFrame(const std::filesystem::path& input, int frameNumber,

@@ -114,6 +114,22 @@ std::string declaredNormalSpace(const std::filesystem::path& input, const Compos
 // (exr::colourWarning); empty when there is none or the intensity does not come from the beauty.
 std::string colourWarning(const std::filesystem::path& input, const CompositeSettings& settings);
 
+// decodeFrame of a file already open: an in-memory one (io::ExrFile's second constructor: the Python
+// module's arrays) or one the caller opened itself. With `description`, checkInput's text goes there.
+DecodedFrame decodeOpenFile(const io::ExrFile& file, int frame, const CompositeSettings& settings,
+                            std::string* description = nullptr, io::BufferPool* pool = nullptr);
+
+// What a decoded frame gives a user reason to hear: its grain anchored on an assumed lens, its data
+// window outside its picture, non-finite pixels made background, ground or subject IDs that name nothing.
+struct FrameWarning {
+    // Empty: said for every frame it holds for. Else said once a run per key (the same lens for every
+    // frame; an object out of shot for a while is ordinary).
+    std::string oncePerRun;
+    std::string text;
+};
+std::vector<FrameWarning> frameWarnings(const std::filesystem::path& input, const exr::DecodedExr& frame,
+                                        const CompositeSettings& settings);
+
 // What the pass writes for these settings: the PNG bytes for an 8-bit PNG, else linear half floats (16-bit
 // PNGs, EXRs, and any output through a display/view, which starts from linear values).
 render::OutputEncoding drawingEncoding(const CompositeSettings& settings);

@@ -24,5 +24,11 @@ struct DiffOptions {
 // Throws ImagesNotComparable on a size, channel or encoding mismatch, charcoal::Error when a file cannot
 // be read or the heat map cannot be written.
 DiffReport diffImages(const DiffOptions& options);
+// diffImages of two images already loaded and checked comparable (the Python module's arrays), named in the
+// report by `actualName` and `goldenName`; options' paths and heat map are not used. Each pixel's error
+// (numeric or FLIP, the one the thresholds were applied to) goes to `perPixel`, for heatMap.
+DiffReport compareImages(const Image& actual, const std::string& actualName, const Image& golden,
+                         const std::string& goldenName, const DiffOptions& options,
+                         std::vector<float>& perPixel);
 
 } // namespace charcoal::imagediff

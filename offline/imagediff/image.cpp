@@ -4,6 +4,7 @@
 #include "offline/io/exr_channels.h"
 #include "offline/io/exr_precheck.h"
 #include "offline/io/png.h"
+#include "offline/io/quoted.h"
 #include "offline/io/regular_file.h"
 
 #include <ImfChannelList.h>
@@ -27,9 +28,7 @@ namespace charcoal::imagediff {
 
 namespace {
 
-std::string quoted(const std::filesystem::path& path) {
-    return "'" + path.string() + "'";
-}
+using io::quoted;
 
 std::string joined(const std::vector<std::string>& names) {
     std::string text;
@@ -90,38 +89,10 @@ Image loadPng(const std::filesystem::path& path) {
         if (!file || !readPngLayout(file.get(), &layout)) throw Error("cannot read PNG " + quoted(path));
     }
     io::ImageRgba16 rgba = io::readPng16(path); // throws naming the file on a corrupt body
-    bool gray = !(layout.colorType & PNG_COLOR_MASK_COLOR);
-    bool alpha = (layout.colorType & PNG_COLOR_MASK_ALPHA) || layout.transparency;
-    std::vector<int> sources = gray ? std::vector<int>{0} : std::vector<int>{0, 1, 2};
-    Image image;
-    image.channels = gray ? std::vector<std::string>{"Y"} : std::vector<std::string>{"R", "G", "B"};
-    if (alpha) {
-        sources.push_back(3);
-        image.channels.push_back("A");
-    }
-    image.width = rgba.width;
-    image.height = rgba.height;
-    image.encoding = Encoding::Srgb;
-    image.format =
-        std::to_string(layout.colorType == PNG_COLOR_TYPE_PALETTE ? 8 : layout.bitDepth) + "-bit PNG";
-    size_t pixelCount = size_t(rgba.width) * rgba.height;
-    image.pixels.resize(pixelCount * sources.size());
-    // Association happens on the file's integers, floor((v * a) / max), exactly as OpenImageIO's PNG reader
-    // does it, so that idiff and charcoal diff see the same values; 8-bit samples come back from readPng16
-    // as v * 257.
-    uint32_t scale = layout.bitDepth == 16 ? 1 : 257;
-    uint32_t max = 65535 / scale;
-    for (size_t i = 0; i < pixelCount; ++i) {
-        const uint16_t* in = &rgba.pixels[i * 4];
-        uint32_t a = alpha ? in[3] / scale : max;
-        float* out = &image.pixels[i * sources.size()];
-        for (size_t c = 0; c < sources.size(); ++c) {
-            uint32_t value = in[sources[c]] / scale;
-            if (sources[c] != 3) value = value * a / max;
-            out[c] = float(double(value) / double(max));
-        }
-    }
-    return image;
+    const int bitDepth = layout.colorType == PNG_COLOR_TYPE_PALETTE ? 8 : layout.bitDepth;
+    return imageFromIntegers(rgba, layout.bitDepth == 16 ? 16 : 8, !(layout.colorType & PNG_COLOR_MASK_COLOR),
+                             (layout.colorType & PNG_COLOR_MASK_ALPHA) || layout.transparency,
+                             std::to_string(bitDepth) + "-bit PNG");
 }
 
 const char* pixelTypeName(Imf::PixelType type) {
@@ -299,6 +270,38 @@ std::vector<std::string> parseChannelList(const std::string& text) {
             names.push_back(name);
     if (text.back() == ',') throw Error("--channels '" + text + "': empty channel name");
     return names;
+}
+
+Image imageFromIntegers(const io::ImageRgba16& rgba, int bitDepth, bool gray, bool alpha,
+                        std::string format) {
+    std::vector<int> sources = gray ? std::vector<int>{0} : std::vector<int>{0, 1, 2};
+    Image image;
+    image.channels = gray ? std::vector<std::string>{"Y"} : std::vector<std::string>{"R", "G", "B"};
+    if (alpha) {
+        sources.push_back(3);
+        image.channels.push_back("A");
+    }
+    image.width = rgba.width;
+    image.height = rgba.height;
+    image.encoding = Encoding::Srgb;
+    image.format = std::move(format);
+    size_t pixelCount = size_t(rgba.width) * rgba.height;
+    image.pixels.resize(pixelCount * sources.size());
+    // Association happens on the file's integers, floor((v * a) / max), exactly as OpenImageIO's PNG reader
+    // does it, so that idiff and charcoal diff see the same values; 8-bit samples come as v * 257.
+    uint32_t scale = bitDepth == 16 ? 1 : 257;
+    uint32_t max = 65535 / scale;
+    for (size_t i = 0; i < pixelCount; ++i) {
+        const uint16_t* in = &rgba.pixels[i * 4];
+        uint32_t a = alpha ? in[3] / scale : max;
+        float* out = &image.pixels[i * sources.size()];
+        for (size_t c = 0; c < sources.size(); ++c) {
+            uint32_t value = in[sources[c]] / scale;
+            if (sources[c] != 3) value = value * a / max;
+            out[c] = float(double(value) / double(max));
+        }
+    }
+    return image;
 }
 
 } // namespace charcoal::imagediff

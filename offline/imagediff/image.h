@@ -10,6 +10,7 @@
 #pragma once
 
 #include "charcoal/error.h"
+#include "offline/io/png.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -49,6 +50,10 @@ inline constexpr uint64_t kMaxImageBytes = uint64_t(4) << 30;
 Image loadImage(const std::filesystem::path& path, const std::vector<std::string>& channels = {});
 
 // "1920x1080" and "R,G,B,A": how messages name an image's shape.
+// RGBA samples of 8 or 16 bits (8-bit ones held as v * 257, as io::readPng16 gives them) as a PNG of that
+// layout reads: gray (R alone), with or without alpha, colour associated by alpha on the integers. How
+// loadPng reads a PNG, and how the Python module's diff reads an integer array.
+Image imageFromIntegers(const io::ImageRgba16& rgba, int bitDepth, bool gray, bool alpha, std::string format);
 std::string sizeText(const Image& image);
 std::string channelsText(const Image& image);
 

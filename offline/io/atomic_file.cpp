@@ -1,6 +1,7 @@
 #include "offline/io/atomic_file.h"
 
 #include "charcoal/error.h"
+#include "offline/io/quoted.h"
 #include "offline/io/regular_file.h"
 
 #include <atomic>
@@ -21,10 +22,6 @@
 
 namespace charcoal::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) {
-    return "'" + path.string() + "'";
-}
 
 std::filesystem::path directoryOf(const std::filesystem::path& path) {
     const std::filesystem::path parent = path.parent_path();

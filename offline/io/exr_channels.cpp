@@ -1,7 +1,9 @@
 #include "offline/io/exr_channels.h"
 
 #include "charcoal/error.h"
+#include "offline/io/exr_memory.h"
 #include "offline/io/exr_precheck.h"
+#include "offline/io/quoted.h"
 #include "offline/io/regular_file.h"
 
 #include <ImfChannelList.h>
@@ -19,10 +21,6 @@
 
 namespace charcoal::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) {
-    return "'" + path.string() + "'";
-}
 
 SampleType sampleType(Imf::PixelType type) {
     switch (type) {
@@ -103,6 +101,21 @@ ExrFile::ExrFile(const std::filesystem::path& path, int threads) : path_(path) {
             "cannot read EXR " + quoted(path) + ": " + e.what() +
             (std::strstr(e.what(), "data window") ? " (the data window must hold at least one pixel)" : ""));
     }
+    readLayout();
+}
+
+ExrFile::ExrFile(const std::string& name, std::vector<char> bytes, int threads) : path_(name) {
+    memory_ = std::make_unique<MemoryIStream>(name, std::move(bytes));
+    try {
+        file_ = std::make_unique<Imf::MultiPartInputFile>(*memory_, std::max(threads, 0));
+    } catch (const std::exception& e) {
+        throw Error("cannot read EXR " + quoted(path_) + ": " + e.what());
+    }
+    readLayout();
+}
+
+void ExrFile::readLayout() {
+    const std::filesystem::path& path = path_;
     const Imath::Box2i display = file_->header(0).displayWindow();
     width_ = int(int64_t(display.max.x) - display.min.x + 1); // within kMaxExrSide: precheckExr
     height_ = int(int64_t(display.max.y) - display.min.y + 1);

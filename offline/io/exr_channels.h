@@ -13,6 +13,7 @@
 #pragma once
 
 #include <ImfHeader.h>
+#include <ImfIO.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -61,6 +62,9 @@ public:
     // oversized data window, a display window above kMaxExrSide a side, a deep part, a subsampled channel,
     // or a part whose chunk table is incomplete (pixel data missing): all before any pixel memory exists.
     ExrFile(const std::filesystem::path& path, int threads);
+    // An EXR this program wrote into memory (io/exr_memory.h: arrays handed to the Python module), read
+    // by the same code; `name` stands for the path in messages. Not prechecked: the header is our own.
+    ExrFile(const std::string& name, std::vector<char> bytes, int threads);
     ~ExrFile();
     ExrFile(ExrFile&&) noexcept;
     ExrFile& operator=(ExrFile&&) noexcept;
@@ -81,10 +85,12 @@ public:
 
 private:
     std::filesystem::path path_;
+    std::unique_ptr<Imf::IStream> memory_; // the in-memory file's stream, which file_ reads
     std::unique_ptr<Imf::MultiPartInputFile> file_;
     std::vector<ExrChannel> channels_;
     int width_ = 0, height_ = 0;
 
+    void readLayout(); // the display window and the channels of every part, checked
     void readPart(int part, std::span<const ChannelTarget> targets) const;
 };
 

@@ -1,6 +1,7 @@
 #include "offline/io/exr_writer.h"
 
 #include "charcoal/error.h"
+#include "offline/io/exr_memory.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 namespace charcoal::io {
@@ -84,9 +86,12 @@ Imf::Header outputHeader(int width, int height, Imf::Compression compression, co
     return header;
 }
 
-void writeExr(const std::filesystem::path& path, const Imf::Header& header,
-              std::span<const OutputChannel> channels, int threads) {
-    try {
+namespace {
+
+// Writes the channels through `open(header)`, which makes the Imf::OutputFile (on a path or a stream).
+template <typename Open>
+void writeChannels(const Imf::Header& header, std::span<const OutputChannel> channels, const Open& open) {
+    {
         Imf::Header withChannels = header;
         Imf::FrameBuffer frameBuffer;
         const Imath::Box2i& window = header.dataWindow();
@@ -120,12 +125,36 @@ void writeExr(const std::filesystem::path& path, const Imf::Header& header,
                                Imf::Slice::Make(Imf::HALF, samples.data(), window.min, width, height,
                                                 sizeof(half), sizeof(half) * size_t(width)));
         }
-        Imf::OutputFile file(path.c_str(), withChannels, std::max(threads, 0));
-        file.setFrameBuffer(frameBuffer);
-        file.writePixels(int(height));
+        std::unique_ptr<Imf::OutputFile> file = open(withChannels);
+        file->setFrameBuffer(frameBuffer);
+        file->writePixels(int(height));
+    }
+}
+
+} // namespace
+
+void writeExr(const std::filesystem::path& path, const Imf::Header& header,
+              std::span<const OutputChannel> channels, int threads) {
+    try {
+        writeChannels(header, channels, [&](const Imf::Header& withChannels) {
+            return std::make_unique<Imf::OutputFile>(path.c_str(), withChannels, std::max(threads, 0));
+        });
     } catch (const std::exception& e) {
         throw Error("cannot write EXR '" + path.string() + "': " + e.what());
     }
+}
+
+std::vector<char> writeExrToMemory(const std::string& name, const Imf::Header& header,
+                                   std::span<const OutputChannel> channels, int threads) {
+    MemoryOStream stream(name);
+    try {
+        writeChannels(header, channels, [&](const Imf::Header& withChannels) {
+            return std::make_unique<Imf::OutputFile>(stream, withChannels, std::max(threads, 0));
+        });
+    } catch (const std::exception& e) {
+        throw Error("cannot write EXR '" + name + "' in memory: " + e.what());
+    }
+    return stream.take();
 }
 
 } // namespace charcoal::io

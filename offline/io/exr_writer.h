@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace charcoal::io {
 
@@ -37,5 +38,8 @@ Imf::Header outputHeader(int width, int height, Imf::Compression compression,
 // naming the file when OpenEXR fails (a full disk, a bad channel name).
 void writeExr(const std::filesystem::path& path, const Imf::Header& header,
               std::span<const OutputChannel> channels, int threads);
+// The same file's bytes, in memory (io/exr_memory.h); `name` stands for the path in messages.
+std::vector<char> writeExrToMemory(const std::string& name, const Imf::Header& header,
+                                   std::span<const OutputChannel> channels, int threads);
 
 } // namespace charcoal::io

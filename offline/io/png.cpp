@@ -1,6 +1,7 @@
 #include "offline/io/png.h"
 
 #include "charcoal/error.h"
+#include "offline/io/quoted.h"
 
 #include <png.h>
 
@@ -54,10 +55,6 @@ extern "C" void onPngWarning(png_structp, png_const_charp) {
 
 constexpr uint64_t maxPixels = uint64_t(1) << 28;
 constexpr uint32_t maxSide = uint32_t(1) << 20;
-
-std::string quoted(const std::filesystem::path& path) {
-    return "'" + path.string() + "'";
-}
 
 struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }

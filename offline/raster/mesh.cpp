@@ -1,6 +1,7 @@
 #include "offline/raster/mesh.h"
 
 #include "charcoal/error.h"
+#include "offline/io/quoted.h"
 #include "offline/io/regular_file.h"
 #include "offline/raster/isolated_import.h"
 #include "offline/raster/scene_import.h"
@@ -15,9 +16,7 @@
 namespace charcoal::raster {
 namespace {
 
-std::string quoted(const std::filesystem::path& path) {
-    return "'" + path.string() + "'";
-}
+using io::quoted;
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
     throw Error("cannot read model " + quoted(path) + ": " + what);

@@ -77,7 +77,15 @@ DocSandbox::DocSandbox(fs::path scratch) : scratch_(std::move(scratch)), fixture
     link(fs::path(CHARCOAL_TEST_DATA_DIR) / "ocio" / "config.ocio", fixtures_ / "config.ocio");
     // `charcoal` and the benchmarks resolve through PATH, `build/bin/...` through the link below.
     const fs::path bin = fs::path(CHARCOAL_CLI_PATH).parent_path();
-    setenv("PATH", (bin.string() + ":" + std::getenv("PATH")).c_str(), 1);
+    std::string path = bin.string() + ":" + std::getenv("PATH");
+#ifdef CHARCOAL_PYTHON_PATH
+    // `python3` is the interpreter the module was built for (docs/python.md), whatever PATH puts first.
+    const fs::path python = scratch_ / "python-bin";
+    fs::create_directories(python);
+    link(CHARCOAL_PYTHON_PATH, python / "python3");
+    path = python.string() + ":" + path;
+#endif
+    setenv("PATH", path.c_str(), 1);
 }
 
 fs::path DocSandbox::directoryFor(const std::string& page) {
@@ -96,6 +104,13 @@ fs::path DocSandbox::directoryFor(const std::string& page) {
                              "cycles_multilayer.exr", "config.ocio"})
         link(fixtures_ / name, directory / name);
     return directory;
+}
+
+CliResult DocSandbox::runPython(const std::string& script, const fs::path& directory) const {
+    const fs::path file = directory / ".block.py";
+    std::ofstream(file) << script;
+    return run("PYTHONPATH='" + (fs::path(CHARCOAL_BUILD_DIR) / "python").string() + "' python3 .block.py\n",
+               directory);
 }
 
 CliResult DocSandbox::run(const std::string& script, const fs::path& directory) const {

@@ -21,6 +21,9 @@ public:
 
     // Runs `script` with bash (-e -u -o pipefail) in `directory`, with the build's bin/ first on PATH.
     CliResult run(const std::string& script, const std::filesystem::path& directory) const;
+    // A ```python block: the script run by the module's interpreter (CHARCOAL_PYTHON) in `directory`,
+    // with the build tree's package on PYTHONPATH, as docs/python.md says a script can use it.
+    CliResult runPython(const std::string& script, const std::filesystem::path& directory) const;
 
 private:
     std::filesystem::path scratch_, fixtures_;

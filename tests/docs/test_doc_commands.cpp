@@ -1,4 +1,5 @@
-// Every command the README and docs/*.md show is run as it is written, and must succeed: each ```sh block,
+// Every command the README and docs/*.md show is run as it is written, and must succeed: each ```sh block
+// (and each ```python one, by the module's interpreter: docs/python.md),
 // in its page's order, in a scratch directory where the names the pages use are files made from the test
 // data (doc_sandbox.h). A block may opt out with a line "# not run by the tests: <reason>", for what cannot
 // run here (a farm's job template, a window left open, the suite itself).
@@ -29,7 +30,8 @@ std::vector<DocBlock> allBlocks() {
 std::vector<DocBlock> runnableBlocks() {
     std::vector<DocBlock> runnable;
     for (const DocBlock& block : allBlocks())
-        if (block.language == "sh" && block.optOut.empty()) runnable.push_back(block);
+        if ((block.language == "sh" || block.language == "python") && block.optOut.empty())
+            runnable.push_back(block);
     return runnable;
 }
 
@@ -70,8 +72,9 @@ TEST(DocBlocks, EveryCommandIsInABlockThatIsRunOrSaysWhyNot) {
         }
     }
     EXPECT_GE(run, 15u) << "the pages' command blocks were not found"; // 16 when written
-    // 9: the last added is the drawing benchmark, which renders three Blender scenes for minutes first.
-    EXPECT_LE(optedOut, 9u) << "opt-outs are for what cannot run here, not for what fails";
+    // 10: the last added is docs/python.md's pip install into a venv, a five-minute build from scratch
+    // (ctest's python_pip_install runs it).
+    EXPECT_LE(optedOut, 10u) << "opt-outs are for what cannot run here, not for what fails";
 }
 
 TEST(DocSandboxRunner, ABlockThatFailsIsSeenToFail) {
@@ -111,7 +114,8 @@ TEST_P(DocCommands, RunsAsWritten) {
         GTEST_SKIP() << "no xvfb-run to open the viewer's window in (apt-get install xvfb xauth)";
     auto [at, fresh] = state_->pages.try_emplace(block.page);
     if (fresh) at->second = state_->sandbox.directoryFor(block.page);
-    CliResult r = state_->sandbox.run(block.text, at->second);
+    CliResult r = block.language == "python" ? state_->sandbox.runPython(block.text, at->second)
+                                             : state_->sandbox.run(block.text, at->second);
     EXPECT_EQ(r.exitCode, 0) << block.page << ":" << block.line << "\n"
                              << block.text << "--- stdout\n"
                              << r.out << "--- stderr\n"

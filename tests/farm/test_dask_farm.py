@@ -10,7 +10,11 @@ Checks, on a G-buffer sequence made by `charcoal gbuffer`:
      chunk failing once on the way (a wrapper) and so retried;
   2. run again, it resumes: every frame is skipped, no output rewritten;
   3. a worker killed (SIGKILL) while compositing a chunk loses no frame, and its charcoal dies with it;
-  4. a chunk failing on every attempt makes the run exit 1 naming it.
+  4. a chunk failing on every attempt makes the run exit 1 naming it;
+  5. through the workers' Python module (--via module, the default; PYTHONPATH in this test's environment
+     reaches the workers), the outputs are the same bytes, a second run skips every frame, no charcoal
+     process is started, and a malformed flag stops the run with the command line's message.
+Checks 1-4 run --via process (a charcoal per chunk), whose wrappers and children they need.
 """
 import json
 import os
@@ -88,7 +92,9 @@ class Cluster:
 
     def start(self, command, name):
         log = open(self.work / f"{name}.log", "w")
-        process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
+        # The workers inherit PYTHONPATH, which reaches the charcoal module of the build tree (ctest sets it).
+        process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                   env=os.environ.copy())
         self.processes.append(process)
         return process
 
@@ -147,7 +153,7 @@ exec "{charcoal}" "$@"
 
         # 1. Byte-identical, every chunk retried once.
         out = work / "farm" / "bunny.####.png"
-        done = run(farm + ["--chunk", "2", "--charcoal", str(flaky), "--", str(gbuffers), "-o", str(out)])
+        done = run(farm + ["--chunk", "2", "--via", "process", "--charcoal", str(flaky), "--", str(gbuffers), "-o", str(out)])
         check(done.stdout.count("retrying chunk") == 4, f"expected 4 retries:\n{done.stdout}")
         check("progress: 100% (8/8)" in done.stdout, f"no final progress line:\n{done.stdout}")
         check(outputs(work / "farm") == reference, "the farm's frames differ from one process's")
@@ -159,7 +165,7 @@ exec "{charcoal}" "$@"
 
         # 2. Resumes: every frame skipped, nothing rewritten.
         stamps = {p.name: p.stat().st_mtime_ns for p in (work / "farm").glob("*.png")}
-        done = run(farm + ["--chunk", "4", "--charcoal", charcoal, "--", str(gbuffers), "-o", str(out)])
+        done = run(farm + ["--chunk", "4", "--via", "process", "--charcoal", charcoal, "--", str(gbuffers), "-o", str(out)])
         for stray in ("never retrieved", "Traceback"):
             check(stray not in done.stderr, f"a successful run printed '{stray}':\n{done.stderr}")
         check({p.name: p.stat().st_mtime_ns for p in (work / "farm").glob("*.png")} == stamps,
@@ -169,7 +175,7 @@ exec "{charcoal}" "$@"
         # 3. A worker killed mid-chunk: no frame lost.
         out = work / "killed" / "bunny.####.png"
         driver_run = subprocess.Popen(
-            farm + ["--chunk", "1", "--charcoal", charcoal, "--", str(gbuffers), "-o", str(out)],
+            farm + ["--chunk", "1", "--via", "process", "--charcoal", charcoal, "--", str(gbuffers), "-o", str(out)],
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         cluster.processes.append(driver_run)
         victim = cluster.workers["w1"]
@@ -201,11 +207,37 @@ exec "{charcoal}" "$@"
         print("3. every frame there and byte-identical after the kill", flush=True)
 
         # 4. A chunk failing on every attempt: exit 1, named.
-        done = run(farm + ["--chunk", "4", "--retries", "1", "--charcoal", "/bin/false", "--", str(gbuffers),
+        done = run(farm + ["--chunk", "4", "--retries", "1", "--via", "process", "--charcoal", "/bin/false", "--", str(gbuffers),
                            "-o", str(work / "never" / "bunny.####.png")], expect=1)
         check("chunk 1-4 failed after 2 attempt(s): charcoal exited with 1" in done.stderr, done.stderr)
         check("chunk 5-8 failed after 2 attempt(s)" in done.stderr, done.stderr)
         print("4. a chunk failing every attempt makes the run exit 1 naming it", flush=True)
+
+        # 5. Through the workers' module: the same bytes, resumable, no process per chunk, usage errors said.
+        out = work / "module" / "bunny.####.png"
+        module_run = subprocess.Popen(farm + ["--chunk", "2", "--", str(gbuffers), "-o", str(out)],
+                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        cluster.processes.append(module_run)
+        started = set()
+        while module_run.poll() is None:  # the workers start no charcoal process of their own
+            for worker in cluster.workers.values():
+                if worker.poll() is None:
+                    started.update(children_of(worker.pid))
+            time.sleep(0.01)
+        stdout, stderr = module_run.communicate(timeout=STEP_TIMEOUT)
+        check(module_run.returncode == 0, f"--via module exited {module_run.returncode}:\n{stdout}\n{stderr}")
+        check("through the workers' charcoal module" in stdout, stdout)
+        check(not started, f"the module's workers started processes {sorted(started)}")
+        check(outputs(work / "module") == reference, "the module's frames differ from one process's")
+        stamps = {p.name: p.stat().st_mtime_ns for p in (work / "module").glob("*.png")}
+        done = run(farm + ["--chunk", "4", "--", str(gbuffers), "-o", str(out)])
+        check("8 frames: 8 done or skipped" in done.stdout, done.stdout)
+        check({p.name: p.stat().st_mtime_ns for p in (work / "module").glob("*.png")} == stamps,
+              "a module run over complete outputs rewrote some")
+        done = run(farm + ["--chunk", "4", "--", str(gbuffers), "-o", str(work / "bad" / "b.####.png"), "--ratio",
+                           "7"], expect=64)
+        check("--ratio = 7 is out of range [0, 1]" in done.stderr, done.stderr)
+        print("5. through the module: byte-identical, resumable, no processes, usage errors stop", flush=True)
     finally:
         cluster.stop()
     print("PASS", flush=True)

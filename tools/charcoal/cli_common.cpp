@@ -81,10 +81,10 @@ offline::HeadlessDevice openDevice(const DeviceOptions& options) {
     return offline::createHeadlessDevice(deviceOptions);
 }
 
-void checkValidation(const offline::HeadlessDevice& device) {
-    if (device.validationLog && device.validationLog->count() > 0)
-        throw Error("the Vulkan validation layers reported " + std::to_string(device.validationLog->count()) +
-                    " message(s) (printed above)");
+void checkValidation(const offline::HeadlessDevice& device, size_t before) {
+    if (device.validationLog && device.validationLog->count() > before)
+        throw Error("the Vulkan validation layers reported " +
+                    std::to_string(device.validationLog->count() - before) + " message(s) (printed above)");
 }
 
 namespace {

@@ -50,6 +50,14 @@ template <typename Parse> auto asUsage(Parse&& parse) -> decltype(parse()) {
 }
 
 // A subcommand: its CLI11 app and what runs when it was chosen. `run` returns an ExitCode.
+// What a run of the command line borrows from its caller.
+struct CommandEnvironment {
+    // Non-null: `composite` draws on this device (kept warm by the caller across runs) instead of opening
+    // one; --device and --validate are then the caller's choice, made when the device was. Validation
+    // messages are counted from the run's start.
+    offline::HeadlessDevice* device = nullptr;
+};
+
 struct Command {
     CLI::App* app = nullptr;
     std::function<int()> run;
@@ -58,7 +66,7 @@ struct Command {
 Command addRenderCommand(CLI::App& root);
 Command addTexturesCommand(CLI::App& root);
 Command addDevicesCommand(CLI::App& root);
-Command addCompositeCommand(CLI::App& root);
+Command addCompositeCommand(CLI::App& root, const CommandEnvironment& environment);
 Command addGBufferCommand(CLI::App& root);
 Command addDiffCommand(CLI::App& root);
 Command addAnimateCommand(CLI::App& root);
@@ -78,7 +86,8 @@ struct DeviceOptions {
 void addDeviceOptions(CLI::App& app, DeviceOptions& options);
 offline::HeadlessDevice openDevice(const DeviceOptions& options);
 // After a --validate run: throws when the validation layers reported anything.
-void checkValidation(const offline::HeadlessDevice& device);
+// `before`: the messages the log held when the run started (a device the caller keeps across runs).
+void checkValidation(const offline::HeadlessDevice& device, size_t before = 0);
 
 // The headless device and its teardown, for commands that draw.
 struct DeviceGuard {

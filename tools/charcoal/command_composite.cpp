@@ -7,6 +7,7 @@
 #include "offline/frames/compositor.h"
 #include "offline/frames/frame_pipeline.h"
 #include "offline/io/atomic_file.h"
+#include "tools/charcoal/input_options.h"
 #include "tools/charcoal/paper_follow_options.h"
 #include "tools/charcoal/paper_option.h"
 #include "tools/charcoal/param_options.h"
@@ -33,12 +34,8 @@ namespace {
 struct CompositeOptions {
     std::string input, output;
     SequenceOptions sequence;
-    std::string profile = "auto", layer, part;
-    std::vector<std::string> channels;
-    std::string normalSpace = "world", camera, intensity = "auto";
-    std::string colorspace, ocioConfig, outputColorspace, display, view;
-    float fov = exr::kBlenderDefaultFovDegrees;
-    std::vector<std::string> groundIds, subjectIds;
+    InputOptions read; // how the input's channels are read
+    std::string outputColorspace, display, view;
     int bitDepth = 8;
     std::string exrType = "half", compression = "zip";
     bool passthrough = false;
@@ -73,77 +70,11 @@ struct StageTimes {
     };
 };
 
-// The determinant of the n x n matrix at `m` (row stride 4), by Gaussian elimination with partial
-// pivoting, in double.
-double determinant(const exr::Matrix44& m, int n) {
-    double a[4][4] = {};
-    for (int r = 0; r < n; ++r)
-        for (int c = 0; c < n; ++c)
-            a[r][c] = m[size_t(r * 4 + c)];
-    double det = 1;
-    for (int c = 0; c < n; ++c) {
-        int pivot = c;
-        for (int r = c + 1; r < n; ++r)
-            if (std::abs(a[r][c]) > std::abs(a[pivot][c])) pivot = r;
-        if (a[pivot][c] == 0) return 0;
-        if (pivot != c) {
-            std::swap(a[pivot], a[c]);
-            det = -det;
-        }
-        det *= a[c][c];
-        for (int r = c + 1; r < n; ++r)
-            for (int k = c + 1; k < n; ++k)
-                a[r][k] -= a[r][c] / a[c][c] * a[c][k];
-    }
-    return det;
-}
-
-exr::Matrix44 parseCamera(const std::string& text) {
-    std::vector<float> values = parseNumbers("camera", text, 16); // M00,M01,...,M33, OpenEXR's row vectors
-    exr::Matrix44 m{};
-    std::copy(values.begin(), values.end(), m.begin());
-    // Normals are turned by the upper 3x3 and the whole matrix must invert: a singular one (all zeros, a
-    // repeated row) would draw garbage, not fail. The 3x3's rows are scaled to unit size first, so a scale
-    // in the transform is not mistaken for singularity; the translation row does not enter it.
-    exr::Matrix44 rows = m;
-    for (int r = 0; r < 3; ++r) {
-        float length = std::hypot(rows[size_t(r * 4)], rows[size_t(r * 4 + 1)], rows[size_t(r * 4 + 2)]);
-        for (int c = 0; c < 3 && length > 0; ++c)
-            rows[size_t(r * 4 + c)] /= length;
-    }
-    const double whole = determinant(m, 4);
-    if (!(std::abs(determinant(rows, 3)) > 1e-6) || whole == 0 || !std::isfinite(whole))
-        throw UsageError("--camera '" + text +
-                         "': the matrix is singular (it does not invert), expected a worldToCamera "
-                         "transform: 16 numbers row by row, a rotation and translation");
-    return m;
-}
-
 // Everything here is read from the arguments alone, so anything wrong is a usage error (64); only the
 // preset and the camera track, files, can be bad input.
 frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     frames::CompositeSettings s;
-    if (o.profile != "auto") asUsage([&] { return exr::findProfile(exr::builtinProfiles(), o.profile); });
-    s.profile.profile = o.profile;
-    s.profile.layer = o.layer;
-    s.profile.part = o.part;
-    for (const std::string& text : o.channels)
-        s.profile.overrides.push_back(asUsage([&] { return exr::parseChannelOverride(text); }));
-    s.interpretation.normalSpace = asUsage([&] { return exr::parseNormalSpace(o.normalSpace); });
-    if (!o.camera.empty()) s.interpretation.worldToCamera = parseCamera(o.camera);
-    s.interpretation.intensity = asUsage([&] { return exr::parseIntensitySource(o.intensity); });
-    s.interpretation.fovDegrees = o.fov;
-    for (const std::string& id : o.groundIds)
-        s.interpretation.ground.groundIds.push_back(asUsage([&] { return exr::parseObjectIdName(id); }));
-    for (const std::string& id : o.subjectIds) {
-        std::string name = asUsage([&] { return exr::parseObjectIdName(id); });
-        const auto& ground = s.interpretation.ground.groundIds;
-        if (std::find(ground.begin(), ground.end(), name) != ground.end())
-            throw UsageError("object ID '" + id + "' is given to both --ground-ids and --subject-ids");
-        s.interpretation.ground.subjectIds.push_back(std::move(name));
-    }
-    s.interpretation.colour.colorspace = o.colorspace;
-    s.interpretation.colour.config = o.ocioConfig;
+    applyInputOptions(o.read, s.profile, s.interpretation);
     // Checked for every output type, so a malformed value is refused even where it would not apply (then
     // warnAboutIgnoredFlags says it does not).
     if (o.bitDepth != 8 && o.bitDepth != 16)
@@ -190,7 +121,7 @@ void warnAboutIgnoredFlags(const CompositeOptions& o, const frames::CompositeSet
     if (!exr && given("--exr-type")) warn("--exr-type applies to EXR outputs; '" + o.output + "' is PNG");
     if (!exr && given("--compression"))
         warn("--compression applies to EXR outputs; '" + o.output + "' is PNG");
-    if (given("--camera") && o.normalSpace != "camera")
+    if (given("--camera") && o.read.normalSpace != "camera")
         warn("--camera is used only with --normal-space camera");
     for (const char* flag : {"--paper-anchor", "--paper-up"})
         if (given(flag) && !o.dynamicPaper)
@@ -231,47 +162,31 @@ void warnAboutNormalSpace(const CompositeOptions& o, const frames::FramePattern&
     } catch (const std::exception&) {
         return; // an unreadable first frame fails on its own, with --keep-going
     }
-    if (!declared.empty() && declared != o.normalSpace)
+    if (!declared.empty() && declared != o.read.normalSpace)
         std::fprintf(stderr,
                      "charcoal composite: warning: --normal-space %s contradicts '%s', whose %s attribute "
                      "says its normals are in %s space; using %s as asked\n",
-                     o.normalSpace.c_str(), input.path(todo.front().frame).string().c_str(),
-                     exr::kNormalSpaceAttribute, declared.c_str(), o.normalSpace.c_str());
+                     o.read.normalSpace.c_str(), input.path(todo.front().frame).string().c_str(),
+                     exr::kNormalSpaceAttribute, declared.c_str(), o.read.normalSpace.c_str());
 }
 
-// --ground-ids and --subject-ids that cannot take effect: a file without an object pass, or an ID no
-// object in the frame has (a typo, or the object is out of shot). Each is said once a run, not once a
-// frame: an object leaving the shot for part of a sequence is ordinary.
-class GroundChoiceWarnings {
+// Each frame's warnings (frames::frameWarnings), those said once a run said once.
+class FrameWarnings {
 public:
-    explicit GroundChoiceWarnings(bool given) : given_(given) {}
-
-    void check(SequenceRun& run, size_t index, const std::filesystem::path& file,
-               const exr::DecodedExr& frame) {
-        if (!given_) return;
-        std::vector<std::string> say;
-        {
-            std::lock_guard lock(mutex_);
-            if (!frame.hasObjectIds && told_.insert("").second)
-                say.push_back(
-                    "'" + file.string() +
-                    "' has no object ID pass (IndexOB, IndexMA, CryptoObject00...; docs/gbuffer.md): "
-                    "--ground-ids and --subject-ids have nothing to name");
-            for (const std::string& id : frame.unmatchedIds)
-                if (told_.insert(id).second)
-                    say.push_back(
-                        "'" + file.string() + "': no object in the frame has the ID '" + id +
-                        "' given to --ground-ids or --subject-ids (an IndexOB number, a Cryptomatte "
-                        "hash, or a name in the file's Cryptomatte manifest)");
+    void say(SequenceRun& run, size_t index, const std::filesystem::path& file, const exr::DecodedExr& frame,
+             const frames::CompositeSettings& settings) {
+        for (const frames::FrameWarning& warning : frames::frameWarnings(file, frame, settings)) {
+            if (!warning.oncePerRun.empty()) {
+                std::lock_guard lock(mutex_);
+                if (!told_.insert(warning.oncePerRun).second) continue;
+            }
+            run.warning(index, warning.text);
         }
-        for (const std::string& text : say)
-            run.warning(index, text);
     }
 
 private:
-    bool given_;
     std::mutex mutex_;
-    std::set<std::string> told_; // IDs already warned about; "" for the missing pass
+    std::set<std::string> told_; // the once-a-run warnings already said
 };
 
 std::vector<int> inputFrames(const frames::FramePattern& input, const std::string& frames) {
@@ -332,20 +247,21 @@ void checkInputsExist(const frames::FramePattern& input, const std::vector<Plann
                 "; nothing was written (--keep-going renders the others)");
 }
 
-int runComposite(const CompositeOptions& options) {
+int runComposite(const CompositeOptions& options, const CommandEnvironment& environment) {
     const int threads = threadCount(options.sequence.threads);
     frames::CompositeSettings settings = settingsFrom(options, threads);
     // Whatever the file: a --colorspace that could only be honoured by a beauty with a config must not
     // pass silently on a file without one (exit 1, as when the file has a beauty: the environment, not
     // the command line, lacks the config).
     if (const char* ocio = std::getenv("OCIO");
-        !options.colorspace.empty() && options.ocioConfig.empty() && !(ocio && *ocio))
-        throw Error("--colorspace " + options.colorspace +
+        !options.read.colorspace.empty() && options.read.ocioConfig.empty() && !(ocio && *ocio))
+        throw Error("--colorspace " + options.read.colorspace +
                     " needs an OpenColorIO config to convert from: set $OCIO or give --ocio-config");
     if (!options.outputColorspace.empty())
-        settings.outputColour = exr::resolveOutputColour(options.ocioConfig, options.outputColorspace);
+        settings.outputColour = exr::resolveOutputColour(options.read.ocioConfig, options.outputColorspace);
     if (!options.display.empty() || !options.view.empty())
-        settings.outputColour = exr::resolveDisplayView(options.ocioConfig, options.display, options.view);
+        settings.outputColour =
+            exr::resolveDisplayView(options.read.ocioConfig, options.display, options.view);
     warnAboutIgnoredFlags(options, settings);
     frames::FramePattern input = asUsage([&] { return frames::FramePattern(options.input); });
     frames::FramePattern output = asUsage([&] { return frames::FramePattern(options.output); });
@@ -382,8 +298,15 @@ int runComposite(const CompositeOptions& options) {
     warnAboutNormalSpace(options, input, todo, settings);
     const std::string created = createdNotes(prepareOutputDirectories(plan));
 
-    offline::HeadlessDevice device = openDevice(options.device);
-    DeviceGuard guard{device};
+    // The caller's device (the Python module's Renderer.run), or one of the run's own.
+    std::optional<offline::HeadlessDevice> owned;
+    std::optional<DeviceGuard> guard;
+    if (!environment.device) {
+        owned = openDevice(options.device);
+        guard.emplace(*owned);
+    }
+    offline::HeadlessDevice& device = environment.device ? *environment.device : *owned;
+    const size_t validationBefore = device.validationLog ? device.validationLog->count() : 0;
     if (!options.sequence.quiet)
         std::printf("compositing %zu frame(s) of '%s'%s on %s%s\n", plan.size(), options.input.c_str(),
                     description.empty() ? "" : (" (" + description + ")").c_str(), device.info.name.c_str(),
@@ -399,30 +322,9 @@ int runComposite(const CompositeOptions& options) {
         StageTimes::Scope scope(times, times.decode);
         return frames::decodeFrame(input.path(todo[i].frame), frameOf(i), settings, &pool);
     };
-    std::atomic<bool> toldAboutAnchor{false};
-    GroundChoiceWarnings groundWarnings{!settings.interpretation.ground.groundIds.empty() ||
-                                        !settings.interpretation.ground.subjectIds.empty()};
+    FrameWarnings warnings;
     stages.render = [&](size_t i, frames::DecodedFrame& frame) {
-        if (frame.gbuffer.anchor == exr::AnchorSource::DepthAndFov && !toldAboutAnchor.exchange(true)) {
-            char fov[32];
-            std::snprintf(fov, sizeof fov, "%.1f", double(settings.interpretation.fovDegrees));
-            run.warning(i,
-                        "'" + input.path(todo[i].frame).string() +
-                            "' has no UV or position pass and no camera matrices: the grain is anchored on "
-                            "positions from its depth seen through an assumed " +
-                            fov +
-                            " degree lens (--fov; Blender's default camera), so it follows the camera; "
-                            "--camera-track gives the real camera");
-        }
-        if (!frame.gbuffer.dataOutsideDisplay.empty())
-            run.warning(i, "'" + input.path(todo[i].frame).string() +
-                               "' holds no pixel of its picture: its " + frame.gbuffer.dataOutsideDisplay +
-                               " do not meet, so the frame is blank paper");
-        if (uint64_t bad = frame.gbuffer.nonFinitePixels)
-            run.warning(
-                i, "'" + input.path(todo[i].frame).string() + "': " + std::to_string(bad) +
-                       " pixel(s) with NaN or infinite values in the channels used were made background");
-        groundWarnings.check(run, i, input.path(todo[i].frame), frame.gbuffer);
+        warnings.say(run, i, input.path(todo[i].frame), frame.gbuffer, settings);
         StageTimes::Scope scope(times, times.render);
         return renderer.render(frame, settings.params, &pool);
     };
@@ -452,13 +354,13 @@ int runComposite(const CompositeOptions& options) {
     if (options.timings)
         std::printf("timings (ms, summed over frames): decode %.0f, GPU %.0f, encode %.0f; wall %.0f\n",
                     times.decode, times.render, times.encode, times.sinceStart());
-    checkValidation(device);
+    checkValidation(device, validationBefore);
     return exitCode;
 }
 
 } // namespace
 
-Command addCompositeCommand(CLI::App& root) {
+Command addCompositeCommand(CLI::App& root, const CommandEnvironment& environment) {
     auto options = std::make_shared<CompositeOptions>();
     CLI::App* app =
         root.add_subcommand("composite", "EXR G-buffers (Blender, Nuke, Arnold, ours) to charcoal drawings");
@@ -492,40 +394,40 @@ Command addCompositeCommand(CLI::App& root) {
         ->option_text("OUTPUT");
     addSequenceOptions(*app, options->sequence);
     const char* channels = "Channels";
-    app->add_option("--profile", options->profile,
+    app->add_option("--profile", options->read.profile,
                     exr::profileChoices(exr::builtinProfiles()) + " [default auto]")
         ->option_text("NAME")
         ->group(channels);
-    app->add_option("--layer", options->layer, "Blender view layer to use, e.g. ViewLayer")
+    app->add_option("--layer", options->read.layer, "Blender view layer to use, e.g. ViewLayer")
         ->option_text("NAME")
         ->group(channels);
-    app->add_option("--part", options->part, "use only the channels of the multi-part file's part NAME")
+    app->add_option("--part", options->read.part, "use only the channels of the multi-part file's part NAME")
         ->option_text("NAME")
         ->group(channels);
     app->add_option(
-           "--channel", options->channels,
+           "--channel", options->read.channels,
            "map a role by hand: normal=N, uv=st, uv=s,t, depth=depth.Z, coverage=mask.A (repeatable)")
         ->option_text("ROLE=NAME")
         ->group(channels);
     const char* meaning = "Meaning";
-    app->add_option("--normal-space", options->normalSpace,
+    app->add_option("--normal-space", options->read.normalSpace,
                     "world, or camera (converted with the file's worldToCamera, or --camera) [default world]")
         ->option_text("SPACE")
         ->group(meaning);
     app->add_option(
-           "--camera", options->camera,
+           "--camera", options->read.camera,
            "worldToCamera for camera-space normals, 16 numbers row by row (OpenEXR's row vectors); wins "
            "over the file's attribute")
         ->option_text("M00,...,M33")
         ->group(meaning);
     app->add_option(
-           "--intensity", options->intensity,
+           "--intensity", options->read.intensity,
            "auto (channel, else beauty, else lambert), channel, beauty (Rec. 709 luminance), lighting "
            "(beauty / albedo), lambert (normals and --light) [default auto]")
         ->option_text("SOURCE")
         ->group(meaning);
     app->add_option(
-           "--fov", options->fov,
+           "--fov", options->read.fov,
            "without UV, position and camera matrices: the field of view across the image's larger side "
            "(Blender's Auto sensor fit: horizontal for a landscape frame, vertical for a portrait one), in "
            "degrees, to reconstruct positions from depth for the grain, 1..179 "
@@ -534,19 +436,19 @@ Command addCompositeCommand(CLI::App& root) {
         ->option_text("DEGREES")
         ->group(meaning);
     app->add_option(
-           "--colorspace", options->colorspace,
+           "--colorspace", options->read.colorspace,
            "the beauty's colour space in the OpenColorIO config, e.g. ACEScg; its luminance is taken "
            "after converting to the config's scene_linear [default: the file's colorspace attribute, "
            "else scene_linear]")
         ->option_text("NAME")
         ->group(meaning);
-    app->add_option("--ocio-config", options->ocioConfig,
+    app->add_option("--ocio-config", options->read.ocioConfig,
                     "OpenColorIO config for --colorspace, --output-colorspace, --display and --view [default "
                     "$OCIO; without one the beauty is linear Rec. 709]")
         ->option_text("FILE")
         ->group(meaning);
     app->add_option(
-           "--ground-ids", options->groundIds,
+           "--ground-ids", options->read.groundIds,
            "objects drawn as ground, lighter and looser, whatever their size (docs/drawing.md, "
            "\"Figure and ground\"), comma-separated: their names in the file's Cryptomatte manifest "
            "(Floor,Wall), their IndexOB numbers, or Cryptomatte hashes as 8 hex digits [default: the "
@@ -554,7 +456,7 @@ Command addCompositeCommand(CLI::App& root) {
         ->delimiter(',')
         ->option_text("ID,...")
         ->group(meaning);
-    app->add_option("--subject-ids", options->subjectIds,
+    app->add_option("--subject-ids", options->read.subjectIds,
                     "objects drawn as the subject even where they fill the frame's edges, IDs as for "
                     "--ground-ids")
         ->delimiter(',')
@@ -627,7 +529,7 @@ Command addCompositeCommand(CLI::App& root) {
         "Progress lines: 'progress: 37% (89/240) frame 89 done out/shot.0089.png'.\n"
         "\n" +
         exitStatusHelp() + "  (1 also when any frame failed, with or without --keep-going)\n");
-    return {app, [options] { return runComposite(*options); }};
+    return {app, [options, &environment] { return runComposite(*options, environment); }};
 }
 
 } // namespace charcoal::tools

@@ -5,7 +5,10 @@
         'renders/shot.####.exr' -o 'out/shot.####.png' [any charcoal composite flag]
 
 Splits --frames into chunks of --chunk frames, runs `charcoal composite ... --frames CHUNK --skip-existing`
-once per chunk on the cluster's workers, and prints one progress line per finished chunk. Each frame's
+once per chunk on the cluster's workers, and prints one progress line per finished chunk. With --via module
+(the default) a worker runs its chunks in its own process through the Python module, on one
+charcoal.Renderer it keeps for its lifetime (docs/python.md: Renderer.run): no process and no Vulkan device
+started per chunk. With --via process it starts `charcoal` (--charcoal) once per chunk. Each frame's
 output depends only on its input and the flags, so the chunks' outputs are byte-identical to one process
 running the whole range. A chunk whose worker dies is given to another worker by Dask itself; a chunk that
 fails (a non-zero exit, or Dask giving up on it) is submitted again up to --retries times, and since every
@@ -13,8 +16,12 @@ chunk runs with --skip-existing (charcoal's outputs are atomic, so an existing o
 the whole command run again after a crash, only redoes the frames not yet written. A usage error (exit 64)
 is the same on every worker: the run stops at once.
 
-Workers must see the same paths (a shared file system) and run charcoal (--charcoal; the default is the
-`charcoal` on the worker's PATH). Exit status: 0 every frame written or skipped, 1 a chunk failed after its
+Workers must see the same paths (a shared file system) and import charcoal (--via module: installed, or on
+the workers' PYTHONPATH) or run it (--via process: --charcoal; the default is the `charcoal` on the
+worker's PATH). A module worker runs one chunk at a time, its messages taken from its stdout and stderr
+while the chunk runs; a process worker's chunk that is killed with its worker takes its charcoal with it,
+which removes its temporary files, where a module worker killed outright (SIGKILL) may leave one
+temporary file (never an output) behind. Exit status: 0 every frame written or skipped, 1 a chunk failed after its
 retries (or the scheduler could not be reached, or --timeout passed), 64 a malformed argument.
 """
 import argparse
@@ -110,6 +117,46 @@ def run_chunk(charcoal, composite_args, frames):
     return {"code": done.returncode, "out": done.stdout, "err": done.stderr, "worker": get_worker().name}
 
 
+def run_chunk_in_module(composite_args, frames):
+    """On a worker: the chunk through the Python module, on the worker's own charcoal.Renderer (made at its
+    first chunk, kept while the worker lives). Returns what run_chunk returns."""
+    import os as worker_os
+    import tempfile as worker_tempfile
+    import threading as worker_threading
+
+    from distributed import get_worker
+
+    worker = get_worker()
+    state = getattr(worker, "charcoal_farm", None)
+    if state is None:
+        try:
+            import charcoal
+        except ImportError as error:
+            return {"code": EXIT_USAGE, "out": "", "worker": worker.name,
+                    "err": f"charcoal_dask: error: the worker cannot import the charcoal module ({error}): "
+                           "install it (docs/python.md) or put it on the workers' PYTHONPATH, or run with "
+                           "--via process"}
+        state = worker.charcoal_farm = {"renderer": charcoal.Renderer(), "lock": worker_threading.Lock()}
+    # The command prints on the process's descriptors 1 and 2: they go to files while the chunk runs, one
+    # chunk at a time, so its messages come back with it as a process's would.
+    with state["lock"], worker_tempfile.TemporaryFile() as out, worker_tempfile.TemporaryFile() as err:
+        saved = [worker_os.dup(1), worker_os.dup(2)]
+        try:
+            worker_os.dup2(out.fileno(), 1)
+            worker_os.dup2(err.fileno(), 2)
+            code = state["renderer"].run("composite", *composite_args, "--frames", frames, "--skip-existing",
+                                         "--progress", "lines")
+        finally:
+            for descriptor, original in zip((1, 2), saved):
+                worker_os.dup2(original, descriptor)
+                worker_os.close(original)
+        texts = []
+        for captured in (out, err):
+            captured.seek(0)
+            texts.append(captured.read().decode(errors="replace"))
+    return {"code": code, "out": texts[0], "err": texts[1], "worker": worker.name}
+
+
 def parse_arguments(argv):
     parser = argparse.ArgumentParser(
         prog="charcoal_dask.py",
@@ -121,7 +168,10 @@ def parse_arguments(argv):
     parser.add_argument("--frames", required=True, help="the frames, as charcoal's --frames: 1-240, 1-240x2, ...")
     parser.add_argument("--chunk", type=int, default=10, help="frames per task [default 10]")
     parser.add_argument("--retries", type=int, default=2, help="times a failed chunk is submitted again [default 2]")
-    parser.add_argument("--charcoal", default="charcoal", help="charcoal on the workers [default: from PATH]")
+    parser.add_argument("--via", choices=("module", "process"), default="module",
+                        help="module: each worker runs its chunks through the charcoal Python module on one "
+                             "Renderer it keeps; process: one charcoal process per chunk [default module]")
+    parser.add_argument("--charcoal", help="--via process: charcoal on the workers [default: from PATH]")
     parser.add_argument("--timeout", type=float, default=0,
                         help="give up after this many seconds, waiting for workers included [default: never]")
     parser.add_argument("-q", "--quiet", action="store_true", help="print only errors")
@@ -139,6 +189,10 @@ def parse_arguments(argv):
         raise UsageError("--frames goes before --: the driver splits it into the chunks")
     if options.chunk <= 0:
         raise UsageError(f"--chunk {options.chunk}: expected a positive number of frames")
+    if options.charcoal is not None and options.via != "process":
+        raise UsageError("--charcoal names the program --via process starts; give --via process with it")
+    if options.charcoal is None:
+        options.charcoal = "charcoal"
     if options.retries < 0:
         raise UsageError(f"--retries {options.retries}: expected 0 or more")
     options.composite = args
@@ -199,14 +253,16 @@ def run(options):
         state.error(f"cannot reach the Dask scheduler '{where}': {error}")
         return EXIT_FAILED
     try:
+        via = "the workers' charcoal module" if options.via == "module" else "a charcoal process per chunk"
         state.say(f"compositing {state.total} frame(s) of '{options.composite[0]}' in {len(state.chunks)} "
-                  f"chunk(s) of up to {options.chunk} on {where}")
+                  f"chunk(s) of up to {options.chunk} on {where}, through {via}")
         pending = {}  # future -> (chunk index, attempt)
 
         def submit(index, attempt):
-            future = client.submit(run_chunk, options.charcoal, options.composite,
-                                   frames_text(state.chunks[index]), pure=False,
-                                   key=f"charcoal-chunk-{index}-attempt-{attempt}")
+            chunk = frames_text(state.chunks[index])
+            task = (run_chunk_in_module, options.composite, chunk) if options.via == "module" else \
+                (run_chunk, options.charcoal, options.composite, chunk)
+            future = client.submit(*task, pure=False, key=f"charcoal-chunk-{index}-attempt-{attempt}")
             pending[future] = (index, attempt)
 
         for index in range(len(state.chunks)):
