@@ -6,10 +6,11 @@
 #   scripts/sanitize.sh [ctest arguments...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# -O1 with line tables: stack traces name file and line, and the build stays short on CI's 2 cores.
+# -O1 with line tables: stack traces name file and line, and the build stays short on CI's 2 cores. The
+# Python module is left out: an extension built with AddressSanitizer does not load into a Python without it.
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=None \
     "-DCMAKE_CXX_FLAGS=-O1 -gline-tables-only" -DCHARCOAL_SANITIZE=ON -DCHARCOAL_FUZZ=ON \
-    -DCHARCOAL_BUILD_BENCHMARKS=OFF -DCHARCOAL_BUILD_VIEWER=OFF >/dev/null
+    -DCHARCOAL_BUILD_BENCHMARKS=OFF -DCHARCOAL_BUILD_VIEWER=OFF -DCHARCOAL_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan --parallel "$(nproc)"
 
 # Leaks are errors, except in the modules tests/lsan.supp names (the Vulkan driver's, with the reason).

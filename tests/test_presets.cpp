@@ -7,6 +7,7 @@
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/presets.h"
 
+#include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

@@ -5,7 +5,7 @@
 #include "offline/raster/camera.h"
 #include "offline/raster/mesh.h"
 
-#include <CLI/CLI.hpp>
+#include "tools/charcoal/cli_fwd.h"
 
 #include <string>
 

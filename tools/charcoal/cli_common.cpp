@@ -2,6 +2,7 @@
 
 #include "offline/io/atomic_file.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <charconv>
 #include <cmath>

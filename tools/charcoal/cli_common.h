@@ -5,7 +5,7 @@
 #include "charcoal/error.h"
 #include "offline/device/headless_device.h"
 
-#include <CLI/CLI.hpp>
+#include "tools/charcoal/cli_fwd.h"
 
 #include <exception>
 #include <filesystem>

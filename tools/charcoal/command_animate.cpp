@@ -8,6 +8,7 @@
 #include "offline/io/atomic_file.h"
 #include "offline/io/png.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 

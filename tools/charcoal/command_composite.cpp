@@ -13,6 +13,7 @@
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/sequence_options.h"
 
+#include <CLI/CLI.hpp>
 #include <ImfThreading.h>
 
 #include <algorithm>

@@ -1,6 +1,7 @@
 // charcoal devices: the Vulkan devices on this machine and which one charcoal would use.
 #include "tools/charcoal/cli_common.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>

@@ -6,6 +6,7 @@
 #include "offline/io/atomic_file.h"
 #include "offline/io/file_names.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -5,6 +5,7 @@
 #include "tools/charcoal/cli_common.h"
 #include "tools/charcoal/parse_errors.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>

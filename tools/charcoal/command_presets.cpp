@@ -2,6 +2,7 @@
 #include "tools/charcoal/cli_common.h"
 #include "tools/charcoal/presets.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 

@@ -11,6 +11,7 @@
 #include "offline/io/png.h"
 #include "offline/render/offline_renderer.h"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <iostream>

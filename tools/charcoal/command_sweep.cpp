@@ -12,6 +12,7 @@
 #include "offline/io/png.h"
 #include "offline/render/offline_renderer.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <memory>

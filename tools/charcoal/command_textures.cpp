@@ -6,6 +6,7 @@
 #include "offline/io/png.h"
 #include "textures/noise_textures.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>

@@ -2,6 +2,7 @@
 
 #include "tools/charcoal/cli_common.h"
 
+#include <CLI/CLI.hpp>
 #include <vector>
 
 namespace charcoal::tools {

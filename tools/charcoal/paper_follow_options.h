@@ -6,7 +6,7 @@
 #include "offline/exr/camera_track.h"
 #include "offline/exr/paper_motion.h"
 
-#include <CLI/CLI.hpp>
+#include "tools/charcoal/cli_fwd.h"
 
 #include <memory>
 #include <optional>

@@ -2,6 +2,8 @@
 
 #include "tools/charcoal/cli_common.h"
 
+#include <CLI/CLI.hpp>
+
 namespace charcoal::tools {
 
 void addPaperOption(CLI::App& app, std::string& paper, const std::string& group) {

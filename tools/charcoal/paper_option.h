@@ -5,7 +5,7 @@
 
 #include "charcoal/params.h"
 
-#include <CLI/CLI.hpp>
+#include "tools/charcoal/cli_fwd.h"
 
 #include <string>
 

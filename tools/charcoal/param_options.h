@@ -10,7 +10,7 @@
 #include "charcoal/params.h"
 #include "tools/charcoal/presets.h"
 
-#include <CLI/CLI.hpp>
+#include "tools/charcoal/cli_fwd.h"
 
 #include <functional>
 #include <optional>

@@ -3,6 +3,7 @@
 #include "tools/charcoal/cli_common.h"
 #include "tools/charcoal/suggest.h"
 
+#include <CLI/CLI.hpp>
 #include <cctype>
 #include <iostream>
 

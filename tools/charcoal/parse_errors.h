@@ -3,7 +3,7 @@
 // instead of CLI11's own "The following arguments were not expected: 512x512 --sise".
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include "tools/charcoal/cli_fwd.h"
 
 #include <string>
 

@@ -4,6 +4,7 @@
 #include "offline/io/atomic_file.h"
 #include "tools/charcoal/cli_common.h"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <set>
 #include <thread>

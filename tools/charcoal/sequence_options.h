@@ -6,7 +6,7 @@
 #include "offline/frames/frame_sequence.h"
 #include "tools/charcoal/progress.h"
 
-#include <CLI/CLI.hpp>
+#include "tools/charcoal/cli_fwd.h"
 
 #include <exception>
 #include <filesystem>

@@ -22,6 +22,7 @@
 #include "offline/io/file_names.h"
 #include "offline/raster/mesh.h"
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
