@@ -104,7 +104,7 @@ tools::ParamOptions paramOptions(const py::dict& given, const std::string& prese
             } else {
                 const auto sequence = value.cast<std::vector<float>>();
                 if (sequence.size() != size_t(f->components))
-                    throw tools::UsageError(name + ": expected " + std::to_string(f->components) +
+                    throw tools::UsageError("--" + name + ": expected " + std::to_string(f->components) +
                                             " numbers, got " + std::to_string(sequence.size()));
                 values = sequence;
             }
@@ -117,13 +117,16 @@ tools::ParamOptions paramOptions(const py::dict& given, const std::string& prese
         if (auto c = std::find_if(choices.begin(), choices.end(),
                                   [&](const ParamChoice& x) { return name == x.name; });
             c != choices.end()) {
-            const std::string text = value.cast<std::string>();
+            // Python spells names with underscores: "paper_height" is the flag's "paper-height".
+            std::string text = value.cast<std::string>();
+            std::replace(text.begin(), text.end(), '_', '-');
             const auto at = std::find(c->values.begin(), c->values.end(), text);
             if (at == c->values.end()) {
                 std::string names;
                 for (const char* v : c->values)
                     names += (names.empty() ? "" : ", ") + std::string(v);
-                throw tools::UsageError(name + " = '" + text + "': expected one of " + names);
+                throw tools::UsageError("--" + name + " = '" + value.cast<std::string>() +
+                                        "': expected one of " + names);
             }
             const ParamChoice* choice = &*c;
             const uint32_t index = uint32_t(at - c->values.begin());

@@ -83,9 +83,17 @@ vec2 strokeDirection(vec2 gradient) {
 }
 
 // The smooth tone as charcoal rubbed into the page shows it: the ridges of the tooth darker, the valleys
-// lighter, by Params::tooth, about the same mean.
-float rubbedTone(float tone, float paperHeight) {
-    return clamp(1.0 - (1.0 - tone) * (1.0 + 0.1 * drawing.page.y * clamp(paperHeight, -3.0, 3.0)), 0.0, 1.0);
+// lighter, by Params::tooth, about the same mean ink. On the ground (`ground`, figure_ground.glsl), the wash
+// rubbed in behind the subject, the dust lodges on the ridges first and fills the valleys only as the tone
+// darkens, so a light wash shows the paper's grain and a dark one is nearly solid; the subject's lights stay
+// clean paper. A lighter tone only ever has less ink at each pixel (nesting): the ridges' share falls as the
+// darkness grows, slower than the darkness does. kWashTooth: the ridges' share in the lightest wash (blind
+// panel 13, docs/drawing.md: the flat grey wall was every judge's first giveaway).
+const float kWashTooth = 0.9;
+float rubbedTone(float tone, float paperHeight, float ground) {
+    float darkness = 1.0 - tone;
+    float ridges = 0.1 + kWashTooth * ground * (1.0 - smoothstep(0.0, 0.8, darkness));
+    return clamp(1.0 - darkness * (1.0 + ridges * drawing.page.y * clamp(paperHeight, -3.0, 3.0)), 0.0, 1.0);
 }
 
 Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothUv anchorUv, vec3 surfacePosition,
@@ -190,7 +198,8 @@ void main() {
     }
     // 5. Smudge between the sharp enhanced intensity and the grain (the marks), then the lines over both.
     // The drawing's smooth tone is charcoal rubbed into the page: its ridges hold more of it.
-    if (kGrainModel == kGrainCoherent) enhanced = rubbedTone(enhanced, texelFetch(paperHeight, pixel, 0).r);
+    if (kGrainModel == kGrainCoherent)
+        enhanced = rubbedTone(enhanced, texelFetch(paperHeight, pixel, 0).r, drawn.ground);
     float smudge = pc.tone.z;
     float smudged = mix(enhanced, grain, smudge) * (1.0 - drawn.lines);
     // 6. Paper: the screen-space bump, baked per extent and paper setting (shaders/paper_bake.frag).

@@ -342,6 +342,45 @@ TEST_F(Drawing, TheGroundIsLighterThanTheSubjectInItsDarksAndTonedInItsLights) {
         << "untoned, the ground's lights are as light as the subject's";
 }
 
+// The ground's wash shows the paper's tooth: charcoal rubbed into a toned wall lodges on the ridges of the
+// page and skips its valleys (rubbedTone, charcoal.frag; panels 13 and 14 in docs/drawing.md), where the
+// subject's lights at the same intensity stay clean paper. The texture is the tooth's: it goes with
+// Params::tooth = 0.
+TEST_F(Drawing, TheGroundsWashShowsThePapersToothTheSubjectsLightsStayClean) {
+    const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
+        Surface s;
+        const bool subject = x >= 48 && x < 144 && y >= 48 && y < 144;
+        s.id = subject ? 2.0f : 1.0f;
+        s.depth = subject ? 5.0f : 10.0f;
+        s.ground = subject ? 0.0f : 1.0f;
+        s.intensity = 0.8f; // the lights: the ground toned, the subject near paper
+        return s;
+    });
+    // The mean deviation of the grey from its 5x5 neighbourhood's mean, over 24x24 pixels at (x0, 104).
+    auto texture = [](const render::RenderedImage& drawing, uint32_t x0) {
+        double sum = 0;
+        for (uint32_t y = 104; y < 128; ++y)
+            for (uint32_t x = x0; x < x0 + 24; ++x) {
+                double mean = 0;
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx)
+                        mean += grey(drawing, uint32_t(int(x) + dx), uint32_t(int(y) + dy));
+                sum += std::abs(grey(drawing, x, y) - mean / 25.0);
+            }
+        return sum / (24.0 * 24.0);
+    };
+    const render::RenderedImage drawing = draw(g, Params{});
+    Params flat;
+    flat.tooth = 0.0f;
+    const render::RenderedImage untoothed = draw(g, flat);
+    const double ground = texture(drawing, 12), subject = texture(drawing, 60);
+    const double groundFlat = texture(untoothed, 12);
+    std::printf("texture: ground %.4f (tooth 0: %.4f), subject %.4f\n", ground, groundFlat, subject);
+    EXPECT_GT(ground, 0.01) << "the wash shows the tooth (a grey step of 2.5/255 on average at least)";
+    EXPECT_GT(ground, 2.0 * groundFlat) << "the texture is the tooth's";
+    EXPECT_GT(ground, 2.0 * subject) << "the subject's lights stay clean";
+}
+
 // A ball lit from the upper left, its shadow side turned from the light, and a band of cast shadow across
 // its lit side (the light there blocked: the ambient alone, as dark as the shadow side). The key finds the
 // light in the frame (tone_key.frag) and draws the form shadow as a half-tone, lighter than the cast
