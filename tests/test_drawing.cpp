@@ -296,22 +296,29 @@ TEST_F(Drawing, HalfFloatUvsDrawTheMarksOfFloatOnes) {
     EXPECT_LT(offShare, 0.05);
 }
 
+// A subject, a square in the middle (ID 2, nearer), on a ground (ID 1, the ground mask set), both at the
+// intensity `intensityOfRow` gives each row.
+render::HostGBuffer squareOnGround(const std::function<float(uint32_t)>& intensityOfRow) {
+    return scene([&](uint32_t x, uint32_t y) {
+        Surface s;
+        const bool subject = x >= 48 && x < 144 && y >= 48 && y < 144;
+        s.id = subject ? 2.0f : 1.0f;
+        s.depth = subject ? 5.0f : 10.0f;
+        s.ground = subject ? 0.0f : 1.0f;
+        s.intensity = intensityOfRow(y);
+        return s;
+    });
+}
+
 // The ground (the G-buffer's ground mask) is drawn lighter than the subject at the same tone.
 // The ground (Params::groundLift, groundTone) beside the subject at the same intensities: its half-tones
 // and darks drawn lighter and looser, its lights toned to the page a draughtsman rubs in behind a subject
 // (panel 11 put that first in all six rankings, docs/drawing.md), which the subject's lit side stands out
 // light against; with groundTone 0 those lights are as light as the subject's.
 TEST_F(Drawing, TheGroundIsLighterThanTheSubjectInItsDarksAndTonedInItsLights) {
-    const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
-        Surface s;
-        // The same intensity gradient on both, the subject a square in the middle.
-        const bool subject = x >= 48 && x < 144 && y >= 48 && y < 144;
-        s.id = subject ? 2.0f : 1.0f;
-        s.depth = subject ? 5.0f : 10.0f;
-        s.ground = subject ? 0.0f : 1.0f;
-        s.intensity = 0.1f + 0.7f * float(y) / float(kSide);
-        return s;
-    });
+    // The same intensity gradient on both.
+    const render::HostGBuffer g =
+        squareOnGround([](uint32_t y) { return 0.1f + 0.7f * float(y) / float(kSide); });
     // Mean ink per pixel of the subject and of the ground over rows [y0, y1), 24 columns of each.
     struct Ink {
         double subject = 0, ground = 0;
@@ -347,15 +354,8 @@ TEST_F(Drawing, TheGroundIsLighterThanTheSubjectInItsDarksAndTonedInItsLights) {
 // subject's lights at the same intensity stay clean paper. The texture is the tooth's: it goes with
 // Params::tooth = 0.
 TEST_F(Drawing, TheGroundsWashShowsThePapersToothTheSubjectsLightsStayClean) {
-    const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
-        Surface s;
-        const bool subject = x >= 48 && x < 144 && y >= 48 && y < 144;
-        s.id = subject ? 2.0f : 1.0f;
-        s.depth = subject ? 5.0f : 10.0f;
-        s.ground = subject ? 0.0f : 1.0f;
-        s.intensity = 0.8f; // the lights: the ground toned, the subject near paper
-        return s;
-    });
+    // The lights: the ground toned, the subject near paper.
+    const render::HostGBuffer g = squareOnGround([](uint32_t) { return 0.8f; });
     // The mean deviation of the grey from its 5x5 neighbourhood's mean, over 24x24 pixels at (x0, 104).
     auto texture = [](const render::RenderedImage& drawing, uint32_t x0) {
         double sum = 0;
