@@ -13,6 +13,9 @@ set(CHARCOAL_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/charcoal)
 # NO_EXTRAS: no link-time optimisation (the archives it links are built without it; it would only slow
 # the link) and no stripping.
 pybind11_add_module(charcoal_python MODULE NO_EXTRAS module.cpp gbuffer_arrays.cpp renderer.cpp)
+# -O1: the bindings are glue (the work is in the libraries, built -O3); at -O1 pybind11's templates take
+# 18 % less compile time (20.3 -> 16.6 s of CPU for the three files), for test.sh's clean build.
+target_compile_options(charcoal_python PRIVATE -O1)
 target_include_directories(charcoal_python PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/include)
 target_link_libraries(charcoal_python PRIVATE charcoal_commands charcoal_settings)
 set_target_properties(charcoal_python PROPERTIES OUTPUT_NAME _charcoal
