@@ -23,5 +23,7 @@ charcoal.write_png("pip.png", charcoal.Renderer(validation=True).composite(sys.a
 PY
 cmp pip.png ../cli.png
 # The pytest plugin is registered by the install (its pytest11 entry point): its fixture is there.
-../venv/bin/python -m pytest --fixtures -q -p no:cacheprovider | grep -q charcoal_renderer
+# (Read whole first: grep -q ending the pipe early would fail pytest's write, and the pipe with it.)
+fixtures=$(../venv/bin/python -m pytest --fixtures -q -p no:cacheprovider)
+grep -q charcoal_renderer <<<"$fixtures"
 echo "pip_install: the installed module draws the command line's bytes"
