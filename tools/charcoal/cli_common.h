@@ -90,9 +90,13 @@ offline::HeadlessDevice openDevice(const DeviceOptions& options);
 void checkValidation(const offline::HeadlessDevice& device, size_t before = 0);
 
 // The headless device and its teardown, for commands that draw.
+// Not copied: a copy would destroy the device twice.
 struct DeviceGuard {
-    offline::HeadlessDevice& device;
+    explicit DeviceGuard(offline::HeadlessDevice& guarded) : device(guarded) {}
+    DeviceGuard(const DeviceGuard&) = delete;
+    DeviceGuard& operator=(const DeviceGuard&) = delete;
     ~DeviceGuard() { offline::destroyHeadlessDevice(device); }
+    offline::HeadlessDevice& device;
 };
 
 // Throws Error when the device cannot draw `extent` offline: a side over maxImageDimension2D, or a readback
