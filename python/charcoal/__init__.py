@@ -84,7 +84,13 @@ class Renderer:
     """
 
     def __init__(self, device: Optional[int] = None, validation: bool = False):
-        self._renderer = _charcoal._Renderer(device, validation)
+        self._live = _charcoal._Renderer(device, validation)
+
+    @property
+    def _renderer(self):
+        if self._live is None:
+            raise Error("this charcoal.Renderer is closed (close() or the end of its with block)")
+        return self._live
 
     @property
     def device_name(self) -> str:
@@ -96,8 +102,9 @@ class Renderer:
         return self._renderer.driver
 
     def close(self) -> None:
-        """Destroys the device now rather than when the Renderer is collected."""
-        self._renderer = None
+        """Destroys the device now rather than when the Renderer is collected; later calls raise
+        charcoal.Error."""
+        self._live = None
 
     def __enter__(self):
         return self

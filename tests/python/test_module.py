@@ -145,6 +145,13 @@ def test_bad_values_and_files_are_refused_by_name(charcoal_renderer, tmp_path):
         charcoal_renderer.render(SPHERE, size=(0, 10))
 
 
+def test_a_closed_renderer_says_so():
+    with charcoal.Renderer() as renderer:
+        pass
+    with pytest.raises(charcoal.Error, match="this charcoal.Renderer is closed"):
+        renderer.composite(BLENDER_FIXTURE)
+
+
 def test_a_failed_write_leaves_the_old_file(tmp_path):
     target = tmp_path / "keep.png"
     target.write_bytes(b"old")
