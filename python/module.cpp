@@ -23,8 +23,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cstdlib>
 #include <cstring>
 
 namespace py = pybind11;
@@ -39,9 +37,7 @@ namespace {
 // A float parameter as the Python float its shortest decimal names (0.1, not 0.10000000149011612): the
 // same float32 again when it goes back to the library, and what the command line and presets print.
 py::float_ shortest(float value) {
-    char text[32];
-    const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-    return py::float_(std::strtod(std::string(text, end).c_str(), nullptr));
+    return py::float_(std::stod(tools::shortestDecimal(value)));
 }
 
 py::object fieldValue(const ParamField& field, const Params& params) {

@@ -64,13 +64,13 @@ Drawing Renderer::composite(const io::ExrFile& file, const CompositeRequest& req
 Renderer::MeshRenderer& Renderer::meshRenderer(const std::filesystem::path& model,
                                                const MeshRequest& request) {
     tools::checkExtentFits(device_, request.size, sizeText(request.size));
-    MeshRenderer& m = mesh_[size_t(request.format)];
-    const bool newMesh = m.model != model || m.up != request.up;
-    if (newMesh) {
-        m.mesh = raster::loadMesh(model, request.up);
-        m.model = model;
-        m.up = request.up;
+    if (model_.loads == 0 || model_.path != model || model_.up != request.up) {
+        model_.mesh = raster::loadMesh(model, request.up);
+        model_.path = model;
+        model_.up = request.up;
+        ++model_.loads;
     }
+    MeshRenderer& m = mesh_[size_t(request.format)];
     // Recreated for a larger picture or another sample count; a smaller picture draws in the larger one.
     if (!m.renderer || request.size.width > m.extent.width || request.size.height > m.extent.height ||
         request.samples != m.samples) {
@@ -80,9 +80,11 @@ Renderer::MeshRenderer& Renderer::meshRenderer(const std::filesystem::path& mode
         m.samples = request.samples;
         m.renderer = std::make_unique<render::OfflineRenderer>(device_, m.extent, encodingOf(request.format),
                                                                m.samples, request.params);
-        m.renderer->setMesh(m.mesh);
-    } else if (newMesh) {
-        m.renderer->setMesh(m.mesh);
+        m.uploaded = 0;
+    }
+    if (m.uploaded != model_.loads) {
+        m.renderer->setMesh(model_.mesh);
+        m.uploaded = model_.loads;
     }
     return m;
 }

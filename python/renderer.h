@@ -86,13 +86,20 @@ private:
     offline::HeadlessDevice device_;
     size_t validationSeen_ = 0;
     std::unique_ptr<frames::FrameRenderer> composite_[2]; // by PixelFormat
+    // The model last loaded, once for both pixel formats; `loads` counts the loads, so each renderer knows
+    // whether it holds the current mesh.
+    struct LoadedModel {
+        std::filesystem::path path;
+        raster::UpAxis up = raster::UpAxis::Y;
+        raster::Mesh mesh;
+        uint64_t loads = 0;
+    };
+    LoadedModel model_;
     struct MeshRenderer {
         std::unique_ptr<render::OfflineRenderer> renderer;
         VkExtent2D extent{0, 0};
         uint32_t samples = 0;
-        std::filesystem::path model;
-        raster::UpAxis up = raster::UpAxis::Y;
-        raster::Mesh mesh;
+        uint64_t uploaded = 0; // the LoadedModel::loads whose mesh it holds
     };
     MeshRenderer mesh_[2]; // by PixelFormat
 
