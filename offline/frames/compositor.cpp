@@ -8,6 +8,7 @@
 #include "offline/io/atomic_file.h"
 #include "offline/io/file_names.h"
 #include "offline/io/png.h"
+#include "offline/io/quoted.h"
 
 #include <ImfStringAttribute.h>
 
@@ -210,7 +211,7 @@ DecodedFrame decodeOpenFile(const io::ExrFile& file, int frameNumber, const Comp
 
 std::vector<FrameWarning> frameWarnings(const std::filesystem::path& input, const exr::DecodedExr& frame,
                                         const CompositeSettings& settings) {
-    const std::string file = exr::quotedName(input.string());
+    const std::string file = io::quoted(input);
     std::vector<FrameWarning> out;
     if (frame.anchor == exr::AnchorSource::DepthAndFov) {
         char fov[32];
