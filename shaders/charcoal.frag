@@ -3,6 +3,7 @@
 // written out in include/charcoal/params.h; the parameter block, bindings and specialization constants are
 // shaders/shared/charcoal_params.h, the output's colour maths (scRGB, HDR10) shaders/shared/output_encoding.h.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require // [[dont_unroll]] (lines.glsl)
 #include "shared/abstraction_params.h"
 #include "shared/charcoal_params.h"
 #include "shared/output_encoding.h"

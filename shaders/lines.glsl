@@ -98,12 +98,21 @@ float lineInk(ivec2 pixel, SurfaceFrame f, float tone, float ground, float paper
     // the weight of the extent below, continuous.
     int r = max(2, int(round(drawing.lines.y)));
     int d = max(1, int(round(float(r) * 0.7071)));
-    float core = max(geometricBreak(c, geometryAt(at + ivec2(1, 0)), geometryAt(at - ivec2(1, 0))),
-                     geometricBreak(c, geometryAt(at + ivec2(0, 1)), geometryAt(at - ivec2(0, 1))));
-    float extent = max(max(geometricBreak(c, geometryAt(at + ivec2(r, 0)), geometryAt(at - ivec2(r, 0))),
-                           geometricBreak(c, geometryAt(at + ivec2(0, r)), geometryAt(at - ivec2(0, r)))),
-                       max(geometricBreak(c, geometryAt(at + ivec2(d, d)), geometryAt(at - ivec2(d, d))),
-                           geometricBreak(c, geometryAt(at + ivec2(d, -d)), geometryAt(at - ivec2(d, -d)))));
+    // One loop over the six pairs of taps, kept a loop: unrolled, its thirteen G-buffer reads and six tests
+    // were a third of what lavapipe spends making the pass's pipeline (110 ms of a cold 64x48 composite's
+    // 400); the loop costs about 4 % of a 1080p frame there (docs/performance.md, "Cold start").
+    float core = 0.0, extent = 0.0;
+    [[dont_unroll]] for (int k = 0; k < 6; ++k) {
+        ivec2 offset = k == 0   ? ivec2(1, 0)
+                       : k == 1 ? ivec2(0, 1)
+                       : k == 2 ? ivec2(r, 0)
+                       : k == 3 ? ivec2(0, r)
+                       : k == 4 ? ivec2(d, d)
+                                : ivec2(d, -d);
+        float found = geometricBreak(c, geometryAt(at + offset), geometryAt(at - offset));
+        if (k < 2) core = max(core, found);
+        else extent = max(extent, found);
+    }
     float contour = smoothstep(0.8, 1.0, max(core, extent)); // a contour, not a crease (at most 0.8 by default)
     extent *= clamp(halfWidth / float(r), 0.45, 0.7);
     float found = max(core, extent);
