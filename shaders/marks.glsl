@@ -35,12 +35,19 @@ float marksDarkness(float darkness) {
     return mix(kMarksCurve[i], kMarksCurve[i + 1], at - float(i));
 }
 
+// The charcoal rubbed in under the darks' strokes, at the darkest (marksInk). 0.35, not 0.55: the two were
+// judged side by side in blind panel 16 and first in five and three of nine rankings.
+const float kRubbedUnderDarks = 0.35;
+
 // How far a patch's centre strays from its cell's, in cells.
 const float kPatchJitter = 0.33;
 
 // Where the stick skips the page (its height along the stroke, in the fine height's deviations): the
-// valleys below kToothLow take none, those above kToothHigh all; both fall as the tone darkens, so a darker
-// tone fills more of them (a skip only ever fills: nesting).
+// valleys below kToothLow take none, those above kToothHigh all; both fall as the tone darkens (by
+// kToothFill at the darkest), so a darker tone fills more of them (a skip only ever fills: nesting), but
+// the darkest keep some: the paper's flecks through compressed charcoal, and the article's "grain strongest
+// in the darks" (Look.DarkestThirdHasTwiceTheGrainOfTheBrightestThird).
+const float kToothFill = 0.15;
 const float kToothLow = -1.0, kToothHigh = -0.6;
 
 // One stroke's ink at local coordinates (along, across) in screen pixels from its patch's centre, for a
@@ -64,12 +71,16 @@ float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPre
     // The stroke bows a little, as an arm's arc does, and sits a little off its slot.
     float centre = (index + (u.w - 0.5) * 0.3) * spacing + (u.y - 0.5) * 0.4 * spacing * t * t;
     // Pressed at the start (t = -1), lifted towards the end: the width and the ink follow the pressure,
-    // and each stroke is pressed a little differently.
-    float press = layerPress * smoothstep(-1.0, -0.6, t) * (1.0 - smoothstep(0.2, 1.0, t)) * (0.8 + 0.2 * u.x);
+    // and each stroke is pressed a little differently. A dark layer is pressed to the end (a lifted end in
+    // every stroke of a dark passage left pale blotches across it: blind panel 16, docs/drawing.md).
+    float lift = 1.0 - smoothstep(0.2, 1.0, t) * (1.0 - 0.6 * layerPress);
+    float press = layerPress * smoothstep(-1.0, -0.6, t) * lift * (0.8 + 0.2 * u.x);
     // How much charcoal reaches the page across the stroke: a soft profile, wider and fuller as it is
-    // pressed. A stick dragged over the page breaks into streaks along its path where the grains catch and
-    // skip (a value noise along the stroke, on the stroke itself, so the streaks move with it).
-    float halfWidth = spacing * (0.2 + 0.55 * press);
+    // pressed, but never past half the spacing, so the strokes of a dark passage stay apart and it keeps
+    // their direction (widened until they closed, the darks read as "granite mottle": panels 12 to 15). A
+    // stick dragged over the page breaks into streaks along its path where the grains catch and skip (a
+    // value noise along the stroke, on the stroke itself, so the streaks move with it).
+    float halfWidth = spacing * (0.2 + 0.3 * press);
     float across = abs(local.y - centre);
     float profile = 1.0 - smoothstep(0.35 * halfWidth, halfWidth + 0.5, across);
     float reached = profile * (0.45 + 0.55 * press);
@@ -183,7 +194,11 @@ float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, ive
     // in the darkest - the grain of the paper breaking through the marks, against the densest ink. A
     // valley's speck only fills as the tone darkens (its threshold falls, its strength is fixed), so a darker
     // tone still only adds ink.
+    // And under the hatching of the darks, charcoal rubbed in (kRubbedUnderDarks of the page at the darkest,
+    // growing with the darkness: nesting): the darkness is the strokes' over a lighter rubbed ground, not
+    // strokes widened into one mass.
+    ink = 1.0 - (1.0 - ink) * (1.0 - kRubbedUnderDarks * smoothstep(0.45, 1.0, darkness));
     float along = heightAlongStroke(pixel, direction);
-    float valley = 1.0 - smoothstep(kToothLow - 0.3 * darkness, kToothHigh - 0.3 * darkness, along);
+    float valley = 1.0 - smoothstep(kToothLow - kToothFill * darkness, kToothHigh - kToothFill * darkness, along);
     return ink * (1.0 - min(drawing.page.y * 2.6, 1.0) * valley);
 }

@@ -236,6 +236,54 @@ TEST_F(Drawing, MarksRunAtTheStrokeAngle) {
     }
 }
 
+// A dark passage keeps its strokes: on a flat surface drawn dark (0.2, where all three layers of marks are
+// laid), the drawing's texture is at the strokes' scale, not in blotches a patch or more across. Widened
+// with the pressure until they closed, and lifted at their ends, the strokes of a dark used to merge into a
+// mass whose only texture was pale patches where strokes ended ("granite mottle", blind panels 12 to 16 in
+// docs/drawing.md): measured then, the patch-scale variation was 0.36 of the stroke-scale one; now 0.21.
+TEST_F(Drawing, ADarkPassageIsDrawnInStrokesNotAMottle) {
+    Params params = asLit();
+    const float intensity = std::pow(0.2f, 1.0f / params.alpha) / params.oversaturation - params.ambient;
+    const render::HostGBuffer g = scene([intensity](uint32_t, uint32_t) {
+        Surface s;
+        s.intensity = intensity;
+        return s;
+    });
+    // Strokes a few pixels apart in this small picture, as long for their spacing as the defaults (10 and 80
+    // pixels of a 1080-line image), and no tooth: the marks' own texture, not the page's specks.
+    params.strokeSpacing = 16.0f;
+    params.strokeLength = 128.0f;
+    params.tooth = 0.0f;
+    params.debugView = DebugView::Marks;
+    const render::RenderedImage marks = draw(g, params);
+    std::vector<float> v(size_t(kSide) * kSide);
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x)
+            v[size_t(y) * kSide + x] = float(grey(marks, x, y));
+    // The strokes are about 3 px apart here: what a blur of that size keeps is the texture above their scale.
+    const std::vector<float> patchScale = imagediff::gaussianBlur(v, kSide, kSide, 3.0f);
+    double mean = 0, coarse = 0, fine = 0;
+    size_t n = 0;
+    for (uint32_t y = 16; y + 16 < kSide; ++y)
+        for (uint32_t x = 16; x + 16 < kSide; ++x) {
+            const size_t i = size_t(y) * kSide + x;
+            mean += patchScale[i], ++n;
+        }
+    mean /= double(n);
+    for (uint32_t y = 16; y + 16 < kSide; ++y)
+        for (uint32_t x = 16; x + 16 < kSide; ++x) {
+            const size_t i = size_t(y) * kSide + x;
+            coarse += (patchScale[i] - mean) * (patchScale[i] - mean);
+            fine += (v[i] - patchScale[i]) * (v[i] - patchScale[i]);
+        }
+    coarse = std::sqrt(coarse / double(n)), fine = std::sqrt(fine / double(n));
+    std::printf("dark passage: tone %.3f, stroke-scale variation %.4f, patch-scale %.4f (%.2f of it)\n", mean,
+                fine, coarse, coarse / fine);
+    EXPECT_LT(mean, 0.35) << "the passage is dark";
+    EXPECT_GT(fine, 0.04) << "the strokes show";
+    EXPECT_LT(coarse, 0.28 * fine) << "the dark is drawn in strokes, not blotches";
+}
+
 // A UV stored in half floats (our raster G-buffer's RGBA16F, most engines' G-buffers, a half EXR) changes by
 // less than its step a pixel once a surface spans a few hundred pixels. The marks drawn from it must be the
 // marks drawn from the same UV in float, not broken into the 2x2 quads' grid, which is what derivatives
