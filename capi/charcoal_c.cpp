@@ -398,19 +398,42 @@ charcoal_result charcoal_context_prepare(charcoal_context context, const charcoa
     });
 }
 
+namespace {
+// `layout_count` layouts from `layouts`, refused by name (`call`) when NULL with a count.
+std::vector<GBufferLayout> layoutsOf(const char* call, const charcoal_gbuffer_layout* layouts,
+                                     uint32_t layout_count) {
+    if (layout_count && !layouts)
+        throw Error(std::string(call) + ": layouts is NULL but layout_count is " +
+                    std::to_string(layout_count));
+    std::vector<GBufferLayout> converted;
+    for (uint32_t i = 0; i < layout_count; ++i)
+        converted.push_back(toCpp(layouts[i]));
+    return converted;
+}
+} // namespace
+
 charcoal_result charcoal_context_prepare_layouts(charcoal_context context, const charcoal_params* params,
                                                  const charcoal_gbuffer_layout* layouts,
                                                  uint32_t layout_count) {
     if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
     return guarded(context->lastError(), [&] {
         if (!params) throw Error("charcoal_context_prepare_layouts: params is NULL");
-        if (layout_count && !layouts)
-            throw Error("charcoal_context_prepare_layouts: layouts is NULL but layout_count is " +
-                        std::to_string(layout_count));
-        std::vector<GBufferLayout> converted;
-        for (uint32_t i = 0; i < layout_count; ++i)
-            converted.push_back(toCpp(layouts[i]));
-        context->context.prepare(toCpp(*params), converted);
+        context->context.prepare(toCpp(*params),
+                                 layoutsOf("charcoal_context_prepare_layouts", layouts, layout_count));
+    });
+}
+
+charcoal_result charcoal_context_is_prepared(charcoal_context context, const charcoal_params* params,
+                                             const charcoal_gbuffer_layout* layouts, uint32_t layout_count,
+                                             int* prepared) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] {
+        if (!params) throw Error("charcoal_context_is_prepared: params is NULL");
+        if (!prepared) throw Error("charcoal_context_is_prepared: prepared is NULL");
+        *prepared = context->context.isPrepared(
+                        toCpp(*params), layoutsOf("charcoal_context_is_prepared", layouts, layout_count))
+                        ? 1
+                        : 0;
     });
 }
 

@@ -52,6 +52,20 @@ textures::TextureNeeds texturesFor(const Params& params) {
     return {params.grain == GrainModel::Classic, params.grain == GrainModel::Coherent, params.paperPattern};
 }
 
+// What prepare() covers and isPrepared() checks: every layout the Context draws (declared at creation, or
+// seen since) and `more`.
+std::vector<GBufferLayout> layoutsToPrepare(const passes::PipelineVariants& pipelines,
+                                            std::span<const GBufferLayout> more) {
+    std::vector<GBufferLayout> all = passes::compiledLayouts(pipelines);
+    for (const GBufferLayout& layout : more)
+        if (std::find(all.begin(), all.end(), layout) == all.end()) all.push_back(layout);
+    return all;
+}
+
+// The charcoal pass's pipeline that `params` draw `layout` with.
+passes::PipelineKey passKey(const GBufferLayout& layout, const Params& params) {
+    return {layout, params.grain, params.debugView, passes::abstractsTone(params), params.layer};
+}
 } // namespace
 
 struct Context::Impl {
@@ -164,9 +178,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         const bool keys = passes::keysFromFrame(info.params);
         for (const GBufferLayout& layout :
              info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
-            passes::pipelineFor(
-                device, pass, pipelines,
-                {layout, info.params.grain, info.params.debugView, abstracts, info.params.layer});
+            passes::pipelineFor(device, pass, pipelines, passKey(layout, info.params));
             if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
             if (keys) passes::prepareToneKey(device, toneKey, layout);
         }
@@ -304,20 +316,30 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
     s.texels.get(params.seed, params.alpha, texturesFor(params));
     // The pipelines these Params draw with, for every layout the Context draws (declared at creation,
     // seen since, or given here): a look or layout change then compiles nothing on the render thread.
-    std::vector<GBufferLayout> all = passes::compiledLayouts(s.pipelines);
-    for (const GBufferLayout& layout : layouts)
-        if (std::find(all.begin(), all.end(), layout) == all.end()) all.push_back(layout);
     const bool abstracts = passes::abstractsTone(params);
     const bool keys = passes::keysFromFrame(params);
-    for (const GBufferLayout& layout : all) {
-        passes::pipelineFor(s.device, s.pass, s.pipelines,
-                            {layout, params.grain, params.debugView, abstracts, params.layer});
+    for (const GBufferLayout& layout : layoutsToPrepare(s.pipelines, layouts)) {
+        passes::pipelineFor(s.device, s.pass, s.pipelines, passKey(layout, params));
         if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, layout);
         if (keys) passes::prepareToneKey(s.device, s.toneKey, layout);
     }
     // And the moving page's bake (any Params: dynamic paper is the frame's, not theirs), so a page that
     // starts to turn or zoom compiles nothing in record() either.
     passes::prepareMovingPage(s.device, s.paper);
+}
+
+bool Context::isPrepared(const Params& params, std::span<const GBufferLayout> layouts) const {
+    const Impl& s = impl("isPrepared");
+    if (std::string problem = validateParams(params); !problem.empty()) throw Error("isPrepared: " + problem);
+    if (!s.texels.has(params.seed, params.alpha, texturesFor(params))) return false;
+    const bool abstracts = passes::abstractsTone(params);
+    const bool keys = passes::keysFromFrame(params);
+    for (const GBufferLayout& layout : layoutsToPrepare(s.pipelines, layouts)) {
+        if (!passes::hasPipeline(s.pipelines, passKey(layout, params))) return false;
+        if (abstracts && !passes::isToneAbstractionPrepared(s.abstraction, layout)) return false;
+        if (keys && !passes::isToneKeyPrepared(s.toneKey, layout)) return false;
+    }
+    return passes::isMovingPagePrepared(s.paper);
 }
 
 void Context::discardRecorded() {
@@ -351,9 +373,8 @@ void Context::record(const FrameInfo& frame) {
     const textures::TextureNeeds needs = texturesFor(frame.params);
     s.texels.get(frame.params.seed, frame.params.alpha, needs);
     const bool abstracts = passes::abstractsTone(frame.params);
-    VkPipeline pipeline = passes::pipelineFor(
-        s.device, s.pass, s.pipelines,
-        {frame.gbuffer, frame.params.grain, frame.params.debugView, abstracts, frame.params.layer});
+    VkPipeline pipeline =
+        passes::pipelineFor(s.device, s.pass, s.pipelines, passKey(frame.gbuffer, frame.params));
     if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, frame.gbuffer);
     const bool keys = passes::keysFromFrame(frame.params);
     if (keys) passes::prepareToneKey(s.device, s.toneKey, frame.gbuffer);

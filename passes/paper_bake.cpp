@@ -118,6 +118,11 @@ void prepareMovingPage(const core::Device& device, PaperBake& paper) {
     device.vk.vkDestroyPipeline(device.device, made, device.allocator); // another thread made it first
 }
 
+bool isMovingPagePrepared(const PaperBake& paper) {
+    std::lock_guard lock(*paper.movingPageGuard);
+    return paper.movingPage != VK_NULL_HANDLE;
+}
+
 void preparePaperBake(const core::Device& device, PaperBake& paper, const PaperBakeKey& key) {
     if (movesPage(key.motion)) prepareMovingPage(device, paper);
 }

@@ -55,6 +55,8 @@ void destroyPaperBake(const core::Device& device, PaperBake& bake);
 // Creates the moving page's pipeline if it does not exist yet; thread-safe, and compiles outside the
 // guard, so a record() on another thread never waits for it. Throws Error when Vulkan fails.
 void prepareMovingPage(const core::Device& device, PaperBake& bake);
+// Whether prepareMovingPage has made the moving page's pipeline.
+bool isMovingPagePrepared(const PaperBake& bake);
 // Creates what a bake of `key` needs that does not exist yet (the moving page's pipeline, at the first page
 // turned or magnified), so record() can fail before it records anything. Throws Error when Vulkan fails.
 void preparePaperBake(const core::Device& device, PaperBake& bake, const PaperBakeKey& key);

@@ -96,6 +96,12 @@ VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& p
     return kept;
 }
 
+bool hasPipeline(const PipelineVariants& variants, const PipelineKey& key) {
+    std::lock_guard lock(*variants.guard);
+    return std::any_of(variants.variants.begin(), variants.variants.end(),
+                       [&](const PipelineVariant& variant) { return variant.key == key; });
+}
+
 std::vector<GBufferLayout> compiledLayouts(const PipelineVariants& variants) {
     std::lock_guard lock(*variants.guard);
     std::vector<GBufferLayout> layouts;

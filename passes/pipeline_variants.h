@@ -45,6 +45,9 @@ struct PipelineVariants {
 VkPipeline pipelineFor(const core::Device& device, const core::FullscreenPass& pass,
                        PipelineVariants& variants, const PipelineKey& key);
 // The G-buffer layouts that have a pipeline, each once, in the order they were first compiled.
+// Whether `key`'s pipeline is compiled (pipelineFor would return it without compiling).
+bool hasPipeline(const PipelineVariants& variants, const PipelineKey& key);
+
 std::vector<GBufferLayout> compiledLayouts(const PipelineVariants& variants);
 void destroyPipelineVariants(const core::Device& device, PipelineVariants& variants);
 

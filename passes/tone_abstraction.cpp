@@ -63,6 +63,10 @@ void prepareToneAbstraction(const core::Device& device, ToneAbstraction& a, cons
     pipelineFor(device, a.rows.pass, a.rowsPipelines, rowsKey(layout));
 }
 
+bool isToneAbstractionPrepared(const ToneAbstraction& a, const GBufferLayout& layout) {
+    return hasPipeline(a.rowsPipelines, rowsKey(layout));
+}
+
 void recordToneAbstraction(const core::Device& device, ToneAbstraction& a, VkCommandBuffer cmd, uint32_t slot,
                            const GBufferLayout& layout, VkExtent2D extent,
                            std::span<const VkDescriptorImageInfo> gbuffer,

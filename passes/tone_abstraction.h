@@ -39,6 +39,8 @@ ToneAbstraction createToneAbstraction(const core::Device& device, VkExtent2D max
 void destroyToneAbstraction(const core::Device& device, ToneAbstraction& abstraction);
 
 // Compiles the rows pass for `layout` now rather than at its first frame.
+// Whether prepareToneAbstraction has compiled `layout`'s pipeline.
+bool isToneAbstractionPrepared(const ToneAbstraction& abstraction, const GBufferLayout& layout);
 void prepareToneAbstraction(const core::Device& device, ToneAbstraction& abstraction,
                             const GBufferLayout& layout);
 

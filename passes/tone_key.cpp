@@ -45,6 +45,10 @@ void prepareToneKey(const core::Device& device, ToneKey& key, const GBufferLayou
     pipelineFor(device, key.bake.pass, key.pipelines, keyPipelineKey(layout));
 }
 
+bool isToneKeyPrepared(const ToneKey& key, const GBufferLayout& layout) {
+    return hasPipeline(key.pipelines, keyPipelineKey(layout));
+}
+
 void recordToneKey(const core::Device& device, ToneKey& key, VkCommandBuffer cmd, uint32_t slot,
                    const GBufferLayout& layout, std::span<const VkDescriptorImageInfo> gbuffer,
                    const VkDescriptorBufferInfo& drawing, const shader::CharcoalPushConstants& pc) {

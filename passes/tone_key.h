@@ -31,6 +31,8 @@ void destroyToneKey(const core::Device& device, ToneKey& key);
 
 // Compiles the pipeline for `layout` now rather than at its first frame.
 void prepareToneKey(const core::Device& device, ToneKey& key, const GBufferLayout& layout);
+// Whether prepareToneKey has compiled `layout`'s pipeline.
+bool isToneKeyPrepared(const ToneKey& key, const GBufferLayout& layout);
 
 // Records the bake. `gbuffer` holds the charcoal pass's descriptors with a stand-in at kBindingKey (the
 // image being written cannot be read), `drawing` its uniform buffer; the G-buffer images are in the

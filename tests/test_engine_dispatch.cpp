@@ -197,6 +197,11 @@ TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
     looks[3].first = "the abstraction off, a new seed";
     looks[3].second.abstraction = 0.0f;
     looks[3].second.seed = 11;
+    // isPrepared() says which looks a record() would compile for: none of them yet, nor the creation's
+    // own look, whose moving page prepare() also makes.
+    for (const auto& look : looks)
+        EXPECT_FALSE(context.isPrepared(look.second)) << look.first;
+    EXPECT_FALSE(context.isPrepared(Params{})) << "the moving page is not made until prepare()";
     std::thread loading([&] {
         for (const auto& look : looks)
             context.prepare(look.second);
@@ -204,12 +209,16 @@ TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
     for (int i = 0; i < 3; ++i)
         draw(Params{}); // the render thread draws on meanwhile
     loading.join();
+    for (const auto& look : looks)
+        EXPECT_TRUE(context.isPrepared(look.second)) << look.first;
+    EXPECT_TRUE(context.isPrepared(Params{}));
     FailingDriver::failPipelines = true;
     for (const auto& look : looks)
         EXPECT_NO_THROW(draw(look.second)) << look.first << " was prepared but record() compiled";
     EXPECT_NO_THROW(draw(Params{}, 1.5f)) << "the moving page's bake was compiled in record()";
     Params unprepared;
     unprepared.debugView = DebugView::Coverage;
+    EXPECT_FALSE(context.isPrepared(unprepared));
     EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared look's compile";
     FailingDriver::failPipelines = false;
 }
@@ -232,15 +241,19 @@ TEST_F(EngineDispatch, APreparedLayoutCompilesNothingInRecord) {
     std::vector<GBufferLayout> layouts(2);
     layouts[0].normalEncoding = NormalEncoding::SignedOctahedral; // the same image read another way
     layouts[1].hasIntensity = false;                              // lit from the normal
+    EXPECT_FALSE(context.isPrepared(Params{}, layouts));
     std::thread loading([&] { context.prepare(Params{}, layouts); });
     for (int i = 0; i < 3; ++i)
         draw(GBufferLayout{}); // the render thread draws on meanwhile
     loading.join();
+    EXPECT_TRUE(context.isPrepared(Params{}, layouts));
+    EXPECT_TRUE(context.isPrepared(Params{})) << "the layouts prepared are the Context's now";
     FailingDriver::failPipelines = true;
     for (const GBufferLayout& layout : layouts)
         EXPECT_NO_THROW(draw(layout)) << "a prepared layout compiled in record()";
     GBufferLayout unprepared;
     unprepared.coverage = {0, 2};
+    EXPECT_FALSE(context.isPrepared(Params{}, std::span(&unprepared, 1)));
     EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared layout's compile";
     FailingDriver::failPipelines = false;
 }

@@ -354,6 +354,13 @@ public:
     // nothing. A layout that could describe no G-buffer (an enum out of range, a reference past four
     // images of four channels) throws Error naming it, as ContextCreateInfo::layouts do.
     void prepare(const Params& params, std::span<const GBufferLayout> layouts);
+    // Whether prepare(params, layouts) has nothing left to do: the textures these Params need are
+    // generated, and their pipelines compiled for every layout the Context has drawn or was created with
+    // and for `layouts`, with the moving page's bake. A record() with them then compiles nothing. An engine
+    // switching looks on a loading thread asks this before the switch (or prepares on its worker and waits
+    // on its own future). Cheap: a few locked lookups, no Vulkan calls. Thread-safe as prepare() is. Throws
+    // Error when the Params are out of range.
+    bool isPrepared(const Params& params, std::span<const GBufferLayout> layouts = {}) const;
 
     // The image states the pass works in (for BarrierMode::Caller; library mode transitions to them).
     static PassRequirements requirements();

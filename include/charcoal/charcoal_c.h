@@ -303,6 +303,12 @@ charcoal_result charcoal_context_prepare_layouts(charcoal_context context, const
                                                  const charcoal_gbuffer_layout* layouts,
                                                  uint32_t layout_count);
 
+/* charcoal::Context::isPrepared(params, layouts): sets *prepared to 1 when a prepare of `params` (and
+ * `layouts`, layout_count of them, may be NULL when 0) has nothing left to do, 0 otherwise. */
+charcoal_result charcoal_context_is_prepared(charcoal_context context, const charcoal_params* params,
+                                             const charcoal_gbuffer_layout* layouts, uint32_t layout_count,
+                                             int* prepared);
+
 /* charcoal::Context::discardRecorded: the command buffers recorded into so far that were not submitted never
  * will be; the next record() rebuilds the context's own images. */
 charcoal_result charcoal_context_discard_recorded(charcoal_context context);

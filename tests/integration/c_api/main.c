@@ -383,6 +383,22 @@ int main(void) {
     layouts[1] = frame.gbuffer.layout;
     expect(charcoal_context_prepare_layouts(context, &params, layouts, 2) == CHARCOAL_SUCCESS,
            "prepare_layouts compiles a layout ahead");
+    {
+        /* isPrepared answers for the layouts just prepared, and not for a look never seen. */
+        int prepared = 0;
+        expect(charcoal_context_is_prepared(context, &params, layouts, 2, &prepared) == CHARCOAL_SUCCESS &&
+                   prepared == 1,
+               "is_prepared: the prepared layouts are");
+        charcoal_params unseen = params;
+        unseen.debug_view = 7u; /* charcoal::DebugView::Coverage */
+        expect(charcoal_context_is_prepared(context, &unseen, NULL, 0, &prepared) == CHARCOAL_SUCCESS &&
+                   prepared == 0,
+               "is_prepared: an unseen debug view is not");
+        expect(charcoal_context_is_prepared(context, &params, NULL, 0, NULL) ==
+                       CHARCOAL_ERROR_INVALID_ARGUMENT &&
+                   strstr(charcoal_context_last_error(context), "prepared is NULL") != NULL,
+               "is_prepared refuses a NULL answer");
+    }
     layouts[1].coverage.channel = 4;
     result = charcoal_context_prepare_layouts(context, &params, layouts, 2);
     expect(result == CHARCOAL_ERROR_INVALID_ARGUMENT &&
