@@ -209,8 +209,10 @@ struct Params {
     // Range [0, 4].
     float paperRelief = 0.6f;
     // Coherent: how much of the relief's light and shade shows on the page, 0 (flat, in exactly the paper
-    // colour: the tooth shows only where the medium skips it) to 1 (the article's embossed page).
-    float paperEmboss = 0.0f;
+    // colour: the tooth shows only where the medium skips it) to 1 (the article's embossed page). Half by
+    // default: the lights the drawing leaves are paper with its grain, not a whiter cut-out (blind panel
+    // 19, docs/drawing.md).
+    float paperEmboss = 0.5f;
     // The paper's make: an even wove page, or a laid one whose ribs the charcoal catches on (PaperPattern).
     PaperPattern paperPattern = PaperPattern::Wove;
     // Colours of full charcoal (tone 0) and of bare paper (tone 1), display-referred sRGB in [0, 1].
