@@ -99,8 +99,8 @@ float lineInk(ivec2 pixel, SurfaceFrame f, float tone, float ground, float paper
     int r = max(2, int(round(drawing.lines.y)));
     int d = max(1, int(round(float(r) * 0.7071)));
     // One loop over the six pairs of taps, kept a loop: unrolled, its thirteen G-buffer reads and six tests
-    // were a third of what lavapipe spends making the pass's pipeline (110 ms of a cold 64x48 composite's
-    // 400); the loop costs about 4 % of a 1080p frame there (docs/performance.md, "Cold start").
+    // cost lavapipe about 110 ms of a cold 64x48 composite's 400 to compile; the loop costs about 4 % of a
+    // 1080p frame there (docs/performance.md, "Cold start").
     float core = 0.0, extent = 0.0;
     [[dont_unroll]] for (int k = 0; k < 6; ++k) {
         ivec2 offset = k == 0   ? ivec2(1, 0)
