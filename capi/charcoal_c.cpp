@@ -390,6 +390,22 @@ charcoal_result charcoal_context_record(charcoal_context context, const charcoal
     });
 }
 
+charcoal_result charcoal_context_record_setup(charcoal_context context, const charcoal_frame_info* frame) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] {
+        if (!frame) throw Error("charcoal_context_record_setup: frame is NULL");
+        context->context.recordSetup(toCpp(*frame));
+    });
+}
+
+charcoal_result charcoal_context_record_draw(charcoal_context context, const charcoal_frame_info* frame) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] {
+        if (!frame) throw Error("charcoal_context_record_draw: frame is NULL");
+        context->context.recordDraw(toCpp(*frame));
+    });
+}
+
 charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params) {
     if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
     return guarded(context->lastError(), [&] {

@@ -106,11 +106,12 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
     if (draw.uniformBuffers.size() != pass.desc.uniformBufferCount)
         throw Error("recordFullscreenDraw: " + std::to_string(draw.uniformBuffers.size()) +
                     " uniform buffers for " + std::to_string(pass.desc.uniformBufferCount) + " bindings");
-    if (draw.targets.empty() || draw.targets.size() > kMaxFullscreenTargets)
+    if (!draw.inCallersScope && (draw.targets.empty() || draw.targets.size() > kMaxFullscreenTargets))
         throw Error("recordFullscreenDraw: " + std::to_string(draw.targets.size()) +
                     " targets, expected 1 to " + std::to_string(kMaxFullscreenTargets));
+    const size_t targetCount = draw.inCallersScope ? 0 : draw.targets.size();
     std::array<VkRenderingAttachmentInfo, kMaxFullscreenTargets> colors{};
-    for (size_t i = 0; i < draw.targets.size(); ++i) {
+    for (size_t i = 0; i < targetCount; ++i) {
         colors[i].sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO;
         colors[i].imageView = draw.targets[i];
         colors[i].imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -120,9 +121,9 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
     rendering.renderArea = {draw.offset, draw.extent};
     rendering.layerCount = 1;
-    rendering.colorAttachmentCount = uint32_t(draw.targets.size());
+    rendering.colorAttachmentCount = uint32_t(targetCount);
     rendering.pColorAttachments = colors.data();
-    vk.vkCmdBeginRendering(cmd, &rendering);
+    if (!draw.inCallersScope) vk.vkCmdBeginRendering(cmd, &rendering);
     setViewportAndScissor(device, cmd, draw.extent, draw.offset);
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, draw.pipeline);
 
@@ -156,7 +157,7 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
         vk.vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, pass.desc.pushConstantBytes,
                               draw.pushConstants);
     vk.vkCmdDraw(cmd, 3, 1, 0, 0);
-    vk.vkCmdEndRendering(cmd);
+    if (!draw.inCallersScope) vk.vkCmdEndRendering(cmd);
 }
 
 } // namespace charcoal::core

@@ -63,10 +63,14 @@ struct FullscreenDraw {
     uint32_t slot = 0;                             // frame slot: which descriptor set (ignored when pushed)
     VkOffset2D offset{0, 0};                       // where in the targets the drawn rectangle starts
     std::span<const VkDescriptorBufferInfo> uniformBuffers; // exactly desc.uniformBufferCount of them
+    // Drawn inside a rendering scope the caller began (on targets matching the pipeline's formats), not in
+    // one of its own: `targets` is then ignored.
+    bool inCallersScope = false;
 };
 
-// Begins rendering into the targets, binds the pipeline and descriptors, pushes the constants, draws the
-// triangle and ends rendering. The caller has put the targets and the images in their states.
+// Begins rendering into the targets (unless draw.inCallersScope), binds the pipeline and descriptors,
+// pushes the constants, sets the viewport and scissor to the rectangle, draws the triangle and ends the
+// rendering it began. The caller has put the targets and the images in their states.
 void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const FullscreenPass& pass,
                           const FullscreenDraw& draw);
 

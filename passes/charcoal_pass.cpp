@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <cstring>
 #include <future>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,8 +103,33 @@ struct Context::Impl {
         return (frame.frameIndex % framesInFlight) * viewsPerFrame + frame.view;
     }
     void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const;
-    void beginMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const;
-    void endMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const;
+    void beginLabel(VkCommandBuffer cmd, const FrameInfo& frame, const char* what) const;
+    void endLabel(VkCommandBuffer cmd) const;
+    void timestamp(VkCommandBuffer cmd, const FrameInfo& frame, bool first) const;
+
+    // What the pass's draw needs once everything before it is recorded (recordSetup), kept for the
+    // recordDraw() in the caller's rendering scope.
+    struct Draw {
+        VkCommandBuffer commandBuffer = VK_NULL_HANDLE;
+        uint32_t frameIndex = 0;
+        VkPipeline pipeline = VK_NULL_HANDLE;
+        CharcoalPushConstants pc{};
+        VkDescriptorBufferInfo drawing{};
+        passes::CharcoalDescriptors images{};
+        uint32_t slot = 0;
+        VkExtent2D extent{};
+        VkOffset2D outputOffset{};
+        VkImageView output = VK_NULL_HANDLE;
+    };
+    // A recordSetup() whose recordDraw() is still to come, per view (empty: none).
+    std::array<std::optional<Draw>, kMaxViewsPerFrame> pendingDraws;
+    // Everything before the draw: the uploads and bakes of the pass's own images, the key and the
+    // abstraction, and (Library mode) the barriers into the pass's states.
+    // Begins the debug label `what` (left open) and writes the first timestamp.
+    Draw recordSetup(const FrameInfo& frame, const char* what);
+    // The draw, in the pass's own rendering scope or in the caller's; then (Library mode) the barriers back,
+    // the second timestamp and the end of the open debug label. Claims the frame for its view.
+    void recordDraw(const FrameInfo& frame, const Draw& draw, bool inCallersScope);
 };
 
 Context::Impl::Impl(const ContextCreateInfo& info) {
@@ -267,30 +293,34 @@ void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, 
     batch.record(device, cmd);
 }
 
-// The debug label and the first timestamp, when asked for: what a GPU debugger or profiler sees of the pass.
-void Context::Impl::beginMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const {
-    if (debugLabels) {
-        // One name per view, so two eyes are told apart: "charcoal", "charcoal view 1".
-        char name[32] = "charcoal";
-        if (frame.view > 0) std::snprintf(name, sizeof(name), "charcoal view %u", frame.view);
-        VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
-        label.pLabelName = name;
-        label.color[0] = label.color[1] = label.color[2] = 0.25f; // charcoal grey
-        label.color[3] = 1.0f;
-        device.vk.vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
-    }
-    if (frame.timestampQueryPool) {
-        device.vk.vkCmdResetQueryPool(cmd, frame.timestampQueryPool, frame.firstTimestampQuery, 2);
-        device.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, frame.timestampQueryPool,
-                                       frame.firstTimestampQuery);
-    }
+// The debug label and the timestamps, when asked for: what a GPU debugger or profiler sees of the pass.
+void Context::Impl::beginLabel(VkCommandBuffer cmd, const FrameInfo& frame, const char* what) const {
+    if (!debugLabels) return;
+    // One name per view, so two eyes are told apart: "charcoal", "charcoal view 1" (and "charcoal setup"
+    // for a recordSetup()).
+    char name[48];
+    if (frame.view > 0)
+        std::snprintf(name, sizeof(name), "%s view %u", what, frame.view);
+    else
+        std::snprintf(name, sizeof(name), "%s", what);
+    VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+    label.pLabelName = name;
+    label.color[0] = label.color[1] = label.color[2] = 0.25f; // charcoal grey
+    label.color[3] = 1.0f;
+    device.vk.vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
 }
 
-void Context::Impl::endMarkers(VkCommandBuffer cmd, const FrameInfo& frame) const {
-    if (frame.timestampQueryPool)
-        device.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, frame.timestampQueryPool,
-                                       frame.firstTimestampQuery + 1);
+void Context::Impl::endLabel(VkCommandBuffer cmd) const {
     if (debugLabels) device.vk.vkCmdEndDebugUtilsLabelEXT(cmd);
+}
+
+// The first of the pass's two timestamps (with the reset, which must be outside any rendering scope), or
+// the second.
+void Context::Impl::timestamp(VkCommandBuffer cmd, const FrameInfo& frame, bool first) const {
+    if (!frame.timestampQueryPool) return;
+    if (first) device.vk.vkCmdResetQueryPool(cmd, frame.timestampQueryPool, frame.firstTimestampQuery, 2);
+    device.vk.vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, frame.timestampQueryPool,
+                                   frame.firstTimestampQuery + (first ? 0 : 1));
 }
 
 Context::Context(const ContextCreateInfo& info) : impl_(std::make_unique<Impl>(info)) {
@@ -351,6 +381,7 @@ void Context::discardRecorded() {
          {&s.paper.bake, &s.toneCurve.bake, &s.abstraction.rows, &s.abstraction.columns, &s.toneKey.bake})
         bake->written = false;
     s.lastFrameOfView = {};
+    s.pendingDraws = {};
 }
 
 PassRequirements Context::requirements() {
@@ -361,69 +392,113 @@ std::span<const VkFormat> Context::supportedOutputFormats() {
     return passes::outputFormats();
 }
 
-void Context::record(const FrameInfo& frame) {
-    Impl& s = impl("record");
-    s.checkFrame(frame);
+Context::Impl::Draw Context::Impl::recordSetup(const FrameInfo& frame, const char* what) {
     VkCommandBuffer cmd = frame.commandBuffer;
-    const uint32_t slot = s.slotOf(frame);
+    const uint32_t slot = slotOf(frame);
 
     // Everything that can fail before the first command, so a throw leaves the command buffer as it was
     // given and the Context's account of its images untouched: the textures for (seed, alpha) generated
     // (a cache hit when prepared), and every pipeline this frame draws with compiled when it is new.
     const textures::TextureNeeds needs = texturesFor(frame.params);
-    s.texels.get(frame.params.seed, frame.params.alpha, needs);
+    texels.get(frame.params.seed, frame.params.alpha, needs);
     const bool abstracts = passes::abstractsTone(frame.params);
-    VkPipeline pipeline =
-        passes::pipelineFor(s.device, s.pass, s.pipelines, passKey(frame.gbuffer, frame.params));
-    if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, frame.gbuffer);
+    Draw draw;
+    draw.pipeline = passes::pipelineFor(device, pass, pipelines, passKey(frame.gbuffer, frame.params));
+    if (abstracts) passes::prepareToneAbstraction(device, abstraction, frame.gbuffer);
     const bool keys = passes::keysFromFrame(frame.params);
-    if (keys) passes::prepareToneKey(s.device, s.toneKey, frame.gbuffer);
+    if (keys) passes::prepareToneKey(device, toneKey, frame.gbuffer);
     const passes::PaperBakeKey paperKey = passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion);
-    passes::preparePaperBake(s.device, s.paper, paperKey);
-    const CharcoalPushConstants pc = passes::packPushConstants(frame);
+    passes::preparePaperBake(device, paper, paperKey);
+    draw.pc = passes::packPushConstants(frame);
 
-    s.beginMarkers(cmd, frame);
+    beginLabel(cmd, frame, what);
+    timestamp(cmd, frame, true);
     // The pass's own images: its textures, the paper for the extent and paper parameters, the tone curve.
     // Each records only when stale.
-    textures::updateTextures(s.device, s.textures, cmd, slot, s.texels, frame.params.seed, frame.params.alpha,
+    textures::updateTextures(device, textures, cmd, slot, texels, frame.params.seed, frame.params.alpha,
                              needs);
-    passes::updatePaperBake(s.device, s.paper, cmd, slot, paperKey, s.textures);
-    passes::updateToneCurve(s.device, s.toneCurve, cmd, slot, frame.params);
-    const VkDescriptorBufferInfo drawing =
-        passes::writeDrawingUniforms(s.device, s.drawingBuffer, slot, passes::packDrawingUniforms(frame));
-    if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, true);
+    passes::updatePaperBake(device, paper, cmd, slot, paperKey, textures);
+    passes::updateToneCurve(device, toneCurve, cmd, slot, frame.params);
+    draw.drawing =
+        passes::writeDrawingUniforms(device, drawingBuffer, slot, passes::packDrawingUniforms(frame));
+    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, true);
 
     // The G-buffer is read by the key, the abstraction's rows pass and the charcoal pass, in that order.
-    const VkImageView key = keys ? s.toneKey.bake.views[0] : VK_NULL_HANDLE;
+    const VkImageView key = keys ? toneKey.bake.views[0] : VK_NULL_HANDLE;
     if (keys) {
-        const passes::CharcoalDescriptors gbuffer =
-            passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve,
-                                        VK_NULL_HANDLE, VK_NULL_HANDLE);
-        passes::recordToneKey(s.device, s.toneKey, cmd, slot, frame.gbuffer, gbuffer, drawing, pc);
+        const passes::CharcoalDescriptors gbuffer = passes::charcoalDescriptors(
+            frame.gbuffer, gbufferSampler, textures, paper, toneCurve, VK_NULL_HANDLE, VK_NULL_HANDLE);
+        passes::recordToneKey(device, toneKey, cmd, slot, frame.gbuffer, gbuffer, draw.drawing, draw.pc);
     }
     if (abstracts) {
         const passes::CharcoalDescriptors gbuffer = passes::charcoalDescriptors(
-            frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve, VK_NULL_HANDLE, key);
-        passes::recordToneAbstraction(s.device, s.abstraction, cmd, slot, frame.gbuffer, frame.extent,
-                                      gbuffer, drawing, pc);
+            frame.gbuffer, gbufferSampler, textures, paper, toneCurve, VK_NULL_HANDLE, key);
+        passes::recordToneAbstraction(device, abstraction, cmd, slot, frame.gbuffer, frame.extent, gbuffer,
+                                      draw.drawing, draw.pc);
     }
-    const passes::CharcoalDescriptors images =
-        passes::charcoalDescriptors(frame.gbuffer, s.gbufferSampler, s.textures, s.paper, s.toneCurve,
-                                    abstracts ? s.abstraction.columns.views[0] : VK_NULL_HANDLE, key);
-    core::recordFullscreenDraw(s.device, cmd, s.pass,
-                               {pipeline,
-                                {&frame.output.view, 1},
-                                frame.extent,
-                                images,
-                                &pc,
-                                slot,
-                                frame.outputOffset,
-                                {&drawing, 1}});
+    draw.images = passes::charcoalDescriptors(frame.gbuffer, gbufferSampler, textures, paper, toneCurve,
+                                              abstracts ? abstraction.columns.views[0] : VK_NULL_HANDLE, key);
+    draw.commandBuffer = cmd;
+    draw.frameIndex = frame.frameIndex;
+    draw.slot = slot;
+    draw.extent = frame.extent;
+    draw.outputOffset = frame.outputOffset;
+    draw.output = frame.output.view;
+    return draw;
+}
 
-    if (s.barrierMode == BarrierMode::Library) s.recordBarriers(cmd, frame, false);
-    s.endMarkers(cmd, frame);
-    s.lastFrameOfView[frame.view] =
+void Context::Impl::recordDraw(const FrameInfo& frame, const Draw& draw, bool inCallersScope) {
+    VkCommandBuffer cmd = draw.commandBuffer;
+    core::FullscreenDraw fullscreen{draw.pipeline, {&draw.output, 1}, draw.extent,       draw.images,
+                                    &draw.pc,      draw.slot,         draw.outputOffset, {&draw.drawing, 1}};
+    fullscreen.inCallersScope = inCallersScope;
+    core::recordFullscreenDraw(device, cmd, pass, fullscreen);
+    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, false);
+    timestamp(cmd, frame, false);
+    endLabel(cmd);
+    pendingDraws[frame.view].reset();
+    lastFrameOfView[frame.view] =
         uint64_t(frame.frameIndex) + 1; // only now: a refused record() claims nothing
+}
+
+void Context::record(const FrameInfo& frame) {
+    Impl& s = impl("record");
+    s.checkFrame(frame);
+    s.recordDraw(frame, s.recordSetup(frame, "charcoal"), false);
+}
+
+void Context::recordSetup(const FrameInfo& frame) {
+    Impl& s = impl("recordSetup");
+    if (s.barrierMode != BarrierMode::Caller)
+        throw Error(
+            "recordSetup: drawing inside the caller's rendering scope needs "
+            "ContextCreateInfo::barrierMode = BarrierMode::Caller (the scope, and the output's state in "
+            "it, are the caller's); this Context was created with BarrierMode::Library");
+    s.checkFrame(frame);
+    Impl::Draw draw = s.recordSetup(frame, "charcoal setup");
+    s.endLabel(frame.commandBuffer);
+    s.pendingDraws[frame.view] = draw;
+}
+
+void Context::recordDraw(const FrameInfo& frame) {
+    Impl& s = impl("recordDraw");
+    if (frame.view >= s.viewsPerFrame)
+        throw Error("recordDraw: FrameInfo::view is " + std::to_string(frame.view) + ": expected below " +
+                    std::to_string(s.viewsPerFrame) + " (ContextCreateInfo::viewsPerFrame)");
+    const std::optional<Impl::Draw>& pending = s.pendingDraws[frame.view];
+    if (!pending || pending->frameIndex != frame.frameIndex || pending->commandBuffer != frame.commandBuffer)
+        throw Error(
+            "recordDraw: no recordSetup() of frameIndex " + std::to_string(frame.frameIndex) + " for view " +
+            std::to_string(frame.view) +
+            " into this command buffer before it: record the setup outside the rendering scope first");
+    if (pending->extent.width != frame.extent.width || pending->extent.height != frame.extent.height ||
+        pending->outputOffset.x != frame.outputOffset.x || pending->outputOffset.y != frame.outputOffset.y)
+        throw Error("recordDraw: FrameInfo::extent " + extentText(frame.extent) +
+                    " or outputOffset differs from its recordSetup()'s (" + extentText(pending->extent) +
+                    "): give both the same FrameInfo");
+    const Impl::Draw draw = *pending;
+    s.beginLabel(frame.commandBuffer, frame, "charcoal");
+    s.recordDraw(frame, draw, true);
 }
 
 } // namespace charcoal

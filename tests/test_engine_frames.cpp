@@ -26,11 +26,17 @@ namespace {
 constexpr VkExtent2D kMaxExtent{64, 48};
 constexpr uint32_t kFramesInFlight = 2;
 
+// How the engine records the pass: record(), or recordSetup() and recordDraw() inside a rendering scope of
+// its own on the output, where it then draws its "UI" (a clear of kUiRect).
+enum class Recording { Record, InTheEnginesScope };
+constexpr VkRect2D kUiRect{{0, 0}, {6, 4}};
+
 // A small engine: a G-buffer it rewrites every frame (a copy, standing in for its G-buffer pass), one
 // output per frame in flight, its own command buffers and fences.
 class Engine {
 public:
-    Engine(offline::HeadlessDevice& device, BarrierMode mode) : device_(device), mode_(mode) {
+    Engine(offline::HeadlessDevice& device, BarrierMode mode, Recording recording = Recording::Record)
+        : device_(device), mode_(mode), recording_(recording) {
         const core::Device& d = device.device;
         Params params;
         render::HostGBuffer g = syntheticGBuffer(kMaxExtent.width, params, true, 3);
@@ -119,7 +125,32 @@ public:
                 core::imageBarrier(output.image.image, imageStates::discard, needs.output)};
             core::pipelineBarrier(d, cmd, in);
         }
-        context_->record(info);
+        if (recording_ == Recording::Record) {
+            context_->record(info);
+        } else {
+            // Outside any scope: what the pass records before its draw. Then the engine's scope on the
+            // output, the pass's draw in it, and the engine's own drawing after it in the same scope.
+            context_->recordSetup(info);
+            VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            color.imageView = output.image.view;
+            color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+            color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            rendering.renderArea = {{0, 0}, extent};
+            rendering.layerCount = 1;
+            rendering.colorAttachmentCount = 1;
+            rendering.pColorAttachments = &color;
+            d.vk.vkCmdBeginRendering(cmd, &rendering);
+            context_->recordDraw(info);
+            auto clearAttachments = reinterpret_cast<PFN_vkCmdClearAttachments>(
+                d.vki.vkGetDeviceProcAddr(d.device, "vkCmdClearAttachments"));
+            VkClearAttachment ui{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+            ui.clearValue.color = {{1.0f, 0.0f, 0.0f, 1.0f}};
+            VkClearRect rect{kUiRect, 0, 1};
+            clearAttachments(cmd, 1, &ui, 1, &rect);
+            d.vk.vkCmdEndRendering(cmd);
+        }
         if (mode_ == BarrierMode::Caller) {
             VkImageMemoryBarrier2 out[3] = {
                 core::imageBarrier(gbuffer_[0].image.image, needs.gbuffer, kGBufferAfter),
@@ -161,6 +192,7 @@ private:
                                               VK_IMAGE_LAYOUT_GENERAL};
     offline::HeadlessDevice& device_;
     BarrierMode mode_;
+    Recording recording_;
     std::unique_ptr<Context> context_;
     EngineImage gbuffer_[2];
     core::Buffer staging_[2];
@@ -190,6 +222,64 @@ TEST_F(EngineFrames, HundredFramesInBothBarrierModesWithChangingExtents) {
         last[mode == BarrierMode::Caller] = engine.finish();
     }
     EXPECT_EQ(last[0], last[1]) << "caller mode must draw exactly what library mode draws";
+}
+
+// The pass drawn inside the engine's own rendering scope (recordSetup() outside it, recordDraw() in it,
+// the engine's UI after it in the same scope) draws what record() draws, frame after frame with the
+// extents changing, under synchronization validation; the UI's pixels are the UI's.
+TEST_F(EngineFrames, DrawnInTheEnginesRenderingScopeItDrawsWhatRecordDraws) {
+    std::vector<uint8_t> last[2];
+    for (Recording recording : {Recording::Record, Recording::InTheEnginesScope}) {
+        Engine engine(device(), BarrierMode::Caller, recording);
+        for (uint32_t i = 0; i < 12; ++i) {
+            Params params;
+            params.seed = 1 + i / 4; // texture uploads in the setup, with frames in flight
+            engine.frame(i, i == 11 ? kMaxExtent : extentOfFrame(i), params);
+        }
+        last[recording == Recording::InTheEnginesScope] = engine.finish();
+    }
+    ASSERT_EQ(last[0].size(), last[1].size());
+    size_t differing = 0, ui = 0;
+    for (uint32_t y = 0; y < kMaxExtent.height; ++y)
+        for (uint32_t x = 0; x < kMaxExtent.width; ++x) {
+            const size_t i = (size_t(y) * kMaxExtent.width + x) * 4;
+            const bool inUi = x < kUiRect.extent.width && y < kUiRect.extent.height;
+            if (inUi)
+                ui += last[1][i] == 255 && last[1][i + 1] == 0 && last[1][i + 2] == 0;
+            else
+                differing += std::memcmp(&last[0][i], &last[1][i], 4) != 0;
+        }
+    EXPECT_EQ(differing, 0u) << "drawn in the engine's scope, the pass must draw what record() draws";
+    EXPECT_EQ(ui, size_t(kUiRect.extent.width) * kUiRect.extent.height) << "the engine's UI after the pass";
+}
+
+// recordSetup() and recordDraw() refuse by name what cannot work: a Context that owns the barriers, and a
+// draw with no setup before it (or another frame's).
+TEST_F(EngineFrames, DrawingInTheCallersScopeRefusesWhatCannotWork) {
+    auto message = [](const std::function<void()>& call) {
+        try {
+            call();
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
+    Context library(info);
+    FrameInfo frame;
+    EXPECT_NE(message([&] { library.recordSetup(frame); })
+                  .find("needs ContextCreateInfo::barrierMode = "
+                        "BarrierMode::Caller"),
+              std::string::npos);
+    info.barrierMode = BarrierMode::Caller;
+    Context caller(info);
+    frame.frameIndex = 3;
+    EXPECT_NE(message([&] {
+                  caller.recordDraw(frame);
+              }).find("recordDraw: no recordSetup() of frameIndex 3 for view 0"),
+              std::string::npos);
+    frame.view = 5;
+    EXPECT_NE(message([&] { caller.recordDraw(frame); }).find("FrameInfo::view is 5"), std::string::npos);
 }
 
 TEST_F(EngineFrames, ContextsOnTwoDevicesInterleavedDrawWhatEachDrawsAlone) {

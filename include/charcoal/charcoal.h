@@ -327,6 +327,22 @@ public:
     // discardRecorded() (docs/integration.md).
     void record(const FrameInfo& frame);
 
+    // The pass drawn inside a rendering scope the caller opened (before its UI, in its own render graph
+    // node), in two steps. recordSetup() records everything before the pass's draw: the uploads and bakes
+    // of its own images, the automatic key and the tone abstraction, each in a rendering scope of its own,
+    // so it goes outside any scope. The caller then begins its dynamic rendering scope (vkCmdBeginRendering)
+    // on frame.output, with one colour attachment at location 0 in the Context's outputFormat and no depth
+    // or stencil attachment (the pass's pipeline is made for that), and recordDraw() draws the pass into
+    // frame.extent from frame.outputOffset. recordDraw() leaves its pipeline, descriptor set 0, push
+    // constants, viewport and scissor bound: set your own after it. Both need BarrierMode::Caller (the
+    // scope, and the output's state in it, are the caller's: Context::requirements().output) and the same
+    // FrameInfo; a record() or recordSetup() of the view between them discards the pending draw. record() is
+    // recordSetup() and recordDraw() with a scope of the pass's own between them, and draws the same
+    // pixels. Throw Error as record() does, recording nothing; recordDraw() also when no recordSetup() of
+    // that frameIndex and view into that command buffer came before it.
+    void recordSetup(const FrameInfo& frame);
+    void recordDraw(const FrameInfo& frame);
+
     // For command buffers record() recorded into that will never be submitted (reset or freed instead: a
     // frame abandoned after an error of yours, a swapchain lost mid-frame). The Context's own images
     // (textures, baked paper, tone curve, abstraction) are kept current by what it recorded, so those

@@ -293,6 +293,12 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
  * charcoal_context_last_error(context). */
 charcoal_result charcoal_context_record(charcoal_context context, const charcoal_frame_info* frame);
 
+/* charcoal::Context::recordSetup and recordDraw: the pass drawn inside a rendering scope the caller
+ * opened (caller barrier mode): the setup outside any scope, then the draw inside the caller's scope on
+ * the output. On failure nothing was recorded; the message is charcoal_context_last_error(context). */
+charcoal_result charcoal_context_record_setup(charcoal_context context, const charcoal_frame_info* frame);
+charcoal_result charcoal_context_record_draw(charcoal_context context, const charcoal_frame_info* frame);
+
 /* charcoal::Context::prepare: generates the textures `params` needs and compiles the pipelines they draw
  * with, ahead of a record(), on the calling thread. */
 charcoal_result charcoal_context_prepare(charcoal_context context, const charcoal_params* params);

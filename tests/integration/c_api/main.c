@@ -411,6 +411,17 @@ int main(void) {
                strstr(charcoal_context_last_error(context), "layouts is NULL but layout_count is 1") != NULL,
            "prepare_layouts refuses a NULL array with a count");
 
+    /* Drawing inside the caller's scope is reachable from C too; this context owns its barriers, so it is
+     * refused by name, as is a draw with no setup. */
+    result = charcoal_context_record_setup(context, &frame);
+    expect(result == CHARCOAL_ERROR_INVALID_ARGUMENT &&
+               strstr(charcoal_context_last_error(context), "BarrierMode::Caller") != NULL,
+           "record_setup needs caller barriers");
+    result = charcoal_context_record_draw(context, NULL);
+    expect(result == CHARCOAL_ERROR_INVALID_ARGUMENT &&
+               strstr(charcoal_context_last_error(context), "frame is NULL") != NULL,
+           "record_draw refuses a NULL frame");
+
     /* Forgetting what was recorded (for command buffers never submitted) is reachable from C too. */
     expect(charcoal_context_discard_recorded(context) == CHARCOAL_SUCCESS, "discard_recorded succeeds");
     expect(charcoal_context_discard_recorded(NULL) == CHARCOAL_ERROR_INVALID_ARGUMENT,
