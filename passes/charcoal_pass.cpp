@@ -99,6 +99,7 @@ struct Context::Impl {
     ~Impl();
     void destroy();
     void checkFrame(const FrameInfo& frame) const;
+    void checkView(const FrameInfo& frame) const; // the view is one of the Context's (checkFrame's first)
     uint32_t slotOf(const FrameInfo& frame) const {
         return (frame.frameIndex % framesInFlight) * viewsPerFrame + frame.view;
     }
@@ -237,6 +238,15 @@ void Context::Impl::destroy() {
     gbufferSampler = VK_NULL_HANDLE;
 }
 
+void Context::Impl::checkView(const FrameInfo& frame) const {
+    if (frame.view >= viewsPerFrame)
+        throw Error("FrameInfo::view is " + std::to_string(frame.view) +
+                    " but the Context was created with "
+                    "viewsPerFrame " +
+                    std::to_string(viewsPerFrame) + ": views are numbered 0 to " +
+                    std::to_string(viewsPerFrame - 1) + "; declare more in ContextCreateInfo::viewsPerFrame");
+}
+
 void Context::Impl::checkFrame(const FrameInfo& frame) const {
     if (!frame.commandBuffer) throw Error("FrameInfo::commandBuffer is null");
     if (frame.extent.width == 0 || frame.extent.height == 0)
@@ -244,12 +254,7 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
     if (frame.extent.width > maxExtent.width || frame.extent.height > maxExtent.height)
         throw Error("FrameInfo::extent " + extentText(frame.extent) + " exceeds the context's maxExtent " +
                     extentText(maxExtent));
-    if (frame.view >= viewsPerFrame)
-        throw Error("FrameInfo::view is " + std::to_string(frame.view) +
-                    " but the Context was created with "
-                    "viewsPerFrame " +
-                    std::to_string(viewsPerFrame) + ": views are numbered 0 to " +
-                    std::to_string(viewsPerFrame - 1) + "; declare more in ContextCreateInfo::viewsPerFrame");
+    checkView(frame);
     if (lastFrameOfView[frame.view] == uint64_t(frame.frameIndex) + 1)
         throw Error(
             "FrameInfo::frameIndex " + std::to_string(frame.frameIndex) + " with view " +
@@ -482,9 +487,7 @@ void Context::recordSetup(const FrameInfo& frame) {
 
 void Context::recordDraw(const FrameInfo& frame) {
     Impl& s = impl("recordDraw");
-    if (frame.view >= s.viewsPerFrame)
-        throw Error("recordDraw: FrameInfo::view is " + std::to_string(frame.view) + ": expected below " +
-                    std::to_string(s.viewsPerFrame) + " (ContextCreateInfo::viewsPerFrame)");
+    s.checkView(frame);
     const std::optional<Impl::Draw>& pending = s.pendingDraws[frame.view];
     if (!pending || pending->frameIndex != frame.frameIndex || pending->commandBuffer != frame.commandBuffer)
         throw Error(

@@ -50,6 +50,15 @@ void uploadTexels(offline::HeadlessDevice& device, const EngineImage& image,
     core::destroyBuffer(d, staging);
 }
 
+std::string errorMessage(const std::function<void()>& call) {
+    try {
+        call();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
 std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineImage& image,
                                 size_t bytesPerTexel) {
     const core::Device& d = device.device;

@@ -6,6 +6,8 @@
 #include "core/resources.h"
 #include "offline/device/headless_device.h"
 
+#include <functional>
+#include <string>
 #include <vector>
 
 namespace charcoal::testing {
@@ -20,6 +22,10 @@ struct EngineImage {
     core::Image image;
     VkImageUsageFlags usage = 0;
 };
+
+// The message of the charcoal::Error `call` throws, or "" when it throws none: what the refusal tests
+// compare against the field and value they expect named.
+std::string errorMessage(const std::function<void()>& call);
 
 EngineImage createEngineImage(offline::HeadlessDevice& device, VkFormat format, VkExtent2D extent,
                               VkImageUsageFlags usage);

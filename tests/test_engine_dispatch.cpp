@@ -265,33 +265,25 @@ TEST_F(EngineDispatch, AnImpossibleLayoutIsRefusedWhereItIsGiven) {
     layouts[1].normal = {7, 0};
     ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
     info.layouts = layouts;
-    auto message = [](const std::function<void()>& call) {
-        try {
-            call();
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string("no error");
-    };
-    EXPECT_EQ(message([&] { Context refused(info); }),
+    EXPECT_EQ(errorMessage([&] { Context refused(info); }),
               "ContextCreateInfo::layouts[1].normal refers to image 7: expected 0 to 3");
     info.layouts = {};
     Context context(info);
     GBufferLayout badChannel;
     badChannel.uv = {1, 3}; // two channels from the last
     EXPECT_EQ(
-        message([&] { context.prepare(Params{}, std::span(&badChannel, 1)); }),
+        errorMessage([&] { context.prepare(Params{}, std::span(&badChannel, 1)); }),
         "prepare: layouts[0].uv needs 2 channel(s) from channel 3: an image has at most 4 (channels 0 to 3)");
     GBufferLayout badEnum;
     badEnum.anchor = GrainAnchor(5);
-    EXPECT_EQ(message([&] { context.prepare(Params{}, std::span(&badEnum, 1)); }),
+    EXPECT_EQ(errorMessage([&] { context.prepare(Params{}, std::span(&badEnum, 1)); }),
               "prepare: layouts[0].anchor is 5: expected a GrainAnchor, 0 (UV) or 1 (position)");
     OnFailingDriver on(device()); // for its images; the driver refuses nothing here
     Context drawing(on.info);
     offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
         FrameInfo frame = on.frame(cmd, 0);
         frame.gbuffer.normal = {7, 0};
-        EXPECT_EQ(message([&] { drawing.record(frame); }),
+        EXPECT_EQ(errorMessage([&] { drawing.record(frame); }),
                   "gbuffer.normal refers to image 7: expected 0 to 3");
     });
 }

@@ -256,30 +256,23 @@ TEST_F(EngineFrames, DrawnInTheEnginesRenderingScopeItDrawsWhatRecordDraws) {
 // recordSetup() and recordDraw() refuse by name what cannot work: a Context that owns the barriers, and a
 // draw with no setup before it (or another frame's).
 TEST_F(EngineFrames, DrawingInTheCallersScopeRefusesWhatCannotWork) {
-    auto message = [](const std::function<void()>& call) {
-        try {
-            call();
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string();
-    };
     ContextCreateInfo info = contextInfoFor(device(), kMaxExtent, VK_FORMAT_R8G8B8A8_UNORM);
     Context library(info);
     FrameInfo frame;
-    EXPECT_NE(message([&] { library.recordSetup(frame); })
+    EXPECT_NE(errorMessage([&] { library.recordSetup(frame); })
                   .find("needs ContextCreateInfo::barrierMode = "
                         "BarrierMode::Caller"),
               std::string::npos);
     info.barrierMode = BarrierMode::Caller;
     Context caller(info);
     frame.frameIndex = 3;
-    EXPECT_NE(message([&] {
+    EXPECT_NE(errorMessage([&] {
                   caller.recordDraw(frame);
               }).find("recordDraw: no recordSetup() of frameIndex 3 for view 0"),
               std::string::npos);
     frame.view = 5;
-    EXPECT_NE(message([&] { caller.recordDraw(frame); }).find("FrameInfo::view is 5"), std::string::npos);
+    EXPECT_NE(errorMessage([&] { caller.recordDraw(frame); }).find("FrameInfo::view is 5"),
+              std::string::npos);
 }
 
 TEST_F(EngineFrames, ContextsOnTwoDevicesInterleavedDrawWhatEachDrawsAlone) {
@@ -323,11 +316,7 @@ std::string refusal(offline::HeadlessDevice& device, const std::function<void(Fr
     offline::submitAndWait(device, [&](VkCommandBuffer cmd) {
         FrameInfo frame = singleImageFrame(cmd, normal, imageStates::discard, output, kMaxExtent);
         spoil(frame);
-        try {
-            context.record(frame);
-        } catch (const Error& e) {
-            message = e.what();
-        }
+        message = errorMessage([&] { context.record(frame); });
     });
     destroyEngineImage(device, normal);
     destroyEngineImage(device, output);
@@ -445,12 +434,7 @@ std::string createRefusal(offline::HeadlessDevice& device,
                           const std::function<void(ContextCreateInfo&)>& spoil) {
     ContextCreateInfo info = contextInfoFor(device, {64, 48}, VK_FORMAT_R8G8B8A8_UNORM);
     spoil(info);
-    try {
-        Context context(info);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
+    return errorMessage([&] { Context context(info); });
 }
 
 TEST_F(EngineFrames, CreateRefusalsNameTheFieldAndValue) {
