@@ -10,7 +10,9 @@
 # grain on the surfaces, not on depth), the user's output settings must be as they were, and charcoal's
 # error (a bad flag) must come back as the operator's. The camera track it writes must project the scene's
 # points where Blender does; with dynamic paper (the camera dollies and rolls) its frames must again be
-# `charcoal composite`'s with the track, and differ from the fixed page's.
+# `charcoal composite`'s with the track, and differ from the fixed page's. The G-buffer precision: half (the
+# default) stores the beauty in half float and the data passes in float, full stores all in float, and the
+# two draw within 1/255.
 import filecmp
 import json
 import math
@@ -106,6 +108,69 @@ def check_camera_track(scene, path):
     scene.frame_set(1)
 
 
+def exr_channel_types(path):
+    """{channel name: "uint" | "half" | "float"} from an OpenEXR file's header (single-part, as Blender
+    writes it): the attributes after the magic and version, each a name, a type name, a size and its bytes;
+    "channels" holds, per channel, its name, a pixel type and 12 bytes of flags and sampling."""
+    with open(path, "rb") as f:
+        data = f.read(65536)
+    at, types = 8, {}
+    while data[at] != 0:
+        end = data.index(b"\0", at)
+        name = data[at:end].decode()
+        at = data.index(b"\0", end + 1) + 1
+        size = int.from_bytes(data[at:at + 4], "little")
+        value = data[at + 4:at + 4 + size]
+        at += 4 + size
+        if name == "channels":
+            k = 0
+            while value[k] != 0:
+                end = value.index(b"\0", k)
+                types[value[k:end].decode()] = ("uint", "half", "float")[int.from_bytes(value[end + 1:end + 5],
+                                                                                         "little")]
+                k = end + 17
+    return types
+
+
+def check_precision(scene, charcoal, work):
+    """The G-buffer precision: "half" (the default) writes the beauty in half float and Blender's data passes
+    in float; "full" writes everything in float; the two draw within 1/255 of each other."""
+    settings = scene.charcoal
+    half = exr_channel_types(os.path.join(work, "gb", "gbuffer.0001.exr"))
+    check(half.get("ViewLayer.Combined.R") == "half", "half precision: Combined is %s" % half.get("ViewLayer.Combined.R"))
+    for data_pass in ("ViewLayer.Depth.Z", "ViewLayer.Normal.X", "ViewLayer.UV.U"):
+        check(half.get(data_pass) == "float", "half precision: %s is %s, not float" % (data_pass, half.get(data_pass)))
+    half_size = os.path.getsize(os.path.join(work, "gb", "gbuffer.0001.exr"))
+    settings.gbuffer_precision = "full"
+    settings.gbuffer_path = os.path.join(work, "gb_full") + os.sep
+    scene.frame_end = 1
+    try:
+        check(bpy.ops.charcoal.render_animation() == {"FINISHED"}, "render_animation at full precision did not finish")
+    finally:
+        scene.frame_end = 3
+        settings.gbuffer_precision = "half"
+        settings.gbuffer_path = os.path.join(work, "gb") + os.sep
+    full_exr = os.path.join(work, "gb_full", "gbuffer.0001.exr")
+    full = exr_channel_types(full_exr)
+    check(all(kind == "float" for kind in full.values()), "full precision: not every channel is float: %s" % full)
+    check(half_size < os.path.getsize(full_exr), "the half-float EXR (%d bytes) is not smaller than the full one "
+          "(%d)" % (half_size, os.path.getsize(full_exr)))
+    # The same frame drawn from each: within 1/255 (the drawing's 8 bits; the beauty's half float rounds its
+    # luminance by 2^-11 of itself).
+    drawn = []
+    for name, exr in (("half", os.path.join(work, "gb", "gbuffer.0001.exr")), ("full", full_exr)):
+        out = os.path.join(work, "precision_%s.png" % name)
+        done = subprocess.run([charcoal, "composite", exr, "-o", out, "--progress", "none",
+                               "--preset", "sepia-conte", "--ratio", "0.5"], capture_output=True, text=True,
+                              timeout=120)
+        check(done.returncode == 0, "charcoal composite of the %s EXR failed: %s" % (name, done.stderr))
+        drawn.append(out)
+    done = subprocess.run([charcoal, "diff", drawn[0], drawn[1], "--fail", "0.0040", "--warn", "0.0040"], capture_output=True,
+                          text=True, timeout=60)
+    print(done.stdout, flush=True)
+    check(done.returncode == 0, "half and full precision draw more than 1/255 apart: " + done.stdout)
+
+
 def check_dynamic_paper(scene, charcoal, work):
     """With dynamic paper the add-on's frames are charcoal composite's with its track, and not the fixed
     page's."""
@@ -171,6 +236,7 @@ def main():
     check(not filecmp.cmp(os.path.join(work, "out", "shot_0001.png"), os.path.join(work, "out", "shot_0003.png"),
                           shallow=False), "frames 1 and 3 are the same: the animation was not rendered")
 
+    check_precision(scene, charcoal, work)
     check_camera_track(scene, os.path.join(work, "gb", "camera_track.json"))
     check_dynamic_paper(scene, charcoal, work)
 

@@ -79,6 +79,16 @@ class CharcoalSettings(bpy.types.PropertyGroup):
                                  ") or a preset JSON file; the parameters you change override it"),
         "gbuffer_path": StringProperty(name="G-buffers", default="//charcoal_gbuffer/", subtype="DIR_PATH",
                                        description="where the multilayer EXRs charcoal reads are rendered"),
+        "gbuffer_precision": EnumProperty(
+            name="G-buffer Precision",
+            items=[("half", "Half Beauty", "the beauty (Combined) in half float; Blender writes the data passes "
+                    "(Depth, Normal, UV, Position) in full float whatever this says, so only the beauty's 4 channels "
+                    "shrink"),
+                   ("full", "Full Float", "the beauty in full float too, for a beauty brighter than half float's "
+                    "65504 or a compositor that wants float")],
+            default="half",
+            description="how the G-buffer EXRs store the beauty: half float draws the same within 1/255 and "
+            "writes smaller files"),
         "output_format": EnumProperty(name="Format", items=[("png", "PNG", "8-bit sRGB"),
                                                             ("exr", "OpenEXR", "linear half float")],
                                       default="png"),
@@ -246,7 +256,7 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
         gbuffers = gbuffer_pattern(settings)
         output = output_pattern(scene, settings.output_format)
         try:
-            self.render_gbuffers(scene, gbuffers)
+            self.render_gbuffers(scene, gbuffers, settings.gbuffer_precision)
             write_camera_track(scene, range(scene.frame_start, scene.frame_end + 1, scene.frame_step),
                                camera_track_path(settings))
         except (RuntimeError, OSError) as error:
@@ -263,8 +273,10 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
         return {"FINISHED"}
 
     @staticmethod
-    def render_gbuffers(scene, pattern):
-        """Blender's own animation render, to multilayer EXRs; the user's output settings are restored."""
+    def render_gbuffers(scene, pattern, precision):
+        """Blender's own animation render, to multilayer EXRs; the user's output settings are restored.
+        `precision` "half": the beauty in half float (Blender 3.4 keeps its data passes in float at either
+        depth); "full": everything in float."""
         render = scene.render
         image = render.image_settings
         saved = (render.filepath, render.use_file_extension, image.file_format, image.color_depth,
@@ -274,7 +286,7 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
             render.filepath = pattern
             render.use_file_extension = False
             image.file_format = "OPEN_EXR_MULTILAYER"
-            image.color_depth = "32"  # the data passes are float either way; the beauty too, so nothing rounds
+            image.color_depth = "16" if precision == "half" else "32"
             image.exr_codec = "ZIP"
             bpy.ops.render.render(animation=True)
         finally:
@@ -330,6 +342,7 @@ class CHARCOAL_PT_panel(bpy.types.Panel):
         row.prop(settings, "paper_anchor")
         layout.prop(settings, "output_format")
         layout.prop(settings, "gbuffer_path")
+        layout.prop(settings, "gbuffer_precision")
         layout.prop(settings, "extra")
         layout.operator(CHARCOAL_OT_render_animation.bl_idname, icon="RENDER_ANIMATION")
 
