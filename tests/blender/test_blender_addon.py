@@ -137,7 +137,8 @@ def check_precision(scene, charcoal, work):
     in float; "full" writes everything in float; the two draw within 1/255 of each other."""
     settings = scene.charcoal
     half = exr_channel_types(os.path.join(work, "gb", "gbuffer.0001.exr"))
-    check(half.get("ViewLayer.Combined.R") == "half", "half precision: Combined is %s" % half.get("ViewLayer.Combined.R"))
+    combined = half.get("ViewLayer.Combined.R")
+    check(combined == "half", "half precision: Combined is %s" % combined)
     for data_pass in ("ViewLayer.Depth.Z", "ViewLayer.Normal.X", "ViewLayer.UV.U"):
         check(half.get(data_pass) == "float", "half precision: %s is %s, not float" % (data_pass, half.get(data_pass)))
     half_size = os.path.getsize(os.path.join(work, "gb", "gbuffer.0001.exr"))
@@ -165,8 +166,8 @@ def check_precision(scene, charcoal, work):
                               timeout=120)
         check(done.returncode == 0, "charcoal composite of the %s EXR failed: %s" % (name, done.stderr))
         drawn.append(out)
-    done = subprocess.run([charcoal, "diff", drawn[0], drawn[1], "--fail", "0.0040", "--warn", "0.0040"], capture_output=True,
-                          text=True, timeout=60)
+    done = subprocess.run([charcoal, "diff", drawn[0], drawn[1], "--fail", "0.0040", "--warn", "0.0040"],
+                          capture_output=True, text=True, timeout=60)
     print(done.stdout, flush=True)
     check(done.returncode == 0, "half and full precision draw more than 1/255 apart: " + done.stdout)
 
