@@ -47,7 +47,8 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     u.hand = glm::vec4(std::cos(radians(p.strokeAngle)), std::sin(radians(p.strokeAngle)),
                        radians(p.strokeJitter), scale);
     u.ground = glm::vec4(p.groundLift, p.focus, 1.0f / p.focusRange, p.groundTone);
-    u.page = glm::vec4(p.paperEmboss, p.tooth, p.paperPattern == PaperPattern::Laid ? 1.0f : 0.0f, 0.0f);
+    u.page =
+        glm::vec4(p.paperEmboss, p.tooth, p.paperPattern == PaperPattern::Laid ? 1.0f : 0.0f, p.vignette);
     return u;
 }
 

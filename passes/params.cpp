@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 37> kFields{{
+const std::array<ParamField, 38> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -83,6 +83,9 @@ const std::array<ParamField, 37> kFields{{
      1e9f, 0.5f, [](Params& p) { return &p.focus; }, kAffectsCoherent},
     {"focus-range", "coherent: how far from the focus the subject reaches, stops of depth", 1, 0.05f, 8.0f,
      0.2f, [](Params& p) { return &p.focusRange; }, kAffectsCoherent},
+    {"vignette",
+     "coherent: how far in from the frame's edges the ground is left unfinished, 0 (drawn to the edges) to 2",
+     1, 0.0f, 2.0f, 0.25f, [](Params& p) { return &p.vignette; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light",

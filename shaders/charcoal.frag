@@ -41,9 +41,9 @@ layout(location = 0) out vec4 outColor;
 #include "grain_coherent.glsl"
 #include "hash.glsl"
 #include "surface_frame.glsl"
+#include "figure_ground.glsl"
 #include "marks.glsl"
 #include "lines.glsl"
-#include "figure_ground.glsl"
 
 vec3 srgbToLinear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));
@@ -106,6 +106,12 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
     // behind the subject (Params::groundTone), so the subject's lit side reads light against it.
     d.tone = mix(enhanced, 1.0, drawing.ground.x * d.ground * smoothstep(0.0, 0.6, enhanced));
     d.tone = min(d.tone, 1.0 - drawing.ground.w * d.ground);
+    // Unfinished toward the margins (Params::vignette): past the finish the ground fades to the page before
+    // its marks are laid, so they thin out with it, and its lines fade too.
+    float unfinished = drawing.page.w > 0.0
+                           ? d.ground * smoothstep(-kFinishFade, 0.0, pastTheFinish(vec2(pixel) + 0.5))
+                           : 0.0;
+    d.tone = mix(d.tone, 1.0, unfinished);
     SurfaceFrame f = anchorFrame(anchorUv, surfacePosition, coverage);
 #ifdef CHARCOAL_BENCH_WITHOUT_MARKS
     float marked = d.tone;
@@ -124,7 +130,7 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
 #ifdef CHARCOAL_BENCH_WITHOUT_LINES
     d.lines = 0.0;
 #else
-    d.lines = lineInk(pixel, f, d.tone, d.ground, paperHeight);
+    d.lines = lineInk(pixel, f, d.tone, d.ground, paperHeight) * (1.0 - unfinished);
 #endif
     return d;
 }

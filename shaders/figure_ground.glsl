@@ -7,7 +7,13 @@
 //     the ground from twice as far; the focus is Params::focus, or the depth at the frame's centre, where
 //     a picture's subject is framed (the median of three taps, so a thin object there does not decide it);
 //   * else none: everything is subject.
-// Needs: gbuffer_decode.glsl, drawing, pc.
+//
+// The finish (Params::vignette): a study is left unfinished toward its margins. Past a ragged oval of the
+// frame the ground's wash, marks and lines fade to the bare page (drawOverTone in charcoal.frag), its
+// strokes thinning out one by one as they near it (marks.glsl), and the subject is drawn to the edge. Every
+// judge of blind panel 22 put the ground drawn edge to edge last, below all three finishes tried: "evenly
+// complete from edge to edge, and that is the surest sign of a filter" (docs/drawing.md).
+// Needs: gbuffer_decode.glsl, hash.glsl, drawing, pc.
 float medianOf3(float a, float b, float c) {
     return max(min(a, b), min(max(a, b), c));
 }
@@ -18,6 +24,25 @@ float focusDepth() {
     int dx = int(pc.frame.y) / 12;
     return medianOf3(decodeViewDepth(centre - ivec2(dx, 0)), decodeViewDepth(centre),
                      decodeViewDepth(centre + ivec2(dx, 0)));
+}
+
+// How far past the finish a point of the frame is (`at` in pixels from the frame's corner): > 0 past it, in
+// units of the frame's half-size; -1 everywhere without one. The oval is a superellipse of power 3, so it
+// keeps to the frame's shape, at 1.5 - 0.65 vignette from the centre (0.85 by default), its edge moved by
+// kFinishRagged of a value noise 0.18 of the frame's height across. It is the page's, not the surface's: it
+// stays on the page as the scene moves under it, as the paper's tooth does.
+const float kFinishRagged = 0.25;
+// The wash fades out over kFinishFade inside the edge; a stroke is kept or dropped by where its patch's
+// centre lies, from kFinishStrokesFrom inside the edge to kFinishStrokesTo past it.
+const float kFinishFade = 0.2;
+const float kFinishStrokesFrom = -0.12, kFinishStrokesTo = 0.08;
+float pastTheFinish(vec2 at) {
+    if (drawing.page.w <= 0.0) return -1.0;
+    vec2 size = vec2(pc.frame.yz);
+    vec2 a = abs((at / size - 0.5) * 2.0);
+    float r = pow(a.x * a.x * a.x + a.y * a.y * a.y, 1.0 / 3.0);
+    float ragged = valueNoise(at / (size.y * 0.18), 0x1234567u) - 0.5;
+    return r + kFinishRagged * ragged - (1.5 - 0.65 * drawing.page.w);
 }
 
 float groundness(ivec2 pixel) {

@@ -13,7 +13,7 @@
 // dolly neither stretches the strokes nor packs them. Each pixel reads the 3x3 cells around it: with
 // centres jittered by a third of a cell, every patch within 1.17 cells of the pixel, and a patch reaches
 // at most 1.07 cells from its centre.
-// Needs: hash.glsl, surface_frame.glsl, drawing, pc.
+// Needs: hash.glsl, surface_frame.glsl, figure_ground.glsl (the finish), drawing, pc.
 
 const int kMarkLayers = 3;
 
@@ -56,13 +56,15 @@ const float kToothLow = -1.0, kToothHigh = -0.6;
 // hash and `press` the layer's pressure (its darkness to the 0.6). The pressure is the darkness: a light
 // tone is laid as thin, pale strokes, a dark one as broad, full ones, so a darker tone only widens and
 // deepens the marks already there (nesting) and a slow change of tone changes them slowly. `skip`: the
-// tooth (Params::tooth). One hash for the stroke, its bytes its random values.
-float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPress) {
+// tooth (Params::tooth). One hash for the stroke, its bytes its random values. `keep`: the share of the
+// strokes drawn (toward the finish, figure_ground.glsl), each kept or dropped whole by a hash of its own.
+float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPress, float keep) {
     // The stroke nearest the pixel across the patch, within the patch's width.
     float widest = max(floor(halfSize.y / spacing), 0.0);
     float index = clamp(round(local.y / spacing), -widest, widest);
     uint hs = pcgHash(h + uint(int(index) + 8));
     vec4 u = bytesOf(hs);
+    if (keep < 1.0 && unitOf(nextHash(hs)) >= keep) return 0.0;
     // Strokes of 75 to 100 % of the patch's length, placed along it at random: a patch's strokes cover about
     // the same share of it as the next patch's, so an even tone stays even.
     float length = halfSize.x * (0.75 + 0.25 * u.y);
@@ -178,7 +180,12 @@ float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, ive
                     float window = (1.0 - smoothstep(0.55, 1.0, inside.x)) * (1.0 - smoothstep(0.55, 1.0, inside.y));
                     float w = window * window;
                     w = w * w * share;
-                    float stroke = strokeInk(local, h, spacing, halfSize, layerPress);
+                    // Toward the finish the ground's strokes thin out one by one, by where their patch lies.
+                    float keep = drawing.page.w > 0.0 && ground > 0.0
+                                     ? 1.0 - ground * smoothstep(kFinishStrokesFrom, kFinishStrokesTo,
+                                                                 pastTheFinish(vec2(pixel) + 0.5 - offset))
+                                     : 1.0;
+                    float stroke = strokeInk(local, h, spacing, halfSize, layerPress, keep);
                     inkSum += w * stroke;
                     weightSum += w;
                 }

@@ -379,16 +379,19 @@ TEST_F(Drawing, TheGroundIsLighterThanTheSubjectInItsDarksAndTonedInItsLights) {
         ink.subject /= 24.0 * (y1 - y0), ink.ground /= 24.0 * (y1 - y0);
         return ink;
     };
-    const render::RenderedImage drawing = draw(g, Params{});
+    // The ground is read at the frame's margin, where the finish would leave it bare: drawn to the edges.
+    Params params;
+    params.vignette = 0.0f;
+    const render::RenderedImage drawing = draw(g, params);
     const Ink darks = inkOf(drawing, 56, 88), lights = inkOf(drawing, 104, 136);
     std::printf("darks: subject %.3f, ground %.3f; lights: subject %.3f, ground %.3f\n", darks.subject,
                 darks.ground, lights.subject, lights.ground);
     EXPECT_LT(darks.ground, 0.6 * darks.subject) << "the ground's darks are drawn lighter";
-    const double tone = Params{}.groundTone;
+    const double tone = params.groundTone;
     EXPECT_GT(lights.ground, 0.5 * tone) << "the ground's lights carry the toned page";
     EXPECT_LT(lights.ground, tone) << "no darker than the page's tone";
     EXPECT_GT(lights.ground, 2.0 * lights.subject) << "the subject's lights read light against the ground";
-    Params bare;
+    Params bare = params;
     bare.groundTone = 0.0f;
     const Ink untoned = inkOf(draw(g, bare), 104, 136);
     std::printf("groundTone 0: lights: subject %.3f, ground %.3f\n", untoned.subject, untoned.ground);
@@ -417,8 +420,11 @@ TEST_F(Drawing, TheGroundsWashShowsThePapersToothTheSubjectsLightsStayClean) {
             }
         return sum / (24.0 * 24.0);
     };
-    const render::RenderedImage drawing = draw(g, Params{});
-    Params flat;
+    // The ground is read at the frame's margin, where the finish would leave it bare: drawn to the edges.
+    Params params;
+    params.vignette = 0.0f;
+    const render::RenderedImage drawing = draw(g, params);
+    Params flat = params;
     flat.tooth = 0.0f;
     const render::RenderedImage untoothed = draw(g, flat);
     const double ground = texture(drawing, 12), subject = texture(drawing, 60);
@@ -427,6 +433,49 @@ TEST_F(Drawing, TheGroundsWashShowsThePapersToothTheSubjectsLightsStayClean) {
     EXPECT_GT(ground, 0.01) << "the wash shows the tooth (a grey step of 2.5/255 on average at least)";
     EXPECT_GT(ground, 2.0 * groundFlat) << "the texture is the tooth's";
     EXPECT_GT(ground, 2.0 * subject) << "the subject's lights stay clean";
+}
+
+// Unfinished toward the margins (Params::vignette; figure_ground.glsl): a frame of ground at one
+// intensity, a band of subject (ID 2, no ground mask) across it from the centre to the left edge at the
+// same intensity. The ground is drawn in the middle and is bare paper in the corners, past the finish; the
+// subject is drawn to the edge as it is in the middle. With vignette 0 the ground is drawn to the edges.
+TEST_F(Drawing, TheGroundIsLeftUnfinishedTowardTheMarginsTheSubjectIsNot) {
+    const render::HostGBuffer g = scene([](uint32_t x, uint32_t y) {
+        Surface s;
+        const bool subject = x < 96 && y >= 88 && y < 104;
+        s.id = subject ? 2.0f : 1.0f;
+        s.ground = subject ? 0.0f : 1.0f;
+        s.intensity = 0.05f; // a dark half-tone: one intensity is keyed as lit, through the key's gamma
+        return s;
+    });
+    // Mean ink over a 16x16 square at (x0, y0).
+    auto inkAt = [](const render::RenderedImage& drawing, uint32_t x0, uint32_t y0) {
+        double ink = 0;
+        for (uint32_t y = y0; y < y0 + 16; ++y)
+            for (uint32_t x = x0; x < x0 + 16; ++x)
+                ink += 1.0 - grey(drawing, x, y);
+        return ink / 256.0;
+    };
+    const render::RenderedImage drawing = draw(g, Params{});
+    // The middle of the ground (well inside the finish, whatever its ragged edge), its four corners (past
+    // it), the subject's middle and its end at the frame's edge.
+    const double middle = inkAt(drawing, 104, 56);
+    const double corners = std::max({inkAt(drawing, 0, 0), inkAt(drawing, kSide - 16, 0),
+                                     inkAt(drawing, 0, kSide - 16), inkAt(drawing, kSide - 16, kSide - 16)});
+    const double subjectMiddle = inkAt(drawing, 72, 88), subjectEdge = inkAt(drawing, 0, 88);
+    Params toTheEdges;
+    toTheEdges.vignette = 0.0f;
+    const render::RenderedImage whole = draw(g, toTheEdges);
+    const double wholeMiddle = inkAt(whole, 104, 56), wholeCorner = inkAt(whole, 0, 0);
+    std::printf(
+        "ground: middle %.3f, corners at most %.3f; subject: middle %.3f, at the edge %.3f; vignette 0: "
+        "ground middle %.3f, corner %.3f\n",
+        middle, corners, subjectMiddle, subjectEdge, wholeMiddle, wholeCorner);
+    EXPECT_GT(middle, 0.1) << "the ground is drawn in the middle";
+    EXPECT_LT(corners, 0.1 * middle) << "the corners are past the finish: bare paper";
+    EXPECT_GT(subjectEdge, 0.75 * subjectMiddle) << "the subject is drawn to the frame's edge";
+    EXPECT_NEAR(wholeMiddle, middle, 0.1 * middle) << "the finish leaves the middle as it was";
+    EXPECT_GT(wholeCorner, 0.6 * wholeMiddle) << "vignette 0: the ground is drawn to the edges";
 }
 
 // A ball lit from the upper left, its shadow side turned from the light, and a band of cast shadow across

@@ -100,7 +100,7 @@ std::vector<std::string> contextOf(const std::string& field) {
     if (field == "exposure" || field == "white-point" || field == "black-point") return {"--key", "manual"};
     // The whole bunny is ground beyond a focus this near (its lift shows), and its far side beyond one
     // nearer its front (where the range decides how much).
-    if (field == "ground-lift" || field == "ground-tone") return {"--focus", "2"};
+    if (field == "ground-lift" || field == "ground-tone" || field == "vignette") return {"--focus", "2"};
     if (field == "focus-range") return {"--focus", "3"};
     if (field == "grain-size") return {"--marks", "0"};
     // The lines are a pixel or two wide at 256 lines; at 512 a step of their width or wobble moves them.

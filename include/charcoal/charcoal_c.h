@@ -157,6 +157,7 @@ typedef struct charcoal_params {
     float ground_tone;
     float focus;
     float focus_range;
+    float vignette;
     charcoal_debug_view debug_view;
     charcoal_output_layer layer;
     float paper_scale;

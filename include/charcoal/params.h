@@ -195,6 +195,12 @@ struct Params {
     // Coherent: how far from the focus the subject reaches, in stops of depth (ground from twice that).
     // Range [0.05, 8].
     float focusRange = 0.6f;
+    // Coherent: how far in from the frame's edges the ground is left unfinished, 0 (drawn to the edges) to
+    // 2: past a ragged oval of the frame the ground's wash, marks and lines fade to the bare page, its
+    // strokes thinning out one by one, as a study is left unfinished toward its margins; the subject is
+    // drawn to the edge. The oval is the page's: it stays put as the scene moves under it. 1 by default
+    // (blind panel 22, docs/drawing.md). Range [0, 2].
+    float vignette = 1.0f;
     // What to draw: the drawing, or one of its stages.
     DebugView debugView = DebugView::None;
     // The drawing, or its ink alone (OutputLayer above). Not a look: presets and sweeps leave it alone.

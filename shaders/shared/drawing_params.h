@@ -42,7 +42,8 @@ struct DrawingUniforms {
     vec4 ground;
     // The page. x: how much of the lit relief shows on bare paper (0: flat in the paper colour); y: how
     // much the medium skips the paper's valleys (the tooth); z: 1 on laid paper (its ribs, not the stroke,
-    // decide where the stick skips), 0 on wove; w: unused.
+    // decide where the stick skips), 0 on wove; w: how far in the ground is left unfinished
+    // (Params::vignette; figure_ground.glsl), 0: drawn to the frame's edges.
     vec4 page;
 };
 
