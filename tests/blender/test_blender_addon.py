@@ -12,7 +12,7 @@
 # points where Blender does; with dynamic paper (the camera dollies and rolls) its frames must again be
 # `charcoal composite`'s with the track, and differ from the fixed page's. The G-buffer precision: half (the
 # default) stores the beauty in half float and the data passes in float, full stores all in float, and the
-# two draw within 1/255.
+# two draw within 1/255. With denoising on in a Blender that has no denoiser, the add-on still renders.
 import filecmp
 import json
 import math
@@ -145,9 +145,15 @@ def check_precision(scene, charcoal, work):
     settings.gbuffer_precision = "full"
     settings.gbuffer_path = os.path.join(work, "gb_full") + os.sep
     scene.frame_end = 1
+    # Denoising on, as in a new scene: a Blender without a denoiser (Debian's has no OpenImageDenoise)
+    # would fail the render; the add-on renders without it and puts the setting back.
+    scene.cycles.use_denoising = True
     try:
-        check(bpy.ops.charcoal.render_animation() == {"FINISHED"}, "render_animation at full precision did not finish")
+        check(bpy.ops.charcoal.render_animation() == {"FINISHED"},
+              "render_animation at full precision, denoising on, did not finish")
+        check(scene.cycles.use_denoising, "the scene's denoising setting was not restored")
     finally:
+        scene.cycles.use_denoising = False
         scene.frame_end = 3
         settings.gbuffer_precision = "half"
         settings.gbuffer_path = os.path.join(work, "gb") + os.sep

@@ -257,7 +257,8 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
         gbuffers = gbuffer_pattern(settings)
         output = output_pattern(scene, settings.output_format)
         try:
-            self.render_gbuffers(scene, gbuffers, settings.gbuffer_precision)
+            for warning in self.render_gbuffers(scene, gbuffers, settings.gbuffer_precision):
+                self.report({"WARNING"}, warning)
             write_camera_track(scene, range(scene.frame_start, scene.frame_end + 1, scene.frame_step),
                                camera_track_path(settings))
         except (RuntimeError, OSError) as error:
@@ -275,13 +276,26 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
 
     @staticmethod
     def render_gbuffers(scene, pattern, precision):
-        """Blender's own animation render, to multilayer EXRs; the user's output settings are restored.
+        """Blender's own animation render, to multilayer EXRs; the user's output settings are restored. Returns
+        the warnings to report.
         `precision` "half": the beauty in half float (Blender 3.4 keeps its data passes in float at either
         depth); "full": everything in float."""
         render = scene.render
         image = render.image_settings
         saved = (render.filepath, render.use_file_extension, image.file_format, image.color_depth,
                  image.exr_codec)
+        warnings = []
+        # A Blender built without OpenImageDenoise (Debian's) has no denoiser to offer, and Cycles then fails
+        # the render ("Build without OpenImageDenoiser") when denoising is on, as it is in a new scene: the
+        # G-buffers are rendered without it (the drawing's grain and marks are its own noise) and the
+        # setting restored.
+        denoised = render.engine == "CYCLES" and scene.cycles.use_denoising
+        if denoised and not scene.cycles.bl_rna.properties["denoiser"].enum_items:
+            scene.cycles.use_denoising = False
+            warnings.append("this Blender has no denoiser (it was built without OpenImageDenoise): the "
+                            "G-buffers are rendered without denoising")
+        else:
+            denoised = False
         try:
             os.makedirs(os.path.dirname(pattern), exist_ok=True)
             render.filepath = pattern
@@ -293,6 +307,9 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
         finally:
             (render.filepath, render.use_file_extension, image.file_format, image.color_depth,
              image.exr_codec) = saved
+            if denoised:
+                scene.cycles.use_denoising = True
+        return warnings
 
     @staticmethod
     def run_with_progress(context, command):
