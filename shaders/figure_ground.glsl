@@ -29,20 +29,26 @@ float focusDepth() {
 // How far past the finish a point of the frame is (`at` in pixels from the frame's corner): > 0 past it, in
 // units of the frame's half-size; -1 everywhere without one. The oval is a superellipse of power 3, so it
 // keeps to the frame's shape, at 1.5 - 0.65 vignette from the centre (0.85 by default), its edge moved by
-// kFinishRagged of a value noise 0.18 of the frame's height across. It is the page's, not the surface's: it
-// stays on the page as the scene moves under it, as the paper's tooth does.
+// kFinishRagged of two value noises: a round one 0.18 of the frame's height across, and one streaked along
+// the hand's strokes (0.3 of the height long, 0.03 wide), so the wash ends as if laid with the side of the
+// stick, stroke by stroke, not in an airbrushed halo (blind panel 23, docs/drawing.md: first in all six
+// rankings against the round edge alone). It is the page's, not the surface's: it stays on the page as the
+// scene moves under it, as the paper's tooth does.
 const float kFinishRagged = 0.25;
 // The wash fades out over kFinishFade inside the edge; a stroke is kept or dropped by where its patch's
 // centre lies, from kFinishStrokesFrom inside the edge to kFinishStrokesTo past it.
-const float kFinishFade = 0.2;
+const float kFinishFade = 0.12;
 const float kFinishStrokesFrom = -0.12, kFinishStrokesTo = 0.08;
 float pastTheFinish(vec2 at) {
     if (drawing.page.w <= 0.0) return -1.0;
     vec2 size = vec2(pc.frame.yz);
     vec2 a = abs((at / size - 0.5) * 2.0);
     float r = pow(a.x * a.x * a.x + a.y * a.y * a.y, 1.0 / 3.0);
-    float ragged = valueNoise(at / (size.y * 0.18), 0x1234567u) - 0.5;
-    return r + kFinishRagged * ragged - (1.5 - 0.65 * drawing.page.w);
+    vec2 hand = vec2(drawing.hand.x, -drawing.hand.y);
+    vec2 alongHand = vec2(dot(at, hand), dot(at, vec2(-hand.y, hand.x))) / size.y;
+    float round = valueNoise(at / (size.y * 0.18), 0x1234567u) - 0.5;
+    float streaked = valueNoise(alongHand / vec2(0.3, 0.03), 0x2545f491u) - 0.5;
+    return r + kFinishRagged * (0.6 * round + 0.5 * streaked) - (1.5 - 0.65 * drawing.page.w);
 }
 
 float groundness(ivec2 pixel) {

@@ -198,8 +198,8 @@ struct Params {
     // Coherent: how far in from the frame's edges the ground is left unfinished, 0 (drawn to the edges) to
     // 2: past a ragged oval of the frame the ground's wash, marks and lines fade to the bare page, its
     // strokes thinning out one by one, as a study is left unfinished toward its margins; the subject is
-    // drawn to the edge. The oval is the page's: it stays put as the scene moves under it. 1 by default
-    // (blind panel 22, docs/drawing.md). Range [0, 2].
+    // drawn to the edge. The oval is the page's: it stays put as the scene moves under it; its edge is streaked
+    // along the strokes. 1 by default (blind panels 22 and 23, docs/drawing.md). Range [0, 2].
     float vignette = 1.0f;
     // What to draw: the drawing, or one of its stages.
     DebugView debugView = DebugView::None;
