@@ -214,9 +214,22 @@ if(CHARCOAL_BUILD_VIEWER)
         COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:charcoal_viewer> -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-script-checks
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_script_checks.cmake)
+    # The panel beside a 1080p picture in the default window, none of it over the picture
+    # (tests/viewer/run_viewer_panel_room_test.cmake; oiiotool cuts the window's screenshot).
+    find_program(CHARCOAL_OIIOTOOL oiiotool)
+    if(CHARCOAL_OIIOTOOL)
+        add_test(NAME viewer_panel_beside_1080p
+            COMMAND ${CMAKE_COMMAND} -DVIEWER=$<TARGET_FILE:charcoal_viewer> -DCHARCOAL=$<TARGET_FILE:charcoal_cli>
+                    -DOIIOTOOL=${CHARCOAL_OIIOTOOL} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-panel-beside
+                    -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/run_viewer_panel_room_test.cmake)
+    else()
+        message(STATUS "oiiotool not found: viewer_panel_beside_1080p is not added (scripts/install-deps.sh "
+                       "installs openimageio-tools)")
+        add_test(NAME viewer_panel_beside_1080p COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: no oiiotool")
+    endif()
     # One X server at a time: parallel `xvfb-run -a` can pick the same display number.
     set_tests_properties(viewer_screenshot viewer_resize viewer_dynamic_paper viewer_dynamic_paper_exr
-        viewer_panel_blender viewer_panel_sequence viewer_script_checks PROPERTIES
+        viewer_panel_blender viewer_panel_sequence viewer_script_checks viewer_panel_beside_1080p PROPERTIES
         SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
 endif()
 

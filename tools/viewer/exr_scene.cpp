@@ -113,11 +113,16 @@ void ExrScene::decode(size_t index, ViewSettings& view) {
 }
 
 DrawingRect ExrScene::drawing(VkExtent2D window) const {
-    // Centred; a frame larger than the window shows its middle.
+    // Beside the panel's room when the window holds both (the default window does), so the panel covers
+    // none of the picture, whether it is shown or not (F1 does not move the picture); else centred, the
+    // panel over its left side until it is moved, collapsed or hidden. A frame larger than the window
+    // shows its middle.
     auto place = [](uint32_t frame, uint32_t room) {
         return room >= frame ? int32_t((room - frame) / 2) : 0;
     };
-    return {{place(frameExtent_.width, window.width), place(frameExtent_.height, window.height)},
+    const uint32_t beside = window.width >= frameExtent_.width + kPanelRoom ? kPanelRoom : 0;
+    return {{int32_t(beside) + place(frameExtent_.width, window.width - beside),
+             place(frameExtent_.height, window.height)},
             {std::min(frameExtent_.width, window.width), std::min(frameExtent_.height, window.height)}};
 }
 

@@ -84,7 +84,8 @@ VkExtent2D exrWindowSize(const std::string& input, std::optional<int> startFrame
         first = pattern.path(startFound ? *startFrame : found.front()); // a missing --frame: ExrScene says so
     }
     io::ExrFile file(first, 1);
-    return {std::max(uint32_t(file.width()), kSmallestExrWindow.width),
+    // The frame and the panel's room beside it (scene.h), so the panel covers none of the picture.
+    return {std::max(uint32_t(file.width()) + kPanelRoom, kSmallestExrWindow.width),
             std::max(uint32_t(file.height()), kSmallestExrWindow.height)};
 }
 

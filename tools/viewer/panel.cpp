@@ -14,7 +14,7 @@ namespace charcoal::viewer {
 
 namespace {
 
-constexpr float kPanelWidth = 380;
+constexpr float kPanelWidth = float(kPanelRoom - 2 * kPanelMargin);
 constexpr ImGuiSliderFlags kClamp = ImGuiSliderFlags_AlwaysClamp; // typed values too stay in the range
 
 // A float of the table: a slider when the range is a few dozen steps wide, a logarithmic slider when it spans
@@ -174,11 +174,14 @@ void Panel::actions(ViewSettings& view, const Scene& scene, VkExtent2D window) {
 }
 
 void Panel::draw(ViewSettings& view, const Scene& scene, VkExtent2D window, const PanelStats& stats) {
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    const float margin = float(kPanelMargin);
+    ImGui::SetNextWindowPos(ImVec2(margin, margin), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0), ImGuiCond_FirstUseEver);
-    // No taller than the window, so a small window scrolls the panel instead of hiding its lower widgets.
-    const float room = std::max(100.0f, ImGui::GetIO().DisplaySize.y - 16);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(FLT_MAX, room));
+    // No taller than the window, so a small window scrolls the panel instead of hiding its lower widgets; and
+    // exactly kPanelWidth wide, whatever a widget's text, so it keeps to the room beside the picture
+    // (scene.h's kPanelRoom). It can still be moved by its title and collapsed by its arrow.
+    const float room = std::max(100.0f, ImGui::GetIO().DisplaySize.y - 2 * margin);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(kPanelWidth, 0), ImVec2(kPanelWidth, room));
     ImGui::Begin("charcoal", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     visibleTop_ = ImGui::GetWindowPos().y + ImGui::GetStyle().WindowPadding.y;
     visibleBottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y - ImGui::GetStyle().WindowPadding.y;

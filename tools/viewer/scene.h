@@ -31,6 +31,12 @@ struct DrawingRect {
     VkExtent2D extent{0, 0};
 };
 
+// The room the panel (panel.h) takes at the window's left: its fixed width and its margin either side. An
+// EXR's frame is drawn beside it when the window holds both (ExrScene::drawing), so the panel covers none
+// of the picture; the viewer's window for an EXR is that wide by default (main.cpp).
+inline constexpr uint32_t kPanelMargin = 8;
+inline constexpr uint32_t kPanelRoom = 380 + 2 * kPanelMargin;
+
 class Scene {
 public:
     virtual ~Scene() = default;
