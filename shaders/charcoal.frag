@@ -103,9 +103,10 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
     d.ground = groundness(pixel);
     // The ground's lights and half-tones lifted toward the paper, its darks (a cast shadow on the floor,
     // which sets the object on it) kept; then its lights toned down to the page a draughtsman rubs in
-    // behind the subject (Params::groundTone), so the subject's lit side reads light against it.
+    // behind the subject (Params::groundTone), lighter on the planes facing the light and darker on those
+    // turned from it (figure_ground.glsl), so the subject's lit side reads light against it.
     d.tone = mix(enhanced, 1.0, drawing.ground.x * d.ground * smoothstep(0.0, 0.6, enhanced));
-    d.tone = min(d.tone, 1.0 - drawing.ground.w * d.ground);
+    d.tone = min(d.tone, 1.0 - groundPlaneTone(decodeNormal(pixel)) * d.ground);
     // Unfinished toward the margins (Params::vignette): past the finish the ground fades to the page before
     // its marks are laid, so they thin out with it, and its lines fade too.
     float unfinished = drawing.page.w > 0.0

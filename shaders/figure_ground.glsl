@@ -51,6 +51,19 @@ float pastTheFinish(vec2 at) {
     return r + kFinishRagged * (0.6 * round + 0.5 * streaked) - (1.5 - 0.65 * drawing.page.w);
 }
 
+// The toned page behind the subject (Params::groundTone), plane by plane: where the frame's key light is
+// known (tone_key.frag fits it, with a confidence), a plane of the ground facing the light is toned
+// lighter and one turned from it darker, from half the tone facing it to two and a half times it facing
+// away, so a floor and a wall read as the planes they are rather than one even cloud (blind panel 24,
+// docs/drawing.md: first in five of six rankings). With the frame's own key and a dark medium only, as the
+// form shadows (key.glsl).
+float groundPlaneTone(vec3 normal) {
+    float tone = drawing.ground.w;
+    if (drawing.key.z == 0.0 || pc.inkColor.a != 0.0) return tone;
+    vec4 light = texelFetch(keyImage, ivec2(1, 0), 0);
+    return tone * (1.0 + light.w * (0.5 - dot(normal, light.xyz)));
+}
+
 float groundness(ivec2 pixel) {
     if (kHasGround) return decodeGround(pixel);
     if (!kHasViewDepth) return 0.0;

@@ -521,6 +521,52 @@ TEST_F(Drawing, AFormShadowIsHeldAtAHalfToneACastShadowKeepsItsDark) {
     EXPECT_LT(std::abs(formFlat - castFlat), 0.06) << "formShadows 0: both shadows as they are keyed";
 }
 
+// The toned page plane by plane (groundPlaneTone, figure_ground.glsl): the ball of the test above lit from
+// the upper left, on a ground of two planes lit as the ball is, the left one facing the light squarely (the
+// frame's brightest: lifted to the toned page), the right one at 70 degrees to it. With the ball the frame's
+// light is found, and the plane facing it is toned lighter than the page's tone, half of it; without the
+// ball (two planes: no light can be fitted) it is toned as the page is.
+TEST_F(Drawing, TheGroundsPlaneFacingTheLightIsTonedLighter) {
+    const float lx = -0.6f, ly = 0.45f, lz = 0.66f; // unit, towards the light (y up in the normal)
+    auto frame = [&](bool ball) {
+        return scene([&, ball](uint32_t x, uint32_t y) {
+            Surface s;
+            const float u = (float(x) + 0.5f - 96.0f) / 70.0f, v = (96.0f - float(y) - 0.5f) / 70.0f;
+            if (ball && u * u + v * v < 1.0f) {
+                s.id = 2.0f, s.depth = 5.0f;
+                s.nx = u, s.ny = v, s.nz = std::sqrt(1.0f - u * u - v * v);
+                s.intensity = 0.05f + 0.9f * std::max(s.nx * lx + s.ny * ly + s.nz * lz, 0.0f);
+                return s;
+            }
+            s.id = 1.0f, s.ground = 1.0f;
+            const bool facing = x < kSide / 2;
+            // Facing: the light's direction; turned: 0.35 of it and 0.94 of (-0.6, -0.8, 0), across it.
+            s.nx = facing ? lx : 0.35f * lx - 0.562f, s.ny = facing ? ly : 0.35f * ly - 0.749f;
+            s.nz = facing ? lz : 0.35f * lz;
+            s.intensity = 0.05f + 0.9f * (facing ? 1.0f : 0.35f);
+            return s;
+        });
+    };
+    // The mean ink of 16x24 pixels of each plane, clear of the ball.
+    auto inks = [](const render::RenderedImage& drawing) {
+        double facing = 0, turned = 0;
+        for (uint32_t y = 84; y < 108; ++y)
+            for (uint32_t dx = 0; dx < 16; ++dx)
+                facing += 1.0 - grey(drawing, 4 + dx, y), turned += 1.0 - grey(drawing, kSide - 20 + dx, y);
+        return std::pair{facing / 384.0, turned / 384.0};
+    };
+    Params params;
+    params.vignette = 0.0f; // the planes are read at the frame's margins
+    const auto [facing, turned] = inks(draw(frame(true), params));
+    const auto [facingAlone, turnedAlone] = inks(draw(frame(false), params));
+    std::printf(
+        "ground ink: facing the light %.3f, turned from it %.3f; no ball (no light found): %.3f, %.3f\n",
+        facing, turned, facingAlone, turnedAlone);
+    EXPECT_LT(facing, facingAlone - 0.3 * params.groundTone)
+        << "with the frame's light found, the plane facing it is toned lighter";
+    EXPECT_GT(turned, facing + 0.1) << "the plane turned from the light stays darker";
+}
+
 // The automatic key of a sequence: a lit wall with a small bright ball rolling across it (a few per cent of
 // the frame). The wall's drawing holds still from frame to frame: the key follows the frame's distribution,
 // which a small object hardly moves.
