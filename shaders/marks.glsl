@@ -96,8 +96,9 @@ float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPre
 
 // The page's height as the stick meets it: on wove paper the mean of the fine height along the stroke
 // (shared/drawing_params.h), so a valley the charcoal skips is a short streak the way the stroke runs, not a
-// round speck of the page's own grain; on laid paper the height at the pixel, whose ribs streak the ink
-// across any stroke (Params::paperPattern).
+// round speck of the page's own grain, and of that only the page's fine grain (kToothFine: its small pits,
+// not its broad valleys); on laid paper the height at the pixel, whose ribs streak the ink across any
+// stroke (Params::paperPattern).
 float heightAlongStroke(ivec2 pixel, vec2 direction) {
     // Clamped to the rendered extent, not the image's (a viewer's page is baked for its largest window):
     // the same pixels read whatever the image around them.
@@ -110,7 +111,12 @@ float heightAlongStroke(ivec2 pixel, vec2 direction) {
         sum += texelFetch(paperHeight, clamp(pixel + step, ivec2(0), last), 0).r +
                texelFetch(paperHeight, clamp(pixel - step, ivec2(0), last), 0).r;
     }
-    return sum / float(2 * kToothAlongHalfTaps + 1);
+    int reach = int(kToothFineReach);
+    float coarse = 0.25 * (texelFetch(paperHeight, clamp(pixel + ivec2(reach, 0), ivec2(0), last), 0).r +
+                           texelFetch(paperHeight, clamp(pixel - ivec2(reach, 0), ivec2(0), last), 0).r +
+                           texelFetch(paperHeight, clamp(pixel + ivec2(0, reach), ivec2(0), last), 0).r +
+                           texelFetch(paperHeight, clamp(pixel - ivec2(0, reach), ivec2(0), last), 0).r);
+    return (sum / float(2 * kToothAlongHalfTaps + 1) - coarse) * kToothFine;
 }
 
 // The ink of the marks at a pixel: `darkness` 1 - the tone to draw, `direction` the strokes' direction on

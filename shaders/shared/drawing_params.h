@@ -15,6 +15,13 @@ CHARCOAL_SHARED_BEGIN
 // (tests/test_paper.cpp takes the same mean).
 CHARCOAL_SHARED_CONST kToothAlongHalfTaps = 2;
 CHARCOAL_SHARED_FLOAT kToothAlongStep = 2.0f;
+// Of that height the stick meets only the page's fine grain: less the height's mean over the four pixels
+// kToothFineReach away (a high pass), times kToothFine (in the fine height's deviations), so it skips the
+// small pits along the stroke, many of them, and not the page's broad valleys, which the darks showed as
+// "random white blotches ... like noise" (every judge of panels 21 to 25; panel 26 put the fine pits first
+// in all nine rankings, docs/drawing.md).
+CHARCOAL_SHARED_CONST kToothFineReach = 3;
+CHARCOAL_SHARED_FLOAT kToothFine = 1.3f;
 
 struct DrawingUniforms {
     // The key (key.glsl): intensity -> value. x: 2^exposure; y: the value curve's exponent (1 / the key's
