@@ -8,5 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh
+# The documentation's tests are the extended suite's alone, so the default build leaves them out.
+./scripts/build.sh --target charcoal_docs_tests
 cd build
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900 --label-regex extended "$@"

@@ -46,9 +46,9 @@ float pastTheFinish(vec2 at) {
     float r = pow(a.x * a.x * a.x + a.y * a.y * a.y, 1.0 / 3.0);
     vec2 hand = vec2(drawing.hand.x, -drawing.hand.y);
     vec2 alongHand = vec2(dot(at, hand), dot(at, vec2(-hand.y, hand.x))) / size.y;
-    float round = valueNoise(at / (size.y * 0.18), 0x1234567u) - 0.5;
+    float blob = valueNoise(at / (size.y * 0.18), 0x1234567u) - 0.5;
     float streaked = valueNoise(alongHand / vec2(0.3, 0.03), 0x2545f491u) - 0.5;
-    return r + kFinishRagged * (0.6 * round + 0.5 * streaked) - (1.5 - 0.65 * drawing.page.w);
+    return r + kFinishRagged * (0.6 * blob + 0.5 * streaked) - (1.5 - 0.65 * drawing.page.w);
 }
 
 // The toned page behind the subject (Params::groundTone), plane by plane: where the frame's key light is

@@ -237,8 +237,10 @@ endif()
 # Every ```sh block of README.md and docs/*.md, run as written in a scratch directory where the names the pages
 # use are files made from the test data; each must exit 0. One process, so a page's blocks run in its order
 # and the fixtures are made once; the viewer's blocks open windows under xvfb-run, hence the lock.
-add_executable(charcoal_docs_tests docs/test_doc_commands.cpp docs/doc_blocks.cpp docs/doc_sandbox.cpp
-    docs/test_doc_code.cpp docs/doc_code.cpp)
+# Its tests are all the extended suite's (label extended): not built by default, so scripts/test.sh does not
+# pay for it; scripts/test-extended.sh builds it (`cmake --build build --target charcoal_docs_tests`).
+add_executable(charcoal_docs_tests EXCLUDE_FROM_ALL docs/test_doc_commands.cpp docs/doc_blocks.cpp
+    docs/doc_sandbox.cpp docs/test_doc_code.cpp docs/doc_code.cpp)
 target_precompile_headers(charcoal_docs_tests PRIVATE ${charcoal_test_precompiled})
 target_include_directories(charcoal_docs_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(charcoal_docs_tests PRIVATE charcoal_test_exr_files charcoal_render OpenEXR::OpenEXR

@@ -71,8 +71,9 @@ TEST_F(Paper, BareFlatPaperIsThePaperColourAndTheReliefModulatesAroundIt) {
 }
 
 // In the mid-tone third of a lit surface, where the ink is on the page correlates with the paper's height
-// as the stick meets it (drawn by the paper-height debug view, then averaged along the strokes as the marks
-// take it: shared/drawing_params.h): the medium skips the valleys, the rubbed tone holds on the ridges.
+// as the stick meets it (drawn by the paper-height debug view, then averaged along the strokes and its fine
+// grain taken as the marks take it: shared/drawing_params.h): the medium skips the valleys, the rubbed tone
+// holds on the ridges.
 // The strokes are held to the hand's 45° (no jitter, no following), so the test knows their direction. The
 // classic grain's ink does not follow it.
 TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
@@ -95,23 +96,30 @@ TEST_F(Paper, InkLandsOnTheToothOfThePaperInTheMidTones) {
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 ink.push_back(255.0 - drawing.rgba8[(size_t(y) * w + x) * 4]);
-                // Along the 45° stroke on screen (y down): the marks' own taps.
+                // Along the 45° stroke on screen (y down): the marks' own taps, less the mean of the four
+                // pixels kToothFineReach away (the page's fine grain, as the marks take it).
+                auto at = [&](int sx, int sy) {
+                    return double(
+                        height.rgba8[(size_t(std::clamp(sy, 0, h - 1)) * w + std::clamp(sx, 0, w - 1)) * 4]);
+                };
                 double sum = 0;
                 const int taps = int(shader::kToothAlongHalfTaps);
                 for (int k = -taps; k <= taps; ++k) {
                     const int step = int(std::lround(std::sqrt(0.5) * shader::kToothAlongStep * std::abs(k)));
-                    const int sx = std::clamp(x + (k < 0 ? -step : step), 0, w - 1);
-                    const int sy = std::clamp(y + (k < 0 ? step : -step), 0, h - 1);
-                    sum += height.rgba8[(size_t(sy) * w + sx) * 4];
+                    sum += at(x + (k < 0 ? -step : step), y + (k < 0 ? step : -step));
                 }
-                ridge.push_back(sum);
+                const int reach = int(shader::kToothFineReach);
+                const double coarse =
+                    0.25 * (at(x + reach, y) + at(x - reach, y) + at(x, y + reach) + at(x, y - reach));
+                ridge.push_back(sum / double(2 * taps + 1) - coarse);
             }
         const double r = pearson(ink, ridge);
         std::printf("%s: correlation of ink with the paper's height %.3f\n",
                     model == GrainModel::Classic ? "classic" : "coherent", r);
         // The drawing's ink follows the page far less than the coherent grain alone did (r 0.51): its marks
         // are the surface's, most of the ink's variance is theirs, and the page decides only where they skip
-        // (r 0.10 measured; -0.01 with Params::tooth 0, as for the classic grain) and the rubbed tone's grain.
+        // (r 0.44 measured against the fine grain the marks take, 0.10 when they took the broad valleys; -0.01
+        // with Params::tooth 0, as for the classic grain) and the rubbed tone's grain.
         if (model == GrainModel::Coherent)
             EXPECT_GE(r, 0.06);
         else

@@ -82,9 +82,9 @@ class CharcoalSettings(bpy.types.PropertyGroup):
                                        description="where the multilayer EXRs charcoal reads are rendered"),
         "gbuffer_precision": EnumProperty(
             name="G-buffer Precision",
-            items=[("half", "Half Beauty", "the beauty (Combined) in half float; Blender writes the data passes "
-                    "(Depth, Normal, UV, Position) in full float whatever this says, so only the beauty's 4 channels "
-                    "shrink"),
+            items=[("half", "Half Beauty", "the beauty (Combined) in half float; Blender writes the data "
+                    "passes (Depth, Normal, UV, Position) in full float whatever this says, so only the "
+                    "beauty's 4 channels shrink"),
                    ("full", "Full Float", "the beauty in full float too, for a beauty brighter than half float's "
                     "65504 or a compositor that wants float")],
             default="half",
@@ -289,13 +289,12 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
         # the render ("Build without OpenImageDenoiser") when denoising is on, as it is in a new scene: the
         # G-buffers are rendered without it (the drawing's grain and marks are its own noise) and the
         # setting restored.
-        denoised = render.engine == "CYCLES" and scene.cycles.use_denoising
-        if denoised and not scene.cycles.bl_rna.properties["denoiser"].enum_items:
+        suspend_denoising = (render.engine == "CYCLES" and scene.cycles.use_denoising and
+                             not scene.cycles.bl_rna.properties["denoiser"].enum_items)
+        if suspend_denoising:
             scene.cycles.use_denoising = False
             warnings.append("this Blender has no denoiser (it was built without OpenImageDenoise): the "
                             "G-buffers are rendered without denoising")
-        else:
-            denoised = False
         try:
             os.makedirs(os.path.dirname(pattern), exist_ok=True)
             render.filepath = pattern
@@ -307,7 +306,7 @@ class CHARCOAL_OT_render_animation(bpy.types.Operator):
         finally:
             (render.filepath, render.use_file_extension, image.file_format, image.color_depth,
              image.exr_codec) = saved
-            if denoised:
+            if suspend_denoising:
                 scene.cycles.use_denoising = True
         return warnings
 
