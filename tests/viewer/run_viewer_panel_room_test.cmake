@@ -14,20 +14,7 @@ foreach(name VIEWER CHARCOAL OIIOTOOL WORK_DIR)
     endif()
 endforeach()
 
-function(run what)
-    string(REPLACE ";" " " shown "${ARGN}")
-    message("== ${what}: ${shown}")
-    execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status
-                    OUTPUT_VARIABLE output ERROR_VARIABLE output)
-    string(STRIP "${output}" output)
-    if(output)
-        message("${output}")
-    endif()
-    if(NOT status EQUAL 0)
-        message(FATAL_ERROR "${what} failed (exit status ${status}); files kept in ${WORK_DIR}")
-    endif()
-    set(output "${output}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/run_and_compare.cmake")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -50,8 +37,7 @@ endif()
 # Right of the panel's room, the drawing as it was before the panel was drawn, bit for bit.
 run("the picture beside the panel" "${OIIOTOOL}" "${WORK_DIR}/window.png" --cut 1920x1080+396+0
     -o "${WORK_DIR}/picture.png")
-run("no pixel of the panel over the picture" "${CHARCOAL}" diff "${WORK_DIR}/picture.png" "${WORK_DIR}/drawing.png"
-    --fail 0 --warn 0 --diff "${WORK_DIR}/picture.diff.png")
+same_image("no pixel of the panel over the picture" "${WORK_DIR}/picture.png" "${WORK_DIR}/drawing.png")
 # Left of it, the panel (Dear ImGui's dark window): its mean is far from the paper's white.
 run("the panel's room" "${OIIOTOOL}" "${WORK_DIR}/window.png" --cut 396x1080+0+0 --printstats)
 if(NOT output MATCHES "Stats Avg: ([0-9.]+) ([0-9.]+) ([0-9.]+)")

@@ -16,24 +16,7 @@ foreach(name VIEWER CHARCOAL MODE DATA WORK_DIR)
     endif()
 endforeach()
 
-function(run what)
-    string(REPLACE ";" " " shown "${ARGN}")
-    message("== ${what}: ${shown}")
-    execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE status
-                    OUTPUT_VARIABLE output ERROR_VARIABLE output)
-    string(STRIP "${output}" output)
-    if(output)
-        message("${output}")
-    endif()
-    if(NOT status EQUAL 0)
-        message(FATAL_ERROR "${what} failed (exit status ${status}); files kept in ${WORK_DIR}")
-    endif()
-endfunction()
-
-# Bit for bit: no pixel may differ at all (diff exit 0 with both thresholds at 0).
-function(same_image what actual expected)
-    run("${what}" "${CHARCOAL}" diff "${actual}" "${expected}" --fail 0 --warn 0 --diff "${actual}.diff.png")
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/run_and_compare.cmake")
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
