@@ -39,8 +39,12 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     u.key = glm::vec4(std::exp2(p.exposure), 1.0f / p.keyGamma, p.key == KeyMode::Auto ? 1.0f : 0.0f,
                       p.formShadows);
     u.keyPoints = glm::vec4(p.blackPoint, 1.0f / (p.whitePoint - p.blackPoint), p.whitePoint, 0.0f);
-    const float halfWidth = 0.5f * p.lineWidth * scale;
-    u.lines = glm::vec4(p.lineWeight, halfWidth, std::max(0.25f * halfWidth, 0.5f), p.lineBreaks);
+    // The line's outer taps reach whole pixels out (lines.glsl), fixed for the frame: a reach that changed
+    // with the tone would step them a pixel out and back as the surface moves. The width between whole
+    // pixels is how much of that band a line in the darks fills.
+    const float width = p.lineWidth * scale;
+    const float reach = std::max(2.0f, std::round(width));
+    u.lines = glm::vec4(p.lineWeight, reach, std::max(width / reach, 0.25f), p.lineBreaks);
     u.lineShape =
         glm::vec4(p.lineWobble * scale, p.creases, std::cos(radians(kCreaseDegrees)), kContourDepthStep);
     u.marks = glm::vec4(p.marks, p.strokeSpacing * scale, 0.5f * p.strokeLength * scale, p.strokeFollow);

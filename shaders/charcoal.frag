@@ -106,7 +106,11 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
     // behind the subject (Params::groundTone), lighter on the planes facing the light and darker on those
     // turned from it (figure_ground.glsl), so the subject's lit side reads light against it.
     d.tone = mix(enhanced, 1.0, drawing.ground.x * d.ground * smoothstep(0.0, 0.6, enhanced));
-    d.tone = min(d.tone, 1.0 - groundPlaneTone(decodeNormal(pixel)) * d.ground);
+    float wash = 1.0 - groundPlaneTone(decodeNormal(pixel)) * d.ground;
+    // Where the ground is darker than its wash, a shadow is cast on it (a plane turned from the light is
+    // only the wash's darker tone): drawn in marks below.
+    float castShadow = smoothstep(0.05, 0.25, wash - d.tone);
+    d.tone = min(d.tone, wash);
     // Unfinished toward the margins (Params::vignette): past the finish the ground fades to the page before
     // its marks are laid, so they thin out with it, and its lines fade too.
     float unfinished = drawing.page.w > 0.0
@@ -124,10 +128,11 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
                        : 1.0;
 #endif
     // The ground is drawn looser: mostly the rubbed tone, a few of the marks, half taken back into it (a
-    // toned wall hatched as lightly as the panels preferred, docs/drawing.md: panel 11).
+    // toned wall hatched as lightly as the panels preferred, docs/drawing.md: panel 11); but a shadow cast
+    // on it is laid in marks as the subject's darks are, not airbrushed (blind panel 27).
     d.marks = mix(isotropicGrain, marked, drawing.marks.x);
-    d.marks = mix(d.marks, 1.0 - (1.0 - d.marks) * 0.3, d.ground);
-    d.marks = mix(d.marks, d.tone, 0.5 * d.ground);
+    d.marks = mix(d.marks, 1.0 - (1.0 - d.marks) * mix(0.3, 1.0, castShadow), d.ground);
+    d.marks = mix(d.marks, d.tone, 0.5 * d.ground * (1.0 - castShadow));
 #ifdef CHARCOAL_BENCH_WITHOUT_LINES
     d.lines = 0.0;
 #else

@@ -77,6 +77,8 @@ float geometricBreak(Geometry c, Geometry a, Geometry b) {
 
 // The ground's lines beside the subject's: lighter, so the floor and wall recede.
 const float kGroundLineWeight = 0.4;
+// A line in the light: its ink, and how much of the extent's band it fills, beside a line in the darks'.
+const float kLightWeight = 0.5, kLightExtent = 0.15;
 
 // The lines' ink at a pixel whose tone (after the key, abstraction, enhancement and ground) is `tone`.
 float lineInk(ivec2 pixel, SurfaceFrame f, float tone, float ground, float paperHeight) {
@@ -86,17 +88,16 @@ float lineInk(ivec2 pixel, SurfaceFrame f, float tone, float ground, float paper
     // other wobbles it off the geometry's edge (and, turned, the other way).
     float swell = surfaceNoise(f, 50.0 * drawing.hand.w, 0x51ed270bu);
     float stray = surfaceNoise(f, 60.0 * drawing.hand.w, 0x2545f491u) - 0.5;
-    float halfWidth = mix(drawing.lines.z, drawing.lines.y, darkness) * (0.7 + 0.6 * swell);
     vec2 wobble = vec2(stray, 0.6 * stray - 0.8 * (swell - 0.5)) * 2.0 * drawing.lineShape.x;
     ivec2 at = pixel + ivec2(round(wobble));
     Geometry c = geometryAt(at);
-    // The immediate neighbours give the line's core, the taps two pixels or the half-width out (whichever is
-    // more) its extent: softer where the half-width is under that, and where a crease rounds over a few
-    // pixels (an eye's rim on a smooth head) the only ones that see it.
-    // The taps' reach is the frame's (the widest line's), not the pixel's: a width that moved with the tone
-    // or the swell would step the taps a pixel out and back as the surface moves. The width itself is
-    // the weight of the extent below, continuous.
-    int r = max(2, int(round(drawing.lines.y)));
+    // The immediate neighbours give the line's core, the taps `reach` pixels out (the widest line's
+    // width: Params::lineWidth) its extent, the band a line in the darks fills; where a crease rounds
+    // over a few pixels (an eye's rim on a smooth head) they are the only ones that see it.
+    // The taps' reach is the frame's, not the pixel's: a reach that moved with the tone or the swell would
+    // step the taps a pixel out and back as the surface moves. The width is the weight of the extent
+    // below, continuous.
+    int r = int(drawing.lines.y);
     int d = max(1, int(round(float(r) * 0.7071)));
     // One loop over the six pairs of taps, kept a loop: unrolled, its thirteen G-buffer reads and six tests
     // cost lavapipe about 110 ms of a cold 64x48 composite's 400 to compile; the loop costs about 4 % of a
@@ -114,16 +115,23 @@ float lineInk(ivec2 pixel, SurfaceFrame f, float tone, float ground, float paper
         else extent = max(extent, found);
     }
     float contour = smoothstep(0.8, 1.0, max(core, extent)); // a contour, not a crease (at most 0.8 by default)
-    extent *= clamp(halfWidth / float(r), 0.45, 0.7);
+    // The width follows the tone: in the darks the line fills the extent's band, pressed; toward the light
+    // it thins to the core (kLightExtent of the band), and the swell thickens and thins it along its length.
+    extent *= mix(kLightExtent, drawing.lines.z, smoothstep(0.2, 0.8, darkness)) * (0.7 + 0.6 * swell);
     float found = max(core, extent);
     if (found <= 0.0) return 0.0;
     // Found and lost: toward the light the line breaks where a slow noise along the surface is low; a
     // contour against the paper keeps at least a third of its ink, so the form's edge is never lost.
     // The swell's noise, folded (lost where it is far from its middle): its features are long (50 px of a
-    // 1080-line image), so a line is lost over a stretch and found again, not dashed.
+    // 1080-line image), so a line is lost over a stretch and found again, not dashed. In the shadows the
+    // line is firm, unbroken: only from a half-tone toward the light is it lost (blind panel 27,
+    // docs/drawing.md).
     float broken = smoothstep(0.0, 0.3, 1.0 - abs(2.0 * swell - 1.0) - drawing.lines.w * (1.0 - darkness) * 0.75);
+    broken = mix(1.0, broken, smoothstep(0.5, 0.9, 1.0 - darkness));
     broken = max(broken, 0.35 * contour);
-    float weight = drawing.lines.x * mix(0.7, 1.0, darkness) * mix(1.0, kGroundLineWeight, ground);
+    // Its ink rises from kLightWeight in the light to full by the half-tone.
+    float weight = drawing.lines.x * mix(kLightWeight, 1.0, smoothstep(0.0, 0.5, darkness)) *
+                   mix(1.0, kGroundLineWeight, ground);
     // The tooth: the page's deepest valleys are skipped by the line as by the marks.
     float tooth = 1.0 - drawing.page.y * 0.7 * (1.0 - smoothstep(-1.8, -0.9, paperHeight));
     return clamp(found * broken * weight * tooth, 0.0, 1.0);

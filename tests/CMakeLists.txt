@@ -23,7 +23,9 @@ add_executable(charcoal_tests
     engine_frame.cpp
     test_camera.cpp
     test_coherent_grain.cpp
-    test_drawing.cpp
+    test_drawing_lines.cpp
+    test_drawing_marks.cpp
+    test_drawing_tone.cpp
     test_determinism.cpp
     test_engine_dispatch.cpp
     test_engine_dropped_frames.cpp

@@ -110,12 +110,13 @@ std::vector<std::string> contextOf(const std::string& field) {
     return {};
 }
 
-// A step of the lines' width or wobble changes only the lines' pixels: 0.3 % and 0.7 % of the bunny's
-// frame over the threshold (docs/determinism.md), under the golden's 1 %; a step of the tooth only the
-// streaks the stick skips in the marks, 0.57 %. A golden guarding them needs 0.1 %, which these steps are
-// held to.
+// A step of the lines' width, wobble or breaks changes only the lines' pixels (the breaks only the lit
+// side's: a line in shadow is unbroken): a few tenths of a per cent of the bunny's frame over the threshold
+// (docs/determinism.md), under the golden's 1 %; a step of the tooth only the streaks the stick skips in
+// the marks, 0.57 %. A golden guarding them needs 0.1 %, which these steps are held to.
 std::string failPercentOf(const std::string& field) {
-    if (field == "line-width" || field == "line-wobble" || field == "tooth") return "0.1";
+    if (field == "line-width" || field == "line-wobble" || field == "line-breaks" || field == "tooth")
+        return "0.1";
     return CHARCOAL_GOLDEN_FAIL_PERCENT;
 }
 

@@ -156,9 +156,9 @@ struct Params {
     // --- The lines (docs/drawing.md, "Lines"): contours and creases from the G-buffer's geometry. ---
     // Coherent: the lines' darkness, 0 (none) to 2; 1 draws a contour in shadow in full ink.
     float lineWeight = 1.0f;
-    // Coherent: the lines' width in the darks, pixels of a 1080-line image (a quarter of it in the light,
-    // by tone). Range [0.5, 16].
-    float lineWidth = 4.0f;
+    // Coherent: the lines' width in the darks, pixels of a 1080-line image (at least 2 output pixels); from
+    // the half-tone toward the light a line thins to its one-pixel core. Range [0.5, 16].
+    float lineWidth = 6.0f;
     // Coherent: how much the lines break up toward the light, 0 (unbroken) to 1 (lost in the lights but
     // at silhouettes).
     float lineBreaks = 0.6f;

@@ -30,8 +30,9 @@ struct DrawingUniforms {
     vec4 key;
     // The manual key: x the black point, y 1 / (white point - black point), z the white point, w unused.
     vec4 keyPoints;
-    // The lines (lines.glsl). x: weight (0: none); y: half-width in the darks, z: in the light, output
-    // pixels; w: how much they break up toward the light, 0 to 1.
+    // The lines (lines.glsl). x: weight (0: none); y: the reach of their outer taps, whole output pixels,
+    // at least 2; z: how much of that band a line in the darks fills (its width over the reach, at least
+    // 0.25); w: how much they break up toward the light, 0 to 1.
     vec4 lines;
     // x: the wobble's amplitude, output pixels; y: the creases' weight beside the contours'; z: the cosine
     // of the angle between two normals that makes a crease; w: the depth step, relative to the depth, that

@@ -48,7 +48,7 @@ FLOAT_PARAMS = [
     # The drawing (docs/drawing.md): the key, the lines, the marks, the ground.
     ("exposure", "exposure", 0.0, -16.0, 16.0, "stops on the render's light before the key"),
     ("line_weight", "line-weight", 1.0, 0.0, 2.0, "the lines' darkness (0: no lines)"),
-    ("line_width", "line-width", 4.0, 0.5, 16.0, "the lines' width in the darks, pixels of 1080 lines"),
+    ("line_width", "line-width", 6.0, 0.5, 16.0, "the lines' width in the darks, pixels of 1080 lines"),
     ("marks", "marks", 1.0, 0.0, 1.0, "how much of the tone is laid in directional marks"),
     ("stroke_angle", "stroke-angle", 45.0, -180.0, 180.0, "the strokes' angle on screen, degrees"),
     ("stroke_spacing", "stroke-spacing", 10.0, 2.0, 32.0, "the strokes' spacing, pixels of 1080 lines"),

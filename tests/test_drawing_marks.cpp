@@ -1,0 +1,224 @@
+// The drawing's marks (docs/drawing.md, "Marks with a direction"), as properties of rendered pictures of
+// G-buffers built here: nested by tone, at the stroke angle, strokes rather than a mottle, and the same
+// from half-float UVs as from float ones.
+#include "drawing_params.h"
+#include "drawing_scene.h"
+#include "offline/imagediff/drawing_metrics.h"
+
+#include <half.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+namespace charcoal::testing {
+namespace {
+
+// A flat surface drawn at one tone and at a darker one: no pixel gets lighter, and the darker tone adds
+// ink: a darker tone only widens, deepens and adds marks (tonal art maps' nesting), never moves one.
+TEST_F(Drawing, DarkeningOnlyAddsMarks) {
+    const Params params = asLit(); // the tone as the article's formula sets it
+    auto surfaceAt = [&](float tone) {
+        const float intensity = std::pow(tone, 1.0f / params.alpha) / params.oversaturation - params.ambient;
+        return scene([intensity](uint32_t, uint32_t) {
+            Surface s;
+            s.intensity = intensity;
+            return s;
+        });
+    };
+    for (auto [lighter, darker] : {std::pair(0.7f, 0.55f), std::pair(0.45f, 0.3f), std::pair(0.25f, 0.1f)}) {
+        const render::RenderedImage a = draw(surfaceAt(lighter), params), b = draw(surfaceAt(darker), params);
+        size_t lightened = 0, darkened = 0;
+        for (size_t i = 0; i < a.rgba8.size(); i += 4) {
+            lightened += b.rgba8[i] > a.rgba8[i] + 1;
+            darkened += b.rgba8[i] + 1 < a.rgba8[i];
+        }
+        std::printf("tone %.2f to %.2f: %zu pixels lighter, %zu darker\n", lighter, darker, lightened,
+                    darkened);
+        EXPECT_EQ(lightened, 0u) << "a pixel got lighter when the tone darkened from " << lighter;
+        EXPECT_GT(darkened, a.rgba8.size() / 4 / 4) << "the darker tone should add ink";
+    }
+}
+
+// The marks have a direction: on a flat mid-tone surface the structure tensor of the drawing is coherent
+// and its strokes run at Params::strokeAngle on screen (45 degrees: lower left to upper right), and at
+// another angle when told.
+TEST_F(Drawing, MarksRunAtTheStrokeAngle) {
+    const Params base = asLit();
+    // A light mid-tone, laid in the first direction alone.
+    const float intensity = std::pow(0.6f, 1.0f / base.alpha) / base.oversaturation - base.ambient;
+    const render::HostGBuffer g = scene([intensity](uint32_t, uint32_t) {
+        Surface s;
+        s.intensity = intensity;
+        return s;
+    });
+    for (float angle : {45.0f, -30.0f}) {
+        Params params = base;
+        params.strokeAngle = angle;
+        params.strokeFollow = 0; // the hand's angle alone: the flat surface has no form to follow
+        params.strokeJitter = 0; // nor its slow drift, which a picture this small sees one stretch of
+        // Strokes as wide as a 1080-line picture's default ones are in this small one's pixels (its sizes are
+        // in 1080-line pixels), and no tooth: the direction of the marks, not of the page's specks.
+        params.strokeSpacing = 32.0f;
+        params.strokeLength = 128.0f;
+        params.tooth = 0.0f;
+        params.debugView = DebugView::Marks;
+        const render::RenderedImage marks = draw(g, params);
+        // The structure tensor of the marks (gradients at a pixel, integrated over a Gaussian of 3 px), its
+        // orientations averaged in the doubled angle weighted by their anisotropy l1 - l2: the gradients run
+        // across the strokes, so the strokes run a quarter turn from them.
+        std::vector<float> v(size_t(kSide) * kSide), gxx(v.size()), gxy(v.size()), gyy(v.size());
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x)
+                v[size_t(y) * kSide + x] = float(grey(marks, x, y));
+        for (uint32_t y = 1; y + 1 < kSide; ++y)
+            for (uint32_t x = 1; x + 1 < kSide; ++x) {
+                // Scharr's kernel, whose gradients keep their angle off the diagonals (central differences
+                // pull a stroke at 30 degrees some 10 degrees towards 45).
+                const size_t i = size_t(y) * kSide + x;
+                auto at = [&](int dx, int dy) { return v[size_t(int(i) + dy * int(kSide) + dx)]; };
+                const float gx = 3.0f * (at(1, -1) - at(-1, -1)) + 10.0f * (at(1, 0) - at(-1, 0)) +
+                                 3.0f * (at(1, 1) - at(-1, 1));
+                const float gy = 3.0f * (at(-1, 1) - at(-1, -1)) + 10.0f * (at(0, 1) - at(0, -1)) +
+                                 3.0f * (at(1, 1) - at(1, -1));
+                gxx[i] = gx * gx, gxy[i] = gx * gy, gyy[i] = gy * gy;
+            }
+        gxx = imagediff::gaussianBlur(gxx, kSide, kSide, 3.0f);
+        gxy = imagediff::gaussianBlur(gxy, kSide, kSide, 3.0f);
+        gyy = imagediff::gaussianBlur(gyy, kSide, kSide, 3.0f);
+        double c2 = 0, s2 = 0, anisotropy = 0, energy = 0;
+        for (size_t i = 0; i < v.size(); ++i) {
+            const double d = double(gxx[i]) - gyy[i], o = 2.0 * double(gxy[i]), t = double(gxx[i]) + gyy[i];
+            const double spread = std::sqrt(d * d + o * o);
+            if (spread <= 0) continue;
+            c2 += d, s2 += o; // spread * (cos 2 theta, sin 2 theta)
+            anisotropy += spread, energy += t;
+        }
+        const double coherence = energy > 0 ? anisotropy / energy : 0.0;
+        const double gradient = 0.5 * std::atan2(s2, c2); // image y down
+        // The strokes' direction, counter-clockwise from +x with y up as Params::strokeAngle is.
+        double strokes = -(gradient + std::numbers::pi / 2) * 180.0 / std::numbers::pi;
+        while (strokes > 90)
+            strokes -= 180;
+        while (strokes < -90)
+            strokes += 180;
+        std::printf("stroke angle %.0f: the marks run at %.1f degrees, coherence %.2f\n", angle, strokes,
+                    coherence);
+        EXPECT_NEAR(strokes, angle, 10.0);
+        EXPECT_GE(coherence, 0.3);
+    }
+}
+
+// A dark passage keeps its strokes: on a flat surface drawn dark (0.2, where all three layers of marks are
+// laid), the drawing's texture is at the strokes' scale, not in blotches a patch or more across. Widened
+// with the pressure until they closed, and lifted at their ends, the strokes of a dark used to merge into a
+// mass whose only texture was pale patches where strokes ended ("granite mottle", blind panels 12 to 16 in
+// docs/drawing.md): measured then, the patch-scale variation was 0.36 of the stroke-scale one; now 0.21.
+TEST_F(Drawing, ADarkPassageIsDrawnInStrokesNotAMottle) {
+    Params params = asLit();
+    const float intensity = std::pow(0.2f, 1.0f / params.alpha) / params.oversaturation - params.ambient;
+    const render::HostGBuffer g = scene([intensity](uint32_t, uint32_t) {
+        Surface s;
+        s.intensity = intensity;
+        return s;
+    });
+    // Strokes a few pixels apart in this small picture, as long for their spacing as the defaults (10 and 80
+    // pixels of a 1080-line image), and no tooth: the marks' own texture, not the page's specks.
+    params.strokeSpacing = 16.0f;
+    params.strokeLength = 128.0f;
+    params.tooth = 0.0f;
+    params.debugView = DebugView::Marks;
+    const render::RenderedImage marks = draw(g, params);
+    std::vector<float> v(size_t(kSide) * kSide);
+    for (uint32_t y = 0; y < kSide; ++y)
+        for (uint32_t x = 0; x < kSide; ++x)
+            v[size_t(y) * kSide + x] = float(grey(marks, x, y));
+    // The strokes are about 3 px apart here: what a blur of that size keeps is the texture above their scale.
+    const std::vector<float> patchScale = imagediff::gaussianBlur(v, kSide, kSide, 3.0f);
+    double mean = 0, coarse = 0, fine = 0;
+    size_t n = 0;
+    for (uint32_t y = 16; y + 16 < kSide; ++y)
+        for (uint32_t x = 16; x + 16 < kSide; ++x) {
+            const size_t i = size_t(y) * kSide + x;
+            mean += patchScale[i], ++n;
+        }
+    mean /= double(n);
+    for (uint32_t y = 16; y + 16 < kSide; ++y)
+        for (uint32_t x = 16; x + 16 < kSide; ++x) {
+            const size_t i = size_t(y) * kSide + x;
+            coarse += (patchScale[i] - mean) * (patchScale[i] - mean);
+            fine += (v[i] - patchScale[i]) * (v[i] - patchScale[i]);
+        }
+    coarse = std::sqrt(coarse / double(n)), fine = std::sqrt(fine / double(n));
+    std::printf("dark passage: tone %.3f, stroke-scale variation %.4f, patch-scale %.4f (%.2f of it)\n", mean,
+                fine, coarse, coarse / fine);
+    EXPECT_LT(mean, 0.35) << "the passage is dark";
+    EXPECT_GT(fine, 0.04) << "the strokes show";
+    EXPECT_LT(coarse, 0.28 * fine) << "the dark is drawn in strokes, not blotches";
+}
+
+// A UV stored in half floats (our raster G-buffer's RGBA16F, most engines' G-buffers, a half EXR) changes by
+// less than its step a pixel once a surface spans a few hundred pixels. The marks drawn from it must be the
+// marks drawn from the same UV in float, not broken into the 2x2 quads' grid, which is what derivatives
+// taken across the quad alone drew (uv_slopes.glsl measures the change over a few pixels instead).
+TEST_F(Drawing, HalfFloatUvsDrawTheMarksOfFloatOnes) {
+    Params params = asLit();
+    params.debugView = DebugView::Marks;
+    params.tooth = 0.0f; // the page's specks are the same in both: the marks alone
+    // Strokes as wide as a 1080-line picture's default ones are in this small one's pixels (its sizes are in
+    // 1080-line pixels): a stroke a pixel wide would make any sub-pixel shift a whole pixel's difference.
+    params.strokeSpacing = 32.0f;
+    params.strokeLength = 128.0f;
+    const float intensity = std::pow(0.45f, 1.0f / params.alpha) / params.oversaturation - params.ambient;
+    auto ramp = [intensity](bool stored16) {
+        render::HostGBuffer g = scene([intensity](uint32_t, uint32_t) {
+            Surface s;
+            s.intensity = intensity;
+            return s;
+        });
+        // 0.0003 a pixel about 0.6, where a half's step is 1/2048 (0.00049): the stored UV steps every one
+        // or two pixels, as a 1080-line render's does over a surface 0.3 of its UV range across.
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x) {
+                float* uv = &g.intensityUv[(size_t(y) * kSide + x) * 4 + 1];
+                uv[0] = 0.55f + 0.0003f * float(x), uv[1] = 0.6f + 0.00025f * float(x + y);
+                if (stored16) uv[0] = float(half(uv[0])), uv[1] = float(half(uv[1]));
+            }
+        return g;
+    };
+    auto greys = [](const render::RenderedImage& image) {
+        std::vector<float> v(size_t(kSide) * kSide);
+        for (uint32_t y = 0; y < kSide; ++y)
+            for (uint32_t x = 0; x < kSide; ++x)
+                v[size_t(y) * kSide + x] = float(grey(image, x, y));
+        return v;
+    };
+    const std::vector<float> exact = greys(draw(ramp(false), params));
+    const std::vector<float> stored16 = greys(draw(ramp(true), params));
+    // The mean difference, and the share of pixels that differ by over 32/255 once both are blurred by a
+    // pixel: a stroke moved by a fraction of a pixel is the same stroke; a grid of blocks is not.
+    const std::vector<float> exactBlurred = imagediff::gaussianBlur(exact, kSide, kSide, 1.0f);
+    const std::vector<float> storedBlurred = imagediff::gaussianBlur(stored16, kSide, kSide, 1.0f);
+    double sum = 0;
+    size_t off = 0, counted = 0;
+    for (uint32_t y = 8; y + 8 < kSide; ++y)
+        for (uint32_t x = 8; x + 8 < kSide; ++x) {
+            const size_t i = size_t(y) * kSide + x;
+            sum += std::abs(exact[i] - stored16[i]);
+            off += std::abs(exactBlurred[i] - storedBlurred[i]) > 32.0 / 255.0;
+            ++counted;
+        }
+    const double mean = sum / double(counted), offShare = double(off) / double(counted);
+    std::printf("marks from half against float UVs: mean difference %.4f; blurred, %.2f %% of pixels off by "
+                "> 32/255\n",
+                mean, 100.0 * offShare);
+    // Measured: 0.064 and 0.6 %; the quads' derivatives and the stored UV as it is drew 0.20 and 42 %.
+    EXPECT_LT(mean, 0.1);
+    EXPECT_LT(offShare, 0.05);
+}
+
+} // namespace
+} // namespace charcoal::testing
