@@ -74,6 +74,7 @@ add_library(charcoal STATIC
     passes/version.cpp
     textures/grain_noise.cpp
     textures/noise_textures.cpp
+    textures/staged_texels.cpp
     textures/texel_cache.cpp
     textures/texture_set.cpp)
 add_library(charcoal::charcoal ALIAS charcoal)

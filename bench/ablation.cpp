@@ -81,6 +81,7 @@ AblatedPass::~AblatedPass() {
     passes::destroyToneCurve(d, toneCurve_);
     passes::destroyPaperBake(d, paper_);
     textures::destroyTextureSet(d, textures_);
+    staging_.destroy(d);
     for (passes::PipelineVariants& pipelines : pipelines_)
         passes::destroyPipelineVariants(d, pipelines);
     core::destroyFullscreenPass(d, pass_);
@@ -94,7 +95,7 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     frame.params.grain = ablation.grain;
     if (!ablation.abstraction) frame.params.abstraction = 0;
     const bool abstracts = passes::abstractsTone(frame.params);
-    textures::updateTextures(d, textures_, cmd, 0, texels_, frame.params.seed, frame.params.alpha,
+    textures::updateTextures(d, textures_, cmd, 0, texels_, staging_, frame.params.seed, frame.params.alpha,
                              {true, true, frame.params.paperPattern});
     passes::updatePaperBake(d, paper_, cmd, 0,
                             passes::paperBakeKey(frame.params, frame.extent, frame.paperMotion), textures_);

@@ -12,6 +12,7 @@
 #include "passes/tone_abstraction.h"
 #include "passes/tone_curve.h"
 #include "passes/tone_key.h"
+#include "textures/staged_texels.h"
 #include "textures/texel_cache.h"
 #include "textures/texture_set.h"
 
@@ -49,6 +50,7 @@ private:
     std::vector<passes::PipelineVariants> pipelines_; // one per ablation variant
     textures::TextureSet textures_;
     textures::TexelCache texels_;
+    textures::TexelStaging staging_; // empty: the ablation never prepares
     passes::PaperBake paper_;
     passes::ToneCurve toneCurve_;
     passes::ToneAbstraction abstraction_;

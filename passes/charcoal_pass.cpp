@@ -93,7 +93,8 @@ struct Context::Impl {
     passes::ToneKey toneKey;
     passes::DrawingBuffer drawingBuffer;
     textures::TextureSet textures;
-    textures::TexelCache texels; // prepare() fills it from any thread; record() uploads from it
+    textures::TexelCache texels;    // prepare() fills it from any thread; record() uploads from it
+    textures::TexelStaging staging; // prepare() stages the texels it made; record() copies out of them
 
     explicit Impl(const ContextCreateInfo& info);
     ~Impl();
@@ -227,6 +228,7 @@ void Context::Impl::destroy() {
     if (!device.device) return;
     const core::DeviceFunctions& vk = device.vk;
     textures::destroyTextureSet(device, textures);
+    staging.destroy(device);
     passes::destroyToneCurve(device, toneCurve);
     passes::destroyToneAbstraction(device, abstraction);
     passes::destroyToneKey(device, toneKey);
@@ -348,7 +350,11 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
     if (std::string problem = validateParams(params); !problem.empty()) throw Error("prepare: " + problem);
     for (size_t i = 0; i < layouts.size(); ++i)
         passes::checkLayout(layouts[i], "prepare: layouts[" + std::to_string(i) + "]");
-    s.texels.get(params.seed, params.alpha, texturesFor(params));
+    const textures::TextureNeeds needs = texturesFor(params);
+    // The textures, generated and staged in a buffer of their own: the record() that first draws them
+    // only copies (textures/staged_texels.h).
+    s.staging.stage(s.device, params.seed, params.alpha, needs,
+                    s.texels.get(params.seed, params.alpha, needs));
     // The pipelines these Params draw with, for every layout the Context draws (declared at creation,
     // seen since, or given here): a look or layout change then compiles nothing on the render thread.
     const bool abstracts = passes::abstractsTone(params);
@@ -366,7 +372,7 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
 bool Context::isPrepared(const Params& params, std::span<const GBufferLayout> layouts) const {
     const Impl& s = impl("isPrepared");
     if (std::string problem = validateParams(params); !problem.empty()) throw Error("isPrepared: " + problem);
-    if (!s.texels.has(params.seed, params.alpha, texturesFor(params))) return false;
+    if (!s.staging.has(params.seed, params.alpha, texturesFor(params))) return false;
     const bool abstracts = passes::abstractsTone(params);
     const bool keys = passes::keysFromFrame(params);
     for (const GBufferLayout& layout : layoutsToPrepare(s.pipelines, layouts)) {
@@ -420,8 +426,8 @@ Context::Impl::Draw Context::Impl::recordSetup(const FrameInfo& frame, const cha
     timestamp(cmd, frame, true);
     // The pass's own images: its textures, the paper for the extent and paper parameters, the tone curve.
     // Each records only when stale.
-    textures::updateTextures(device, textures, cmd, slot, texels, frame.params.seed, frame.params.alpha,
-                             needs);
+    textures::updateTextures(device, textures, cmd, slot, texels, staging, frame.params.seed,
+                             frame.params.alpha, needs);
     passes::updatePaperBake(device, paper, cmd, slot, paperKey, textures);
     passes::updateToneCurve(device, toneCurve, cmd, slot, frame.params);
     draw.drawing =

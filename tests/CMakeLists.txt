@@ -26,6 +26,7 @@ add_executable(charcoal_tests
     test_drawing_lines.cpp
     test_drawing_marks.cpp
     test_drawing_tone.cpp
+    test_staged_texels.cpp
     test_determinism.cpp
     test_engine_dispatch.cpp
     test_engine_dropped_frames.cpp

@@ -7,6 +7,10 @@
 
 #include "core/vk_functions.h"
 
+#include <half.h>
+
+#include <cstdio>
+#include <cstring>
 #include <functional>
 #include <initializer_list>
 #include <string>
@@ -56,6 +60,10 @@ struct FailingDriver {
     static inline bool failPipelines = false;
     static inline int commands = 0;
     static inline PFN_vkCreateGraphicsPipelines createGraphicsPipelines = nullptr;
+    // The host writes the Context makes visible to the GPU: one per record() for its uniforms, one more
+    // when it writes texels into a staging buffer.
+    static inline int flushes = 0;
+    static inline PFN_vkFlushMappedMemoryRanges flushMappedMemoryRanges = nullptr;
 // The commands counted: enough to see any of record()'s barriers, uploads, passes and draws.
 #define CHARCOAL_COUNTED_COMMANDS(X)                                                                         \
     X(vkCmdPipelineBarrier2)                                                                                 \
@@ -74,6 +82,10 @@ struct FailingDriver {
         if (failPipelines) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
         return createGraphicsPipelines(d, c, n, infos, a, out);
     }
+    static VkResult VKAPI_CALL countingFlush(VkDevice d, uint32_t n, const VkMappedMemoryRange* ranges) {
+        ++flushes;
+        return flushMappedMemoryRanges(d, n, ranges);
+    }
     // A command that counts itself, then runs the driver's (*real): one per counted entry point.
     template <auto* real, typename... Args> static PFN_vkVoidFunction counting(void(VKAPI_PTR*)(Args...)) {
         return reinterpret_cast<PFN_vkVoidFunction>(+[](Args... args) {
@@ -88,6 +100,10 @@ struct FailingDriver {
         if (entry == "vkCreateGraphicsPipelines") {
             createGraphicsPipelines = reinterpret_cast<PFN_vkCreateGraphicsPipelines>(real);
             return reinterpret_cast<PFN_vkVoidFunction>(failingCreate);
+        }
+        if (entry == "vkFlushMappedMemoryRanges") {
+            flushMappedMemoryRanges = reinterpret_cast<PFN_vkFlushMappedMemoryRanges>(real);
+            return reinterpret_cast<PFN_vkVoidFunction>(countingFlush);
         }
         // Each counted command: the driver's kept, one that counts and forwards handed out.
 #define CHARCOAL_COUNT(command)                                                                              \
@@ -221,6 +237,62 @@ TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
     EXPECT_FALSE(context.isPrepared(unprepared));
     EXPECT_THROW(draw(unprepared), Error) << "the driver did not refuse the unprepared look's compile";
     FailingDriver::failPipelines = false;
+}
+
+// prepare()'s promise for the textures: a seed change prepared on a loading thread writes no texel in
+// record() - prepare() staged them in a buffer of their own, and record() only records the copy out of it
+// - and draws what a Context that never prepared draws. Seen in the mapped-memory flushes record() makes:
+// a steady frame's (its uniforms), and one more where it writes texels, as for a seed not prepared.
+TEST_F(EngineDispatch, APreparedSeedChangeWritesNoTexelInRecord) {
+    OnFailingDriver on(device());
+    // A G-buffer whose intensity and UV vary across the frame, so the seed's grain and marks show.
+    std::vector<uint8_t> gbuffer(size_t(kMaxExtent.width) * kMaxExtent.height * 8);
+    for (uint32_t y = 0; y < kMaxExtent.height; ++y)
+        for (uint32_t x = 0; x < kMaxExtent.width; ++x) {
+            const float texel[4] = {0.15f + 0.7f * float(x) / float(kMaxExtent.width),
+                                    0.1f + 0.02f * float(y), 0.9f, 1.0f};
+            for (int c = 0; c < 4; ++c) {
+                const uint16_t bits = half(texel[c]).bits();
+                std::memcpy(&gbuffer[(size_t(y) * kMaxExtent.width + x) * 8 + size_t(c) * 2], &bits, 2);
+            }
+        }
+    struct Drawn {
+        int flushes = 0;
+        std::vector<uint8_t> pixels;
+    };
+    auto draw = [&](Context& context, uint32_t seed, uint32_t frameIndex) {
+        uploadTexels(device(), on.normal, gbuffer);
+        const int before = FailingDriver::flushes;
+        offline::submitAndWait(device(), [&](VkCommandBuffer cmd) {
+            FrameInfo frame =
+                singleImageFrame(cmd, on.normal, imageStates::copyDestination, on.output, kMaxExtent);
+            frame.frameIndex = frameIndex;
+            frame.params.seed = seed;
+            context.record(frame);
+        });
+        return Drawn{FailingDriver::flushes - before, readTexels(device(), on.output, 4)};
+    };
+    Context context(on.info);
+    draw(context, 1, 0);
+    const Drawn steady = draw(context, 1, 1);
+    const Drawn unprepared = draw(context, 2, 2);
+    std::printf("mapped-memory flushes in record(): a steady frame %d, a seed not prepared %d\n",
+                steady.flushes, unprepared.flushes);
+    EXPECT_GT(unprepared.flushes, steady.flushes) << "the count does not see texels written in record()";
+    Params next;
+    next.seed = 3;
+    EXPECT_FALSE(context.isPrepared(next));
+    std::thread loading([&] { context.prepare(next); });
+    loading.join();
+    EXPECT_TRUE(context.isPrepared(next));
+    const Drawn prepared = draw(context, 3, 3);
+    std::printf("after prepare() of seed 3: %d\n", prepared.flushes);
+    EXPECT_EQ(prepared.flushes, steady.flushes) << "record() wrote texels prepare() had staged";
+    // What it drew: the seed's own picture, as a fresh Context draws it.
+    Context fresh(on.info);
+    const Drawn reference = draw(fresh, 3, 0);
+    EXPECT_EQ(prepared.pixels, reference.pixels) << "the staged textures drew another picture";
+    EXPECT_NE(prepared.pixels, unprepared.pixels) << "the seed did not change the picture";
 }
 
 // prepare(params, layouts)'s promise: a G-buffer layout the Context has not drawn, prepared on a loading

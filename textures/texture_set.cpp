@@ -5,6 +5,7 @@
 #include "core/vk_check.h"
 #include "textures/grain_noise.h"
 #include "textures/noise_textures.h"
+#include "textures/staged_texels.h"
 
 #include <algorithm>
 #include <array>
@@ -38,21 +39,6 @@ core::Image createTexture(const core::Device& device, uint32_t size, bool mipmap
     desc.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     desc.mipLevels = mipmapped ? mipCount(size) : 1;
     return core::createImage(device, desc);
-}
-
-// Copies the chain into the staging buffer at `offset` and appends one copy region per mip level.
-void stage(const textures::TextureImage& texture, const core::Buffer& staging, VkDeviceSize& offset,
-           std::vector<VkBufferImageCopy>& regions) {
-    for (uint32_t level = 0; level < texture.levels.size(); ++level) {
-        const textures::MipLevel& mip = texture.levels[level];
-        std::memcpy(static_cast<uint8_t*>(staging.mapped) + offset, mip.rgba.data(), mip.rgba.size());
-        VkBufferImageCopy region{};
-        region.bufferOffset = offset;
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-        region.imageExtent = {mip.width, mip.height, 1};
-        regions.push_back(region);
-        offset += mip.rgba.size();
-    }
 }
 
 } // namespace
@@ -111,7 +97,9 @@ void forgetContents(TextureSet& set) {
 }
 
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
-                    TexelCache& cache, uint32_t seed, float alpha, TextureNeeds needs) {
+                    TexelCache& cache, TexelStaging& staging, uint32_t seed, float alpha,
+                    TextureNeeds needs) {
+    staging.beginRecord(slot);
     struct Texture {
         const core::Image& image;
         TextureSet::Contents& held;
@@ -131,9 +119,6 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
     };
     if (set.initialised && std::none_of(all.begin(), all.end(), stale)) return;
 
-    const Texels texels = cache.get(seed, alpha, needs);
-    const std::array<const TextureImage*, 4> source{texels.randomNoise.get(), texels.contrastNoise.get(),
-                                                    texels.paperNormals.get(), texels.grainNoise.get()};
     // Earlier frames may still be sampling these images: the barrier orders their reads before our writes.
     // The first update also moves the images it does not fill out of the undefined layout, straight to the
     // sampled one: the descriptors name all four, and the pipeline's grain never reads the other's.
@@ -154,19 +139,35 @@ void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer
         }
     }
     core::pipelineBarrier(device, cmd, toCopy);
-    const core::Buffer& staging = set.staging[slot];
+    // Each texture from the texels prepare() staged (Context::prepare: the copy alone), or else written
+    // into the slot's staging buffer here.
+    const StagedTexels* staged = uploads.empty() ? nullptr : staging.copyFrom(slot, seed, alpha, needs);
+    const bool paperStale = stale(all[2]);
+    Texels texels;
+    const core::Buffer& slotStaging = set.staging[slot];
     VkDeviceSize offset = 0;
+    bool wroteSlotStaging = false;
     for (size_t i : uploads) {
-        std::vector<VkBufferImageCopy> regions;
-        stage(*source[i], staging, offset, regions);
-        device.vk.vkCmdCopyBufferToImage(cmd, staging.buffer, all[i].image.image,
-                                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(regions.size()),
-                                         regions.data());
+        const std::vector<VkBufferImageCopy>* regions = staged ? &staged->regions[i] : nullptr;
+        VkBuffer from = staged ? staged->buffer.buffer : VK_NULL_HANDLE;
+        std::vector<VkBufferImageCopy> written;
+        if (!regions || regions->empty()) {
+            if (!texels.paperNormals) texels = cache.get(seed, alpha, needs);
+            const std::array<const TextureImage*, kTextureCount> source{
+                texels.randomNoise.get(), texels.contrastNoise.get(), texels.paperNormals.get(),
+                texels.grainNoise.get()};
+            writeChain(*source[i], slotStaging.mapped, offset, written);
+            regions = &written, from = slotStaging.buffer, wroteSlotStaging = true;
+        }
+        device.vk.vkCmdCopyBufferToImage(cmd, from, all[i].image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                         uint32_t(regions->size()), regions->data());
     }
-    if (!uploads.empty()) core::flushBuffer(device, staging);
+    if (wroteSlotStaging) core::flushBuffer(device, slotStaging);
     toSampled.insert(toSampled.end(), unfilled.begin(), unfilled.end());
     core::pipelineBarrier(device, cmd, toSampled);
-    if (stale(all[2])) set.paperHeight = paperHeightStatistics(*texels.paperNormals);
+    if (paperStale)
+        set.paperHeight = staged && !staged->regions[2].empty() ? staged->paperHeight
+                                                                : paperHeightStatistics(*texels.paperNormals);
     for (size_t i : uploads) {
         all[i].held.seed = seed;
         if (all[i].byAlpha) all[i].held.alpha = alpha;

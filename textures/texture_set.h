@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/resources.h"
+#include "textures/staged_texels.h"
 #include "textures/texel_cache.h"
 
 #include <optional>
@@ -45,11 +46,14 @@ void destroyTextureSet(const core::Device& device, TextureSet& set);
 // did: for recordings that were never submitted (Context::discardRecorded).
 void forgetContents(TextureSet& set);
 
-// Records the upload of whichever textures `needs` names that are stale for (seed, alpha, needs.paper), through the
-// staging buffer of `slot`, taking their texels from `cache` (which generates them when not prepared);
-// records nothing when all are current. The images end in the fragment-sampled state; one not needed yet is
-// cleared on the first call, so every descriptor names a defined image.
+// Records the upload of whichever textures `needs` names that are stale for (seed, alpha, needs.paper):
+// the copy out of the buffer `staging` holds for them when prepare() staged them, else through the
+// staging buffer of `slot`, their texels from `cache` (which generates them when not prepared); records
+// nothing when all are current. Every call counts as a record() into `slot` for `staging`. The images end
+// in the fragment-sampled state; one not needed yet is cleared on the first call, so every descriptor names
+// a defined image.
 void updateTextures(const core::Device& device, TextureSet& set, VkCommandBuffer cmd, uint32_t slot,
-                    TexelCache& cache, uint32_t seed, float alpha, TextureNeeds needs = {});
+                    TexelCache& cache, TexelStaging& staging, uint32_t seed, float alpha,
+                    TextureNeeds needs = {});
 
 } // namespace charcoal::textures

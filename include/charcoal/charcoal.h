@@ -24,8 +24,9 @@
 //   * owns a few small resources (pipeline, samplers, descriptor sets unless push descriptors are used,
 //     four noise textures, the baked paper term at maxExtent, the tone abstraction's images, one staging
 //     buffer per frame in flight), all created by the constructor and freed by the destructor (pipelines
-//     for looks and layouts not known at creation are added by prepare() or record()); nothing is
-//     allocated per frame.
+//     for looks and layouts not known at creation are added by prepare() or record(), and prepare()
+//     stages the textures of the looks it prepares in buffers of their own, 1.7-2.1 MB each, the four most
+//     recent kept); nothing is allocated per frame.
 //
 // Frames in flight and views: record() uses the resources of slot (frameIndex % framesInFlight, view). The
 // caller guarantees the GPU has finished the command buffer previously recorded with the same slot (the
@@ -354,10 +355,13 @@ public:
 
     // Does on the calling thread what a record() with these Params would otherwise do on the render thread:
     // generates the textures they need (they depend on the grain model, seed and alpha; ~10-20 ms of CPU)
-    // and compiles the pipelines they draw with (grain, debugView, layer, abstraction on or off: ~15 ms
-    // each on a CPU driver), for every G-buffer layout the Context has drawn or was created with, and,
+    // and compiles the pipelines they draw with (grain, debugView, layer, abstraction on or off: 65-100 ms
+    // each on lavapipe, docs/performance.md), for every G-buffer layout the Context has drawn or was created with, and,
     // once, the bake of a page that turns or zooms (dynamic paper, FrameInfo::paperMotion). A later
-    // record() with those Params then only uploads (well under a millisecond) and compiles nothing.
+    // record() with those Params then compiles nothing and writes no texel: prepare() stages the textures
+    // in a host-visible buffer of their own, and record() only records the copy out of it (0.05 ms of CPU
+    // at a seed change, docs/performance.md). A staged buffer a frame in flight copies from is kept until
+    // that frame's slot is recorded again.
     // Call it from a loading or worker thread ahead of a look change. Thread-safe: it may run while
     // record() runs on another thread (a record() never waits for its compiles), but not concurrently with
     // the Context's destruction or move, and, when ContextCreateInfo::pipelineCache was created
