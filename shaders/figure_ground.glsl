@@ -32,9 +32,13 @@ float focusDepth() {
 // kFinishRagged of two value noises: a round one 0.18 of the frame's height across, and one streaked along
 // the hand's strokes (0.3 of the height long, 0.03 wide), so the wash ends as if laid with the side of the
 // stick, stroke by stroke, not in an airbrushed halo (blind panel 23, docs/drawing.md: first in all six
-// rankings against the round edge alone). It is the page's, not the surface's: it stays on the page as the
-// scene moves under it, as the paper's tooth does.
+// rankings against the round edge alone). How far the strokes reach past the edge varies along it, from
+// kFinishStreaksLeast to kFinishStreaksMost of their reach by a third, slow noise (0.35 of the height
+// across): some stretches end in long strokes, others nearly smooth, not one fringe of like tufts all
+// round (blind panel 28: first in five of six rankings). It is the page's, not the surface's: it stays on
+// the page as the scene moves under it, as the paper's tooth does.
 const float kFinishRagged = 0.25;
+const float kFinishStreaksLeast = 0.2, kFinishStreaksMost = 2.0;
 // The wash fades out over kFinishFade inside the edge; a stroke is kept or dropped by where its patch's
 // centre lies, from kFinishStrokesFrom inside the edge to kFinishStrokesTo past it.
 const float kFinishFade = 0.12;
@@ -48,6 +52,7 @@ float pastTheFinish(vec2 at) {
     vec2 alongHand = vec2(dot(at, hand), dot(at, vec2(-hand.y, hand.x))) / size.y;
     float blob = valueNoise(at / (size.y * 0.18), 0x1234567u) - 0.5;
     float streaked = valueNoise(alongHand / vec2(0.3, 0.03), 0x2545f491u) - 0.5;
+    streaked *= mix(kFinishStreaksLeast, kFinishStreaksMost, valueNoise(at / (size.y * 0.35), 0x68e31da4u));
     return r + kFinishRagged * (0.6 * blob + 0.5 * streaked) - (1.5 - 0.65 * drawing.page.w);
 }
 
