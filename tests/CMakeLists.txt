@@ -30,6 +30,7 @@ add_executable(charcoal_tests
     test_determinism.cpp
     test_engine_dispatch.cpp
     test_engine_dropped_frames.cpp
+    test_engine_secondary.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp
     test_engine_views.cpp

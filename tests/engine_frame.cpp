@@ -5,6 +5,8 @@
 #include "core/vk_check.h"
 #include "passes/input_formats.h"
 
+#include <half.h>
+
 #include <cstring>
 
 namespace charcoal::testing {
@@ -88,6 +90,20 @@ InputImage asInput(const EngineImage& image, const ImageState& before) {
     input.usage = image.usage;
     input.before = before;
     return input;
+}
+
+std::vector<uint8_t> gradientGBufferTexels(VkExtent2D extent) {
+    std::vector<uint8_t> texels(size_t(extent.width) * extent.height * 8);
+    for (uint32_t y = 0; y < extent.height; ++y)
+        for (uint32_t x = 0; x < extent.width; ++x) {
+            const float texel[4] = {0.15f + 0.7f * float(x) / float(extent.width), 0.1f + 0.02f * float(y),
+                                    0.9f, 1.0f};
+            for (int c = 0; c < 4; ++c) {
+                const uint16_t bits = half(texel[c]).bits();
+                std::memcpy(&texels[(size_t(y) * extent.width + x) * 8 + size_t(c) * 2], &bits, 2);
+            }
+        }
+    return texels;
 }
 
 FrameInfo singleImageFrame(VkCommandBuffer cmd, const EngineImage& gbuffer, const ImageState& before,

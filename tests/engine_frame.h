@@ -41,6 +41,10 @@ std::vector<uint8_t> readTexels(offline::HeadlessDevice& device, const EngineIma
 
 InputImage asInput(const EngineImage& image, const ImageState& before);
 
+// Texels for a one-image RGBA16F G-buffer (both default roles: normal and coverage, intensity and UV) whose
+// intensity and UV vary across the frame, so the grain, the marks and the seed show; for uploadTexels.
+std::vector<uint8_t> gradientGBufferTexels(VkExtent2D extent);
+
 // The image as the pass's output, every pixel overwritten (discard) and left for a readback (copySource).
 OutputImage asReadbackOutput(const EngineImage& image);
 

@@ -7,10 +7,7 @@
 
 #include "core/vk_functions.h"
 
-#include <half.h>
-
 #include <cstdio>
-#include <cstring>
 #include <functional>
 #include <initializer_list>
 #include <string>
@@ -245,17 +242,7 @@ TEST_F(EngineDispatch, APreparedLookChangeCompilesNothingInRecord) {
 // a steady frame's (its uniforms), and one more where it writes texels, as for a seed not prepared.
 TEST_F(EngineDispatch, APreparedSeedChangeWritesNoTexelInRecord) {
     OnFailingDriver on(device());
-    // A G-buffer whose intensity and UV vary across the frame, so the seed's grain and marks show.
-    std::vector<uint8_t> gbuffer(size_t(kMaxExtent.width) * kMaxExtent.height * 8);
-    for (uint32_t y = 0; y < kMaxExtent.height; ++y)
-        for (uint32_t x = 0; x < kMaxExtent.width; ++x) {
-            const float texel[4] = {0.15f + 0.7f * float(x) / float(kMaxExtent.width),
-                                    0.1f + 0.02f * float(y), 0.9f, 1.0f};
-            for (int c = 0; c < 4; ++c) {
-                const uint16_t bits = half(texel[c]).bits();
-                std::memcpy(&gbuffer[(size_t(y) * kMaxExtent.width + x) * 8 + size_t(c) * 2], &bits, 2);
-            }
-        }
+    const std::vector<uint8_t> gbuffer = gradientGBufferTexels(kMaxExtent);
     struct Drawn {
         int flushes = 0;
         std::vector<uint8_t> pixels;

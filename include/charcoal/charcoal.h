@@ -35,6 +35,10 @@
 // counter or the slot itself (f % framesInFlight); a view recorded twice in a row with the same frameIndex
 // is refused: the second record() would overwrite resources the first one's commands read. (So with
 // framesInFlight 1, pass a counter: the slot would be 0 every frame.)
+// Threads: record() takes a primary command buffer or a secondary one that continues no render pass (it
+// opens its own rendering scope); one thread records a Context at a time, and Contexts share nothing, so
+// an engine recording on several threads gives each its own (docs/integration.md, "Threads and secondary
+// command buffers").
 // Lifetime: destroy (or move-assign over) a Context only when the GPU no longer uses anything it recorded,
 // e.g. after vkDeviceWaitIdle.
 // Errors: every function reports failure by throwing charcoal::Error with a message naming the value or
