@@ -455,6 +455,15 @@ charcoal_result charcoal_context_is_prepared(charcoal_context context, const cha
     });
 }
 
+charcoal_result charcoal_context_memory_report(charcoal_context context, charcoal_memory_report* report) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] {
+        if (!report) throw Error("charcoal_context_memory_report: report is NULL");
+        const MemoryReport r = context->context.memoryReport();
+        *report = {r.deviceLocalBytes, r.hostVisibleBytes, r.allocations};
+    });
+}
+
 charcoal_result charcoal_context_discard_recorded(charcoal_context context) {
     if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
     return guarded(context->lastError(), [&] { context->context.discardRecorded(); });

@@ -4,6 +4,8 @@
 // device. Copying a Device copies handles, never ownership.
 #pragma once
 
+#include "core/memory_ledger.h"
+
 #include "core/vk_functions.h"
 
 #include <cstdint>
@@ -21,6 +23,8 @@ struct Device {
     DeviceFunctions vk;
     VkPhysicalDeviceMemoryProperties memoryProperties{};
     VkPhysicalDeviceLimits limits{};
+    // Where the memory allocated through this Device is counted (core/memory_ledger.h); null: nowhere.
+    MemoryLedger* ledger = nullptr;
 };
 
 // Loads the entry points and queries the properties the library needs. Throws charcoal::Error when a

@@ -38,6 +38,7 @@ VkDeviceMemory allocate(const Device& device, const VkMemoryRequirements& requir
     info.memoryTypeIndex = findMemoryType(device, requirements.memoryTypeBits, use);
     VkDeviceMemory memory = VK_NULL_HANDLE;
     CHARCOAL_VK_CHECK(device.vk.vkAllocateMemory(device.device, &info, device.allocator, &memory));
+    if (device.ledger) device.ledger->allocated(requirements.size, use != MemoryUse::DeviceLocal);
     return memory;
 }
 
@@ -69,6 +70,8 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
         VkMemoryRequirements requirements;
         device.vk.vkGetBufferMemoryRequirements(device.device, buffer.buffer, &requirements);
         buffer.memory = allocate(device, requirements, use);
+        buffer.allocated = requirements.size;
+        buffer.hostVisible = use != MemoryUse::DeviceLocal;
         CHARCOAL_VK_CHECK(device.vk.vkBindBufferMemory(device.device, buffer.buffer, buffer.memory, 0));
         if (use != MemoryUse::DeviceLocal)
             CHARCOAL_VK_CHECK(
@@ -83,7 +86,10 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
 void destroyBuffer(const Device& device, Buffer& buffer) {
     if (buffer.mapped) device.vk.vkUnmapMemory(device.device, buffer.memory);
     if (buffer.buffer) device.vk.vkDestroyBuffer(device.device, buffer.buffer, device.allocator);
-    if (buffer.memory) device.vk.vkFreeMemory(device.device, buffer.memory, device.allocator);
+    if (buffer.memory) {
+        device.vk.vkFreeMemory(device.device, buffer.memory, device.allocator);
+        if (device.ledger) device.ledger->freed(buffer.allocated, buffer.hostVisible);
+    }
     buffer = {};
 }
 
@@ -122,6 +128,7 @@ Image createImage(const Device& device, const ImageDesc& desc) {
         VkMemoryRequirements requirements;
         device.vk.vkGetImageMemoryRequirements(device.device, image.image, &requirements);
         image.memory = allocate(device, requirements, MemoryUse::DeviceLocal);
+        image.allocated = requirements.size;
         CHARCOAL_VK_CHECK(device.vk.vkBindImageMemory(device.device, image.image, image.memory, 0));
         image.view = createImageView(device, image.image, desc.format, desc.aspect, desc.mipLevels);
     } catch (...) {
@@ -134,7 +141,10 @@ Image createImage(const Device& device, const ImageDesc& desc) {
 void destroyImage(const Device& device, Image& image) {
     if (image.view) device.vk.vkDestroyImageView(device.device, image.view, device.allocator);
     if (image.image) device.vk.vkDestroyImage(device.device, image.image, device.allocator);
-    if (image.memory) device.vk.vkFreeMemory(device.device, image.memory, device.allocator);
+    if (image.memory) {
+        device.vk.vkFreeMemory(device.device, image.memory, device.allocator);
+        if (device.ledger) device.ledger->freed(image.allocated, false);
+    }
     image = {};
 }
 

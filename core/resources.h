@@ -13,13 +13,16 @@ struct Buffer {
     VkBuffer buffer = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkDeviceSize size = 0;
-    void* mapped = nullptr; // persistently mapped when created host-visible
+    VkDeviceSize allocated = 0; // the memory's size, as Device::ledger counts it
+    bool hostVisible = false;   // created for MemoryUse::Upload or Readback
+    void* mapped = nullptr;     // persistently mapped when created host-visible
 };
 
 struct Image {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize allocated = 0; // the memory's size (device-local), as Device::ledger counts it
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{0, 0};
     uint32_t mipLevels = 1;

@@ -70,6 +70,7 @@ passes::PipelineKey passKey(const GBufferLayout& layout, const Params& params) {
 } // namespace
 
 struct Context::Impl {
+    core::MemoryLedger ledger; // before `device`, which points at it
     core::Device device;
     VkExtent2D maxExtent{};
     VkFormat outputFormat = VK_FORMAT_UNDEFINED;
@@ -153,6 +154,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     device = core::makeDevice(info.instance, info.physicalDevice, info.device, info.queueFamilyIndex,
                               info.getInstanceProcAddr, info.getDeviceProcAddr, info.allocator,
                               info.pipelineCache);
+    device.ledger = &ledger;
     if (info.maxExtent.width > device.limits.maxImageDimension2D ||
         info.maxExtent.height > device.limits.maxImageDimension2D)
         throw Error("ContextCreateInfo::maxExtent " + extentText(info.maxExtent) +
@@ -393,6 +395,11 @@ void Context::discardRecorded() {
         bake->written = false;
     s.lastFrameOfView = {};
     s.pendingDraws = {};
+}
+
+MemoryReport Context::memoryReport() const {
+    const core::MemoryLedger::Totals totals = impl("memoryReport").ledger.totals();
+    return {totals.deviceLocalBytes, totals.hostVisibleBytes, totals.allocations};
 }
 
 PassRequirements Context::requirements() {

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <functional>
 #include <initializer_list>
+#include <map>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -61,6 +63,32 @@ struct FailingDriver {
     // when it writes texels into a staging buffer.
     static inline int flushes = 0;
     static inline PFN_vkFlushMappedMemoryRanges flushMappedMemoryRanges = nullptr;
+    // The device memory the Context holds, as the driver sees it: each allocation alive and its size.
+    static inline std::mutex allocationsMutex;
+    static inline std::map<VkDeviceMemory, VkDeviceSize> allocations;
+    static inline PFN_vkAllocateMemory allocateMemory = nullptr;
+    static inline PFN_vkFreeMemory freeMemory = nullptr;
+    static VkResult VKAPI_CALL countingAllocate(VkDevice d, const VkMemoryAllocateInfo* info,
+                                                const VkAllocationCallbacks* a, VkDeviceMemory* memory) {
+        const VkResult result = allocateMemory(d, info, a, memory);
+        std::lock_guard lock(allocationsMutex);
+        if (result == VK_SUCCESS) allocations[*memory] = info->allocationSize;
+        return result;
+    }
+    static void VKAPI_CALL countingFree(VkDevice d, VkDeviceMemory memory, const VkAllocationCallbacks* a) {
+        {
+            std::lock_guard lock(allocationsMutex);
+            allocations.erase(memory);
+        }
+        freeMemory(d, memory, a);
+    }
+    static VkDeviceSize allocatedBytes() {
+        std::lock_guard lock(allocationsMutex);
+        VkDeviceSize bytes = 0;
+        for (const auto& [memory, size] : allocations)
+            bytes += size;
+        return bytes;
+    }
 // The commands counted: enough to see any of record()'s barriers, uploads, passes and draws.
 #define CHARCOAL_COUNTED_COMMANDS(X)                                                                         \
     X(vkCmdPipelineBarrier2)                                                                                 \
@@ -97,6 +125,14 @@ struct FailingDriver {
         if (entry == "vkCreateGraphicsPipelines") {
             createGraphicsPipelines = reinterpret_cast<PFN_vkCreateGraphicsPipelines>(real);
             return reinterpret_cast<PFN_vkVoidFunction>(failingCreate);
+        }
+        if (entry == "vkAllocateMemory") {
+            allocateMemory = reinterpret_cast<PFN_vkAllocateMemory>(real);
+            return reinterpret_cast<PFN_vkVoidFunction>(countingAllocate);
+        }
+        if (entry == "vkFreeMemory") {
+            freeMemory = reinterpret_cast<PFN_vkFreeMemory>(real);
+            return reinterpret_cast<PFN_vkVoidFunction>(countingFree);
         }
         if (entry == "vkFlushMappedMemoryRanges") {
             flushMappedMemoryRanges = reinterpret_cast<PFN_vkFlushMappedMemoryRanges>(real);
@@ -280,6 +316,46 @@ TEST_F(EngineDispatch, APreparedSeedChangeWritesNoTexelInRecord) {
     const Drawn reference = draw(fresh, 3, 0);
     EXPECT_EQ(prepared.pixels, reference.pixels) << "the staged textures drew another picture";
     EXPECT_NE(prepared.pixels, unprepared.pixels) << "the seed did not change the picture";
+}
+
+// memoryReport() tells what the Context holds as the driver sees it: every allocation it made and has not
+// freed, their bytes, after creation, after frames, after a prepare() that stages a look's textures, and
+// none once it is destroyed.
+TEST_F(EngineDispatch, TheMemoryReportIsWhatTheDriverAllocated) {
+    OnFailingDriver on(device());
+    auto expectTheDriversFigures = [](const MemoryReport& report, const char* when) {
+        std::lock_guard lock(FailingDriver::allocationsMutex);
+        VkDeviceSize bytes = 0;
+        for (const auto& [memory, size] : FailingDriver::allocations)
+            bytes += size;
+        EXPECT_EQ(report.deviceLocalBytes + report.hostVisibleBytes, bytes) << when;
+        EXPECT_EQ(report.allocations, FailingDriver::allocations.size()) << when;
+    };
+    {
+        Context context(on.info);
+        const MemoryReport created = context.memoryReport();
+        std::printf("memory after creation: %.2f MB device-local, %.2f MB host-visible, %u allocations\n",
+                    double(created.deviceLocalBytes) / 1e6, double(created.hostVisibleBytes) / 1e6,
+                    created.allocations);
+        EXPECT_GT(created.deviceLocalBytes, 0u);
+        EXPECT_GT(created.hostVisibleBytes, 0u);
+        expectTheDriversFigures(created, "after creation");
+        for (uint32_t frameIndex = 0; frameIndex < 3; ++frameIndex)
+            offline::submitAndWait(device(),
+                                   [&](VkCommandBuffer cmd) { context.record(on.frame(cmd, frameIndex)); });
+        expectTheDriversFigures(context.memoryReport(), "after three frames");
+        Params next;
+        next.seed = 5;
+        context.prepare(next);
+        const MemoryReport prepared = context.memoryReport();
+        std::printf("after prepare() of a new seed: %.2f MB host-visible (+%.2f MB staged)\n",
+                    double(prepared.hostVisibleBytes) / 1e6,
+                    double(prepared.hostVisibleBytes - created.hostVisibleBytes) / 1e6);
+        EXPECT_GT(prepared.hostVisibleBytes, created.hostVisibleBytes)
+            << "the staged textures are not counted";
+        expectTheDriversFigures(prepared, "after prepare()");
+    }
+    EXPECT_EQ(FailingDriver::allocatedBytes(), 0u) << "the Context left memory allocated";
 }
 
 // prepare(params, layouts)'s promise: a G-buffer layout the Context has not drawn, prepared on a loading

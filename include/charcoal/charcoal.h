@@ -301,6 +301,18 @@ struct FrameInfo {
     PaperMotion paperMotion;
 };
 
+// The device memory a Context holds (Context::memoryReport), as it allocated it: every vkAllocateMemory it
+// made and has not freed, one per image or buffer.
+struct MemoryReport {
+    // Device-local: the noise textures, the baked paper and tone curve, the abstraction's and the key's
+    // images (the paper and the abstraction sized for maxExtent).
+    uint64_t deviceLocalBytes = 0;
+    // Host-visible: the staging buffers and the drawing's uniforms (one per slot), and the textures
+    // prepare() staged.
+    uint64_t hostVisibleBytes = 0;
+    uint32_t allocations = 0;
+};
+
 // What a render graph must arrange around record() in BarrierMode::Caller: each G-buffer colour image in
 // `gbuffer`, the depth image in `depth`, the output in `output`, for the duration of the pass.
 struct PassRequirements {
@@ -385,6 +397,11 @@ public:
     // on its own future). Cheap: a few locked lookups, no Vulkan calls. Thread-safe as prepare() is. Throws
     // Error when the Params are out of range.
     bool isPrepared(const Params& params, std::span<const GBufferLayout> layouts = {}) const;
+
+    // The device memory this Context holds now: what its constructor made, and what prepare() and
+    // record() added since (pipelines' memory is the driver's and not counted). Thread-safe, no Vulkan
+    // call.
+    MemoryReport memoryReport() const;
 
     // The image states the pass works in (for BarrierMode::Caller; library mode transitions to them).
     static PassRequirements requirements();

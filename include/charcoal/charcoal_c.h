@@ -316,6 +316,16 @@ charcoal_result charcoal_context_is_prepared(charcoal_context context, const cha
                                              const charcoal_gbuffer_layout* layouts, uint32_t layout_count,
                                              int* prepared);
 
+/* charcoal::MemoryReport: the device memory a context holds, as it allocated it. */
+typedef struct charcoal_memory_report {
+    uint64_t device_local_bytes; /* the textures, baked paper and tone curve, abstraction and key images */
+    uint64_t host_visible_bytes; /* the staging and uniform buffers, and the textures prepare() staged */
+    uint32_t allocations;        /* vkAllocateMemory calls not yet freed */
+} charcoal_memory_report;
+
+/* charcoal::Context::memoryReport: fills *report with what the context holds now. */
+charcoal_result charcoal_context_memory_report(charcoal_context context, charcoal_memory_report* report);
+
 /* charcoal::Context::discardRecorded: the command buffers recorded into so far that were not submitted never
  * will be; the next record() rebuilds the context's own images. */
 charcoal_result charcoal_context_discard_recorded(charcoal_context context);

@@ -427,6 +427,16 @@ int main(void) {
     expect(charcoal_context_discard_recorded(NULL) == CHARCOAL_ERROR_INVALID_ARGUMENT,
            "discard_recorded refuses NULL");
 
+    /* The device memory the context holds: its images and its host-visible buffers, as allocated. */
+    charcoal_memory_report memory;
+    memset(&memory, 0, sizeof memory);
+    expect(charcoal_context_memory_report(context, &memory) == CHARCOAL_SUCCESS &&
+               memory.device_local_bytes > 0 && memory.host_visible_bytes > 0 && memory.allocations > 0,
+           "memory_report names what the context holds");
+    expect(charcoal_context_memory_report(context, NULL) == CHARCOAL_ERROR_INVALID_ARGUMENT &&
+               strstr(charcoal_context_last_error(context), "report is NULL") != NULL,
+           "memory_report refuses a NULL report");
+
     vkDestroyCommandPool(device, pool, NULL);
     charcoal_context_destroy(context); /* the GPU is idle */
     charcoal_context_destroy(NULL);    /* ignored */
