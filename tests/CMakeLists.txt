@@ -23,14 +23,11 @@ add_executable(charcoal_tests
     engine_frame.cpp
     test_camera.cpp
     test_coherent_grain.cpp
-    test_drawing_lines.cpp
-    test_drawing_marks.cpp
+    test_drawing_lines_and_marks.cpp
     test_drawing_tone.cpp
-    test_staged_texels.cpp
     test_determinism.cpp
     test_engine_dispatch.cpp
-    test_engine_dropped_frames.cpp
-    test_engine_secondary.cpp
+    test_engine_command_buffers.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp
     test_engine_views.cpp

@@ -1,4 +1,4 @@
-// What the drawing tests share (test_drawing_lines.cpp, test_drawing_marks.cpp, test_drawing_tone.cpp):
+// What the drawing tests share (test_drawing_lines_and_marks.cpp, test_drawing_tone.cpp):
 // G-buffers built here pixel by pixel, and the offline renderer that draws them.
 #pragma once
 
