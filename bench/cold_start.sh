@@ -12,6 +12,7 @@ cd "$(dirname "$0")/.."
 runs=${1:-5}
 charcoal=${CHARCOAL:-./build/bin/charcoal}
 draw_floor=./build/bin/charcoal_bench_draw_floor
+cmake --build build --target charcoal_bench_draw_floor > /dev/null # not in the default build
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cube=/usr/share/glmark2/models/cube.3ds

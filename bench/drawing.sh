@@ -28,4 +28,5 @@ for scene in still_life interior figure; do
         { echo "drawing.sh: Blender failed on $script (log: $scenes/$scene.log)" >&2; exit 1; }
     echo "$digest" > "$stamp"
 done
+cmake --build build --target charcoal_bench_drawing > /dev/null # not in the default build
 exec build/bin/charcoal_bench_drawing --scenes "$scenes" "$@"
