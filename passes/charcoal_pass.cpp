@@ -354,9 +354,11 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
         passes::checkLayout(layouts[i], "prepare: layouts[" + std::to_string(i) + "]");
     const textures::TextureNeeds needs = texturesFor(params);
     // The textures, generated and staged in a buffer of their own: the record() that first draws them
-    // only copies (textures/staged_texels.h).
-    s.staging.stage(s.device, params.seed, params.alpha, needs,
-                    s.texels.get(params.seed, params.alpha, needs));
+    // only copies (textures/staged_texels.h). Staged already, nothing is generated, even where the texel
+    // cache has let them go.
+    if (!s.staging.has(params.seed, params.alpha, needs))
+        s.staging.stage(s.device, params.seed, params.alpha, needs,
+                        s.texels.get(params.seed, params.alpha, needs));
     // The pipelines these Params draw with, for every layout the Context draws (declared at creation,
     // seen since, or given here): a look or layout change then compiles nothing on the render thread.
     const bool abstracts = passes::abstractsTone(params);

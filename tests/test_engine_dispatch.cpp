@@ -90,6 +90,10 @@ struct FailingDriver {
             bytes += size;
         return bytes;
     }
+    static size_t allocationCount() {
+        std::lock_guard lock(allocationsMutex);
+        return allocations.size();
+    }
 // The commands counted: enough to see any of record()'s barriers, uploads, passes and draws.
 #define CHARCOAL_COUNTED_COMMANDS(X)                                                                         \
     X(vkCmdPipelineBarrier2)                                                                                 \
@@ -324,13 +328,10 @@ TEST_F(EngineDispatch, APreparedSeedChangeWritesNoTexelInRecord) {
 // none once it is destroyed.
 TEST_F(EngineDispatch, TheMemoryReportIsWhatTheDriverAllocated) {
     OnFailingDriver on(device());
+    // Nothing allocates between the report and these reads: no record() or prepare() runs meanwhile.
     auto expectTheDriversFigures = [](const MemoryReport& report, const char* when) {
-        std::lock_guard lock(FailingDriver::allocationsMutex);
-        VkDeviceSize bytes = 0;
-        for (const auto& [memory, size] : FailingDriver::allocations)
-            bytes += size;
-        EXPECT_EQ(report.deviceLocalBytes + report.hostVisibleBytes, bytes) << when;
-        EXPECT_EQ(report.allocations, FailingDriver::allocations.size()) << when;
+        EXPECT_EQ(report.deviceLocalBytes + report.hostVisibleBytes, FailingDriver::allocatedBytes()) << when;
+        EXPECT_EQ(report.allocations, FailingDriver::allocationCount()) << when;
     };
     {
         Context context(on.info);

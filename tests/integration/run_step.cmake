@@ -12,19 +12,7 @@
 #                                                     message when no X server can be had
 cmake_minimum_required(VERSION 3.21)
 
-function(run what)
-    string(REPLACE ";" " " shown "${ARGN}")
-    message("== ${what}: ${shown}")
-    execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
-    string(STRIP "${output}" output)
-    if(output)
-        message("${output}")
-    endif()
-    if(NOT status EQUAL 0)
-        message(FATAL_ERROR "${what} failed (exit status ${status})")
-    endif()
-    set(output "${output}" PARENT_SCOPE)
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../run_command.cmake") # run()
 
 function(require)
     foreach(name IN LISTS ARGN)
