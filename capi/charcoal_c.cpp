@@ -107,6 +107,7 @@ Params toCpp(const charcoal_params& p) {
     q.focus = p.focus;
     q.focusRange = p.focus_range;
     q.vignette = p.vignette;
+    q.contact = p.contact;
     q.debugView = DebugView(p.debug_view);
     q.layer = OutputLayer(p.layer);
     q.paperScale = p.paper_scale;
@@ -157,6 +158,7 @@ charcoal_params toC(const Params& q) {
     p.focus = q.focus;
     p.focus_range = q.focusRange;
     p.vignette = q.vignette;
+    p.contact = q.contact;
     p.debug_view = charcoal_debug_view(q.debugView);
     p.layer = charcoal_output_layer(q.layer);
     p.paper_scale = q.paperScale;

@@ -12,11 +12,12 @@ namespace {
 using shader::DrawingUniforms;
 
 // std140 rows of 16 bytes, in this order: the C++ view matches the GLSL block without padding rules.
-static_assert(sizeof(DrawingUniforms) == 8 * 16);
+static_assert(sizeof(DrawingUniforms) == 9 * 16);
 static_assert(offsetof(DrawingUniforms, key) == 0 && offsetof(DrawingUniforms, keyPoints) == 16 &&
               offsetof(DrawingUniforms, lines) == 32 && offsetof(DrawingUniforms, lineShape) == 48 &&
               offsetof(DrawingUniforms, marks) == 64 && offsetof(DrawingUniforms, hand) == 80 &&
-              offsetof(DrawingUniforms, ground) == 96 && offsetof(DrawingUniforms, page) == 112);
+              offsetof(DrawingUniforms, ground) == 96 && offsetof(DrawingUniforms, page) == 112 &&
+              offsetof(DrawingUniforms, accents) == 128);
 
 // The angle between two normals past which a crease is drawn: a box's edge (90) and a bevelled one's
 // facets (45 and less between neighbours 2 px apart) yes, a smooth sphere's neighbours no.
@@ -53,6 +54,7 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     u.ground = glm::vec4(p.groundLift, p.focus, 1.0f / p.focusRange, p.groundTone);
     u.page =
         glm::vec4(p.paperEmboss, p.tooth, p.paperPattern == PaperPattern::Laid ? 1.0f : 0.0f, p.vignette);
+    u.accents = glm::vec4(p.contact * shader::kContactDarkness, 0.0f, 0.0f, 0.0f);
     return u;
 }
 

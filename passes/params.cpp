@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 38> kFields{{
+const std::array<ParamField, 39> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -86,6 +86,9 @@ const std::array<ParamField, 38> kFields{{
     {"vignette",
      "coherent: how far in from the frame's edges the ground is left unfinished, 0 (drawn to the edges) to 2",
      1, 0.0f, 2.0f, 0.25f, [](Params& p) { return &p.vignette; }, kAffectsCoherent},
+    {"contact",
+     "coherent: how dark the accents are where an object meets the ground or another object, 0 (none) to 3",
+     1, 0.0f, 3.0f, 0.5f, [](Params& p) { return &p.contact; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light",

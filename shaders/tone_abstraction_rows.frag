@@ -23,6 +23,9 @@ layout(push_constant) uniform Push { CharcoalPushConstants pc; };
 const bool kClassicTone = false; // the abstraction is the coherent model's
 #include "gbuffer_decode.glsl"
 #include "edge_stop.glsl"
+#include "hash.glsl"
+#include "figure_ground.glsl"
+#include "contact.glsl"
 
 layout(location = 0) out vec4 outRows;
 
@@ -51,5 +54,10 @@ void main() {
         weights += w;
     }
     // weights > 0: k = 0 is this covered pixel. A zero normal (Lambert from no normal) encodes as (0, 0).
-    outRows = vec4(sum / weights, own, dot(normal, normal) > 0.0 ? encodeOctahedral(normal) : vec2(0.0));
+    // The contact accents (contact.glsl) darken what is blurred, not the pixel's own intensity, so the
+    // edge-stops of the blur and of its upsampling still see the surface's own tone; a hollow within the
+    // subject by kSelfHollow of that, and none where the surface is saturated (the lights stay paper).
+    vec2 hollow = drawing.accents.x > 0.0 ? contactAccent(pixel) : vec2(0.0);
+    float accent = drawing.accents.x * (hollow.x + kSelfHollow * hollow.y * (1.0 - smoothstep(0.8, 1.0, own)));
+    outRows = vec4(sum / weights - accent, own, dot(normal, normal) > 0.0 ? encodeOctahedral(normal) : vec2(0.0));
 }

@@ -16,13 +16,14 @@ inline Params asLit(Params p = {}) {
     return p;
 }
 
-// The coherent grain alone, on its tone: as lit, without the drawing's marks, lines and ground.
+// The coherent grain alone, on its tone: as lit, without the drawing's marks, lines, ground and accents.
 inline Params grainAlone(Params p = {}) {
     p = asLit(p);
     p.marks = 0.0f;
     p.lineWeight = 0.0f;
     p.groundLift = 0.0f;
     p.groundTone = 0.0f;
+    p.contact = 0.0f;
     return p;
 }
 

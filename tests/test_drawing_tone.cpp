@@ -372,5 +372,66 @@ TEST_F(Drawing, AShadowCastOnTheGroundIsLaidInMarks) {
     EXPECT_GE(shadowOnGround, 2.0 * lightOnGround) << "the ground's lights stay a wash";
 }
 
+// The contact accents (Params::contact; blind panel 29, docs/drawing.md): a box standing on a receding
+// floor before a wall, all lit alike. With the accents the floor at the box's foot is drawn darker than
+// without them, the floor away from the box is not, nor is the crease where the floor meets the wall (two
+// planes of the ground); and the accent deepens gradually as Params::contact rises.
+TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease) {
+    // The floor's inverse depth is linear down the frame (a plane), the wall's and the box's front constant;
+    // the box's foot, at row 150, is as deep as the floor there.
+    auto floorDepth = [](float y) { return 1200.0f / (y + 20.0f); };
+    const render::HostGBuffer g = scene([&](uint32_t x, uint32_t y) {
+        Surface s;
+        s.intensity = 0.4f; // lit, (ambient + 0.4) * oversaturation 0.75: a light half-tone
+        s.ground = 1.0f;
+        if (x >= 72 && x < 120 && y >= 100 && y < 150) {
+            s.id = 2.0f, s.ground = 0.0f, s.depth = floorDepth(150.0f);
+        } else if (y < 80) {
+            s.id = 3.0f, s.depth = floorDepth(80.0f);
+        } else {
+            s.id = 1.0f, s.depth = floorDepth(float(y)), s.nx = 0.0f, s.ny = 1.0f, s.nz = 0.0f;
+        }
+        return s;
+    });
+    auto mean = [](const render::RenderedImage& image, uint32_t x0, uint32_t y0, uint32_t w, uint32_t h) {
+        double sum = 0;
+        for (uint32_t y = y0; y < y0 + h; ++y)
+            for (uint32_t x = x0; x < x0 + w; ++x)
+                sum += grey(image, x, y);
+        return sum / (double(w) * h);
+    };
+    struct Bands {
+        double foot, away, crease;
+    };
+    auto bands = [&](float contact) {
+        Params params = asLit();
+        params.vignette = 0.0f; // drawn to the edges: the finish would fade the ground at the margins
+        params.contact = contact;
+        const render::RenderedImage image = draw(g, params);
+        // The 6 rows below the foot, across the box; the same rows left of it; 4 rows either side of the
+        // floor meeting the wall, left of the box.
+        return Bands{mean(image, 76, 150, 40, 6), mean(image, 8, 150, 40, 6), mean(image, 8, 76, 40, 8)};
+    };
+    const Bands without = bands(0.0f), with = bands(1.0f);
+    std::printf(
+        "the floor at the box's foot %.3f -> %.3f with the accents, away from it %.3f -> %.3f, at the "
+        "floor meeting the wall %.3f -> %.3f\n",
+        without.foot, with.foot, without.away, with.away, without.crease, with.crease);
+    EXPECT_LT(with.foot, without.foot - 0.1) << "the foot of the box takes a dark accent";
+    EXPECT_NEAR(with.away, without.away, 0.02) << "the floor away from the box is untouched";
+    EXPECT_NEAR(with.crease, without.crease, 0.02) << "the ground's own crease takes no accent";
+    double previous = without.foot, largestStep = 0;
+    for (int i = 1; i <= 24;
+         ++i) { // a 24th of the range a step, as EveryToneParameterChangesTheToneGradually
+        const double foot = bands(3.0f * float(i) / 24.0f).foot;
+        EXPECT_LE(foot, previous + 0.01)
+            << "contact " << 3.0f * float(i) / 24.0f << ": a deeper accent is darker";
+        largestStep = std::max(largestStep, previous - foot);
+        previous = foot;
+    }
+    std::printf("the largest step of the foot's tone over a 24th of the range %.3f\n", largestStep);
+    EXPECT_LE(largestStep, 0.15) << "the accent deepens gradually";
+}
+
 } // namespace
 } // namespace charcoal::testing

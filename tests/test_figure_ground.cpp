@@ -25,6 +25,7 @@ struct TestFrame {
     uint32_t width = 40, height = 30;
     std::vector<float> ids;
     std::vector<uint8_t> covered;
+    std::vector<float> normals; // 4 a pixel; empty until a fill gives one
     TestFrame() : ids(size_t(width) * height, 0.0f), covered(size_t(width) * height, 0) {}
     void fill(uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1, float id) {
         for (uint32_t y = y0; y < y1; ++y)
@@ -33,11 +34,20 @@ struct TestFrame {
                 covered[size_t(y) * width + x] = 1;
             }
     }
+    void fill(uint32_t x0, uint32_t y0, uint32_t x1, uint32_t y1, float id, float nx, float ny, float nz) {
+        fill(x0, y0, x1, y1, id);
+        if (normals.empty()) normals.assign(ids.size() * 4, 0.0f);
+        for (uint32_t y = y0; y < y1; ++y)
+            for (uint32_t x = x0; x < x1; ++x) {
+                float* n = &normals[(size_t(y) * width + x) * 4];
+                n[0] = nx, n[1] = ny, n[2] = nz;
+            }
+    }
     float groundAt(const FigureGround& fg, uint32_t x, uint32_t y) const {
         return fg.ground[size_t(y) * width + x];
     }
     FigureGround run(const GroundChoice& choice = {}) const {
-        return exr::figureGround(ids, covered, width, height, choice);
+        return exr::figureGround(ids, covered, width, height, choice, normals);
     }
 };
 
@@ -80,6 +90,29 @@ TEST(FigureGround, NamedObjectsWinOverTheRule) {
     EXPECT_EQ(f.groundAt(fg, 5, 27), 0.0f);
     EXPECT_EQ(f.groundAt(fg, 20, 15), 1.0f);
     EXPECT_TRUE(fg.unmatched.empty());
+}
+
+// The rule of planes (exr::kPlanarShare): an object that is one plane and runs out of the frame is ground
+// whatever its size - a ceiling's strip, the pieces of a wall round a window (the interior's, which the
+// edges rule left white beside the toned wall: blind panel 29, docs/drawing.md) - where a flat object
+// standing whole in the frame (a chair's back) and one that turns (a box showing two faces) stay subject.
+TEST(FigureGround, AFlatObjectRunningOutOfTheFrameIsGroundAFlatOneStandingInItOrOneThatTurnsIsNot) {
+    TestFrame f;
+    f.fill(0, 24, 40, 30, 7.0f, 0.0f, 1.0f, 0.0f);  // the floor: ground by the edges rule
+    f.fill(0, 0, 30, 1, 4.0f, 0.0f, -1.0f, 0.0f);   // a ceiling's strip: 2.5 % of the frame, two edges
+    f.fill(5, 10, 10, 15, 5.0f, 0.0f, 0.0f, 1.0f);  // flat, standing in the frame: 2 %
+    f.fill(30, 10, 35, 20, 6.0f, 0.0f, 0.0f, 1.0f); // a box touching the right edge, two faces
+    f.fill(35, 10, 40, 20, 6.0f, 1.0f, 0.0f, 0.0f);
+    const FigureGround fg = f.run();
+    EXPECT_EQ(f.groundAt(fg, 15, 0), 1.0f) << "the ceiling's strip is one plane running out of the frame";
+    EXPECT_EQ(f.groundAt(fg, 7, 12), 0.0f) << "a flat object standing in the frame is subject";
+    EXPECT_EQ(f.groundAt(fg, 32, 15), 0.0f) << "an object that turns is subject";
+    EXPECT_EQ(f.groundAt(fg, 5, 27), 1.0f);
+    EXPECT_EQ(fg.groundObjects, 2u);
+    // Without normals only the edges rule holds: the strip is too small for it.
+    TestFrame bare = f;
+    bare.normals.clear();
+    EXPECT_EQ(bare.groundAt(bare.run(), 15, 0), 0.0f);
 }
 
 TEST(FigureGround, NamesNoObjectHasAreReported) {

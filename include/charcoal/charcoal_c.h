@@ -158,6 +158,7 @@ typedef struct charcoal_params {
     float focus;
     float focus_range;
     float vignette;
+    float contact;
     charcoal_debug_view debug_view;
     charcoal_output_layer layer;
     float paper_scale;

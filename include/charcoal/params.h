@@ -201,6 +201,12 @@ struct Params {
     // drawn to the edge. The oval is the page's: it stays put as the scene moves under it; its edge is streaked
     // along the strokes. 1 by default (blind panels 22 and 23, docs/drawing.md). Range [0, 2].
     float vignette = 1.0f;
+    // Coherent: how dark the contact accents are, 0 (none) to 3: where an object stands on the ground or on
+    // another (a box on the floor, a head on its neck) the passage's darkest dark, softening away from the
+    // contact, found in the view depth's hollows (shaders/contact.glsl); a crease of the ground alone (the
+    // floor meeting the wall) takes none. Drawn with the tone abstraction (Params::abstraction > 0) and a
+    // view depth. 1 by default (blind panel 29, docs/drawing.md). Range [0, 3].
+    float contact = 1.0f;
     // What to draw: the drawing, or one of its stages.
     DebugView debugView = DebugView::None;
     // The drawing, or its ink alone (OutputLayer above). Not a look: presets and sweeps leave it alone.

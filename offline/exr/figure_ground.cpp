@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <unordered_map>
 
 namespace charcoal::exr {
@@ -16,11 +17,36 @@ struct ObjectStats {
     uint32_t bits = 0; // the original ID's bits
     uint64_t pixels = 0;
     bool top = false, bottom = false, left = false, right = false;
+    double normal[3] = {0, 0, 0}; // the sum of its pixels' normals
+    uint64_t facingMean = 0;      // its pixels within kPlanarDegrees of the mean normal
     int edges() const { return int(top) + int(bottom) + int(left) + int(right); }
 };
 
 bool named(const std::vector<std::string>& names, float id) {
     return std::find(names.begin(), names.end(), idName(id)) != names.end();
+}
+
+// For the rule of planes: each object's pixels whose normal lies within kPlanarDegrees of the object's mean
+// normal (the sum in ObjectStats::normal, made unit here).
+void countFacingTheMean(std::vector<ObjectStats>& stats, const std::vector<float>& numbered,
+                        const std::vector<uint8_t>& covered, std::span<const float> normals) {
+    const auto length = [](const auto* v) {
+        return std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+    };
+    for (ObjectStats& s : stats) {
+        const double l = length(s.normal);
+        for (double& c : s.normal)
+            c = l > 0 ? c / l : 0.0;
+    }
+    const double cosine = std::cos(double(kPlanarDegrees) * std::numbers::pi / 180.0);
+    for (size_t i = 0; i < covered.size(); ++i) {
+        if (!covered[i]) continue;
+        ObjectStats& s = stats[size_t(numbered[i])];
+        const float* n = &normals[i * 4];
+        const double l = length(n);
+        if (l > 0 && n[0] * s.normal[0] + n[1] * s.normal[1] + n[2] * s.normal[2] >= cosine * l)
+            ++s.facingMean;
+    }
 }
 
 } // namespace
@@ -66,7 +92,7 @@ bool isObjectName(const std::string& canonical) {
 }
 
 FigureGround figureGround(const std::vector<float>& ids, const std::vector<uint8_t>& covered, uint32_t width,
-                          uint32_t height, const GroundChoice& choice) {
+                          uint32_t height, const GroundChoice& choice, std::span<const float> normals) {
     const size_t pixels = size_t(width) * height;
     FigureGround out;
     out.ids.assign(pixels, 0.0f);
@@ -87,8 +113,13 @@ FigureGround figureGround(const std::vector<float>& ids, const std::vector<uint8
             s.bottom |= y + 1 == height;
             s.left |= x == 0;
             s.right |= x + 1 == width;
+            if (normals.size() >= pixels * 4)
+                for (int c = 0; c < 3; ++c)
+                    s.normal[c] += normals[i * 4 + c];
             out.ids[i] = float(it->second);
         }
+    const bool planes = normals.size() >= pixels * 4;
+    if (planes) countFacingTheMean(stats, out.ids, covered, normals);
     out.objects = uint32_t(stats.size() - 1);
     std::vector<uint8_t> isGround(stats.size(), 0);
     uint64_t subjectPixels = 0, groundPixels = 0;
@@ -97,6 +128,9 @@ FigureGround figureGround(const std::vector<float>& ids, const std::vector<uint8
         const float id = std::bit_cast<float>(s.bits);
         const double share = double(s.pixels) / double(pixels);
         bool ground = (share >= kGroundMinShare && s.edges() >= 2) || share > kGroundLargeShare;
+        if (planes && share >= kPlanarMinShare && s.edges() >= 1 &&
+            double(s.facingMean) >= kPlanarShare * double(s.pixels))
+            ground = true;
         if (named(choice.groundIds, id)) ground = true;
         if (named(choice.subjectIds, id)) ground = false;
         isGround[n] = ground;

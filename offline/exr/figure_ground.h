@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,14 @@ namespace charcoal::exr {
 
 inline constexpr float kGroundMinShare = 0.04f;
 inline constexpr float kGroundLargeShare = 0.3f;
+// An object that is one plane - kPlanarShare of its pixels facing within kPlanarDegrees of its mean normal
+// - runs out of the frame (touches an edge) and covers at least kPlanarMinShare of it is ground too: a
+// room's ceiling strip, the pieces of a wall round a window, a skirting board. What a draughtsman draws as
+// the subject has a form that turns (a box shows two or three faces), or stands whole in the frame (a
+// chair's flat back, a rug).
+inline constexpr float kPlanarShare = 0.9f;
+inline constexpr float kPlanarDegrees = 8.0f;
+inline constexpr float kPlanarMinShare = 0.005f;
 
 struct FigureGround {
     std::vector<float> ids;    // per pixel: the renumbered ID, 0 off the surface
@@ -38,8 +47,11 @@ struct GroundChoice {
 };
 
 // `ids` and `covered` per pixel, rows top-down; `covered[i]` false where no surface is.
+// `normals`, 4 floats a pixel (x, y, z and one unused: the surface normal), for the rule of planes above;
+// without them (or fewer than the pixels need) only the edges' rule holds.
 FigureGround figureGround(const std::vector<float>& ids, const std::vector<uint8_t>& covered, uint32_t width,
-                          uint32_t height, const GroundChoice& choice = {});
+                          uint32_t height, const GroundChoice& choice = {},
+                          std::span<const float> normals = {});
 
 // A user's name for an object made canonical, as idName() names the ID it means: a whole number from 0 to
 // 16777215 (an IndexOB or IndexMA pass), 8 hex digits (a Cryptomatte hash: the float with those bits), or

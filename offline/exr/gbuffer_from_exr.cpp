@@ -340,9 +340,9 @@ DecodedExr decodeGBuffer(const io::ExrFile& file, const ChannelMapping& mapping,
         std::vector<uint8_t> covered(pixels);
         for (size_t p = 0; p < pixels; ++p)
             covered[p] = g.normalCoverage[p * 4 + 3] > 0.0f;
-        FigureGround fg =
-            figureGround(scratch.ids, covered, g.width, g.height,
-                         resolveObjectNames(file, *mapping[Role::ObjectId].front(), how.ground));
+        FigureGround fg = figureGround(scratch.ids, covered, g.width, g.height,
+                                       resolveObjectNames(file, *mapping[Role::ObjectId].front(), how.ground),
+                                       g.normalCoverage);
         g.objects = buffers.take(pixels * 4);
         for (size_t p = 0; p < pixels; ++p) {
             float* o = &g.objects[p * 4];

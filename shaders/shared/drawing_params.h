@@ -23,6 +23,10 @@ CHARCOAL_SHARED_FLOAT kToothAlongStep = 2.0f;
 CHARCOAL_SHARED_CONST kToothFineReach = 3;
 CHARCOAL_SHARED_FLOAT kToothFine = 1.3f;
 
+// How much a full contact accent takes off the intensity (in its oversaturated units, before the tone
+// curve) at Params::contact 1: a lit floor at the foot of a box drawn near the darkest (blind panel 29).
+CHARCOAL_SHARED_FLOAT kContactDarkness = 1.2f;
+
 struct DrawingUniforms {
     // The key (key.glsl): intensity -> value. x: 2^exposure; y: the value curve's exponent (1 / the key's
     // gamma); z: 1 when the white and black points are the frame's (the key image, tone_key.frag), 0 for
@@ -53,6 +57,9 @@ struct DrawingUniforms {
     // decide where the stick skips), 0 on wove; w: how far in the ground is left unfinished
     // (Params::vignette; figure_ground.glsl), 0: drawn to the frame's edges.
     vec4 page;
+    // The accents. x: how much a contact's hollow darkens the intensity (Params::contact times
+    // kContactDarkness; contact.glsl); y, z, w unused.
+    vec4 accents;
 };
 
 CHARCOAL_SHARED_END

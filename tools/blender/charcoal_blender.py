@@ -57,6 +57,7 @@ FLOAT_PARAMS = [
     ("ground_lift", "ground-lift", 0.45, 0.0, 1.0, "how much lighter and looser the ground is drawn"),
     ("ground_tone", "ground-tone", 0.2, 0.0, 1.0, "how dark the ground's lights are drawn (a toned page)"),
     ("vignette", "vignette", 1.0, 0.0, 2.0, "how far in from the frame's edges the ground is left unfinished"),
+    ("contact", "contact", 1.0, 0.0, 3.0, "how dark the accents are where an object meets the ground"),
     ("form_shadows", "form-shadows", 1.0, 0.0, 1.0, "how much form shadows are held at a half-tone"),
 ]
 COLOR_PARAMS = [
