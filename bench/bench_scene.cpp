@@ -64,6 +64,11 @@ FrameInfo BenchScene::frame() const {
         in.before = imageStates::fragmentShaderSampled;
         return in;
     };
+    // The layout `charcoal render` draws (offline_renderer.cpp): the raster pass's view depth in the
+    // intensity image's w, so the lines' depth tests, the ground by focus and the contact accents are in
+    // the figures.
+    frame.gbuffer.hasViewDepth = true;
+    frame.gbuffer.viewDepth = {1, 3};
     frame.gbuffer.imageCount = 2;
     frame.gbuffer.images[0] = input(gbuffer_.normalCoverage);
     frame.gbuffer.images[1] = input(gbuffer_.intensityUv);
