@@ -138,6 +138,8 @@ void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
         info.outputFormat = bench::kOutputFormat;
         info.framesInFlight = 1;
         info.pushDescriptors = device.pushDescriptors;
+        const GBufferLayout sceneLayout = scene.frame().gbuffer; // compiled at creation, as an engine's
+        info.layouts = {&sceneLayout, 1};
         Context context(info);
         // Its own Context: on the first one, the still page of the passes it alternates with would rebake too.
         Context movingContext(info);

@@ -10,7 +10,7 @@
 // ridge. Summed over four directions at three reaches (kContactReach and fractions of it), the near ones
 // weighing most, it is darkest in the crease and fades from it. Left out:
 //   * a tap pair across a silhouette (a relative depth step of more than kContactStep: the wall behind a
-//     sphere), so an occluding contour casts no halo;
+//     sphere), so an occluding contour casts no halo, and one reaching past the frame's edge;
 //   * a crease of the ground alone (the floor meeting the wall), which the panels asked not to see ruled
 //     across the page;
 //   * a subject's own foot beside the ground takes kOwnFoot of it (its base darkens a little, the ground
@@ -54,7 +54,9 @@ vec2 contactAccent(ivec2 pixel) {
         float za = decodeViewDepth(a), zb = decodeViewDepth(b);
         float w = ring == 0 ? 1.0 : ring == 1 ? 0.6 : 0.35;
         weights += w;
-        if (za <= 0.0 || zb <= 0.0) continue;
+        // A tap clamped to the frame's edge is not where the difference needs it: a plane receding to the
+        // edge would read as a hollow. Off the surface, nothing to compare.
+        if (a != pixel + o || b != pixel - o || za <= 0.0 || zb <= 0.0) continue;
         float ia = z / za, ib = z / zb;
         float across = 1.0 - smoothstep(0.5 * kContactStep, kContactStep, max(abs(ia - 1.0), abs(ib - 1.0)));
         // A contact: on the ground beside a subject (the floor round a box's foot), fully; on a subject

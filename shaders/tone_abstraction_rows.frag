@@ -12,7 +12,8 @@
 // paper (the closure) and only the mid-tones' ripples go. The form's own edges stop it too: a neighbour
 // whose normal has turned, or whose depth has stepped, takes little part (edge_stop.glsl), so the features
 // of a face survive. Writes (filtered oversaturated intensity, this pixel's own saturated intensity, its
-// normal octahedral), or (0, -1, 0, 0) where nothing is covered: the column pass needs them all.
+// normal octahedral), or (0, -1, 0, 0) where nothing is covered: the column pass needs them all. The
+// filtered intensity carries the contact accents (contact.glsl), darkened where an object meets another.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/abstraction_params.h"
 #include "shared/charcoal_params.h"
@@ -59,5 +60,8 @@ void main() {
     // subject by kSelfHollow of that, and none where the surface is saturated (the lights stay paper).
     vec2 hollow = drawing.accents.x > 0.0 ? contactAccent(pixel) : vec2(0.0);
     float accent = drawing.accents.x * (hollow.x + kSelfHollow * hollow.y * (1.0 - smoothstep(0.8, 1.0, own)));
+    // A light medium's intensity is the light's absence (gbuffer_decode.glsl): a contact, dark, takes less
+    // chalk, so the accent raises it.
+    if (pc.inkColor.a != 0.0) accent = -accent;
     outRows = vec4(sum / weights - accent, own, dot(normal, normal) > 0.0 ? encodeOctahedral(normal) : vec2(0.0));
 }

@@ -431,6 +431,39 @@ TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease)
     }
     std::printf("the largest step of the foot's tone over a 24th of the range %.3f\n", largestStep);
     EXPECT_LE(largestStep, 0.15) << "the accent deepens gradually";
+
+    // White chalk on toned paper (Params::medium light, the white-chalk preset's colours) lays the light:
+    // a contact, dark, takes less chalk, so it is darker, toward the paper's blue-grey.
+    auto chalkFoot = [&](float contact) {
+        Params params = asLit();
+        params.medium = Medium::Light;
+        params.inkColor = {0.95f, 0.94f, 0.9f};
+        params.paperColor = {0.16f, 0.19f, 0.24f};
+        params.vignette = 0.0f;
+        params.contact = contact;
+        return mean(draw(g, params), 76, 150, 40, 6);
+    };
+    const double chalkWithout = chalkFoot(0.0f), chalkWith = chalkFoot(1.0f);
+    std::printf("in white chalk, the box's foot %.3f -> %.3f with the accents\n", chalkWithout, chalkWith);
+    // The ground's lift has taken most of the floor's chalk already: a tenth of what is left, at least.
+    EXPECT_LT(chalkWith, chalkWithout - 0.1 * (chalkWithout - 0.16))
+        << "the contact takes less chalk: darker, toward the paper";
+
+    // A plane of the subject receding to the frame's edge, no ground mask: no hollow anywhere, so no
+    // accent, the frame's edge included (a tap clamped to it would make the plane's slope read as one).
+    const render::HostGBuffer plane = scene([&](uint32_t, uint32_t y) {
+        Surface s;
+        s.intensity = 0.4f;
+        s.depth = floorDepth(float(y) + 100.0f);
+        return s;
+    });
+    auto edge = [&](float contact) {
+        Params params = asLit();
+        params.contact = contact;
+        params.vignette = 0.0f;
+        return mean(draw(plane, params), 16, 0, 160, 12);
+    };
+    EXPECT_NEAR(edge(1.0f), edge(0.0f), 0.01) << "a receding plane takes no accent at the frame's edge";
 }
 
 } // namespace

@@ -39,7 +39,7 @@ void countFacingTheMean(std::vector<ObjectStats>& stats, const std::vector<float
             c = l > 0 ? c / l : 0.0;
     }
     const double cosine = std::cos(double(kPlanarDegrees) * std::numbers::pi / 180.0);
-    for (size_t i = 0; i < covered.size(); ++i) {
+    for (size_t i = 0; i < numbered.size(); ++i) {
         if (!covered[i]) continue;
         ObjectStats& s = stats[size_t(numbered[i])];
         const float* n = &normals[i * 4];

@@ -453,13 +453,13 @@ Command addCompositeCommand(CLI::App& root, const CommandEnvironment& environmen
            "objects drawn as ground, lighter and looser, whatever their size (docs/drawing.md, "
            "\"Figure and ground\"), comma-separated: their names in the file's Cryptomatte manifest "
            "(Floor,Wall), their IndexOB numbers, or Cryptomatte hashes as 8 hex digits [default: the "
-           "objects filling the frame's edges]")
+           "objects filling the frame's edges, and those that are one plane running out of it]")
         ->delimiter(',')
         ->option_text("ID,...")
         ->group(meaning);
     app->add_option("--subject-ids", options->read.subjectIds,
-                    "objects drawn as the subject even where they fill the frame's edges, IDs as for "
-                    "--ground-ids")
+                    "objects drawn as the subject even where they fill the frame's edges or are one plane "
+                    "running out of it, IDs as for --ground-ids")
         ->delimiter(',')
         ->option_text("ID,...")
         ->group(meaning);
