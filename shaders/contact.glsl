@@ -11,8 +11,8 @@
 // weighing most, it is darkest in the crease and fades from it. Left out:
 //   * a tap pair across a silhouette (a relative depth step of more than kContactStep: the wall behind a
 //     sphere), so an occluding contour casts no halo, and one reaching past the frame's edge;
-//   * a crease of the ground alone (the floor meeting the wall), which the panels asked not to see ruled
-//     across the page;
+//   * a crease of the ground alone (the floor meeting the wall), which the judges of the issue's prototype
+//     asked not to see ruled across the page;
 //   * a subject's own foot beside the ground takes kOwnFoot of it (its base darkens a little, the ground
 //     round it most);
 //   * a hollow within the subject (a face's eye sockets; without object IDs, any hollow of the subject,
