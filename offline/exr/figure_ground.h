@@ -11,11 +11,10 @@
 // touches at least two of its four edges (the floor: bottom, left and right; a wall: top, left and right),
 // or it covers more than kGroundLargeShare; or when it is one plane running out of the frame (the rule of
 // planes, below: a ceiling's strip, a wall in pieces round a window). The objects standing in the frame
-// are the subject. When that
-// would leave no subject at all (a close-up filling the frame), nothing is ground. `groundIds` and
-// `subjectIds`, when given, name objects by their original ID (the IndexOB number, or the Cryptomatte
-// hash as 8 hex digits; gbuffer_from_exr.cpp turns names from the manifest into hashes) and win over the
-// rule.
+// are the subject. When that would leave no subject at all (a close-up filling the frame), nothing is
+// ground. `groundIds` and `subjectIds`, when given, name objects by their original ID (the IndexOB number,
+// or the Cryptomatte hash as 8 hex digits; gbuffer_from_exr.cpp turns names from the manifest into hashes)
+// and win over the rules.
 #pragma once
 
 #include <cstdint>
