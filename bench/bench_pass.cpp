@@ -133,13 +133,7 @@ void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
                 "classic ms", "ratio", "page moving ms", "ratio");
     for (VkExtent2D extent : options.sizes) {
         bench::BenchScene scene(device, mesh, extent);
-        ContextCreateInfo info = offline::borrowedContextInfo(device);
-        info.maxExtent = extent;
-        info.outputFormat = bench::kOutputFormat;
-        info.framesInFlight = 1;
-        info.pushDescriptors = device.pushDescriptors;
-        const GBufferLayout sceneLayout = scene.frame().gbuffer; // compiled at creation, as an engine's
-        info.layouts = {&sceneLayout, 1};
+        const ContextCreateInfo info = scene.contextInfo(1);
         Context context(info);
         // Its own Context: on the first one, the still page of the passes it alternates with would rebake too.
         Context movingContext(info);

@@ -20,6 +20,8 @@ constexpr VkImageUsageFlags kGBufferUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT 
 
 BenchScene::BenchScene(offline::HeadlessDevice& device, const raster::Mesh& mesh, VkExtent2D extent)
     : device_(device), extent_(extent) {
+    layout_.hasViewDepth = true;
+    layout_.viewDepth = {1, 3};
     const core::Device& d = device.device;
     gbuffer_ = raster::createRasterTargets(d, extent);
     output_ = core::createImage(d, {extent, kOutputFormat, kOutputUsage});
@@ -57,6 +59,16 @@ BenchScene::~BenchScene() {
     raster::destroyRasterTargets(d, gbuffer_);
 }
 
+ContextCreateInfo BenchScene::contextInfo(uint32_t framesInFlight) const {
+    ContextCreateInfo info = offline::borrowedContextInfo(device_);
+    info.maxExtent = extent_;
+    info.outputFormat = kOutputFormat;
+    info.framesInFlight = framesInFlight;
+    info.pushDescriptors = device_.pushDescriptors;
+    info.layouts = {&layout_, 1};
+    return info;
+}
+
 FrameInfo BenchScene::frame() const {
     FrameInfo frame;
     auto input = [](const core::Image& image) {
@@ -64,11 +76,7 @@ FrameInfo BenchScene::frame() const {
         in.before = imageStates::fragmentShaderSampled;
         return in;
     };
-    // The layout `charcoal render` draws (offline_renderer.cpp): the raster pass's view depth in the
-    // intensity image's w, so the lines' depth tests, the ground by focus and the contact accents are in
-    // the figures.
-    frame.gbuffer.hasViewDepth = true;
-    frame.gbuffer.viewDepth = {1, 3};
+    frame.gbuffer = layout_;
     frame.gbuffer.imageCount = 2;
     frame.gbuffer.images[0] = input(gbuffer_.normalCoverage);
     frame.gbuffer.images[1] = input(gbuffer_.intensityUv);

@@ -24,6 +24,13 @@ public:
     BenchScene& operator=(const BenchScene&) = delete;
 
     VkExtent2D extent() const { return extent_; }
+    // The layout `charcoal render` draws (offline_renderer.cpp's rasterLayout()): the raster pass's two
+    // images, with its view depth in the intensity image's w, so the lines' depth tests, the ground by
+    // focus and the contact accents are in the figures.
+    const GBufferLayout& layout() const { return layout_; }
+    // A Context for this scene: its extent and output, the device's push descriptors, and layout()
+    // declared, compiled at creation as an engine declares its own. Points at this scene's layout.
+    ContextCreateInfo contextInfo(uint32_t framesInFlight) const;
     // The G-buffer and output as the pass's FrameInfo takes them (commandBuffer, frameIndex and Params to fill).
     FrameInfo frame() const;
     // Records the trivial pass with the same barriers the charcoal pass records in library mode.
@@ -32,6 +39,7 @@ public:
 private:
     offline::HeadlessDevice& device_;
     VkExtent2D extent_;
+    GBufferLayout layout_;
     raster::RasterTargets gbuffer_;
     core::Image output_;
     VkSampler sampler_ = VK_NULL_HANDLE;

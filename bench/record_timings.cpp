@@ -13,14 +13,7 @@ double msSince(std::chrono::steady_clock::time_point start) {
 
 std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, const BenchScene& scene) {
     std::vector<RecordTiming> out;
-    ContextCreateInfo info = offline::borrowedContextInfo(device);
-    info.maxExtent = scene.extent();
-    info.outputFormat = kOutputFormat;
-    info.framesInFlight = 2;
-    info.pushDescriptors = device.pushDescriptors;
-    // The scene's layout (its view depth), declared as an engine declares its own: compiled at creation.
-    const GBufferLayout sceneLayout = scene.frame().gbuffer;
-    info.layouts = {&sceneLayout, 1};
+    const ContextCreateInfo info = scene.contextInfo(2);
     auto start = std::chrono::steady_clock::now();
     Context context(info);
     out.push_back({"Context creation (pipelines, textures for ContextCreateInfo::params)", msSince(start)});
@@ -94,7 +87,7 @@ std::vector<RecordTiming> measureRecordTimings(offline::HeadlessDevice& device, 
     out.push_back({"  prepare() of another layout, on any thread", prepareMs});
     frame.gbuffer = octahedral;
     out.push_back({"that layout's first record() after prepare()", recordMs(paper)});
-    frame.gbuffer = sceneLayout;
+    frame.gbuffer = scene.layout();
 
     // A Context whose prepare() ran before its page first moves: prepare() makes the moving page's bake.
     Context prepared(info);

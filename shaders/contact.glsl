@@ -22,7 +22,7 @@
 // Evaluated at the tone abstraction's reduced resolution (tone_abstraction_rows.frag), where it darkens the
 // intensity the abstraction blurs, so it is soft, and upsampled with its edge-stops, so it keeps to its side
 // of a silhouette.
-// Needs: gbuffer_decode.glsl, figure_ground.glsl (groundness), drawing, pc.
+// Needs: gbuffer_decode.glsl, figure_ground.glsl (focusDepth, groundnessAt), drawing, pc.
 
 // The outer reach, pixels of a 1080-line image; the inner rings reach 1/8 and 3/8 of it (and a pixel more).
 const float kContactReach = 48.0;
@@ -38,7 +38,8 @@ vec2 contactAccent(ivec2 pixel) {
     if (!kHasViewDepth) return vec2(0.0);
     float z = decodeViewDepth(pixel);
     if (z <= 0.0) return vec2(0.0);
-    float id = decodeObjectId(pixel), subject = 1.0 - groundness(pixel);
+    float focus = focusDepth();
+    float id = decodeObjectId(pixel), subject = 1.0 - groundnessAt(pixel, z, focus);
     ivec2 last = ivec2(pc.frame.yz) - 1;
     vec2 hollow = vec2(0.0);
     float weights = 0.0;
@@ -62,7 +63,7 @@ vec2 contactAccent(ivec2 pixel) {
         // A contact: on the ground beside a subject (the floor round a box's foot), fully; on a subject
         // beside another object (a head on its neck), fully; on a subject's own foot beside the ground, by
         // kOwnFoot; a crease of the ground alone, not at all. Else a hollow within the subject.
-        float ga = groundness(a), gb = groundness(b);
+        float ga = groundnessAt(a, za, focus), gb = groundnessAt(b, zb, focus);
         bool otherA = kHasObjectId && abs(decodeObjectId(a) - id) > 0.5;
         bool otherB = kHasObjectId && abs(decodeObjectId(b) - id) > 0.5;
         float onSubject = max(otherA ? 1.0 - ga : 0.0, otherB ? 1.0 - gb : 0.0);

@@ -69,10 +69,14 @@ float groundPlaneTone(vec3 normal) {
     return tone * (1.0 + light.w * (0.5 - dot(normal, light.xyz)));
 }
 
-float groundness(ivec2 pixel) {
+// The same for a pixel whose view depth the caller has read, with the frame's focusDepth(): for one that
+// reads many pixels (contact.glsl), the focus found once.
+float groundnessAt(ivec2 pixel, float depth, float focus) {
     if (kHasGround) return decodeGround(pixel);
-    if (!kHasViewDepth) return 0.0;
-    float depth = decodeViewDepth(pixel), focus = focusDepth();
-    if (depth <= 0.0 || focus <= 0.0) return 0.0;
+    if (!kHasViewDepth || depth <= 0.0 || focus <= 0.0) return 0.0;
     return smoothstep(1.0, 2.0, abs(log2(depth / focus)) * drawing.ground.z);
+}
+
+float groundness(ivec2 pixel) {
+    return groundnessAt(pixel, decodeViewDepth(pixel), focusDepth());
 }

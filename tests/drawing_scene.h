@@ -52,6 +52,15 @@ inline double grey(const render::RenderedImage& image, uint32_t x, uint32_t y) {
     return image.rgba8[(size_t(y) * image.width + x) * 4] / 255.0;
 }
 
+// The mean grey of the `w` x `h` rectangle at (x0, y0).
+inline double meanGrey(const render::RenderedImage& image, uint32_t x0, uint32_t y0, uint32_t w, uint32_t h) {
+    double sum = 0;
+    for (uint32_t y = y0; y < y0 + h; ++y)
+        for (uint32_t x = x0; x < x0 + w; ++x)
+            sum += grey(image, x, y);
+    return sum / (double(w) * h);
+}
+
 class Drawing : public GpuTest {
 protected:
     Drawing() : renderer(device(), {kSide, kSide}, render::OutputEncoding::Srgb8) {}

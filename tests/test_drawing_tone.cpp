@@ -106,11 +106,7 @@ TEST_F(Drawing, TheGroundIsLeftUnfinishedTowardTheMarginsTheSubjectIsNot) {
     });
     // Mean ink over a 16x16 square at (x0, y0).
     auto inkAt = [](const render::RenderedImage& drawing, uint32_t x0, uint32_t y0) {
-        double ink = 0;
-        for (uint32_t y = y0; y < y0 + 16; ++y)
-            for (uint32_t x = x0; x < x0 + 16; ++x)
-                ink += 1.0 - grey(drawing, x, y);
-        return ink / 256.0;
+        return 1.0 - meanGrey(drawing, x0, y0, 16, 16);
     };
     const render::RenderedImage drawing = draw(g, Params{});
     // The middle of the ground (well inside the finish, whatever its ragged edge), its four corners (past
@@ -393,13 +389,6 @@ TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease)
         }
         return s;
     });
-    auto mean = [](const render::RenderedImage& image, uint32_t x0, uint32_t y0, uint32_t w, uint32_t h) {
-        double sum = 0;
-        for (uint32_t y = y0; y < y0 + h; ++y)
-            for (uint32_t x = x0; x < x0 + w; ++x)
-                sum += grey(image, x, y);
-        return sum / (double(w) * h);
-    };
     struct Bands {
         double foot, away, crease;
     };
@@ -410,7 +399,8 @@ TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease)
         const render::RenderedImage image = draw(g, params);
         // The 6 rows below the foot, across the box; the same rows left of it; 4 rows either side of the
         // floor meeting the wall, left of the box.
-        return Bands{mean(image, 76, 150, 40, 6), mean(image, 8, 150, 40, 6), mean(image, 8, 76, 40, 8)};
+        return Bands{meanGrey(image, 76, 150, 40, 6), meanGrey(image, 8, 150, 40, 6),
+                     meanGrey(image, 8, 76, 40, 8)};
     };
     const Bands without = bands(0.0f), with = bands(1.0f);
     std::printf(
@@ -441,7 +431,7 @@ TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease)
         params.paperColor = {0.16f, 0.19f, 0.24f};
         params.vignette = 0.0f;
         params.contact = contact;
-        return mean(draw(g, params), 76, 150, 40, 6);
+        return meanGrey(draw(g, params), 76, 150, 40, 6);
     };
     const double chalkWithout = chalkFoot(0.0f), chalkWith = chalkFoot(1.0f);
     std::printf("in white chalk, the box's foot %.3f -> %.3f with the accents\n", chalkWithout, chalkWith);
@@ -461,7 +451,7 @@ TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease)
         Params params = asLit();
         params.contact = contact;
         params.vignette = 0.0f;
-        return mean(draw(plane, params), 16, 0, 160, 12);
+        return meanGrey(draw(plane, params), 16, 0, 160, 12);
     };
     EXPECT_NEAR(edge(1.0f), edge(0.0f), 0.01) << "a receding plane takes no accent at the frame's edge";
 }
