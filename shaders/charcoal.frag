@@ -89,8 +89,16 @@ vec2 strokeDirection(vec2 gradient) {
 // darkens, so a light wash shows the paper's grain and a dark one is nearly solid; the subject's lights stay
 // clean paper. A lighter tone only ever has less ink at each pixel (nesting): the ridges' share falls as the
 // darkness grows, slower than the darkness does. kWashTooth: the ridges' share in the lightest wash (blind
-// panel 13, docs/drawing.md: the flat grey wall was every judge's first giveaway).
-const float kWashTooth = 0.9;
+// panel 13, docs/drawing.md: the flat grey wall was every judge's first giveaway); 0.4, not 0.9, since the
+// wash is laid in strokes (kGroundMarks): at 0.9 under them the judges of panel 32 read it as "mottled
+// grain", "blotchy noise rather than strokes".
+const float kWashTooth = 0.4;
+// The ground's marks (drawOverTone): the share of their ink laid over the wash, and how much of what is
+// left is taken back into the smooth tone. 0.75 and 0.2, not 0.3 and 0.5: the wall laid in long, soft
+// diagonal drags "like charcoal laid in with the side of the stick" was first in four of panel 32's six
+// rankings (mean 5.17 against the lighter hatch's 4.33), the drawing teacher keeping the lighter one on the
+// interior, where it leaves the walls "blended with a stump and the floor hatched".
+const float kGroundMarks = 0.75, kGroundTakenBack = 0.2;
 float rubbedTone(float tone, float paperHeight, float ground) {
     float darkness = 1.0 - tone;
     float ridges = 0.1 + kWashTooth * ground * (1.0 - smoothstep(0.0, 0.8, darkness));
@@ -127,12 +135,12 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
                        ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, pixel)
                        : 1.0;
 #endif
-    // The ground is drawn looser: mostly the rubbed tone, a few of the marks, half taken back into it (a
-    // toned wall hatched as lightly as the panels preferred, docs/drawing.md: panel 11); but a shadow cast
-    // on it is laid in marks as the subject's darks are, not airbrushed (blind panel 27).
+    // The ground is drawn looser: the rubbed tone laid over in long strokes of the side of the stick, wider
+    // apart than the subject's (marks.glsl: kGroundLoose), most of their ink kept (blind panel 32, above);
+    // and a shadow cast on it is laid in marks as the subject's darks are, not airbrushed (blind panel 27).
     d.marks = mix(isotropicGrain, marked, drawing.marks.x);
-    d.marks = mix(d.marks, 1.0 - (1.0 - d.marks) * mix(0.3, 1.0, castShadow), d.ground);
-    d.marks = mix(d.marks, d.tone, 0.5 * d.ground * (1.0 - castShadow));
+    d.marks = mix(d.marks, 1.0 - (1.0 - d.marks) * mix(kGroundMarks, 1.0, castShadow), d.ground);
+    d.marks = mix(d.marks, d.tone, kGroundTakenBack * d.ground * (1.0 - castShadow));
 #ifdef CHARCOAL_BENCH_WITHOUT_LINES
     d.lines = 0.0;
 #else

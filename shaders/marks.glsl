@@ -41,6 +41,9 @@ const float kRubbedUnderDarks = 0.35;
 
 // How far a patch's centre strays from its cell's, in cells.
 const float kPatchJitter = 0.33;
+// How much longer and wider apart the ground's strokes are than the subject's, where the pixel is wholly
+// ground: 2.2 times (1.6 before blind panel 32: the wall laid in long drags of the side of the stick).
+const float kGroundLoose = 1.2;
 
 // Where the stick skips the page (its height along the stroke, in the fine height's deviations): the
 // valleys below kToothLow take none, those above kToothHigh all; both fall as the tone darkens (by
@@ -125,7 +128,7 @@ float heightAlongStroke(ivec2 pixel, vec2 direction) {
 float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, ivec2 pixel) {
     darkness = marksDarkness(darkness);
     if (darkness <= kLayerStart[0]) return 0.0;
-    float loose = 1.0 + 0.6 * ground;
+    float loose = 1.0 + kGroundLoose * ground;
     float spacing = drawing.marks.y * loose, patchSize = 2.0 * drawing.marks.z * loose;
     // The lattice octave whose cells are a quarter of the stroke length to a half on screen, and the next
     // (a half to one): a patch's strokes run about two cells.

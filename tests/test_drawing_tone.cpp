@@ -43,10 +43,13 @@ TEST_F(Drawing, TheGroundIsLighterThanTheSubjectInItsDarksAndTonedInItsLights) {
     std::printf("darks: subject %.3f, ground %.3f; lights: subject %.3f, ground %.3f\n", darks.subject,
                 darks.ground, lights.subject, lights.ground);
     EXPECT_LT(darks.ground, 0.6 * darks.subject) << "the ground's darks are drawn lighter";
+    // Since blind panel 32 the ground's wash is laid in long strokes that keep three quarters of their ink
+    // (kGroundMarks, charcoal.frag), so its lights carry a little over half the page's tone (0.109 of
+    // 0.2, against 0.143 before) and stand at 1.56 times the subject's lights (2.0 before).
     const double tone = params.groundTone;
-    EXPECT_GT(lights.ground, 0.5 * tone) << "the ground's lights carry the toned page";
+    EXPECT_GT(lights.ground, 0.4 * tone) << "the ground's lights carry the toned page";
     EXPECT_LT(lights.ground, tone) << "no darker than the page's tone";
-    EXPECT_GT(lights.ground, 2.0 * lights.subject) << "the subject's lights read light against the ground";
+    EXPECT_GT(lights.ground, 1.4 * lights.subject) << "the subject's lights read light against the ground";
     Params bare = params;
     bare.groundTone = 0.0f;
     const Ink untoned = inkOf(draw(g, bare), 104, 136);
@@ -86,8 +89,11 @@ TEST_F(Drawing, TheGroundsWashShowsThePapersToothTheSubjectsLightsStayClean) {
     const double ground = texture(drawing, 12), subject = texture(drawing, 60);
     const double groundFlat = texture(untoothed, 12);
     std::printf("texture: ground %.4f (tooth 0: %.4f), subject %.4f\n", ground, groundFlat, subject);
-    EXPECT_GT(ground, 0.01) << "the wash shows the tooth (a grey step of 2.5/255 on average at least)";
-    EXPECT_GT(ground, 2.0 * groundFlat) << "the texture is the tooth's";
+    // The wash is laid in strokes since blind panel 32 (kGroundMarks, charcoal.frag), which are a texture of
+    // their own (0.0067 with tooth 0), and rubbed onto the ridges by less (kWashTooth 0.4, not 0.9): the
+    // tooth adds 0.0043 to it (0.0107 before the strokes).
+    EXPECT_GT(ground, 0.008) << "the wash shows the tooth (a grey step of 2/255 on average at least)";
+    EXPECT_GT(ground, 1.4 * groundFlat) << "the tooth shows in the wash beside the strokes";
     EXPECT_GT(ground, 2.0 * subject) << "the subject's lights stay clean";
 }
 
@@ -214,7 +220,9 @@ TEST_F(Drawing, TheGroundsPlaneFacingTheLightIsTonedLighter) {
     std::printf(
         "ground ink: facing the light %.3f, turned from it %.3f; no ball (no light found): %.3f, %.3f\n",
         facing, turned, facingAlone, turnedAlone);
-    EXPECT_LT(facing, facingAlone - 0.3 * params.groundTone)
+    // Relative: the wash is laid in strokes (blind panel 32), so both inks are about 0.75 of the page's tone
+    // before the strokes (0.071 against 0.141 then, 0.053 against 0.106 now).
+    EXPECT_LT(facing, 0.6 * facingAlone)
         << "with the frame's light found, the plane facing it is toned lighter";
     EXPECT_GT(turned, facing + 0.1) << "the plane turned from the light stays darker";
 }
