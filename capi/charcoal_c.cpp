@@ -102,6 +102,7 @@ Params toCpp(const charcoal_params& p) {
     q.strokeSpacing = p.stroke_spacing;
     q.strokeLength = p.stroke_length;
     q.strokeFollow = p.stroke_follow;
+    q.strokePlanes = p.stroke_planes;
     q.groundLift = p.ground_lift;
     q.groundTone = p.ground_tone;
     q.focus = p.focus;
@@ -153,6 +154,7 @@ charcoal_params toC(const Params& q) {
     p.stroke_spacing = q.strokeSpacing;
     p.stroke_length = q.strokeLength;
     p.stroke_follow = q.strokeFollow;
+    p.stroke_planes = q.strokePlanes;
     p.ground_lift = q.groundLift;
     p.ground_tone = q.groundTone;
     p.focus = q.focus;

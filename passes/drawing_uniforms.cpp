@@ -17,7 +17,7 @@ static_assert(offsetof(DrawingUniforms, key) == 0 && offsetof(DrawingUniforms, k
               offsetof(DrawingUniforms, lines) == 32 && offsetof(DrawingUniforms, lineShape) == 48 &&
               offsetof(DrawingUniforms, marks) == 64 && offsetof(DrawingUniforms, hand) == 80 &&
               offsetof(DrawingUniforms, ground) == 96 && offsetof(DrawingUniforms, page) == 112 &&
-              offsetof(DrawingUniforms, accents) == 128);
+              offsetof(DrawingUniforms, geometry) == 128);
 
 // The angle between two normals past which a crease is drawn: a box's edge (90) and a bevelled one's
 // facets (45 and less between neighbours 2 px apart) yes, a smooth sphere's neighbours no.
@@ -54,7 +54,7 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     u.ground = glm::vec4(p.groundLift, p.focus, 1.0f / p.focusRange, p.groundTone);
     u.page =
         glm::vec4(p.paperEmboss, p.tooth, p.paperPattern == PaperPattern::Laid ? 1.0f : 0.0f, p.vignette);
-    u.accents = glm::vec4(p.contact * shader::kContactDarkness, 0.0f, 0.0f, 0.0f);
+    u.geometry = glm::vec4(p.contact * shader::kContactDarkness, p.strokePlanes, 0.0f, 0.0f);
     return u;
 }
 

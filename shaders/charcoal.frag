@@ -60,27 +60,56 @@ struct Drawn {
     float ground; // how much the pixel is ground
 };
 
-// The strokes' direction on screen (pixels, y down): the hand's, turned toward the form's isophote (the
-// direction along which the tone does not change: strokes that wrap round a sphere and run down a
-// cylinder lit from the side) where the abstracted tone has a gradient to follow, by
-// Params::strokeFollow.
-vec2 strokeDirection(vec2 gradient) {
+// Directions, not vectors: `from` turned toward `to` by `amount` (0..1), blended in the doubled angle, where
+// +d and -d are the same stroke; the result keeps `from`'s sense.
+vec2 turnToward(vec2 from, vec2 to, float amount) {
+    if (amount <= 0.0) return from;
+    vec2 f2 = vec2(from.x * from.x - from.y * from.y, 2.0 * from.x * from.y);
+    vec2 t2 = vec2(to.x * to.x - to.y * to.y, 2.0 * to.x * to.y);
+    vec2 m = mix(f2, t2, amount);
+    float len = length(m);
+    if (len < 1e-4) return from;
+    m /= len;
+    vec2 d = normalize(vec2(sqrt(max(0.5 * (1.0 + m.x), 0.0)), sqrt(max(0.5 * (1.0 - m.x), 0.0)) * (m.y < 0.0 ? -1.0 : 1.0)));
+    return dot(d, from) < 0.0 ? -d : d;
+}
+
+// The strokes' direction on screen (pixels, y down): the hand's; on the ground turned to run with its
+// planes, by Params::strokePlanes; then turned toward the form's isophote (the direction along which the
+// tone does not change: strokes that wrap round a sphere and run down a cylinder lit from the side) where
+// the abstracted tone has a gradient to follow, by Params::strokeFollow. `depth` the view depth (0 without
+// one), `ground` how much the pixel is ground.
+vec2 strokeDirection(vec2 gradient, float depth, float coverage, float ground, ivec2 pixel) {
     vec2 hand = vec2(drawing.hand.x, -drawing.hand.y);
+    // The derivatives first, in the quad's uniform flow.
+    float inverse = depth > 0.0 ? 1.0 / depth : 0.0;
+    vec2 slope = vec2(dFdxFine(inverse), dFdyFine(inverse)); // per pixel, y down
+    bool across = dFdxFine(coverage) != 0.0 || dFdyFine(coverage) != 0.0;
+    // The ground's planes (blind panels 33 and 34, docs/drawing.md): a plane's inverse depth is linear on
+    // screen, w = slope . x + c about the frame's centre, so its vanishing line is where w = 0. Where the
+    // plane is turned from the view its strokes run toward the point of that line nearest the centre (a
+    // floor's into the distance, a side wall's level toward its vanishing point); on a plane facing the
+    // view, whose vanishing line is far off, they keep the hand's angle (upright there, the judges read
+    // "wood grain"). Not across a silhouette or a step of depth within the quad (its slope is no plane's).
+    if (kHasViewDepth && drawing.geometry.y > 0.0 && ground > 0.0 && depth > 0.0 && !across &&
+        length(slope) < 0.05 * inverse) {
+        vec2 x = vec2(pixel) + 0.5 - 0.5 * vec2(pc.frame.yz);
+        float c = inverse - dot(slope, x);
+        float g2 = dot(slope, slope);
+        vec2 toVanishing = -c * slope - g2 * x; // (the point - x) times g2
+        // How far the plane is turned from the view, the same over the whole plane: its inverse depth's
+        // slope over its value at the frame's centre, times the frame's height (about 0.4 for a wall turned
+        // 30 degrees, 1.3 for a floor seen from 30 degrees above it, at a 40-degree field of view).
+        float recedes = smoothstep(0.5, 1.0, sqrt(g2) * float(pc.frame.z) / max(abs(c), 1e-30));
+        if (recedes > 0.0 && dot(toVanishing, toVanishing) > 1e-30)
+            hand = turnToward(hand, normalize(toVanishing), recedes * ground * drawing.geometry.y);
+    }
     if (drawing.marks.w <= 0.0) return hand;
     // Followed fully where the tone turns by a tenth over 15 pixels of a 1080-line image, not at all where
     // it turns by less than a tenth over 60 (a flat face, whose gradient is its noise).
     float strength = smoothstep(0.25, 1.0, length(gradient) * 150.0 * drawing.hand.w) * drawing.marks.w;
     if (strength <= 0.0) return hand;
-    vec2 isophote = normalize(vec2(-gradient.y, gradient.x));
-    // Directions, not vectors: blend in the doubled angle, where +d and -d are the same stroke.
-    vec2 h2 = vec2(hand.x * hand.x - hand.y * hand.y, 2.0 * hand.x * hand.y);
-    vec2 i2 = vec2(isophote.x * isophote.x - isophote.y * isophote.y, 2.0 * isophote.x * isophote.y);
-    vec2 m = mix(h2, i2, strength);
-    float len = length(m);
-    if (len < 1e-4) return hand;
-    m /= len;
-    vec2 d = normalize(vec2(sqrt(max(0.5 * (1.0 + m.x), 0.0)), sqrt(max(0.5 * (1.0 - m.x), 0.0)) * (m.y < 0.0 ? -1.0 : 1.0)));
-    return dot(d, hand) < 0.0 ? -d : d;
+    return turnToward(hand, normalize(vec2(-gradient.y, gradient.x)), strength);
 }
 
 // The smooth tone as charcoal rubbed into the page shows it: the ridges of the tooth darker, the valleys
@@ -130,7 +159,7 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
     float marked = d.tone;
 #else
     // Nothing is drawn off the surface (the paper there is the paper): the marks are not made for it.
-    vec2 direction = strokeDirection(toneGradient);
+    vec2 direction = strokeDirection(toneGradient, decodeViewDepth(pixel), coverage, d.ground, pixel);
     float marked = drawing.marks.x > 0.0 && coverage > 0.0
                        ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, pixel)
                        : 1.0;

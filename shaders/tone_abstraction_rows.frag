@@ -58,8 +58,8 @@ void main() {
     // The contact accents (contact.glsl) darken what is blurred, not the pixel's own intensity, so the
     // edge-stops of the blur and of its upsampling still see the surface's own tone; a hollow within the
     // subject by kSelfHollow of that, and none where the surface is saturated (the lights stay paper).
-    vec2 hollow = drawing.accents.x > 0.0 ? contactAccent(pixel) : vec2(0.0);
-    float accent = drawing.accents.x * (hollow.x + kSelfHollow * hollow.y * (1.0 - smoothstep(0.8, 1.0, own)));
+    vec2 hollow = drawing.geometry.x > 0.0 ? contactAccent(pixel) : vec2(0.0);
+    float accent = drawing.geometry.x * (hollow.x + kSelfHollow * hollow.y * (1.0 - smoothstep(0.8, 1.0, own)));
     // A light medium's intensity is the light's absence (gbuffer_decode.glsl): a contact, dark, takes less
     // chalk, so the accent raises it.
     if (pc.inkColor.a != 0.0) accent = -accent;

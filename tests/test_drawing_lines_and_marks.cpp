@@ -5,6 +5,7 @@
 #include "drawing_params.h"
 #include "drawing_scene.h"
 #include "offline/imagediff/drawing_metrics.h"
+#include "stroke_orientation.h"
 
 #include <half.h>
 
@@ -180,49 +181,58 @@ TEST_F(Drawing, MarksRunAtTheStrokeAngle) {
         params.tooth = 0.0f;
         params.debugView = DebugView::Marks;
         const render::RenderedImage marks = draw(g, params);
-        // The structure tensor of the marks (gradients at a pixel, integrated over a Gaussian of 3 px), its
-        // orientations averaged in the doubled angle weighted by their anisotropy l1 - l2: the gradients run
-        // across the strokes, so the strokes run a quarter turn from them.
-        std::vector<float> v(size_t(kSide) * kSide), gxx(v.size()), gxy(v.size()), gyy(v.size());
-        for (uint32_t y = 0; y < kSide; ++y)
-            for (uint32_t x = 0; x < kSide; ++x)
-                v[size_t(y) * kSide + x] = float(grey(marks, x, y));
-        for (uint32_t y = 1; y + 1 < kSide; ++y)
-            for (uint32_t x = 1; x + 1 < kSide; ++x) {
-                // Scharr's kernel, whose gradients keep their angle off the diagonals (central differences
-                // pull a stroke at 30 degrees some 10 degrees towards 45).
-                const size_t i = size_t(y) * kSide + x;
-                auto at = [&](int dx, int dy) { return v[size_t(int(i) + dy * int(kSide) + dx)]; };
-                const float gx = 3.0f * (at(1, -1) - at(-1, -1)) + 10.0f * (at(1, 0) - at(-1, 0)) +
-                                 3.0f * (at(1, 1) - at(-1, 1));
-                const float gy = 3.0f * (at(-1, 1) - at(-1, -1)) + 10.0f * (at(0, 1) - at(0, -1)) +
-                                 3.0f * (at(1, 1) - at(1, -1));
-                gxx[i] = gx * gx, gxy[i] = gx * gy, gyy[i] = gy * gy;
-            }
-        gxx = imagediff::gaussianBlur(gxx, kSide, kSide, 3.0f);
-        gxy = imagediff::gaussianBlur(gxy, kSide, kSide, 3.0f);
-        gyy = imagediff::gaussianBlur(gyy, kSide, kSide, 3.0f);
-        double c2 = 0, s2 = 0, anisotropy = 0, energy = 0;
-        for (size_t i = 0; i < v.size(); ++i) {
-            const double d = double(gxx[i]) - gyy[i], o = 2.0 * double(gxy[i]), t = double(gxx[i]) + gyy[i];
-            const double spread = std::sqrt(d * d + o * o);
-            if (spread <= 0) continue;
-            c2 += d, s2 += o; // spread * (cos 2 theta, sin 2 theta)
-            anisotropy += spread, energy += t;
-        }
-        const double coherence = energy > 0 ? anisotropy / energy : 0.0;
-        const double gradient = 0.5 * std::atan2(s2, c2); // image y down
-        // The strokes' direction, counter-clockwise from +x with y up as Params::strokeAngle is.
-        double strokes = -(gradient + std::numbers::pi / 2) * 180.0 / std::numbers::pi;
-        while (strokes > 90)
-            strokes -= 180;
-        while (strokes < -90)
-            strokes += 180;
+        const StrokeOrientation o = strokeOrientation(marks, 0, 0, kSide, kSide);
+        const double strokes = o.degrees, coherence = o.coherence;
         std::printf("stroke angle %.0f: the marks run at %.1f degrees, coherence %.2f\n", angle, strokes,
                     coherence);
         EXPECT_NEAR(strokes, angle, 10.0);
         EXPECT_GE(coherence, 0.3);
     }
+}
+
+// The ground's strokes run with its planes (Params::strokePlanes; blind panels 33 and 34, docs/drawing.md):
+// a level pinhole view of a floor below the eye, its horizon the frame's middle row, and a wall facing the
+// view above it, both ground at one mid-tone. On the floor's right the strokes run up and left toward the
+// vanishing point in the middle of the horizon (about -48 degrees), where the hand's angle is 45; on the
+// wall facing the view they keep the hand's angle. With strokePlanes 0 the floor's right keeps the hand's.
+TEST_F(Drawing, TheGroundsStrokesRunIntoAFloorsPerspective) {
+    const Params base = asLit();
+    const float intensity = std::pow(0.55f, 1.0f / base.alpha) / base.oversaturation - base.ambient;
+    const render::HostGBuffer g = scene([intensity](uint32_t, uint32_t y) {
+        Surface s;
+        s.intensity = intensity, s.ground = 1.0f;
+        const float below = float(y) + 0.5f - 0.5f * float(kSide); // pixels below the horizon
+        if (below > 4.0f) {
+            // The floor, 2 units below an eye of focal length 230 px: its inverse depth is linear in y.
+            s.id = 1.0f, s.depth = 2.0f * 230.0f / below;
+            s.nx = 0.0f, s.ny = 1.0f, s.nz = 0.0f;
+        } else {
+            s.id = 3.0f, s.depth = 120.0f; // the wall behind, facing the view
+        }
+        return s;
+    });
+    Params params = base;
+    params.strokeFollow = 0; // no isophote to follow: the planes alone
+    params.strokeJitter = 0; // nor the hand's slow drift
+    params.strokeSpacing = 16.0f;
+    params.strokeLength = 64.0f;
+    params.tooth = 0.0f;
+    params.vignette = 0.0f; // the ground drawn to the frame's edges
+    params.debugView = DebugView::Marks;
+    const render::RenderedImage planes = draw(g, params);
+    const StrokeOrientation floorRight = strokeOrientation(planes, 128, 140, 60, 48);
+    const StrokeOrientation wall = strokeOrientation(planes, 8, 8, 176, 72);
+    Params flat = params;
+    flat.strokePlanes = 0.0f;
+    const StrokeOrientation floorRightFlat = strokeOrientation(draw(g, flat), 128, 140, 60, 48);
+    std::printf(
+        "the floor's right: %.1f degrees (coherence %.2f), %.1f with strokePlanes 0; the wall: %.1f\n",
+        floorRight.degrees, floorRight.coherence, floorRightFlat.degrees, wall.degrees);
+    // Toward (96, 96) from the rectangle's centre (158, 164): 62 left, 68 up.
+    EXPECT_NEAR(floorRight.degrees, -std::atan2(68.0, 62.0) * 180.0 / std::numbers::pi, 15.0);
+    EXPECT_GE(floorRight.coherence, 0.2);
+    EXPECT_NEAR(wall.degrees, 45.0, 12.0) << "a plane facing the view keeps the hand's angle";
+    EXPECT_NEAR(floorRightFlat.degrees, 45.0, 12.0) << "strokePlanes 0: the hand's angle on the floor too";
 }
 
 // A dark passage keeps its strokes: on a flat surface drawn dark (0.2, where all three layers of marks are

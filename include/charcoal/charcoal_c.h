@@ -153,6 +153,7 @@ typedef struct charcoal_params {
     float stroke_spacing;
     float stroke_length;
     float stroke_follow;
+    float stroke_planes;
     float ground_lift;
     float ground_tone;
     float focus;

@@ -181,6 +181,11 @@ struct Params {
     // Coherent: how much the strokes turn from the hand's angle to follow the form (along the tone's
     // isophotes, wrapping round it), 0 to 1.
     float strokeFollow = 0.8f;
+    // Coherent: how much the ground's strokes run with its planes instead of the hand's angle, 0 to 1: into
+    // a floor's perspective, level along a side wall into the distance, at the hand's angle on a wall facing
+    // the view; found in the view depth (a plane's inverse depth is linear on screen). 1 by default (blind
+    // panels 33 and 34, docs/drawing.md).
+    float strokePlanes = 1.0f;
     // --- Figure and ground (docs/drawing.md, "Figure and ground"). ---
     // Coherent: how much lighter the ground is drawn (the G-buffer's ground mask, or what is out of focus),
     // 0 to 1; its lines and marks are also looser.

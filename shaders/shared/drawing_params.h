@@ -57,9 +57,10 @@ struct DrawingUniforms {
     // decide where the stick skips), 0 on wove; w: how far in the ground is left unfinished
     // (Params::vignette; figure_ground.glsl), 0: drawn to the frame's edges.
     vec4 page;
-    // The accents. x: how much a contact's hollow darkens the intensity (Params::contact times
-    // kContactDarkness; contact.glsl); y, z, w unused.
-    vec4 accents;
+    // What is read in the view depth's geometry. x: how much a contact's hollow darkens the intensity
+    // (Params::contact times kContactDarkness; contact.glsl); y: how much the ground's strokes run with its
+    // planes (Params::strokePlanes; strokeDirection in charcoal.frag); z, w unused.
+    vec4 geometry;
 };
 
 CHARCOAL_SHARED_END
