@@ -129,7 +129,7 @@ figures=$(mktemp -d)
 awk '/^```sh$/ { inside = 1; next } /^```$/ { inside = 0 } inside' docs/figures.md > "$figures/figures.sh"
 (cd "$figures" && PATH="$OLDPWD/build/bin:$PATH" bash -euo pipefail figures.sh)
 mkdir -p $out/figures
-mv "$figures"/figure-*.png "$figures"/debug-*.png $out/figures/
+mv "$figures"/out/figures/figure-*.png "$figures"/out/figures/debug-*.png $out/figures/
 rm -rf "$figures"
 # The Blender add-on's panel (docs/blender.md), drawn by Blender 3.4 itself under Xvfb.
 empty=$(mktemp -d)

@@ -235,9 +235,9 @@ if(CHARCOAL_BUILD_VIEWER)
 endif()
 
 # --- the documentation's commands (tests/docs) --------------------------------------------------------------
-# Every ```sh block of README.md and docs/*.md, run as written in a scratch directory where the names the pages
-# use are files made from the test data; each must exit 0. One process, so a page's blocks run in its order
-# and the fixtures are made once; the viewer's blocks open windows under xvfb-run, hence the lock.
+# Every ```sh block of README.md and docs/*.md, run as written in a scratch copy of the clone's root
+# (docs/doc_sandbox.h); each must exit 0 and write only under out/ or /tmp. One process, so a page's blocks run
+# in its order; the viewer's blocks open windows under xvfb-run, hence the lock.
 # Its tests are all the extended suite's (label extended): not built by default, so scripts/test.sh does not
 # pay for it; scripts/test-extended.sh builds it (`cmake --build build --target charcoal_docs_tests`).
 add_executable(charcoal_docs_tests EXCLUDE_FROM_ALL docs/test_doc_commands.cpp docs/doc_blocks.cpp

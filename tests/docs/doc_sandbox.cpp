@@ -2,16 +2,10 @@
 
 #include "exr_test_files.h"
 
-#include <ImfStandardAttributes.h>
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
-
-#include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
-#include <stdexcept>
+#include <set>
 
 namespace charcoal::testing {
 
@@ -19,63 +13,44 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kBunny = "/usr/share/glmark2/models/bunny.obj";
-constexpr int kRenderedFrames = 240; // the pages' sequences run to frame 240
-
-void mustRun(const std::vector<std::string>& args) {
-    CliResult r = runCli(args);
-    if (r.exitCode != 0) throw std::runtime_error("making a fixture failed: " + r.err);
-}
-
-// A glTF binary of the bunny, written by assimp: the pages' `model.glb`.
-void writeGlb(const fs::path& path) {
-    Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(kBunny, aiProcess_Triangulate);
-    if (!scene)
-        throw std::runtime_error(std::string("assimp cannot read the bunny: ") + importer.GetErrorString());
-    Assimp::Exporter exporter;
-    if (exporter.Export(scene, "glb2", path.string()) != AI_SUCCESS)
-        throw std::runtime_error(std::string("assimp cannot write glTF: ") + exporter.GetErrorString());
-}
-
-// Nuke's naming with camera-space normals and the camera matrix: the pages' `beauty_and_aovs.exr`.
-void writeBeautyAndAovs(const fs::path& path) {
-    TestPart aovs{"",
-                  {normalChannel("N.X", 0), normalChannel("N.Y", 1), normalChannel("N.Z", 2),
-                   uvChannel("uv.U", 0), uvChannel("uv.V", 1), beautyChannel("R", 0), beautyChannel("G", 1),
-                   beautyChannel("B", 2), beautyChannel("A", 3)}};
-    aovs.attributes = [](Imf::Header& header) { Imf::addWorldToCamera(header, Imath::M44f()); };
-    writeTestExr(path, {aovs});
-}
+// The pages that still name a file a clone does not have: docs/drawing.md's `still_life.exr`, the drawing
+// benchmark's Blender scene (bench/drawing.sh renders it in 4 minutes). Their copies also hold that name,
+// made from the test data, and may be written into. Every other page's blocks must name what a reader's
+// clone and system have, and write under out/ or /tmp.
+const std::set<std::string> kPagesOnFixtureNames{"docs/drawing.md"};
 
 void link(const fs::path& target, const fs::path& name) {
     fs::create_directories(name.parent_path());
     fs::create_symlink(target, name);
 }
 
+// A build tree or the outputs, which a fresh clone lacks (.gitignore's /build*/ and /out/), or the repository:
+// the copy leaves them out, so a block finds only this build (`build`) and makes out/ itself.
+bool leftOut(const std::string& topLevelName) {
+    return topLevelName == ".git" || topLevelName == "out" || topLevelName.rfind("build", 0) == 0;
+}
+
+// `source`'s tree under `copy`, directories made and files linked: a block reads the clone's files, and what
+// it writes lands in the copy, never in the clone.
+void copyTree(const fs::path& source, const fs::path& copy, bool topLevel) {
+    fs::create_directories(copy);
+    for (const fs::directory_entry& entry : fs::directory_iterator(source)) {
+        const std::string name = entry.path().filename().string();
+        if (topLevel && leftOut(name)) continue;
+        if (entry.is_directory() && !entry.is_symlink())
+            copyTree(entry.path(), copy / name, false);
+        else
+            fs::create_symlink(entry.path(), copy / name);
+    }
+}
+
 } // namespace
 
 DocSandbox::DocSandbox(fs::path scratch) : scratch_(std::move(scratch)), fixtures_(scratch_ / "fixtures") {
     fs::remove_all(scratch_);
-    fs::create_directories(fixtures_);
-    // Renders for diff's examples, whose images must be the same picture (their diff passes).
-    mustRun({"render", kBunny, "--size", "64x48", "-q", "-o", (fixtures_ / "bunny.png").string()});
-    mustRun({"render", kBunny, "--size", "64x48", "-q", "-o", (fixtures_ / "bunny.exr").string()});
-    writeGlb(fixtures_ / "model.glb");
-    writeBeautyAndAovs(fixtures_ / "beauty_and_aovs.exr");
-    // Objects named in a Cryptomatte manifest, a floor and a wall among them: the pages' `still_life.exr`.
-    writeObjectsExr(fixtures_ / "still_life.exr");
-    // A render farm's output: the Blender fixture as every frame of a shot.
-    const fs::path blender = fs::path(CHARCOAL_TEST_DATA_DIR) / "blender" / "cycles_multilayer.exr";
-    for (int frame = 1; frame <= kRenderedFrames; ++frame) {
-        char name[32];
-        std::snprintf(name, sizeof name, "shot.%04d.exr", frame);
-        link(blender, fixtures_ / "renders" / name);
-    }
-    link(blender, fixtures_ / "cycles_multilayer.exr");
-    // The pages' OpenColorIO config: the colour tests' (ACEScg and linear Rec. 709).
-    link(fs::path(CHARCOAL_TEST_DATA_DIR) / "ocio" / "config.ocio", fixtures_ / "config.ocio");
-    // `charcoal` and the benchmarks resolve through PATH, `build/bin/...` through the link below.
+    fs::create_directories(scratch_ / "pages");
+    // `charcoal` and the benchmarks resolve through PATH, as after the pages' `export PATH=$PWD/build/bin:$PATH`;
+    // `build/bin/...` through each copy's `build`.
     const fs::path bin = fs::path(CHARCOAL_CLI_PATH).parent_path();
     std::string path = bin.string() + ":" + std::getenv("PATH");
 #ifdef CHARCOAL_PYTHON_PATH
@@ -88,33 +63,64 @@ DocSandbox::DocSandbox(fs::path scratch) : scratch_(std::move(scratch)), fixture
     setenv("PATH", path.c_str(), 1);
 }
 
+// The files kPagesOnFixtureNames's pages name, made once, when the first of those pages is run.
+void DocSandbox::makeFixtures() {
+    fs::create_directories(fixtures_);
+    // Objects named in a Cryptomatte manifest, a floor and a wall among them: the page's `still_life.exr`.
+    writeObjectsExr(fixtures_ / "still_life.exr");
+}
+
+bool DocSandbox::usesFixtureNames(const std::string& page) {
+    return kPagesOnFixtureNames.count(page) != 0;
+}
+
 fs::path DocSandbox::directoryFor(const std::string& page) {
     std::string folder = page;
     for (char& c : folder)
         if (c == '/' || c == '.') c = '_';
     const fs::path directory = scratch_ / "pages" / folder;
-    fs::create_directories(directory);
-    link(kBunny, directory / "bunny.obj");
+    fs::remove_all(directory);
+    copyTree(CHARCOAL_SOURCE_DIR, directory, true);
     link(CHARCOAL_BUILD_DIR, directory / "build");
-    for (const char* name : {"actual.png", "golden.png", "out.png"})
-        link(fixtures_ / "bunny.png", directory / name);
-    for (const char* name : {"out.exr", "golden.exr"})
-        link(fixtures_ / "bunny.exr", directory / name);
-    for (const char* name : {"model.glb", "beauty_and_aovs.exr", "still_life.exr", "renders",
-                             "cycles_multilayer.exr", "config.ocio"})
-        link(fixtures_ / name, directory / name);
+    if (!usesFixtureNames(page)) return directory;
+    if (!fs::exists(fixtures_)) makeFixtures();
+    link(fixtures_ / "still_life.exr", directory / "still_life.exr");
     return directory;
 }
 
+std::vector<std::string> DocSandbox::strays(const fs::path& directory) const {
+    const fs::path source = CHARCOAL_SOURCE_DIR;
+    std::vector<std::string> found;
+    for (auto at = fs::recursive_directory_iterator(directory); at != fs::recursive_directory_iterator();
+         ++at) {
+        const fs::path relative = at->path().lexically_relative(directory);
+        if (relative == "out") { // where outputs belong
+            at.disable_recursion_pending();
+            continue;
+        }
+        // The clone's files and `build` are links; a directory of the clone's is one copyTree made.
+        const bool clones = at->is_symlink() || (at->is_directory() && fs::is_directory(source / relative) &&
+                                                 !leftOut(relative.begin()->string()));
+        if (!clones) {
+            found.push_back(relative.string());
+            at.disable_recursion_pending();
+        }
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+}
+
 CliResult DocSandbox::runPython(const std::string& script, const fs::path& directory) const {
-    const fs::path file = directory / ".block.py";
+    const fs::path file = directory.string() + ".block.py"; // beside the copy, as run()'s script
     std::ofstream(file) << script;
-    return run("PYTHONPATH='" + (fs::path(CHARCOAL_BUILD_DIR) / "python").string() + "' python3 .block.py\n",
+    return run("PYTHONPATH='" + (fs::path(CHARCOAL_BUILD_DIR) / "python").string() + "' python3 '" +
+                   file.string() + "'\n",
                directory);
 }
 
 CliResult DocSandbox::run(const std::string& script, const fs::path& directory) const {
-    const fs::path file = directory / ".block.sh";
+    // Beside the copy, not in it, so that what is new in the copy is what the block wrote (strays()).
+    const fs::path file = directory.string() + ".block.sh";
     std::ofstream(file) << "set -euo pipefail\ncd '" << directory.string() << "'\n" << script;
     // A command that waits for a person (a window left open) fails by the timeout instead of hanging ctest.
     return runProgram("/usr/bin/timeout", {"300", "bash", file.string()});

@@ -1,13 +1,15 @@
 // Every command the README and docs/*.md show is run as it is written, and must succeed: each ```sh block
 // (and each ```python one, by the module's interpreter: docs/python.md),
-// in its page's order, in a scratch directory where the names the pages use are files made from the test
-// data (doc_sandbox.h). A block may opt out with a line "# not run by the tests: <reason>", for what cannot
-// run here (a farm's job template, a window left open, the suite itself).
+// in its page's order, in a scratch copy of the clone's root (doc_sandbox.h), as a reader runs them from the
+// clone after `export PATH=$PWD/build/bin:$PATH`; and what they write must go under out/ or /tmp, not into
+// the tree. A block may opt out with a line "# not run by the tests: <reason>", for what cannot run here (a
+// farm's job template, a window left open, the suite itself).
 #include "doc_blocks.h"
 #include "doc_sandbox.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <map>
@@ -83,8 +85,34 @@ TEST(DocSandboxRunner, ABlockThatFailsIsSeenToFail) {
     const std::filesystem::path page = sandbox.directoryFor("docs/x.md");
     EXPECT_EQ(sandbox.run("true\nfalse\ntrue\n", page).exitCode, 1) << "a failing line fails the block (-e)";
     EXPECT_EQ(sandbox.run("false | cat\n", page).exitCode, 1) << "so does a failing pipe (pipefail)";
-    EXPECT_EQ(sandbox.run("charcoal render bunny.obj -o x.png --size 1\n", page).exitCode, 64);
-    EXPECT_EQ(sandbox.run("test -f renders/shot.0240.exr && test -f model.glb\n", page).exitCode, 0);
+    EXPECT_EQ(sandbox.run("charcoal render /usr/share/glmark2/models/bunny.obj -o out/x.png --size 1\n", page)
+                  .exitCode,
+              64);
+}
+
+TEST(DocSandboxRunner, ABlockRunsInACopyOfTheClonesRoot) {
+    TempDir dir;
+    DocSandbox sandbox(dir / "scratch");
+    const std::filesystem::path page = sandbox.directoryFor("docs/x.md");
+    auto exitOf = [&](const std::string& script) { return sandbox.run(script + "\n", page).exitCode; };
+    EXPECT_EQ(exitOf("test -f tests/data/blender/cycles_multilayer.exr && test -x scripts/zzuf-meshes.sh"),
+              0);
+    EXPECT_EQ(exitOf("test -x build/bin/charcoal && test ! -e out"), 0)
+        << "this build, and no out/ until made";
+    EXPECT_EQ(exitOf("test -e bunny.obj || test -e cycles_multilayer.exr || test -e renders"), 1)
+        << "a name that is not in the clone is not found";
+    EXPECT_TRUE(sandbox.strays(page).empty());
+    ASSERT_EQ(exitOf("mkdir -p out/gb && touch out/gb/shot.png"), 0);
+    EXPECT_TRUE(sandbox.strays(page).empty()) << "out/ is where outputs go";
+    ASSERT_EQ(exitOf("touch shot.png && mkdir -p gb tests/data/new && touch tests/look.py"), 0);
+    EXPECT_EQ(sandbox.strays(page),
+              (std::vector<std::string>{"gb", "shot.png", "tests/data/new", "tests/look.py"}))
+        << "a file written into the tree is seen";
+    EXPECT_FALSE(std::filesystem::exists(kRoot / "tests" / "look.py"))
+        << "and lands in the copy, not the clone";
+    const std::filesystem::path drawing = sandbox.directoryFor("docs/drawing.md");
+    EXPECT_EQ(sandbox.run("test -f still_life.exr\n", drawing).exitCode, 0)
+        << "the page still on a fixture's name finds it";
 }
 
 class DocCommands : public ::testing::TestWithParam<DocBlock> {
@@ -114,12 +142,21 @@ TEST_P(DocCommands, RunsAsWritten) {
         GTEST_SKIP() << "no xvfb-run to open the viewer's window in (apt-get install xvfb xauth)";
     auto [at, fresh] = state_->pages.try_emplace(block.page);
     if (fresh) at->second = state_->sandbox.directoryFor(block.page);
+    const std::vector<std::string> before = state_->sandbox.strays(at->second);
     CliResult r = block.language == "python" ? state_->sandbox.runPython(block.text, at->second)
                                              : state_->sandbox.run(block.text, at->second);
     EXPECT_EQ(r.exitCode, 0) << block.page << ":" << block.line << "\n"
                              << block.text << "--- stdout\n"
                              << r.out << "--- stderr\n"
                              << r.err;
+    if (DocSandbox::usesFixtureNames(block.page)) return;
+    std::string wrote;
+    for (const std::string& path : state_->sandbox.strays(at->second))
+        if (std::find(before.begin(), before.end(), path) == before.end()) wrote += " " + path;
+    EXPECT_EQ(wrote, "") << block.page << ":" << block.line
+                         << " writes into the clone's tree: write under out/ "
+                         << "(made with mkdir -p where needed) or /tmp\n"
+                         << block.text;
 }
 
 std::string blockName(const ::testing::TestParamInfo<DocBlock>& info) {
