@@ -91,6 +91,8 @@ vec2 strokeDirection(vec2 gradient, float depth, float coverage, float ground, i
     // floor's into the distance, a side wall's level toward its vanishing point); on a plane facing the
     // view, whose vanishing line is far off, they keep the hand's angle (upright there, the judges read
     // "wood grain"). Not across a silhouette or a step of depth within the quad (its slope is no plane's).
+    // The centre is the rendered rectangle's: a symmetric frustum's, as a viewport's projection is; an
+    // off-centre one (a VR eye's) moves the point the strokes run to along the vanishing line.
     if (kHasViewDepth && drawing.geometry.y > 0.0 && ground > 0.0 && depth > 0.0 && !across &&
         length(slope) < 0.05 * inverse) {
         vec2 x = vec2(pixel) + 0.5 - 0.5 * vec2(pc.frame.yz);
