@@ -100,7 +100,8 @@ std::vector<std::string> contextOf(const std::string& field) {
     if (field == "exposure" || field == "white-point" || field == "black-point") return {"--key", "manual"};
     // The whole bunny is ground beyond a focus this near (its lift shows), and its far side beyond one
     // nearer its front (where the range decides how much).
-    if (field == "ground-lift" || field == "ground-tone" || field == "vignette") return {"--focus", "2"};
+    if (field == "ground-lift" || field == "ground-tone" || field == "vignette" || field == "stroke-planes")
+        return {"--focus", "2"};
     if (field == "focus-range") return {"--focus", "3"};
     if (field == "grain-size") return {"--marks", "0"};
     // The lines are a pixel or two wide at 256 lines; at 512 a step of their width or wobble moves them.
@@ -113,9 +114,12 @@ std::vector<std::string> contextOf(const std::string& field) {
 // A step of the lines' width, wobble or breaks changes only the lines' pixels (the breaks only the lit
 // side's: a line in shadow is unbroken): a few tenths of a per cent of the bunny's frame over the threshold
 // (docs/determinism.md), under the golden's 1 %; a step of the tooth only the streaks the stick skips in
-// the marks, 0.57 %. A golden guarding them needs 0.1 %, which these steps are held to.
+// the marks, 0.57 %; a step of the planes' turn only the ground's marks where the surface recedes from the
+// view, 1.01 % of the bunny drawn as ground. A golden guarding them needs 0.1 %, which these steps are
+// held to.
 std::string failPercentOf(const std::string& field) {
-    if (field == "line-width" || field == "line-wobble" || field == "line-breaks" || field == "tooth")
+    if (field == "line-width" || field == "line-wobble" || field == "line-breaks" || field == "tooth" ||
+        field == "stroke-planes")
         return "0.1";
     return CHARCOAL_GOLDEN_FAIL_PERCENT;
 }
