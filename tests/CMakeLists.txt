@@ -232,6 +232,10 @@ if(CHARCOAL_BUILD_VIEWER)
     set_tests_properties(viewer_screenshot viewer_resize viewer_dynamic_paper viewer_dynamic_paper_exr
         viewer_panel_blender viewer_panel_sequence viewer_script_checks viewer_panel_beside_1080p PROPERTIES
         SKIP_REGULAR_EXPRESSION "SKIPPED: " RESOURCE_LOCK xvfb TIMEOUT 120 LABELS viewer)
+    # The script checks open the window five times (13 s, the slowest of scripts/test.sh's tests, in series
+    # with the other windows under the xvfb lock): the extended suite's, which CI runs too, so the main suite
+    # keeps to its 8 minutes on 2 cores.
+    set_tests_properties(viewer_script_checks PROPERTIES LABELS "viewer;extended")
 endif()
 
 # --- the documentation's commands (tests/docs) --------------------------------------------------------------
@@ -355,7 +359,9 @@ if(CHARCOAL_BLENDER)
                 -DSCRIPT=${PROJECT_SOURCE_DIR}/tools/blender/install_addon.py
                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/blender-addon-install
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_install_addon.cmake)
-    set_tests_properties(blender_addon_install PROPERTIES TIMEOUT 120)
+    # The install into a fresh Blender profile (a second Blender start-up after blender_addon's): the extended
+    # suite's, as viewer_script_checks is.
+    set_tests_properties(blender_addon_install PROPERTIES TIMEOUT 120 LABELS extended)
 else()
     message(STATUS "blender not found: the blender_addon test is not added (scripts/install-deps.sh installs it)")
 endif()
