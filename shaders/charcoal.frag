@@ -84,7 +84,7 @@ vec2 strokeDirection(vec2 gradient, float depth, float coverage, float ground, i
     // The derivatives first, in the quad's uniform flow.
     float inverse = depth > 0.0 ? 1.0 / depth : 0.0;
     vec2 slope = vec2(dFdxFine(inverse), dFdyFine(inverse)); // per pixel, y down
-    bool across = dFdxFine(coverage) != 0.0 || dFdyFine(coverage) != 0.0;
+    bool across = quadCrossesSilhouette(coverage);
     // The ground's planes (blind panels 33 and 34, docs/drawing.md): a plane's inverse depth is linear on
     // screen, w = slope . x + c about the frame's centre, so its vanishing line is where w = 0. Where the
     // plane is turned from the view its strokes run toward the point of that line nearest the centre (a

@@ -68,6 +68,12 @@ vec3 decodeNormal(ivec2 pixel) {
     return len > 0.0 ? n / len : vec3(0.0);
 }
 
+// Whether the pixel's 2x2 quad straddles a silhouette (its coverage differs across it): there the quad's
+// derivatives of anything on the surface mix two surfaces. Call in the quad's uniform control flow.
+bool quadCrossesSilhouette(float coverage) {
+    return dFdxFine(coverage) != 0.0 || dFdyFine(coverage) != 0.0;
+}
+
 float decodeCoverage(ivec2 pixel) {
     if (kCoverageSource == kCoverageChannel) return clamp(fetchChannels(kCoverageRef, 1u, pixel).x, 0.0, 1.0);
     float depth = texelFetch(gbufferDepth, gbufferTexel(pixel), 0).r;

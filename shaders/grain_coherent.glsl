@@ -118,8 +118,7 @@ float coherentGrainOnPosition(vec3 position, float enhanced, float coverage, ive
     vec3 p = position * pc.grain.x; // grain-noise texels
     vec3 dx = dFdxFine(p), dy = dFdyFine(p);
     Octaves o = octavesFor(squaredFootprint(dot(dx, dx), dot(dy, dy), coverage));
-    bool across = dFdxFine(coverage) != 0.0 || dFdyFine(coverage) != 0.0;
-    vec3 n = across ? vec3(1.0) : abs(cross(dx, dy));
+    vec3 n = quadCrossesSilhouette(coverage) ? vec3(1.0) : abs(cross(dx, dy));
     vec3 w = n / max(max(n.x, n.y), max(n.z, 1e-30));
     w = w * w;
     w = w * w; // sharp: one plane over most of a surface, a short blend where the dominant axis changes

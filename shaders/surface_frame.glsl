@@ -4,7 +4,8 @@
 // smooth_uv.glsl; the position's across the pixel's 2x2 quad). Marks
 // and the lines' texture are placed at these coordinates, so they move with the surface; their sizes are
 // set in screen pixels through the mapping, so they keep their size on screen at any distance.
-// Needs: grain_coherent.glsl (squaredFootprint), smooth_uv.glsl, pc.
+// Needs: gbuffer_decode.glsl (quadCrossesSilhouette), grain_coherent.glsl (squaredFootprint),
+// smooth_uv.glsl, pc.
 struct SurfaceFrame {
     vec2 s;         // the anchor's coordinates, grain-noise texels
     mat2 toScreen;  // an offset of s to the screen pixels it spans (x right, y down)
@@ -29,7 +30,7 @@ SurfaceFrame surfaceFrame(vec2 s, vec2 dx, vec2 dy, float coverage) {
     // The inverse of [dx dy] (texels per pixel along x and y): screen pixels per texel. Across a silhouette
     // the quad's other pixel is on another surface, so only the footprint's scale is kept, unrotated: marks
     // there are a pixel's band along the silhouette, which the line covers.
-    bool across = dFdxFine(coverage) != 0.0 || dFdyFine(coverage) != 0.0;
+    bool across = quadCrossesSilhouette(coverage);
     float det = dx.x * dy.y - dx.y * dy.x;
     if (across || abs(det) < 1e-12 * max(footprint2, 1e-30)) {
         f.toScreen = mat2(inversesqrt(max(footprint2, 1e-30)));
