@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 
 // The pages that still name a file a clone does not have: docs/drawing.md's `still_life.exr`, the drawing
 // benchmark's Blender scene (bench/drawing.sh renders it in 4 minutes). Their copies also hold that name,
-// made from the test data, and may be written into. Every other page's blocks must name what a reader's
-// clone and system have, and write under out/ or /tmp.
+// made from the test data. Every other page's blocks must name what a reader's clone and system have; all
+// write under out/ or /tmp.
 const std::set<std::string> kPagesOnFixtureNames{"docs/drawing.md"};
 
 void link(const fs::path& target, const fs::path& name) {
@@ -70,10 +70,6 @@ void DocSandbox::makeFixtures() {
     writeObjectsExr(fixtures_ / "still_life.exr");
 }
 
-bool DocSandbox::usesFixtureNames(const std::string& page) {
-    return kPagesOnFixtureNames.count(page) != 0;
-}
-
 fs::path DocSandbox::directoryFor(const std::string& page) {
     std::string folder = page;
     for (char& c : folder)
@@ -82,7 +78,7 @@ fs::path DocSandbox::directoryFor(const std::string& page) {
     fs::remove_all(directory);
     copyTree(CHARCOAL_SOURCE_DIR, directory, true);
     link(CHARCOAL_BUILD_DIR, directory / "build");
-    if (!usesFixtureNames(page)) return directory;
+    if (kPagesOnFixtureNames.count(page) == 0) return directory;
     if (!fs::exists(fixtures_)) makeFixtures();
     link(fixtures_ / "still_life.exr", directory / "still_life.exr");
     return directory;

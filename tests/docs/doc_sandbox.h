@@ -22,8 +22,6 @@ public:
     // A fresh copy of the clone's root for `page`. Only for the pages that still name files the clone lacks
     // (kPagesOnFixtureNames in doc_sandbox.cpp), those names resolve too, to files made from the test data.
     std::filesystem::path directoryFor(const std::string& page);
-    // Whether `page` is one of those: its blocks may also write into the root (strays() is not asked).
-    static bool usesFixtureNames(const std::string& page);
 
     // What is in `directory` (a copy from directoryFor) that the clone's root does not have, outside out/:
     // files and directories a block wrote where a reader's clone would have kept them. Relative paths.

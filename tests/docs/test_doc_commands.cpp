@@ -149,7 +149,6 @@ TEST_P(DocCommands, RunsAsWritten) {
                              << block.text << "--- stdout\n"
                              << r.out << "--- stderr\n"
                              << r.err;
-    if (DocSandbox::usesFixtureNames(block.page)) return;
     std::string wrote;
     for (const std::string& path : state_->sandbox.strays(at->second))
         if (std::find(before.begin(), before.end(), path) == before.end()) wrote += " " + path;
