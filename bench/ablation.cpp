@@ -55,8 +55,7 @@ std::span<const AblationVariant> ablationVariants() {
 AblatedPass::AblatedPass(offline::HeadlessDevice& device, VkExtent2D maxExtent) : device_(device) {
     const core::Device& d = device.device;
     pointSampler_ = core::createSampler(d, core::kPointClampSampler);
-    pass_ = core::createFullscreenPass(
-        d, {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), 1, false, 1});
+    pass_ = core::createFullscreenPass(d, passes::charcoalPassDesc(1, false));
     for (const AblationVariant& variant : ablationVariants()) {
         passes::PipelineVariants pipelines;
         pipelines.fragmentSpirv = variant.spirv;

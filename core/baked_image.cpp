@@ -5,12 +5,16 @@
 namespace charcoal::core {
 
 BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<const VkFormat> formats,
-                            std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc) {
+                            std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc,
+                            const ImageState& readState) {
     BakedImage bake;
+    bake.readState = readState;
+    const VkImageUsageFlags readUsage =
+        readState.layout == VK_IMAGE_LAYOUT_GENERAL ? VK_IMAGE_USAGE_STORAGE_BIT : VK_IMAGE_USAGE_SAMPLED_BIT;
     try {
         for (VkFormat format : formats) {
-            bake.images.push_back(createImage(
-                device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT}));
+            bake.images.push_back(
+                createImage(device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | readUsage}));
             bake.views.push_back(bake.images.back().view);
         }
         bake.pass = createFullscreenPass(device, desc);
@@ -34,12 +38,11 @@ void destroyBakedImage(const Device& device, BakedImage& bake) {
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
                 std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot,
                 VkPipeline pipeline, std::span<const VkDescriptorBufferInfo> uniformBuffers) {
-    const ImageState previous = bake.written ? imageStates::fragmentShaderSampled : kRewrittenAfterSampling;
+    const ImageState previous = bake.written ? bake.readState : kRewrittenAfterSampling;
     ImageBarrierBatch<kMaxFullscreenTargets> toWrite, toRead;
     for (const Image& image : bake.images) {
         toWrite.add(imageBarrier(image.image, previous, imageStates::colorAttachmentWritten));
-        toRead.add(imageBarrier(image.image, imageStates::colorAttachmentWritten,
-                                imageStates::fragmentShaderSampled));
+        toRead.add(imageBarrier(image.image, imageStates::colorAttachmentWritten, bake.readState));
     }
     toWrite.record(device, cmd);
     recordFullscreenDraw(device, cmd, bake.pass,

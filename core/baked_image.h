@@ -3,6 +3,7 @@
 // pipeline that write it, and the record that rewrites it while earlier frames may still be reading it.
 #pragma once
 
+#include "charcoal/sync.h"
 #include "core/fullscreen_pass.h"
 #include "core/resources.h"
 
@@ -17,17 +18,22 @@ struct BakedImage {
     FullscreenPass pass;
     VkPipeline pipeline = VK_NULL_HANDLE;
     bool written = false; // false until the first bake (or after Context::discardRecorded): nothing to keep
+    // The state the bake leaves its images in for their reader: fragment-sampled, or read as storage
+    // images (STORAGE usage, GENERAL layout).
+    ImageState readState = imageStates::fragmentShaderSampled;
 };
 
 // Empty `fragmentSpirv`: no pipeline of its own; the caller keeps pipelines for bake.pass (specialized
-// variants) and names one to each recordBake.
+// variants) and names one to each recordBake. `readState`: how the images are read once baked,
+// imageStates::fragmentShaderSampled or imageStates::fragmentShaderStorageRead.
 BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<const VkFormat> formats,
-                            std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc);
+                            std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc,
+                            const ImageState& readState = imageStates::fragmentShaderSampled);
 void destroyBakedImage(const Device& device, BakedImage& bake);
 
 // Records the draw into the images' top-left `extent`: a barrier that waits for earlier frames' fragment
-// reads of them (the queue's earlier submissions included), the draw, and a barrier to the fragment-sampled
-// state the reading pass expects. `pipeline`: one made for bake.pass; null draws with the bake's own.
+// reads of them (the queue's earlier submissions included), the draw, and a barrier to the state the
+// reading pass expects (bake.readState). `pipeline`: one made for bake.pass; null draws with the bake's own.
 // `uniformBuffers`: the pass's uniform buffers, when its desc has any.
 void recordBake(const Device& device, BakedImage& bake, VkCommandBuffer cmd, VkExtent2D extent,
                 std::span<const VkDescriptorImageInfo> images, const void* pushConstants, uint32_t slot,

@@ -7,6 +7,7 @@
 #include "shaders/fullscreen.vert.h"
 
 #include <array>
+#include <bit>
 #include <string>
 
 namespace charcoal::core {
@@ -18,6 +19,9 @@ FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDe
     if (desc.uniformBufferCount > kMaxFullscreenUniformBuffers)
         throw Error("a fullscreen pass has at most " + std::to_string(kMaxFullscreenUniformBuffers) +
                     " uniform buffers, not " + std::to_string(desc.uniformBufferCount));
+    if (desc.storageImages >> desc.bindingCount)
+        throw Error("a fullscreen pass's storage images are among its " + std::to_string(desc.bindingCount) +
+                    " image bindings");
     const uint32_t totalBindings = desc.bindingCount + desc.uniformBufferCount;
     const DeviceFunctions& vk = device.vk;
     FullscreenPass pass;
@@ -26,10 +30,9 @@ FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDe
         std::array<VkDescriptorSetLayoutBinding, kMaxFullscreenBindings + kMaxFullscreenUniformBuffers>
             bindings{};
         for (uint32_t i = 0; i < totalBindings; ++i)
-            bindings[i] = {i,
-                           i < desc.bindingCount ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
-                                                 : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-                           1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+            bindings[i] = {
+                i, i < desc.bindingCount ? imageDescriptorType(desc, i) : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
         VkDescriptorSetLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
         layoutInfo.flags = desc.pushDescriptors ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
         layoutInfo.bindingCount = totalBindings;
@@ -49,11 +52,15 @@ FullscreenPass createFullscreenPass(const Device& device, const FullscreenPassDe
 
         // Without push descriptors: one set per frame in flight, rewritten when its slot comes round, so the
         // descriptor use is bounded by framesInFlight whatever the number of frames.
-        std::array<VkDescriptorPoolSize, 2> poolSizes{};
+        std::array<VkDescriptorPoolSize, 3> poolSizes{};
         uint32_t poolSizeCount = 0;
-        if (desc.bindingCount)
+        const uint32_t storageCount = uint32_t(std::popcount(desc.storageImages));
+        if (desc.bindingCount > storageCount)
             poolSizes[poolSizeCount++] = {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-                                          desc.bindingCount * desc.framesInFlight};
+                                          (desc.bindingCount - storageCount) * desc.framesInFlight};
+        if (storageCount)
+            poolSizes[poolSizeCount++] = {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                          storageCount * desc.framesInFlight};
         if (desc.uniformBufferCount)
             poolSizes[poolSizeCount++] = {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                                           desc.uniformBufferCount * desc.framesInFlight};
@@ -137,7 +144,7 @@ void recordFullscreenDraw(const Device& device, VkCommandBuffer cmd, const Fulls
             writes[i].dstBinding = i;
             writes[i].descriptorCount = 1;
             if (i < pass.desc.bindingCount) {
-                writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                writes[i].descriptorType = imageDescriptorType(pass.desc, i);
                 writes[i].pImageInfo = &draw.images[i];
             } else {
                 writes[i].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;

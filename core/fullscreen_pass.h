@@ -1,6 +1,6 @@
 // A fullscreen pass: one generated triangle (shaders/fullscreen.vert), a fragment shader that reads
-// combined image samplers at bindings 0..n-1, optionally uniform buffers after them, and a push-constant
-// block, one or a few colour targets.
+// images at bindings 0..n-1 (combined image samplers, or storage images where the desc says so),
+// optionally uniform buffers after them, and a push-constant block, one or a few colour targets.
 //
 // What every such pass would otherwise repeat lives here: the descriptor set layout, one descriptor set per
 // frame in flight (rewritten when its slot comes round) or push descriptors, the pipeline layout, pipelines
@@ -27,7 +27,16 @@ struct FullscreenPassDesc {
     // Uniform buffers at bindings bindingCount..bindingCount+uniformBufferCount-1 (at most 2): parameters
     // that do not fit the 128 bytes of push constants every device offers.
     uint32_t uniformBufferCount = 0;
+    // The image bindings read as storage images (imageLoad, GENERAL layout, no sampler), one bit each:
+    // on a CPU rasterizer a storage read costs a fraction of a sampled one (docs/performance.md,
+    // "Storage-image reads"). Their FullscreenDraw::images entries' samplers are ignored.
+    uint32_t storageImages = 0;
 };
+
+inline VkDescriptorType imageDescriptorType(const FullscreenPassDesc& desc, uint32_t binding) {
+    return (desc.storageImages >> binding) & 1u ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
+                                                : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+}
 
 struct FullscreenPass {
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;

@@ -21,15 +21,17 @@ CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSa
                                         : images[shader::kBindingGBuffer0];
     images[shader::kBindingRandomNoise] = {textures.repeatSampler, textures.randomNoise.view, kRead};
     images[shader::kBindingContrastNoise] = {textures.contrastSampler, textures.contrastNoise.view, kRead};
-    images[shader::kBindingPaperShade] = {pointSampler, paper.bake.views[0], kRead};
-    images[shader::kBindingPaperHeight] = {pointSampler, paper.bake.views[1], kRead};
+    // The baked paper is read as storage images (kCharcoalStorageImages).
+    constexpr VkImageLayout kStorageRead = imageStates::fragmentShaderStorageRead.layout;
+    images[shader::kBindingPaperShade] = {VK_NULL_HANDLE, paper.bake.views[0], kStorageRead};
+    images[shader::kBindingPaperHeight] = {VK_NULL_HANDLE, paper.bake.views[1], kStorageRead};
     images[shader::kBindingGrainNoise] = {textures.grainSampler, textures.grainNoise.view, kRead};
     // The strip's texels are found by coordinate: the grain sampler filters, and clamps nothing it needs.
     images[shader::kBindingToneCurve] = {textures.curveSampler, toneCurve.bake.views[0], kRead};
-    // Without abstraction the binding is not read; the paper shade, always valid, stands in.
-    images[shader::kBindingAbstractTone] = {pointSampler, abstractTone ? abstractTone : paper.bake.views[0],
-                                            kRead};
-    images[shader::kBindingKey] = {pointSampler, key ? key : paper.bake.views[0], kRead};
+    // Without abstraction the binding is not read; the paper normals, always made and sampled, stand in.
+    images[shader::kBindingAbstractTone] = {pointSampler,
+                                            abstractTone ? abstractTone : textures.paperNormals.view, kRead};
+    images[shader::kBindingKey] = {pointSampler, key ? key : textures.paperNormals.view, kRead};
     return images;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "charcoal/charcoal.h"
+#include "core/fullscreen_pass.h"
 #include "passes/paper_bake.h"
 #include "passes/tone_curve.h"
 #include "textures/texture_set.h"
@@ -20,9 +21,23 @@ using CharcoalDescriptors = std::array<VkDescriptorImageInfo, shader::kBindingCo
 // layouts it asks nothing of the image but SAMPLED usage.
 inline constexpr VkImageLayout kDepthReadLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
+// The bindings the pass reads as storage images (FullscreenPassDesc::storageImages): the paper it bakes
+// itself, read with imageLoad in GENERAL layout, which lavapipe serves for about a third of a texelFetch's
+// cost (docs/performance.md, "Storage-image reads").
+inline constexpr uint32_t kCharcoalStorageImages =
+    1u << shader::kBindingPaperShade | 1u << shader::kBindingPaperHeight;
+
+// The charcoal pass's descriptor set layout, push block and drawing uniforms, shared by the passes that read
+// the G-buffer through shaders/gbuffer_decode.glsl (the tone abstraction's rows, the key), so one
+// CharcoalDescriptors serves them all.
+inline core::FullscreenPassDesc charcoalPassDesc(uint32_t framesInFlight, bool pushDescriptors) {
+    return {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), framesInFlight, pushDescriptors, 1,
+            kCharcoalStorageImages};
+}
+
 bool usesDepth(const GBufferLayout& layout);
 
-// `pointSampler` reads the frame-sized images (G-buffer, depth, baked paper, abstracted tone) texel by
+// `pointSampler` reads the frame-sized sampled images (G-buffer, depth, abstracted tone) texel by
 // texel. `abstractTone`: the tone abstraction's output, or null when the frame does not read it; `key`
 // the frame's key (passes/tone_key.h), or null when it does not read it or is writing it.
 CharcoalDescriptors charcoalDescriptors(const GBufferInput& gbuffer, VkSampler pointSampler,

@@ -196,8 +196,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
             texels.get(info.params.seed, info.params.alpha, texturesFor(info.params));
         });
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
-        pass = core::createFullscreenPass(
-            device, {shader::kBindingCount, sizeof(CharcoalPushConstants), slots, info.pushDescriptors, 1});
+        pass = core::createFullscreenPass(device, passes::charcoalPassDesc(slots, info.pushDescriptors));
         pipelines.outputFormat = outputFormat;
         pipelines.outputEncoding = encoding;
         const GBufferLayout defaultLayout;

@@ -19,9 +19,11 @@ namespace {
 using shader::PaperPushConstants;
 static_assert(sizeof(PaperPushConstants) == 112);
 
-// The shade in R32F, so the charcoal pass sees the very float it would have computed itself; the height in
-// R16F, plenty for a threshold.
-constexpr VkFormat kPaperFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R16_SFLOAT};
+// Both in R32F: the charcoal pass loads them as storage images, and R32F is the one-channel float format
+// every device can load from storage (R16F, which held the height before, needs the format's support and
+// shaderStorageImageExtendedFormats). The shade so the charcoal pass sees the very float it would have
+// computed itself.
+constexpr VkFormat kPaperFormats[] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32_SFLOAT};
 
 // The moving page's two octaves (PaperPushConstants::turn, octave0, octave1, blend), worked out here once,
 // in double, rather than per pixel: the page is turned by the roll and magnified by the zoom about its fixed
@@ -93,7 +95,8 @@ PaperBake createPaperBake(const core::Device& device, VkExtent2D maxExtent, uint
     PaperBake paper;
     paper.bake = core::createBakedImage(
         device, maxExtent, kPaperFormats, paper_bake_frag_spirv,
-        {shader::kPaperBindingCount, sizeof(PaperPushConstants), framesInFlight, pushDescriptors});
+        {shader::kPaperBindingCount, sizeof(PaperPushConstants), framesInFlight, pushDescriptors},
+        imageStates::fragmentShaderStorageRead);
     return paper;
 }
 

@@ -1,8 +1,8 @@
 // The paper term of the charcoal pass, baked: the screen-space paper bump depends only on the pixel and the
-// paper parameters, so shaders/paper_bake.frag computes it into one R32F texel per output pixel, and the
-// charcoal pass reads that texel instead of filtering the paper normal map every frame. Rebaked inside
-// record()'s command buffer when the extent or a paper parameter changes. R32F so the charcoal pass sees
-// the very float it would have computed itself.
+// paper parameters, so shaders/paper_bake.frag computes it into one R32F texel per output pixel, with the
+// page's height beside it, and the charcoal pass loads those texels (storage images) instead of filtering
+// the paper normal map every frame. Rebaked inside record()'s command buffer when the extent or a paper
+// parameter changes. R32F so the charcoal pass sees the very float it would have computed itself.
 #pragma once
 
 #include "charcoal/charcoal.h"
@@ -39,8 +39,9 @@ void checkPaperMotion(const PaperMotion& motion);
 PaperBakeKey paperBakeKey(const Params& params, VkExtent2D extent, const PaperMotion& motion = {});
 
 struct PaperBake {
-    core::BakedImage bake; // the shade (R32_SFLOAT) and the height (R16_SFLOAT), maxExtent; its pipeline
-                           // is the plain lookup's (a page neither turned nor magnified)
+    // The shade and the height (R32_SFLOAT, read as storage images), maxExtent; its pipeline is the plain
+    // lookup's (a page neither turned nor magnified).
+    core::BakedImage bake;
     // The turned or magnified page's, made by Context::prepare or at its first bake, whichever comes
     // first; read and set under `movingPageGuard`, since prepare() may run beside record().
     VkPipeline movingPage = VK_NULL_HANDLE;

@@ -1,5 +1,7 @@
 #include "passes/tone_abstraction.h"
 
+#include "passes/charcoal_descriptors.h"
+
 #include "shaders/shared/abstraction_params.h"
 #include "shaders/tone_abstraction_columns.frag.h"
 #include "shaders/tone_abstraction_rows.frag.h"
@@ -38,8 +40,7 @@ ToneAbstraction createToneAbstraction(const core::Device& device, VkExtent2D max
     const VkExtent2D size = abstractionExtent(maxExtent);
     try {
         a.rows = core::createBakedImage(device, size, {&kRowsFormat, 1}, {},
-                                        {shader::kBindingCount, sizeof(shader::CharcoalPushConstants),
-                                         framesInFlight, pushDescriptors, 1});
+                                        charcoalPassDesc(framesInFlight, pushDescriptors));
         a.rowsPipelines.fragmentSpirv = tone_abstraction_rows_frag_spirv;
         a.rowsPipelines.outputFormat = kRowsFormat;
         a.columns =

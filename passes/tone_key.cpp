@@ -1,5 +1,7 @@
 #include "passes/tone_key.h"
 
+#include "passes/charcoal_descriptors.h"
+
 #include "shaders/shared/key_params.h"
 #include "shaders/tone_key.frag.h"
 
@@ -25,8 +27,7 @@ ToneKey createToneKey(const core::Device& device, uint32_t framesInFlight, bool 
     ToneKey key;
     try {
         key.bake = core::createBakedImage(device, {2, 1}, {&kKeyFormat, 1}, {},
-                                          {shader::kBindingCount, sizeof(shader::CharcoalPushConstants),
-                                           framesInFlight, pushDescriptors, 1});
+                                          charcoalPassDesc(framesInFlight, pushDescriptors));
         key.pipelines.fragmentSpirv = tone_key_frag_spirv;
         key.pipelines.outputFormat = kKeyFormat;
     } catch (...) {

@@ -12,10 +12,11 @@
 
 layout(set = 0, binding = kBindingRandomNoise) uniform sampler2D randomNoise;
 layout(set = 0, binding = kBindingContrastNoise) uniform sampler2D contrastNoise;
-layout(set = 0, binding = kBindingPaperShade) uniform sampler2D paperShade;
+// The baked paper is read as storage images (passes/charcoal_descriptors.h: kCharcoalStorageImages).
+layout(set = 0, binding = kBindingPaperShade, r32f) uniform readonly image2D paperShade;
 layout(set = 0, binding = kBindingGrainNoise) uniform sampler2D grainNoise;
 layout(set = 0, binding = kBindingToneCurve) uniform sampler2D toneCurve;
-layout(set = 0, binding = kBindingPaperHeight) uniform sampler2D paperHeight;
+layout(set = 0, binding = kBindingPaperHeight, r16f) uniform readonly image2D paperHeight;
 layout(set = 0, binding = kBindingAbstractTone) uniform sampler2D abstractTone;
 
 // The output encoding, grain model, debug view and tone abstraction: decided when the pipeline is specialized, as the layout is.
@@ -191,7 +192,7 @@ vec3 debugColor(float coverage, float intensity, float enhanced, float grain, fl
     case kDebugGrain: return vec3(covered ? mix(1.0, grain, coverage) : 1.0);
     case kDebugSmudged: return vec3(covered ? mix(1.0, smudged, coverage) : 1.0);
     case kDebugPaper: return vec3(paper);
-    case kDebugPaperHeight: return vec3(clamp(0.5 + texelFetch(paperHeight, pixel, 0).r / 6.0, 0.0, 1.0));
+    case kDebugPaperHeight: return vec3(clamp(0.5 + imageLoad(paperHeight, pixel).r / 6.0, 0.0, 1.0));
     case kDebugCoverage: return vec3(coverage);
     case kDebugNormal: return covered ? decodeNormal(pixel) * 0.5 + 0.5 : vec3(0.0);
     case kDebugLines: return vec3(1.0 - drawn.lines);
@@ -244,21 +245,21 @@ void main() {
     Drawn drawn = Drawn(enhanced, grain, 0.0, 0.0);
     if (kGrainModel == kGrainCoherent) {
         drawn = drawOverTone(enhanced, grain, coverage, anchorUv, surfacePosition, pixel,
-                             texelFetch(paperHeight, pixel, 0).r, toneGradient);
+                             imageLoad(paperHeight, pixel).r, toneGradient);
         enhanced = drawn.tone;
         grain = drawn.marks;
     }
     // 5. Smudge between the sharp enhanced intensity and the grain (the marks), then the lines over both.
     // The drawing's smooth tone is charcoal rubbed into the page: its ridges hold more of it.
     if (kGrainModel == kGrainCoherent)
-        enhanced = rubbedTone(enhanced, texelFetch(paperHeight, pixel, 0).r, drawn.ground);
+        enhanced = rubbedTone(enhanced, imageLoad(paperHeight, pixel).r, drawn.ground);
     float smudge = pc.tone.z;
     float smudged = mix(enhanced, grain, smudge) * (1.0 - drawn.lines);
     // 6. Paper: the screen-space bump, baked per extent and paper setting (shaders/paper_bake.frag).
 #ifdef CHARCOAL_BENCH_WITHOUT_PAPER
     float paper = 1.0;
 #else
-    float paper = texelFetch(paperShade, pixel, 0).r;
+    float paper = imageLoad(paperShade, pixel).r;
 #endif
     // The coherent model draws bare flat paper in exactly the paper colour, the relief around it (the
     // article's bump leaves even a flat page at the light's z, 243/255 by default), and by default none of

@@ -79,7 +79,7 @@ float octaveField(vec2 p, Octaves o) {
 float grainOfField(float g, float enhanced, ivec2 pixel) {
     float tooth = pc.tone.w;
     if (tooth > 0.0) {
-        float ridge = texelFetch(paperHeight, pixel, 0).r;
+        float ridge = imageLoad(paperHeight, pixel).r;
         g = ((1.0 - tooth) * g - tooth * ridge) * inversesqrt((1.0 - tooth) * (1.0 - tooth) + tooth * tooth);
     }
 #ifdef CHARCOAL_BENCH_WITHOUT_TONE_CURVE

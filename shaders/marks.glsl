@@ -106,19 +106,19 @@ float heightAlongStroke(ivec2 pixel, vec2 direction) {
     // Clamped to the rendered extent, not the image's (a viewer's page is baked for its largest window):
     // the same pixels read whatever the image around them.
     ivec2 last = ivec2(pc.frame.yz) - 1;
-    float here = texelFetch(paperHeight, pixel, 0).r;
+    float here = imageLoad(paperHeight, pixel).r;
     if (drawing.page.z != 0.0) return here;
     float sum = here;
     for (int k = 1; k <= kToothAlongHalfTaps; ++k) {
         ivec2 step = ivec2(round(direction * (kToothAlongStep * float(k))));
-        sum += texelFetch(paperHeight, clamp(pixel + step, ivec2(0), last), 0).r +
-               texelFetch(paperHeight, clamp(pixel - step, ivec2(0), last), 0).r;
+        sum += imageLoad(paperHeight, clamp(pixel + step, ivec2(0), last)).r +
+               imageLoad(paperHeight, clamp(pixel - step, ivec2(0), last)).r;
     }
     int reach = int(kToothFineReach);
-    float coarse = 0.25 * (texelFetch(paperHeight, clamp(pixel + ivec2(reach, 0), ivec2(0), last), 0).r +
-                           texelFetch(paperHeight, clamp(pixel - ivec2(reach, 0), ivec2(0), last), 0).r +
-                           texelFetch(paperHeight, clamp(pixel + ivec2(0, reach), ivec2(0), last), 0).r +
-                           texelFetch(paperHeight, clamp(pixel - ivec2(0, reach), ivec2(0), last), 0).r);
+    float coarse = 0.25 * (imageLoad(paperHeight, clamp(pixel + ivec2(reach, 0), ivec2(0), last)).r +
+                           imageLoad(paperHeight, clamp(pixel - ivec2(reach, 0), ivec2(0), last)).r +
+                           imageLoad(paperHeight, clamp(pixel + ivec2(0, reach), ivec2(0), last)).r +
+                           imageLoad(paperHeight, clamp(pixel - ivec2(0, reach), ivec2(0), last)).r);
     return (sum / float(2 * kToothAlongHalfTaps + 1) - coarse) * kToothFine;
 }
 

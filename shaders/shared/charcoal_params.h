@@ -15,14 +15,14 @@ CHARCOAL_SHARED_CONST kMaxGBufferImages = 4;
 CHARCOAL_SHARED_CONST kBindingDepth = 4;       // G-buffer depth, when coverage comes from depth (texelFetch)
 CHARCOAL_SHARED_CONST kBindingRandomNoise = 5; // random RGBA noise, repeat, level 0
 CHARCOAL_SHARED_CONST kBindingContrastNoise = 6; // contrast-enhanced noise, u repeat / white border in v
-CHARCOAL_SHARED_CONST kBindingPaperShade = 7;    // the baked paper term, one texel per pixel (texelFetch)
+CHARCOAL_SHARED_CONST kBindingPaperShade = 7;    // the baked paper term, a texel per pixel (a storage image)
 CHARCOAL_SHARED_CONST kBindingGrainNoise =
     8; // the coherent grain's Gaussian fields, repeat, bilinear, level 0
 CHARCOAL_SHARED_CONST kBindingToneCurve = 9; // the coherent grain's thresholds and depths by tone, bilinear
-CHARCOAL_SHARED_CONST kBindingPaperHeight = 10; // the baked paper height, in standard deviations (texelFetch)
+CHARCOAL_SHARED_CONST kBindingPaperHeight = 10;  // the baked paper height, in deviations (a storage image)
 CHARCOAL_SHARED_CONST kBindingAbstractTone = 11; // the abstracted intensity, one texel per pixel (texelFetch)
 CHARCOAL_SHARED_CONST kBindingKey = 12;          // the frame's key and light, 2x1 (tone_key.frag; texelFetch)
-CHARCOAL_SHARED_CONST kBindingCount = 13;        // the combined image samplers, bindings 0..12
+CHARCOAL_SHARED_CONST kBindingCount = 13;        // the images, bindings 0..12
 CHARCOAL_SHARED_CONST kBindingDrawing = 13; // the drawing's uniform buffer (drawing_params.h), after them
 
 // Specialization constants: the G-buffer layout and the output encoding, fixed per pipeline so the shader
