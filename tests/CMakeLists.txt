@@ -362,6 +362,13 @@ if(CHARCOAL_BLENDER)
     # The install into a fresh Blender profile (a second Blender start-up after blender_addon's): the extended
     # suite's, as viewer_script_checks is.
     set_tests_properties(blender_addon_install PROPERTIES TIMEOUT 120 LABELS extended)
+    # The camera track of frames rendered without the add-on (tools/blender/write_camera_track.py), written
+    # by a second Blender from a saved .blend: three Blender start-ups, so the extended suite's too.
+    add_test(NAME blender_camera_track
+        COMMAND ${CHARCOAL_BLENDER} -b --factory-startup --python-exit-code 1
+                --python ${CMAKE_CURRENT_SOURCE_DIR}/blender/test_camera_track.py
+                -- ${PROJECT_SOURCE_DIR}/tools/blender ${CMAKE_CURRENT_BINARY_DIR}/blender-camera-track)
+    set_tests_properties(blender_camera_track PROPERTIES TIMEOUT 180 LABELS extended)
 else()
     message(STATUS "blender not found: the blender_addon test is not added (scripts/install-deps.sh installs it)")
 endif()

@@ -216,12 +216,14 @@ std::vector<FrameWarning> frameWarnings(const std::filesystem::path& input, cons
     if (frame.anchor == exr::AnchorSource::DepthAndFov) {
         char fov[32];
         std::snprintf(fov, sizeof fov, "%.1f", double(settings.interpretation.fovDegrees));
-        out.push_back({"anchor", file +
-                                     " has no UV or position pass and no camera matrices: the grain is "
-                                     "anchored on positions from its depth seen through an assumed " +
-                                     fov +
-                                     " degree lens (--fov; Blender's default camera), so it follows the "
-                                     "camera; --camera-track gives the real camera"});
+        out.push_back(
+            {"anchor", file +
+                           " has no UV or position pass and no camera matrices: the grain is "
+                           "anchored on positions from its depth seen through an assumed " +
+                           fov +
+                           " degree lens (--fov; Blender's default camera), so it follows the "
+                           "camera; --camera-track gives the real camera (for a Blender "
+                           "render, tools/blender/write_camera_track.py writes it from the .blend)"});
     }
     if (!frame.dataOutsideDisplay.empty())
         out.push_back({"", file + " holds no pixel of its picture: its " + frame.dataOutsideDisplay +

@@ -198,12 +198,19 @@ def camera_track(scene, frames):
 
 
 def write_camera_track(scene, frames, path):
-    """Written whole then renamed, so charcoal never reads half a track."""
+    """Written whole then renamed, so charcoal never reads half a track; made before anything is written, so
+    a frame without a camera leaves no file."""
+    track = camera_track(scene, frames)
     os.makedirs(os.path.dirname(path), exist_ok=True)
     temporary = path + ".tmp-%d" % os.getpid()
-    with open(temporary, "w") as out:
-        json.dump(camera_track(scene, frames), out, indent=1)
-    os.replace(temporary, path)
+    try:
+        with open(temporary, "w") as out:
+            json.dump(track, out, indent=1)
+        os.replace(temporary, path)
+    except BaseException:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+        raise
 
 
 def camera_flags(settings):
