@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <optional>
@@ -21,6 +22,7 @@
 static_assert(sizeof(charcoal_params) == sizeof(charcoal::Params),
               "charcoal_params mirrors charcoal::Params");
 static_assert(sizeof(charcoal_image_state) == sizeof(charcoal::ImageState));
+static_assert(sizeof(charcoal_memory_block) == sizeof(charcoal::MemoryBlock));
 static_assert(CHARCOAL_MAX_GBUFFER_IMAGES == charcoal::kMaxGBufferImages);
 static_assert(CHARCOAL_PAPER_PATTERN_LAID == uint32_t(charcoal::PaperPattern::Laid));
 // The structures without arrays, field by field (capi/field_count.h).
@@ -34,7 +36,33 @@ static_assert(sizeof(charcoal_paper_motion) == sizeof(charcoal::PaperMotion));
 static_assert(fieldCount<charcoal_context_create_info>() == fieldCount<charcoal::ContextCreateInfo>() + 1,
               "the C mirror spells ContextCreateInfo::layouts (a span) as a pointer and a count");
 
+namespace {
+
+// The C allocator's callbacks as a charcoal::MemoryAllocator; the handle owns it, declared before the
+// Context so it outlives the blocks the Context gives back as it is destroyed.
+class CMemoryAllocator final : public charcoal::MemoryAllocator {
+public:
+    explicit CMemoryAllocator(const charcoal_memory_allocator& c) : c_(c) {}
+    charcoal::MemoryBlock allocate(const charcoal::MemoryRequest& r) override {
+        const charcoal_memory_request request{r.requirements, r.required, r.preferred,
+                                              r.image ? VK_TRUE : VK_FALSE};
+        const charcoal_memory_block b = c_.allocate(c_.user, &request);
+        return {b.memory, b.offset, b.memory_type_index, b.mapped, b.user_data};
+    }
+    void free(const charcoal::MemoryBlock& block) noexcept override {
+        const charcoal_memory_block b{block.memory, block.offset, block.memoryTypeIndex, block.mapped,
+                                      block.userData};
+        c_.free(c_.user, &b);
+    }
+
+private:
+    charcoal_memory_allocator c_;
+};
+
+} // namespace
+
 struct charcoal_context_T {
+    std::unique_ptr<CMemoryAllocator> memoryAllocator; // null without one
     charcoal::Context context;
     // Each thread's last message: prepare may run on a loading thread while record runs on the render
     // thread (charcoal::Context::prepare), and neither may write the string the other is reading. A thread
@@ -372,6 +400,16 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
         c.getDeviceProcAddr = info->get_device_proc_addr;
         c.pipelineCache = info->pipeline_cache;
         c.allocator = info->allocator;
+        std::unique_ptr<CMemoryAllocator> memoryAllocator;
+        if (const charcoal_memory_allocator* m = info->memory_allocator) {
+            if (!m->allocate || !m->free)
+                throw Error(
+                    "charcoal_context_create_info::memory_allocator needs both callbacks: allocate is " +
+                    std::string(m->allocate ? "set" : "NULL") + ", free is " +
+                    std::string(m->free ? "set" : "NULL"));
+            memoryAllocator = std::make_unique<CMemoryAllocator>(*m);
+            c.memoryAllocator = memoryAllocator.get();
+        }
         c.maxExtent = info->max_extent;
         c.outputFormat = info->output_format;
         c.outputColorSpace = info->output_color_space;
@@ -382,7 +420,7 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
         c.debugLabels = info->debug_labels != VK_FALSE;
         c.layouts = layouts;
         c.params = toCpp(info->params);
-        *context = new charcoal_context_T{Context(c), {}, {}};
+        *context = new charcoal_context_T{std::move(memoryAllocator), Context(c), {}, {}};
     });
     copyMessage(message, error_message, error_message_size);
     return result;

@@ -4,6 +4,7 @@
 // device. Copying a Device copies handles, never ownership.
 #pragma once
 
+#include "charcoal/memory.h"
 #include "core/memory_ledger.h"
 
 #include "core/vk_functions.h"
@@ -25,6 +26,9 @@ struct Device {
     VkPhysicalDeviceLimits limits{};
     // Where the memory allocated through this Device is counted (core/memory_ledger.h); null: nowhere.
     MemoryLedger* ledger = nullptr;
+    // The engine's allocator (ContextCreateInfo::memoryAllocator), asked for every block of device memory
+    // instead of vkAllocateMemory (core/resources.cpp); null: the Device allocates its own.
+    MemoryAllocator* memoryAllocator = nullptr;
 };
 
 // Loads the entry points and queries the properties the library needs. Throws charcoal::Error when a

@@ -3,11 +3,25 @@
 #include "charcoal/error.h"
 #include "core/vk_check.h"
 
+#include <cstdio>
+#include <exception>
 #include <string>
 
 namespace charcoal::core {
 
 namespace {
+
+std::string hex(uint32_t value) {
+    char text[16];
+    std::snprintf(text, sizeof text, "%x", value);
+    return text;
+}
+
+void* mapWhole(const Device& device, VkDeviceMemory memory) {
+    void* mapped = nullptr;
+    CHARCOAL_VK_CHECK(device.vk.vkMapMemory(device.device, memory, 0, VK_WHOLE_SIZE, 0, &mapped));
+    return mapped;
+}
 
 VkMemoryPropertyFlags requiredFlags(MemoryUse use) {
     switch (use) {
@@ -32,14 +46,81 @@ VkMemoryPropertyFlags preferredFlags(MemoryUse use) {
     return 0;
 }
 
-VkDeviceMemory allocate(const Device& device, const VkMemoryRequirements& requirements, MemoryUse use) {
+// The engine's allocator's block for `requirements`, checked: a block that breaks the contract
+// (charcoal/memory.h) is given back and refused by name, so nothing is bound to memory it cannot use.
+OwnedMemory allocateFromEngine(const Device& device, const VkMemoryRequirements& requirements, MemoryUse use,
+                               bool image) {
+    // Host-visible memory the pass writes without flushing, and reads without invalidating: coherent.
+    // Device-local where the device has it, as the pass's own allocations prefer it.
+    const VkMemoryPropertyFlags required =
+        use == MemoryUse::DeviceLocal
+            ? 0
+            : VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    const VkMemoryPropertyFlags preferred = use == MemoryUse::DeviceLocal
+                                                ? VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT
+                                            : use == MemoryUse::Readback ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT
+                                                                         : 0;
+    const std::string what = std::to_string(requirements.size) + " bytes of " +
+                             (use == MemoryUse::DeviceLocal ? "device-local" : "host-visible, coherent") +
+                             " memory (memory type bits 0x" + hex(requirements.memoryTypeBits) + ")";
+    OwnedMemory owned{{}, true};
+    try {
+        owned.block = device.memoryAllocator->allocate({requirements, required, preferred, image});
+    } catch (const std::exception& error) {
+        throw Error("the engine's memory allocator (ContextCreateInfo::memoryAllocator) refused " + what +
+                    ": " + error.what());
+    } catch (...) {
+        throw Error("the engine's memory allocator (ContextCreateInfo::memoryAllocator) refused " + what);
+    }
+    const MemoryBlock& b = owned.block;
+    std::string wrong;
+    const VkPhysicalDeviceMemoryProperties& props = device.memoryProperties;
+    if (!b.memory)
+        wrong = "returned no memory";
+    else if (requirements.alignment && b.offset % requirements.alignment)
+        wrong = "returned offset " + std::to_string(b.offset) + ", not a multiple of the alignment " +
+                std::to_string(requirements.alignment);
+    else if (b.memoryTypeIndex >= props.memoryTypeCount ||
+             !(requirements.memoryTypeBits & (1u << b.memoryTypeIndex)))
+        wrong = "returned memory type " + std::to_string(b.memoryTypeIndex) + ", not one of the type bits";
+    else if ((props.memoryTypes[b.memoryTypeIndex].propertyFlags & required) != required)
+        wrong = "returned memory type " + std::to_string(b.memoryTypeIndex) +
+                ", which lacks property flags 0x" +
+                hex(required & ~props.memoryTypes[b.memoryTypeIndex].propertyFlags);
+    else if (use != MemoryUse::DeviceLocal && !b.mapped)
+        wrong = "returned host-visible memory with no mapped pointer (MemoryBlock::mapped)";
+    if (!wrong.empty()) {
+        if (b.memory) device.memoryAllocator->free(b);
+        throw Error("the engine's memory allocator (ContextCreateInfo::memoryAllocator), asked for " + what +
+                    ", " + wrong);
+    }
+    if (device.ledger) device.ledger->allocated(requirements.size, use != MemoryUse::DeviceLocal);
+    return owned;
+}
+
+OwnedMemory allocate(const Device& device, const VkMemoryRequirements& requirements, MemoryUse use,
+                     bool image) {
+    if (device.memoryAllocator) return allocateFromEngine(device, requirements, use, image);
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = requirements.size;
     info.memoryTypeIndex = findMemoryType(device, requirements.memoryTypeBits, use);
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    CHARCOAL_VK_CHECK(device.vk.vkAllocateMemory(device.device, &info, device.allocator, &memory));
+    OwnedMemory owned;
+    CHARCOAL_VK_CHECK(
+        device.vk.vkAllocateMemory(device.device, &info, device.allocator, &owned.block.memory));
+    owned.block.memoryTypeIndex = info.memoryTypeIndex;
     if (device.ledger) device.ledger->allocated(requirements.size, use != MemoryUse::DeviceLocal);
-    return memory;
+    return owned;
+}
+
+// Gives the memory back, by the way it came; `bytes` and `hostVisible` as the ledger counted it.
+void release(const Device& device, OwnedMemory& owned, VkDeviceSize bytes, bool hostVisible) {
+    if (!owned.block.memory) return;
+    if (owned.fromAllocator)
+        device.memoryAllocator->free(owned.block);
+    else
+        device.vk.vkFreeMemory(device.device, owned.block.memory, device.allocator);
+    if (device.ledger) device.ledger->freed(bytes, hostVisible);
+    owned = {};
 }
 
 } // namespace
@@ -69,13 +150,14 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
         CHARCOAL_VK_CHECK(device.vk.vkCreateBuffer(device.device, &info, device.allocator, &buffer.buffer));
         VkMemoryRequirements requirements;
         device.vk.vkGetBufferMemoryRequirements(device.device, buffer.buffer, &requirements);
-        buffer.memory = allocate(device, requirements, use);
+        buffer.memory = allocate(device, requirements, use, false);
         buffer.allocated = requirements.size;
         buffer.hostVisible = use != MemoryUse::DeviceLocal;
-        CHARCOAL_VK_CHECK(device.vk.vkBindBufferMemory(device.device, buffer.buffer, buffer.memory, 0));
+        const MemoryBlock& block = buffer.memory.block;
+        CHARCOAL_VK_CHECK(
+            device.vk.vkBindBufferMemory(device.device, buffer.buffer, block.memory, block.offset));
         if (use != MemoryUse::DeviceLocal)
-            CHARCOAL_VK_CHECK(
-                device.vk.vkMapMemory(device.device, buffer.memory, 0, VK_WHOLE_SIZE, 0, &buffer.mapped));
+            buffer.mapped = buffer.memory.fromAllocator ? block.mapped : mapWhole(device, block.memory);
     } catch (...) {
         destroyBuffer(device, buffer);
         throw;
@@ -84,25 +166,27 @@ Buffer createBuffer(const Device& device, VkDeviceSize size, VkBufferUsageFlags 
 }
 
 void destroyBuffer(const Device& device, Buffer& buffer) {
-    if (buffer.mapped) device.vk.vkUnmapMemory(device.device, buffer.memory);
+    if (buffer.mapped && !buffer.memory.fromAllocator)
+        device.vk.vkUnmapMemory(device.device, buffer.memory.block.memory);
     if (buffer.buffer) device.vk.vkDestroyBuffer(device.device, buffer.buffer, device.allocator);
-    if (buffer.memory) {
-        device.vk.vkFreeMemory(device.device, buffer.memory, device.allocator);
-        if (device.ledger) device.ledger->freed(buffer.allocated, buffer.hostVisible);
-    }
+    release(device, buffer.memory, buffer.allocated, buffer.hostVisible);
     buffer = {};
 }
 
+// The engine's blocks are coherent (required of its allocator), and may share their VkDeviceMemory with
+// others: nothing to flush, and no whole-memory range to name.
 void flushBuffer(const Device& device, const Buffer& buffer) {
+    if (buffer.memory.fromAllocator) return;
     VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-    range.memory = buffer.memory;
+    range.memory = buffer.memory.block.memory;
     range.size = VK_WHOLE_SIZE;
     CHARCOAL_VK_CHECK(device.vk.vkFlushMappedMemoryRanges(device.device, 1, &range));
 }
 
 void invalidateBuffer(const Device& device, const Buffer& buffer) {
+    if (buffer.memory.fromAllocator) return;
     VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
-    range.memory = buffer.memory;
+    range.memory = buffer.memory.block.memory;
     range.size = VK_WHOLE_SIZE;
     CHARCOAL_VK_CHECK(device.vk.vkInvalidateMappedMemoryRanges(device.device, 1, &range));
 }
@@ -127,9 +211,10 @@ Image createImage(const Device& device, const ImageDesc& desc) {
         CHARCOAL_VK_CHECK(device.vk.vkCreateImage(device.device, &info, device.allocator, &image.image));
         VkMemoryRequirements requirements;
         device.vk.vkGetImageMemoryRequirements(device.device, image.image, &requirements);
-        image.memory = allocate(device, requirements, MemoryUse::DeviceLocal);
+        image.memory = allocate(device, requirements, MemoryUse::DeviceLocal, true);
         image.allocated = requirements.size;
-        CHARCOAL_VK_CHECK(device.vk.vkBindImageMemory(device.device, image.image, image.memory, 0));
+        CHARCOAL_VK_CHECK(device.vk.vkBindImageMemory(device.device, image.image, image.memory.block.memory,
+                                                      image.memory.block.offset));
         image.view = createImageView(device, image.image, desc.format, desc.aspect, desc.mipLevels);
     } catch (...) {
         destroyImage(device, image);
@@ -141,10 +226,7 @@ Image createImage(const Device& device, const ImageDesc& desc) {
 void destroyImage(const Device& device, Image& image) {
     if (image.view) device.vk.vkDestroyImageView(device.device, image.view, device.allocator);
     if (image.image) device.vk.vkDestroyImage(device.device, image.image, device.allocator);
-    if (image.memory) {
-        device.vk.vkFreeMemory(device.device, image.memory, device.allocator);
-        if (device.ledger) device.ledger->freed(image.allocated, false);
-    }
+    release(device, image.memory, image.allocated, false);
     image = {};
 }
 

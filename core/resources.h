@@ -1,5 +1,6 @@
-// Plain GPU resources with free create/destroy functions. Each owns its memory; destroy* resets to empty
-// and accepts an empty resource, so cleanup paths need no special cases.
+// Plain GPU resources with free create/destroy functions. Each owns its memory, a vkAllocateMemory of its
+// own or a block of the engine's allocator (Device::memoryAllocator); destroy* resets to empty and accepts
+// an empty resource, so cleanup paths need no special cases.
 #pragma once
 
 #include "core/device.h"
@@ -9,9 +10,16 @@
 
 namespace charcoal::core {
 
+// Where a resource's memory came from: its own vkAllocateMemory (block.memory alone set, offset 0), or the
+// engine's allocator (fromAllocator: freed through it, never mapped or flushed here).
+struct OwnedMemory {
+    MemoryBlock block;
+    bool fromAllocator = false;
+};
+
 struct Buffer {
     VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
+    OwnedMemory memory;
     VkDeviceSize size = 0;
     VkDeviceSize allocated = 0; // the memory's size, as Device::ledger counts it
     bool hostVisible = false;   // created for MemoryUse::Upload or Readback
@@ -21,7 +29,7 @@ struct Buffer {
 struct Image {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
+    OwnedMemory memory;
     VkDeviceSize allocated = 0; // the memory's size (device-local), as Device::ledger counts it
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkExtent2D extent{0, 0};

@@ -155,6 +155,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
                               info.getInstanceProcAddr, info.getDeviceProcAddr, info.allocator,
                               info.pipelineCache);
     device.ledger = &ledger;
+    device.memoryAllocator = info.memoryAllocator;
     if (info.maxExtent.width > device.limits.maxImageDimension2D ||
         info.maxExtent.height > device.limits.maxImageDimension2D)
         throw Error("ContextCreateInfo::maxExtent " + extentText(info.maxExtent) +

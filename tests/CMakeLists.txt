@@ -27,6 +27,7 @@ add_executable(charcoal_tests
     test_drawing_tone.cpp
     test_determinism.cpp
     test_engine_dispatch.cpp
+    test_engine_memory_allocator.cpp
     test_engine_command_buffers.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp

@@ -46,6 +46,7 @@
 #pragma once
 
 #include "charcoal/error.h"
+#include "charcoal/memory.h"
 #include "charcoal/params.h"
 #include "charcoal/sync.h"
 
@@ -204,8 +205,11 @@ struct ContextCreateInfo {
     PFN_vkGetDeviceProcAddr getDeviceProcAddr = nullptr;     // optional: default from getInstanceProcAddr
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;          // optional
     const VkAllocationCallbacks* allocator = nullptr;        // optional, used for every object created
-    VkExtent2D maxExtent{0, 0};                              // largest render extent record() will be given
-    VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB;         // see supportedOutputFormats()
+    // Optional: your device-memory allocator (charcoal/memory.h), asked for every block of memory the pass
+    // needs instead of vkAllocateMemory; borrowed, outlives the Context. Null: the pass allocates its own.
+    MemoryAllocator* memoryAllocator = nullptr;
+    VkExtent2D maxExtent{0, 0};                      // largest render extent record() will be given
+    VkFormat outputFormat = VK_FORMAT_R8G8B8A8_SRGB; // see supportedOutputFormats()
     // The colour space the output is presented in: what you gave VkSwapchainCreateInfoKHR::imageColorSpace
     // next to imageFormat (or would, for an offscreen target). Vulkan's own enum rather than one of ours:
     // an engine has already picked the pair from vkGetPhysicalDeviceSurfaceFormatsKHR, so it passes them
@@ -302,7 +306,8 @@ struct FrameInfo {
 };
 
 // The device memory a Context holds (Context::memoryReport), as it allocated it: every vkAllocateMemory it
-// made and has not freed, one per image or buffer.
+// made and has not freed, one per image or buffer (or, with ContextCreateInfo::memoryAllocator, every block
+// it was given and has not given back).
 struct MemoryReport {
     // Device-local: the noise textures, the baked paper and tone curve, the abstraction's and the key's
     // images (the paper and the abstraction sized for maxExtent).

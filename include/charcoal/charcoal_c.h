@@ -233,6 +233,33 @@ typedef struct charcoal_output_image {
     uint32_t layer;    /* the array layer the view shows */
 } charcoal_output_image;
 
+/* charcoal::MemoryRequest (charcoal/memory.h): what the pass needs a block for. */
+typedef struct charcoal_memory_request {
+    VkMemoryRequirements requirements;
+    VkMemoryPropertyFlags
+        required; /* 0 for images; HOST_VISIBLE | HOST_COHERENT for its CPU-written buffers */
+    VkMemoryPropertyFlags preferred; /* DEVICE_LOCAL for images */
+    VkBool32 image;                  /* an optimal-tiling image, else a buffer (bufferImageGranularity) */
+} charcoal_memory_request;
+
+/* charcoal::MemoryBlock (charcoal/memory.h): one block of the engine's device memory. */
+typedef struct charcoal_memory_block {
+    VkDeviceMemory memory;      /* VK_NULL_HANDLE: refused */
+    VkDeviceSize offset;        /* a multiple of the requirements' alignment */
+    uint32_t memory_type_index; /* allowed by the requirements, with every required flag */
+    void* mapped;               /* host-visible requests: the block's first byte, mapped for its lifetime */
+    void* user_data;            /* the allocator's own, given back to free */
+} charcoal_memory_block;
+
+/* charcoal::MemoryAllocator (charcoal/memory.h) as two callbacks and their `user` pointer: every block of
+ * device memory the pass needs is asked of `allocate` instead of vkAllocateMemory, and given back to
+ * `free`. The structure is copied at creation; `user` must outlive the context. */
+typedef struct charcoal_memory_allocator {
+    charcoal_memory_block (*allocate)(void* user, const charcoal_memory_request* request);
+    void (*free)(void* user, const charcoal_memory_block* block);
+    void* user;
+} charcoal_memory_allocator;
+
 /* charcoal::ContextCreateInfo. `layouts` (layout_count of them) is read only during creation. */
 typedef struct charcoal_context_create_info {
     VkInstance instance;
@@ -243,6 +270,7 @@ typedef struct charcoal_context_create_info {
     PFN_vkGetDeviceProcAddr get_device_proc_addr;
     VkPipelineCache pipeline_cache;
     const VkAllocationCallbacks* allocator;
+    const charcoal_memory_allocator* memory_allocator; /* optional: NULL, the pass allocates its own */
     VkExtent2D max_extent;
     VkFormat output_format;
     /* VK_COLOR_SPACE_SRGB_NONLINEAR_KHR (the default), _EXTENDED_SRGB_LINEAR_EXT (scRGB, RGBA16F) or
