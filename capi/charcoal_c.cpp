@@ -506,6 +506,11 @@ charcoal_result charcoal_context_memory_report(charcoal_context context, charcoa
     });
 }
 
+charcoal_result charcoal_context_set_max_extent(charcoal_context context, VkExtent2D max_extent) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] { context->context.setMaxExtent(max_extent); });
+}
+
 charcoal_result charcoal_context_discard_recorded(charcoal_context context) {
     if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
     return guarded(context->lastError(), [&] { context->context.discardRecorded(); });

@@ -4,19 +4,30 @@
 
 namespace charcoal::core {
 
+namespace {
+
+// The bake's images at `size`, one per format, with the usage its readState needs.
+void createImages(const Device& device, BakedImage& bake, VkExtent2D size,
+                  std::span<const VkFormat> formats) {
+    const VkImageUsageFlags readUsage = bake.readState.layout == VK_IMAGE_LAYOUT_GENERAL
+                                            ? VK_IMAGE_USAGE_STORAGE_BIT
+                                            : VK_IMAGE_USAGE_SAMPLED_BIT;
+    for (VkFormat format : formats) {
+        bake.images.push_back(
+            createImage(device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | readUsage}));
+        bake.views.push_back(bake.images.back().view);
+    }
+}
+
+} // namespace
+
 BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<const VkFormat> formats,
                             std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc,
                             const ImageState& readState) {
     BakedImage bake;
     bake.readState = readState;
-    const VkImageUsageFlags readUsage =
-        readState.layout == VK_IMAGE_LAYOUT_GENERAL ? VK_IMAGE_USAGE_STORAGE_BIT : VK_IMAGE_USAGE_SAMPLED_BIT;
     try {
-        for (VkFormat format : formats) {
-            bake.images.push_back(
-                createImage(device, {size, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | readUsage}));
-            bake.views.push_back(bake.images.back().view);
-        }
+        createImages(device, bake, size, formats);
         bake.pass = createFullscreenPass(device, desc);
         if (!fragmentSpirv.empty())
             bake.pipeline = createFullscreenPipeline(device, bake.pass, fragmentSpirv, formats);
@@ -25,6 +36,18 @@ BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<con
         throw;
     }
     return bake;
+}
+
+void resizeBakedImage(const Device& device, BakedImage& bake, VkExtent2D size) {
+    std::vector<VkFormat> formats;
+    for (Image& image : bake.images) {
+        formats.push_back(image.format);
+        destroyImage(device, image);
+    }
+    bake.images.clear();
+    bake.views.clear();
+    bake.written = false;
+    createImages(device, bake, size, formats);
 }
 
 void destroyBakedImage(const Device& device, BakedImage& bake) {

@@ -30,6 +30,10 @@ BakedImage createBakedImage(const Device& device, VkExtent2D size, std::span<con
                             std::span<const uint32_t> fragmentSpirv, const FullscreenPassDesc& desc,
                             const ImageState& readState = imageStates::fragmentShaderSampled);
 void destroyBakedImage(const Device& device, BakedImage& bake);
+// The images made again at `size` (their formats and usage kept, their contents gone), the pass and its
+// pipelines kept: for a new maxExtent (Context::setMaxExtent). The caller has waited for every read of the
+// old images. Throws charcoal::Error when an image cannot be made.
+void resizeBakedImage(const Device& device, BakedImage& bake, VkExtent2D size);
 
 // Records the draw into the images' top-left `extent`: a barrier that waits for earlier frames' fragment
 // reads of them (the queue's earlier submissions included), the draw, and a barrier to the state the

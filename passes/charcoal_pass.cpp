@@ -399,6 +399,24 @@ void Context::discardRecorded() {
     s.pendingDraws = {};
 }
 
+void Context::setMaxExtent(VkExtent2D extent) {
+    Impl& s = impl("setMaxExtent");
+    if (extent.width == 0 || extent.height == 0)
+        throw Error("setMaxExtent: the extent is " + extentText(extent) + ": both sides must be > 0");
+    const uint32_t limit = s.device.limits.maxImageDimension2D;
+    if (extent.width > limit || extent.height > limit)
+        throw Error("setMaxExtent: the extent " + extentText(extent) + " exceeds the device's limit of " +
+                    std::to_string(limit));
+    // The images sized by maxExtent, made again; their pipelines stay. Nothing else depends on it.
+    core::resizeBakedImage(s.device, s.paper.bake, extent);
+    s.paper.baked.reset();
+    const VkExtent2D reduced = passes::abstractionExtent(extent);
+    core::resizeBakedImage(s.device, s.abstraction.rows, reduced);
+    core::resizeBakedImage(s.device, s.abstraction.columns, reduced);
+    s.maxExtent = extent;
+    s.pendingDraws = {}; // a recordSetup() before the resize drew into the old images
+}
+
 MemoryReport Context::memoryReport() const {
     const core::MemoryLedger::Totals totals = impl("memoryReport").ledger.totals();
     return {totals.deviceLocalBytes, totals.hostVisibleBytes, totals.allocations};

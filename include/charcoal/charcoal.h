@@ -403,6 +403,16 @@ public:
     // Error when the Params are out of range.
     bool isPrepared(const Params& params, std::span<const GBufferLayout> layouts = {}) const;
 
+    // A new largest extent for record() (a window resized past the one the Context was made for): the
+    // images sized by it, the baked paper and the tone abstraction's, are made again at `maxExtent`, larger
+    // or smaller; the pipelines, textures and everything else are kept, so nothing compiles and the next
+    // record() rebakes what it draws. As destruction, only when the GPU no longer uses anything the
+    // Context recorded (after vkDeviceWaitIdle or every frame's fence, as a swapchain recreation waits),
+    // and not concurrently with record() or prepare(). Throws Error, as ContextCreateInfo::maxExtent does,
+    // for a zero extent or one past the device's limit, leaving the Context as it was; if an image cannot
+    // be made (out of memory) it throws the driver's Error and the Context can only be destroyed.
+    void setMaxExtent(VkExtent2D maxExtent);
+
     // The device memory this Context holds now: what its constructor made, and what prepare() and
     // record() added since (pipelines' memory is the driver's and not counted). Thread-safe, no Vulkan
     // call.

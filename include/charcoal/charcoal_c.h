@@ -353,6 +353,10 @@ typedef struct charcoal_memory_report {
     uint32_t allocations;        /* vkAllocateMemory calls not yet freed */
 } charcoal_memory_report;
 
+/* charcoal::Context::setMaxExtent: the images sized by the largest extent made again at `max_extent`, when
+ * the GPU no longer uses anything the context recorded. */
+charcoal_result charcoal_context_set_max_extent(charcoal_context context, VkExtent2D max_extent);
+
 /* charcoal::Context::memoryReport: fills *report with what the context holds now. */
 charcoal_result charcoal_context_memory_report(charcoal_context context, charcoal_memory_report* report);
 
