@@ -125,4 +125,21 @@ ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D max
     return info;
 }
 
+charcoal_context_create_info cContextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent,
+                                             VkFormat outputFormat) {
+    const ContextCreateInfo cpp = contextInfoFor(device, maxExtent, outputFormat);
+    charcoal_context_create_info info;
+    charcoal_context_create_info_defaults(&info);
+    info.instance = cpp.instance;
+    info.physical_device = cpp.physicalDevice;
+    info.device = cpp.device;
+    info.queue_family_index = cpp.queueFamilyIndex;
+    info.get_instance_proc_addr = cpp.getInstanceProcAddr;
+    info.get_device_proc_addr = cpp.getDeviceProcAddr;
+    info.max_extent = cpp.maxExtent;
+    info.output_format = cpp.outputFormat;
+    info.push_descriptors = cpp.pushDescriptors ? VK_TRUE : VK_FALSE;
+    return info;
+}
+
 } // namespace charcoal::testing

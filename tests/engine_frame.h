@@ -3,6 +3,7 @@
 #pragma once
 
 #include "charcoal/charcoal.h"
+#include "charcoal/charcoal_c.h"
 #include "core/resources.h"
 #include "offline/device/headless_device.h"
 
@@ -56,5 +57,8 @@ FrameInfo singleImageFrame(VkCommandBuffer cmd, const EngineImage& gbuffer, cons
 
 ContextCreateInfo contextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent,
                                  VkFormat outputFormat);
+// The same device, extent and format for the C interface (the rest its defaults).
+charcoal_context_create_info cContextInfoFor(offline::HeadlessDevice& device, VkExtent2D maxExtent,
+                                             VkFormat outputFormat);
 
 } // namespace charcoal::testing

@@ -79,16 +79,7 @@ TEST_F(EngineMaxExtent, ABadExtentIsRefusedByNameAndTheContextDrawsOn) {
 }
 
 TEST_F(EngineMaxExtent, TheCInterfaceSetsTheMaxExtent) {
-    const ContextCreateInfo cpp = infoFor({32, 24});
-    charcoal_context_create_info info;
-    charcoal_context_create_info_defaults(&info);
-    info.instance = cpp.instance;
-    info.physical_device = cpp.physicalDevice;
-    info.device = cpp.device;
-    info.queue_family_index = cpp.queueFamilyIndex;
-    info.get_instance_proc_addr = cpp.getInstanceProcAddr;
-    info.max_extent = cpp.maxExtent;
-    info.output_format = cpp.outputFormat;
+    charcoal_context_create_info info = cContextInfoFor(device(), {32, 24}, VK_FORMAT_R8G8B8A8_UNORM);
     charcoal_context context = nullptr;
     char message[256] = "";
     ASSERT_EQ(charcoal_context_create(&info, &context, message, sizeof message), CHARCOAL_SUCCESS) << message;

@@ -181,16 +181,7 @@ TEST_F(EngineMemoryAllocator, AnAllocatorBreakingTheContractIsRefusedByNameAndGe
 // The C interface: the same allocator behind two callbacks draws the same frame.
 TEST_F(EngineMemoryAllocator, TheCInterfacesCallbacksServeTheContext) {
     ArenaAllocator arena(device().device);
-    const ContextCreateInfo cpp = contextInfoFor(device(), kExtent, VK_FORMAT_R8G8B8A8_UNORM);
-    charcoal_context_create_info info;
-    charcoal_context_create_info_defaults(&info);
-    info.instance = cpp.instance;
-    info.physical_device = cpp.physicalDevice;
-    info.device = cpp.device;
-    info.queue_family_index = cpp.queueFamilyIndex;
-    info.get_instance_proc_addr = cpp.getInstanceProcAddr;
-    info.max_extent = cpp.maxExtent;
-    info.output_format = cpp.outputFormat;
+    charcoal_context_create_info info = cContextInfoFor(device(), kExtent, VK_FORMAT_R8G8B8A8_UNORM);
     charcoal_memory_allocator callbacks{};
     callbacks.user = &arena;
     callbacks.allocate = [](void* user, const charcoal_memory_request* r) {
