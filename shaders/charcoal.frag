@@ -16,7 +16,7 @@ layout(set = 0, binding = kBindingContrastNoise) uniform sampler2D contrastNoise
 layout(set = 0, binding = kBindingPaperShade, r32f) uniform readonly image2D paperShade;
 layout(set = 0, binding = kBindingGrainNoise) uniform sampler2D grainNoise;
 layout(set = 0, binding = kBindingToneCurve) uniform sampler2D toneCurve;
-layout(set = 0, binding = kBindingPaperHeight, r16f) uniform readonly image2D paperHeight;
+layout(set = 0, binding = kBindingPaperHeight, r32f) uniform readonly image2D paperHeight;
 layout(set = 0, binding = kBindingAbstractTone) uniform sampler2D abstractTone;
 
 // The output encoding, grain model, debug view and tone abstraction: decided when the pipeline is specialized, as the layout is.
