@@ -28,7 +28,7 @@ struct FullscreenPassDesc {
     // that do not fit the 128 bytes of push constants every device offers.
     uint32_t uniformBufferCount = 0;
     // The image bindings read as storage images (imageLoad, GENERAL layout, no sampler), one bit each:
-    // on a CPU rasterizer a storage read costs a fraction of a sampled one (docs/performance.md,
+    // on a CPU rasterizer a storage read costs less than a sampled one (docs/performance.md,
     // "Storage-image reads"). Their FullscreenDraw::images entries' samplers are ignored.
     uint32_t storageImages = 0;
 };

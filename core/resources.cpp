@@ -50,16 +50,11 @@ VkMemoryPropertyFlags preferredFlags(MemoryUse use) {
 // (charcoal/memory.h) is given back and refused by name, so nothing is bound to memory it cannot use.
 OwnedMemory allocateFromEngine(const Device& device, const VkMemoryRequirements& requirements, MemoryUse use,
                                bool image) {
-    // Host-visible memory the pass writes without flushing, and reads without invalidating: coherent.
-    // Device-local where the device has it, as the pass's own allocations prefer it.
+    // The flags the pass's own allocations ask for, and host-visible memory coherent besides: the pass
+    // writes and reads the engine's blocks without flushing or invalidating them.
     const VkMemoryPropertyFlags required =
-        use == MemoryUse::DeviceLocal
-            ? 0
-            : VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    const VkMemoryPropertyFlags preferred = use == MemoryUse::DeviceLocal
-                                                ? VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT
-                                            : use == MemoryUse::Readback ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT
-                                                                         : 0;
+        requiredFlags(use) | (use == MemoryUse::DeviceLocal ? 0 : VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    const VkMemoryPropertyFlags preferred = preferredFlags(use) & ~required;
     const std::string what = std::to_string(requirements.size) + " bytes of " +
                              (use == MemoryUse::DeviceLocal ? "device-local" : "host-visible, coherent") +
                              " memory (memory type bits 0x" + hex(requirements.memoryTypeBits) + ")";

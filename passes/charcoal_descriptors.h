@@ -22,8 +22,9 @@ using CharcoalDescriptors = std::array<VkDescriptorImageInfo, shader::kBindingCo
 inline constexpr VkImageLayout kDepthReadLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 
 // The bindings the pass reads as storage images (FullscreenPassDesc::storageImages): the paper it bakes
-// itself, read with imageLoad in GENERAL layout, which lavapipe serves for about a third of a texelFetch's
-// cost (docs/performance.md, "Storage-image reads").
+// itself, read with imageLoad in GENERAL layout, which lavapipe serves for less than a texelFetch through a
+// sampler (2 % of the coherent pass at 1080p, 3 % of the classic: docs/performance.md, "Storage-image
+// reads").
 inline constexpr uint32_t kCharcoalStorageImages =
     1u << shader::kBindingPaperShade | 1u << shader::kBindingPaperHeight;
 

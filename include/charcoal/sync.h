@@ -29,8 +29,8 @@ inline constexpr ImageState depthAttachmentWritten{
 inline constexpr ImageState fragmentShaderSampled{VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                                                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
                                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-// Read by fragment shaders as a storage image (imageLoad): the pass's own baked images, which a CPU
-// rasterizer reads for a fraction of a sampled texel's cost (docs/performance.md, "Storage-image reads").
+// Read by fragment shaders as a storage image (imageLoad): the pass's own baked paper, which a CPU
+// rasterizer reads for less than a sampled texel (docs/performance.md, "Storage-image reads").
 inline constexpr ImageState fragmentShaderStorageRead{
     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL};
 // Read by a copy (a readback to the host).
