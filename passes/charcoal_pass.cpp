@@ -23,6 +23,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <future>
@@ -46,6 +47,16 @@ constexpr ImageState kDepthSampled = imageStates::fragmentShaderSampled;
 
 std::string extentText(VkExtent2D e) {
     return std::to_string(e.width) + "x" + std::to_string(e.height);
+}
+
+// The largest extent a Context is made for or resized to (`name`: the field or call, for the message):
+// both sides > 0 and, once the device's `limit` is known, within it.
+void checkMaxExtent(const std::string& name, VkExtent2D extent, uint32_t limit = UINT32_MAX) {
+    if (extent.width == 0 || extent.height == 0)
+        throw Error(name + " is " + extentText(extent) + ": both sides must be > 0");
+    if (extent.width > limit || extent.height > limit)
+        throw Error(name + " " + extentText(extent) + " exceeds the device's limit of " +
+                    std::to_string(limit));
 }
 
 // A frame samples its grain model's textures only (shaders/charcoal.frag specializes on the model).
@@ -136,9 +147,7 @@ struct Context::Impl {
 };
 
 Context::Impl::Impl(const ContextCreateInfo& info) {
-    if (info.maxExtent.width == 0 || info.maxExtent.height == 0)
-        throw Error("ContextCreateInfo::maxExtent is " + extentText(info.maxExtent) +
-                    ": both sides must be > 0");
+    checkMaxExtent("ContextCreateInfo::maxExtent", info.maxExtent); // before the device: the first refusal
     if (info.framesInFlight < 1 || info.framesInFlight > kMaxFramesInFlight)
         throw Error("ContextCreateInfo::framesInFlight is " + std::to_string(info.framesInFlight) +
                     ": expected 1 to " + std::to_string(kMaxFramesInFlight));
@@ -156,10 +165,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
                               info.pipelineCache);
     device.ledger = &ledger;
     device.memoryAllocator = info.memoryAllocator;
-    if (info.maxExtent.width > device.limits.maxImageDimension2D ||
-        info.maxExtent.height > device.limits.maxImageDimension2D)
-        throw Error("ContextCreateInfo::maxExtent " + extentText(info.maxExtent) +
-                    " exceeds the device's limit of " + std::to_string(device.limits.maxImageDimension2D));
+    checkMaxExtent("ContextCreateInfo::maxExtent", info.maxExtent, device.limits.maxImageDimension2D);
     VkFormatProperties formatProperties;
     device.vki.vkGetPhysicalDeviceFormatProperties(device.physicalDevice, info.outputFormat,
                                                    &formatProperties);
@@ -401,12 +407,7 @@ void Context::discardRecorded() {
 
 void Context::setMaxExtent(VkExtent2D extent) {
     Impl& s = impl("setMaxExtent");
-    if (extent.width == 0 || extent.height == 0)
-        throw Error("setMaxExtent: the extent is " + extentText(extent) + ": both sides must be > 0");
-    const uint32_t limit = s.device.limits.maxImageDimension2D;
-    if (extent.width > limit || extent.height > limit)
-        throw Error("setMaxExtent: the extent " + extentText(extent) + " exceeds the device's limit of " +
-                    std::to_string(limit));
+    checkMaxExtent("setMaxExtent: the extent", extent, s.device.limits.maxImageDimension2D);
     // The images sized by maxExtent, made again; their pipelines stay. Nothing else depends on it.
     core::resizeBakedImage(s.device, s.paper.bake, extent);
     s.paper.baked.reset();
