@@ -24,19 +24,8 @@ import bpy
 from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Vector
 
-
-def fail(message):
-    print("FAIL: " + message, file=sys.stderr, flush=True)
-    sys.exit(1)
-
-
-def check(condition, message):
-    if not condition:
-        fail(message)
-
-
-def look_at(obj, target):
-    obj.rotation_euler = (Vector(target) - obj.location).to_track_quat("-Z", "Y").to_euler()
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_test_kit import check, fail, look_at  # noqa: E402 (beside this script)
 
 
 def build_scene(work):

@@ -16,21 +16,9 @@ import subprocess
 import sys
 
 import bpy
-from mathutils import Vector
 
-
-def fail(message):
-    print("FAIL: " + message, file=sys.stderr, flush=True)
-    sys.exit(1)
-
-
-def check(condition, message):
-    if not condition:
-        fail(message)
-
-
-def look_at(obj, target):
-    obj.rotation_euler = (Vector(target) - obj.location).to_track_quat("-Z", "Y").to_euler()
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from blender_test_kit import check, fail, look_at  # noqa: E402 (beside this script)
 
 
 def build_scene():
