@@ -62,6 +62,7 @@ add_library(charcoal STATIC
     passes/charcoal_descriptors.cpp
     passes/charcoal_pass.cpp
     passes/drawing_uniforms.cpp
+    passes/gbuffer_reads.cpp
     passes/input_formats.cpp
     passes/output_encoding.cpp
     passes/paper_bake.cpp
@@ -80,6 +81,12 @@ add_library(charcoal STATIC
 add_library(charcoal::charcoal ALIAS charcoal)
 charcoal_embed_shaders(charcoal shaders/fullscreen.vert shaders/charcoal.frag shaders/paper_bake.frag shaders/tone_curve.frag
     shaders/tone_abstraction_rows.frag shaders/tone_abstraction_columns.frag shaders/tone_key.frag)
+# The charcoal pass reading the G-buffer as storage images of one format (ContextCreateInfo::
+# gbufferStorageFormat: passes/gbuffer_reads.h).
+charcoal_embed_shader_variant(charcoal shaders/charcoal.frag charcoal_gbuffer_rgba16f.frag
+    DEFINES CHARCOAL_GBUFFER_FORMAT=rgba16f)
+charcoal_embed_shader_variant(charcoal shaders/charcoal.frag charcoal_gbuffer_rgba32f.frag
+    DEFINES CHARCOAL_GBUFFER_FORMAT=rgba32f)
 target_include_directories(charcoal
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

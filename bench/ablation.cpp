@@ -24,6 +24,9 @@
 
 namespace charcoal::bench {
 
+// The ablations sample the G-buffer, as the engine API does by default.
+constexpr const ImageState& kSampled = imageStates::fragmentShaderSampled;
+
 std::span<const AblationVariant> ablationVariants() {
     constexpr GrainModel coherent = GrainModel::Coherent, classic = GrainModel::Classic;
     static const AblationVariant variants[] = {
@@ -120,11 +123,11 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
     const VkImageView key = keys ? toneKey_.bake.views[0] : VK_NULL_HANDLE;
     if (keys)
         passes::recordToneKey(d, toneKey_, cmd, 0, frame.gbuffer,
-                              passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_,
-                                                          toneCurve_, VK_NULL_HANDLE, VK_NULL_HANDLE),
+                              passes::charcoalDescriptors(frame.gbuffer, kSampled, pointSampler_, textures_,
+                                                          paper_, toneCurve_, VK_NULL_HANDLE, VK_NULL_HANDLE),
                               drawing, pc);
     const passes::CharcoalDescriptors gbufferOnly = passes::charcoalDescriptors(
-        frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_, VK_NULL_HANDLE, key);
+        frame.gbuffer, kSampled, pointSampler_, textures_, paper_, toneCurve_, VK_NULL_HANDLE, key);
     if (ablation.alone == AblationVariant::Alone::AbstractionRows) {
         core::recordBake(d, abstraction_.rows, cmd, passes::abstractionExtent(frame.extent), gbufferOnly, &pc,
                          0,
@@ -140,7 +143,7 @@ void AblatedPass::record(VkCommandBuffer cmd, const FrameInfo& given, size_t var
         return;
     }
     const passes::CharcoalDescriptors images =
-        passes::charcoalDescriptors(frame.gbuffer, pointSampler_, textures_, paper_, toneCurve_,
+        passes::charcoalDescriptors(frame.gbuffer, kSampled, pointSampler_, textures_, paper_, toneCurve_,
                                     abstracts ? abstraction_.columns.views[0] : VK_NULL_HANDLE, key);
     core::recordFullscreenDraw(
         d, cmd, pass_,

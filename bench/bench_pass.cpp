@@ -21,14 +21,16 @@ namespace {
 
 const char* const kUsage =
     "usage: charcoal_bench_pass [--sizes WxH[,WxH...]] [--iterations N] [--ablation-size WxH]\n"
-    "                           [--tables pass,ablation,record] [--clock wall|cpu]\n"
+    "                           [--tables pass,reads,ablation,record] [--clock wall|cpu]\n"
     "\n"
     "Times the charcoal pass against a trivial fullscreen pass over the same G-buffer (the Stanford bunny)\n"
     "and output, alternating them in one loop so machine load affects both alike, and prints median\n"
     "submit-to-fence times and their ratio, with the coherent pass on a page that moves every frame (as\n"
-    "dynamic paper under a moving camera: rebaked each time); then the pass without each of its stages;\n"
-    "then the CPU time of record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160\n"
-    "--iterations 20 --ablation-size 1920x1080, all three tables, --clock wall. --clock cpu times the\n"
+    "dynamic paper under a moving camera: rebaked each time); then the engine API's two ways of reading\n"
+    "the G-buffer side by side (through samplers, the default, and as storage images,\n"
+    "ContextCreateInfo::gbufferStorageFormat); then the pass without each of its stages; then the CPU time\n"
+    "of record() on the render thread. Defaults: --sizes 1280x720,1920x1080,3840x2160 --iterations 20\n"
+    "--ablation-size 1920x1080, all four tables, --clock wall. --clock cpu times the\n"
     "process's CPU time instead (lavapipe's threads are the process's): steadier on a machine loaded by\n"
     "other work.\n";
 
@@ -36,7 +38,7 @@ struct Options {
     std::vector<VkExtent2D> sizes{{1280, 720}, {1920, 1080}, {3840, 2160}};
     VkExtent2D ablationSize{1920, 1080};
     int iterations = 20;
-    std::string tables = "pass,ablation,record"; // which of the three tables to print
+    std::string tables = "pass,reads,ablation,record"; // which of the four tables to print
     bench::Clock clock = bench::Clock::Wall;
     bool prints(std::string_view table) const;
 };
@@ -87,8 +89,9 @@ Options parseOptions(int argc, char** argv) {
         } else if (arg == "--tables") {
             options.tables = value();
             for (const std::string& table : splitList(options.tables))
-                if (table != "pass" && table != "ablation" && table != "record")
-                    throw Error("--tables: unknown table '" + table + "' (expected pass, ablation, record)");
+                if (table != "pass" && table != "reads" && table != "ablation" && table != "record")
+                    throw Error("--tables: unknown table '" + table +
+                                "' (expected pass, reads, ablation, record)");
         } else if (arg == "--clock") {
             const std::string clock = value();
             if (clock != "wall" && clock != "cpu")
@@ -152,6 +155,40 @@ void passCostTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, co
     }
 }
 
+// The engine API's two G-buffer reads, the same frames through two Contexts: one sampling the G-buffer (the
+// default), one reading it as storage images (ContextCreateInfo::gbufferStorageFormat; the bench scene's
+// images have STORAGE usage). Their pictures are the same to the byte (EngineStorageReads.* tests).
+void readsTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
+    std::printf("\nThe G-buffer read through samplers and as storage images (median %s of %d alternating "
+                "iterations):\n",
+                options.clock == bench::Clock::Wall ? "wall time" : "process CPU time", options.iterations);
+    std::printf("  %-11s %12s %18s %7s %18s %7s %18s %7s %18s %7s\n", "size", "trivial ms",
+                "coherent sampled", "ratio", "coherent storage", "ratio", "classic sampled", "ratio",
+                "classic storage", "ratio");
+    for (VkExtent2D extent : options.sizes) {
+        bench::BenchScene scene(device, mesh, extent);
+        ContextCreateInfo info = scene.contextInfo(1);
+        Context sampled(info);
+        info.gbufferStorageFormat = raster::kNormalCoverageFormat;
+        Context storage(info);
+        FrameInfo coherent = scene.frame(), classic = scene.frame();
+        classic.params.grain = GrainModel::Classic;
+        if (storage.requirements(coherent.gbuffer).gbuffer.layout != VK_IMAGE_LAYOUT_GENERAL)
+            throw Error("the bench scene's G-buffer does not allow storage reads on this device");
+        uint32_t frameIndex = 0;
+        std::vector<double> ms = bench::interleavedMedians(
+            device,
+            {[&](VkCommandBuffer cmd) { scene.recordTrivial(cmd); },
+             contextPass(sampled, coherent, frameIndex), contextPass(storage, coherent, frameIndex),
+             contextPass(sampled, classic, frameIndex), contextPass(storage, classic, frameIndex)},
+            options.iterations, options.clock);
+        std::printf("  %5ux%-5u %12.2f %18.2f %7.2f %18.2f %7.2f %18.2f %7.2f %18.2f %7.2f\n", extent.width,
+                    extent.height, ms[0], ms[1], ms[1] / ms[0], ms[2], ms[2] / ms[0], ms[3], ms[3] / ms[0],
+                    ms[4], ms[4] / ms[0]);
+        device.device.vk.vkDeviceWaitIdle(device.device.device);
+    }
+}
+
 void ablationTable(offline::HeadlessDevice& device, const raster::Mesh& mesh, const Options& options) {
     const VkExtent2D extent = options.ablationSize;
     bench::BenchScene scene(device, mesh, extent);
@@ -198,6 +235,7 @@ int main(int argc, char** argv) {
                     device.info.driverInfo.c_str());
         raster::Mesh mesh = raster::loadMesh("/usr/share/glmark2/models/bunny.obj");
         if (options.prints("pass")) passCostTable(device, mesh, options);
+        if (options.prints("reads")) readsTable(device, mesh, options);
         if (options.prints("ablation")) ablationTable(device, mesh, options);
         if (options.prints("record")) recordTable(device, mesh);
         offline::destroyHeadlessDevice(device);

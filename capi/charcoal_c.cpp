@@ -250,16 +250,22 @@ charcoal_input_image toC(const InputImage& i) {
     return {i.image, i.view, i.format, i.usage, toC(i.before), toC(i.after), i.extent, i.layer};
 }
 
+GBufferInput toCpp(const charcoal_gbuffer& g) {
+    GBufferInput gbuffer;
+    gbuffer = toCpp(g.layout);
+    for (uint32_t i = 0; i < kMaxGBufferImages; ++i)
+        gbuffer.images[i] = toCpp(g.images[i]);
+    gbuffer.imageCount = g.image_count;
+    gbuffer.depth = toCpp(g.depth);
+    gbuffer.normalSpace = NormalSpace(g.normal_space);
+    std::memcpy(gbuffer.worldToView, g.world_to_view, sizeof(gbuffer.worldToView));
+    return gbuffer;
+}
+
 FrameInfo toCpp(const charcoal_frame_info& f) {
     FrameInfo frame;
     frame.commandBuffer = f.command_buffer;
-    frame.gbuffer = toCpp(f.gbuffer.layout);
-    for (uint32_t i = 0; i < kMaxGBufferImages; ++i)
-        frame.gbuffer.images[i] = toCpp(f.gbuffer.images[i]);
-    frame.gbuffer.imageCount = f.gbuffer.image_count;
-    frame.gbuffer.depth = toCpp(f.gbuffer.depth);
-    frame.gbuffer.normalSpace = NormalSpace(f.gbuffer.normal_space);
-    std::memcpy(frame.gbuffer.worldToView, f.gbuffer.world_to_view, sizeof(frame.gbuffer.worldToView));
+    frame.gbuffer = toCpp(f.gbuffer);
     const charcoal_output_image& o = f.output;
     frame.output = {o.image, o.view, o.format, o.usage, toCpp(o.before), toCpp(o.after), o.extent, o.layer};
     frame.extent = f.extent;
@@ -325,6 +331,10 @@ charcoal_image_state charcoal_image_state_named(charcoal_named_state state) {
         return toC(imageStates::copyDestination);
     case CHARCOAL_STATE_PRESENT:
         return toC(imageStates::present);
+    case CHARCOAL_STATE_FRAGMENT_SHADER_READ_GENERAL:
+        return toC(imageStates::fragmentShaderReadGeneral);
+    case CHARCOAL_STATE_COMPUTE_STORAGE_WRITTEN:
+        return toC(imageStates::computeStorageWritten);
     case CHARCOAL_STATE_DISCARD:
     default:
         return toC(imageStates::discard);
@@ -418,12 +428,23 @@ charcoal_result charcoal_context_create(const charcoal_context_create_info* info
         c.barrierMode = BarrierMode(info->barrier_mode);
         c.pushDescriptors = info->push_descriptors != VK_FALSE;
         c.debugLabels = info->debug_labels != VK_FALSE;
+        c.gbufferStorageFormat = info->gbuffer_storage_format;
         c.layouts = layouts;
         c.params = toCpp(info->params);
         *context = new charcoal_context_T{std::move(memoryAllocator), Context(c), {}, {}};
     });
     copyMessage(message, error_message, error_message_size);
     return result;
+}
+
+charcoal_result charcoal_context_gbuffer_read_state(charcoal_context context, const charcoal_gbuffer* gbuffer,
+                                                    charcoal_image_state* state) {
+    if (!context) return CHARCOAL_ERROR_INVALID_ARGUMENT;
+    return guarded(context->lastError(), [&] {
+        if (!gbuffer) throw Error("charcoal_context_gbuffer_read_state: gbuffer is NULL");
+        if (!state) throw Error("charcoal_context_gbuffer_read_state: state (where it goes) is NULL");
+        *state = toC(context->context.requirements(toCpp(*gbuffer)).gbuffer);
+    });
 }
 
 charcoal_result charcoal_context_record(charcoal_context context, const charcoal_frame_info* frame) {

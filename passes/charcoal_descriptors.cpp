@@ -6,16 +6,17 @@ bool usesDepth(const GBufferLayout& layout) {
     return layout.coverageSource != CoverageSource::Channel;
 }
 
-CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, VkSampler pointSampler,
-                                        const textures::TextureSet& textures, const PaperBake& paper,
-                                        const ToneCurve& toneCurve, VkImageView abstractTone,
-                                        VkImageView key) {
+CharcoalDescriptors charcoalDescriptors(const GBufferInput& g, const ImageState& gbufferState,
+                                        VkSampler pointSampler, const textures::TextureSet& textures,
+                                        const PaperBake& paper, const ToneCurve& toneCurve,
+                                        VkImageView abstractTone, VkImageView key) {
     constexpr VkImageLayout kRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     CharcoalDescriptors images{};
     // Unused G-buffer bindings repeat image 0: every binding must hold a valid view, and the shader only
     // reads the ones its specialization names.
     for (uint32_t i = 0; i < shader::kMaxGBufferImages; ++i)
-        images[shader::kBindingGBuffer0 + i] = {pointSampler, g.images[i < g.imageCount ? i : 0].view, kRead};
+        images[shader::kBindingGBuffer0 + i] = {pointSampler, g.images[i < g.imageCount ? i : 0].view,
+                                                gbufferState.layout};
     images[shader::kBindingDepth] = usesDepth(g)
                                         ? VkDescriptorImageInfo{pointSampler, g.depth.view, kDepthReadLayout}
                                         : images[shader::kBindingGBuffer0];

@@ -28,12 +28,23 @@ inline constexpr VkImageLayout kDepthReadLayout = VK_IMAGE_LAYOUT_SHADER_READ_ON
 inline constexpr uint32_t kCharcoalStorageImages =
     1u << shader::kBindingPaperShade | 1u << shader::kBindingPaperHeight;
 
+// And the G-buffer's colour images, for the pass that reads them as storage images
+// (ContextCreateInfo::gbufferStorageFormat: passes/gbuffer_reads.h).
+inline constexpr uint32_t kGBufferStorageImages = ((1u << shader::kMaxGBufferImages) - 1u)
+                                                  << shader::kBindingGBuffer0;
+
 // The charcoal pass's descriptor set layout, push block and drawing uniforms, shared by the passes that read
 // the G-buffer through shaders/gbuffer_decode.glsl (the tone abstraction's rows, the key), so one
-// CharcoalDescriptors serves them all.
-inline core::FullscreenPassDesc charcoalPassDesc(uint32_t framesInFlight, bool pushDescriptors) {
-    return {shader::kBindingCount, sizeof(shader::CharcoalPushConstants), framesInFlight, pushDescriptors, 1,
-            kCharcoalStorageImages};
+// CharcoalDescriptors serves them all. `gbufferStorage`: the charcoal pass's layout that reads the G-buffer
+// as storage images (the other passes keep sampling it, in GENERAL layout then).
+inline core::FullscreenPassDesc charcoalPassDesc(uint32_t framesInFlight, bool pushDescriptors,
+                                                 bool gbufferStorage = false) {
+    return {shader::kBindingCount,
+            sizeof(shader::CharcoalPushConstants),
+            framesInFlight,
+            pushDescriptors,
+            1,
+            kCharcoalStorageImages | (gbufferStorage ? kGBufferStorageImages : 0u)};
 }
 
 bool usesDepth(const GBufferLayout& layout);
@@ -41,9 +52,11 @@ bool usesDepth(const GBufferLayout& layout);
 // `pointSampler` reads the frame-sized sampled images (G-buffer, depth, abstracted tone) texel by
 // texel. `abstractTone`: the tone abstraction's output, or null when the frame does not read it; `key`
 // the frame's key (passes/tone_key.h), or null when it does not read it or is writing it.
-CharcoalDescriptors charcoalDescriptors(const GBufferInput& gbuffer, VkSampler pointSampler,
-                                        const textures::TextureSet& textures, const PaperBake& paper,
-                                        const ToneCurve& toneCurve, VkImageView abstractTone,
-                                        VkImageView key);
+// `gbufferState`: the state the G-buffer's colour images are read in (passes/gbuffer_reads.h), whose
+// layout the descriptors name; the same entries serve a storage binding, which ignores the sampler.
+CharcoalDescriptors charcoalDescriptors(const GBufferInput& gbuffer, const ImageState& gbufferState,
+                                        VkSampler pointSampler, const textures::TextureSet& textures,
+                                        const PaperBake& paper, const ToneCurve& toneCurve,
+                                        VkImageView abstractTone, VkImageView key);
 
 } // namespace charcoal::passes

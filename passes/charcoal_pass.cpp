@@ -8,6 +8,7 @@
 #include "core/vk_check.h"
 #include "passes/charcoal_descriptors.h"
 #include "passes/drawing_uniforms.h"
+#include "passes/gbuffer_reads.h"
 #include "passes/input_formats.h"
 #include "passes/output_encoding.h"
 #include "passes/paper_bake.h"
@@ -74,9 +75,11 @@ std::vector<GBufferLayout> layoutsToPrepare(const passes::PipelineVariants& pipe
     return all;
 }
 
-// The charcoal pass's pipeline that `params` draw `layout` with.
-passes::PipelineKey passKey(const GBufferLayout& layout, const Params& params) {
-    return {layout, params.grain, params.debugView, passes::abstractsTone(params), params.layer};
+// The charcoal pass's pipeline that `params` draw `layout` with, reading the G-buffer as storage images or
+// through samplers.
+passes::PipelineKey passKey(const GBufferLayout& layout, const Params& params, VkFormat gbufferStorage) {
+    return {layout,       params.grain,  params.debugView, passes::abstractsTone(params),
+            params.layer, gbufferStorage};
 }
 } // namespace
 
@@ -98,6 +101,10 @@ struct Context::Impl {
     bool debugLabels = false;
     VkSampler gbufferSampler = VK_NULL_HANDLE;
     core::FullscreenPass pass;
+    // ContextCreateInfo::gbufferStorageFormat (UNDEFINED: none), and the pass whose layout reads the
+    // G-buffer as storage images, made only with one; the pipelines compiled ahead (creation, prepare) are its.
+    VkFormat gbufferStorageFormat = VK_FORMAT_UNDEFINED;
+    core::FullscreenPass storagePass;
     passes::PipelineVariants pipelines;
     passes::PaperBake paper;
     passes::ToneCurve toneCurve;
@@ -116,7 +123,19 @@ struct Context::Impl {
     uint32_t slotOf(const FrameInfo& frame) const {
         return (frame.frameIndex % framesInFlight) * viewsPerFrame + frame.view;
     }
-    void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const;
+    // Whether this frame's G-buffer is read as storage images (passes/gbuffer_reads.h).
+    bool readsAsStorage(const GBufferInput& gbuffer) const {
+        return passes::readsAsStorage(gbufferStorageFormat, gbuffer);
+    }
+    const core::FullscreenPass& passFor(bool storage) const { return storage ? storagePass : pass; }
+    // The pipeline `params` draw `layout` with (reading the G-buffer as storage images, or sampled),
+    // compiled when new.
+    VkPipeline pipelineFor(const GBufferLayout& layout, const Params& params, bool storage) {
+        return passes::pipelineFor(
+            device, passFor(storage), pipelines,
+            passKey(layout, params, storage ? gbufferStorageFormat : VK_FORMAT_UNDEFINED));
+    }
+    void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool storage, bool before) const;
     void beginLabel(VkCommandBuffer cmd, const FrameInfo& frame, const char* what) const;
     void endLabel(VkCommandBuffer cmd) const;
     void timestamp(VkCommandBuffer cmd, const FrameInfo& frame, bool first) const;
@@ -127,6 +146,7 @@ struct Context::Impl {
         VkCommandBuffer commandBuffer = VK_NULL_HANDLE;
         uint32_t frameIndex = 0;
         VkPipeline pipeline = VK_NULL_HANDLE;
+        bool storage = false; // the G-buffer read as storage images
         CharcoalPushConstants pc{};
         VkDescriptorBufferInfo drawing{};
         passes::CharcoalDescriptors images{};
@@ -172,6 +192,12 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     if (!(formatProperties.optimalTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT))
         throw Error(std::string("ContextCreateInfo::outputFormat ") + passes::formatName(info.outputFormat) +
                     " cannot be a colour attachment on this device");
+    if (info.gbufferStorageFormat != VK_FORMAT_UNDEFINED) {
+        VkFormatProperties storage;
+        device.vki.vkGetPhysicalDeviceFormatProperties(device.physicalDevice, info.gbufferStorageFormat,
+                                                       &storage);
+        passes::checkStorageFormat(info.gbufferStorageFormat, storage.optimalTilingFeatures);
+    }
     if (info.debugLabels &&
         (!device.vk.vkCmdBeginDebugUtilsLabelEXT || !device.vk.vkCmdEndDebugUtilsLabelEXT))
         throw Error("ContextCreateInfo::debugLabels is set but vkCmdBeginDebugUtilsLabelEXT is not provided: "
@@ -191,6 +217,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
     viewsPerFrame = info.viewsPerFrame;
     barrierMode = info.barrierMode;
     debugLabels = info.debugLabels;
+    gbufferStorageFormat = info.gbufferStorageFormat;
 
     // Every per-frame resource (staging buffer, descriptor sets) exists once per (frame in flight, view).
     const uint32_t slots = framesInFlight * viewsPerFrame;
@@ -204,6 +231,9 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         });
         gbufferSampler = core::createSampler(device, core::kPointClampSampler);
         pass = core::createFullscreenPass(device, passes::charcoalPassDesc(slots, info.pushDescriptors));
+        if (gbufferStorageFormat != VK_FORMAT_UNDEFINED)
+            storagePass = core::createFullscreenPass(
+                device, passes::charcoalPassDesc(slots, info.pushDescriptors, /*gbufferStorage=*/true));
         pipelines.outputFormat = outputFormat;
         pipelines.outputEncoding = encoding;
         const GBufferLayout defaultLayout;
@@ -214,7 +244,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         const bool keys = passes::keysFromFrame(info.params);
         for (const GBufferLayout& layout :
              info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
-            passes::pipelineFor(device, pass, pipelines, passKey(layout, info.params));
+            pipelineFor(layout, info.params, gbufferStorageFormat != VK_FORMAT_UNDEFINED);
             if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
             if (keys) passes::prepareToneKey(device, toneKey, layout);
         }
@@ -243,6 +273,7 @@ void Context::Impl::destroy() {
     passes::destroyDrawingBuffer(device, drawingBuffer);
     passes::destroyPaperBake(device, paper);
     passes::destroyPipelineVariants(device, pipelines);
+    core::destroyFullscreenPass(device, storagePass);
     core::destroyFullscreenPass(device, pass);
     if (gbufferSampler) vk.vkDestroySampler(device.device, gbufferSampler, device.allocator);
     gbufferSampler = VK_NULL_HANDLE;
@@ -288,7 +319,8 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
 // Library mode: from the caller's declared states into the pass's (before) and back out (after). An image
 // that appears in several roles is transitioned once.
 // Fixed storage: record() allocates nothing per frame.
-void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool before) const {
+void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool storage,
+                                   bool before) const {
     core::ImageBarrierBatch<kMaxGBufferImages + 2> batch; // G-buffer images, depth, output
     auto add = [&](VkImage image, uint32_t layer, const ImageState& theirs, const ImageState& ours,
                    VkImageAspectFlags aspects) {
@@ -298,7 +330,7 @@ void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, 
     const GBufferInput& g = frame.gbuffer;
     for (uint32_t i = 0; i < g.imageCount; ++i)
         add(g.images[i].image, g.images[i].layer, before ? g.images[i].before : g.images[i].after,
-            imageStates::fragmentShaderSampled, VK_IMAGE_ASPECT_COLOR_BIT);
+            passes::gbufferReadState(storage), VK_IMAGE_ASPECT_COLOR_BIT);
     if (passes::usesDepth(g))
         add(g.depth.image, g.depth.layer, before ? g.depth.before : g.depth.after, kDepthSampled,
             passes::barrierAspects(g.depth.format));
@@ -370,7 +402,7 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
     const bool abstracts = passes::abstractsTone(params);
     const bool keys = passes::keysFromFrame(params);
     for (const GBufferLayout& layout : layoutsToPrepare(s.pipelines, layouts)) {
-        passes::pipelineFor(s.device, s.pass, s.pipelines, passKey(layout, params));
+        s.pipelineFor(layout, params, s.gbufferStorageFormat != VK_FORMAT_UNDEFINED);
         if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, layout);
         if (keys) passes::prepareToneKey(s.device, s.toneKey, layout);
     }
@@ -386,7 +418,7 @@ bool Context::isPrepared(const Params& params, std::span<const GBufferLayout> la
     const bool abstracts = passes::abstractsTone(params);
     const bool keys = passes::keysFromFrame(params);
     for (const GBufferLayout& layout : layoutsToPrepare(s.pipelines, layouts)) {
-        if (!passes::hasPipeline(s.pipelines, passKey(layout, params))) return false;
+        if (!passes::hasPipeline(s.pipelines, passKey(layout, params, s.gbufferStorageFormat))) return false;
         if (abstracts && !passes::isToneAbstractionPrepared(s.abstraction, layout)) return false;
         if (keys && !passes::isToneKeyPrepared(s.toneKey, layout)) return false;
     }
@@ -427,6 +459,12 @@ PassRequirements Context::requirements() {
     return {imageStates::fragmentShaderSampled, kDepthSampled, imageStates::colorAttachmentWritten};
 }
 
+PassRequirements Context::requirements(const GBufferInput& gbuffer) const {
+    const Impl& s = impl("requirements");
+    return {passes::gbufferReadState(s.readsAsStorage(gbuffer)), kDepthSampled,
+            imageStates::colorAttachmentWritten};
+}
+
 std::span<const VkFormat> Context::supportedOutputFormats() {
     return passes::outputFormats();
 }
@@ -442,7 +480,8 @@ Context::Impl::Draw Context::Impl::recordSetup(const FrameInfo& frame, const cha
     texels.get(frame.params.seed, frame.params.alpha, needs);
     const bool abstracts = passes::abstractsTone(frame.params);
     Draw draw;
-    draw.pipeline = passes::pipelineFor(device, pass, pipelines, passKey(frame.gbuffer, frame.params));
+    draw.storage = readsAsStorage(frame.gbuffer);
+    draw.pipeline = pipelineFor(frame.gbuffer, frame.params, draw.storage);
     if (abstracts) passes::prepareToneAbstraction(device, abstraction, frame.gbuffer);
     const bool keys = passes::keysFromFrame(frame.params);
     if (keys) passes::prepareToneKey(device, toneKey, frame.gbuffer);
@@ -460,23 +499,26 @@ Context::Impl::Draw Context::Impl::recordSetup(const FrameInfo& frame, const cha
     passes::updateToneCurve(device, toneCurve, cmd, slot, frame.params);
     draw.drawing =
         passes::writeDrawingUniforms(device, drawingBuffer, slot, passes::packDrawingUniforms(frame));
-    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, true);
+    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, draw.storage, true);
 
     // The G-buffer is read by the key, the abstraction's rows pass and the charcoal pass, in that order.
     const VkImageView key = keys ? toneKey.bake.views[0] : VK_NULL_HANDLE;
+    const ImageState& gbufferState = passes::gbufferReadState(draw.storage);
     if (keys) {
-        const passes::CharcoalDescriptors gbuffer = passes::charcoalDescriptors(
-            frame.gbuffer, gbufferSampler, textures, paper, toneCurve, VK_NULL_HANDLE, VK_NULL_HANDLE);
+        const passes::CharcoalDescriptors gbuffer =
+            passes::charcoalDescriptors(frame.gbuffer, gbufferState, gbufferSampler, textures, paper,
+                                        toneCurve, VK_NULL_HANDLE, VK_NULL_HANDLE);
         passes::recordToneKey(device, toneKey, cmd, slot, frame.gbuffer, gbuffer, draw.drawing, draw.pc);
     }
     if (abstracts) {
         const passes::CharcoalDescriptors gbuffer = passes::charcoalDescriptors(
-            frame.gbuffer, gbufferSampler, textures, paper, toneCurve, VK_NULL_HANDLE, key);
+            frame.gbuffer, gbufferState, gbufferSampler, textures, paper, toneCurve, VK_NULL_HANDLE, key);
         passes::recordToneAbstraction(device, abstraction, cmd, slot, frame.gbuffer, frame.extent, gbuffer,
                                       draw.drawing, draw.pc);
     }
-    draw.images = passes::charcoalDescriptors(frame.gbuffer, gbufferSampler, textures, paper, toneCurve,
-                                              abstracts ? abstraction.columns.views[0] : VK_NULL_HANDLE, key);
+    draw.images =
+        passes::charcoalDescriptors(frame.gbuffer, gbufferState, gbufferSampler, textures, paper, toneCurve,
+                                    abstracts ? abstraction.columns.views[0] : VK_NULL_HANDLE, key);
     draw.commandBuffer = cmd;
     draw.frameIndex = frame.frameIndex;
     draw.slot = slot;
@@ -491,8 +533,8 @@ void Context::Impl::recordDraw(const FrameInfo& frame, const Draw& draw, bool in
     core::FullscreenDraw fullscreen{draw.pipeline, {&draw.output, 1}, draw.extent,       draw.images,
                                     &draw.pc,      draw.slot,         draw.outputOffset, {&draw.drawing, 1}};
     fullscreen.inCallersScope = inCallersScope;
-    core::recordFullscreenDraw(device, cmd, pass, fullscreen);
-    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, false);
+    core::recordFullscreenDraw(device, cmd, passFor(draw.storage), fullscreen);
+    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, draw.storage, false);
     timestamp(cmd, frame, false);
     endLabel(cmd);
     pendingDraws[frame.view].reset();

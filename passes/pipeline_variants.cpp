@@ -1,6 +1,8 @@
 #include "passes/pipeline_variants.h"
 
 #include "shaders/charcoal.frag.h"
+#include "shaders/charcoal_gbuffer_rgba16f.frag.h"
+#include "shaders/charcoal_gbuffer_rgba32f.frag.h"
 #include "shaders/shared/charcoal_params.h"
 
 #include <algorithm>
@@ -25,6 +27,18 @@ static_assert(uint32_t(GrainAnchor::Uv) == shader::kAnchorUv &&
 static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
               uint32_t(CoverageSource::Depth) == shader::kCoverageDepth &&
               uint32_t(CoverageSource::DepthReversed) == shader::kCoverageDepthReversed);
+
+// shaders/charcoal.frag, reading the G-buffer through samplers or as storage images of `storageFormat`.
+std::span<const uint32_t> charcoalSpirv(VkFormat storageFormat) {
+    switch (storageFormat) {
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+        return charcoal_gbuffer_rgba16f_frag_spirv;
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+        return charcoal_gbuffer_rgba32f_frag_spirv;
+    default:
+        return charcoal_frag_spirv;
+    }
+}
 
 uint32_t channelRef(ChannelRef ref) {
     return ref.image * shader::kChannelsPerImage + ref.channel;
@@ -60,9 +74,8 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
     for (uint32_t id = 0; id < shader::kSpecCount; ++id)
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     VkSpecializationInfo specialization{shader::kSpecCount, entries.data(), sizeof(values), values.data()};
-    std::span<const uint32_t> spirv = variants.fragmentSpirv.empty()
-                                          ? std::span<const uint32_t>(charcoal_frag_spirv)
-                                          : variants.fragmentSpirv;
+    std::span<const uint32_t> spirv =
+        variants.fragmentSpirv.empty() ? charcoalSpirv(key.gbufferStorage) : variants.fragmentSpirv;
     return core::createFullscreenPipeline(device, pass, spirv, variants.outputFormat, &specialization);
 }
 

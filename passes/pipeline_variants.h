@@ -20,6 +20,9 @@ struct PipelineKey {
     DebugView debugView = DebugView::None;
     bool abstraction = false; // the intensity is the tone abstraction's
     OutputLayer layer = OutputLayer::Drawing;
+    // The G-buffer read as storage images of this format (passes/gbuffer_reads.h): the shader built with
+    // CHARCOAL_GBUFFER_FORMAT, on the pass whose layout types those bindings so. UNDEFINED: sampled.
+    VkFormat gbufferStorage = VK_FORMAT_UNDEFINED;
     friend bool operator==(const PipelineKey&, const PipelineKey&) = default;
 };
 
@@ -29,8 +32,9 @@ struct PipelineVariant {
 };
 
 struct PipelineVariants {
-    // Empty: shaders/charcoal.frag. The benchmark's ablations and the tone abstraction's first pass, which
-    // reads the G-buffer as the charcoal pass does, name their own.
+    // Empty: shaders/charcoal.frag (built with CHARCOAL_GBUFFER_FORMAT for a key's gbufferStorage). The
+    // benchmark's ablations and the tone abstraction's first pass, which reads the G-buffer as the charcoal
+    // pass does, name their own, and sample the G-buffer.
     std::span<const uint32_t> fragmentSpirv;
     // kOutput* of shaders/shared/output_encoding.h: display-referred, linear (SRGB, float, scRGB) or PQ (HDR10).
     uint32_t outputEncoding = 0;

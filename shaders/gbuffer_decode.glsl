@@ -3,10 +3,23 @@
 // The includer declares the push block `pc` (CharcoalPushConstants), the drawing's block
 // (drawing_uniforms.glsl) and `kClassicTone` (the article's intensity, unkeyed) before including this file.
 
+// The colour images are read texel by texel: through samplers, or, built with CHARCOAL_GBUFFER_FORMAT (the
+// pipelines for G-buffers whose images allow it: passes/gbuffer_reads.h), as storage images of that format
+// (every image of the G-buffer has it) with imageLoad in GENERAL layout, which a CPU rasterizer serves for
+// less (docs/performance.md, "Storage-image reads").
+#ifdef CHARCOAL_GBUFFER_FORMAT
+layout(set = 0, binding = kBindingGBuffer0 + 0, CHARCOAL_GBUFFER_FORMAT) uniform readonly image2D gbuffer0;
+layout(set = 0, binding = kBindingGBuffer0 + 1, CHARCOAL_GBUFFER_FORMAT) uniform readonly image2D gbuffer1;
+layout(set = 0, binding = kBindingGBuffer0 + 2, CHARCOAL_GBUFFER_FORMAT) uniform readonly image2D gbuffer2;
+layout(set = 0, binding = kBindingGBuffer0 + 3, CHARCOAL_GBUFFER_FORMAT) uniform readonly image2D gbuffer3;
+#define CHARCOAL_GBUFFER_TEXEL(image, pixel) imageLoad(image, pixel)
+#else
 layout(set = 0, binding = kBindingGBuffer0 + 0) uniform sampler2D gbuffer0;
 layout(set = 0, binding = kBindingGBuffer0 + 1) uniform sampler2D gbuffer1;
 layout(set = 0, binding = kBindingGBuffer0 + 2) uniform sampler2D gbuffer2;
 layout(set = 0, binding = kBindingGBuffer0 + 3) uniform sampler2D gbuffer3;
+#define CHARCOAL_GBUFFER_TEXEL(image, pixel) texelFetch(image, pixel, 0)
+#endif
 layout(set = 0, binding = kBindingDepth) uniform sampler2D gbufferDepth;
 layout(set = 0, binding = kBindingKey) uniform sampler2D keyImage; // the frame's key (tone_key.frag)
 
@@ -38,10 +51,10 @@ ivec2 gbufferTexel(ivec2 pixel) {
 vec4 fetchImage(uint image, ivec2 rectPixel) {
     ivec2 pixel = gbufferTexel(rectPixel);
     switch (image) {
-    case 0u: return texelFetch(gbuffer0, pixel, 0);
-    case 1u: return texelFetch(gbuffer1, pixel, 0);
-    case 2u: return texelFetch(gbuffer2, pixel, 0);
-    default: return texelFetch(gbuffer3, pixel, 0);
+    case 0u: return CHARCOAL_GBUFFER_TEXEL(gbuffer0, pixel);
+    case 1u: return CHARCOAL_GBUFFER_TEXEL(gbuffer1, pixel);
+    case 2u: return CHARCOAL_GBUFFER_TEXEL(gbuffer2, pixel);
+    default: return CHARCOAL_GBUFFER_TEXEL(gbuffer3, pixel);
     }
 }
 

@@ -29,6 +29,7 @@ add_executable(charcoal_tests
     test_engine_dispatch.cpp
     test_engine_memory_allocator.cpp
     test_engine_max_extent.cpp
+    test_engine_storage_reads.cpp
     test_engine_command_buffers.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp

@@ -235,6 +235,15 @@ struct ContextCreateInfo {
     // Set when the instance was created with VK_EXT_debug_utils: record() wraps its commands in a debug
     // label "charcoal", so the pass is named in RenderDoc, Nsight and the validation layers' messages.
     bool debugLabels = false;
+    // Read the G-buffer's colour images as storage images (imageLoad, GENERAL layout) in the frames whose
+    // images are all of this format and declare VK_IMAGE_USAGE_STORAGE_BIT in InputImage::usage:
+    // VK_FORMAT_R16G16B16A16_SFLOAT or VK_FORMAT_R32G32B32A32_SFLOAT (the shader declares the format it
+    // reads). Other frames, and every frame with VK_FORMAT_UNDEFINED (the default), are read through
+    // samplers. The picture is the same to the byte; a CPU rasterizer reads storage images for less
+    // (docs/integration.md, "Storage reads"). The pipelines compiled up front (`layouts`, prepare()) are
+    // then the storage reads'; with BarrierMode::Caller, requirements(gbuffer) names the state a frame's
+    // images must be in.
+    VkFormat gbufferStorageFormat = VK_FORMAT_UNDEFINED;
     // The G-buffer layouts record() will be given, each compiled into a pipeline by the constructor (only
     // read during construction). Empty: the default GBufferLayout{}. A frame with a layout not declared
     // here still draws: its pipeline is compiled inside that record(), once (tens of milliseconds on a CPU
@@ -420,6 +429,10 @@ public:
 
     // The image states the pass works in (for BarrierMode::Caller; library mode transitions to them).
     static PassRequirements requirements();
+    // The same for a frame with this G-buffer: its colour images in imageStates::fragmentShaderReadGeneral
+    // where the Context reads them as storage images (ContextCreateInfo::gbufferStorageFormat, and images
+    // of that format with STORAGE usage), else in fragmentShaderSampled as above.
+    PassRequirements requirements(const GBufferInput& gbuffer) const;
 
     // The output formats a Context can be created with (if the device supports them as colour
     // attachments): R8G8B8A8 and B8G8R8A8 in UNORM and SRGB, A2B10G10R10_UNORM (SDR or HDR10),

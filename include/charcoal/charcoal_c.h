@@ -52,7 +52,9 @@ typedef enum charcoal_named_state {
     CHARCOAL_STATE_FRAGMENT_SHADER_SAMPLED = 3,
     CHARCOAL_STATE_COPY_SOURCE = 4,
     CHARCOAL_STATE_COPY_DESTINATION = 5,
-    CHARCOAL_STATE_PRESENT = 6
+    CHARCOAL_STATE_PRESENT = 6,
+    CHARCOAL_STATE_FRAGMENT_SHADER_READ_GENERAL = 7,
+    CHARCOAL_STATE_COMPUTE_STORAGE_WRITTEN = 8
 } charcoal_named_state;
 
 charcoal_image_state charcoal_image_state_named(charcoal_named_state state);
@@ -281,6 +283,11 @@ typedef struct charcoal_context_create_info {
     charcoal_barrier_mode barrier_mode;
     VkBool32 push_descriptors;
     VkBool32 debug_labels;
+    /* charcoal::ContextCreateInfo::gbufferStorageFormat: VK_FORMAT_R16G16B16A16_SFLOAT or _R32G32B32A32_SFLOAT
+     * to read the G-buffer as storage images in the frames whose colour images all have it and declare
+     * VK_IMAGE_USAGE_STORAGE_BIT (charcoal_context_gbuffer_read_state names the state they are read in);
+     * VK_FORMAT_UNDEFINED (0, the default): through samplers. */
+    VkFormat gbuffer_storage_format;
     const charcoal_gbuffer_layout* layouts;
     uint32_t layout_count;
     charcoal_params params;
@@ -352,6 +359,12 @@ typedef struct charcoal_memory_report {
     uint64_t host_visible_bytes; /* the staging and uniform buffers, and the textures prepare() staged */
     uint32_t allocations;        /* vkAllocateMemory calls not yet freed */
 } charcoal_memory_report;
+
+/* charcoal::Context::requirements(gbuffer).gbuffer: the state a frame with this G-buffer reads its colour
+ * images in (with CHARCOAL_BARRIER_MODE_CALLER, the state to leave them in): GENERAL where the context
+ * reads them as storage images, SHADER_READ_ONLY_OPTIMAL otherwise. */
+charcoal_result charcoal_context_gbuffer_read_state(charcoal_context context, const charcoal_gbuffer* gbuffer,
+                                                    charcoal_image_state* state);
 
 /* charcoal::Context::setMaxExtent: the images sized by the largest extent made again at `max_extent`, when
  * the GPU no longer uses anything the context recorded. */

@@ -33,6 +33,12 @@ inline constexpr ImageState fragmentShaderSampled{VK_PIPELINE_STAGE_2_FRAGMENT_S
 // rasterizer reads for less than a sampled texel (docs/performance.md, "Storage-image reads").
 inline constexpr ImageState fragmentShaderStorageRead{
     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL};
+// Read by fragment shaders in GENERAL layout, both as storage images (imageLoad) and sampled: a G-buffer the
+// pass reads as storage images (ContextCreateInfo::gbufferStorageFormat), whose tone abstraction and key
+// passes sample it there.
+inline constexpr ImageState fragmentShaderReadGeneral{
+    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_GENERAL};
 // Read by a copy (a readback to the host).
 inline constexpr ImageState copySource{VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
                                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL};

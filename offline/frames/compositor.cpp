@@ -287,7 +287,8 @@ RenderedFrame FrameRenderer::render(DecodedFrame& frame, const Params& params, i
     if (!renderer_ || g.width > maxExtent_.width || g.height > maxExtent_.height) {
         renderer_.reset();
         maxExtent_ = {std::max(maxExtent_.width, g.width), std::max(maxExtent_.height, g.height)};
-        renderer_ = std::make_unique<render::OfflineRenderer>(device_, maxExtent_, encoding_);
+        renderer_ = std::make_unique<render::OfflineRenderer>(device_, maxExtent_, encoding_, 1, Params{},
+                                                              render::GBufferSource::Host);
     }
     Params withLight = params;
     withLight.light = frame.gbuffer.light;

@@ -77,7 +77,7 @@ RasterTargets createRasterTargets(const core::Device& device, VkExtent2D extent,
         // Multisampled depth is only drawn into: nothing samples or copies it.
         g.depth =
             createAttachment(device, extent, kDepthFormat,
-                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (samples > 1 ? 0 : kGBufferUsage),
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (samples > 1 ? 0 : kDepthUsage),
                              VK_IMAGE_ASPECT_DEPTH_BIT, samples);
         if (samples > 1) {
             g.multisampledNormalCoverage =

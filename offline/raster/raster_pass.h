@@ -14,9 +14,13 @@ namespace charcoal::raster {
 inline constexpr VkFormat kNormalCoverageFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 inline constexpr VkFormat kIntensityUvFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-// Every G-buffer image can be rendered to, sampled (the charcoal pass) and copied from (the EXR writer).
+// Every G-buffer image can be rendered to, read by the charcoal pass (as a storage image: the offline
+// renderer's Context reads it so, ContextCreateInfo::gbufferStorageFormat; sampled by the tone abstraction
+// and the key) and copied from (the EXR writer).
 inline constexpr VkImageUsageFlags kGBufferUsage =
-    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+// The depth image is sampled (coverage from depth) and copied, never a storage image (D32 cannot be one).
+inline constexpr VkImageUsageFlags kDepthUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 
 struct RasterTargets {
     core::Image normalCoverage; // xyz world normal, w coverage (fractional with several samples)

@@ -16,7 +16,10 @@ namespace charcoal::render {
 namespace {
 
 constexpr VkFormat kUploadFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-constexpr VkImageUsageFlags kUploadUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+// Read by the charcoal pass as storage images (ContextCreateInfo::gbufferStorageFormat, for a
+// GBufferSource::Host renderer) and sampled by the tone abstraction and the key.
+constexpr VkImageUsageFlags kUploadUsage =
+    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 constexpr VkImageUsageFlags kRasterUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | raster::kGBufferUsage;
 constexpr VkImageUsageFlags kOutputUsage =
     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
@@ -69,11 +72,16 @@ GBufferLayout rasterLayout() {
 }
 
 ContextCreateInfo contextInfo(offline::HeadlessDevice& hd, VkExtent2D maxExtent, OutputEncoding encoding,
-                              const Params& firstParams, const GBufferLayout& layout) {
+                              const Params& firstParams, const GBufferLayout& layout, GBufferSource source) {
     ContextCreateInfo info = offline::borrowedContextInfo(hd);
     info.maxExtent = maxExtent;
     info.outputFormat = outputFormat(encoding);
     info.framesInFlight = 1; // every frame is waited for before the next is recorded
+    // The G-buffer images are made with STORAGE usage: read so, the pass costs less on a CPU rasterizer
+    // (docs/performance.md, "Storage-image reads"), and draws the same picture. One format a Context: the
+    // kind of G-buffer this renderer draws most.
+    info.gbufferStorageFormat =
+        source == GBufferSource::Raster ? raster::kNormalCoverageFormat : kUploadFormat;
     info.params = firstParams;
     info.layouts = {&layout, 1};
     return info;
@@ -91,9 +99,10 @@ std::vector<float> widenHalves(const void* data, size_t count) {
 } // namespace
 
 OfflineRenderer::OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent,
-                                 OutputEncoding encoding, uint32_t samples, const Params& firstParams)
+                                 OutputEncoding encoding, uint32_t samples, const Params& firstParams,
+                                 GBufferSource source)
     : device_(device), maxExtent_(maxExtent), encoding_(encoding), samples_(samples),
-      context_(contextInfo(device, maxExtent, encoding, firstParams, rasterLayout())) {
+      context_(contextInfo(device, maxExtent, encoding, firstParams, rasterLayout(), source)) {
     rasterPass_ = raster::createRasterPass(device_.device, samples);
 }
 

@@ -51,6 +51,10 @@ struct RenderTimings {
     double readbackMs = 0;
 };
 
+// Which G-buffers a renderer draws most: the pass reads that kind as storage images (RGBA16F raster targets,
+// or RGBA32F uploads: ContextCreateInfo::gbufferStorageFormat), the other through samplers, the same picture.
+enum class GBufferSource { Raster, Host };
+
 class OfflineRenderer {
 public:
     // maxExtent bounds every later render; the output encoding fixes the pass's output format; `samples`
@@ -58,7 +62,8 @@ public:
     // pipelines for `firstParams` on the raster G-buffer's layout are compiled here (a CPU driver spends
     // about a tenth of a second on each); other looks and layouts compile at their first frame.
     OfflineRenderer(offline::HeadlessDevice& device, VkExtent2D maxExtent, OutputEncoding encoding,
-                    uint32_t samples = 1, const Params& firstParams = Params{});
+                    uint32_t samples = 1, const Params& firstParams = Params{},
+                    GBufferSource source = GBufferSource::Raster);
     ~OfflineRenderer();
     OfflineRenderer(const OfflineRenderer&) = delete;
     OfflineRenderer& operator=(const OfflineRenderer&) = delete;

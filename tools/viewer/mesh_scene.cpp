@@ -31,6 +31,8 @@ ContextCreateInfo contextInfo(const offline::WindowDevice& wd, VkFormat format, 
     info.outputFormat = format;
     info.framesInFlight = MeshScene::kSlots;
     info.pushDescriptors = hd.pushDescriptors;
+    // The raster G-buffer's images have STORAGE usage: read so, the pass costs less on a CPU rasterizer.
+    info.gbufferStorageFormat = raster::kNormalCoverageFormat;
     return info;
 }
 

@@ -1,0 +1,32 @@
+// How the charcoal pass reads a frame's G-buffer colour images: through samplers, or as storage images
+// (imageLoad in GENERAL layout) where the Context was made for it (ContextCreateInfo::gbufferStorageFormat)
+// and the frame's images allow it. The two read the same texels: the picture is the same to the byte.
+#pragma once
+
+#include "charcoal/charcoal.h"
+
+#include <span>
+#include <string>
+
+namespace charcoal::passes {
+
+// The formats the charcoal pass can read G-buffer images of as storage images: the shader declares the
+// format (shaders/gbuffer_decode.glsl, CHARCOAL_GBUFFER_FORMAT), one variant each, since a device need not
+// read storage images without one (lavapipe does not).
+std::span<const VkFormat> storageReadFormats();
+
+// Throws charcoal::Error naming ContextCreateInfo::gbufferStorageFormat unless it is VK_FORMAT_UNDEFINED
+// or one of storageReadFormats() that `optimalFeatures` (the device's for it) can be a storage image in.
+void checkStorageFormat(VkFormat format, VkFormatFeatureFlags optimalFeatures);
+
+// Whether a frame's G-buffer is read as storage images of `storageFormat` (ContextCreateInfo's): every
+// colour image has that format and declares VK_IMAGE_USAGE_STORAGE_BIT.
+bool readsAsStorage(VkFormat storageFormat, const GBufferInput& gbuffer);
+
+// The state the pass reads the G-buffer's colour images in: storage reads in GENERAL layout, where the
+// tone abstraction's and the key's passes still sample them; or sampled in SHADER_READ_ONLY_OPTIMAL.
+inline const ImageState& gbufferReadState(bool storageReads) {
+    return storageReads ? imageStates::fragmentShaderReadGeneral : imageStates::fragmentShaderSampled;
+}
+
+} // namespace charcoal::passes
