@@ -24,10 +24,10 @@ inline std::filesystem::path blenderFixture() {
     return std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "blender" / "cycles_multilayer.exr";
 }
 
-// The file's Combined.A over the display window, one float per pixel.
-inline std::vector<float> sourceAlpha(const io::ExrFile& file) {
+// The file's channel `name` over the display window, one float per pixel; empty when it has none.
+inline std::vector<float> sourceChannel(const io::ExrFile& file, const std::string& name) {
     auto it = std::find_if(file.channels().begin(), file.channels().end(),
-                           [](const io::ExrChannel& c) { return c.name == "ViewLayer.Combined.A"; });
+                           [&](const io::ExrChannel& c) { return c.name == name; });
     if (it == file.channels().end()) return {};
     std::vector<float> alpha(size_t(file.width()) * size_t(file.height()));
     io::ChannelTarget target{&*it,
@@ -38,6 +38,11 @@ inline std::vector<float> sourceAlpha(const io::ExrFile& file) {
                              0};
     file.read({&target, 1});
     return alpha;
+}
+
+// The file's Combined.A.
+inline std::vector<float> sourceAlpha(const io::ExrFile& file) {
+    return sourceChannel(file, "ViewLayer.Combined.A");
 }
 
 inline bool contains(const std::string& text, const std::string& part) {

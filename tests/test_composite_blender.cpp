@@ -204,11 +204,8 @@ TEST_P(BlenderDepth, PositionsFromItAndTheCameraLieOnTheSurfaces) {
     EXPECT_LT(largest, 0.01);
 }
 
-// EEVEE writes no UV pass: with the scene's camera from a track its grain goes on the positions, no
-// approximation and no warning; without one, on the --fov approximation, said once.
-TEST_F(CompositeCli, RealEeveeFileWithItsCameraTrackAnchorsOnPositions) {
-    const std::filesystem::path eevee =
-        std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "blender" / "eevee_multilayer.exr";
+// The fixture's camera as a one-frame camera track (docs/composite.md, "Camera tracks").
+void writeFixtureTrack(const std::filesystem::path& path) {
     const exr::CameraMatrices camera = fixtureCamera();
     auto list = [](const exr::Matrix44& m) {
         std::string out;
@@ -216,9 +213,17 @@ TEST_F(CompositeCli, RealEeveeFileWithItsCameraTrackAnchorsOnPositions) {
             out += (out.empty() ? "" : ", ") + std::to_string(v);
         return "[" + out + "]";
     };
-    std::ofstream(dir / "track.json")
-        << "{\"charcoal_camera_track\": 1, \"frames\": [{\"frame\": 1, \"worldToCamera\": "
-        << list(*camera.worldToCamera) << ", \"worldToNDC\": " << list(*camera.worldToNdc) << "}]}";
+    std::ofstream(path) << "{\"charcoal_camera_track\": 1, \"frames\": [{\"frame\": 1, \"worldToCamera\": "
+                        << list(*camera.worldToCamera) << ", \"worldToNDC\": " << list(*camera.worldToNdc)
+                        << "}]}";
+}
+
+// EEVEE writes no UV pass: with the scene's camera from a track its grain goes on the positions, no
+// approximation and no warning; without one, on the --fov approximation, said once.
+TEST_F(CompositeCli, RealEeveeFileWithItsCameraTrackAnchorsOnPositions) {
+    const std::filesystem::path eevee =
+        std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "blender" / "eevee_multilayer.exr";
+    writeFixtureTrack(dir / "track.json");
     CliResult tracked = runCli({"composite", eevee.string(), "-o", (dir / "tracked.png").string(),
                                 "--camera-track", (dir / "track.json").string(), "--validate"});
     ASSERT_EQ(tracked.exitCode, 0) << tracked.err;
@@ -229,6 +234,80 @@ TEST_F(CompositeCli, RealEeveeFileWithItsCameraTrackAnchorsOnPositions) {
     ASSERT_EQ(approximated.exitCode, 0) << approximated.err;
     EXPECT_TRUE(contains(approximated.out, "grain on depth+fov")) << approximated.out;
     EXPECT_TRUE(contains(approximated.err, "--camera-track gives the real camera")) << approximated.err;
+}
+
+// The same scene from Cycles and from EEVEE (tests/data/blender) draws alike wherever the two renderers'
+// passes agree: the drawings differ where their inputs do (EEVEE's beauty, its soft shadows and
+// reflections, and its antialiased normals and coverage at the silhouettes), and where the grain's anchor
+// does (Cycles' UV pass, which EEVEE lacks: here both anchor on the positions from the depth and the
+// camera, as an EEVEE file and a Cycles one without its UV pass do). docs/blender.md, "Cycles and EEVEE".
+TEST_F(CompositeCli, CyclesAndEeveeDrawAlikeWhereTheirPassesAgree) {
+    const std::filesystem::path data = std::filesystem::path(CHARCOAL_TEST_DATA_DIR) / "blender";
+    writeWithout(data / "cycles_multilayer.exr", dir / "cycles.exr", ".UV.");
+    writeFixtureTrack(dir / "track.json");
+    struct Render {
+        std::vector<std::vector<float>> passes; // luminance's R, G, B, then A, then the normal's X, Y, Z
+        io::ImageRgba8 drawing;
+    };
+    auto render = [&](const std::filesystem::path& input, const std::string& name) {
+        CliResult r = composite({input.string(), "-o", (dir / (name + ".png")).string(), "--camera-track",
+                                 (dir / "track.json").string()});
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        Render out;
+        io::ExrFile file(input, 1);
+        for (const char* pass :
+             {"Combined.R", "Combined.G", "Combined.B", "Combined.A", "Normal.X", "Normal.Y", "Normal.Z"})
+            out.passes.push_back(sourceChannel(file, std::string("ViewLayer.") + pass));
+        out.drawing = io::readPng(dir / (name + ".png"));
+        return out;
+    };
+    const Render cycles = render(dir / "cycles.exr", "cycles"),
+                 eevee = render(data / "eevee_multilayer.exr", "eevee");
+    const int width = int(cycles.drawing.width), height = int(cycles.drawing.height);
+    ASSERT_EQ(eevee.drawing.width, cycles.drawing.width);
+    ASSERT_EQ(eevee.drawing.height, cycles.drawing.height);
+    const size_t pixels = size_t(width) * size_t(height);
+    // Where the passes differ by more than 0.01 (the beauty's Rec. 709 luminance, the coverage, a normal's
+    // component), and everything within 2 pixels of it: the lines, the abstraction and the marks read
+    // their neighbours.
+    std::vector<bool> differs(pixels, false);
+    for (size_t p = 0; p < pixels; ++p) {
+        auto luminance = [&](const Render& r) {
+            return 0.2126f * r.passes[0][p] + 0.7152f * r.passes[1][p] + 0.0722f * r.passes[2][p];
+        };
+        bool d = std::abs(luminance(cycles) - luminance(eevee)) > 0.01f;
+        for (size_t c = 3; c < 7; ++c)
+            d = d || std::abs(cycles.passes[c][p] - eevee.passes[c][p]) > 0.01f;
+        differs[p] = d;
+    }
+    double agreeing = 0, elsewhere = 0;
+    size_t agreeingCount = 0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            bool near = false;
+            for (int dy = -2; dy <= 2 && !near; ++dy)
+                for (int dx = -2; dx <= 2 && !near; ++dx) {
+                    const int u = std::clamp(x + dx, 0, width - 1), v = std::clamp(y + dy, 0, height - 1);
+                    near = differs[size_t(v) * size_t(width) + size_t(u)];
+                }
+            const size_t p = size_t(y) * size_t(width) + size_t(x);
+            const double d =
+                std::abs(int(cycles.drawing.pixels[p * 4]) - int(eevee.drawing.pixels[p * 4])) / 255.0;
+            if (near) {
+                elsewhere += d;
+            } else {
+                agreeing += d, ++agreeingCount;
+            }
+        }
+    const double agreeingMean = agreeing / double(agreeingCount);
+    const double elsewhereMean = elsewhere / double(pixels - agreeingCount);
+    std::printf(
+        "%zu of %zu pixels over 2 px from any difference of the passes: the drawings differ there by %.5f "
+        "on average, elsewhere by %.5f\n",
+        agreeingCount, pixels, agreeingMean, elsewhereMean);
+    ASSERT_GT(agreeingCount, pixels * 6 / 10);
+    EXPECT_LT(agreeingMean, 0.002);
+    EXPECT_GT(elsewhereMean, 0.02) << "the renderers' passes differ, and so must the drawings there";
 }
 
 INSTANTIATE_TEST_SUITE_P(CyclesAndEevee, BlenderDepth,
