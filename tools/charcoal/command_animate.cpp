@@ -78,9 +78,9 @@ Command addAnimateCommand(CLI::App& root) {
         ->option_text("FPS");
     app->add_option("--loops", options->loops, "times to play, 0 for ever [default 0]")->option_text("N");
     app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
-    app->footer(
-        "Example:\n  charcoal animate 'out/turn.####.png' --frames 1-36 --fps 12 -o turntable.png\n\n" +
-        exitStatusHelp());
+    app->footer("Example ('charcoal gbuffer --help' and 'charcoal composite --help' make the frames):\n"
+                "  charcoal animate 'out/bunny.####.png' --frames 1-48 --fps 12 -o out/turntable.png\n\n" +
+                exitStatusHelp());
     return {app, [options] { return runAnimate(*options); }};
 }
 

@@ -181,10 +181,11 @@ Command addGBufferCommand(CLI::App& root) {
         ->group("Output");
     addParamOptions(*app, options->params);
     addDeviceOptions(*app, options->device);
-    app->footer("Examples:\n"
-                "  charcoal gbuffer bunny.obj -o bunny.exr --size 1920x1080\n"
-                "  charcoal gbuffer bunny.obj --frames 1-48 --turntable -o 'gb/bunny.####.exr'\n"
-                "  charcoal composite 'gb/bunny.####.exr' --frames 1-48 -o 'out/bunny.####.png'\n"
+    app->footer("Examples (any directory; glmark2-data's models):\n"
+                "  charcoal gbuffer /usr/share/glmark2/models/bunny.obj -o out/bunny.exr --size 1920x1080\n"
+                "  charcoal gbuffer /usr/share/glmark2/models/bunny.obj --frames 1-48 --turntable "
+                "-o 'out/gb/bunny.####.exr'\n"
+                "  charcoal composite 'out/gb/bunny.####.exr' --frames 1-48 -o 'out/bunny.####.png'\n"
                 "\n" +
                 exitStatusHelp() + "  (1 also when any frame failed, with or without --keep-going)\n");
     return {app, [options] { return runGBuffer(*options); }};

@@ -132,12 +132,16 @@ Command addRenderCommand(CLI::App& root) {
     app->add_flag("--timings", options->timings,
                   "print the time of each step (load, start-up, passes, write)");
     app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
-    app->footer("Examples:\n"
-                "  charcoal render /usr/share/glmark2/models/bunny.obj -o bunny.png\n"
-                "  charcoal render horse.3ds -o horse.exr --size 1920x1080 --yaw 120 --ratio 0.4\n"
-                "  charcoal render bunny.obj -o dark.png --alpha 4.5 --light -1,1,0.5 --validate\n"
-                "  charcoal render bunny.obj -o sepia.png --preset sepia-conte --ratio 0.3\n"
-                "  charcoal render bunny.obj -o ink.exr --paper none      # the ink alone, to composite\n"
+    app->footer("Examples (any directory; glmark2-data's models):\n"
+                "  charcoal render /usr/share/glmark2/models/bunny.obj -o out/bunny.png\n"
+                "  charcoal render /usr/share/glmark2/models/horse.3ds -o out/horse.exr --size 1920x1080 "
+                "--yaw 120 --ratio 0.4\n"
+                "  charcoal render /usr/share/glmark2/models/bunny.obj -o out/dark.png --alpha 4.5 "
+                "--light -1,1,0.5 --validate\n"
+                "  charcoal render /usr/share/glmark2/models/bunny.obj -o out/sepia.png --preset sepia-conte "
+                "--ratio 0.3\n"
+                "  charcoal render /usr/share/glmark2/models/bunny.obj -o out/ink.exr --paper none   "
+                "# the ink alone\n"
                 "\n" +
                 exitStatusHelp());
     return {app, [options] { return runRender(*options); }};

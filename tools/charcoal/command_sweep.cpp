@@ -182,12 +182,17 @@ Command addSweepCommand(CLI::App& root) {
     addParamOptions(*app, options->params);
     addDeviceOptions(*app, options->device);
     app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
-    app->footer("Examples:\n"
-                "  charcoal sweep bunny.obj -o ratio.png --vary ratio=0..1:5\n"
-                "  charcoal sweep bunny.obj -o grid.png --vary ratio=0.2,0.5,0.8 --vary alpha=1..4:4\n"
-                "  charcoal sweep shot.exr -o grains.png --vary grain=all --preset sepia-conte\n"
-                "\n" +
-                exitStatusHelp());
+    app->footer(
+        "Examples (from the source tree's root):\n"
+        "  charcoal sweep /usr/share/glmark2/models/bunny.obj -o out/ratio.png --vary ratio=0..1:5\n"
+        "  charcoal sweep /usr/share/glmark2/models/bunny.obj -o out/grid.png --vary "
+        "ratio=0.2,0.5,0.8 --vary alpha=1..4:4\n"
+        "  charcoal sweep tests/data/blender/cycles_multilayer.exr -o out/exposure.png "
+        "--vary exposure=-1..1:3\n"
+        "  charcoal sweep tests/data/blender/cycles_multilayer.exr -o out/grains.png --vary grain=all "
+        "--preset sepia-conte\n"
+        "\n" +
+        exitStatusHelp());
     return {app, [options] { return runSweep(*options); }};
 }
 

@@ -106,7 +106,7 @@ Command addTexturesCommand(CLI::App& root) {
         ->required()
         ->option_text("DIR");
     app->add_flag("-q,--quiet", options->quiet, "print nothing on success");
-    app->footer("Example:\n  charcoal textures --alpha 4.5 --seed 7 -o textures/\n\n" + exitStatusHelp());
+    app->footer("Example:\n  charcoal textures --alpha 4.5 --seed 7 -o out/textures/\n\n" + exitStatusHelp());
     return {app, [options] { return runTextures(*options); }};
 }
 
