@@ -132,13 +132,17 @@ TEST(Presets, BadFilesNameTheFileTheKeyAndTheValue) {
 }
 
 // The flags as the command line parses them, resolved.
-Params resolvedFrom(const std::vector<std::string>& flags) {
+tools::ResolvedParams resolvedWith(const std::vector<std::string>& flags) {
     CLI::App app;
     tools::ParamOptions options;
     tools::addParamOptions(app, options);
     std::vector<std::string> reversed(flags.rbegin(), flags.rend()); // CLI11 takes them last first
     app.parse(reversed);
-    return tools::resolveParams(options).params;
+    return tools::resolveParams(options);
+}
+
+Params resolvedFrom(const std::vector<std::string>& flags) {
+    return resolvedWith(flags).params;
 }
 
 // Issue #28: --medium light with Params{}'s black ink on white paper drew a photographic negative. It gets
@@ -158,6 +162,31 @@ TEST(Presets, TheLightMediumBringsItsOwnColoursUnlessOneIsChosen) {
     EXPECT_EQ(preset.paperColor, toned.paperColor) << "the preset's paper colour is a choice";
     const Params dark = resolvedFrom({"--medium", "dark"});
     EXPECT_EQ(dark.inkColor, Params{}.inkColor);
+}
+
+// The one colour chosen and the other kept: dark ink on white paper with the light medium still draws the
+// negative, and the command says so; a light ink on a dark paper, or the dark medium, says nothing.
+TEST(Presets, TheLightMediumWarnsOfANegative) {
+    const tools::ResolvedParams negative = resolvedWith({"--medium", "light", "--ink-color", "0.2,0.1,0"});
+    ASSERT_EQ(negative.warnings.size(), 1u);
+    EXPECT_NE(negative.warnings[0].find("ink (0.2,0.1,0) is darker than the paper (1,1,1)"),
+              std::string::npos)
+        << negative.warnings[0];
+    EXPECT_NE(negative.warnings[0].find("--preset white-chalk"), std::string::npos) << negative.warnings[0];
+    EXPECT_EQ(resolvedWith({"--medium", "light", "--paper-color", "0.1,0.1,0.1"}).warnings.size(), 1u)
+        << "the black ink kept is darker still";
+    EXPECT_TRUE(
+        resolvedWith({"--medium", "light", "--ink-color", "0.9,0.9,0.9", "--paper-color", "0.2,0.2,0.2"})
+            .warnings.empty());
+    EXPECT_TRUE(resolvedWith({"--medium", "light"}).warnings.empty());
+    EXPECT_TRUE(resolvedWith({"--ink-color", "0.2,0.1,0"}).warnings.empty());
+    TempDir dir;
+    CliResult r = runCli({"render", kBunny, "-o", (dir / "negative.png").string(), "--medium", "light",
+                          "--ink-color", "0,0,0", "--size", "32x24", "-q"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("charcoal render: warning: --medium light lays the ink where the light falls"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(PresetsCli, APresetDrawsWhatItsFlagsDraw) {

@@ -56,7 +56,9 @@ int runRender(const RenderOptions& options) {
     OutputType type = outputType(output);
     io::checkNotAnInput(output, {options.model});
     VkExtent2D extent = parseSize("size", options.camera.size);
-    Params params = resolveParams(options.params).params;
+    const ResolvedParams resolved = resolveParams(options.params);
+    printParamWarnings(resolved, "render");
+    Params params = resolved.params;
     applyPaperOption(options.paper, type == OutputType::Exr, params);
 
     raster::Mesh mesh = raster::loadMesh(options.model, upAxis(options.camera));

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 namespace charcoal::tools {
@@ -123,10 +124,28 @@ ResolvedParams resolveParams(const ParamOptions& options) {
         const Params chalk = loadPreset(kLightMediumColours).params;
         resolved.params.inkColor = chalk.inkColor;
         resolved.params.paperColor = chalk.paperColor;
+    } else if (resolved.params.medium == Medium::Light) {
+        // A colour chosen, the other kept: a dark ink on a light paper still draws the negative.
+        auto luminance = [](const Vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; };
+        auto text = [](const Vec3& c) {
+            return shortestDecimal(c.x) + "," + shortestDecimal(c.y) + "," + shortestDecimal(c.z);
+        };
+        const Vec3 ink = resolved.params.inkColor, paper = resolved.params.paperColor;
+        if (luminance(ink) < luminance(paper))
+            resolved.warnings.push_back(
+                "--medium light lays the ink where the light falls, and this ink (" + text(ink) +
+                ") is darker than the paper (" + text(paper) +
+                "): the drawing comes out as a negative; give a light ink on a darker paper (the " +
+                std::string(kLightMediumColours) + " preset's: --preset " + kLightMediumColours + ")");
     }
     if (std::string problem = validateParams(resolved.params); !problem.empty())
         throw UsageError("--" + problem);
     return resolved;
+}
+
+void printParamWarnings(const ResolvedParams& resolved, const char* command) {
+    for (const std::string& warning : resolved.warnings)
+        std::fprintf(stderr, "charcoal %s: warning: %s\n", command, warning.c_str());
 }
 
 std::string paramFlag(const Params& params, const ParamField& field) {

@@ -37,7 +37,12 @@ struct ResolvedParams {
     std::optional<Preset> preset;
     // --light was given, or the preset sets it: `composite` then uses it instead of the file's light.
     bool lightGiven = false;
+    // What the command should say on stderr before it draws (printParamWarnings).
+    std::vector<std::string> warnings;
 };
+
+// Prints each of `resolved`'s warnings on stderr as "charcoal COMMAND: warning: ...".
+void printParamWarnings(const ResolvedParams& resolved, const char* command);
 
 // The built-in preset whose colours the light medium takes when none is chosen: chalk white on blue-grey.
 inline constexpr const char* kLightMediumColours = "white-chalk";
