@@ -58,8 +58,10 @@ add_executable(charcoal_tests
     test_medium.cpp
     reference_charcoal.cpp
     test_presets.cpp
+    test_sweep_axes.cpp
     test_textures.cpp)
 target_link_libraries(charcoal_tests PRIVATE charcoal_test_cli charcoal_render charcoal_imagediff charcoal_cli_common
+    charcoal_commands
     nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 if(CHARCOAL_BUILD_VIEWER)
     target_compile_definitions(charcoal_tests PRIVATE CHARCOAL_VIEWER_PATH="$<TARGET_FILE:charcoal_viewer>")
