@@ -30,6 +30,7 @@ add_executable(charcoal_tests
     test_engine_memory_allocator.cpp
     test_engine_max_extent.cpp
     test_engine_storage_reads.cpp
+    test_engine_compute_gbuffer.cpp
     test_engine_command_buffers.cpp
     test_engine_frames.cpp
     test_engine_inputs.cpp
@@ -60,6 +61,8 @@ add_executable(charcoal_tests
     test_presets.cpp
     test_sweep_axes.cpp
     test_textures.cpp)
+# The compute G-buffer an engine test writes (test_engine_compute_gbuffer.cpp).
+charcoal_embed_shaders(charcoal_tests shaders/gradient_gbuffer.comp)
 target_link_libraries(charcoal_tests PRIVATE charcoal_test_cli charcoal_render charcoal_imagediff charcoal_cli_common
     charcoal_commands
     nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest GTest::gtest_main)

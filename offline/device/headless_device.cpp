@@ -326,6 +326,10 @@ void createHeadlessLogicalDevice(HeadlessDevice& hd, const HeadlessDeviceOptions
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    // Every Vulkan 1.3 device has it, as an engine's usually enables it: compute shaders compiled for
+    // Vulkan 1.3 declare their workgroup size with LocalSizeId, which needs it (the engine tests' compute
+    // G-buffer, tests/shaders/gradient_gbuffer.comp).
+    features13.maintenance4 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
     features.pNext = &features13;
 
