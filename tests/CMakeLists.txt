@@ -60,6 +60,7 @@ add_executable(charcoal_tests
     reference_charcoal.cpp
     test_presets.cpp
     test_sweep_axes.cpp
+    test_help_examples.cpp
     test_textures.cpp)
 # The compute G-buffer an engine test writes (test_engine_compute_gbuffer.cpp).
 charcoal_embed_shaders(charcoal_tests shaders/gradient_gbuffer.comp)

@@ -42,7 +42,7 @@ Command addPresetsCommand(CLI::App& root) {
     app->add_option("preset", *which, "a built-in preset's name or a preset file")->option_text("NAME|FILE");
     app->footer("Examples:\n"
                 "  charcoal presets\n"
-                "  charcoal presets sepia-conte > mine.json\n"
+                "  charcoal presets sepia-conte > out/mine.json\n"
                 "\n" +
                 exitStatusHelp());
     return {app, [which] { return runPresets(*which); }};
