@@ -389,8 +389,8 @@ public:
     // each on lavapipe, docs/performance.md), for every G-buffer layout the Context has drawn or was created with, and,
     // once, the bake of a page that turns or zooms (dynamic paper, FrameInfo::paperMotion). A later
     // record() with those Params then compiles nothing and writes no texel: prepare() stages the textures
-    // in a host-visible buffer of their own, and record() only records the copy out of it (0.04 ms of CPU
-    // at a seed change, docs/performance.md). A staged buffer a frame in flight copies from is kept until
+    // in a host-visible buffer of their own, and record() only records the copy out of it (0.04–0.07 ms of
+    // CPU at a seed change, docs/performance.md). A staged buffer a frame in flight copies from is kept until
     // that frame's slot is recorded again.
     // Call it from a loading or worker thread ahead of a look change. Thread-safe: it may run while
     // record() runs on another thread (a record() never waits for its compiles), but not concurrently with
