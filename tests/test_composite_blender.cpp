@@ -310,6 +310,26 @@ TEST_F(CompositeCli, CyclesAndEeveeDrawAlikeWhereTheirPassesAgree) {
     EXPECT_GT(elsewhereMean, 0.02) << "the renderers' passes differ, and so must the drawings there";
 }
 
+// --channel uv=none reads the file as if it had no UV pass: the same drawing as the file without one.
+TEST_F(CompositeCli, AUvPassLeftUnreadDrawsWhatAFileWithoutOneDraws) {
+    writeWithout(blenderFixture(), dir / "no_uv.exr", ".UV.");
+    writeFixtureTrack(dir / "track.json");
+    const std::string track = (dir / "track.json").string();
+    CliResult unread = composite({blenderFixture().string(), "-o", (dir / "unread.png").string(), "--channel",
+                                  "uv=none", "--camera-track", track});
+    ASSERT_EQ(unread.exitCode, 0) << unread.err;
+    EXPECT_TRUE(contains(unread.out, "grain on depth+camera")) << unread.out;
+    CliResult without = composite(
+        {(dir / "no_uv.exr").string(), "-o", (dir / "without.png").string(), "--camera-track", track});
+    ASSERT_EQ(without.exitCode, 0) << without.err;
+    CliResult read =
+        composite({blenderFixture().string(), "-o", (dir / "read.png").string(), "--camera-track", track});
+    ASSERT_EQ(read.exitCode, 0) << read.err;
+    EXPECT_EQ(readFile(dir / "unread.png"), readFile(dir / "without.png"));
+    EXPECT_NE(readFile(dir / "unread.png"), readFile(dir / "read.png"))
+        << "the UV pass was read all the same";
+}
+
 INSTANTIATE_TEST_SUITE_P(CyclesAndEevee, BlenderDepth,
                          ::testing::Values("cycles_multilayer.exr", "eevee_multilayer.exr"));
 

@@ -140,7 +140,9 @@ ChannelMapping mapChannels(const io::ExrFile& file, const ProfileRequest& reques
         if (const RoleNames* names = namesFor(table, *mapping.profile, Role(i)))
             mapping.roles[i] = findRole(index, *names, Role(i), mapping.layer);
     for (const ChannelOverride& override : request.overrides)
-        mapping.roles[size_t(override.role)] = findOverride(file, index, override);
+        mapping.roles[size_t(override.role)] = override.name == kNoChannels
+                                                   ? std::vector<const io::ExrChannel*>{}
+                                                   : findOverride(file, index, override);
     return mapping;
 }
 

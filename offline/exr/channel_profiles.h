@@ -20,8 +20,12 @@ namespace charcoal::exr {
 
 struct ChannelOverride {
     Role role = Role::Normal;
-    std::string name; // a channel, a layer, or a comma-separated list of channels
+    std::string name; // a channel, a layer, a comma-separated list of channels, or kNoChannels
 };
+
+// --channel ROLE=none: the role read from no channel, as if the file had none for it (uv=none: the grain
+// anchored on the positions or the depth, as a file without a UV pass is).
+inline constexpr const char* kNoChannels = "none";
 
 // "ROLE=NAME", as --channel takes it. Throws charcoal::Error naming the text when malformed.
 ChannelOverride parseChannelOverride(const std::string& text);

@@ -408,7 +408,9 @@ Command addCompositeCommand(CLI::App& root, const CommandEnvironment& environmen
         ->group(channels);
     app->add_option(
            "--channel", options->read.channels,
-           "map a role by hand: normal=N, uv=st, uv=s,t, depth=depth.Z, coverage=mask.A (repeatable)")
+           "map a role by hand: normal=N, uv=st, uv=s,t, depth=depth.Z, coverage=mask.A (repeatable); "
+           "ROLE=none reads it from no channel (uv=none anchors the grain on the positions or the depth, "
+           "as a file without a UV pass does)")
         ->option_text("ROLE=NAME")
         ->group(channels);
     const char* meaning = "Meaning";
