@@ -5,18 +5,20 @@
 
 #include "charcoal/charcoal.h"
 
+#include <cstdint>
 #include <span>
-#include <string>
 
 namespace charcoal::passes {
 
-// The formats the charcoal pass can read G-buffer images of as storage images: the shader declares the
-// format (shaders/gbuffer_decode.glsl, CHARCOAL_GBUFFER_FORMAT), one variant each, since a device need not
-// read storage images without one (lavapipe does not).
-std::span<const VkFormat> storageReadFormats();
+// shaders/charcoal.frag as the pipelines for `storageFormat` run it: built with CHARCOAL_GBUFFER_FORMAT for
+// each format the pass reads G-buffers of as storage images (the shader declares the format, since a device
+// need not read storage images without one: lavapipe does not), or the sampled build for
+// VK_FORMAT_UNDEFINED.
+std::span<const uint32_t> charcoalFragmentSpirv(VkFormat storageFormat);
 
 // Throws charcoal::Error naming ContextCreateInfo::gbufferStorageFormat unless it is VK_FORMAT_UNDEFINED
-// or one of storageReadFormats() that `optimalFeatures` (the device's for it) can be a storage image in.
+// or a format charcoalFragmentSpirv has a build for that `optimalFeatures` (the device's for it) can be a
+// storage image in.
 void checkStorageFormat(VkFormat format, VkFormatFeatureFlags optimalFeatures);
 
 // Whether a frame's G-buffer is read as storage images of `storageFormat` (ContextCreateInfo's): every

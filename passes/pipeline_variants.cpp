@@ -1,8 +1,6 @@
 #include "passes/pipeline_variants.h"
 
-#include "shaders/charcoal.frag.h"
-#include "shaders/charcoal_gbuffer_rgba16f.frag.h"
-#include "shaders/charcoal_gbuffer_rgba32f.frag.h"
+#include "passes/gbuffer_reads.h"
 #include "shaders/shared/charcoal_params.h"
 
 #include <algorithm>
@@ -27,18 +25,6 @@ static_assert(uint32_t(GrainAnchor::Uv) == shader::kAnchorUv &&
 static_assert(uint32_t(CoverageSource::Channel) == shader::kCoverageChannel &&
               uint32_t(CoverageSource::Depth) == shader::kCoverageDepth &&
               uint32_t(CoverageSource::DepthReversed) == shader::kCoverageDepthReversed);
-
-// shaders/charcoal.frag, reading the G-buffer through samplers or as storage images of `storageFormat`.
-std::span<const uint32_t> charcoalSpirv(VkFormat storageFormat) {
-    switch (storageFormat) {
-    case VK_FORMAT_R16G16B16A16_SFLOAT:
-        return charcoal_gbuffer_rgba16f_frag_spirv;
-    case VK_FORMAT_R32G32B32A32_SFLOAT:
-        return charcoal_gbuffer_rgba32f_frag_spirv;
-    default:
-        return charcoal_frag_spirv;
-    }
-}
 
 uint32_t channelRef(ChannelRef ref) {
     return ref.image * shader::kChannelsPerImage + ref.channel;
@@ -75,7 +61,7 @@ VkPipeline compile(const core::Device& device, const core::FullscreenPass& pass,
         entries[id] = {id, id * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)};
     VkSpecializationInfo specialization{shader::kSpecCount, entries.data(), sizeof(values), values.data()};
     std::span<const uint32_t> spirv =
-        variants.fragmentSpirv.empty() ? charcoalSpirv(key.gbufferStorage) : variants.fragmentSpirv;
+        variants.fragmentSpirv.empty() ? charcoalFragmentSpirv(key.gbufferStorage) : variants.fragmentSpirv;
     return core::createFullscreenPipeline(device, pass, spirv, variants.outputFormat, &specialization);
 }
 
