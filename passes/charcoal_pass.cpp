@@ -123,19 +123,23 @@ struct Context::Impl {
     uint32_t slotOf(const FrameInfo& frame) const {
         return (frame.frameIndex % framesInFlight) * viewsPerFrame + frame.view;
     }
-    // Whether this frame's G-buffer is read as storage images (passes/gbuffer_reads.h).
-    bool readsAsStorage(const GBufferInput& gbuffer) const {
-        return passes::readsAsStorage(gbufferStorageFormat, gbuffer);
+    // The format this frame's G-buffer is read as storage images of (passes/gbuffer_reads.h), or
+    // VK_FORMAT_UNDEFINED: sampled.
+    VkFormat storageFormatOf(const GBufferInput& gbuffer) const {
+        return passes::readsAsStorage(gbufferStorageFormat, gbuffer) ? gbufferStorageFormat
+                                                                     : VK_FORMAT_UNDEFINED;
     }
-    const core::FullscreenPass& passFor(bool storage) const { return storage ? storagePass : pass; }
-    // The pipeline `params` draw `layout` with (reading the G-buffer as storage images, or sampled),
-    // compiled when new.
-    VkPipeline pipelineFor(const GBufferLayout& layout, const Params& params, bool storage) {
-        return passes::pipelineFor(
-            device, passFor(storage), pipelines,
-            passKey(layout, params, storage ? gbufferStorageFormat : VK_FORMAT_UNDEFINED));
+    const core::FullscreenPass& passFor(VkFormat storageFormat) const {
+        return storageFormat != VK_FORMAT_UNDEFINED ? storagePass : pass;
     }
-    void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool storage, bool before) const;
+    // The pipeline `params` draw `layout` with, reading the G-buffer as storage images of `storageFormat`
+    // (VK_FORMAT_UNDEFINED: sampled), compiled when new.
+    VkPipeline pipelineFor(const GBufferLayout& layout, const Params& params, VkFormat storageFormat) {
+        return passes::pipelineFor(device, passFor(storageFormat), pipelines,
+                                   passKey(layout, params, storageFormat));
+    }
+    void recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, VkFormat storageFormat,
+                        bool before) const;
     void beginLabel(VkCommandBuffer cmd, const FrameInfo& frame, const char* what) const;
     void endLabel(VkCommandBuffer cmd) const;
     void timestamp(VkCommandBuffer cmd, const FrameInfo& frame, bool first) const;
@@ -146,7 +150,7 @@ struct Context::Impl {
         VkCommandBuffer commandBuffer = VK_NULL_HANDLE;
         uint32_t frameIndex = 0;
         VkPipeline pipeline = VK_NULL_HANDLE;
-        bool storage = false; // the G-buffer read as storage images
+        VkFormat storageFormat = VK_FORMAT_UNDEFINED; // the G-buffer's, read as storage images; or sampled
         CharcoalPushConstants pc{};
         VkDescriptorBufferInfo drawing{};
         passes::CharcoalDescriptors images{};
@@ -244,7 +248,7 @@ Context::Impl::Impl(const ContextCreateInfo& info) {
         const bool keys = passes::keysFromFrame(info.params);
         for (const GBufferLayout& layout :
              info.layouts.empty() ? std::span(&defaultLayout, 1) : info.layouts) {
-            pipelineFor(layout, info.params, gbufferStorageFormat != VK_FORMAT_UNDEFINED);
+            pipelineFor(layout, info.params, gbufferStorageFormat);
             if (abstracts) passes::prepareToneAbstraction(device, abstraction, layout);
             if (keys) passes::prepareToneKey(device, toneKey, layout);
         }
@@ -319,7 +323,7 @@ void Context::Impl::checkFrame(const FrameInfo& frame) const {
 // Library mode: from the caller's declared states into the pass's (before) and back out (after). An image
 // that appears in several roles is transitioned once.
 // Fixed storage: record() allocates nothing per frame.
-void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, bool storage,
+void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, VkFormat storageFormat,
                                    bool before) const {
     core::ImageBarrierBatch<kMaxGBufferImages + 2> batch; // G-buffer images, depth, output
     auto add = [&](VkImage image, uint32_t layer, const ImageState& theirs, const ImageState& ours,
@@ -330,7 +334,7 @@ void Context::Impl::recordBarriers(VkCommandBuffer cmd, const FrameInfo& frame, 
     const GBufferInput& g = frame.gbuffer;
     for (uint32_t i = 0; i < g.imageCount; ++i)
         add(g.images[i].image, g.images[i].layer, before ? g.images[i].before : g.images[i].after,
-            passes::gbufferReadState(storage), VK_IMAGE_ASPECT_COLOR_BIT);
+            passes::gbufferReadState(storageFormat), VK_IMAGE_ASPECT_COLOR_BIT);
     if (passes::usesDepth(g))
         add(g.depth.image, g.depth.layer, before ? g.depth.before : g.depth.after, kDepthSampled,
             passes::barrierAspects(g.depth.format));
@@ -402,7 +406,7 @@ void Context::prepare(const Params& params, std::span<const GBufferLayout> layou
     const bool abstracts = passes::abstractsTone(params);
     const bool keys = passes::keysFromFrame(params);
     for (const GBufferLayout& layout : layoutsToPrepare(s.pipelines, layouts)) {
-        s.pipelineFor(layout, params, s.gbufferStorageFormat != VK_FORMAT_UNDEFINED);
+        s.pipelineFor(layout, params, s.gbufferStorageFormat);
         if (abstracts) passes::prepareToneAbstraction(s.device, s.abstraction, layout);
         if (keys) passes::prepareToneKey(s.device, s.toneKey, layout);
     }
@@ -461,7 +465,7 @@ PassRequirements Context::requirements() {
 
 PassRequirements Context::requirements(const GBufferInput& gbuffer) const {
     const Impl& s = impl("requirements");
-    return {passes::gbufferReadState(s.readsAsStorage(gbuffer)), kDepthSampled,
+    return {passes::gbufferReadState(s.storageFormatOf(gbuffer)), kDepthSampled,
             imageStates::colorAttachmentWritten};
 }
 
@@ -480,8 +484,8 @@ Context::Impl::Draw Context::Impl::recordSetup(const FrameInfo& frame, const cha
     texels.get(frame.params.seed, frame.params.alpha, needs);
     const bool abstracts = passes::abstractsTone(frame.params);
     Draw draw;
-    draw.storage = readsAsStorage(frame.gbuffer);
-    draw.pipeline = pipelineFor(frame.gbuffer, frame.params, draw.storage);
+    draw.storageFormat = storageFormatOf(frame.gbuffer);
+    draw.pipeline = pipelineFor(frame.gbuffer, frame.params, draw.storageFormat);
     if (abstracts) passes::prepareToneAbstraction(device, abstraction, frame.gbuffer);
     const bool keys = passes::keysFromFrame(frame.params);
     if (keys) passes::prepareToneKey(device, toneKey, frame.gbuffer);
@@ -499,11 +503,11 @@ Context::Impl::Draw Context::Impl::recordSetup(const FrameInfo& frame, const cha
     passes::updateToneCurve(device, toneCurve, cmd, slot, frame.params);
     draw.drawing =
         passes::writeDrawingUniforms(device, drawingBuffer, slot, passes::packDrawingUniforms(frame));
-    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, draw.storage, true);
+    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, draw.storageFormat, true);
 
     // The G-buffer is read by the key, the abstraction's rows pass and the charcoal pass, in that order.
     const VkImageView key = keys ? toneKey.bake.views[0] : VK_NULL_HANDLE;
-    const ImageState& gbufferState = passes::gbufferReadState(draw.storage);
+    const ImageState& gbufferState = passes::gbufferReadState(draw.storageFormat);
     if (keys) {
         const passes::CharcoalDescriptors gbuffer =
             passes::charcoalDescriptors(frame.gbuffer, gbufferState, gbufferSampler, textures, paper,
@@ -533,8 +537,8 @@ void Context::Impl::recordDraw(const FrameInfo& frame, const Draw& draw, bool in
     core::FullscreenDraw fullscreen{draw.pipeline, {&draw.output, 1}, draw.extent,       draw.images,
                                     &draw.pc,      draw.slot,         draw.outputOffset, {&draw.drawing, 1}};
     fullscreen.inCallersScope = inCallersScope;
-    core::recordFullscreenDraw(device, cmd, passFor(draw.storage), fullscreen);
-    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, draw.storage, false);
+    core::recordFullscreenDraw(device, cmd, passFor(draw.storageFormat), fullscreen);
+    if (barrierMode == BarrierMode::Library) recordBarriers(cmd, frame, draw.storageFormat, false);
     timestamp(cmd, frame, false);
     endLabel(cmd);
     pendingDraws[frame.view].reset();

@@ -25,10 +25,12 @@ void checkStorageFormat(VkFormat format, VkFormatFeatureFlags optimalFeatures);
 // colour image has that format and declares VK_IMAGE_USAGE_STORAGE_BIT.
 bool readsAsStorage(VkFormat storageFormat, const GBufferInput& gbuffer);
 
-// The state the pass reads the G-buffer's colour images in: storage reads in GENERAL layout, where the
-// tone abstraction's and the key's passes still sample them; or sampled in SHADER_READ_ONLY_OPTIMAL.
-inline const ImageState& gbufferReadState(bool storageReads) {
-    return storageReads ? imageStates::fragmentShaderReadGeneral : imageStates::fragmentShaderSampled;
+// The state the pass reads the G-buffer's colour images in: read as storage images of `storageFormat`, in
+// GENERAL layout, where the tone abstraction's and the key's passes still sample them; or, for
+// VK_FORMAT_UNDEFINED, sampled in SHADER_READ_ONLY_OPTIMAL.
+inline const ImageState& gbufferReadState(VkFormat storageFormat) {
+    return storageFormat != VK_FORMAT_UNDEFINED ? imageStates::fragmentShaderReadGeneral
+                                                : imageStates::fragmentShaderSampled;
 }
 
 } // namespace charcoal::passes
