@@ -5,6 +5,12 @@
 # '.' replaced by '_', e.g. charcoal_frag_spirv). Included headers are tracked through glslang's depfile,
 # so editing shaders/shared/*.h rebuilds the shaders that include it. Nothing is looked up at run time.
 find_program(CHARCOAL_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# -Os: glslang runs SPIRV-Tools' optimizer (inlining, load/store elimination, dead code) on GLSL only when
+# asked. Without it a driver that translates SPIR-V on every pipeline creation, as lavapipe does (Mesa
+# keeps the machine code on disk, not the translation), redoes that work each run: with it the command
+# line's cold start fell 12-15 % and the coherent pass's 1080p frame 6 % on lavapipe, the same pictures
+# to within float rounding (docs/performance.md, "Cold start of the command line").
+set(CHARCOAL_GLSLANG_OPTIONS --quiet --target-env vulkan1.3 -Os)
 # shaders/shared/*.h, whichever directory calls the function.
 set(CHARCOAL_SHADER_INCLUDE_DIR "${CMAKE_CURRENT_LIST_DIR}/../shaders")
 
@@ -24,7 +30,7 @@ function(charcoal_embed_shader_variant target shader name)
     endforeach()
     add_custom_command(
         OUTPUT "${output}"
-        COMMAND "${CHARCOAL_GLSLANG_VALIDATOR}" --quiet --target-env vulkan1.3 ${defines}
+        COMMAND "${CHARCOAL_GLSLANG_VALIDATOR}" ${CHARCOAL_GLSLANG_OPTIONS} ${defines}
                 "-I${CHARCOAL_SHADER_INCLUDE_DIR}" --vn "${identifier}_spirv"
                 --depfile "${output}.d" -o "${output}" "${source}"
         DEPENDS "${source}"
@@ -47,7 +53,7 @@ function(charcoal_embed_shaders target)
         set(output "${outputDir}/shaders/${name}.h")
         add_custom_command(
             OUTPUT "${output}"
-            COMMAND "${CHARCOAL_GLSLANG_VALIDATOR}" --quiet --target-env vulkan1.3
+            COMMAND "${CHARCOAL_GLSLANG_VALIDATOR}" ${CHARCOAL_GLSLANG_OPTIONS}
                     "-I${CHARCOAL_SHADER_INCLUDE_DIR}" --vn "${identifier}_spirv"
                     --depfile "${output}.d" -o "${output}" "${source}"
             DEPENDS "${source}"
