@@ -131,6 +131,7 @@ Params toCpp(const charcoal_params& p) {
     q.strokeLength = p.stroke_length;
     q.strokeFollow = p.stroke_follow;
     q.strokePlanes = p.stroke_planes;
+    q.strokeWrap = p.stroke_wrap;
     q.groundLift = p.ground_lift;
     q.groundTone = p.ground_tone;
     q.focus = p.focus;
@@ -183,6 +184,7 @@ charcoal_params toC(const Params& q) {
     p.stroke_length = q.strokeLength;
     p.stroke_follow = q.strokeFollow;
     p.stroke_planes = q.strokePlanes;
+    p.stroke_wrap = q.strokeWrap;
     p.ground_lift = q.groundLift;
     p.ground_tone = q.groundTone;
     p.focus = q.focus;

@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 40> kFields{{
+const std::array<ParamField, 41> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -76,6 +76,8 @@ const std::array<ParamField, 40> kFields{{
      0.0f, 1.0f, 0.25f, [](Params& p) { return &p.strokeFollow; }, kAffectsCoherent},
     {"stroke-planes", "coherent: how much the ground's strokes run with its planes' perspective, 0 to 1", 1,
      0.0f, 1.0f, 0.25f, [](Params& p) { return &p.strokePlanes; }, kAffectsCoherent},
+    {"stroke-wrap", "coherent: how much the subject's strokes wrap round its forms (cross-contours), 0 to 1",
+     1, 0.0f, 1.0f, 0.25f, [](Params& p) { return &p.strokeWrap; }, kAffectsCoherent},
     {"ground-lift", "coherent: how much lighter and looser the ground is drawn, 0 to 1", 1, 0.0f, 1.0f, 0.1f,
      [](Params& p) { return &p.groundLift; }, kAffectsCoherent},
     {"ground-tone",

@@ -61,6 +61,11 @@ struct Drawn {
     float ground; // how much the pixel is ground
 };
 
+// The cross-contours' planes (strokeDirection): tilted 0.45 rad (26 degrees) from the view's level ones, as
+// a world's level planes are to a camera looking down on them by that much, the focal length taken as 1.4
+// frame heights. Spelled out: a CPU rasterizer would otherwise evaluate them per pixel.
+const float kWrapCos = 0.90045, kWrapSin = -0.43497, kWrapFocal = 1.4;
+
 // Directions, not vectors: `from` turned toward `to` by `amount` (0..1), blended in the doubled angle, where
 // +d and -d are the same stroke; the result keeps `from`'s sense.
 vec2 turnToward(vec2 from, vec2 to, float amount) {
@@ -76,9 +81,10 @@ vec2 turnToward(vec2 from, vec2 to, float amount) {
 }
 
 // The strokes' direction on screen (pixels, y down): the hand's; on the ground turned to run with its
-// planes, by Params::strokePlanes; then turned toward the form's isophote (the direction along which the
-// tone does not change: strokes that wrap round a sphere and run down a cylinder lit from the side) where
-// the abstracted tone has a gradient to follow, by Params::strokeFollow. `depth` the view depth (0 without
+// planes, by Params::strokePlanes; the subject's turned to wrap round its forms, by Params::strokeWrap;
+// then, where they do not wrap, turned toward the form's isophote (the direction along which the tone does
+// not change: strokes that wrap round a sphere and run down a cylinder lit from the side) where the
+// abstracted tone has a gradient to follow, by Params::strokeFollow. `depth` the view depth (0 without
 // one), `ground` how much the pixel is ground.
 vec2 strokeDirection(vec2 gradient, float depth, float coverage, float ground, ivec2 pixel) {
     vec2 hand = vec2(drawing.hand.x, -drawing.hand.y);
@@ -107,10 +113,31 @@ vec2 strokeDirection(vec2 gradient, float depth, float coverage, float ground, i
         if (recedes > 0.0 && dot(toVanishing, toVanishing) > 1e-30)
             hand = turnToward(hand, normalize(toVanishing), recedes * ground * drawing.geometry.y);
     }
+    // Cross-contours (Params::strokeWrap): the subject's strokes run along the lines where its surface meets
+    // a stack of parallel planes, the "bracelets" a draughtsman wraps round a cylinder, a sphere or a limb.
+    // The planes are the view's level ones tilted by kWrapTilt, as a world's level planes are to a camera
+    // looking down on them, so their sections of a round form curve as they do on a form seen a little from
+    // above. A plane's height at a pixel is the view position's along the planes' normal, from the view
+    // depth: depth * ((centre row - y) * cos / focal + sin), the focal length taken as kWrapFocal frame
+    // heights (a 40-degree lens's); the strokes run across its gradient on screen. Not across a
+    // silhouette, and not where the height hardly changes on screen (a surface lying in the planes).
+    float planeHeight = depth * ((0.5 * float(pc.frame.z) - (float(pixel.y) + 0.5)) * kWrapCos /
+                                     (kWrapFocal * float(pc.frame.z)) + kWrapSin);
+    vec2 heightSlope = vec2(dFdxFine(planeHeight), dFdyFine(planeHeight)); // per pixel, y down
+    float wrapped = 0.0;
+    if (kHasViewDepth && drawing.geometry.z > 0.0 && ground < 1.0 && depth > 0.0 && !across) {
+        // The slope in the planes' units per pixel over the depth's per pixel at that distance: about cos on
+        // a face turned to the view, toward 0 on one lying in the planes.
+        float steepness = length(heightSlope) * kWrapFocal * float(pc.frame.z) / depth;
+        wrapped = drawing.geometry.z * (1.0 - ground) * smoothstep(0.05, 0.2, steepness);
+        if (wrapped > 0.0) hand = turnToward(hand, normalize(vec2(-heightSlope.y, heightSlope.x)), wrapped);
+    }
     if (drawing.marks.w <= 0.0) return hand;
     // Followed fully where the tone turns by a tenth over 15 pixels of a 1080-line image, not at all where
     // it turns by less than a tenth over 60 (a flat face, whose gradient is its noise).
-    float strength = smoothstep(0.25, 1.0, length(gradient) * 150.0 * drawing.hand.w) * drawing.marks.w;
+    // Where the strokes wrap round the form they no longer turn with its isophotes.
+    float strength =
+        smoothstep(0.25, 1.0, length(gradient) * 150.0 * drawing.hand.w) * drawing.marks.w * (1.0 - wrapped);
     if (strength <= 0.0) return hand;
     return turnToward(hand, normalize(vec2(-gradient.y, gradient.x)), strength);
 }

@@ -1,7 +1,8 @@
 // The drawing's lines and marks (docs/drawing.md, "Lines", "Marks with a direction"), as properties of
 // rendered pictures of G-buffers built here: lines at occluding contours in the light and in the shadow,
 // firm in the shadow and lost toward the light, and none at a cast shadow's edge; marks nested by tone, at
-// the stroke angle, strokes rather than a mottle, and the same from half-float UVs as from float ones.
+// the stroke angle, with a floor's perspective or round a cylinder, strokes rather than a mottle, and the
+// same from half-float UVs as from float ones.
 #include "drawing_params.h"
 #include "drawing_scene.h"
 #include "offline/imagediff/drawing_metrics.h"
@@ -233,6 +234,62 @@ TEST_F(Drawing, TheGroundsStrokesRunIntoAFloorsPerspective) {
     EXPECT_GE(floorRight.coherence, 0.2);
     EXPECT_NEAR(wall.degrees, 45.0, 12.0) << "a plane facing the view keeps the hand's angle";
     EXPECT_NEAR(floorRightFlat.degrees, 45.0, 12.0) << "strokePlanes 0: the hand's angle on the floor too";
+}
+
+// The subject's strokes wrap round its forms (Params::strokeWrap; blind panels 43 to 46, docs/drawing.md):
+// an upright cylinder, its depth rounding away from the view across the frame, before a wall, at one
+// mid-tone (no isophote to follow). Its cross-contours, the sections of the tilted planes (a view from a
+// little above), run level across its middle and dip toward it from either side, as a ring's near half
+// does seen from above: on its left the strokes run down to the right, on its right up. With strokeWrap 0
+// they keep the hand's angle everywhere.
+TEST_F(Drawing, TheSubjectsStrokesWrapRoundACylinder) {
+    const Params base = asLit();
+    const float intensity = std::pow(0.6f, 1.0f / base.alpha) / base.oversaturation - base.ambient;
+    constexpr float kRadius = 80.0f, kAxisDepth = 10.0f, kFocal = 230.0f;
+    const render::HostGBuffer g = scene([intensity](uint32_t x, uint32_t) {
+        Surface s;
+        s.intensity = intensity;
+        const float u = float(x) + 0.5f - 0.5f * float(kSide); // pixels right of the axis
+        if (std::abs(u) < kRadius) {
+            const float bulge = std::sqrt(kRadius * kRadius - u * u);
+            s.id = 2.0f, s.depth = kAxisDepth - bulge * kAxisDepth / kFocal;
+            s.nx = u / kRadius, s.ny = 0.0f, s.nz = bulge / kRadius;
+        } else {
+            s.id = 1.0f, s.depth = 20.0f, s.ground = 1.0f; // the wall behind
+        }
+        return s;
+    });
+    Params params = base;
+    params.strokeWrap = 1.0f;
+    params.strokeFollow = 0; // no isophote: the cross-contours alone
+    params.strokeJitter = 0;
+    params.strokeSpacing = 32.0f;
+    params.strokeLength = 128.0f;
+    params.tooth = 0.0f;
+    params.vignette = 0.0f;
+    params.debugView = DebugView::Marks;
+    const render::RenderedImage wrapped = draw(g, params);
+    const StrokeOrientation left = strokeOrientation(wrapped, 28, 76, 32, 40);
+    const StrokeOrientation middle = strokeOrientation(wrapped, 80, 76, 32, 40);
+    const StrokeOrientation right = strokeOrientation(wrapped, 132, 76, 32, 40);
+    Params hand = params;
+    hand.strokeWrap = 0.0f;
+    const render::RenderedImage handOnly = draw(g, hand);
+    const StrokeOrientation leftHand = strokeOrientation(handOnly, 28, 76, 32, 40);
+    const StrokeOrientation rightHand = strokeOrientation(handOnly, 132, 76, 32, 40);
+    std::printf("wrapped: left %.1f, middle %.1f, right %.1f degrees (coherence %.2f %.2f %.2f); "
+                "strokeWrap 0: left %.1f, right %.1f\n",
+                left.degrees, middle.degrees, right.degrees, left.coherence, middle.coherence,
+                right.coherence, leftHand.degrees, rightHand.degrees);
+    EXPECT_NEAR(middle.degrees, 0.0, 12.0) << "level across the cylinder's middle";
+    EXPECT_LT(left.degrees, -12.0) << "down to the right on its left";
+    EXPECT_GT(left.degrees, -60.0);
+    EXPECT_GT(right.degrees, 12.0) << "up to the right on its right";
+    EXPECT_LT(right.degrees, 60.0);
+    for (const StrokeOrientation& o : {left, middle, right})
+        EXPECT_GE(o.coherence, 0.2);
+    EXPECT_NEAR(leftHand.degrees, 45.0, 12.0) << "strokeWrap 0: the hand's angle";
+    EXPECT_NEAR(rightHand.degrees, 45.0, 12.0) << "strokeWrap 0: the hand's angle";
 }
 
 // A dark passage keeps its strokes: on a flat surface drawn dark (0.2, where all three layers of marks are

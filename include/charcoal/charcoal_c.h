@@ -156,6 +156,7 @@ typedef struct charcoal_params {
     float stroke_length;
     float stroke_follow;
     float stroke_planes;
+    float stroke_wrap;
     float ground_lift;
     float ground_tone;
     float focus;

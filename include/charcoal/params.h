@@ -186,6 +186,12 @@ struct Params {
     // the view; found in the view depth (a plane's inverse depth is linear on screen). 1 by default (blind
     // panels 33 and 34, docs/drawing.md).
     float strokePlanes = 1.0f;
+    // Coherent: how much the subject's strokes wrap round its forms instead, 0 to 1: cross-contours, the
+    // lines where the surface meets a stack of parallel planes (level ones, tilted as to a view from a
+    // little above), so they curve round a sphere and ring a cylinder; where they wrap they no longer turn
+    // with the isophotes (strokeFollow). Found in the view depth; nothing without one. 0 by default (blind
+    // panels 43 to 46, docs/drawing.md: the judges rated the two alike).
+    float strokeWrap = 0.0f;
     // --- Figure and ground (docs/drawing.md, "Figure and ground"). ---
     // Coherent: how much lighter the ground is drawn (the G-buffer's ground mask, or what is out of focus),
     // 0 to 1; its lines and marks are also looser.

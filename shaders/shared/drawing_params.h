@@ -59,7 +59,8 @@ struct DrawingUniforms {
     vec4 page;
     // What is read in the view depth's geometry. x: how much a contact's hollow darkens the intensity
     // (Params::contact times kContactDarkness; contact.glsl); y: how much the ground's strokes run with its
-    // planes (Params::strokePlanes; strokeDirection in charcoal.frag); z, w unused.
+    // planes (Params::strokePlanes; strokeDirection in charcoal.frag); z: how much the subject's wrap round
+    // its forms (Params::strokeWrap, the same); w unused.
     vec4 geometry;
 };
 

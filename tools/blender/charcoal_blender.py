@@ -55,6 +55,7 @@ FLOAT_PARAMS = [
     ("stroke_length", "stroke-length", 80.0, 4.0, 128.0, "the strokes' length, pixels of 1080 lines"),
     ("stroke_follow", "stroke-follow", 0.8, 0.0, 1.0, "how much the strokes follow the form"),
     ("stroke_planes", "stroke-planes", 1.0, 0.0, 1.0, "how much the ground's strokes run with its planes"),
+    ("stroke_wrap", "stroke-wrap", 0.0, 0.0, 1.0, "how much the subject's strokes wrap round its forms"),
     ("ground_lift", "ground-lift", 0.45, 0.0, 1.0, "how much lighter and looser the ground is drawn"),
     ("ground_tone", "ground-tone", 0.2, 0.0, 1.0, "how dark the ground's lights are drawn (a toned page)"),
     ("vignette", "vignette", 1.0, 0.0, 2.0, "how far in from the frame's edges the ground is left unfinished"),
