@@ -236,7 +236,7 @@ TEST_F(Drawing, TheGroundsStrokesRunIntoAFloorsPerspective) {
     EXPECT_NEAR(floorRightFlat.degrees, 45.0, 12.0) << "strokePlanes 0: the hand's angle on the floor too";
 }
 
-// The subject's strokes wrap round its forms (Params::strokeWrap; blind panels 43 to 46, docs/drawing.md):
+// The subject's strokes wrap round its forms (Params::strokeWrap; blind panels 43 to 50, docs/drawing.md):
 // an upright cylinder, its depth rounding away from the view across the frame, before a wall, at one
 // mid-tone (no isophote to follow). Its cross-contours, the sections of the tilted planes (a view from a
 // little above), run level across its middle and dip toward it from either side, as a ring's near half

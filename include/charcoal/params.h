@@ -190,7 +190,8 @@ struct Params {
     // lines where the surface meets a stack of parallel planes (level ones, tilted as to a view from a
     // little above), so they curve round a sphere and ring a cylinder; where they wrap they no longer turn
     // with the isophotes (strokeFollow). Found in the view depth; nothing without one. 0 by default (blind
-    // panels 43 to 46, docs/drawing.md: the judges rated the two alike).
+    // panels 43 to 50, docs/drawing.md: level with the default on the still life, behind it on a lumpy
+    // figure, whose bumps the level sections cut across).
     float strokeWrap = 0.0f;
     // --- Figure and ground (docs/drawing.md, "Figure and ground"). ---
     // Coherent: how much lighter the ground is drawn (the G-buffer's ground mask, or what is out of focus),
