@@ -115,9 +115,9 @@ vec2 strokeDirection(vec2 gradient, float depth, float coverage, float ground, i
     }
     // Cross-contours (Params::strokeWrap): the subject's strokes run along the lines where its surface meets
     // a stack of parallel planes, the "bracelets" a draughtsman wraps round a cylinder, a sphere or a limb.
-    // The planes are the view's level ones tilted by kWrapTilt, as a world's level planes are to a camera
-    // looking down on them, so their sections of a round form curve as they do on a form seen a little from
-    // above. A plane's height at a pixel is the view position's along the planes' normal, from the view
+    // The planes are the view's level ones tilted by kWrapCos and kWrapSin's angle, as a world's level
+    // planes are to a camera looking down on them, so their sections of a round form curve as they do on a
+    // form seen a little from above. A plane's height at a pixel is the view position's along the planes' normal, from the view
     // depth: depth * ((centre row - y) * cos / focal + sin), the focal length taken as kWrapFocal frame
     // heights (a 40-degree lens's); the strokes run across its gradient on screen. Not across a
     // silhouette, and not where the height hardly changes on screen (a surface lying in the planes).
