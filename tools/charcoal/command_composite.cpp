@@ -90,7 +90,7 @@ frames::CompositeSettings settingsFrom(const CompositeOptions& o, int threads) {
     if (o.passthrough && !frames::isExr(s.format))
         throw UsageError("--passthrough copies channels into an EXR output; '" + o.output + "' is not .exr");
     ResolvedParams params = resolveParams(o.params);
-    printParamWarnings(params, "composite");
+    printParamWarnings(params, "charcoal composite");
     if (params.lightGiven) s.interpretation.light = params.params.light;
     s.params = params.params;
     applyPaperOption(o.paper, frames::isExr(s.format), s.params);

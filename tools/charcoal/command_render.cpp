@@ -57,7 +57,7 @@ int runRender(const RenderOptions& options) {
     io::checkNotAnInput(output, {options.model});
     VkExtent2D extent = parseSize("size", options.camera.size);
     const ResolvedParams resolved = resolveParams(options.params);
-    printParamWarnings(resolved, "render");
+    printParamWarnings(resolved, "charcoal render");
     Params params = resolved.params;
     applyPaperOption(options.paper, type == OutputType::Exr, params);
 

@@ -124,7 +124,7 @@ int runSweep(const SweepOptions& options) {
         throw UsageError("--size: an EXR's cells have the file's own size");
     if (!exr) parseSize("size", options.camera.size);
     ResolvedParams params = resolveParams(options.params);
-    printParamWarnings(params, "sweep");
+    printParamWarnings(params, "charcoal sweep");
     std::vector<Cell> cells = planCells(axes, params.params);
     const bool lightVaries =
         std::any_of(axes.begin(), axes.end(), [](const SweepAxis& a) { return a.movesLight; });

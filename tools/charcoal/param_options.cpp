@@ -143,9 +143,9 @@ ResolvedParams resolveParams(const ParamOptions& options) {
     return resolved;
 }
 
-void printParamWarnings(const ResolvedParams& resolved, const char* command) {
+void printParamWarnings(const ResolvedParams& resolved, const char* program) {
     for (const std::string& warning : resolved.warnings)
-        std::fprintf(stderr, "charcoal %s: warning: %s\n", command, warning.c_str());
+        std::fprintf(stderr, "%s: warning: %s\n", program, warning.c_str());
 }
 
 std::string paramFlag(const Params& params, const ParamField& field) {

@@ -41,8 +41,9 @@ struct ResolvedParams {
     std::vector<std::string> warnings;
 };
 
-// Prints each of `resolved`'s warnings on stderr as "charcoal COMMAND: warning: ...".
-void printParamWarnings(const ResolvedParams& resolved, const char* command);
+// Prints each of `resolved`'s warnings on stderr as "PROGRAM: warning: ...", `program` the prefix the
+// command's own messages take ("charcoal render", "charcoal_viewer").
+void printParamWarnings(const ResolvedParams& resolved, const char* program);
 
 // The built-in preset whose colours the light medium takes when none is chosen: chalk white on blue-grey.
 inline constexpr const char* kLightMediumColours = "white-chalk";

@@ -122,6 +122,7 @@ int runViewer(const ViewerOptions& options) {
             if (!value->empty()) exrCamera.flags += std::string(" ") + flag + " " + shellQuoted(*value);
     }
     const tools::ResolvedParams params = tools::resolveParams(options.params);
+    tools::printParamWarnings(params, "charcoal_viewer");
     // The screenshots are PNGs: a path that says otherwise (or none at all) is refused, not written as one.
     for (const auto& [flag, output] : {std::pair{"--screenshot", &options.screenshot},
                                        std::pair{"--window-screenshot", &options.windowScreenshot}}) {
