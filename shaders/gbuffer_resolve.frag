@@ -4,8 +4,11 @@
 // are the mean of the covered samples alone (the normal renormalised), so an edge pixel blends the
 // surface's own shading with the paper by its coverage and no background value leaks in (no halo). The UV
 // is one covered sample's, not a mean: it anchors the grain to a point of the surface, and a mean across a
-// UV seam would be a point of no triangle; so is the view depth (a mean across a silhouette is a depth of
-// neither surface).
+// UV seam would be a point of no triangle. The view depth is the nearest covered sample's (a mean across an
+// occlusion is a depth of neither surface): the surface in front, on whose side the lines are drawn, so a
+// pixel an occluding contour crosses keeps the near depth until the contour has left all of its samples,
+// not only the first one. The lines' flicker under a 0.05 degree yaw of the bunny (charcoal_bench_coherence,
+// 4 samples): 3.27 % of their pixels with the first covered sample's depth, 2.96 % with the nearest.
 #extension GL_GOOGLE_include_directive : require
 #include "shared/gbuffer_params.h"
 
@@ -28,10 +31,8 @@ void main() {
         vec4 nc = texelFetch(normalCoverage, pixel, s);
         if (nc.w > 0.0) { // the mesh's samples: coverage 1; the background's: cleared to 0
             vec4 iuv = texelFetch(intensityUv, pixel, s);
-            if (covered == 0.0) {
-                uv = iuv.yz;
-                depth = iuv.w;
-            }
+            if (covered == 0.0) uv = iuv.yz;
+            depth = covered == 0.0 ? iuv.w : min(depth, iuv.w);
             normal += nc.xyz;
             intensity += iuv.x;
             covered += 1.0;
