@@ -138,6 +138,7 @@ Params toCpp(const charcoal_params& p) {
     q.focusRange = p.focus_range;
     q.vignette = p.vignette;
     q.contact = p.contact;
+    q.groundShadow = p.ground_shadow;
     q.debugView = DebugView(p.debug_view);
     q.layer = OutputLayer(p.layer);
     q.paperScale = p.paper_scale;
@@ -191,6 +192,7 @@ charcoal_params toC(const Params& q) {
     p.focus_range = q.focusRange;
     p.vignette = q.vignette;
     p.contact = q.contact;
+    p.ground_shadow = q.groundShadow;
     p.debug_view = charcoal_debug_view(q.debugView);
     p.layer = charcoal_output_layer(q.layer);
     p.paper_scale = q.paperScale;

@@ -54,7 +54,8 @@ DrawingUniforms packDrawingUniforms(const FrameInfo& frame) {
     u.ground = glm::vec4(p.groundLift, p.focus, 1.0f / p.focusRange, p.groundTone);
     u.page =
         glm::vec4(p.paperEmboss, p.tooth, p.paperPattern == PaperPattern::Laid ? 1.0f : 0.0f, p.vignette);
-    u.geometry = glm::vec4(p.contact * shader::kContactDarkness, p.strokePlanes, p.strokeWrap, 0.0f);
+    u.geometry =
+        glm::vec4(p.contact * shader::kContactDarkness, p.strokePlanes, p.strokeWrap, p.groundShadow);
     return u;
 }
 

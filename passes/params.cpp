@@ -15,7 +15,7 @@ std::string formatNumber(float value) {
 }
 
 // The table every tool and test iterates: one row per field, ranges as documented in params.h.
-const std::array<ParamField, 41> kFields{{
+const std::array<ParamField, 42> kFields{{
     {"light", "direction towards the light, G-buffer normal space (used without G-buffer intensity)", 3,
      -1e3f, 1e3f, 0.15f, [](Params& p) { return &p.light.x; }},
     {"ambient", "ambient term added to the Lambert intensity", 1, 0.0f, 1.0f, 0.05f,
@@ -93,6 +93,9 @@ const std::array<ParamField, 41> kFields{{
     {"contact",
      "coherent: how dark the accents are where an object meets the ground or another object, 0 (none) to 3",
      1, 0.0f, 3.0f, 0.5f, [](Params& p) { return &p.contact; }, kAffectsCoherent},
+    {"ground-shadow",
+     "coherent, automatic key: how dark the shadow set under an object standing on bare paper, 0 (none) to 2",
+     1, 0.0f, 2.0f, 0.25f, [](Params& p) { return &p.groundShadow; }, kAffectsCoherent},
     {"paper-scale", "paper tiles over the image height (paper grain size)", 1, 0.05f, 64.0f, 0.25f,
      [](Params& p) { return &p.paperScale; }},
     {"paper-light",

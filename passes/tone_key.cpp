@@ -26,7 +26,7 @@ bool keysFromFrame(const Params& params) {
 ToneKey createToneKey(const core::Device& device, uint32_t framesInFlight, bool pushDescriptors) {
     ToneKey key;
     try {
-        key.bake = core::createBakedImage(device, {2, 1}, {&kKeyFormat, 1}, {},
+        key.bake = core::createBakedImage(device, {4, 1}, {&kKeyFormat, 1}, {},
                                           charcoalPassDesc(framesInFlight, pushDescriptors));
         key.pipelines.fragmentSpirv = tone_key_frag_spirv;
         key.pipelines.outputFormat = kKeyFormat;
@@ -54,7 +54,7 @@ void recordToneKey(const core::Device& device, ToneKey& key, VkCommandBuffer cmd
                    const GBufferLayout& layout, std::span<const VkDescriptorImageInfo> gbuffer,
                    const VkDescriptorBufferInfo& drawing, const shader::CharcoalPushConstants& pc) {
     VkPipeline pipeline = pipelineFor(device, key.bake.pass, key.pipelines, keyPipelineKey(layout));
-    core::recordBake(device, key.bake, cmd, {2, 1}, gbuffer, &pc, slot, pipeline, {&drawing, 1});
+    core::recordBake(device, key.bake, cmd, {4, 1}, gbuffer, &pc, slot, pipeline, {&drawing, 1});
 }
 
 } // namespace charcoal::passes

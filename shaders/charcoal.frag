@@ -59,6 +59,7 @@ struct Drawn {
     float marks;  // the marks' tone (1: no ink), blended with the coherent grain by Params::marks
     float lines;  // the lines' ink
     float ground; // how much the pixel is ground
+    float page;   // the page's own tone where the surface does not cover the pixel: 1, or a shadow on it
 };
 
 // The cross-contours' planes (strokeDirection): tilted 0.45 rad (26 degrees) from the view's level ones, as
@@ -167,7 +168,14 @@ float rubbedTone(float tone, float paperHeight, float ground) {
 Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothUv anchorUv, vec3 surfacePosition,
                    ivec2 pixel, float paperHeight, vec2 toneGradient) {
     Drawn d;
-    d.ground = groundness(pixel);
+    d.page = 1.0 - pageShadow(pixel);
+    bool onPage = coverage <= 0.0;
+    if (onPage) {
+        // Nothing covers the pixel: only a shadow on the page is drawn, as the ground is (loose, in marks).
+        enhanced = d.page;
+        isotropicGrain = d.page;
+    }
+    d.ground = onPage ? 1.0 : groundness(pixel);
     // The ground's lights and half-tones lifted toward the paper, its darks (a cast shadow on the floor,
     // which sets the object on it) kept; then its lights toned down to the page a draughtsman rubs in
     // behind the subject (Params::groundTone), lighter on the planes facing the light and darker on those
@@ -184,14 +192,24 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
                            ? d.ground * smoothstep(-kFinishFade, 0.0, pastTheFinish(vec2(pixel) + 0.5))
                            : 0.0;
     d.tone = mix(d.tone, 1.0, unfinished);
+    // A shadow on the page is drawn with the subject, as the ground's cast shadows are: neither lifted nor
+    // left unfinished.
+    float finishing = d.ground;
+    if (onPage) {
+        d.tone = d.page;
+        castShadow = 1.0;
+        unfinished = 0.0;
+        finishing = 0.0;
+    }
     SurfaceFrame f = anchorFrame(anchorUv, surfacePosition, coverage);
 #ifdef CHARCOAL_BENCH_WITHOUT_MARKS
     float marked = d.tone;
 #else
     // Nothing is drawn off the surface (the paper there is the paper): the marks are not made for it.
     vec2 direction = strokeDirection(toneGradient, decodeViewDepth(pixel), coverage, d.ground, pixel);
-    float marked = drawing.marks.x > 0.0 && coverage > 0.0
-                       ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, pixel)
+    if (onPage) direction = vec2(0.985, -0.174); // a ground seen from above: its strokes lie nearly level
+    float marked = drawing.marks.x > 0.0 && (coverage > 0.0 || d.page < 1.0)
+                       ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, finishing, pixel)
                        : 1.0;
 #endif
     // The ground is drawn looser: the rubbed tone laid over in long strokes of the side of the stick, wider
@@ -269,7 +287,7 @@ void main() {
                                                : coherentGrain(anchorUv, enhanced, coverage, pixel);
     // 4b. The drawing (coherent): the ground lighter, the tone laid in marks along a direction, the lines
     // (figure_ground.glsl, marks.glsl, lines.glsl).
-    Drawn drawn = Drawn(enhanced, grain, 0.0, 0.0);
+    Drawn drawn = Drawn(enhanced, grain, 0.0, 0.0, 1.0);
     if (kGrainModel == kGrainCoherent) {
         drawn = drawOverTone(enhanced, grain, coverage, anchorUv, surfacePosition, pixel,
                              imageLoad(paperHeight, pixel).r, toneGradient);
@@ -294,7 +312,7 @@ void main() {
     if (kGrainModel == kGrainCoherent) paper = mix(1.0, paper * pc.noise.w, drawing.page.x);
 
     // A select, not only the mix: garbage (even NaN) under zero coverage must not reach the picture.
-    float tone = coverage > 0.0 ? mix(1.0, smudged, coverage) : 1.0;
+    float tone = coverage > 0.0 ? mix(drawn.page, smudged, coverage) : drawn.page < 1.0 ? smudged : 1.0;
     if (kOutputLayer != kLayerDrawing && kDebugView == kDebugNone) {
         outColor = inkLayer(tone, paper);
         return;

@@ -80,3 +80,38 @@ float groundnessAt(ivec2 pixel, float depth, float focus) {
 float groundness(ivec2 pixel) {
     return groundnessAt(pixel, decodeViewDepth(pixel), focusDepth());
 }
+
+// The shadow an artist sets under an object drawn standing on nothing (Params::groundShadow; docs/drawing.md,
+// "The shadow on the page"): where the frame is a subject on bare paper, the paper beneath it takes a
+// flattened, ragged pool of tone as wide as the subject, offset away from its lit side and darkest against
+// its base, so the figure stands on a ground instead of floating in the white (every judge of the figure
+// in panels 43 to 51 asked for one). The subject is the key's (tone_key.frag, standing): with the frame's
+// own key and a dark medium only. Returns the shadow's darkness at a pixel, 0 (none) to
+// kPageShadowDarkness times Params::groundShadow.
+// Its darkness at 1: 0.42. Blind panel 52 (docs/drawing.md) ranked it drawn at 0.42, 0.7 and 0.7 with half
+// its marks rubbed back into its tone above the figure without one in all 18 rankings (4.92, 4.86, 4.58
+// against 4.06); the darker ones' marks read as "cobblestone", "brick-like blotches".
+const float kPageShadowDarkness = 0.42;
+float pageShadow(ivec2 pixel) {
+    if (drawing.key.z == 0.0 || drawing.geometry.w <= 0.0 || pc.inkColor.a != 0.0) return 0.0;
+    vec4 base = texelFetch(keyImage, ivec2(2, 0), 0);   // bottom, base's left and right, strength
+    vec4 figure = texelFetch(keyImage, ivec2(3, 0), 0); // the subject's left and right, the side
+    if (base.w <= 0.0) return 0.0;
+    vec2 at = vec2(pixel) + 0.5;
+    // The pool: an ellipse as wide as the subject, flattened as a ground seen from a little above it,
+    // reaching further below the base than behind it, offset away from the light, its edge moved by a page
+    // noise so it ends raggedly.
+    float reach = 0.65 * (figure.y - figure.x);
+    float across = (at.x - (0.5 * (figure.x + figure.y) + figure.z * 0.5 * reach)) / reach;
+    float below = at.y - base.x;
+    float depth = below > 0.0 ? below / (0.2 * reach) : -below / (0.18 * reach);
+    float ragged = (valueNoise(at / (0.05 * float(pc.frame.z)), 0x3c6ef372u) - 0.5) * 0.5;
+    float pool = 1.0 - smoothstep(0.1, 1.0, across * across + depth * depth + ragged);
+    // Darkest right against the base, under its width, falling off within an eighth of the reach (to exactly
+    // 0 past it, as the pool does past its edge: the paper away from the shadow is the paper to the bit).
+    float baseHalf = max(0.5 * (base.z - base.y), 1.0);
+    float under = 1.0 - smoothstep(0.8, 1.15, abs(at.x - 0.5 * (base.y + base.z)) / baseHalf);
+    float near = 1.0 - smoothstep(0.0, 0.12 * reach, abs(below));
+    float against = near * near * under;
+    return kPageShadowDarkness * drawing.geometry.w * base.w * max(0.65 * pool, against);
+}

@@ -123,9 +123,10 @@ float heightAlongStroke(ivec2 pixel, vec2 direction) {
 }
 
 // The ink of the marks at a pixel: `darkness` 1 - the tone to draw, `direction` the strokes' direction on
-// screen (pixels, y down, unit), `ground` how much the pixel is ground (looser marks), `pixel` where the
-// page's height is read (heightAlongStroke).
-float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, ivec2 pixel) {
+// screen (pixels, y down, unit), `ground` how much the pixel is ground (looser marks), `finishing` how much
+// the finish thins them (the ground's, or 0: figure_ground.glsl), `pixel` where the page's height is read
+// (heightAlongStroke).
+float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, float finishing, ivec2 pixel) {
     darkness = marksDarkness(darkness);
     if (darkness <= kLayerStart[0]) return 0.0;
     float loose = 1.0 + kGroundLoose * ground;
@@ -190,8 +191,8 @@ float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, ive
                     float w = window * window;
                     w = w * w * share;
                     // Toward the finish the ground's strokes thin out one by one, by where their patch lies.
-                    float keep = drawing.page.w > 0.0 && ground > 0.0
-                                     ? 1.0 - ground * smoothstep(kFinishStrokesFrom, kFinishStrokesTo,
+                    float keep = drawing.page.w > 0.0 && finishing > 0.0
+                                     ? 1.0 - finishing * smoothstep(kFinishStrokesFrom, kFinishStrokesTo,
                                                                  pastTheFinish(vec2(pixel) + 0.5 - offset))
                                      : 1.0;
                     float stroke = strokeInk(local, h, spacing, halfSize, layerPress, keep);

@@ -5,6 +5,7 @@
 #include "gpu_test.h"
 #include "offline/render/offline_renderer.h"
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 
@@ -46,6 +47,23 @@ inline render::HostGBuffer scene(const std::function<Surface(uint32_t, uint32_t)
             o[0] = s.covered ? s.id : 0.0f, o[1] = s.covered ? s.ground : 0.0f, o[2] = o[3] = 0.0f;
         }
     return g;
+}
+
+// A ball `radius` pixels across its half, centred at (cx, cy), on bare paper: its normals a sphere's (y up);
+// `shade` sets each of its pixels' intensity from them (and may note the pixel).
+inline render::HostGBuffer ballOnPaper(float cx, float cy, float radius,
+                                       const std::function<void(Surface&, uint32_t, uint32_t)>& shade) {
+    return scene([&](uint32_t x, uint32_t y) {
+        Surface s;
+        const float u = (float(x) + 0.5f - cx) / radius, v = (cy - float(y) - 0.5f) / radius;
+        if (u * u + v * v >= 1.0f) {
+            s.covered = false;
+            return s;
+        }
+        s.nx = u, s.ny = v, s.nz = std::sqrt(1.0f - u * u - v * v);
+        shade(s, x, y);
+        return s;
+    });
 }
 
 inline double grey(const render::RenderedImage& image, uint32_t x, uint32_t y) {

@@ -6,6 +6,7 @@
 #include "offline/exr/channel_profiles.h"
 #include "offline/exr/gbuffer_from_exr.h"
 #include "offline/io/png.h"
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -44,7 +45,13 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
     ASSERT_EQ(image.height, uint32_t(file.height()));
 
     // Default ink and paper are black and white, so every pixel is grey; the background is the bare paper
-    // (light, its relief only), the covered region charcoal.
+    // (light, its relief only) but for the shadow set on it beneath the object (Params::groundShadow), the
+    // covered region charcoal.
+    const uint32_t width = image.width;
+    uint32_t top = image.height, bottom = 0;
+    for (size_t p = 0; p < alpha.size(); ++p)
+        if (alpha[p] > 0)
+            top = std::min(top, uint32_t(p / width)), bottom = std::max(bottom, uint32_t(p / width));
     double paper = 0, covered = 0;
     size_t paperCount = 0, coveredCount = 0;
     for (size_t p = 0; p < alpha.size(); ++p) {
@@ -52,7 +59,8 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
         ASSERT_TRUE(rgba[0] == rgba[1] && rgba[1] == rgba[2] && rgba[3] == 255) << "pixel " << p;
         const double gray = rgba[0] / 255.0;
         if (alpha[p] == 0) {
-            EXPECT_GT(gray, 0.8) << "background pixel " << p << " is not paper";
+            if (p / width < (top + bottom) / 2)
+                EXPECT_GT(gray, 0.8) << "background pixel " << p << " is not paper";
             paper += gray, ++paperCount;
         } else if (alpha[p] == 1) {
             covered += gray, ++coveredCount;
@@ -63,9 +71,10 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
     EXPECT_GT(paper / double(paperCount), 0.8);
     EXPECT_LT(covered / double(coveredCount), paper / double(paperCount) - 0.15);
 
-    // On a flat page every background pixel is exactly the lit paper tone (as in
-    // Look.BackgroundIsTheBarePaper).
-    r = composite({input.string(), "-o", (dir / "flat.png").string(), "--paper-relief", "0"});
+    // On a flat page, with no shadow set on it, every background pixel is exactly the lit paper tone (as
+    // in Look.BackgroundIsTheBarePaper).
+    r = composite(
+        {input.string(), "-o", (dir / "flat.png").string(), "--paper-relief", "0", "--ground-shadow", "0"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     io::ImageRgba8 flat = io::readPng(dir / "flat.png");
     const int expected = 255; // the coherent default draws bare flat paper in the paper colour

@@ -144,19 +144,11 @@ TEST_F(Drawing, AFormShadowIsHeldAtAHalfToneACastShadowKeepsItsDark) {
     const float lx = -0.6f, ly = 0.45f, lz = 0.66f; // unit, towards the light (y up in the normal)
     enum Region { kNone, kForm, kCast };
     std::vector<Region> region(size_t(kSide) * kSide, kNone);
-    const render::HostGBuffer g = scene([&](uint32_t x, uint32_t y) {
-        Surface s;
-        const float u = (float(x) + 0.5f - 96.0f) / 90.0f, v = (96.0f - float(y) - 0.5f) / 90.0f;
-        if (u * u + v * v >= 1.0f) {
-            s.covered = false;
-            return s;
-        }
-        s.nx = u, s.ny = v, s.nz = std::sqrt(1.0f - u * u - v * v);
+    const render::HostGBuffer g = ballOnPaper(96.0f, 96.0f, 90.0f, [&](Surface& s, uint32_t x, uint32_t y) {
         const float facing = s.nx * lx + s.ny * ly + s.nz * lz;
-        const bool cast = facing > 0.3f && v > -0.15f && v < 0.15f;
+        const bool cast = facing > 0.3f && s.ny > -0.15f && s.ny < 0.15f;
         s.intensity = 0.05f + (cast ? 0.0f : 0.9f * std::max(facing, 0.0f));
         region[size_t(y) * kSide + x] = cast ? kCast : facing < -0.3f ? kForm : kNone;
-        return s;
     });
     auto means = [&](const render::RenderedImage& image) {
         double form = 0, cast = 0;
@@ -380,6 +372,47 @@ TEST_F(Drawing, AShadowCastOnTheGroundIsLaidInMarks) {
 // floor before a wall, all lit alike. With the accents the floor at the box's foot is drawn darker than
 // without them, the floor away from the box is not, nor is the crease where the floor meets the wall (two
 // planes of the ground); and the accent deepens gradually as Params::contact rises.
+// The shadow on the page (Params::groundShadow; figure_ground.glsl, pageShadow): a ball standing on bare
+// paper, lit from the upper left or the upper right, takes a pool of tone on the paper beneath it that
+// falls away from the light; none with the option at 0; and a frame whose ground covers it (a box on a
+// floor) is drawn alike with or without it, to the bit.
+TEST_F(Drawing, AnObjectOnBarePaperStandsOnAShadowCastAwayFromTheLight) {
+    auto ball = [](float lx) {
+        const float ly = 0.45f, lz = 0.66f;
+        return ballOnPaper(96.0f, 80.0f, 56.0f, [=](Surface& s, uint32_t, uint32_t) {
+            s.intensity = 0.05f + 0.9f * std::max(s.nx * lx + s.ny * ly + s.nz * lz, 0.0f);
+        });
+    };
+    struct Page {
+        double left, right, far; // below the ball's base, left and right of its middle; paper far from it
+    };
+    auto page = [&](const render::HostGBuffer& g, float shadow) {
+        Params params;
+        params.groundShadow = shadow;
+        const render::RenderedImage image = draw(g, params);
+        // The ball's base is row 136; its middle column 96.
+        return Page{meanGrey(image, 40, 138, 56, 14), meanGrey(image, 96, 138, 56, 14),
+                    meanGrey(image, 4, 4, 40, 20)};
+    };
+    const Page fromLeft = page(ball(-0.6f), 1.0f), fromRight = page(ball(0.6f), 1.0f);
+    const Page none = page(ball(-0.6f), 0.0f);
+    std::printf(
+        "below the ball, left and right of its middle, paper far from it: lit from the left %.3f %.3f "
+        "%.3f, from the right %.3f %.3f %.3f, with no shadow %.3f %.3f %.3f\n",
+        fromLeft.left, fromLeft.right, fromLeft.far, fromRight.left, fromRight.right, fromRight.far,
+        none.left, none.right, none.far);
+    EXPECT_LT(fromLeft.right, fromLeft.far - 0.04) << "the paper beneath the ball takes a shadow";
+    EXPECT_LT(fromLeft.right, fromLeft.left - 0.03) << "lit from the left, it falls to the right";
+    EXPECT_LT(fromRight.left, fromRight.right - 0.03) << "lit from the right, it falls to the left";
+    EXPECT_NEAR(none.right, none.far, 0.03) << "groundShadow 0: the paper beneath it is the paper";
+    EXPECT_NEAR(none.left, none.far, 0.03) << "groundShadow 0: the paper beneath it is the paper";
+
+    const render::HostGBuffer floor = squareOnGround([](uint32_t y) { return 0.2f + 0.004f * float(y); });
+    Params off;
+    off.groundShadow = 0.0f;
+    EXPECT_EQ(draw(floor, Params{}).rgba8, draw(floor, off).rgba8) << "a frame its ground covers takes none";
+}
+
 TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease) {
     // The floor's inverse depth is linear down the frame (a plane), the wall's and the box's front constant;
     // the box's foot, at row 150, is as deep as the floor there.

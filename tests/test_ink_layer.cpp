@@ -6,6 +6,7 @@
 #include "offline/io/png.h"
 #include "srgb_curve.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace charcoal::testing {
@@ -54,6 +55,12 @@ TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
     io::ExrFile source(blenderFixture(), 1);
     const std::vector<float> coverage = sourceAlpha(source);
     const float white[] = {1, 1, 1};
+    // The object's rows: below its middle the page may take the shadow set beneath it (Params::groundShadow),
+    // which is ink like any other.
+    const size_t width = size_t(source.width());
+    size_t top = coverage.size(), bottom = 0;
+    for (size_t p = 0; p < coverage.size(); ++p)
+        if (coverage[p] > 0.0f) top = std::min(top, p / width), bottom = std::max(bottom, p / width);
     double worst = 0;
     size_t inked = 0, clear = 0;
     for (size_t p = 0; p < drawing.size() / 4; ++p) {
@@ -75,8 +82,8 @@ TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
             worst = std::max(worst, error - slope * paperLinear * alphaUlp);
         }
         inked += a > 0.5;
-        // Paper left out: where Cycles drew nothing there is no ink at all.
-        if (coverage[p] == 0.0f) {
+        // Paper left out: where Cycles drew nothing there is no ink at all, but for that shadow.
+        if (coverage[p] == 0.0f && p / width < (top + bottom) / 2) {
             EXPECT_EQ(a, 0.0) << "pixel " << p;
             ++clear;
         }

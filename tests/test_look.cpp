@@ -125,6 +125,9 @@ private:
 TEST_P(Look, BackgroundIsTheBarePaper) {
     Params params = base();
     params.paperRelief = 0.0f; // a flat page: every background pixel is exactly the lit paper tone
+    // The shadow set under a figure on bare paper is ink on the background by design
+    // (Drawing.AnObjectOnBarePaperStandsOnAShadowCastAwayFromTheLight); nothing else is.
+    params.groundShadow = 0.0f;
     Frame frame = render(params);
     // The article's bump leaves a flat page at the paper light's z; the coherent model draws it in the paper
     // colour itself (white).

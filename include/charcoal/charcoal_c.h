@@ -163,6 +163,7 @@ typedef struct charcoal_params {
     float focus_range;
     float vignette;
     float contact;
+    float ground_shadow;
     charcoal_debug_view debug_view;
     charcoal_output_layer layer;
     float paper_scale;

@@ -219,6 +219,14 @@ struct Params {
     // floor meeting the wall) takes none. Drawn with the tone abstraction (Params::abstraction > 0) and a
     // view depth. 1 by default (blind panel 29, docs/drawing.md). Range [0, 3].
     float contact = 1.0f;
+    // Coherent, with the frame's own key (KeyMode::Auto): how dark the shadow an artist sets under an object
+    // drawn standing on bare paper, 0 (none) to 2: where the frame is a subject on the page (not a floor or a
+    // wall filling it, nor a figure the frame's bottom cuts), the paper beneath it takes a flattened pool of
+    // tone as wide as the subject, offset away from its lit side and darkest against its base, laid in the
+    // ground's loose marks, so it stands on a ground instead of floating in the white (the key finds the
+    // subject: shaders/tone_key.frag; figure_ground.glsl draws it). 1 by default (blind panel 52,
+    // docs/drawing.md). Range [0, 2].
+    float groundShadow = 1.0f;
     // What to draw: the drawing, or one of its stages.
     DebugView debugView = DebugView::None;
     // The drawing, or its ink alone (OutputLayer above). Not a look: presets and sweeps leave it alone.

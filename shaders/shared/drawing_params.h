@@ -60,7 +60,8 @@ struct DrawingUniforms {
     // What is read in the view depth's geometry. x: how much a contact's hollow darkens the intensity
     // (Params::contact times kContactDarkness; contact.glsl); y: how much the ground's strokes run with its
     // planes (Params::strokePlanes; strokeDirection in charcoal.frag); z: how much the subject's wrap round
-    // its forms (Params::strokeWrap, the same); w unused.
+    // its forms (Params::strokeWrap, the same); w: how dark the shadow under a subject standing on bare
+    // paper (Params::groundShadow; pageShadow in figure_ground.glsl).
     vec4 geometry;
 };
 

@@ -60,6 +60,7 @@ FLOAT_PARAMS = [
     ("ground_tone", "ground-tone", 0.2, 0.0, 1.0, "how dark the ground's lights are drawn (a toned page)"),
     ("vignette", "vignette", 1.0, 0.0, 2.0, "how far in from the frame's edges the ground is left unfinished"),
     ("contact", "contact", 1.0, 0.0, 3.0, "how dark the accents are where an object meets the ground"),
+    ("ground_shadow", "ground-shadow", 1.0, 0.0, 2.0, "how dark the shadow set under an object on bare paper"),
     ("form_shadows", "form-shadows", 1.0, 0.0, 1.0, "how much form shadows are held at a half-tone"),
 ]
 COLOR_PARAMS = [
