@@ -9,6 +9,7 @@ namespace charcoal::passes {
 namespace {
 
 constexpr VkFormat kKeyFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkExtent2D kKeyExtent{4, 1}; // a texel for each of tone_key.frag's answers
 // tone_key.frag keeps a stop's bins in one vec4.
 static_assert(shader::kKeyBinsPerStop == 4 && shader::kKeyBins % shader::kKeyBinsPerStop == 0);
 
@@ -26,7 +27,7 @@ bool keysFromFrame(const Params& params) {
 ToneKey createToneKey(const core::Device& device, uint32_t framesInFlight, bool pushDescriptors) {
     ToneKey key;
     try {
-        key.bake = core::createBakedImage(device, {4, 1}, {&kKeyFormat, 1}, {},
+        key.bake = core::createBakedImage(device, kKeyExtent, {&kKeyFormat, 1}, {},
                                           charcoalPassDesc(framesInFlight, pushDescriptors));
         key.pipelines.fragmentSpirv = tone_key_frag_spirv;
         key.pipelines.outputFormat = kKeyFormat;
@@ -54,7 +55,7 @@ void recordToneKey(const core::Device& device, ToneKey& key, VkCommandBuffer cmd
                    const GBufferLayout& layout, std::span<const VkDescriptorImageInfo> gbuffer,
                    const VkDescriptorBufferInfo& drawing, const shader::CharcoalPushConstants& pc) {
     VkPipeline pipeline = pipelineFor(device, key.bake.pass, key.pipelines, keyPipelineKey(layout));
-    core::recordBake(device, key.bake, cmd, {4, 1}, gbuffer, &pc, slot, pipeline, {&drawing, 1});
+    core::recordBake(device, key.bake, cmd, kKeyExtent, gbuffer, &pc, slot, pipeline, {&drawing, 1});
 }
 
 } // namespace charcoal::passes

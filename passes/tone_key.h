@@ -1,5 +1,6 @@
 // The automatic key (Params::key = KeyMode::Auto; docs/drawing.md, "The key"): the frame's white and black
-// points and the light fitted to its lit side (for the form shadows), baked on the GPU into a 2x1 image every
+// points, the light fitted to its lit side (for the form shadows) and the subject standing on bare paper (for
+// the shadow set under it: Params::groundShadow), baked on the GPU into a 4x1 image every
 // frame the drawing keys itself (shaders/tone_key.frag), before the tone abstraction and the charcoal pass
 // read it. It reads the G-buffer through the charcoal
 // pass's own bindings and decode, as the abstraction's first pass does, so any G-buffer layout keys the
@@ -17,8 +18,8 @@
 namespace charcoal::passes {
 
 struct ToneKey {
-    // R32G32B32A32_SFLOAT, 2x1: (black point, white point, 0, 0), then the key light (xyz) and its
-    // confidence (w; tone_key.frag).
+    // R32G32B32A32_SFLOAT, kKeyExtent: (black point, white point, 0, 0), then the key light (xyz) and its
+    // confidence (w), then the subject standing on bare paper, two texels (tone_key.frag, standing).
     core::BakedImage bake;
     PipelineVariants pipelines; // per G-buffer layout, on bake.pass (the charcoal bindings)
 };
