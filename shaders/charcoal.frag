@@ -202,10 +202,13 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
         finishing = 0.0;
     }
     SurfaceFrame f = anchorFrame(anchorUv, surfacePosition, coverage);
+    // The page's shadow is on the page: held to the screen, as the paper is, and nothing of the G-buffer's
+    // where nothing is covered (an engine's garbage, even NaN) reaches it.
+    if (onPage) f = screenFrame();
 #ifdef CHARCOAL_BENCH_WITHOUT_MARKS
     float marked = d.tone;
 #else
-    // Nothing is drawn off the surface (the paper there is the paper): the marks are not made for it.
+    // Nothing is drawn off the surface but the shadow on the page: the marks are made for nothing else there.
     vec2 direction = strokeDirection(toneGradient, decodeViewDepth(pixel), coverage, d.ground, pixel);
     if (onPage) direction = vec2(0.985, -0.174); // a ground seen from above: its strokes lie nearly level
     float marked = drawing.marks.x > 0.0 && (coverage > 0.0 || d.page < 1.0)
@@ -221,7 +224,7 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
 #ifdef CHARCOAL_BENCH_WITHOUT_LINES
     d.lines = 0.0;
 #else
-    d.lines = lineInk(pixel, f, d.tone, d.ground, paperHeight) * (1.0 - unfinished);
+    d.lines = onPage ? 0.0 : lineInk(pixel, f, d.tone, d.ground, paperHeight) * (1.0 - unfinished);
 #endif
     return d;
 }

@@ -9,7 +9,8 @@
 // continue the surface the UV itself is the mean of the pixel and those taps (a plane is its own mean, so a
 // float UV reads the same; a half one's steps are spread over the taps' offsets, a fifth of a step each).
 // An axis whose sides disagree crosses a silhouette or a UV seam: its change is the gentler side's, and the
-// quad's where even that is far steeper (a sliver narrower than the baseline); its taps are not averaged.
+// quad's where even that is far steeper (a sliver narrower than the baseline); its taps are not averaged. A
+// tap where nothing is covered is no side at all, whatever the G-buffer holds there (NaN included).
 // Needs: gbuffer_decode.glsl (fetchChannels, kUvRef), pc.
 
 const int kUvBaseline = 4;
@@ -28,12 +29,15 @@ vec2 uvSlopeAlong(ivec2 pixel, vec2 uv, ivec2 axis, vec2 quadSlope, inout vec2 s
     ivec2 after = clamp(pixel + kUvBaseline * axis, ivec2(0), last);
     float reachBefore = float(dot(pixel - before, axis)), reachAfter = float(dot(after - pixel, axis));
     vec2 uvBefore = fetchChannels(kUvRef, 2u, before).xy, uvAfter = fetchChannels(kUvRef, 2u, after).xy;
+    // A tap off the surface (nothing covered there, whatever its UV holds: an engine's cleared garbage,
+    // even NaN) is no side of it: the axis is read from the other side alone, or the quad.
+    if (!(decodeCoverage(before) > 0.0) || any(isnan(uvBefore)) || any(isinf(uvBefore))) reachBefore = 0.0;
+    if (!(decodeCoverage(after) > 0.0) || any(isnan(uvAfter)) || any(isinf(uvAfter))) reachAfter = 0.0;
     vec2 slopeBefore = reachBefore > 0.0 ? (uv - uvBefore) / reachBefore : quadSlope;
     vec2 slopeAfter = reachAfter > 0.0 ? (uvAfter - uv) / reachAfter : quadSlope;
     // What the two sides of one smooth surface may differ by: a quarter of the slope (perspective bends it
     // that much over the baseline only at grazing angles) and two half-float steps of this UV over it.
     float halfStep = exp2(floor(log2(max(max(abs(uv.x), abs(uv.y)), 1e-4))) - 10.0);
-    float gentle = min(length(slopeBefore), length(slopeAfter));
     float steep = max(length(slopeBefore), length(slopeAfter));
     if (reachBefore > 0.0 && reachAfter > 0.0 &&
         length(slopeBefore - slopeAfter) <= 0.25 * steep + 2.0 * halfStep / float(kUvBaseline)) {
@@ -42,8 +46,12 @@ vec2 uvSlopeAlong(ivec2 pixel, vec2 uv, ivec2 axis, vec2 quadSlope, inout vec2 s
         count += 2.0;
         return slope;
     }
-    vec2 gentler = length(slopeBefore) <= length(slopeAfter) ? slopeBefore : slopeAfter;
-    return gentle > 4.0 * length(quadSlope) + 2.0 * halfStep ? quadSlope : gentler;
+    // Of the sides on the surface, the gentler; with neither, the quad's.
+    if (reachBefore <= 0.0 && reachAfter <= 0.0) return quadSlope;
+    vec2 gentler = reachBefore <= 0.0 ? slopeAfter
+                   : reachAfter <= 0.0 || length(slopeBefore) <= length(slopeAfter) ? slopeBefore
+                                                                                     : slopeAfter;
+    return length(gentler) > 4.0 * length(quadSlope) + 2.0 * halfStep ? quadSlope : gentler;
 }
 
 SmoothUv smoothUv(ivec2 pixel, vec2 uv) {

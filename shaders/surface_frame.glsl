@@ -12,20 +12,24 @@ struct SurfaceFrame {
     float octave;   // log2 of the texels per screen pixel (the larger axis): the scale of the surface on screen
 };
 
+// The screen as the surface: a texel a pixel, counted from the rendered rectangle's corner
+// (FrameInfo::outputOffset) as everything the pass draws is. For what is drawn on the page itself.
+SurfaceFrame screenFrame() {
+    SurfaceFrame f;
+    f.s = gl_FragCoord.xy - vec2(pc.frame.w & 0xffffu, pc.frame.w >> 16u);
+    f.toScreen = mat2(1.0);
+    f.octave = 0.0;
+    return f;
+}
+
 // `dx`, `dy`: the change of s per pixel rightward and downward.
 SurfaceFrame surfaceFrame(vec2 s, vec2 dx, vec2 dy, float coverage) {
     SurfaceFrame f;
     f.s = s;
     float footprint2 = squaredFootprint(dot(dx, dx), dot(dy, dy), coverage);
     // An anchor that does not change across the pixels (a G-buffer cleared to one UV, a flat test
-    // surface): nothing to hold the marks to, so they are held to the screen, a texel a pixel, counted from
-    // the rendered rectangle's corner (FrameInfo::outputOffset) as everything the pass draws is.
-    if (footprint2 < 1e-12) {
-        f.s = gl_FragCoord.xy - vec2(pc.frame.w & 0xffffu, pc.frame.w >> 16u);
-        f.toScreen = mat2(1.0);
-        f.octave = 0.0;
-        return f;
-    }
+    // surface): nothing to hold the marks to, so they are held to the screen.
+    if (footprint2 < 1e-12) return screenFrame();
     f.octave = 0.5 * log2(max(footprint2, 1e-30));
     // The inverse of [dx dy] (texels per pixel along x and y): screen pixels per texel. Across a silhouette
     // the quad's other pixel is on another surface, so only the footprint's scale is kept, unrotated: marks

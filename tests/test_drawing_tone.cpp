@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -411,6 +412,28 @@ TEST_F(Drawing, AnObjectOnBarePaperStandsOnAShadowCastAwayFromTheLight) {
     Params off;
     off.groundShadow = 0.0f;
     EXPECT_EQ(draw(floor, Params{}).rgba8, draw(floor, off).rgba8) << "a frame its ground covers takes none";
+}
+
+// What the G-buffer holds where nothing is covered is not the drawing's: NaN in every channel there (an
+// engine's cleared garbage) draws what zeros draw, to the byte: the ball's marks near its silhouette, whose
+// UV is read a few pixels either side (smooth_uv.glsl), and the shadow set on the page beside it.
+TEST_F(Drawing, WhatLiesUnderNoCoverageDoesNotReachThePicture) {
+    auto withBackground = [](float value) {
+        render::HostGBuffer g = ballOnPaper(96.0f, 80.0f, 56.0f, [](Surface& s, uint32_t, uint32_t) {
+            s.intensity = 0.05f + 0.9f * std::max(-0.6f * s.nx + 0.45f * s.ny + 0.66f * s.nz, 0.0f);
+        });
+        for (size_t p = 0; p < size_t(kSide) * kSide; ++p) {
+            if (g.normalCoverage[p * 4 + 3] > 0.0f) continue;
+            for (int c = 0; c < 4; ++c) {
+                if (c < 3) g.normalCoverage[p * 4 + c] = value;
+                g.intensityUv[p * 4 + c] = value, g.objects[p * 4 + c] = value;
+            }
+        }
+        return g;
+    };
+    const render::RenderedImage clean = draw(withBackground(0.0f), Params{});
+    EXPECT_EQ(draw(withBackground(std::numeric_limits<float>::quiet_NaN()), Params{}).rgba8, clean.rgba8);
+    EXPECT_EQ(draw(withBackground(1e30f), Params{}).rgba8, clean.rgba8);
 }
 
 TEST_F(Drawing, AnObjectStandingOnTheGroundDarkensItsFootNotTheGroundsOwnCrease) {
