@@ -169,12 +169,10 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
                    ivec2 pixel, float paperHeight, vec2 toneGradient) {
     Drawn d;
     d.page = 1.0 - pageShadow(pixel);
+    // Nothing covers the pixel: only a shadow on the page is drawn, as the ground is (loose, in marks); its
+    // tone is set below, and the grain under its marks is that tone, not the G-buffer's.
     bool onPage = coverage <= 0.0;
-    if (onPage) {
-        // Nothing covers the pixel: only a shadow on the page is drawn, as the ground is (loose, in marks).
-        enhanced = d.page;
-        isotropicGrain = d.page;
-    }
+    if (onPage) isotropicGrain = d.page;
     d.ground = onPage ? 1.0 : groundness(pixel);
     // The ground's lights and half-tones lifted toward the paper, its darks (a cast shadow on the floor,
     // which sets the object on it) kept; then its lights toned down to the page a draughtsman rubs in
