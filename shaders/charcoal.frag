@@ -184,20 +184,20 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
     // only the wash's darker tone): drawn in marks below.
     float castShadow = smoothstep(0.05, 0.25, wash - d.tone);
     d.tone = min(d.tone, wash);
-    // Unfinished toward the margins (Params::vignette): past the finish the ground fades to the page before
-    // its marks are laid, so they thin out with it, and its lines fade too.
-    float unfinished = drawing.page.w > 0.0
-                           ? d.ground * smoothstep(-kFinishFade, 0.0, pastTheFinish(vec2(pixel) + 0.5))
-                           : 0.0;
-    d.tone = mix(d.tone, 1.0, unfinished);
+    // Unfinished toward the margins (Params::vignette; figure_ground.glsl): the ground's strokes are laid at
+    // its tone and end one by one toward the finish (`keep`, the share of them that reaches the pixel); the
+    // rubbed tone between them fades to the page before they do (`unfinished`), and its lines with it.
+    float finish = pastTheFinish(vec2(pixel) + 0.5);
+    float unfinished = drawing.page.w > 0.0 ? d.ground * smoothstep(-kFinishFade, 0.0, finish) : 0.0;
+    float keep =
+        drawing.page.w > 0.0 ? 1.0 - d.ground * smoothstep(kFinishStrokesFrom, kFinishStrokesTo, finish) : 1.0;
     // A shadow on the page is drawn with the subject, as the ground's cast shadows are: neither lifted nor
     // left unfinished.
-    float finishing = d.ground;
     if (onPage) {
         d.tone = d.page;
         castShadow = 1.0;
         unfinished = 0.0;
-        finishing = 0.0;
+        keep = 1.0;
     }
     SurfaceFrame f = anchorFrame(anchorUv, surfacePosition, coverage);
     // The page's shadow is on the page: held to the screen, as the paper is, and nothing of the G-buffer's
@@ -210,9 +210,13 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
     vec2 direction = strokeDirection(toneGradient, decodeViewDepth(pixel), coverage, d.ground, pixel);
     if (onPage) direction = vec2(0.985, -0.174); // a ground seen from above: its strokes lie nearly level
     float marked = drawing.marks.x > 0.0 && (coverage > 0.0 || d.page < 1.0)
-                       ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, finishing, pixel)
+                       ? 1.0 - marksInk(f, 1.0 - d.tone, direction, d.ground, keep, pixel)
                        : 1.0;
 #endif
+    // The rubbed tone fades where the strokes do not reach: toward the finish it is left under them (their
+    // ink over the tone's darkness), so the drawing's edge is the strokes' ends, not a feathered wash.
+    float underStrokes = clamp((1.0 - marked) / max(1.0 - d.tone, 0.05), 0.0, 1.0);
+    d.tone = mix(d.tone, 1.0, unfinished * (1.0 - underStrokes));
     // The ground is drawn looser: the rubbed tone laid over in long strokes of the side of the stick, wider
     // apart than the subject's (marks.glsl: kGroundLoose), most of their ink kept (blind panel 32, above);
     // and a shadow cast on it is laid in marks as the subject's darks are, not airbrushed (blind panel 27).

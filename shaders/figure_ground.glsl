@@ -9,8 +9,9 @@
 //   * else none: everything is subject.
 //
 // The finish (Params::vignette): a study is left unfinished toward its margins. Past a ragged oval of the
-// frame the ground's wash, marks and lines fade to the bare page (drawOverTone in charcoal.frag), its
-// strokes thinning out one by one as they near it (marks.glsl), and the subject is drawn to the edge. Every
+// frame the ground's lines fade to the bare page and its strokes end one by one, each at its own place
+// (marks.glsl), the rubbed tone between them fading first and past the edge left only under the strokes
+// that reach there (drawOverTone in charcoal.frag); the subject is drawn to the edge. Every
 // judge of blind panel 22 put the ground drawn edge to edge last, below all three finishes tried: "evenly
 // complete from edge to edge, and that is the surest sign of a filter" (docs/drawing.md).
 // Needs: gbuffer_decode.glsl, hash.glsl, drawing, pc.
@@ -39,10 +40,15 @@ float focusDepth() {
 // the page as the scene moves under it, as the paper's tooth does.
 const float kFinishRagged = 0.25;
 const float kFinishStreaksLeast = 0.2, kFinishStreaksMost = 2.0;
-// The wash fades out over kFinishFade inside the edge; a stroke is kept or dropped by where its patch's
-// centre lies, from kFinishStrokesFrom inside the edge to kFinishStrokesTo past it.
+// The wash between the strokes fades out over kFinishFade inside the edge. The strokes end from
+// kFinishStrokesFrom inside it to kFinishStrokesTo past it: each where the share of them still drawn falls
+// below its own draw, lifted over kFinishTaper of that share, so the edge is their ends, ragged stroke by
+// stroke (blind panel 55, docs/drawing.md: on the two scenes with a finish, both versions of it ranked above
+// the feathered one in all twelve rankings, the one shipped at 6.04 against 5.13). Until then a stroke was
+// kept or dropped whole by where its patch's centre lay, from 0.12 inside the edge to 0.08 past it, over a
+// wash feathered to the page: "a blurred, cloud-like blob", "an airbrushed halo with no stroke ends".
 const float kFinishFade = 0.12;
-const float kFinishStrokesFrom = -0.12, kFinishStrokesTo = 0.08;
+const float kFinishStrokesFrom = -0.08, kFinishStrokesTo = 0.12, kFinishTaper = 0.1;
 float pastTheFinish(vec2 at) {
     if (drawing.page.w <= 0.0) return -1.0;
     vec2 size = vec2(pc.frame.yz);

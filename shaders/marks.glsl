@@ -60,14 +60,20 @@ const float kToothLow = -1.0, kToothHigh = -0.6;
 // tone is laid as thin, pale strokes, a dark one as broad, full ones, so a darker tone only widens and
 // deepens the marks already there (nesting) and a slow change of tone changes them slowly. `skip`: the
 // tooth (Params::tooth). One hash for the stroke, its bytes its random values. `keep`: the share of the
-// strokes drawn (toward the finish, figure_ground.glsl), each kept or dropped whole by a hash of its own.
+// strokes drawn at this pixel (toward the finish, figure_ground.glsl); each stroke has a draw of its own
+// and ends where the share falls below it.
 float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPress, float keep) {
     // The stroke nearest the pixel across the patch, within the patch's width.
     float widest = max(floor(halfSize.y / spacing), 0.0);
     float index = clamp(round(local.y / spacing), -widest, widest);
     uint hs = pcgHash(h + uint(int(index) + 8));
     vec4 u = bytesOf(hs);
-    if (keep < 1.0 && unitOf(nextHash(hs)) >= keep) return 0.0;
+    // Toward the finish each stroke ends on its own, where the share drawn falls below its draw, lifted over
+    // kFinishTaper of the share: the share is the pixel's, so the stroke runs on to its own line across the
+    // finish instead of standing or going whole with its patch (and no noise is evaluated per patch).
+    float ends =
+        keep < 1.0 ? smoothstep(0.0, kFinishTaper, keep * (1.0 + kFinishTaper) - unitOf(nextHash(hs))) : 1.0;
+    if (ends <= 0.0) return 0.0;
     // Strokes of 75 to 100 % of the patch's length, placed along it at random: a patch's strokes cover about
     // the same share of it as the next patch's, so an even tone stays even.
     float length = halfSize.x * (0.75 + 0.25 * u.y);
@@ -94,7 +100,7 @@ float strokeInk(vec2 local, uint h, float spacing, vec2 halfSize, float layerPre
                        f * f * (3.0 - 2.0 * f)) - 0.5;
     float caught = smoothstep(0.15, 0.65, reached + 0.55 * streak);
     // A light touch leaves a paler grey as well as fewer grains.
-    return caught * (0.1 + 0.9 * press * press) * smoothstep(0.0, 0.35, press);
+    return caught * (0.1 + 0.9 * press * press) * smoothstep(0.0, 0.35, press) * ends;
 }
 
 // The page's height as the stick meets it: on wove paper the mean of the fine height along the stroke
@@ -123,11 +129,12 @@ float heightAlongStroke(ivec2 pixel, vec2 direction) {
 }
 
 // The ink of the marks at a pixel: `darkness` 1 - the tone to draw, `direction` the strokes' direction on
-// screen (pixels, y down, unit), `ground` how much the pixel is ground (looser marks), `finishing` how much
-// the finish thins them (the ground's, or 0: figure_ground.glsl), `pixel` where the page's height is read
-// (heightAlongStroke).
-float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, float finishing, ivec2 pixel) {
-    darkness = marksDarkness(darkness);
+// screen (pixels, y down, unit), `ground` how much the pixel is ground (looser marks), `keep` the share of
+// the strokes drawn here (1 but toward the finish of the ground: figure_ground.glsl; the rubbed ink between
+// and under them goes with it), `pixel` where the page's height is read (heightAlongStroke).
+float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, float keep, ivec2 pixel) {
+    // Past where the last stroke ends (the finish) nothing is laid: no layer's loop is entered there.
+    darkness = keep > 0.0 ? marksDarkness(darkness) : 0.0;
     if (darkness <= kLayerStart[0]) return 0.0;
     float loose = 1.0 + kGroundLoose * ground;
     float spacing = drawing.marks.y * loose, patchSize = 2.0 * drawing.marks.z * loose;
@@ -190,11 +197,6 @@ float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, flo
                     float window = (1.0 - smoothstep(0.55, 1.0, inside.x)) * (1.0 - smoothstep(0.55, 1.0, inside.y));
                     float w = window * window;
                     w = w * w * share;
-                    // Toward the finish the ground's strokes thin out one by one, by where their patch lies.
-                    float keep = drawing.page.w > 0.0 && finishing > 0.0
-                                     ? 1.0 - finishing * smoothstep(kFinishStrokesFrom, kFinishStrokesTo,
-                                                                 pastTheFinish(vec2(pixel) + 0.5 - offset))
-                                     : 1.0;
                     float stroke = strokeInk(local, h, spacing, halfSize, layerPress, keep);
                     inkSum += w * stroke;
                     weightSum += w;
@@ -203,7 +205,7 @@ float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, flo
         // Between patches, where none reaches, the layer's mean ink as a smudge: the hatching's gaps are
         // charcoal rubbed in, not holes.
         const float gap = 0.02;
-        float layerInk = (inkSum + gap * 0.6 * layerPress) / (weightSum + gap);
+        float layerInk = (inkSum + gap * 0.6 * layerPress * keep) / (weightSum + gap);
         ink = 1.0 - (1.0 - ink) * (1.0 - layerInk);
     }
     // The tooth (Params::tooth; Sousa and Buchanan's graphite on paper): the page's valleys take the
@@ -214,7 +216,7 @@ float marksInk(SurfaceFrame f, float darkness, vec2 direction, float ground, flo
     // And under the hatching of the darks, charcoal rubbed in (kRubbedUnderDarks of the page at the darkest,
     // growing with the darkness: nesting): the darkness is the strokes' over a lighter rubbed ground, not
     // strokes widened into one mass.
-    ink = 1.0 - (1.0 - ink) * (1.0 - kRubbedUnderDarks * smoothstep(0.45, 1.0, darkness));
+    ink = 1.0 - (1.0 - ink) * (1.0 - kRubbedUnderDarks * keep * smoothstep(0.45, 1.0, darkness));
     float along = heightAlongStroke(pixel, direction);
     float valley = 1.0 - smoothstep(kToothLow - kToothFill * darkness, kToothHigh - kToothFill * darkness, along);
     return ink * (1.0 - min(drawing.page.y * 2.6, 1.0) * valley);

@@ -137,6 +137,59 @@ TEST_F(Drawing, TheGroundIsLeftUnfinishedTowardTheMarginsTheSubjectIsNot) {
     EXPECT_GT(wholeCorner, 0.6 * wholeMiddle) << "vignette 0: the ground is drawn to the edges";
 }
 
+// The finish's edge is the strokes' ends (figure_ground.glsl, marksInk; blind panel 55, docs/drawing.md):
+// toward the margins each of the ground's strokes ends on its own, and the rubbed tone between them is gone
+// first, so where the drawing thins out its ink lies in strokes with bare paper between them - not a wash
+// fading to the page under paler strokes, "a blurred, cloud-like blob". A frame of ground at one dark
+// half-tone; its 8x8 blocks whose mean ink is 15 to 60 % of the middle block's are the edge, those within
+// 90 % of it the middle. The measure is each part's contrast for its ink: the mean of |the ink's step to
+// the next pixel| (across plus down) over the mean ink. Strokes ending on the paper have a step at each
+// side; a feather's ink fades smoothly. Measured: 2.42 times the middle's, against 1.63 with the strokes
+// kept or dropped by their patch over a feathered wash (the finish before panel 55).
+TEST_F(Drawing, TheGroundsEdgeIsItsStrokesEndingNotAFeatheredWash) {
+    const render::HostGBuffer g = scene([](uint32_t, uint32_t) {
+        Surface s;
+        s.ground = 1.0f;
+        s.intensity = 0.05f;
+        return s;
+    });
+    const render::RenderedImage drawing = draw(g, Params{});
+    auto ink = [&](uint32_t x, uint32_t y) { return 1.0 - grey(drawing, x, y); };
+    constexpr uint32_t kBlock = 8, kBlocks = kSide / kBlock;
+    struct Part {
+        double ink = 0, steps = 0;
+        int blocks = 0;
+    };
+    auto blockInk = [&](uint32_t bx, uint32_t by) {
+        return 1.0 - meanGrey(drawing, bx * kBlock, by * kBlock, kBlock, kBlock);
+    };
+    const double middleMean = blockInk(kBlocks / 2, kBlocks / 2);
+    Part middle, edge;
+    for (uint32_t by = 0; by < kBlocks; ++by)
+        for (uint32_t bx = 0; bx < kBlocks; ++bx) {
+            const double mean = blockInk(bx, by);
+            Part* part = mean >= 0.9 * middleMean                                ? &middle
+                         : mean >= 0.15 * middleMean && mean <= 0.6 * middleMean ? &edge
+                                                                                 : nullptr;
+            if (!part) continue;
+            ++part->blocks;
+            for (uint32_t y = by * kBlock; y < (by + 1) * kBlock; ++y)
+                for (uint32_t x = bx * kBlock; x < (bx + 1) * kBlock; ++x) {
+                    part->ink += ink(x, y);
+                    if (x + 1 < kSide && y + 1 < kSide)
+                        part->steps +=
+                            std::abs(ink(x + 1, y) - ink(x, y)) + std::abs(ink(x, y + 1) - ink(x, y));
+                }
+        }
+    ASSERT_GE(edge.blocks, 16) << "the frame has an edge to measure";
+    ASSERT_GE(middle.blocks, 16);
+    const double crispness = (edge.steps / edge.ink) / (middle.steps / middle.ink);
+    std::printf("contrast for the ink: the edge's (%d blocks) %.2f times the middle's (%d blocks)\n",
+                edge.blocks, crispness, middle.blocks);
+    EXPECT_GT(crispness, 2.1)
+        << "the drawing's edge is its strokes ending on the paper, not a feathered wash";
+}
+
 // A ball lit from the upper left, its shadow side turned from the light, and a band of cast shadow across
 // its lit side (the light there blocked: the ambient alone, as dark as the shadow side). The key finds the
 // light in the frame (tone_key.frag) and draws the form shadow as a half-tone, lighter than the cast
