@@ -199,10 +199,9 @@ Drawn drawOverTone(float enhanced, float isotropicGrain, float coverage, SmoothU
         unfinished = 0.0;
         keep = 1.0;
     }
-    SurfaceFrame f = anchorFrame(anchorUv, surfacePosition, coverage);
     // The page's shadow is on the page: held to the screen, as the paper is, and nothing of the G-buffer's
     // where nothing is covered (an engine's garbage, even NaN) reaches it.
-    if (onPage) f = screenFrame();
+    SurfaceFrame f = onPage ? screenFrame() : anchorFrame(anchorUv, surfacePosition, coverage);
 #ifdef CHARCOAL_BENCH_WITHOUT_MARKS
     float marked = d.tone;
 #else

@@ -45,6 +45,16 @@ inline std::vector<float> sourceAlpha(const io::ExrFile& file) {
     return sourceChannel(file, "ViewLayer.Combined.A");
 }
 
+// The row halfway between the first and the last that `alpha` (width samples a row) covers at all: above
+// it the paper is bare, below it the page may take the shadow set under an object standing on nothing
+// (Params::groundShadow).
+inline size_t middleCoveredRow(const std::vector<float>& alpha, size_t width) {
+    size_t top = alpha.size(), bottom = 0;
+    for (size_t p = 0; p < alpha.size(); ++p)
+        if (alpha[p] > 0.0f) top = std::min(top, p / width), bottom = std::max(bottom, p / width);
+    return (top + bottom) / 2;
+}
+
 inline bool contains(const std::string& text, const std::string& part) {
     return text.find(part) != std::string::npos;
 }

@@ -47,11 +47,7 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
     // Default ink and paper are black and white, so every pixel is grey; the background is the bare paper
     // (light, its relief only) but for the shadow set on it beneath the object (Params::groundShadow), the
     // covered region charcoal.
-    const uint32_t width = image.width;
-    uint32_t top = image.height, bottom = 0;
-    for (size_t p = 0; p < alpha.size(); ++p)
-        if (alpha[p] > 0)
-            top = std::min(top, uint32_t(p / width)), bottom = std::max(bottom, uint32_t(p / width));
+    const size_t width = image.width, middleRow = middleCoveredRow(alpha, width);
     double paper = 0, covered = 0;
     size_t paperCount = 0, coveredCount = 0;
     for (size_t p = 0; p < alpha.size(); ++p) {
@@ -59,8 +55,7 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
         ASSERT_TRUE(rgba[0] == rgba[1] && rgba[1] == rgba[2] && rgba[3] == 255) << "pixel " << p;
         const double gray = rgba[0] / 255.0;
         if (alpha[p] == 0) {
-            if (p / width < (top + bottom) / 2)
-                EXPECT_GT(gray, 0.8) << "background pixel " << p << " is not paper";
+            if (p / width < middleRow) EXPECT_GT(gray, 0.8) << "background pixel " << p << " is not paper";
             paper += gray, ++paperCount;
         } else if (alpha[p] == 1) {
             covered += gray, ++coveredCount;

@@ -57,10 +57,7 @@ TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
     const float white[] = {1, 1, 1};
     // The object's rows: below its middle the page may take the shadow set beneath it (Params::groundShadow),
     // which is ink like any other.
-    const size_t width = size_t(source.width());
-    size_t top = coverage.size(), bottom = 0;
-    for (size_t p = 0; p < coverage.size(); ++p)
-        if (coverage[p] > 0.0f) top = std::min(top, p / width), bottom = std::max(bottom, p / width);
+    const size_t width = size_t(source.width()), middleRow = middleCoveredRow(coverage, width);
     double worst = 0;
     size_t inked = 0, clear = 0;
     for (size_t p = 0; p < drawing.size() / 4; ++p) {
@@ -83,7 +80,7 @@ TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
         }
         inked += a > 0.5;
         // Paper left out: where Cycles drew nothing there is no ink at all, but for that shadow.
-        if (coverage[p] == 0.0f && p / width < (top + bottom) / 2) {
+        if (coverage[p] == 0.0f && p / width < middleRow) {
             EXPECT_EQ(a, 0.0) << "pixel " << p;
             ++clear;
         }
