@@ -10,6 +10,7 @@
 // It checks the goals of docs/drawing.md on the still life, writes every picture and a contact sheet per
 // scene into --out, and exits 1 when a goal is missed (0 otherwise): a benchmark, run by hand, not by ctest.
 #include "charcoal/error.h"
+#include "charcoal/params.h"
 #include "offline/exr/cryptomatte.h"
 #include "offline/frames/compositor.h"
 #include "offline/imagediff/drawing_metrics.h"
@@ -146,16 +147,24 @@ void writeBeautyPng(const Beauty& b, const fs::path& path) {
     io::writePng(path, image);
 }
 
-imagediff::ToneImage toneOf(const fs::path& png) {
+// Display-referred grey, as the eye reads the print: the encoded values' Rec. 709 weights.
+float greyOf(float r, float g, float b) {
+    return 0.2126f * r + 0.7152f * g + 0.0722f * b;
+}
+
+// The picture's tone, 1 the bare paper: its grey over the paper's (`paper`, the page it was drawn on: white
+// for the filters and the beauty, Params{}' cream for the drawing), so a tinted sheet is not counted as ink.
+// The page's relief lifts some of it above the paper's own grey: held at 1, as an 8-bit white page holds it.
+imagediff::ToneImage toneOf(const fs::path& png, const Vec3& paper = kArticlePaperColor) {
     const io::ImageRgba8 image = io::readPng(png);
+    const float paperGrey = greyOf(paper.x, paper.y, paper.z);
     imagediff::ToneImage tone;
     tone.width = image.width;
     tone.height = image.height;
     tone.values.resize(size_t(image.width) * image.height);
     for (size_t i = 0; i < tone.values.size(); ++i) {
         const uint8_t* p = &image.pixels[i * 4];
-        // Display-referred grey, as the eye reads the print: the encoded values' Rec. 709 weights.
-        tone.values[i] = (0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]) / 255.0f;
+        tone.values[i] = std::min(greyOf(p[0], p[1], p[2]) / 255.0f / paperGrey, 1.0f);
     }
     return tone;
 }
@@ -235,6 +244,7 @@ const std::vector<Goal>& goals() {
 struct Method {
     std::string name;
     std::string file;
+    Vec3 paper = kArticlePaperColor; // the page it is drawn on
 };
 
 // The marks' tone on a flat quad (docs/drawing.md, "Marks"): a 4096x512 G-buffer facing the camera whose
@@ -365,8 +375,10 @@ int main(int argc, char** argv) {
                 flags += ' ';
                 flags += quoted(i % 2 ? (sceneDir / spec.flags[i]).string() : spec.flags[i]);
             }
+            // The default draws on Params{}' cream sheet; --grain classic on the article's white, as do the
+            // filters over the beauty.
             const std::vector<Method> methods = {
-                {"charcoal (default)", spec.name + "_default.png"},
+                {"charcoal (default)", spec.name + "_default.png", Params{}.paperColor},
                 {"charcoal --grain classic", spec.name + "_classic.png"},
                 {"convert -charcoal 2", spec.name + "_imagemagick.png"},
                 {"gmic pencilbw 0.3,60", spec.name + "_gmic.png"},
@@ -390,7 +402,7 @@ int main(int argc, char** argv) {
                 "method");
             for (const Method& method : methods) {
                 const imagediff::DrawingMetrics m =
-                    imagediff::drawingMetrics(toneOf(out / method.file), truth);
+                    imagediff::drawingMetrics(toneOf(out / method.file, method.paper), truth);
                 // A scene without a ground (the figure alone on its film) has no ratio to print.
                 char groundToSubject[16] = "—";
                 if (!spec.ground.empty())

@@ -27,4 +27,13 @@ inline Params grainAlone(Params p = {}) {
     return p;
 }
 
+// On the article's white page with black ink, so that a pixel's grey is the drawing's tone (1 the paper):
+// what the tests of the drawing's structure measure. Params{}' cream page is the paper tests' own
+// (test_paper.cpp).
+inline Params onWhitePage(Params p = {}) {
+    p.inkColor = kArticleInkColor;
+    p.paperColor = kArticlePaperColor;
+    return p;
+}
+
 } // namespace charcoal::testing

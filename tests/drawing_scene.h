@@ -2,6 +2,7 @@
 // G-buffers built here pixel by pixel, and the offline renderer that draws them.
 #pragma once
 
+#include "drawing_params.h"
 #include "gpu_test.h"
 #include "offline/render/offline_renderer.h"
 
@@ -82,8 +83,12 @@ inline double meanGrey(const render::RenderedImage& image, uint32_t x0, uint32_t
 class Drawing : public GpuTest {
 protected:
     Drawing() : renderer(device(), {kSide, kSide}, render::OutputEncoding::Srgb8) {}
+    // A test's own colours are drawn as given; Params{}' are drawn on the white page (onWhitePage), so that
+    // grey() reads the tone.
     render::RenderedImage draw(const render::HostGBuffer& g, const Params& params) {
-        return renderer.renderGBuffer(g, params);
+        const bool ownColours =
+            params.inkColor != Params{}.inkColor || params.paperColor != Params{}.paperColor;
+        return renderer.renderGBuffer(g, ownColours ? params : onWhitePage(params));
     }
     render::OfflineRenderer renderer;
 };

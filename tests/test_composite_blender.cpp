@@ -44,16 +44,20 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
     ASSERT_EQ(image.width, uint32_t(file.width()));
     ASSERT_EQ(image.height, uint32_t(file.height()));
 
-    // Default ink and paper are black and white, so every pixel is grey; the background is the bare paper
-    // (light, its relief only) but for the shadow set on it beneath the object (Params::groundShadow), the
-    // covered region charcoal.
+    // The default ink is black and the paper cream, so every pixel is the paper's colour at some shade (its
+    // red, green and blue in the paper's proportions, within a byte's rounding); the background is the bare
+    // paper (light, its relief only) but for the shadow set on it beneath the object
+    // (Params::groundShadow), the covered region charcoal. Tones are read relative to the paper's red.
+    const Vec3 paperColour = Params{}.paperColor;
     const size_t width = image.width, middleRow = middleCoveredRow(alpha, width);
     double paper = 0, covered = 0;
     size_t paperCount = 0, coveredCount = 0;
     for (size_t p = 0; p < alpha.size(); ++p) {
         const uint8_t* rgba = &image.pixels[p * 4];
-        ASSERT_TRUE(rgba[0] == rgba[1] && rgba[1] == rgba[2] && rgba[3] == 255) << "pixel " << p;
-        const double gray = rgba[0] / 255.0;
+        ASSERT_EQ(rgba[3], 255) << "pixel " << p;
+        ASSERT_NEAR(rgba[1], rgba[0] * paperColour.y / paperColour.x, 1.0) << "pixel " << p;
+        ASSERT_NEAR(rgba[2], rgba[0] * paperColour.z / paperColour.x, 1.0) << "pixel " << p;
+        const double gray = rgba[0] / 255.0 / paperColour.x;
         if (alpha[p] == 0) {
             if (p / width < middleRow) EXPECT_GT(gray, 0.8) << "background pixel " << p << " is not paper";
             paper += gray, ++paperCount;
@@ -72,7 +76,7 @@ TEST_F(CompositeCli, RealBlenderCyclesFileCompositesWithNoFlags) {
         {input.string(), "-o", (dir / "flat.png").string(), "--paper-relief", "0", "--ground-shadow", "0"});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     io::ImageRgba8 flat = io::readPng(dir / "flat.png");
-    const int expected = 255; // the coherent default draws bare flat paper in the paper colour
+    const int expected = int(std::lround(255.0f * paperColour.x)); // bare flat paper is the paper colour
     size_t wrong = 0;
     for (size_t p = 0; p < alpha.size(); ++p)
         if (alpha[p] == 0 && std::abs(int(flat.pixels[p * 4]) - expected) > 1) ++wrong;

@@ -55,7 +55,8 @@ protected:
 
 TEST_F(Hdr10Output, BareWhitePaperReadsThePqCodeOfThePaperWhite) {
     Params params;
-    params.paperRelief = 0.0f; // a flat page: bare paper is exactly paperColor, white
+    params.paperRelief = 0.0f; // a flat page: bare paper is exactly paperColor, here white
+    params.paperColor = kArticlePaperColor;
     std::vector<uint8_t> texels = drawForHdr(device(), uniform({}), kHdr10, params, kPaperWhite);
     const uint32_t expected = code10(pqOfNits(kPaperWhite)); // 0.5806 of 1023: 594
     for (size_t p = 0; p < texels.size() / 4; ++p) {

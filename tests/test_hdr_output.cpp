@@ -20,7 +20,8 @@ protected:
     // pixel is the paper colour itself.
     std::pair<float, float> bareRedRange(float paperWhiteNits, VkColorSpaceKHR colorSpace) {
         Params params;
-        params.paperRelief = 0.0f; // a flat page: bare paper is exactly paperColor
+        params.paperRelief = 0.0f; // a flat page: bare paper is exactly paperColor, here white
+        params.paperColor = kArticlePaperColor;
         std::vector<uint8_t> texels =
             drawForHdr(device(), std::vector<HdrTexel>(kHdrExtent.width * kHdrExtent.height),
                        {VK_FORMAT_R16G16B16A16_SFLOAT, colorSpace, 8}, params, paperWhiteNits);

@@ -47,8 +47,12 @@ protected:
 // EXR, black on white: premultiplied ink over the linear bare paper, blended on linear values as a
 // compositor does, is the drawing.
 TEST_F(InkLayer, ExrOverTheLinearPaperIsTheDrawing) {
-    ASSERT_EQ(run({"-o", (dir / "drawing.exr").string(), "--exr-type", "float"}), 0);
-    ASSERT_EQ(run({"-o", (dir / "ink.exr").string(), "--exr-type", "float", "--paper", "none"}), 0);
+    // On white paper (the default is cream): neutral ink and paper blend exactly on linear values.
+    ASSERT_EQ(run({"-o", (dir / "drawing.exr").string(), "--exr-type", "float", "--paper-color", "1,1,1"}),
+              0);
+    ASSERT_EQ(run({"-o", (dir / "ink.exr").string(), "--exr-type", "float", "--paper", "none",
+                   "--paper-color", "1,1,1"}),
+              0);
     const std::vector<float> drawing = readRgba(dir / "drawing.exr"), ink = readRgba(dir / "ink.exr");
     ASSERT_EQ(drawing.size(), ink.size());
     ASSERT_EQ(drawing.size(), shade.size());

@@ -129,11 +129,12 @@ TEST_P(Look, BackgroundIsTheBarePaper) {
     // (Drawing.AnObjectOnBarePaperStandsOnAShadowCastAwayFromTheLight); nothing else is.
     params.groundShadow = 0.0f;
     Frame frame = render(params);
-    // The article's bump leaves a flat page at the paper light's z; the coherent model draws it in the paper
-    // colour itself (white).
+    // The article's bump leaves a flat page at the paper light's z times the paper colour; the coherent
+    // model draws it in the paper colour itself.
     const Vec3& l = params.paperLight;
     float lz = l.z / std::sqrt(l.x * l.x + l.y * l.y + l.z * l.z);
-    int expected = GetParam() == GrainModel::Classic ? int(std::lround(lz * 255.0f)) : 255;
+    int expected =
+        int(std::lround(params.paperColor.x * (GetParam() == GrainModel::Classic ? lz : 1.0f) * 255.0f));
     size_t background = 0;
     for (size_t p = 0; p < size_t(kSize) * kSize; ++p) {
         if (frame.gbuffer.normalCoverage[p * 4 + 3] > 0.0f) continue;

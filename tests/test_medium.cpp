@@ -67,7 +67,7 @@ TEST_F(MediumTest, DarkMediumFillsTheShadowsAndLeavesTheLightAsPaper) {
     const Thirds t = draw(flatPage());
     EXPECT_LT(t.shadow, 0.25) << "black ink, dense in the shadow";
     EXPECT_GT(t.half, t.shadow + 0.1);
-    EXPECT_NEAR(t.light, 1.0, 1.0 / 255) << "closure: full light is bare white paper";
+    EXPECT_NEAR(t.light, flatPage().paperColor.x, 1.0 / 255) << "closure: full light is bare paper";
 }
 
 TEST_F(MediumTest, LightMediumFillsTheLightAndLeavesTheShadowsAsPaper) {

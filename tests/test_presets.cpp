@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <set>
+#include <sstream>
 
 #include <sys/stat.h>
 
@@ -164,12 +165,56 @@ TEST(Presets, TheLightMediumBringsItsOwnColoursUnlessOneIsChosen) {
     EXPECT_EQ(dark.inkColor, Params{}.inkColor);
 }
 
+// The classic grain is the article's pass, whose figures (and the goldens made from them) are black on
+// white: it takes those colours unless one is chosen; the drawing keeps Params{}' cream sheet.
+TEST(Presets, TheClassicGrainDrawsTheArticlesBlackOnWhiteUnlessAColourIsChosen) {
+    const Params classic = resolvedFrom({"--grain", "classic"});
+    EXPECT_EQ(classic.inkColor, kArticleInkColor);
+    EXPECT_EQ(classic.paperColor, kArticlePaperColor);
+    EXPECT_EQ(resolvedFrom({"--preset", "article"}).paperColor, kArticlePaperColor) << "the article's preset";
+    EXPECT_NE(Params{}.paperColor, kArticlePaperColor) << "the drawing's page is not the article's";
+    EXPECT_EQ(resolvedFrom({}).paperColor, Params{}.paperColor);
+    const Params chosen = resolvedFrom({"--grain", "classic", "--paper-color", "0.9,0.8,0.7"});
+    EXPECT_EQ(chosen.paperColor, (Vec3{0.9f, 0.8f, 0.7f}));
+    EXPECT_EQ(chosen.inkColor, Params{}.inkColor);
+    EXPECT_EQ(resolvedFrom({"--grain", "classic", "--ink-color", "0.2,0.1,0"}).paperColor,
+              Params{}.paperColor)
+        << "one colour chosen: the other is left as it was";
+    EXPECT_EQ(resolvedFrom({"--grain", "classic", "--medium", "light"}).paperColor,
+              tools::loadPreset(tools::kLightMediumColours).params.paperColor)
+        << "the light medium's colours first";
+}
+
+// paramFlags names what resolveParams would otherwise replace: Params in Params{}' colours with the classic
+// grain or the light medium (as the viewer's panel makes them) come back from their flags as they were.
+TEST(Presets, TheFlagsOfAPageInTheDefaultColoursDrawIt) {
+    for (const char* flag : {"--grain classic", "--medium light"}) {
+        Params params;
+        if (std::string(flag) == "--grain classic")
+            params.grain = GrainModel::Classic;
+        else
+            params.medium = Medium::Light;
+        const std::string flags = tools::paramFlags(params);
+        EXPECT_NE(flags.find("--paper-color 0.95,0.93,0.87"), std::string::npos) << flags;
+        std::vector<std::string> words;
+        std::istringstream in(flags);
+        for (std::string word; in >> word;)
+            words.push_back(word);
+        EXPECT_EQ(resolvedFrom(words), params) << flag << ": " << flags;
+    }
+    EXPECT_EQ(tools::paramFlags(Params{}), "") << "the default page needs no flag";
+    Params chosen;
+    chosen.grain = GrainModel::Classic;
+    chosen.paperColor = kArticlePaperColor;
+    EXPECT_EQ(tools::paramFlags(chosen), "--paper-color 1,1,1 --grain classic");
+}
+
 // The one colour chosen and the other kept: dark ink on white paper with the light medium still draws the
 // negative, and the command says so; a light ink on a dark paper, or the dark medium, says nothing.
 TEST(Presets, TheLightMediumWarnsOfANegative) {
     const tools::ResolvedParams negative = resolvedWith({"--medium", "light", "--ink-color", "0.2,0.1,0"});
     ASSERT_EQ(negative.warnings.size(), 1u);
-    EXPECT_NE(negative.warnings[0].find("ink (0.2,0.1,0) is darker than the paper (1,1,1)"),
+    EXPECT_NE(negative.warnings[0].find("ink (0.2,0.1,0) is darker than the paper (0.95,0.93,0.87)"),
               std::string::npos)
         << negative.warnings[0];
     EXPECT_NE(negative.warnings[0].find("--preset white-chalk"), std::string::npos) << negative.warnings[0];

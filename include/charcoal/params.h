@@ -92,6 +92,10 @@ enum class DebugView : uint32_t {
 // Ignored by the debug views.
 enum class OutputLayer : uint32_t { Drawing, Ink, InkLinear };
 
+// The article's page: black charcoal on white paper, as Majumder and Gopi's figures are printed.
+inline constexpr Vec3 kArticleInkColor{0.0f, 0.0f, 0.0f};
+inline constexpr Vec3 kArticlePaperColor{1.0f, 1.0f, 1.0f};
+
 struct Params {
     // Direction towards the light, in world space (for view-space normals the pass turns it into view space
     // with GBufferInput::worldToView). Any non-zero length; normalized by the pass. Used when the G-buffer
@@ -247,11 +251,15 @@ struct Params {
     float paperEmboss = 0.5f;
     // The paper's make: an even wove page, or a laid one whose ribs the charcoal catches on (PaperPattern).
     PaperPattern paperPattern = PaperPattern::Wove;
-    // Colours of full charcoal (tone 0) and of bare paper (tone 1), display-referred sRGB in [0, 1].
-    // Black on white gives the article's output exactly. The paper's relief shades the paper, not the
-    // medium laid over it: colour = mix(inkColor, paperColor * paperShade, tone).
+    // Colours of full charcoal (tone 0) and of bare paper (tone 1), display-referred sRGB in [0, 1]. The
+    // paper's relief shades the paper, not the medium laid over it: colour = mix(inkColor, paperColor *
+    // paperShade, tone). Black charcoal on a cream sheet by default: the same drawing on a white page was
+    // never ranked first in blind panel 61's 18 rankings, and below both tinted sheets in 15 ("stark white
+    // makes it look more processed", docs/drawing.md); the article's black on white
+    // (kArticleInkColor, kArticlePaperColor) gives its output exactly, and is what the command line's
+    // --grain classic draws unless a colour is given.
     Vec3 inkColor{0.0f, 0.0f, 0.0f};
-    Vec3 paperColor{1.0f, 1.0f, 1.0f};
+    Vec3 paperColor{0.95f, 0.93f, 0.87f};
     // A dark medium on light paper, or a light one (inkColor lighter than paperColor) on toned paper.
     Medium medium = Medium::Dark;
     // Seed of the generated noise and paper textures. Same seed and parameters: same image, bit for bit,

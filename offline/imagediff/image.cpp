@@ -298,7 +298,9 @@ Image imageFromIntegers(const io::ImageRgba16& rgba, int bitDepth, bool gray, bo
         for (size_t c = 0; c < sources.size(); ++c) {
             uint32_t value = in[sources[c]] / scale;
             if (sources[c] != 3) value = value * a / max;
-            out[c] = float(double(value) / double(max));
+            // Scaled as OpenImageIO converts an integer to float, by the reciprocal in float: a value's last
+            // bit then matches idiff's, so on ties between channels both name the same worst sample.
+            out[c] = float(value) * (1.0f / float(max));
         }
     }
     return image;

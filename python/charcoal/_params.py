@@ -12,8 +12,9 @@ from typing import Optional, Tuple
 from . import _charcoal
 
 # Fields whose default depends on where the picture is drawn, so None says "not chosen": the light (the
-# G-buffer file's charcoal.light, else the library's default), and the colours (black on white, or with
-# medium="light" the white-chalk preset's chalk on toned paper), as the command line leaves them unset.
+# G-buffer file's charcoal.light, else the library's default), and the colours (black on the cream page; with
+# grain="classic" the article's black on white; with medium="light" the white-chalk preset's chalk on toned
+# paper), as the command line leaves them unset.
 _CONTEXTUAL = {"light", "ink-color", "paper-color"}
 
 
@@ -105,7 +106,8 @@ Params.__doc__ = "\n".join(
         "Made from the library's table (include/charcoal/params.h), as the command line's flags are: the",
         "flag --u-scale is the field u_scale. Values are checked when a Params is made, with the library's",
         "messages (charcoal.UsageError). light, ink_color and paper_color default to None: the G-buffer",
-        "file's light, and black on white (white chalk's colours with medium='light').",
+        "file's light, and black ink on the cream page (the article's black on white with grain='classic',",
+        "white chalk's colours with medium='light').",
         "",
         "Fields:",
     ]

@@ -24,7 +24,10 @@ set(drawing "${WORK_DIR}/viewer.png")
 if(MODE STREQUAL "blender")
     set(input "${DATA}/blender/cycles_multilayer.exr")
     set(script_template "${CMAKE_CURRENT_LIST_DIR}/panel_blender.script")
-    set(reference_args "${input}" -o "${WORK_DIR}/reference.png" --ratio 0.35 --alpha 3.5 --grain classic)
+    # The panel's classic grain keeps the page it had (Params{}' cream): the command line's --grain classic
+    # alone would draw the article's black on white.
+    set(reference_args "${input}" -o "${WORK_DIR}/reference.png" --ratio 0.35 --alpha 3.5 --grain classic
+        --paper-color 0.95,0.93,0.87)
     set(reference "${WORK_DIR}/reference.png")
     set(copied_output "${WORK_DIR}/charcoal.png")
 elseif(MODE STREQUAL "sequence")

@@ -124,6 +124,11 @@ ResolvedParams resolveParams(const ParamOptions& options) {
         const Params chalk = loadPreset(kLightMediumColours).params;
         resolved.params.inkColor = chalk.inkColor;
         resolved.params.paperColor = chalk.paperColor;
+    } else if (resolved.params.grain == GrainModel::Classic && !given("ink-color") && !given("paper-color")) {
+        // The article's grain on the article's page: its figures, and the goldens made from them, are black
+        // on white; Params{}' cream sheet is the drawing's.
+        resolved.params.inkColor = kArticleInkColor;
+        resolved.params.paperColor = kArticlePaperColor;
     } else if (resolved.params.medium == Medium::Light) {
         // A colour chosen, the other kept: a dark ink on a light paper still draws the negative.
         auto luminance = [](const Vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; };
@@ -157,9 +162,15 @@ std::string paramFlags(const Params& params, const std::vector<std::string>& ski
         return std::find(skip.begin(), skip.end(), name) != skip.end();
     };
     const Params defaults{};
+    // With neither colour given, resolveParams gives the classic grain and the light medium colours of
+    // their own: a page in Params{}' colours is then named, so the flags still draw it.
+    const bool coloursOfTheirOwn = params.grain == GrainModel::Classic || params.medium == Medium::Light;
+    const bool coloursGiven =
+        params.inkColor != defaults.inkColor || params.paperColor != defaults.paperColor;
     std::string flags;
     for (const ParamField& field : paramFields()) {
-        if (!skipped(field.name) && fieldText(field, params) != fieldText(field, defaults))
+        const bool named = field.name == std::string("paper-color") && coloursOfTheirOwn && !coloursGiven;
+        if (!skipped(field.name) && (named || fieldText(field, params) != fieldText(field, defaults)))
             flags += (flags.empty() ? "" : " ") + paramFlag(params, field);
     }
     for (const ParamChoice& choice : paramChoices())

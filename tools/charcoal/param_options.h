@@ -48,14 +48,16 @@ void printParamWarnings(const ResolvedParams& resolved, const char* program);
 // The built-in preset whose colours the light medium takes when none is chosen: chalk white on blue-grey.
 inline constexpr const char* kLightMediumColours = "white-chalk";
 
-// Params{} + preset + flags, and the light medium's own colours (kLightMediumColours') where neither colour
-// was chosen. Throws UsageError when the flags alone give an invalid Params (a value out of range, a zero
+// Params{} + preset + flags, and where neither colour was chosen the light medium's own colours
+// (kLightMediumColours') or the classic grain's, the article's black on white. Throws UsageError when the flags alone give an invalid Params (a value out of range, a zero
 // light), Error when the preset cannot be loaded.
 ResolvedParams resolveParams(const ParamOptions& options);
 
 // The flags that turn Params{} into `params`: every field, choice and seed that differs, in table order, as
 // they would be typed ("--ratio 0.4 --ink-color 0.3,0.2,0.1"); numbers in their shortest exact form, so the
-// flags reproduce `params` bit for bit. `skip` names fields left out ("light" when it is the file's).
+// flags reproduce `params` bit for bit (the paper's colour named when it is Params{}' and the classic grain or
+// the light medium would otherwise take colours of their own). `skip` names fields left out ("light" when
+// it is the file's).
 std::string paramFlags(const Params& params, const std::vector<std::string>& skip = {});
 // One field's flag as typed, whatever its value: "--light -1,0.6,0.6".
 std::string paramFlag(const Params& params, const ParamField& field);

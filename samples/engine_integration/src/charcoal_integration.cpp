@@ -41,8 +41,13 @@ charcoal::GBufferInput describeGBuffer(const GBuffer& g, const Camera& camera, b
 }
 
 charcoal::Params drawingParams(charcoal::GrainModel grain) {
-    charcoal::Params params; // the article's look
+    charcoal::Params params; // the drawing, on Params{}' cream sheet
     params.grain = grain;
+    if (grain == charcoal::GrainModel::Classic) {
+        // The article's grain on the article's page, black on white, as `charcoal render --grain classic`.
+        params.inkColor = charcoal::kArticleInkColor;
+        params.paperColor = charcoal::kArticlePaperColor;
+    }
     // World space, like every Params direction; with NormalSpace::View charcoal turns it into view space
     // with worldToView. Only read when the pass does the lighting (--pass-lighting).
     glm::vec3 light = keyLightDirection();
