@@ -111,8 +111,10 @@ const std::array<ParamField, 42> kFields{{
      0.0f, 1.0f, 0.2f, [](Params& p) { return &p.paperEmboss; }, kAffectsCoherent},
     {"ink-color", "display-referred sRGB colour of full charcoal", 3, 0.0f, 1.0f, 0.05f,
      [](Params& p) { return &p.inkColor.x; }},
-    {"paper-color", "display-referred sRGB colour of bare paper", 3, 0.0f, 1.0f, 0.05f,
-     [](Params& p) { return &p.paperColor.x; }},
+    {"paper-color",
+     "display-referred sRGB colour of bare paper: a cream sheet (with --grain classic and neither colour "
+     "given, the article's white)",
+     3, 0.0f, 1.0f, 0.05f, [](Params& p) { return &p.paperColor.x; }},
 }};
 
 constexpr const char* kGrainModels[] = {"coherent", "classic"};
