@@ -37,7 +37,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* const kUsage =
-    "usage: charcoal_bench_drawing --scenes DIR [--out DIR] [--only SCENE] [--reuse] [--marks-curve]\n"
+    "usage: charcoal_bench_drawing --scenes DIR [--out DIR] [--only SCENE] [--reuse] [--marks-curve "
+    "[--check]]\n"
     "\n"
     "Draws the benchmark's scenes (still_life.exr, interior.exr with interior.camera.json, figure.exr in\n"
     "DIR, as bench/drawing.sh renders them) with charcoal's default and --grain classic, ImageMagick's\n"
@@ -47,7 +48,9 @@ const char* const kUsage =
     "status 1 when a goal of docs/drawing.md is missed on the still life. --reuse measures the pictures\n"
     "already in --out instead of drawing them again (after drawing one by hand with other flags).\n"
     "--marks-curve instead measures the marks' mean ink at each step of tone on a flat quad and prints the\n"
-    "table shaders/marks.glsl's kMarksCurve is made from.\n";
+    "table shaders/marks.glsl's kMarksCurve is made from; with --check (ctest's marks_curve_holds) it draws\n"
+    "under the validation layers and exits 1 when the ink misses its aim by more than 0.015 anywhere from\n"
+    "0.4 to 0.85 of darkness: the curve in the tree is not the shader's, measure it again.\n";
 
 struct SceneSpec {
     std::string name;
@@ -251,7 +254,12 @@ struct Method {
 // intensity ramps from 0 on the left to 1 on the right, drawn with the marks alone (--debug-view marks),
 // the key, ambient, oversaturation and alpha set so that the darkness drawn is 1 - the ramp; the mean ink
 // of each twentieth of tone, over the 81 columns about it. What shaders/marks.glsl's kMarksCurve inverts.
-int measureMarksCurve(const fs::path& out) {
+// Where the marks must lay the darkness they are asked for, and by how much they may miss it: below 0.4 the
+// target rises from nothing over a knee the table's eleven steps follow to within 0.03 only (and the
+// smudged tone carries the lights), above 0.85 the three layers at full pressure are what the marks reach.
+constexpr double kCheckedFrom = 0.4, kCheckedTo = 0.85, kCurveTolerance = 0.015;
+
+int measureMarksCurve(const fs::path& out, bool check) {
     fs::create_directories(out);
     constexpr uint32_t kWidth = 4096, kHeight = 512;
     const size_t pixels = size_t(kWidth) * kHeight;
@@ -277,7 +285,8 @@ int measureMarksCurve(const fs::path& out) {
     run(quoted(CHARCOAL_CLI_PATH) + " composite " + quoted(quad.string()) + " -q -o " +
         quoted(drawn.string()) +
         " --debug-view marks --stroke-follow 0 --key manual --key-gamma 1 --ambient 0 --oversaturation 1 "
-        "--alpha 1");
+        "--alpha 1" +
+        (check ? " --validate" : ""));
     const imagediff::ToneImage tone = toneOf(drawn);
     // The mean ink at each 20th of darkness: F(d) = marks(T(d)) under the table T in use.
     std::vector<double> darkness, measured;
@@ -287,6 +296,7 @@ int measureMarksCurve(const fs::path& out) {
     for (size_t i = 0; i < gray.values.size(); ++i)
         gray.values[i] = uint8_t(std::lround(std::clamp(tone.values[i], 0.0f, 1.0f) * 255.0f));
     std::printf("darkness  mean ink  aimed at  local deviation\n");
+    double worst = 0, worstAt = 0;
     for (int step = 0; step <= 20; ++step) {
         const double d = step / 20.0;
         const int centre = std::clamp(int(std::lround((1.0 - d) * kWidth)), 0, int(kWidth) - 1);
@@ -298,6 +308,8 @@ int measureMarksCurve(const fs::path& out) {
                 ink += 1.0 - tone.values[size_t(y) * kWidth + size_t(x)], ++count;
                 if (y >= 2 && y + 2 < kHeight) columns[size_t(y) * kWidth + size_t(x)] = 1;
             }
+        const double missed = std::abs(ink / double(count) - double(shader::marksTarget(float(d))));
+        if (d >= kCheckedFrom - 1e-9 && d <= kCheckedTo + 1e-9 && missed > worst) worst = missed, worstAt = d;
         darkness.push_back(d);
         measured.push_back(std::max(ink / double(count), measured.empty() ? 0.0 : measured.back()));
         std::printf("%.2f      %.3f     %.3f     %.3f\n", d, ink / double(count),
@@ -328,6 +340,18 @@ int measureMarksCurve(const fs::path& out) {
         std::printf("%.3f%s", target <= 0 ? 0.0 : table(d),
                     step + 1 < shader::kMarksCurveSteps ? ", " : "\n");
     }
+    std::printf(
+        "\nthe marks miss their aim by at most %.3f from %.2f to %.2f of darkness (at %.2f; tolerance "
+        "%.3f)\n",
+        worst, kCheckedFrom, kCheckedTo, worstAt, kCurveTolerance);
+    if (check && worst > kCurveTolerance) {
+        std::fprintf(stderr,
+                     "charcoal_bench_drawing: the marks' curve in shaders/shared/marks_curve.h is not the "
+                     "shader's: their mean ink misses its aim by %.3f at darkness %.2f; put the table above "
+                     "in it and run again until it stops changing\n",
+                     worst, worstAt);
+        return 1;
+    }
     return 0;
 }
 
@@ -336,7 +360,7 @@ int measureMarksCurve(const fs::path& out) {
 int main(int argc, char** argv) {
     fs::path sceneDir, out;
     std::string only;
-    bool marksCurve = false, reuse = false;
+    bool marksCurve = false, reuse = false, check = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--scenes" && i + 1 < argc)
@@ -347,6 +371,8 @@ int main(int argc, char** argv) {
             only = argv[++i];
         else if (a == "--marks-curve")
             marksCurve = true;
+        else if (a == "--check")
+            check = true;
         else if (a == "--reuse")
             reuse = true;
         else {
@@ -359,8 +385,8 @@ int main(int argc, char** argv) {
         return 64;
     }
     if (out.empty()) out = sceneDir / "drawings";
-    if (marksCurve) return measureMarksCurve(out);
     try {
+        if (marksCurve) return measureMarksCurve(out, check);
         fs::create_directories(out);
         const std::string cli = CHARCOAL_CLI_PATH;
         bool missed = false;

@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh
-# The documentation's tests are the extended suite's alone, so the default build leaves them out.
-./scripts/build.sh --target charcoal_docs_tests
+# The documentation's tests and the drawing benchmark (marks_curve_holds) are the extended suite's alone,
+# so the default build leaves them out.
+./scripts/build.sh --target charcoal_docs_tests --target charcoal_bench_drawing
 cd build
 ctest --output-on-failure --parallel "$(nproc)" --timeout 900 --label-regex extended "$@"

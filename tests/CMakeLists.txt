@@ -162,6 +162,16 @@ gtest_discover_tests(charcoal_imagediff_tests DISCOVERY_TIMEOUT 60 TEST_FILTER -
 gtest_discover_tests(charcoal_imagediff_tests DISCOVERY_TIMEOUT 60 TEST_FILTER EveryParamsField/*
     PROPERTIES LABELS extended)
 
+# The marks' calibration curve (shaders/shared/marks_curve.h) is the shader's: on the drawing benchmark's
+# flat quad the strokes lay the darkness they are asked for, within 0.015, from 0.4 to 0.85 (docs/drawing.md,
+# "Marks with a direction"). The benchmark is the extended suite's to build (scripts/test-extended.sh).
+if(CHARCOAL_BUILD_BENCHMARKS)
+    add_test(NAME marks_curve_holds
+        COMMAND charcoal_bench_drawing --scenes ${CMAKE_CURRENT_BINARY_DIR} --marks-curve --check
+                --out ${CMAKE_CURRENT_BINARY_DIR}/marks-curve)
+    set_tests_properties(marks_curve_holds PROPERTIES TIMEOUT 300 LABELS extended)
+endif()
+
 # charcoal_add_image_test from the installed package, in a project of its own (tests/consumer).
 add_test(NAME consumer_package
     COMMAND ${CMAKE_COMMAND} -DMAIN_BUILD=${PROJECT_BINARY_DIR} -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
