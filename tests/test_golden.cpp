@@ -140,17 +140,25 @@ std::vector<Nudge> nudges() {
         for (const ParamField& field : paramFields()) {
             if (!(field.models & (1u << uint32_t(model)))) continue;
             for (int c = 0; c < field.components; ++c) {
+                // The classic golden is drawn on the article's black on white (--grain classic with no
+                // colour given), so its colours are nudged from there, the other colour named with them.
                 Params params;
+                if (model == GrainModel::Classic) {
+                    params.inkColor = kArticleInkColor;
+                    params.paperColor = kArticlePaperColor;
+                }
                 float* values = field.get(params);
                 values[c] += values[c] + field.step <= field.max ? field.step : -field.step;
                 std::string label = prefix + field.name;
                 if (field.components == 3) label += std::string("_") + "xyz"[c];
                 for (char& ch : label)
                     ch = ch == '-' ? '_' : ch;
+                std::vector<std::string> args{std::string("--") + field.name,
+                                              joined(values, field.components)};
+                if (model == GrainModel::Classic && field.name == std::string("ink-color"))
+                    args.insert(args.end(), {"--paper-color", "1,1,1"});
                 all.push_back(
-                    {model,
-                     label,
-                     {std::string("--") + field.name, joined(values, field.components)},
+                    {model, label, args,
                      model == GrainModel::Coherent ? contextOf(field.name) : std::vector<std::string>{},
                      model == GrainModel::Coherent ? failPercentOf(field.name)
                                                    : std::string(CHARCOAL_GOLDEN_FAIL_PERCENT)});

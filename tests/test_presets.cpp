@@ -4,6 +4,7 @@
 #include "cli_runner.h"
 #include "error_message.h"
 #include "offline/exr/camera_track.h"
+#include "offline/io/png.h"
 #include "tools/charcoal/param_options.h"
 #include "tools/charcoal/presets.h"
 
@@ -289,6 +290,60 @@ TEST(PresetsCli, APrintedBuiltinPresetLeavesTheLightOutAndCompositesTheSame) {
         return readFile(dir / name);
     };
     EXPECT_EQ(composite("mine.png", (dir / "mine.json").string()), composite("builtin.png", "sepia-conte"));
+}
+
+// A preset that sets the classic grain or the light medium and no colour draws in that look's own colours
+// (applyOwnColours); printed, it names them, so the file draws what the preset draws, not Params{}' cream.
+TEST(PresetsCli, APrintedPresetNamesTheColoursItDrawsIn) {
+    TempDir dir;
+    writeFile(dir / "classic.json",
+              R"({"charcoal_preset": 1, "params": {"grain": "classic", "ratio": 0.4}})");
+    writeFile(dir / "chalk.json", R"({"charcoal_preset": 1, "params": {"medium": "light"}})");
+    const Params chalk = tools::loadPreset(tools::kLightMediumColours).params;
+    for (auto [file, paper] :
+         {std::pair("classic.json", kArticlePaperColor), std::pair("chalk.json", chalk.paperColor)}) {
+        SCOPED_TRACE(file);
+        EXPECT_EQ(resolvedFrom({"--preset", (dir / file).string()}).paperColor, paper) << "as drawn";
+        CliResult printed = runCli({"presets", (dir / file).string()});
+        ASSERT_EQ(printed.exitCode, 0) << printed.err;
+        writeFile(dir / "printed.json", printed.out);
+        const Preset back = tools::loadPreset((dir / "printed.json").string());
+        EXPECT_EQ(back.params.paperColor, paper) << printed.out;
+        EXPECT_EQ(resolvedFrom({"--preset", (dir / "printed.json").string()}),
+                  resolvedFrom({"--preset", (dir / file).string()}));
+    }
+}
+
+// Each cell of a sweep is drawn in the colours `charcoal render` gives its flags: across --vary
+// grain=coherent,classic the coherent cell is on the cream sheet and the classic one on the article's white,
+// whichever the command's own --grain was.
+TEST(PresetsCli, ASweepsCellsTakeTheColoursTheirGrainDrawsIn) {
+    TempDir dir;
+    for (const char* base : {"coherent", "classic"}) {
+        SCOPED_TRACE(base);
+        const std::string sheet = (dir / (std::string(base) + ".png")).string();
+        CliResult r = runCli({"sweep", kBunny, "-o", sheet, "--vary", "grain=coherent,classic", "--grain",
+                              base, "--size", "96x72", "-q"});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        const io::ImageRgba8 image = io::readPng(sheet);
+        // The share of each half's pixels tinted as the cream page is (red above blue by more than 8 codes):
+        // the left cell's half against the right's.
+        auto tinted = [&](uint32_t x0, uint32_t x1) {
+            size_t count = 0, all = 0;
+            for (uint32_t y = 0; y < image.height; ++y)
+                for (uint32_t x = x0; x < x1; ++x, ++all) {
+                    const uint8_t* p = &image.pixels[(size_t(y) * image.width + x) * 4];
+                    count += p[0] > p[2] + 8;
+                }
+            return double(count) / double(all);
+        };
+        const double coherent = tinted(0, image.width / 2), classic = tinted(image.width / 2, image.width);
+        std::printf("%s sweep: cream-tinted pixels, coherent cell's half %.3f, classic's %.3f\n", base,
+                    coherent, classic);
+        // The coherent cell covers 0.38 of its half, the board and the captions the rest.
+        EXPECT_GT(coherent, 0.25) << "the coherent cell is on the cream sheet";
+        EXPECT_LT(classic, 0.01) << "the classic cell is on the article's white";
+    }
 }
 
 TEST(PresetsCli, BadPresetsAreBadInputNamingTheFile) {

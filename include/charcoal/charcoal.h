@@ -301,8 +301,9 @@ struct FrameInfo {
     // all its commands (ALL_COMMANDS stage). Read them once the frame's fence has signalled.
     VkQueryPool timestampQueryPool = VK_NULL_HANDLE;
     uint32_t firstTimestampQuery = 0;
-    // HDR: the luminance of bare paper in nits (203 is the usual reference white, ITU-R BT.2408). Per frame,
-    // so it can follow the display's brightness setting; (0, 10000] when set.
+    // HDR: the luminance of white paper in nits (203 is the usual reference white, ITU-R BT.2408); a paper
+    // of another colour (Params::paperColor, cream by default) sits at its own linear luminance times it.
+    // Per frame, so it can follow the display's brightness setting; (0, 10000] when set.
     //   scRGB (an R16G16B16A16_SFLOAT target; linear BT.709, 1.0 = 80 nits): the linear colour is scaled by
     //     paperWhiteNits / 80, so bare white paper is paperWhiteNits. 0, the default: linear [0, 1] values.
     //   HDR10 (outputColorSpace VK_COLOR_SPACE_HDR10_ST2084_EXT): required, PQ encodes absolute luminance;

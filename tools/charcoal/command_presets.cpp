@@ -1,5 +1,6 @@
 // charcoal presets [NAME|FILE]: the built-in presets, or one preset written out whole as a starting file.
 #include "tools/charcoal/cli_common.h"
+#include "tools/charcoal/param_options.h"
 #include "tools/charcoal/presets.h"
 
 #include <CLI/CLI.hpp>
@@ -23,6 +24,9 @@ int runPresets(const std::string& which) {
     // would no longer draw what the preset draws.
     Preset preset = loadPreset(which);
     const bool withLight = preset.keys.count("light") > 0;
+    // The colours as the preset draws them: written out, a classic grain's or a light medium's own colours
+    // (applyOwnColours) would otherwise become Params{}' cream, named in the file.
+    applyOwnColours(preset.params, preset.keys.count("ink-color") || preset.keys.count("paper-color"));
     std::fputs(presetJson(preset.params, preset.description, withLight).c_str(), stdout);
     return kExitOk;
 }

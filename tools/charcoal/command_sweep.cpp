@@ -126,6 +126,19 @@ int runSweep(const SweepOptions& options) {
     ResolvedParams params = resolveParams(options.params);
     printParamWarnings(params, "charcoal sweep");
     std::vector<Cell> cells = planCells(axes, params.params);
+    // Each cell in the colours `charcoal render` would give its own flags: where no colour is chosen (by a
+    // flag, the preset or an axis), a cell whose axis turns the grain to classic or the medium to light takes
+    // that look's colours, and one turned back takes Params{}'.
+    const bool coloursGiven =
+        params.coloursGiven || std::any_of(axes.begin(), axes.end(), [](const SweepAxis& a) {
+            return a.name.rfind("ink-color", 0) == 0 || a.name.rfind("paper-color", 0) == 0;
+        });
+    if (!coloursGiven)
+        for (Cell& cell : cells) {
+            cell.params.inkColor = Params{}.inkColor;
+            cell.params.paperColor = Params{}.paperColor;
+            applyOwnColours(cell.params, false);
+        }
     const bool lightVaries =
         std::any_of(axes.begin(), axes.end(), [](const SweepAxis& a) { return a.movesLight; });
 

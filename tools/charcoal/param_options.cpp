@@ -97,6 +97,35 @@ void addParamOptions(CLI::App& app, ParamOptions& options) {
         ->group(group);
 }
 
+void applyOwnColours(Params& params, bool coloursGiven, std::vector<std::string>* warnings) {
+    // The light medium with Params{}' black ink on its light paper would lay black where the light falls: a
+    // photographic negative nobody asked for. Unless a colour was chosen, it gets its own: the white-chalk
+    // preset's, chalk white on toned paper (one definition of them, the preset's).
+    if (params.medium == Medium::Light && !coloursGiven) {
+        const Params chalk = loadPreset(kLightMediumColours).params;
+        params.inkColor = chalk.inkColor;
+        params.paperColor = chalk.paperColor;
+    } else if (params.grain == GrainModel::Classic && !coloursGiven) {
+        // The article's grain on the article's page: its figures, and the goldens made from them, are black
+        // on white; Params{}' cream sheet is the drawing's.
+        params.inkColor = kArticleInkColor;
+        params.paperColor = kArticlePaperColor;
+    } else if (params.medium == Medium::Light && warnings) {
+        // A colour chosen, the other kept: a dark ink on a light paper still draws the negative.
+        auto luminance = [](const Vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; };
+        auto text = [](const Vec3& c) {
+            return shortestDecimal(c.x) + "," + shortestDecimal(c.y) + "," + shortestDecimal(c.z);
+        };
+        const Vec3 ink = params.inkColor, paper = params.paperColor;
+        if (luminance(ink) < luminance(paper))
+            warnings->push_back(
+                "--medium light lays the ink where the light falls, and this ink (" + text(ink) +
+                ") is darker than the paper (" + text(paper) +
+                "): the drawing comes out as a negative; give a light ink on a darker paper (the " +
+                std::string(kLightMediumColours) + " preset's: --preset " + kLightMediumColours + ")");
+    }
+}
+
 ResolvedParams resolveParams(const ParamOptions& options) {
     // The flags alone first: an out-of-range flag is refused as the usage error it is, whatever the preset.
     Params flagsOnly;
@@ -117,32 +146,8 @@ ResolvedParams resolveParams(const ParamOptions& options) {
                (resolved.preset && resolved.preset->keys.count(name) > 0);
     };
     resolved.lightGiven = given("light");
-    // The light medium with Params{}'s black ink on white paper would lay black where the light falls: a
-    // photographic negative nobody asked for. Unless a colour was chosen, it gets its own: the white-chalk
-    // preset's, chalk white on toned paper (one definition of them, the preset's).
-    if (resolved.params.medium == Medium::Light && !given("ink-color") && !given("paper-color")) {
-        const Params chalk = loadPreset(kLightMediumColours).params;
-        resolved.params.inkColor = chalk.inkColor;
-        resolved.params.paperColor = chalk.paperColor;
-    } else if (resolved.params.grain == GrainModel::Classic && !given("ink-color") && !given("paper-color")) {
-        // The article's grain on the article's page: its figures, and the goldens made from them, are black
-        // on white; Params{}' cream sheet is the drawing's.
-        resolved.params.inkColor = kArticleInkColor;
-        resolved.params.paperColor = kArticlePaperColor;
-    } else if (resolved.params.medium == Medium::Light) {
-        // A colour chosen, the other kept: a dark ink on a light paper still draws the negative.
-        auto luminance = [](const Vec3& c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; };
-        auto text = [](const Vec3& c) {
-            return shortestDecimal(c.x) + "," + shortestDecimal(c.y) + "," + shortestDecimal(c.z);
-        };
-        const Vec3 ink = resolved.params.inkColor, paper = resolved.params.paperColor;
-        if (luminance(ink) < luminance(paper))
-            resolved.warnings.push_back(
-                "--medium light lays the ink where the light falls, and this ink (" + text(ink) +
-                ") is darker than the paper (" + text(paper) +
-                "): the drawing comes out as a negative; give a light ink on a darker paper (the " +
-                std::string(kLightMediumColours) + " preset's: --preset " + kLightMediumColours + ")");
-    }
+    resolved.coloursGiven = given("ink-color") || given("paper-color");
+    applyOwnColours(resolved.params, resolved.coloursGiven, &resolved.warnings);
     if (std::string problem = validateParams(resolved.params); !problem.empty())
         throw UsageError("--" + problem);
     return resolved;

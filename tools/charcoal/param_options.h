@@ -37,6 +37,8 @@ struct ResolvedParams {
     std::optional<Preset> preset;
     // --light was given, or the preset sets it: `composite` then uses it instead of the file's light.
     bool lightGiven = false;
+    // --ink-color or --paper-color was given, or the preset sets one (applyOwnColours).
+    bool coloursGiven = false;
     // What the command should say on stderr before it draws (printParamWarnings).
     std::vector<std::string> warnings;
 };
@@ -48,9 +50,15 @@ void printParamWarnings(const ResolvedParams& resolved, const char* program);
 // The built-in preset whose colours the light medium takes when none is chosen: chalk white on blue-grey.
 inline constexpr const char* kLightMediumColours = "white-chalk";
 
-// Params{} + preset + flags, and where neither colour was chosen the light medium's own colours
-// (kLightMediumColours') or the classic grain's, the article's black on white. Throws UsageError when the flags alone give an invalid Params (a value out of range, a zero
-// light), Error when the preset cannot be loaded.
+// Where neither colour was chosen (`coloursGiven` false), the colours of a look's own: the light medium's
+// (kLightMediumColours'), else the classic grain's, the article's black on white (kArticleInkColor,
+// kArticlePaperColor); Params{}' cream sheet otherwise. With a colour chosen and the light medium, a warning
+// in `warnings` (when given) where the ink is darker than the paper: the drawing comes out as a negative.
+// resolveParams, the viewer's presets and each cell of a sweep apply the same rule.
+void applyOwnColours(Params& params, bool coloursGiven, std::vector<std::string>* warnings = nullptr);
+
+// Params{} + preset + flags, and applyOwnColours. Throws UsageError when the flags alone give an invalid
+// Params (a value out of range, a zero light), Error when the preset cannot be loaded.
 ResolvedParams resolveParams(const ParamOptions& options);
 
 // The flags that turn Params{} into `params`: every field, choice and seed that differs, in table order, as

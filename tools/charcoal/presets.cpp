@@ -33,11 +33,11 @@ constexpr int kFormatVersion = 1;
 constexpr BuiltinPreset kBuiltins[] = {
     {"default",
      R"json({"charcoal_preset": 1,
-        "description": "the defaults: the drawing (a keyed tone, lines, marks with a direction, a lighter ground) on a flat page",
+        "description": "the defaults: the drawing (a keyed tone, lines, marks with a direction, a lighter ground) on a cream page",
         "params": {}})json"},
     {"article", R"json({"charcoal_preset": 1,
         "description": "the article's pass exactly: classic grain, black on white (Majumder & Gopi, NPAR 2002)",
-        "params": {"grain": "classic"}})json"},
+        "params": {"grain": "classic", "ink-color": [0, 0, 0], "paper-color": [1, 1, 1]}})json"},
     {"high-contrast", R"json({"charcoal_preset": 1,
         "description": "the article's strongest contrast enhancement (alpha 4.5): deep, hard-edged shadows",
         "params": {"alpha": 4.5, "ambient": 0.05}})json"},

@@ -1,5 +1,6 @@
 #include "panel.h"
 
+#include "tools/charcoal/param_options.h"
 #include "tools/charcoal/presets.h"
 
 #include <imgui.h>
@@ -149,6 +150,10 @@ void Panel::actions(ViewSettings& view, const Scene& scene, VkExtent2D window) {
             view.params = preset.params;
             if (!preset.keys.count("light"))
                 view.params.light = light; // a look, not a scene: the light stays
+            // As `--preset` draws it: the classic grain or the light medium in colours of their own unless
+            // the preset names one.
+            tools::applyOwnColours(view.params,
+                                   preset.keys.count("ink-color") || preset.keys.count("paper-color"));
             message_ = "loaded " + preset.source;
             std::cout << "preset: " << message_ << std::endl;
         } catch (const std::exception& e) {
