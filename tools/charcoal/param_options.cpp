@@ -167,14 +167,17 @@ std::string paramFlags(const Params& params, const std::vector<std::string>& ski
         return std::find(skip.begin(), skip.end(), name) != skip.end();
     };
     const Params defaults{};
-    // With neither colour given, resolveParams gives the classic grain and the light medium colours of
-    // their own: a page in Params{}' colours is then named, so the flags still draw it.
-    const bool coloursOfTheirOwn = params.grain == GrainModel::Classic || params.medium == Medium::Light;
-    const bool coloursGiven =
+    // Flags that name no colour get the look's own from resolveParams (applyOwnColours): where those are not
+    // `params`' colours, a page in Params{}' colours is named, so the flags still draw it.
+    Params recoloured = params;
+    applyOwnColours(recoloured, false);
+    const bool coloursNamed =
         params.inkColor != defaults.inkColor || params.paperColor != defaults.paperColor;
+    const bool recolouredUnnamed = !coloursNamed && (recoloured.inkColor != params.inkColor ||
+                                                     recoloured.paperColor != params.paperColor);
     std::string flags;
     for (const ParamField& field : paramFields()) {
-        const bool named = field.name == std::string("paper-color") && coloursOfTheirOwn && !coloursGiven;
+        const bool named = field.name == std::string("paper-color") && recolouredUnnamed;
         if (!skipped(field.name) && (named || fieldText(field, params) != fieldText(field, defaults)))
             flags += (flags.empty() ? "" : " ") + paramFlag(params, field);
     }
